@@ -1,0 +1,40 @@
+// tensorcal-cli: everything the GUI computes, headless.
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <unistd.h>
+
+#include "command.h"
+#include "tensorcal/version.h"
+
+namespace tensorcal::cli {
+std::vector<CommandEntry>& commandRegistry() {
+    static std::vector<CommandEntry> registry;
+    return registry;
+}
+bool stderrIsTerminal() { return isatty(fileno(stderr)) != 0; }
+}  // namespace tensorcal::cli
+
+int main(int argc, char** argv) {
+    using namespace tensorcal::cli;
+    CLI::App app{"TensorCal: calibration of cross-shaped magnetic gradient tensor arrays.\n"
+                 "Run 'tensorcal-cli COMMAND --help' for a command's options and examples."};
+    app.set_version_flag("--version", std::string("tensorcal-cli ") + tensorcal::versionString());
+    app.require_subcommand(0, 1);
+    int exit_code = kOk;
+    auto& registry = commandRegistry();
+    std::sort(registry.begin(), registry.end(),
+              [](const CommandEntry& a, const CommandEntry& b) { return a.order < b.order; });
+    for (const CommandEntry& entry : registry) entry.add(app, exit_code);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? kOk : kUsage;
+    }
+    if (app.get_subcommands().empty()) {
+        std::cout << app.help();
+        return kUsage;
+    }
+    return exit_code;
+}

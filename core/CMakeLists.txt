@@ -1,0 +1,9 @@
+# tensorcal_core: the headless library. Eigen and Ceres only; never Qt.
+file(GLOB TENSORCAL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(tensorcal_core STATIC ${TENSORCAL_CORE_SOURCES})
+target_include_directories(tensorcal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+                                          PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(tensorcal_core PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(tensorcal_core PRIVATE TENSORCAL_VERSION="${PROJECT_VERSION}")
+set_target_properties(tensorcal_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+tensorcal_target_defaults(tensorcal_core)

@@ -1,0 +1,144 @@
+#pragma once
+// Calibration engine: objectives, pipelines (linear, LM, DA-LM) and the result value.
+// Units: fields in nT, tensors in nT/m. No exceptions cross this API: see Result::status.
+#include <Eigen/Core>
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "tensorcal/geometry.h"
+#include "tensorcal/model.h"
+#include "tensorcal/status.h"
+#include "tensorcal/tensor.h"
+
+namespace tensorcal {
+
+enum class Objective {
+    Components,  // uniform field only: every measured tensor component is 0 (linear LS)
+    CT,          // paper eq. 8 with f = C_T: C_T,i - c
+    I1,          // paper eq. 8 with f = I1 of the measured tensor: I1,i - c (the paper's)
+    Scalar,      // |P B + Q| - F for the scalar and full models' reference sensor
+};
+
+enum class Pipeline {
+    Default,  // picks the most robust for the data and says what it picked
+    Linear,   // closed form (uniform field, components objective)
+    LM,       // Levenberg-Marquardt from the identity
+    DALM,     // Dragonfly Algorithm global search, then LM (the paper)
+};
+
+const char* toString(Objective o);
+const char* toString(Pipeline p);
+bool parseObjective(const std::string& text, Objective* out);
+bool parsePipeline(const std::string& text, Pipeline* out);
+
+struct Progress {
+    std::string stage;       // "linear", "dragonfly", "levenberg-marquardt", "covariance"
+    int iteration = 0;
+    int iterations = 0;      // planned, 0 when unknown
+    double best_cost = 0.0;  // 0.5 * sum of squared residuals
+    double fraction = 0.0;   // 0..1 over the whole pipeline
+};
+// Return false to cancel (equivalent to raising the cancel flag).
+using ProgressCallback = std::function<bool(const Progress&)>;
+
+struct DragonflyOptions {
+    int population = 40;
+    int iterations = 300;
+    // Search box around the identity, in physical units: P entries I +- p_bound, Q +- q_bound_nT.
+    double p_bound = 0.03;
+    double q_bound_nT = 500.0;
+    double c_bound = 0.0;  // invariant constant's box [0, c_bound]; 0 = from the raw data
+    std::uint64_t seed = 1;
+};
+
+struct LmOptions {
+    int max_iterations = 200;
+    // Tight tolerances: Ceres' defaults stop short of the optimum on these problems.
+    double function_tolerance = 1e-15;
+    double gradient_tolerance = 1e-15;
+    double parameter_tolerance = 1e-14;
+    bool analytic = false;  // analytic instead of automatic derivatives (components, scalar)
+};
+
+struct CalibrationOptions {
+    ModelKind model = ModelKind::Paper;
+    std::optional<Objective> objective;  // unset = the model's and data's best
+    Pipeline pipeline = Pipeline::Default;
+    bool uniform_field = true;  // false: the invariant constant c is estimated
+    // Total field for the scalar and full models; unset = per-sample f_ref when given, else
+    // the median of |B| of the reference sensor (absolute scale then not determined).
+    std::optional<double> field_nT;
+    DragonflyOptions da;
+    LmOptions lm;
+    int threads = 0;  // 0 = hardware concurrency; results do not depend on it
+    ProgressCallback progress;
+    const std::atomic<bool>* cancel = nullptr;
+
+    bool isValid(std::string* why) const;
+};
+
+// The data the calibration sees: complete readings (every sensor measured) per sample.
+struct CalibrationData {
+    ArrayGeometry geometry = crossGeometry();
+    std::vector<Readings> measured_nT;
+    std::vector<double> f_ref_nT;  // empty, or one per sample
+};
+
+struct ResidualStats {
+    double max = 0.0, rms = 0.0, mean = 0.0, p50 = 0.0, p95 = 0.0, p99 = 0.0;
+};
+ResidualStats residualStats(std::span<const double> values);
+
+struct Parameter {
+    std::string name;  // e.g. "P3[0][1]", "Q4[2]", "c"
+    int sensor = -1;   // 0-based sensor, -1 for the invariant constant
+    double value = 0.0;
+    double sd = 0.0;   // standard deviation (NaN when not determined)
+    bool determined = true;
+};
+
+struct StageSummary {
+    std::string stage;
+    int iterations = 0;
+    int evaluations = 0;
+    double initial_cost = 0.0, final_cost = 0.0;
+    double seconds = 0.0;
+    std::string message;  // e.g. Ceres' termination reason
+};
+
+struct CalibrationResult {
+    Status status;
+    ModelKind model = ModelKind::Paper;
+    Objective objective = Objective::Components;
+    Pipeline pipeline_requested = Pipeline::Default;
+    Pipeline pipeline_used = Pipeline::Linear;
+    std::string pipeline_reason;  // why Default picked what it picked
+
+    ArrayCorrection correction;     // every sensor, identity where not estimated
+    ArrayCorrection correction_sd;  // standard deviations of P and Q entries
+    std::vector<Parameter> parameters;
+    std::optional<double> invariant_constant;  // c, when estimated (nT/m for CT)
+
+    std::vector<Invariants> before, after;  // per sample
+    ResidualStats ct_before, ct_after;      // C_T statistics, nT/m
+    ResidualStats field_before, field_after;  // | |B| - F | per sample (scalar/full), nT
+    double final_cost = 0.0;
+    double noise_sigma = 0.0;  // residual noise estimate used to whiten the covariance
+    double condition_number = 0.0;
+    bool identifiable = true;
+    std::string verdict;             // plain words
+    std::vector<std::string> warnings;
+    std::vector<StageSummary> stages;
+    std::uint64_t seed = 0;
+    int samples = 0;
+    double wall_seconds = 0.0;
+};
+
+CalibrationResult calibrate(const CalibrationData& data, const CalibrationOptions& options);
+
+}  // namespace tensorcal

@@ -1,0 +1,53 @@
+#pragma once
+// The in-memory form of a log: samples with per-sensor readings, in arrival order.
+// A reading that was not measured (an empty log cell) is NaN in all three components.
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "tensorcal/geometry.h"
+#include "tensorcal/tensor.h"
+
+namespace tensorcal {
+
+inline constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
+
+struct Sample {
+    double t_s = 0.0;
+    Readings b_nT;                   // NaN components = sensor not measured in this row
+    double f_ref_nT = kNotMeasured;  // scalar magnetometer, when logged
+    int step = -1;                   // orientation index, -1 when absent
+    char pass = 0;                   // 'A', 'B' or 0
+    int segment = -1;                // index into Dataset::segment_names, -1 when absent
+
+    bool measured(int sensor) const { return !std::isnan(b_nT[sensor].x()); }
+};
+
+struct Dataset {
+    std::vector<std::pair<std::string, std::string>> metadata;  // in file order, unknown keys kept
+    ArrayGeometry geometry = crossGeometry();
+    std::vector<Sample> samples;
+    std::vector<std::string> segment_names;
+    bool has_f_ref = false, has_step = false, has_pass = false;
+    // Extra named columns, kept verbatim: extra_values[column][row].
+    std::vector<std::string> extra_names;
+    std::vector<std::vector<std::string>> extra_values;
+
+    const std::string* meta(const std::string& key) const;
+    void setMeta(const std::string& key, const std::string& value);
+    int segmentIndex(const std::string& name);  // adds the name when new
+    bool allMeasured(const Sample& s) const;    // every sensor of the geometry measured
+};
+
+// Two-pass rigs (pass A: sensors 1 & 3, pass B: sensors 2 & 4): one sample per step holding
+// the mean of pass A's rows for b1, b3 and pass B's rows for b2, b4. Steps seen in only one
+// pass are dropped and counted in *unpaired_steps.
+Dataset pairTwoPass(const Dataset& log, int* unpaired_steps = nullptr);
+
+// The readings of the samples in which every sensor is measured (pairs two-pass logs first).
+std::vector<Readings> completeReadings(const Dataset& log);
+
+}  // namespace tensorcal

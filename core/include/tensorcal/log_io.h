@@ -1,0 +1,47 @@
+#pragma once
+// tensorcal log v1: UTF-8 CSV with `# key=value` metadata, a header row, one row per sample.
+// See README "Log format". Errors name file:line:column and what was expected.
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "tensorcal/dataset.h"
+#include "tensorcal/status.h"
+
+namespace tensorcal {
+
+struct LogReadOptions {
+    bool skip_bad_rows = false;  // report and skip unparsable rows instead of failing
+    // Called every ~64k rows with bytes read and total bytes; return false to cancel.
+    std::function<bool(std::uint64_t done, std::uint64_t total)> progress;
+};
+
+struct LogReadResult {
+    Status status;
+    Dataset log;
+    std::int64_t skipped_rows = 0;
+    std::string first_skipped;  // message of the first skipped row
+};
+
+LogReadResult readLog(const std::string& path, const LogReadOptions& options = {});
+LogReadResult parseLog(std::string_view text, const std::string& name,
+                       const LogReadOptions& options = {});
+
+// Shortest representation that reads back bit-identical.
+std::string formatNumber(double value);
+
+// The header block and header row, then rows (an incremental writer for journals).
+std::string logHeaderText(const Dataset& log);
+std::string logRowText(const Dataset& log, const Sample& sample, std::size_t row);
+
+// Writes the whole log atomically (temporary file + rename).
+Status writeLog(const std::string& path, const Dataset& log);
+
+// Writes `contents` to `path` atomically: temporary file in the same folder, fsync, rename.
+Status writeFileAtomically(const std::string& path, std::string_view contents);
+
+// Lowercase hex SHA-256 of a file's bytes (for calibration-file provenance).
+std::string sha256File(const std::string& path);
+std::string sha256(std::string_view bytes);
+
+}  // namespace tensorcal

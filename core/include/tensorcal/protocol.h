@@ -1,0 +1,53 @@
+#pragma once
+// Serial line protocol, pure code: `$TCS,<seq>,<t_s>,<b1x>,...,<b4z>*XX\r\n` (XX = XOR of the
+// bytes between '$' and '*', two upper-case hex digits), optional `$TCF,<seq>,<t_s>,<f_nT>*XX`,
+// or plain CSV lines with the log's columns. See README "Serial protocol".
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tensorcal/dataset.h"
+
+namespace tensorcal {
+
+enum class LineMode { TCS, CSV };
+
+struct ParserCounters {
+    std::uint64_t lines = 0, samples = 0, scalar = 0;
+    std::uint64_t checksum_errors = 0, malformed = 0, overlong = 0, garbage_bytes = 0;
+    std::uint64_t seq_gaps = 0, seq_missing = 0;  // gaps seen, samples missing in them
+};
+
+// Incremental parser: feed arbitrary chunks; complete samples are appended to `out`.
+class StreamParser {
+public:
+    explicit StreamParser(LineMode mode = LineMode::TCS, int sensors = 4,
+                          std::size_t max_line = 512);
+    // Appends parsed samples to `out` (no allocation per sample beyond `out` growth).
+    void feed(std::string_view bytes, std::vector<Sample>& out);
+    const ParserCounters& counters() const { return counters_; }
+    std::string lastError() const { return last_error_; }
+    void reset();
+
+private:
+    void parseLine(std::string_view line, std::vector<Sample>& out);
+    LineMode mode_;
+    int sensors_;
+    std::size_t max_line_;
+    std::string line_;
+    bool discarding_ = false;
+    bool have_seq_ = false;
+    std::uint64_t last_seq_ = 0;
+    double pending_f_ref_ = kNotMeasured;
+    std::vector<int> csv_columns_;  // CSV mode: header column -> field index
+    ParserCounters counters_;
+    std::string last_error_;
+};
+
+// Encodes one sample as a $TCS line (CR LF included); empty fields for unmeasured sensors.
+std::string encodeTCS(std::uint64_t seq, const Sample& sample, int sensors = 4);
+std::string encodeTCF(std::uint64_t seq, double t_s, double f_nT);
+std::uint8_t nmeaChecksum(std::string_view between);
+
+}  // namespace tensorcal

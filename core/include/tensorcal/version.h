@@ -1,0 +1,6 @@
+#pragma once
+
+namespace tensorcal {
+// Semantic version of the product, set by CMake's project(VERSION).
+const char* versionString();
+}  // namespace tensorcal

@@ -1,0 +1,12 @@
+# Project-wide warning and sanitizer flags, applied per target with tensorcal_target_defaults().
+function(tensorcal_target_defaults target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(TENSORCAL_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+  if(TENSORCAL_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                              -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()

@@ -1,0 +1,50 @@
+#pragma once
+// The session store: the one place acquired or loaded samples live. Sources append from any
+// thread under a short lock; views poll revision() on their own timers and copy what they show.
+#include <QObject>
+#include <QString>
+#include <memory>
+#include <mutex>
+#include <span>
+
+#include "tensorcal/calibration.h"
+#include "tensorcal/dataset.h"
+
+namespace tensorcal::ui {
+
+class SessionStore : public QObject {
+    Q_OBJECT
+public:
+    explicit SessionStore(QObject* parent = nullptr);
+
+    // Any thread. Appends samples to the current dataset.
+    void append(std::span<const Sample> samples);
+    // GUI thread. Replaces the whole dataset (a loaded log or a recovered journal).
+    void replace(Dataset dataset, const QString& source);
+    void clear(const ArrayGeometry& geometry = crossGeometry());
+
+    std::size_t size() const;
+    std::uint64_t revision() const { return revision_.load(std::memory_order_acquire); }
+    QString source() const;
+    Dataset snapshot() const;  // a copy of everything
+    // Copies samples [from, from + count) (clamped) into out; returns how many.
+    std::size_t copySamples(std::size_t from, std::size_t count, std::vector<Sample>& out) const;
+    ArrayGeometry geometry() const;
+
+    // The latest calibration (shared, immutable once set).
+    void setCalibration(std::shared_ptr<const CalibrationResult> result);
+    std::shared_ptr<const CalibrationResult> calibration() const;
+
+signals:
+    void datasetReplaced();
+    void calibrationChanged();
+
+private:
+    mutable std::mutex mutex_;
+    Dataset dataset_;
+    QString source_;
+    std::shared_ptr<const CalibrationResult> calibration_;
+    std::atomic<std::uint64_t> revision_{0};
+};
+
+}  // namespace tensorcal::ui

@@ -1,21 +1,100 @@
 #pragma once
-// Placeholder panel: replaced by its issue's implementation.
+// Calibrate, inspect, export: solver settings, the worker with progress and cancel, the results
+// (invariants, histograms, parameters, verdict), pipelines compared, a calibration applied
+// live, and every export (calibration JSON, corrected log, plots, report PDF).
 #include <QWidget>
+#include <memory>
+
+#include "tensorcal/calibration.h"
+#include "tensorcal/status.h"
+
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QStackedWidget;
+class QTabWidget;
+class QTimer;
+class QAction;
 
 namespace tensorcal::ui {
 
 class SessionStore;
 class MainWindow;
+class CalibSettingsWidget;
+class CalibRunner;
+class ConvergencePlot;
+class ResultsView;
+class ParamTable;
+class CompareView;
+class CalibApplyView;
 
 class CalibrationPanel : public QWidget {
     Q_OBJECT
-public:
+  public:
     CalibrationPanel(SessionStore* session, QWidget* parent = nullptr);
+    ~CalibrationPanel() override;
     void installActions(MainWindow* window);
-    void shutdown() {}
+    void shutdown();  // cancels a running calibration, waits, saves settings
 
-private:
+    // The operations behind the buttons and menus (also used by the tests).
+    bool startCalibration();  // false (and a message in the window) when it cannot start
+    void cancelCalibration();
+    bool isRunning() const;
+    double lastCancelLatencyMs() const;
+    std::shared_ptr<const CalibrationResult> lastResult() const { return last_result_; }
+
+    Status exportCalibration(const QString& path);
+    Status exportCorrectedLog(const QString& path);
+    Status exportReport(const QString& path);
+    Status exportPlot(const QString& path);  // the C_T plot; format from the suffix
+
+    CalibSettingsWidget* settings() const { return settings_; }
+    ResultsView* results() const { return results_; }
+    ParamTable* parameters() const { return params_; }
+    CompareView* compare() const { return compare_; }
+    CalibApplyView* applyView() const { return apply_; }
+    ConvergencePlot* convergence() const { return convergence_; }
+    QTabWidget* resultTabs() const { return tabs_; }
+    QPushButton* calibrateButton() const { return calibrate_; }
+    QPushButton* cancelButton() const { return cancel_; }
+    QLabel* messageLabel() const { return message_; }
+
+  signals:
+    void calibrationFinished();
+
+  private:
+    void onFinished(std::shared_ptr<const CalibrationResult> result);
+    void onCalibrationChanged();
+    void poll();
+    void setBusy(bool busy);
+    void updateDataState();
+    void showMessage(const QString& text, bool error);
+    void exportWithDialog(int kind);
+    void loadCalibrationWithDialog();
+    std::shared_ptr<const CalibrationResult> exportableResult(QString* why) const;
+
     SessionStore* session_;
+    CalibRunner* runner_ = nullptr;
+    CalibSettingsWidget* settings_ = nullptr;
+    ConvergencePlot* convergence_ = nullptr;
+    QPushButton* calibrate_ = nullptr;
+    QPushButton* cancel_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QLabel* stage_ = nullptr;
+    QLabel* data_label_ = nullptr;
+    QLabel* message_ = nullptr;
+    QStackedWidget* stack_ = nullptr;
+    QTabWidget* tabs_ = nullptr;
+    ResultsView* results_ = nullptr;
+    ParamTable* params_ = nullptr;
+    CompareView* compare_ = nullptr;
+    CalibApplyView* apply_ = nullptr;
+    QTimer* timer_ = nullptr;
+    QAction* calibrate_action_ = nullptr;
+    QAction* cancel_action_ = nullptr;
+    std::shared_ptr<const CalibrationResult> last_result_;
+    std::uint64_t seen_revision_ = ~std::uint64_t(0);
+    bool shut_down_ = false;
 };
 
 }  // namespace tensorcal::ui

@@ -1,0 +1,47 @@
+#pragma once
+// The solver settings form: every field of CalibrationOptions an operator may change, with
+// defaults that work on a hand-rotated cross and tooltips that say what each does.
+#include <QWidget>
+
+#include "tensorcal/calibration.h"
+
+class QComboBox;
+class QSpinBox;
+class QDoubleSpinBox;
+class QCheckBox;
+class QSettings;
+
+namespace tensorcal::ui {
+
+class CalibSettingsWidget : public QWidget {
+    Q_OBJECT
+  public:
+    explicit CalibSettingsWidget(QWidget* parent = nullptr);
+
+    // The options the form describes (progress and cancel are left empty).
+    CalibrationOptions options() const;
+    void setOptions(const CalibrationOptions& options);
+    void restoreDefaults();
+
+    void load(QSettings& settings);  // group "solver/"
+    void save(QSettings& settings) const;
+
+  signals:
+    void changed();
+
+  private:
+    void updateEnabled();
+
+    QComboBox* model_ = nullptr;
+    QComboBox* objective_ = nullptr;
+    QComboBox* pipeline_ = nullptr;
+    QCheckBox* uniform_ = nullptr;
+    QSpinBox* population_ = nullptr;
+    QSpinBox* iterations_ = nullptr;
+    QDoubleSpinBox* p_bound_ = nullptr;
+    QDoubleSpinBox* q_bound_ = nullptr;
+    QSpinBox* seed_ = nullptr;
+    QSpinBox* lm_iterations_ = nullptr;
+};
+
+}  // namespace tensorcal::ui

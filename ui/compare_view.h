@@ -1,0 +1,68 @@
+#pragma once
+// Pipelines side by side on the same data: linear, the paper's DA-LM on I1, and the default,
+// run one after another on a worker; a table of what each reached and their curves overlaid.
+#include <QWidget>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "tensorcal/calibration.h"
+
+class QLabel;
+class QPushButton;
+class QTableWidget;
+
+namespace tensorcal::ui {
+
+class CalibRunner;
+class OverlayPlot;
+
+struct CompareCase {
+    QString name;
+    CalibrationOptions options;
+};
+
+// The three cases, with the Dragonfly settings taken from `base`.
+std::vector<CompareCase> defaultCompareCases(const CalibrationOptions& base);
+
+class CompareView : public QWidget {
+    Q_OBJECT
+  public:
+    explicit CompareView(QWidget* parent = nullptr);
+
+    // Where the data and base options come from when Run is pressed.
+    void setSources(std::function<CalibrationData()> data,
+                    std::function<CalibrationOptions()> options);
+    bool start();  // false when there are no data or a run is in progress
+    void cancel();
+    bool running() const;
+    const std::vector<std::shared_ptr<const CalibrationResult>>& results() const {
+        return results_;
+    }
+    QTableWidget* table() const { return table_; }
+    OverlayPlot* plot() const { return plot_; }
+
+  signals:
+    void allFinished();
+
+  private:
+    void runNext();
+    void onFinished(std::shared_ptr<const CalibrationResult> result);
+    void addRow(const CompareCase& c, const CalibrationResult& r);
+
+    std::function<CalibrationData()> data_source_;
+    std::function<CalibrationOptions()> options_source_;
+    CalibrationData data_;
+    std::vector<CompareCase> cases_;
+    std::vector<std::shared_ptr<const CalibrationResult>> results_;
+    std::size_t next_ = 0;
+    bool cancelled_ = false;
+    CalibRunner* runner_ = nullptr;
+    QPushButton* run_ = nullptr;
+    QPushButton* cancel_ = nullptr;
+    QLabel* status_ = nullptr;
+    QTableWidget* table_ = nullptr;
+    OverlayPlot* plot_ = nullptr;
+};
+
+}  // namespace tensorcal::ui

@@ -1,0 +1,29 @@
+#pragma once
+// What leaves the application as files: calibration JSON (core writer), the corrected log
+// (core writeLog after applyCorrection) and plots (QwtPlotRenderer). All written atomically.
+#include <QSizeF>
+#include <QString>
+
+#include "tensorcal/calibration.h"
+#include "tensorcal/dataset.h"
+#include "tensorcal/status.h"
+
+class QwtPlot;
+
+namespace tensorcal::ui {
+
+// SHA-256 of the log file when `source` names one, else of the dataset written as a log.
+std::string logFingerprint(const Dataset& log, const QString& source);
+
+Status exportCalibrationJson(const QString& path, const CalibrationResult& result,
+                             const Dataset& log, const QString& source);
+
+// The log with every measured reading corrected; metadata records what was applied.
+Dataset correctedDataset(const Dataset& log, const ArrayCorrection& correction);
+Status exportCorrectedCsv(const QString& path, const Dataset& log,
+                          const ArrayCorrection& correction);
+
+// Format from the suffix: png, svg or pdf. size_mm is the document size.
+Status exportPlot(QwtPlot* plot, const QString& path, QSizeF size_mm = QSizeF(240, 150));
+
+}  // namespace tensorcal::ui

@@ -1,0 +1,29 @@
+#pragma once
+// The parameter table as text rows, shared by the on-screen table and the PDF report so both
+// print exactly the same numbers.
+#include <QString>
+#include <array>
+#include <vector>
+
+#include "tensorcal/calibration.h"
+
+namespace tensorcal::ui {
+
+struct ParamRow {
+    int sensor = 0;  // 0-based
+    QString term;    // "P row 1", "Q (nT)", "scale factor", ...
+    std::array<QString, 3> cells;
+};
+
+// Sensors whose parameters the fit estimated (the others are references or identity).
+std::vector<int> estimatedSensors(const CalibrationResult& result);
+
+// P rows and Q with standard deviations ("1.005299 ± 2.1e-07"; "not determined").
+std::vector<ParamRow> correctionRows(const CalibrationResult& result);
+// Scale factors, non-orthogonality and misalignment (degrees), offsets (nT) from decompose().
+std::vector<ParamRow> physicalRows(const CalibrationResult& result);
+
+QString valueWithSd(double value, double sd, int decimals);
+QString sensorName(int sensor);  // "Sensor 3"
+
+}  // namespace tensorcal::ui

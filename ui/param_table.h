@@ -1,0 +1,27 @@
+#pragma once
+// Parameter tables per sensor: P and Q with standard deviations, and the physical errors.
+#include <QWidget>
+
+#include "tensorcal/calibration.h"
+
+class QTableWidget;
+class QLabel;
+
+namespace tensorcal::ui {
+
+class ParamTable : public QWidget {
+    Q_OBJECT
+  public:
+    explicit ParamTable(QWidget* parent = nullptr);
+    void setResult(const CalibrationResult* result);  // nullptr clears
+
+    QTableWidget* correctionTable() const { return correction_; }
+    QTableWidget* physicalTable() const { return physical_; }
+
+  private:
+    QLabel* note_ = nullptr;
+    QTableWidget* correction_ = nullptr;
+    QTableWidget* physical_ = nullptr;
+};
+
+}  // namespace tensorcal::ui

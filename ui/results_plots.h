@@ -1,0 +1,58 @@
+#pragma once
+// Plots of the results: invariants per sample (before and after) on a log scale, and the
+// pipelines' after-curves overlaid. Plain QwtPlots, so QwtPlotRenderer exports them as they are.
+#include <qwt_plot.h>
+#include <QColor>
+#include <QString>
+#include <vector>
+
+#include "tensorcal/tensor.h"
+
+class QwtPlotCurve;
+
+namespace tensorcal::ui {
+
+enum class InvariantKind { CT, I1, I2 };
+
+double invariantValue(const Invariants& inv, InvariantKind kind);
+QString invariantName(InvariantKind kind);  // "C_T", "|I1|", "|I2|"
+QString invariantUnit(InvariantKind kind);  // "nT/m", "(nT/m)²", "(nT/m)³"
+std::vector<double> invariantColumn(const std::vector<Invariants>& series, InvariantKind kind);
+
+// A white, gridded plot with a legend and a log y axis: the house style of every plot.
+void styleLogPlot(QwtPlot* plot, const QString& title, const QString& x_title,
+                  const QString& y_title);
+
+// Colours used throughout (before red, after blue), chosen to survive greyscale printing.
+QColor beforeColour();
+QColor afterColour();
+
+class InvariantPlot : public QwtPlot {
+    Q_OBJECT
+  public:
+    explicit InvariantPlot(QWidget* parent = nullptr);
+
+    // |value| per sample; zeros are drawn at the floor of the axis, so a perfect fit shows.
+    void setSeries(const std::vector<Invariants>& before, const std::vector<Invariants>& after,
+                   InvariantKind kind);
+    void clearSeries();
+
+  private:
+    QwtPlotCurve* before_ = nullptr;
+    QwtPlotCurve* after_ = nullptr;
+};
+
+// Several pipelines' after-curves on one axis (plus the raw data), for the comparison tab.
+class OverlayPlot : public QwtPlot {
+    Q_OBJECT
+  public:
+    explicit OverlayPlot(QWidget* parent = nullptr);
+    void clearCurves();
+    void addCurve(const QString& name, const std::vector<double>& values, const QColor& colour);
+};
+
+// Points for a log axis: |v| clamped to a floor, x = sample index.
+void logSeries(const std::vector<double>& values, std::vector<double>* x, std::vector<double>* y,
+               double* lo, double* hi);
+
+}  // namespace tensorcal::ui

@@ -6,6 +6,7 @@
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "positioning_internal.h"
 
@@ -160,6 +161,61 @@ PositioningSummary summarizePositioning(const LocateInput& input, const LocateOp
     s.uncorrected = locate(input, raw);
     s.corrected = s.has_correction ? locate(input, options) : s.uncorrected;
     return s;
+}
+
+namespace {
+std::string triple(const Eigen::Vector3d& v, const char* format) {
+    if (!v.allFinite()) return "-";
+    char buf[128];
+    std::snprintf(buf, sizeof buf, format, v.x(), v.y(), v.z());
+    return buf;
+}
+
+std::string number(double v, const char* format) {
+    if (!std::isfinite(v)) return "-";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, format, v);
+    return buf;
+}
+
+std::string describe(const LocateResult& r) {
+    std::string m = toString(r.method);
+    if (r.background_fitted) m += ", uniform background fitted";
+    if (r.background_subtracted) m += ", background log subtracted";
+    return m;
+}
+
+void addResult(std::vector<std::pair<std::string, std::string>>& rows, const char* label,
+               const LocateResult& r, double error_m, bool has_truth) {
+    const std::string l = label;
+    if (!r.status.ok()) {
+        rows.emplace_back(l + ": status", r.status.message);
+        return;
+    }
+    rows.emplace_back(l + ": position (m)", triple(r.position_m, "(%.4f, %.4f, %.4f)"));
+    rows.emplace_back(l + ": position sd (m)", triple(r.position_sd_m, "(%.2g, %.2g, %.2g)"));
+    rows.emplace_back(l + ": distance (m)", number(r.distance_m, "%.4f"));
+    if (has_truth) rows.emplace_back(l + ": distance error (m)", number(error_m, "%.4f"));
+    rows.emplace_back(l + ": moment (A m^2)", triple(r.moment_Am2, "(%.3f, %.3f, %.3f)"));
+    rows.emplace_back(l + ": |moment| (A m^2)", number(r.moment_Am2.norm(), "%.3f"));
+    rows.emplace_back(l + ": fit residual rms (nT)", number(r.residual_rms_nT, "%.3g"));
+    rows.emplace_back(l + ": warnings", std::to_string(r.warnings.size()));
+}
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> summaryRows(const PositioningSummary& s) {
+    std::vector<std::pair<std::string, std::string>> rows;
+    rows.emplace_back("Method", describe(s.corrected));
+    if (s.truth) {
+        rows.emplace_back("True position (m)", triple(s.truth->position_m, "(%.4f, %.4f, %.4f)"));
+        rows.emplace_back("True moment (A m^2)", triple(s.truth->moment_Am2, "(%.3f, %.3f, %.3f)"));
+    }
+    const bool truth = s.truth.has_value();
+    addResult(rows, s.has_correction ? "Before correction" : "Uncorrected", s.uncorrected,
+              s.errorUncorrected_m(), truth);
+    if (s.has_correction)
+        addResult(rows, "After correction", s.corrected, s.errorCorrected_m(), truth);
+    return rows;
 }
 
 SimulationOptions paperTable2Simulation(int samples, double noise_nT, std::uint64_t seed) {

@@ -237,3 +237,25 @@ TEST(Positioning, StarBracketsTheRange) {
     EXPECT_GT(r.range_bracket_m->second, dist);
     EXPECT_FALSE(r.warnings.empty());
 }
+
+TEST(Positioning, SummaryComparesBeforeAndAfter) {
+    ArrayCorrection truth;
+    const LocateInput in = withoutBackground(table2Input(5, 0.0, 1, &truth));
+    LocateOptions o;
+    o.correction = truth;
+    const PositioningSummary s = summarizePositioning(in, o, paperTable2Target());
+    EXPECT_GT(s.errorUncorrected_m(), 0.5);
+    EXPECT_LT(s.errorCorrected_m(), 0.02);
+    const auto rows = summaryRows(s);
+    auto find = [&](const std::string& label) {
+        for (const auto& [l, v] : rows)
+            if (l == label) return v;
+        return std::string("missing: ") + label;
+    };
+    EXPECT_EQ(find("True position (m)"), "(1.2500, 1.2850, -0.7500)");
+    EXPECT_EQ(find("After correction: position (m)"), "(1.2500, 1.2850, -0.7500)");
+    EXPECT_EQ(find("After correction: distance error (m)"), "0.0000");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.4f", s.errorUncorrected_m());
+    EXPECT_EQ(find("Before correction: distance error (m)"), buf);
+}

@@ -4,14 +4,24 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <string_view>
 
 #include "tensorcal/dataset.h"
 #include "tensorcal/status.h"
 
 namespace tensorcal {
 
+// Accepted: an optional UTF-8 byte-order mark (skipped), LF or CRLF line endings, blank
+// lines and `#` comment lines between rows, spaces around cells. Rejected with
+// FILE:LINE:COL: text or NaN/inf in a number cell, |value| > kMaxLogValue, too few or too
+// many cells, a sensor with only some of its three cells filled, duplicate or empty column
+// names, missing required columns (t and b<i>x,y,z for every sensor of the layout), an
+// unknown version, UTF-16, and (unless allow_empty) a log with no data rows.
+inline constexpr double kMaxLogValue = 1e9;  // nT; beyond any fluxgate's range
+
 struct LogReadOptions {
     bool skip_bad_rows = false;  // report and skip unparsable rows instead of failing
+    bool allow_empty = false;    // a header without rows is ok (journals just started)
     // Called every ~64k rows with bytes read and total bytes; return false to cancel.
     std::function<bool(std::uint64_t done, std::uint64_t total)> progress;
 };
@@ -36,6 +46,24 @@ std::string logRowText(const Dataset& log, const Sample& sample, std::size_t row
 
 // Writes the whole log atomically (temporary file + rename).
 Status writeLog(const std::string& path, const Dataset& log);
+
+// Incremental atomic writer: data goes to a temporary file in the target's folder; commit()
+// fsyncs and renames it over `path`. Destroyed without commit(), it removes the temporary.
+class AtomicFileWriter {
+  public:
+    explicit AtomicFileWriter(std::string path);
+    ~AtomicFileWriter();
+    AtomicFileWriter(const AtomicFileWriter&) = delete;
+    AtomicFileWriter& operator=(const AtomicFileWriter&) = delete;
+    Status status() const { return status_; }  // first error so far
+    void write(std::string_view bytes);
+    Status commit();
+
+  private:
+    std::string path_, temp_;
+    int fd_ = -1;
+    Status status_;
+};
 
 // Writes `contents` to `path` atomically: temporary file in the same folder, fsync, rename.
 Status writeFileAtomically(const std::string& path, std::string_view contents);

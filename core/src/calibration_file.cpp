@@ -1,0 +1,407 @@
+// Calibration file JSON v1 (nlohmann-json). Exceptions from the JSON library are caught here
+// and become a Status: none crosses the core API.
+#include "tensorcal/calibration_file.h"
+
+#include <Eigen/LU>
+#include <cmath>
+#include <ctime>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "tensorcal/log_io.h"
+#include "tensorcal/version.h"
+
+namespace tensorcal {
+namespace {
+
+using nlohmann::json;
+constexpr const char* kFormat = "tensorcal-calibration";
+
+// Local names: the file format must not change when an enum's display name does.
+const char* objectiveName(Objective o) {
+    switch (o) {
+        case Objective::Components:
+            return "components";
+        case Objective::CT:
+            return "ct";
+        case Objective::I1:
+            return "i1";
+        case Objective::Scalar:
+            return "scalar";
+    }
+    return "components";
+}
+const char* pipelineName(Pipeline p) {
+    switch (p) {
+        case Pipeline::Default:
+            return "default";
+        case Pipeline::Linear:
+            return "linear";
+        case Pipeline::LM:
+            return "lm";
+        case Pipeline::DALM:
+            return "da-lm";
+    }
+    return "linear";
+}
+template <typename E>
+bool byName(const std::string& text, E* out, const char* (*name)(E), std::initializer_list<E> all) {
+    for (E e : all)
+        if (text == name(e)) {
+            *out = e;
+            return true;
+        }
+    return false;
+}
+
+// NaN (an undetermined standard deviation) is written as null.
+json num(double v) {
+    return std::isfinite(v) ? json(v) : json(nullptr);
+}
+json vec(const Eigen::Vector3d& v) {
+    return json::array({num(v(0)), num(v(1)), num(v(2))});
+}
+json mat(const Eigen::Matrix3d& m) {
+    return json::array(
+        {vec(m.row(0).transpose()), vec(m.row(1).transpose()), vec(m.row(2).transpose())});
+}
+json stats(const ResidualStats& s) {
+    return {{"max", num(s.max)}, {"rms", num(s.rms)}, {"mean", num(s.mean)},
+            {"p50", num(s.p50)}, {"p95", num(s.p95)}, {"p99", num(s.p99)}};
+}
+
+// Reading: each helper throws std::runtime_error with the JSON path; caught in parse.
+struct Bad : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+const json& field(const json& j, const char* key, const std::string& path) {
+    if (!j.is_object() || !j.contains(key)) throw Bad("missing field " + path + key);
+    return j.at(key);
+}
+double getNum(const json& j, const std::string& path, bool nullable) {
+    if (nullable && j.is_null()) return std::numeric_limits<double>::quiet_NaN();
+    if (!j.is_number()) throw Bad(path + " must be a number");
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) throw Bad(path + " must be finite");
+    return v;
+}
+Eigen::Vector3d getVec(const json& j, const std::string& path, bool nullable) {
+    if (!j.is_array() || j.size() != 3) throw Bad(path + " must be an array of 3 numbers");
+    Eigen::Vector3d v;
+    for (int k = 0; k < 3; ++k) v(k) = getNum(j[k], path + "[" + std::to_string(k) + "]", nullable);
+    return v;
+}
+Eigen::Matrix3d getMat(const json& j, const std::string& path, bool nullable) {
+    if (!j.is_array() || j.size() != 3) throw Bad(path + " must be a 3x3 array of arrays");
+    Eigen::Matrix3d m;
+    for (int r = 0; r < 3; ++r)
+        m.row(r) = getVec(j[r], path + "[" + std::to_string(r) + "]", nullable).transpose();
+    return m;
+}
+ResidualStats getStats(const json& j, const std::string& path) {
+    ResidualStats s;
+    if (j.is_null()) return s;
+    s.max = getNum(field(j, "max", path + "."), path + ".max", true);
+    s.rms = getNum(field(j, "rms", path + "."), path + ".rms", true);
+    s.mean = getNum(field(j, "mean", path + "."), path + ".mean", true);
+    s.p50 = getNum(field(j, "p50", path + "."), path + ".p50", true);
+    s.p95 = getNum(field(j, "p95", path + "."), path + ".p95", true);
+    s.p99 = getNum(field(j, "p99", path + "."), path + ".p99", true);
+    return s;
+}
+std::string getString(const json& j, const char* key, const std::string& fallback = {}) {
+    if (!j.contains(key) || j.at(key).is_null()) return fallback;
+    if (!j.at(key).is_string()) throw Bad(std::string(key) + " must be a string");
+    return j.at(key).get<std::string>();
+}
+
+void fillProvenance(CalibrationFile& f, const CalibrationProvenance& info) {
+    f.geometry = info.geometry;
+    f.log_path = info.log_path;
+    f.log_sha256 = info.log_sha256;
+    if (f.log_sha256.empty() && !info.log_path.empty()) f.log_sha256 = sha256File(info.log_path);
+    f.software_version = info.software_version.empty() ? versionString() : info.software_version;
+    f.created_utc = info.created_utc.empty() ? utcNowIso8601() : info.created_utc;
+}
+
+void fitToGeometry(CalibrationFile& f) {
+    const int n = f.geometry.sensorCount();
+    f.correction.sensors.resize(n);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    SensorCorrection unknown;
+    unknown.P.setConstant(nan);
+    unknown.Q_nT.setConstant(nan);
+    f.correction_sd.sensors.resize(n, unknown);
+    f.physical.clear();
+    for (const SensorCorrection& c : f.correction.sensors) f.physical.push_back(decompose(c));
+}
+
+}  // namespace
+
+std::string utcNowIso8601() {
+    const std::time_t now = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&now, &tm);
+    char buffer[32];
+    std::strftime(buffer, sizeof buffer, "%Y-%m-%dT%H:%M:%SZ", &tm);
+    return buffer;
+}
+
+CalibrationFile makeCalibrationFile(const CalibrationResult& r, const CalibrationProvenance& info) {
+    CalibrationFile f;
+    fillProvenance(f, info);
+    f.correction = r.correction;
+    f.correction_sd = r.correction_sd;
+    f.model = r.model;
+    f.objective = r.objective;
+    f.pipeline = r.pipeline_used;
+    f.pipeline_reason = r.pipeline_reason;
+    f.seed = info.seed.value_or(r.seed);
+    f.identifiable = r.identifiable;
+    f.verdict = r.verdict;
+    f.warnings = r.warnings;
+    f.invariant_constant = r.invariant_constant;
+    f.ct_before = r.ct_before;
+    f.ct_after = r.ct_after;
+    f.field_before = r.field_before;
+    f.field_after = r.field_after;
+    f.final_cost = r.final_cost;
+    f.noise_sigma = r.noise_sigma;
+    f.condition_number = r.condition_number;
+    f.samples = r.samples;
+    fitToGeometry(f);
+    return f;
+}
+
+CalibrationFile makeTruthCalibrationFile(const ArrayCorrection& truth,
+                                         const CalibrationProvenance& info) {
+    CalibrationFile f;
+    fillProvenance(f, info);
+    f.correction = truth;
+    f.model = ModelKind::Full;
+    f.seed = info.seed.value_or(0);
+    f.verdict = "simulation truth: the corrections that undo the simulated sensor errors";
+    fitToGeometry(f);
+    for (auto& sd : f.correction_sd.sensors) {  // exact by construction
+        sd.P.setZero();
+        sd.Q_nT.setZero();
+    }
+    return f;
+}
+
+std::string calibrationFileText(const CalibrationFile& f) {
+    json sensors = json::array();
+    for (std::size_t i = 0; i < f.correction.sensors.size(); ++i) {
+        const SensorCorrection& c = f.correction.sensors[i];
+        const SensorCorrection sd =
+            i < f.correction_sd.sensors.size() ? f.correction_sd.sensors[i] : SensorCorrection{};
+        const PhysicalErrors e = i < f.physical.size() ? f.physical[i] : decompose(c);
+        sensors.push_back({{"id", i + 1},
+                           {"P", mat(c.P)},
+                           {"Q", vec(c.Q_nT)},
+                           {"P_sd", mat(sd.P)},
+                           {"Q_sd", vec(sd.Q_nT)},
+                           {"scale", vec(e.scale)},
+                           {"nonorthogonality_deg", vec(e.nonorthogonality_deg)},
+                           {"misalignment_deg", vec(e.misalignment_deg)},
+                           {"offset_nT", vec(e.offset_nT)}});
+    }
+    json positions = json::array();
+    for (const auto& p : f.geometry.positions_m) positions.push_back(vec(p));
+    json j = {
+        {"format", kFormat},
+        {"version", kCalibrationFileVersion},
+        {"software_version", f.software_version},
+        {"created_utc", f.created_utc},
+        {"log", {{"path", f.log_path}, {"sha256", f.log_sha256}}},
+        {"geometry",
+         {{"layout", toString(f.geometry.layout)},
+          {"baseline_m", f.geometry.baseline_m},
+          {"positions_m", positions}}},
+        {"model", toString(f.model)},
+        {"objective", objectiveName(f.objective)},
+        {"pipeline", pipelineName(f.pipeline)},
+        {"pipeline_reason", f.pipeline_reason},
+        {"seed", f.seed},
+        {"identifiable", f.identifiable},
+        {"verdict", f.verdict},
+        {"warnings", f.warnings},
+        {"invariant_constant", f.invariant_constant ? num(*f.invariant_constant) : json(nullptr)},
+        {"residuals",
+         {{"ct_before_nT_m", stats(f.ct_before)},
+          {"ct_after_nT_m", stats(f.ct_after)},
+          {"field_before_nT", stats(f.field_before)},
+          {"field_after_nT", stats(f.field_after)}}},
+        {"fit",
+         {{"final_cost", num(f.final_cost)},
+          {"noise_sigma", num(f.noise_sigma)},
+          {"condition_number", num(f.condition_number)},
+          {"samples", f.samples}}},
+        {"sensors", sensors},
+    };
+    return j.dump(2) + "\n";
+}
+
+Status writeCalibrationFile(const std::string& path, const CalibrationFile& file) {
+    return writeFileAtomically(path, calibrationFileText(file));
+}
+
+Status writeCalibrationFile(const std::string& path, const CalibrationResult& result,
+                            const CalibrationProvenance& info) {
+    return writeCalibrationFile(path, makeCalibrationFile(result, info));
+}
+
+CalibrationFileResult parseCalibrationFile(std::string_view text, const std::string& name) {
+    CalibrationFileResult out;
+    json j;
+    try {
+        j = json::parse(text.begin(), text.end());
+    } catch (const json::parse_error& e) {
+        // Report FILE:LINE:COL like the log reader; nlohmann gives the byte offset.
+        std::size_t line = 1, col = 1;
+        for (std::size_t k = 0; k + 1 < e.byte && k < text.size(); ++k, ++col)
+            if (text[k] == '\n') {
+                ++line;
+                col = 0;
+            }
+        std::string what = e.what();
+        const auto colon = what.find(": ");
+        if (colon != std::string::npos) what = what.substr(colon + 2);
+        out.status = Status::error(StatusCode::BadInput, name + ":" + std::to_string(line) + ":" +
+                                                             std::to_string(col) +
+                                                             ": not valid JSON: " + what);
+        return out;
+    }
+    CalibrationFile& f = out.file;
+    try {
+        if (!j.is_object() || !j.contains("format") || j["format"] != kFormat)
+            throw Bad("not a TensorCal calibration file (expected \"format\": \"" +
+                      std::string(kFormat) + "\")");
+        const json& v = field(j, "version", "");
+        if (!v.is_number()) throw Bad("version must be a number");
+        const double version = v.get<double>();
+        if (!std::isfinite(version) || std::floor(version) != kCalibrationFileVersion) {
+            std::ostringstream msg;
+            msg << "calibration file version " << v.dump() << " is not supported (this TensorCal "
+                << versionString() << " reads version " << kCalibrationFileVersion << ")";
+            throw Bad(msg.str());
+        }
+        f.version = kCalibrationFileVersion;
+        f.software_version = getString(j, "software_version");
+        f.created_utc = getString(j, "created_utc");
+        if (j.contains("log") && j["log"].is_object()) {
+            f.log_path = getString(j["log"], "path");
+            f.log_sha256 = getString(j["log"], "sha256");
+        }
+        const json& g = field(j, "geometry", "");
+        Layout layout = Layout::Cross;
+        const std::string layout_text = getString(g, "layout", "cross");
+        if (!parseLayout(layout_text, &layout))
+            throw Bad("geometry.layout '" + layout_text + "' is not cross or single");
+        if (layout == Layout::Cross) {
+            const double b =
+                getNum(field(g, "baseline_m", "geometry."), "geometry.baseline_m", false);
+            if (b <= 0.0) throw Bad("geometry.baseline_m must be positive");
+            f.geometry = crossGeometry(b);
+        } else {
+            f.geometry = singleGeometry();
+        }
+        const std::string model = getString(j, "model", "paper");
+        if (!parseModel(model, &f.model)) throw Bad("unknown model '" + model + "'");
+        const std::string objective = getString(j, "objective", "components");
+        if (!byName(objective, &f.objective, objectiveName,
+                    {Objective::Components, Objective::CT, Objective::I1, Objective::Scalar}))
+            throw Bad("unknown objective '" + objective + "'");
+        const std::string pipeline = getString(j, "pipeline", "linear");
+        if (!byName(pipeline, &f.pipeline, pipelineName,
+                    {Pipeline::Default, Pipeline::Linear, Pipeline::LM, Pipeline::DALM}))
+            throw Bad("unknown pipeline '" + pipeline + "'");
+        f.pipeline_reason = getString(j, "pipeline_reason");
+        if (j.contains("seed") && j["seed"].is_number_unsigned())
+            f.seed = j["seed"].get<std::uint64_t>();
+        const json& ident = field(j, "identifiable", "");
+        if (!ident.is_boolean()) throw Bad("identifiable must be true or false");
+        f.identifiable = ident.get<bool>();
+        f.verdict = getString(j, "verdict");
+        if (j.contains("warnings")) {
+            if (!j["warnings"].is_array()) throw Bad("warnings must be an array of strings");
+            for (const json& w : j["warnings"]) {
+                if (!w.is_string()) throw Bad("warnings must be an array of strings");
+                f.warnings.push_back(w.get<std::string>());
+            }
+        }
+        if (j.contains("invariant_constant") && !j["invariant_constant"].is_null())
+            f.invariant_constant = getNum(j["invariant_constant"], "invariant_constant", false);
+        if (j.contains("residuals") && j["residuals"].is_object()) {
+            const json& r = j["residuals"];
+            auto opt = [&](const char* key) { return r.contains(key) ? r[key] : json(nullptr); };
+            f.ct_before = getStats(opt("ct_before_nT_m"), "residuals.ct_before_nT_m");
+            f.ct_after = getStats(opt("ct_after_nT_m"), "residuals.ct_after_nT_m");
+            f.field_before = getStats(opt("field_before_nT"), "residuals.field_before_nT");
+            f.field_after = getStats(opt("field_after_nT"), "residuals.field_after_nT");
+        }
+        if (j.contains("fit") && j["fit"].is_object()) {
+            const json& fit = j["fit"];
+            auto opt = [&](const char* key) {
+                return fit.contains(key) ? getNum(fit[key], std::string("fit.") + key, true) : 0.0;
+            };
+            f.final_cost = opt("final_cost");
+            f.noise_sigma = opt("noise_sigma");
+            f.condition_number = opt("condition_number");
+            if (fit.contains("samples") && fit["samples"].is_number_integer())
+                f.samples = fit["samples"].get<int>();
+        }
+        const json& sensors = field(j, "sensors", "");
+        const int n = f.geometry.sensorCount();
+        if (!sensors.is_array() || static_cast<int>(sensors.size()) != n)
+            throw Bad("sensors must be an array of " + std::to_string(n) + " entries (layout " +
+                      layout_text + ")");
+        f.correction.sensors.assign(n, SensorCorrection{});
+        f.correction_sd.sensors.assign(n, SensorCorrection{});
+        std::vector<bool> seen(n, false);
+        for (std::size_t k = 0; k < sensors.size(); ++k) {
+            const json& s = sensors[k];
+            const std::string p = "sensors[" + std::to_string(k) + "].";
+            const json& id = field(s, "id", p);
+            if (!id.is_number_integer() || id.get<int>() < 1 || id.get<int>() > n)
+                throw Bad(p + "id must be 1.." + std::to_string(n));
+            const int i = id.get<int>() - 1;
+            if (seen[i]) throw Bad(p + "id " + std::to_string(i + 1) + " appears twice");
+            seen[i] = true;
+            SensorCorrection& c = f.correction.sensors[i];
+            c.P = getMat(field(s, "P", p), p + "P", false);
+            c.Q_nT = getVec(field(s, "Q", p), p + "Q", false);
+            if (std::fabs(c.P.determinant()) < 1e-12) throw Bad(p + "P is singular");
+            SensorCorrection& sd = f.correction_sd.sensors[i];
+            sd.P = s.contains("P_sd") ? getMat(s["P_sd"], p + "P_sd", true)
+                                      : Eigen::Matrix3d::Constant(std::nan(""));
+            sd.Q_nT = s.contains("Q_sd") ? getVec(s["Q_sd"], p + "Q_sd", true)
+                                         : Eigen::Vector3d::Constant(std::nan(""));
+        }
+        // Physical errors are derived data: recomputed, so they always match P and Q.
+        for (const SensorCorrection& c : f.correction.sensors) f.physical.push_back(decompose(c));
+    } catch (const Bad& e) {
+        out.status = Status::error(StatusCode::BadInput, name + ": " + e.what());
+    } catch (const json::exception& e) {
+        out.status =
+            Status::error(StatusCode::BadInput, name + ": unexpected content: " + e.what());
+    }
+    return out;
+}
+
+CalibrationFileResult readCalibrationFile(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        CalibrationFileResult out;
+        out.status = Status::error(StatusCode::IoError, path + ": cannot open");
+        return out;
+    }
+    std::ostringstream text;
+    text << in.rdbuf();
+    return parseCalibrationFile(text.str(), path);
+}
+
+}  // namespace tensorcal

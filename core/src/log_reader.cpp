@@ -1,0 +1,430 @@
+// tensorcal log v1 reader: one pass over the bytes (mmap for files), std::from_chars per
+// cell, no per-cell allocation. Errors name FILE:LINE:COL and what was expected.
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <optional>
+
+#include "log_text.h"
+#include "tensorcal/log_io.h"
+
+namespace tensorcal {
+namespace {
+
+enum class Kind { Time, B, FRef, Step, Pass, Segment, Extra };
+
+struct Column {
+    Kind kind = Kind::Extra;
+    int sensor = 0, axis = 0;  // Kind::B
+    int extra = -1;            // Kind::Extra: index into extra_names
+    std::string name;
+};
+
+class Parser {
+  public:
+    Parser(std::string_view text, const std::string& name, const LogReadOptions& options,
+           LogReadResult& out)
+        : text_(text), name_(name), options_(options), out_(out) {}
+
+    Status run();
+
+  private:
+    Status metadata();
+    Status header(std::string_view line);
+    Status rows();
+    // Parses one data row into `sample`; false with `error_` set on a bad row.
+    bool row(std::string_view line, bool last_unterminated);
+    bool number(std::string_view cell, const Column& c, std::size_t col, double* value);
+    bool fail(std::size_t col, std::string message);
+    std::string where(std::size_t col) const {
+        std::string out = name_;
+        out += ':';
+        out += std::to_string(line_no_);
+        if (col) {
+            out += ':';
+            out += std::to_string(col);
+        }
+        return out;
+    }
+    Status bad(std::size_t col, const std::string& message) const {
+        return Status::error(StatusCode::BadInput, where(col) + ": " + message);
+    }
+    // Next line without its terminator; false at the end of the text.
+    bool nextLine(std::string_view* line, bool* unterminated);
+
+    std::string_view text_;
+    const std::string& name_;
+    const LogReadOptions& options_;
+    LogReadResult& out_;
+    std::size_t pos_ = 0;
+    std::int64_t line_no_ = 0;
+    std::vector<Column> columns_;
+    std::vector<std::string_view> extra_cells_;
+    Sample sample_;
+    std::string error_;
+    int sensors_ = 4;
+};
+
+bool Parser::nextLine(std::string_view* line, bool* unterminated) {
+    if (pos_ >= text_.size()) return false;
+    const char* begin = text_.data() + pos_;
+    const std::size_t left = text_.size() - pos_;
+    const void* nl = std::memchr(begin, '\n', left);
+    std::size_t length = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - begin) : left;
+    *unterminated = nl == nullptr;
+    pos_ += length + (nl ? 1 : 0);
+    if (length > 0 && begin[length - 1] == '\r') --length;  // CRLF
+    *line = std::string_view(begin, length);
+    ++line_no_;
+    return true;
+}
+
+Status Parser::run() {
+    if (text_.size() >= 2 &&
+        ((text_[0] == '\xFF' && text_[1] == '\xFE') || (text_[0] == '\xFE' && text_[1] == '\xFF')))
+        return Status::error(StatusCode::BadInput,
+                             name_ + ":1:1: the file is UTF-16; save it as UTF-8");
+    if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;  // UTF-8 BOM: accepted, skipped
+    if (text_.size() == pos_)
+        return Status::error(StatusCode::BadInput,
+                             name_ + ": the file is empty (expected '# tensorcal-log v1')");
+    Status s = metadata();
+    if (!s.ok()) return s;
+    return rows();
+}
+
+Status Parser::metadata() {
+    std::string_view line;
+    bool unterminated = false;
+    nextLine(&line, &unterminated);
+    const std::string_view first = logtext::trim(line);
+    if (first.substr(0, 1) != "#" ||
+        logtext::trim(first.substr(1)).substr(0, 13) != "tensorcal-log")
+        return bad(1, "not a tensorcal log: the first line must be '# tensorcal-log v1', found '" +
+                          logtext::quote(line) + "'");
+    const std::string_view version = logtext::trim(logtext::trim(first.substr(1)).substr(13));
+    if (version != "v1")
+        return bad(
+            1, "unknown log version '" + logtext::quote(version) + "' (this TensorCal reads v1)");
+    out_.log.metadata.clear();
+    out_.log.metadata.emplace_back("tensorcal-log", "v1");
+    std::optional<std::int64_t> layout_line, baseline_line;
+    while (nextLine(&line, &unterminated)) {
+        const std::string_view t = logtext::trim(line);
+        if (t.empty()) continue;
+        if (t[0] != '#') {
+            Status s = header(line);
+            if (!s.ok()) return s;
+            break;
+        }
+        const std::string_view body = logtext::trim(t.substr(1));
+        const auto eq = body.find('=');
+        if (eq == std::string_view::npos) continue;  // a comment
+        const std::string key(logtext::trim(body.substr(0, eq)));
+        const std::string value(logtext::trim(body.substr(eq + 1)));
+        if (key.empty()) continue;
+        out_.log.setMeta(key, value);
+        if (key == "layout") layout_line = line_no_;
+        if (key == "baseline_m") baseline_line = line_no_;
+    }
+    if (columns_.empty())
+        return Status::error(StatusCode::BadInput,
+                             name_ + ":" + std::to_string(line_no_) +
+                                 ": expected a header row (t,b1x,b1y,...) after the metadata, "
+                                 "found the end of the file");
+    return Status::success();
+}
+
+Status Parser::header(std::string_view line) {
+    Dataset& log = out_.log;
+    // Geometry first: it decides which b columns are required.
+    Layout layout = Layout::Cross;
+    if (const std::string* l = log.meta("layout"); l && !parseLayout(*l, &layout))
+        return Status::error(
+            StatusCode::BadInput,
+            name_ + ": metadata layout='" + logtext::quote(*l) + "' is not 'cross' or 'single'");
+    double baseline_m = 0.2;
+    if (const std::string* b = log.meta("baseline_m")) {
+        const char* e = b->data() + b->size();
+        auto [p, ec] = std::from_chars(b->data(), e, baseline_m);
+        if (ec != std::errc() || p != e || !std::isfinite(baseline_m) || baseline_m <= 0.0)
+            return Status::error(StatusCode::BadInput, name_ + ": metadata baseline_m='" +
+                                                           logtext::quote(*b) +
+                                                           "' is not a positive number of metres");
+    }
+    log.geometry = layout == Layout::Cross ? crossGeometry(baseline_m) : singleGeometry();
+    sensors_ = log.geometry.sensorCount();
+
+    bool seen_b[kMaxSensors][3] = {};
+    bool seen_t = false;
+    std::size_t col = 1;
+    std::size_t start = 0;
+    for (;;) {
+        const auto comma = line.find(',', start);
+        const std::string_view raw = line.substr(
+            start, comma == std::string_view::npos ? line.size() - start : comma - start);
+        const std::string name(logtext::trim(raw));
+        const std::size_t cell_col = start + 1;
+        if (name.empty())
+            return bad(cell_col,
+                       "empty column name in the header (column " + std::to_string(col) + ")");
+        for (std::size_t k = 0; k < columns_.size(); ++k)
+            if (columns_[k].name == name)
+                return bad(cell_col, "duplicate column '" + logtext::quote(name) + "' (columns " +
+                                         std::to_string(k + 1) + " and " + std::to_string(col) +
+                                         ")");
+        Column c;
+        c.name = name;
+        if (name == "t") {
+            c.kind = Kind::Time;
+            seen_t = true;
+        } else if (name == "f_ref") {
+            c.kind = Kind::FRef;
+            log.has_f_ref = true;
+        } else if (name == "step") {
+            c.kind = Kind::Step;
+            log.has_step = true;
+        } else if (name == "pass") {
+            c.kind = Kind::Pass;
+            log.has_pass = true;
+        } else if (name == "segment") {
+            c.kind = Kind::Segment;
+        } else if (name.size() == 3 && name[0] == 'b' && name[1] >= '1' &&
+                   name[1] < '1' + sensors_ && name[2] >= 'x' && name[2] <= 'z') {
+            c.kind = Kind::B;
+            c.sensor = name[1] - '1';
+            c.axis = name[2] - 'x';
+            seen_b[c.sensor][c.axis] = true;
+        } else {
+            c.kind = Kind::Extra;
+            c.extra = static_cast<int>(log.extra_names.size());
+            log.extra_names.push_back(name);
+        }
+        columns_.push_back(std::move(c));
+        ++col;
+        if (comma == std::string_view::npos) break;
+        start = comma + 1;
+    }
+    if (!seen_t) return bad(0, "the header has no 't' column (time in s)");
+    for (int i = 0; i < sensors_; ++i)
+        for (int a = 0; a < 3; ++a)
+            if (!seen_b[i][a])
+                return bad(0, std::string("the header has no column b") + char('1' + i) +
+                                  char('x' + a) + " (layout " + toString(layout) + " needs b1" +
+                                  (sensors_ > 1 ? "..b" + std::to_string(sensors_) : "") +
+                                  " x,y,z)");
+    log.extra_values.assign(log.extra_names.size(), {});
+    extra_cells_.assign(log.extra_names.size(), {});
+    return Status::success();
+}
+
+bool Parser::fail(std::size_t col, std::string message) {
+    error_ = where(col) + ": " + message;
+    return false;
+}
+
+bool Parser::number(std::string_view cell, const Column& c, std::size_t col, double* value) {
+    const char* b = cell.data();
+    const char* e = b + cell.size();
+    if (b != e && *b == '+') ++b;  // from_chars rejects a leading '+'
+    auto [p, ec] = std::from_chars(b, e, *value);
+    if (ec == std::errc::result_out_of_range)
+        return fail(col, "number out of range in column " + c.name + ", found '" +
+                             logtext::quote(cell) + "'");
+    if (ec != std::errc() || p != e)
+        return fail(col, "expected a number in column " + c.name + ", found '" +
+                             logtext::quote(cell) + "'");
+    if (!std::isfinite(*value))
+        return fail(col, "NaN or infinity in column " + c.name +
+                             " (leave the cell empty for 'not measured')");
+    if ((c.kind == Kind::B || c.kind == Kind::FRef) && std::fabs(*value) > kMaxLogValue)
+        return fail(
+            col, "value " + logtext::quote(cell) + " in column " + c.name + " is beyond +-1e9 nT");
+    return true;
+}
+
+bool Parser::row(std::string_view line, bool last_unterminated) {
+    Sample& s = sample_;
+    s = Sample{};
+    for (auto& v : s.b_nT) v.setConstant(kNotMeasured);
+    int filled[kMaxSensors] = {0, 0, 0, 0};
+    std::size_t empty_col[kMaxSensors] = {0, 0, 0, 0};
+    std::size_t start = 0;
+    const std::size_t n = columns_.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        const Column& c = columns_[k];
+        if (start > line.size()) {
+            const std::string what = std::to_string(n) + " cells, found " + std::to_string(k);
+            return fail(line.size() + 1, last_unterminated ? "truncated last row: expected " + what
+                                                           : "too few cells: expected " + what);
+        }
+        const char* base = line.data() + start;
+        const void* comma = std::memchr(base, ',', line.size() - start);
+        const std::size_t len =
+            comma ? static_cast<std::size_t>(static_cast<const char*>(comma) - base)
+                  : line.size() - start;
+        const std::size_t col = start + 1;
+        const std::string_view cell = logtext::trim(std::string_view(base, len));
+        start += len + 1;  // past the comma (or one past the end)
+        if (k + 1 == n && comma) {
+            std::size_t extra = 1;
+            for (char ch : line.substr(start)) extra += ch == ',';
+            return fail(start + 1, "too many cells: expected " + std::to_string(n) + ", found " +
+                                   std::to_string(n + extra));
+        }
+        double v = 0.0;
+        switch (c.kind) {
+            case Kind::B:
+                if (cell.empty()) {
+                    if (!empty_col[c.sensor]) empty_col[c.sensor] = col;
+                    break;
+                }
+                if (!number(cell, c, col, &v)) return false;
+                s.b_nT[c.sensor](c.axis) = v;
+                ++filled[c.sensor];
+                break;
+            case Kind::Time:
+                if (cell.empty())
+                    return fail(col, "expected a time in column t, found an empty cell");
+                if (!number(cell, c, col, &s.t_s)) return false;
+                break;
+            case Kind::FRef:
+                if (!cell.empty() && !number(cell, c, col, &s.f_ref_nT)) return false;
+                break;
+            case Kind::Step:
+                if (cell.empty()) break;
+                {
+                    auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), s.step);
+                    if (ec != std::errc() || p != cell.data() + cell.size() || s.step < 0)
+                        return fail(col, "expected a step number >= 0 in column step, found '" +
+                                             logtext::quote(cell) + "'");
+                }
+                break;
+            case Kind::Pass:
+                if (cell.empty()) break;
+                if (cell != "A" && cell != "B")
+                    return fail(col, "expected A or B in column pass, found '" +
+                                         logtext::quote(cell) + "'");
+                s.pass = cell[0];
+                break;
+            case Kind::Segment:
+                if (!cell.empty()) s.segment = out_.log.segmentIndex(std::string(cell));
+                break;
+            case Kind::Extra:
+                extra_cells_[static_cast<std::size_t>(c.extra)] = cell;
+                break;
+        }
+    }
+    for (int i = 0; i < sensors_; ++i)
+        if (filled[i] != 0 && filled[i] != 3) {
+            s.b_nT[i].setConstant(kNotMeasured);
+            return fail(empty_col[i],
+                        "sensor " + std::to_string(i + 1) + " is only partly measured (fill b" +
+                            std::to_string(i + 1) + "x,y,z or leave all three empty)");
+        }
+    return true;
+}
+
+Status Parser::rows() {
+    Dataset& log = out_.log;
+    // Reserve from the first row's length: memory stays proportional to the samples.
+    const std::size_t left = text_.size() - pos_;
+    if (left > 0) {
+        const void* nl = std::memchr(text_.data() + pos_, '\n', left);
+        const std::size_t first =
+            nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - (text_.data() + pos_)) + 1
+               : left;
+        log.samples.reserve(left / std::max<std::size_t>(first, 8) + 16);
+    }
+    std::string_view line;
+    bool unterminated = false;
+    std::uint64_t counter = 0;
+    while (nextLine(&line, &unterminated)) {
+        if (line.empty() || line[0] == '#') continue;
+        if (logtext::trim(line).empty()) continue;
+        if (options_.progress && (++counter & 0xFFFF) == 0 &&
+            !options_.progress(pos_, text_.size()))
+            return Status::error(StatusCode::Cancelled, name_ + ": reading cancelled");
+        if (!row(line, unterminated)) {
+            if (!options_.skip_bad_rows) return Status::error(StatusCode::BadInput, error_);
+            if (out_.skipped_rows++ == 0) out_.first_skipped = error_;
+            continue;
+        }
+        log.samples.push_back(sample_);
+        for (std::size_t k = 0; k < extra_cells_.size(); ++k)
+            log.extra_values[k].emplace_back(extra_cells_[k]);
+    }
+    if (log.samples.empty() && !options_.allow_empty)
+        return Status::error(
+            StatusCode::BadInput,
+            name_ + ": no data rows after the header" +
+                (out_.skipped_rows ? " (" + std::to_string(out_.skipped_rows) + " bad rows skipped)"
+                                   : std::string()));
+    return Status::success();
+}
+
+}  // namespace
+
+LogReadResult parseLog(std::string_view text, const std::string& name,
+                       const LogReadOptions& options) {
+    LogReadResult result;
+    Parser parser(text, name, options, result);
+    result.status = parser.run();
+    if (!result.status.ok()) result.log.samples.clear();
+    return result;
+}
+
+LogReadResult readLog(const std::string& path, const LogReadOptions& options) {
+    LogReadResult result;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        result.status =
+            Status::error(StatusCode::IoError, path + ": cannot open: " + std::strerror(errno));
+        return result;
+    }
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
+        ::close(fd);
+        result.status = Status::error(StatusCode::IoError, path + ": not a readable file");
+        return result;
+    }
+    if (S_ISREG(st.st_mode) && st.st_size > 0) {
+        const auto size = static_cast<std::size_t>(st.st_size);
+        void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+        ::close(fd);
+        if (map == MAP_FAILED) {
+            result.status =
+                Status::error(StatusCode::IoError, path + ": cannot map: " + std::strerror(errno));
+            return result;
+        }
+        ::madvise(map, size, MADV_SEQUENTIAL);
+        result = parseLog(std::string_view(static_cast<const char*>(map), size), path, options);
+        ::munmap(map, size);
+        return result;
+    }
+    // Pipes and other streams: read everything, then parse.
+    std::string text;
+    char buffer[1 << 16];
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            ::close(fd);
+            result.status =
+                Status::error(StatusCode::IoError, path + ": read failed: " + std::strerror(errno));
+            return result;
+        }
+        if (n == 0) break;
+        text.append(buffer, static_cast<std::size_t>(n));
+    }
+    ::close(fd);
+    return parseLog(text, path, options);
+}
+
+}  // namespace tensorcal

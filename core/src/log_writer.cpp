@@ -1,0 +1,116 @@
+// tensorcal log v1 writer: shortest round-trip numbers (std::to_chars), atomic output.
+#include <charconv>
+#include <cmath>
+
+#include "tensorcal/log_io.h"
+
+namespace tensorcal {
+namespace {
+
+// Metadata values live on one line: line breaks would end the block.
+std::string oneLine(const std::string& s) {
+    std::string out = s;
+    for (char& c : out)
+        if (c == '\n' || c == '\r') c = ' ';
+    return out;
+}
+
+void appendNumber(std::string& out, double value) {
+    if (std::isnan(value)) return;  // not measured: empty cell
+    char buffer[32];
+    const auto r = std::to_chars(buffer, buffer + sizeof buffer, value);
+    out.append(buffer, r.ptr);
+}
+
+void appendRow(std::string& out, const Dataset& log, const Sample& s, std::size_t row) {
+    appendNumber(out, s.t_s);
+    for (int i = 0; i < log.geometry.sensorCount(); ++i)
+        for (int a = 0; a < 3; ++a) {
+            out += ',';
+            appendNumber(out, s.b_nT[i](a));
+        }
+    if (log.has_f_ref) {
+        out += ',';
+        appendNumber(out, s.f_ref_nT);
+    }
+    if (log.has_step) {
+        out += ',';
+        if (s.step >= 0) out += std::to_string(s.step);
+    }
+    if (log.has_pass) {
+        out += ',';
+        if (s.pass) out += s.pass;
+    }
+    if (!log.segment_names.empty()) {
+        out += ',';
+        if (s.segment >= 0 && s.segment < static_cast<int>(log.segment_names.size()))
+            out += log.segment_names[s.segment];
+    }
+    for (std::size_t k = 0; k < log.extra_names.size(); ++k) {
+        out += ',';
+        if (k < log.extra_values.size() && row < log.extra_values[k].size())
+            out += log.extra_values[k][row];
+    }
+    out += '\n';
+}
+
+}  // namespace
+
+std::string formatNumber(double value) {
+    std::string out;
+    appendNumber(out, value);
+    return out;
+}
+
+std::string logHeaderText(const Dataset& log) {
+    std::string out = "# tensorcal-log v1\n";
+    // Geometry keys are written from the value (in their metadata position, else first), so
+    // the file reads back with the same geometry.
+    const std::string layout = toString(log.geometry.layout);
+    const bool cross = log.geometry.layout == Layout::Cross;
+    const std::string baseline = formatNumber(log.geometry.baseline_m);
+    if (!log.meta("layout")) out += "# layout=" + layout + "\n";
+    if (cross && !log.meta("baseline_m")) out += "# baseline_m=" + baseline + "\n";
+    for (const auto& [key, value] : log.metadata) {
+        if (key == "tensorcal-log" || key.empty()) continue;
+        if (key == "layout")
+            out += "# layout=" + layout + "\n";
+        else if (key == "baseline_m") {
+            if (cross) out += "# baseline_m=" + baseline + "\n";
+        } else
+            out += "# " + oneLine(key) + "=" + oneLine(value) + "\n";
+    }
+    out += "t";
+    for (int i = 0; i < log.geometry.sensorCount(); ++i)
+        for (char a : {'x', 'y', 'z'}) out += ",b" + std::to_string(i + 1) + a;
+    if (log.has_f_ref) out += ",f_ref";
+    if (log.has_step) out += ",step";
+    if (log.has_pass) out += ",pass";
+    if (!log.segment_names.empty()) out += ",segment";
+    for (const std::string& name : log.extra_names) out += "," + name;
+    out += '\n';
+    return out;
+}
+
+std::string logRowText(const Dataset& log, const Sample& sample, std::size_t row) {
+    std::string out;
+    appendRow(out, log, sample, row);
+    return out;
+}
+
+Status writeLog(const std::string& path, const Dataset& log) {
+    AtomicFileWriter writer(path);
+    std::string chunk = logHeaderText(log);
+    chunk.reserve(1 << 20);
+    for (std::size_t row = 0; row < log.samples.size(); ++row) {
+        appendRow(chunk, log, log.samples[row], row);
+        if (chunk.size() > (1 << 20) - 512) {
+            writer.write(chunk);
+            chunk.clear();
+        }
+    }
+    writer.write(chunk);
+    return writer.commit();
+}
+
+}  // namespace tensorcal

@@ -1,0 +1,156 @@
+// Calibration file v1: what is written reads back exactly; bad files are refused clearly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "tensorcal/calibration_file.h"
+#include "tensorcal/log_io.h"
+#include "tensorcal/simulation.h"
+
+using namespace tensorcal;
+namespace fs = std::filesystem;
+
+namespace {
+
+CalibrationResult paperResult() {
+    CalibrationResult r;
+    r.model = ModelKind::Paper;
+    r.objective = Objective::CT;
+    r.pipeline_used = Pipeline::DALM;
+    r.pipeline_reason = "requested";
+    r.correction = paperTable1Correction();
+    r.correction_sd = ArrayCorrection::identity(4);
+    for (auto& s : r.correction_sd.sensors) {
+        s.P.setConstant(1.5e-7);
+        s.Q_nT.setConstant(0.003);
+    }
+    r.correction_sd.sensors[0].P(1, 2) = std::nan("");  // not determined
+    r.seed = 42;
+    r.identifiable = false;
+    r.warnings = {"gradient not uniform", "\"quoted\" and unicode \xC2\xB5T"};
+    r.invariant_constant = 289.8;
+    r.ct_before = {3295.0, 2500.5, 2400.25, 2450.0, 3100.0, 3200.0};
+    r.ct_after = {0.15, 0.05, 0.04, 0.03, 0.1, 0.12};
+    r.condition_number = 1.25e6;
+    r.samples = 360;
+    return r;
+}
+
+fs::path tempDir() {
+    fs::path d = fs::temp_directory_path() /
+                 ("tensorcal-test-cal-" +
+                  std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::create_directories(d);
+    return d;
+}
+
+}  // namespace
+
+TEST(CalibrationFile, RoundTripKeepsEveryValue) {
+    const fs::path dir = tempDir();
+    const std::string log_path = (dir / "run.csv").string();
+    ASSERT_TRUE(writeFileAtomically(log_path, "abc").ok());
+    CalibrationProvenance info;
+    info.log_path = log_path;
+    info.geometry = crossGeometry(0.2);
+    info.created_utc = "2026-12-14T03:42:07Z";
+    const std::string path = (dir / "cal.json").string();
+    ASSERT_TRUE(writeCalibrationFile(path, paperResult(), info).ok());
+
+    CalibrationFileResult r = readCalibrationFile(path);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    const CalibrationFile& f = r.file;
+    const ArrayCorrection truth = paperTable1Correction();
+    ASSERT_EQ(f.correction.sensors.size(), 4u);
+    for (int i = 0; i < 4; ++i) {
+        EXPECT_EQ(f.correction.sensors[i].P, truth.sensors[i].P) << i;  // bit-identical
+        EXPECT_EQ(f.correction.sensors[i].Q_nT, truth.sensors[i].Q_nT) << i;
+    }
+    EXPECT_TRUE(std::isnan(f.correction_sd.sensors[0].P(1, 2)));
+    EXPECT_EQ(f.correction_sd.sensors[0].P(0, 0), 1.5e-7);
+    EXPECT_EQ(f.correction_sd.sensors[3].Q_nT(2), 0.003);
+    // Hash of "abc" (FIPS 180-2), computed from the log path.
+    EXPECT_EQ(f.log_sha256, "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+    EXPECT_EQ(f.log_path, log_path);
+    EXPECT_EQ(f.created_utc, "2026-12-14T03:42:07Z");
+    EXPECT_FALSE(f.software_version.empty());
+    EXPECT_EQ(f.model, ModelKind::Paper);
+    EXPECT_EQ(f.objective, Objective::CT);
+    EXPECT_EQ(f.pipeline, Pipeline::DALM);
+    EXPECT_EQ(f.seed, 42u);
+    EXPECT_FALSE(f.identifiable);
+    EXPECT_EQ(f.warnings, paperResult().warnings);
+    ASSERT_TRUE(f.invariant_constant.has_value());
+    EXPECT_EQ(*f.invariant_constant, 289.8);
+    EXPECT_EQ(f.ct_before.max, 3295.0);
+    EXPECT_EQ(f.ct_after.p99, 0.12);
+    EXPECT_EQ(f.condition_number, 1.25e6);
+    EXPECT_EQ(f.samples, 360);
+    EXPECT_EQ(f.geometry.layout, Layout::Cross);
+    EXPECT_EQ(f.geometry.baseline_m, 0.2);
+    fs::remove_all(dir);
+}
+
+TEST(CalibrationFile, TruthFileCarriesThePhysicalErrors) {
+    // Errors chosen by hand: the file's decomposed values must give them back.
+    SensorErrors e;
+    e.scale = {1.01, 0.99, 1.002};
+    e.nonorthogonality_deg = {0.3, -0.2, 0.1};
+    e.misalignment_deg = {0.05, -0.1, 0.2};
+    e.offset_nT = {120.0, -45.0, 10.0};
+    ArrayCorrection truth = ArrayCorrection::identity(4);
+    truth.sensors[2] = e.correction();
+    CalibrationProvenance info;
+    info.seed = 7;
+    const std::string text = calibrationFileText(makeTruthCalibrationFile(truth, info));
+    CalibrationFileResult r = parseCalibrationFile(text, "truth.json");
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    const PhysicalErrors& p = r.file.physical[2];
+    EXPECT_NEAR((p.scale - e.scale).norm(), 0.0, 1e-12);
+    EXPECT_NEAR((p.nonorthogonality_deg - e.nonorthogonality_deg).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((p.misalignment_deg - e.misalignment_deg).norm(), 0.0, 1e-9);
+    EXPECT_NEAR((p.offset_nT - e.offset_nT).norm(), 0.0, 1e-9);
+    EXPECT_EQ(r.file.seed, 7u);
+    EXPECT_NE(text.find("\"offset_nT\""), std::string::npos);
+    EXPECT_NE(text.find("\"nonorthogonality_deg\""), std::string::npos);
+}
+
+TEST(CalibrationFile, RefusesBadFilesClearly) {
+    const std::string good = calibrationFileText(
+        makeTruthCalibrationFile(ArrayCorrection::identity(4), CalibrationProvenance{}));
+    auto replaced = [&](const std::string& from, const std::string& to) {
+        std::string s = good;
+        const auto at = s.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        return s.replace(at, from.size(), to);
+    };
+    struct Case {
+        std::string text, message;
+    };
+    const Case cases[] = {
+        {replaced("\"version\": 1", "\"version\": 2"),
+         "c.json: calibration file version 2 is not supported"},
+        {replaced("\"version\": 1", "\"version\": 1.3"), ""},  // minor versions are fine
+        {replaced("tensorcal-calibration", "something-else"),
+         "c.json: not a TensorCal calibration file"},
+        {"{\"format\": \"tensorcal-calibration\",\n \"version\": }",
+         "c.json:2:13: not valid JSON: syntax error while parsing value - unexpected '}'"},
+        {"", "c.json:1:1: not valid JSON"},
+        {replaced("\"layout\": \"cross\"", "\"layout\": \"single\""),
+         "c.json: sensors must be an array of 1 entries (layout single)"},
+        {replaced("\"identifiable\": true", "\"identifiable\": \"yes\""),
+         "c.json: identifiable must be true or false"},
+        {replaced("\"id\": 2", "\"id\": 1"), "c.json: sensors[1].id 1 appears twice"},
+    };
+    for (const Case& c : cases) {
+        CalibrationFileResult r = parseCalibrationFile(c.text, "c.json");
+        if (c.message.empty()) {
+            EXPECT_TRUE(r.status.ok()) << r.status.message;
+            continue;
+        }
+        EXPECT_EQ(r.status.code, StatusCode::BadInput);
+        EXPECT_EQ(r.status.message.rfind(c.message, 0), 0u) << r.status.message;
+    }
+    EXPECT_EQ(readCalibrationFile("/nonexistent/cal.json").status.code, StatusCode::IoError);
+}

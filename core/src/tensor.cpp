@@ -1,5 +1,7 @@
 #include "tensorcal/tensor.h"
 
+#include <Eigen/LU>  // determinant()
+
 namespace tensorcal {
 
 Eigen::Matrix3d gradientTensor(const ArrayGeometry& geometry, const Readings& b_nT) {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "tensorcal/dataset.h"
 #include "tensorcal/geometry.h"
 #include "tensorcal/model.h"
 #include "tensorcal/status.h"
@@ -37,7 +38,7 @@ bool parseObjective(const std::string& text, Objective* out);
 bool parsePipeline(const std::string& text, Pipeline* out);
 
 struct Progress {
-    std::string stage;       // "linear", "dragonfly", "levenberg-marquardt", "covariance"
+    std::string stage;  // "linear", "dragonfly", "levenberg-marquardt", "covariance"
     int iteration = 0;
     int iterations = 0;      // planned, 0 when unknown
     double best_cost = 0.0;  // 0.5 * sum of squared residuals
@@ -76,6 +77,7 @@ struct CalibrationOptions {
     DragonflyOptions da;
     LmOptions lm;
     int threads = 0;  // 0 = hardware concurrency; results do not depend on it
+    int sensor = 0;   // scalar model: the sensor to calibrate (0-based)
     ProgressCallback progress;
     const std::atomic<bool>* cancel = nullptr;
 
@@ -89,6 +91,10 @@ struct CalibrationData {
     std::vector<double> f_ref_nT;  // empty, or one per sample
 };
 
+// Calibration data from a log: complete samples (pairs two-pass logs first), with f_ref when
+// every kept sample has one. For a single-sensor layout only sensor 1 must be measured.
+CalibrationData calibrationData(const Dataset& log);
+
 struct ResidualStats {
     double max = 0.0, rms = 0.0, mean = 0.0, p50 = 0.0, p95 = 0.0, p99 = 0.0;
 };
@@ -98,7 +104,7 @@ struct Parameter {
     std::string name;  // e.g. "P3[0][1]", "Q4[2]", "c"
     int sensor = -1;   // 0-based sensor, -1 for the invariant constant
     double value = 0.0;
-    double sd = 0.0;   // standard deviation (NaN when not determined)
+    double sd = 0.0;  // standard deviation (NaN when not determined)
     bool determined = true;
 };
 
@@ -124,14 +130,14 @@ struct CalibrationResult {
     std::vector<Parameter> parameters;
     std::optional<double> invariant_constant;  // c, when estimated (nT/m for CT)
 
-    std::vector<Invariants> before, after;  // per sample
-    ResidualStats ct_before, ct_after;      // C_T statistics, nT/m
+    std::vector<Invariants> before, after;    // per sample
+    ResidualStats ct_before, ct_after;        // C_T statistics, nT/m
     ResidualStats field_before, field_after;  // | |B| - F | per sample (scalar/full), nT
     double final_cost = 0.0;
     double noise_sigma = 0.0;  // residual noise estimate used to whiten the covariance
     double condition_number = 0.0;
     bool identifiable = true;
-    std::string verdict;             // plain words
+    std::string verdict;  // plain words
     std::vector<std::string> warnings;
     std::vector<StageSummary> stages;
     std::uint64_t seed = 0;

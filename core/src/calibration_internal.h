@@ -1,0 +1,75 @@
+#pragma once
+// Pieces shared by the calibration pipelines (not part of the public API).
+#include <ceres/ceres.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "covariance.h"
+#include "objectives.h"
+#include "tensorcal/calibration.h"
+
+namespace tensorcal::detail {
+
+// Forwards progress to the caller and answers "stop?" (cancel flag or callback said no).
+class ProgressSink {
+  public:
+    explicit ProgressSink(const CalibrationOptions& o) : o_(o) {}
+    // Reports a stage-local fraction mapped into [begin, end) of the whole pipeline.
+    bool report(const std::string& stage, int it, int its, double cost, double local_fraction);
+    void setSpan(double begin, double end) { begin_ = begin, end_ = end; }
+    bool stopped() const { return stopped_ || (o_.cancel && o_.cancel->load()); }
+
+  private:
+    const CalibrationOptions& o_;
+    double begin_ = 0.0, end_ = 1.0;
+    bool stopped_ = false;
+};
+
+// A least-squares problem whose parameter blocks live inside it (stable addresses).
+struct LsProblem {
+    ceres::Problem problem;
+    std::vector<double*> blocks;  // in parameter-vector order
+    std::vector<int> sizes;
+    int paramCount() const;
+};
+
+// The paper model's problem: blocks x3 (12), x4 (12) and, when with_c, c (1).
+class PaperProblem : public LsProblem {
+  public:
+    PaperProblem(const PaperData& data, Objective objective, bool with_c, bool analytic);
+    double x[kPaperParams + 1] = {};
+};
+
+struct LmOutcome {
+    Status status;  // Ok, Cancelled or NotConverged
+    StageSummary stage;
+};
+
+// Levenberg-Marquardt with tight tolerances, DENSE_QR, progress and cancel per iteration.
+LmOutcome runLm(LsProblem& ls, const CalibrationOptions& options, ProgressSink& progress);
+
+// Residuals and Jacobian at the current parameters: SSR, residual count and the R factor.
+struct Evaluation {
+    double ssr = 0.0;
+    long residuals = 0;
+    std::vector<double> values;
+};
+Evaluation evaluate(LsProblem& ls, RFactor* jacobian);
+
+// Closed-form solution of the components objective (uniform field), scaled units.
+// Returns false when a design matrix is rank deficient (minimum-norm solution then).
+bool solveComponentsLinear(const PaperData& data, double x[kPaperParams]);
+
+PaperData makePaperData(const CalibrationData& data);
+
+// Per-model entry points (data and options already validated).
+CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationOptions& options);
+CalibrationResult calibrateScalar(const CalibrationData& data, const CalibrationOptions& options);
+CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOptions& options);
+
+// Parameter names for sensor s (0-based): "P3[0][1]" ... "Q3[2]".
+std::vector<std::string> sensorParamNames(int sensor);
+
+}  // namespace tensorcal::detail

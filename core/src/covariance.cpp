@@ -1,0 +1,134 @@
+#include "covariance.h"
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+namespace tensorcal::detail {
+namespace {
+constexpr int kChunkRows = 2048;
+}
+
+RFactor::RFactor(int params)
+    : p_(params), R_(Eigen::MatrixXd::Zero(params, params)), pending_(kChunkRows, params) {}
+
+void RFactor::flush() {
+    if (pending_rows_ == 0) return;
+    Eigen::MatrixXd stack(p_ + pending_rows_, p_);
+    stack.topRows(p_) = R_;
+    stack.bottomRows(pending_rows_) = pending_.topRows(pending_rows_);
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(stack);
+    R_ = qr.matrixQR().topRows(p_).triangularView<Eigen::Upper>();
+    pending_rows_ = 0;
+}
+
+void RFactor::addRows(const Eigen::MatrixXd& rows) {
+    for (Eigen::Index i = 0; i < rows.rows(); ++i) {
+        pending_.row(pending_rows_++) = rows.row(i);
+        if (pending_rows_ == kChunkRows) flush();
+    }
+    flush();
+}
+
+void RFactor::addCrs(const ceres::CRSMatrix& J) {
+    for (int i = 0; i < J.num_rows; ++i) {
+        pending_.row(pending_rows_).setZero();
+        for (int k = J.rows[i]; k < J.rows[i + 1]; ++k)
+            pending_(pending_rows_, J.cols[k]) = J.values[k];
+        if (++pending_rows_ == kChunkRows) flush();
+    }
+    flush();
+}
+
+CovarianceReport analyseCovariance(const RFactor& rf, double ssr, long n,
+                                   const CovarianceLimits& limits) {
+    CovarianceReport rep;
+    const int p = rf.params();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    rep.sd.assign(p, nan);
+    rep.determined.assign(p, false);
+    if (p == 0) return rep;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(rf.R(), Eigen::ComputeFullV);
+    const Eigen::VectorXd s = svd.singularValues();
+    const Eigen::MatrixXd& V = svd.matrixV();
+    rep.sigma = n > p ? std::sqrt(std::max(0.0, ssr) / double(n - p)) : nan;
+    const double smax = s(0);
+    rep.condition_number = s(p - 1) > 0 ? smax / s(p - 1) : std::numeric_limits<double>::infinity();
+    std::vector<bool> good(p, false);
+    for (int k = 0; k < p; ++k) {
+        const bool null = !(s(k) > smax * limits.relative_null) || smax == 0.0;
+        const double dir_sd = null ? nan : rep.sigma / s(k);
+        good[k] = !null && std::isfinite(dir_sd) && dir_sd <= limits.max_sd;
+        if (good[k]) ++rep.rank;
+    }
+    Eigen::VectorXd var = Eigen::VectorXd::Zero(p), bad = Eigen::VectorXd::Zero(p);
+    for (int k = 0; k < p; ++k) {
+        if (good[k])
+            var += (V.col(k).array().square() / (s(k) * s(k))).matrix();
+        else
+            bad += V.col(k).array().square().matrix();
+    }
+    for (int j = 0; j < p; ++j) {
+        // A parameter with a visible share in a bad direction is not determined.
+        rep.determined[j] = bad(j) < 1e-4;
+        if (rep.determined[j]) rep.sd[j] = rep.sigma * std::sqrt(var(j));
+    }
+    return rep;
+}
+
+std::string describeUndetermined(const std::vector<std::string>& names,
+                                 const std::vector<bool>& determined) {
+    // Group by sensor prefix ("P3", "Q3" -> sensor "3"): recognise "column a of P with Q".
+    std::map<std::string, std::vector<std::string>> by_sensor;
+    std::vector<std::string> loose;
+    for (std::size_t j = 0; j < names.size(); ++j) {
+        if (determined[j]) continue;
+        const std::string& n = names[j];
+        if (n.size() >= 2 && (n[0] == 'P' || n[0] == 'Q') &&
+            std::isdigit(static_cast<unsigned char>(n[1])))
+            by_sensor[n.substr(1, 1)].push_back(n);
+        else
+            loose.push_back(n);
+    }
+    std::ostringstream out;
+    bool first = true;
+    const char* axis_name = "xyz";
+    for (const auto& [sensor, list] : by_sensor) {
+        int column_count[3] = {0, 0, 0}, q = 0, other = 0;
+        for (const std::string& n : list) {
+            if (n[0] == 'Q')
+                ++q;
+            else if (n.size() >= 8 && n[2] == '[' && n[5] == '[')
+                ++column_count[n[6] - '0'];
+            else
+                ++other;
+        }
+        if (!first) out << "; ";
+        first = false;
+        int col = -1;
+        for (int a = 0; a < 3; ++a)
+            if (column_count[a] == 3 && column_count[(a + 1) % 3] == 0 &&
+                column_count[(a + 2) % 3] == 0)
+                col = a;
+        if (col >= 0 && q == 3 && other == 0) {
+            out << "the " << axis_name[col] << " column of P" << sensor
+                << " cannot be separated from Q" << sensor << " (the field's " << axis_name[col]
+                << " component hardly varies: rotations about " << axis_name[col] << " only?)";
+        } else {
+            out << "sensor " << sensor << ": ";
+            for (std::size_t k = 0; k < list.size(); ++k) out << (k ? ", " : "") << list[k];
+            out << " not determined";
+        }
+    }
+    for (const std::string& n : loose) {
+        if (!first) out << "; ";
+        first = false;
+        out << n << " not determined";
+    }
+    return out.str();
+}
+
+}  // namespace tensorcal::detail

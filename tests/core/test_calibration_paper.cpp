@@ -1,0 +1,188 @@
+// Paper model on the paper's simulation (must-show 1 and 4) and the API's error handling.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+
+#include "tensorcal/calibration.h"
+#include "tensorcal/simulation.h"
+
+namespace tensorcal {
+namespace {
+
+CalibrationData dataFrom(const SimulationResult& sim) {
+    CalibrationData d;
+    d.geometry = sim.log.geometry;
+    d.measured_nT = completeReadings(sim.log);
+    return d;
+}
+
+void expectTable1(const CalibrationResult& r, double p_tol, double q_tol) {
+    const ArrayCorrection truth = paperTable1Correction();
+    for (int s = 2; s < 4; ++s) {
+        for (int k = 0; k < 3; ++k) {
+            for (int j = 0; j < 3; ++j)
+                EXPECT_NEAR(r.correction.sensors[s].P(k, j), truth.sensors[s].P(k, j), p_tol)
+                    << "sensor " << s + 1 << " P(" << k << "," << j << ")";
+            EXPECT_NEAR(r.correction.sensors[s].Q_nT(k), truth.sensors[s].Q_nT(k), q_tol)
+                << "sensor " << s + 1 << " Q(" << k << ")";
+        }
+    }
+    // References stay identity.
+    for (int s = 0; s < 2; ++s) {
+        EXPECT_TRUE(r.correction.sensors[s].P.isIdentity(0.0));
+        EXPECT_TRUE(r.correction.sensors[s].Q_nT.isZero(0.0));
+    }
+}
+
+// Must-show 1: noise-free paper scenario, default pipeline, machine precision.
+TEST(CalibrationPaper, DefaultPipelineReachesTable1) {
+    const SimulationResult sim = simulate(paperScenario());
+    CalibrationOptions o;
+    const CalibrationResult r = calibrate(dataFrom(sim), o);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_EQ(r.samples, 360);
+    // The paper's before range (measured independently: 1799-3295 nT/m).
+    EXPECT_GE(r.ct_before.max, 1000.0);
+    EXPECT_LE(r.ct_before.max, 3500.0);
+    EXPECT_GE(r.ct_before.p50, 1000.0);
+    EXPECT_LE(r.ct_after.max, 1e-6);
+    expectTable1(r, 1e-8, 1e-4);
+    EXPECT_EQ(r.objective, Objective::Components);
+    EXPECT_EQ(r.pipeline_used, Pipeline::Linear);
+    EXPECT_NE(r.pipeline_reason.find("uniform"), std::string::npos);
+    ASSERT_EQ(r.stages.size(), 2u);
+    EXPECT_EQ(r.stages[0].stage, "linear");
+    EXPECT_EQ(r.stages[1].stage, "levenberg-marquardt");
+    EXPECT_TRUE(r.identifiable) << r.verdict;
+    ASSERT_EQ(r.parameters.size(), 24u);
+    EXPECT_EQ(r.parameters[1].name, "P3[0][1]");
+    EXPECT_EQ(r.parameters[23].name, "Q4[2]");
+    EXPECT_NEAR(r.parameters[23].value, 79.066059, 1e-4);
+    ASSERT_EQ(r.before.size(), 360u);
+    ASSERT_EQ(r.after.size(), 360u);
+    EXPECT_GT(r.condition_number, 1.0);
+    EXPECT_TRUE(std::isfinite(r.condition_number));
+}
+
+TEST(CalibrationPaper, LinearAloneAndLmFromIdentityAgree) {
+    const CalibrationData d = dataFrom(simulate(paperScenario()));
+    CalibrationOptions o;
+    o.pipeline = Pipeline::Linear;
+    const CalibrationResult lin = calibrate(d, o);
+    ASSERT_TRUE(lin.status.ok()) << lin.status.message;
+    ASSERT_EQ(lin.stages.size(), 1u);
+    expectTable1(lin, 1e-8, 1e-4);
+    o.pipeline = Pipeline::LM;
+    o.lm.analytic = true;
+    const CalibrationResult lm = calibrate(d, o);
+    ASSERT_TRUE(lm.status.ok()) << lm.status.message;
+    expectTable1(lm, 1e-8, 1e-4);
+    EXPECT_LE(lm.ct_after.max, 1e-6);
+}
+
+// C_T from the identity with scaled parameters converges (method notes section 4), but the
+// square root at 0 limits precision: the notes measured ~5e-3 nT/m.
+TEST(CalibrationPaper, LmOnCtFromIdentityConverges) {
+    const CalibrationData d = dataFrom(simulate(paperScenario()));
+    CalibrationOptions o;
+    o.pipeline = Pipeline::LM;
+    o.objective = Objective::CT;
+    const CalibrationResult r = calibrate(d, o);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_EQ(r.objective, Objective::CT);
+    EXPECT_LE(r.ct_after.max, 0.15);
+    expectTable1(r, 1e-5, 0.5);
+}
+
+// Must-show 4a: rotation about z only leaves the z columns of P3 and P4 inseparable from Q.
+TEST(CalibrationPaper, RotationAboutOneAxisIsNotIdentifiable) {
+    SimulationOptions so = paperScenario();
+    so.schedule = AttitudeSchedule::ZOnly;
+    so.orientations = 120;
+    so.noise_nT = 0.1;
+    const CalibrationResult r = calibrate(dataFrom(simulate(so)), CalibrationOptions{});
+    EXPECT_EQ(r.status.code, StatusCode::NotIdentifiable) << r.status.message;
+    EXPECT_FALSE(r.identifiable);
+    EXPECT_NE(r.verdict.find("z column of P3"), std::string::npos) << r.verdict;
+    EXPECT_NE(r.verdict.find("z column of P4"), std::string::npos) << r.verdict;
+    int undetermined = 0;
+    for (const Parameter& p : r.parameters) {
+        if (p.determined) continue;
+        ++undetermined;
+        EXPECT_TRUE(std::isnan(p.sd)) << p.name;
+        const bool z_col = p.name[0] == 'P' && p.name.substr(5, 3) == "[2]";
+        EXPECT_TRUE(z_col || p.name[0] == 'Q') << p.name;
+    }
+    EXPECT_EQ(undetermined, 12);  // 3 z-column entries + 3 offsets, per sensor
+    // The x and y columns are still found.
+    const ArrayCorrection truth = paperTable1Correction();
+    EXPECT_NEAR(r.correction.sensors[2].P(0, 0), truth.sensors[2].P(0, 0), 1e-4);
+}
+
+// Must-show 4b: fewer samples than parameters is refused before solving.
+TEST(CalibrationPaper, TooFewSamplesIsNotIdentifiable) {
+    SimulationOptions so = paperScenario();
+    so.orientations = 12;
+    const CalibrationResult r = calibrate(dataFrom(simulate(so)), CalibrationOptions{});
+    EXPECT_EQ(r.status.code, StatusCode::NotIdentifiable);
+    EXPECT_FALSE(r.identifiable);
+    EXPECT_NE(r.status.message.find("24 parameters"), std::string::npos) << r.status.message;
+    EXPECT_TRUE(r.stages.empty());
+}
+
+TEST(CalibrationPaper, BadDataAndOptionsAreReportedNotThrown) {
+    CalibrationData empty;
+    EXPECT_EQ(calibrate(empty, {}).status.code, StatusCode::BadInput);
+
+    CalibrationData d = dataFrom(simulate(paperScenario()));
+    d.measured_nT[7][2].y() = std::nan("");
+    const CalibrationResult nan_r = calibrate(d, {});
+    EXPECT_EQ(nan_r.status.code, StatusCode::BadInput);
+    EXPECT_NE(nan_r.status.message.find("sample 8"), std::string::npos) << nan_r.status.message;
+
+    CalibrationData single = dataFrom(simulate(paperScenario()));
+    single.geometry = singleGeometry();
+    EXPECT_EQ(calibrate(single, {}).status.code, StatusCode::BadInput);
+
+    const CalibrationData ok = dataFrom(simulate(paperScenario()));
+    CalibrationOptions o;
+    o.da.population = 0;
+    EXPECT_EQ(calibrate(ok, o).status.code, StatusCode::BadInput);
+    o = {};
+    o.lm.function_tolerance = std::nan("");
+    EXPECT_EQ(calibrate(ok, o).status.code, StatusCode::BadInput);
+    o = {};
+    o.uniform_field = false;
+    o.objective = Objective::Components;
+    EXPECT_EQ(calibrate(ok, o).status.code, StatusCode::BadInput);
+    o = {};
+    o.pipeline = Pipeline::Linear;
+    o.objective = Objective::CT;
+    EXPECT_EQ(calibrate(ok, o).status.code, StatusCode::BadInput);
+}
+
+TEST(CalibrationPaper, CancelFlagStopsTheSolver) {
+    const CalibrationData d = dataFrom(simulate(paperScenario()));
+    std::atomic<bool> cancel{true};
+    CalibrationOptions o;
+    o.pipeline = Pipeline::DALM;
+    o.cancel = &cancel;
+    EXPECT_EQ(calibrate(d, o).status.code, StatusCode::Cancelled);
+    // A progress callback returning false cancels too, and progress is monotone.
+    double last = -1.0;
+    bool monotone = true;
+    int calls = 0;
+    o.cancel = nullptr;
+    o.progress = [&](const Progress& p) {
+        monotone = monotone && p.fraction >= last;
+        last = p.fraction;
+        return ++calls < 20;
+    };
+    EXPECT_EQ(calibrate(d, o).status.code, StatusCode::Cancelled);
+    EXPECT_EQ(calls, 20);
+    EXPECT_TRUE(monotone);
+}
+
+}  // namespace
+}  // namespace tensorcal

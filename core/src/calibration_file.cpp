@@ -16,7 +16,7 @@
 namespace tensorcal {
 namespace {
 
-using nlohmann::json;
+using json = nlohmann::ordered_json;  // keeps "format" and "version" first
 constexpr const char* kFormat = "tensorcal-calibration";
 
 // Local names: the file format must not change when an enum's display name does.

@@ -1,0 +1,218 @@
+// `tensorcal-cli invariants LOG [--cal CAL.json] [--json]`: C_T, I1, I2 of every sample.
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "command.h"
+#include "tensorcal/calibration_file.h"
+#include "tensorcal/log_io.h"
+#include "tensorcal/tensor.h"
+
+namespace tensorcal::cli {
+namespace {
+
+struct InvariantsArgs {
+    std::string log, cal;
+    bool json = false, skip_bad_rows = false;
+};
+
+struct Stats {
+    double mean = 0, sd = 0, min = 0, max = 0, p50 = 0, p95 = 0;
+};
+
+Stats stats(std::vector<double> v) {
+    Stats s;
+    if (v.empty()) return s;
+    double sum = 0, sq = 0;
+    s.min = s.max = v[0];
+    for (double x : v) {
+        sum += x;
+        s.min = std::min(s.min, x);
+        s.max = std::max(s.max, x);
+    }
+    s.mean = sum / double(v.size());
+    for (double x : v) sq += (x - s.mean) * (x - s.mean);
+    s.sd = v.size() > 1 ? std::sqrt(sq / double(v.size() - 1)) : 0.0;
+    auto pct = [&](double q) {
+        const auto k = static_cast<std::size_t>(std::llround(q * double(v.size() - 1)));
+        std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+        return v[k];
+    };
+    s.p50 = pct(0.5);
+    s.p95 = pct(0.95);
+    return s;
+}
+
+// JSON without a DOM: per-sample arrays of a million entries stay fast and small.
+void appendNumber(std::string& out, double v) {
+    if (!std::isfinite(v)) {
+        out += "null";
+        return;
+    }
+    char buf[32];
+    out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+std::string jsonString(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') {
+            out += '\\';
+            out += c;
+        } else if (static_cast<unsigned char>(c) < 0x20) {
+            char buf[8];
+            std::snprintf(buf, sizeof buf, "\\u%04x", c);
+            out += buf;
+        } else {
+            out += c;
+        }
+    }
+    return out + "\"";
+}
+void appendStats(std::string& out, const char* name, const Stats& s) {
+    out += "\"" + std::string(name) + "\": {";
+    const std::pair<const char*, double> fields[] = {{"mean", s.mean}, {"sd", s.sd},
+                                                     {"min", s.min},   {"max", s.max},
+                                                     {"p50", s.p50},   {"p95", s.p95}};
+    for (std::size_t k = 0; k < 6; ++k) {
+        out += (k ? ", \"" : "\"") + std::string(fields[k].first) + "\": ";
+        appendNumber(out, fields[k].second);
+    }
+    out += "}";
+}
+void appendArray(std::string& out, const char* name, const std::vector<double>& v) {
+    out += "    \"" + std::string(name) + "\": [";
+    for (std::size_t k = 0; k < v.size(); ++k) {
+        if (k) out += ',';
+        appendNumber(out, v[k]);
+    }
+    out += "]";
+}
+
+int run(const InvariantsArgs& a) {
+    LogReadOptions options;
+    options.skip_bad_rows = a.skip_bad_rows;
+    LogReadResult r = readLog(a.log, options);
+    if (!r.status.ok()) {
+        std::cerr << "invariants: " << r.status.message << "\n";
+        return kBadInput;
+    }
+    if (r.skipped_rows)
+        std::cerr << "invariants: skipped " << r.skipped_rows
+                  << " bad rows (first: " << r.first_skipped << ")\n";
+    const Dataset& raw = r.log;
+    if (!raw.geometry.hasTensor()) {
+        std::cerr << "invariants: " << a.log << ": layout " << toString(raw.geometry.layout)
+                  << " has no gradient tensor (needs layout=cross)\n";
+        return kBadInput;
+    }
+    ArrayCorrection correction = ArrayCorrection::identity(raw.geometry.sensorCount());
+    if (!a.cal.empty()) {
+        const CalibrationFileResult cal = readCalibrationFile(a.cal);
+        if (!cal.status.ok()) {
+            std::cerr << "invariants: " << cal.status.message << "\n";
+            return kBadInput;
+        }
+        if (cal.file.correction.sensors.size() != correction.sensors.size()) {
+            std::cerr << "invariants: " << a.cal << " holds " << cal.file.correction.sensors.size()
+                      << " sensors, the log " << correction.sensors.size() << "\n";
+            return kBadInput;
+        }
+        correction = cal.file.correction;
+    }
+    // Two-pass logs are paired by step first; otherwise only complete rows count.
+    bool two_pass = false;
+    for (const Sample& s : raw.samples)
+        if (s.pass) {
+            two_pass = true;
+            break;
+        }
+    int unpaired = 0;
+    const Dataset paired = two_pass ? pairTwoPass(raw, &unpaired) : Dataset{};
+    const Dataset& log = two_pass ? paired : raw;
+    std::vector<double> t, ct, i1, i2;
+    t.reserve(log.samples.size());
+    ct.reserve(log.samples.size());
+    i1.reserve(log.samples.size());
+    i2.reserve(log.samples.size());
+    for (const Sample& s : log.samples) {
+        if (!log.allMeasured(s)) continue;
+        const Invariants inv =
+            invariants(gradientTensor(log.geometry, applyCorrection(correction, s.b_nT)));
+        t.push_back(s.t_s);
+        ct.push_back(inv.CT_nT_m);
+        i1.push_back(inv.I1);
+        i2.push_back(inv.I2);
+    }
+    if (ct.empty()) {
+        std::cerr << "invariants: " << a.log << ": no sample has every sensor measured"
+                  << (two_pass ? " (no step appears in both passes)" : "") << "\n";
+        return kBadInput;
+    }
+    const Stats sct = stats(ct), si1 = stats(i1), si2 = stats(i2);
+    if (a.json) {
+        std::string out = "{\n  \"log\": " + jsonString(a.log) +
+                          ",\n  \"calibration\": " + (a.cal.empty() ? "null" : jsonString(a.cal)) +
+                          ",\n  \"rows\": " + std::to_string(raw.samples.size()) +
+                          ",\n  \"samples\": " + std::to_string(ct.size()) +
+                          ",\n  \"two_pass\": " + (two_pass ? "true" : "false") +
+                          ",\n  \"unpaired_steps\": " + std::to_string(unpaired) +
+                          ",\n  \"skipped_rows\": " + std::to_string(r.skipped_rows) +
+                          ",\n  \"stats\": {\n    ";
+        appendStats(out, "CT_nT_m", sct);
+        out += ",\n    ";
+        appendStats(out, "I1", si1);
+        out += ",\n    ";
+        appendStats(out, "I2", si2);
+        out += "\n  },\n  \"per_sample\": {\n";
+        out.reserve(out.size() + ct.size() * 80);
+        appendArray(out, "t_s", t);
+        out += ",\n";
+        appendArray(out, "CT_nT_m", ct);
+        out += ",\n";
+        appendArray(out, "I1", i1);
+        out += ",\n";
+        appendArray(out, "I2", i2);
+        out += "\n  }\n}\n";
+        std::fwrite(out.data(), 1, out.size(), stdout);
+        return kOk;
+    }
+    std::printf("log: %s, %zu rows, %zu complete samples%s\n", a.log.c_str(), raw.samples.size(),
+                ct.size(), two_pass ? " (two-pass, paired by step)" : "");
+    std::printf("calibration: %s\n", a.cal.empty() ? "none (raw readings)" : a.cal.c_str());
+    std::printf("%-14s %12s %12s %12s %12s %12s %12s\n", "", "mean", "sd", "min", "max", "p50",
+                "p95");
+    auto row = [](const char* name, const Stats& s) {
+        std::printf("%-14s %12.6g %12.6g %12.6g %12.6g %12.6g %12.6g\n", name, s.mean, s.sd, s.min,
+                    s.max, s.p50, s.p95);
+    };
+    row("C_T (nT/m)", sct);
+    row("I1 (nT/m)^2", si1);
+    row("I2 (nT/m)^3", si2);
+    return kOk;
+}
+
+const CommandRegistration kInvariants(50, [](CLI::App& root, int& exit_code) {
+    auto args = std::make_shared<InvariantsArgs>();
+    CLI::App* cmd = root.add_subcommand(
+        "invariants", "Tensor invariants C_T, I1, I2 of a log, raw or with a calibration.");
+    cmd->footer(
+        "In a uniform field every invariant is 0 at every attitude; a calibrated array brings\n"
+        "C_T down towards the noise floor. Two-pass logs are paired by step.\n"
+        "Examples:\n"
+        "  tensorcal-cli invariants run.csv\n"
+        "  tensorcal-cli invariants run.csv --cal cal.json\n"
+        "  tensorcal-cli invariants run.csv --cal cal.json --json > invariants.json");
+    cmd->add_option("LOG", args->log, "log (tensorcal log v1)")->required();
+    cmd->add_option("--cal", args->cal, "calibration file to apply first");
+    cmd->add_flag("--json", args->json, "JSON with statistics and per-sample values");
+    cmd->add_flag("--skip-bad-rows", args->skip_bad_rows, "skip unparsable rows and count them");
+    cmd->callback([args, &exit_code] { exit_code = run(*args); });
+});
+
+}  // namespace
+}  // namespace tensorcal::cli

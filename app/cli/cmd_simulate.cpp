@@ -1,0 +1,137 @@
+// `tensorcal-cli simulate`: a log (and optionally its true calibration) from the simulator.
+#include <charconv>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "command.h"
+#include "tensorcal/calibration_file.h"
+#include "tensorcal/log_io.h"
+#include "tensorcal/simulation.h"
+
+namespace tensorcal::cli {
+namespace {
+
+struct SimulateArgs {
+    std::string scenario = "paper", out, truth, gradient, target;
+    std::uint64_t seed = 1;
+    double noise_nT = 0.0;
+    int samples = 0, dwell = 1;
+    bool two_pass = false, f_ref = false;
+};
+
+bool numbers(const std::string& text, std::vector<double>* out) {
+    out->clear();
+    std::stringstream in(text);
+    std::string cell;
+    while (std::getline(in, cell, ',')) {
+        double v = 0.0;
+        auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+        if (ec != std::errc() || p != cell.data() + cell.size() || !std::isfinite(v)) return false;
+        out->push_back(v);
+    }
+    return !out->empty();
+}
+
+int run(const SimulateArgs& a) {
+    SimulationOptions o = paperScenario();
+    if (a.scenario == "random" || a.scenario == "turntable" || a.scenario == "zonly") {
+        o.truth.clear();
+        o.errors = randomErrors(4, RandomErrorRanges{}, a.seed);
+        o.schedule = a.scenario == "random"      ? AttitudeSchedule::Random
+                     : a.scenario == "turntable" ? AttitudeSchedule::Turntable
+                                                 : AttitudeSchedule::ZOnly;
+        if (a.scenario == "turntable") o.samples_per_orientation = 5;
+    } else if (a.scenario == "table2") {
+        o.target = paperTable2Target();
+    }
+    o.seed = a.seed;
+    o.noise_nT = a.noise_nT;
+    o.two_pass = a.two_pass;
+    o.log_f_ref = a.f_ref;
+    if (a.samples > 0) o.orientations = a.samples;
+    if (a.dwell > 1) o.samples_per_orientation = a.dwell;
+    std::vector<double> v;
+    if (!a.gradient.empty()) {
+        if (!numbers(a.gradient, &v) || (v.size() != 1 && v.size() != 5)) {
+            std::cerr << "simulate: --gradient takes G or Gxx,Gxy,Gxz,Gyy,Gyz in nT/m, got '"
+                      << a.gradient << "'\n";
+            return kUsage;
+        }
+        Eigen::Matrix3d G = Eigen::Matrix3d::Zero();
+        if (v.size() == 1) {  // a plain magnitude: a symmetric traceless field with |G| = g
+            G(0, 0) = v[0] / std::sqrt(2.0);
+            G(1, 1) = -v[0] / std::sqrt(2.0);
+        } else {
+            G << v[0], v[1], v[2], v[1], v[3], v[4], v[2], v[4], -v[0] - v[3];
+        }
+        o.gradient_nT_m = G;
+    }
+    if (!a.target.empty()) {
+        if (!numbers(a.target, &v) || v.size() != 6) {
+            std::cerr << "simulate: --target takes x,y,z,mx,my,mz (m, A m^2), got '" << a.target
+                      << "'\n";
+            return kUsage;
+        }
+        o.target = DipoleTarget{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
+    }
+    const SimulationResult sim = simulate(o);
+    Dataset log = sim.log;
+    log.setMeta("scenario", a.scenario);
+    log.setMeta("noise_nT", formatNumber(a.noise_nT));
+    if (Status s = writeLog(a.out, log); !s.ok()) {
+        std::cerr << "simulate: " << s.message << "\n";
+        return kBadInput;
+    }
+    std::cerr << "simulate: wrote " << log.samples.size() << " samples to " << a.out << "\n";
+    if (!a.truth.empty()) {
+        CalibrationProvenance info;
+        info.log_path = a.out;
+        info.geometry = o.geometry;
+        info.seed = a.seed;
+        if (Status s = writeCalibrationFile(a.truth, makeTruthCalibrationFile(sim.truth, info));
+            !s.ok()) {
+            std::cerr << "simulate: " << s.message << "\n";
+            return kBadInput;
+        }
+        std::cerr << "simulate: wrote the true corrections to " << a.truth << "\n";
+    }
+    return kOk;
+}
+
+const CommandRegistration kSimulate(20, [](CLI::App& root, int& exit_code) {
+    auto args = std::make_shared<SimulateArgs>();
+    CLI::App* cmd = root.add_subcommand("simulate", "Write a simulated log with known errors.");
+    cmd->footer(
+        "Scenarios: paper (Table 1 errors on sensors 3 and 4, 120 turns about each axis),\n"
+        "  random / turntable / zonly (random errors on all four sensors, random attitudes,\n"
+        "  a turntable schedule with dwell, or turns about z only), table2 (paper plus the\n"
+        "  Table 2 magnet).\n"
+        "Examples:\n"
+        "  tensorcal-cli simulate --scenario paper -o paper.csv --truth paper-truth.json\n"
+        "  tensorcal-cli simulate --scenario random --seed 7 --noise 0.5 -o r.csv\n"
+        "  tensorcal-cli simulate --scenario paper --gradient 290 --two-pass -o g.csv\n"
+        "  tensorcal-cli simulate --scenario paper --target 1.25,1.285,-0.75,0,0,2 -o t.csv");
+    cmd->add_option("--scenario", args->scenario, "paper|random|turntable|zonly|table2")
+        ->check(CLI::IsMember({"paper", "random", "turntable", "zonly", "table2"}))
+        ->capture_default_str();
+    cmd->add_option("-o,--output", args->out, "log file to write")->required();
+    cmd->add_option("--truth", args->truth,
+                    "also write the true corrections as a calibration file");
+    cmd->add_option("--seed", args->seed, "random seed")->capture_default_str();
+    cmd->add_option("--noise", args->noise_nT, "Gaussian noise per component, nT")
+        ->check(CLI::Range(0.0, 1e6));
+    cmd->add_option("--gradient", args->gradient,
+                    "background gradient, nT/m: |G|, or Gxx,Gxy,Gxz,Gyy,Gyz");
+    cmd->add_option("--target", args->target, "dipole x,y,z (m, world frame),mx,my,mz (A m^2)");
+    cmd->add_option("--samples", args->samples, "number of orientations (default 360)")
+        ->check(CLI::Range(1, 10000000));
+    cmd->add_option("--dwell", args->dwell, "samples per orientation")->check(CLI::Range(1, 10000));
+    cmd->add_flag("--two-pass", args->two_pass, "paper 3.2 rig: pass A (1 & 3), pass B (2 & 4)");
+    cmd->add_flag("--f-ref", args->f_ref, "log the total field as f_ref");
+    cmd->callback([args, &exit_code] { exit_code = run(*args); });
+});
+
+}  // namespace
+}  // namespace tensorcal::cli

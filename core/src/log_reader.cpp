@@ -233,7 +233,7 @@ bool Parser::number(std::string_view cell, const Column& c, std::size_t col, dou
     const char* b = cell.data();
     const char* e = b + cell.size();
     if (b != e && *b == '+') ++b;  // from_chars rejects a leading '+'
-    auto [p, ec] = std::from_chars(b, e, *value);
+    auto [p, ec] = logtext::parseDouble(b, e, *value);
     if (ec == std::errc::result_out_of_range)
         return fail(col, "number out of range in column " + c.name + ", found '" +
                              logtext::quote(cell) + "'");
@@ -265,10 +265,12 @@ bool Parser::row(std::string_view line, bool last_unterminated) {
                                                            : "too few cells: expected " + what);
         }
         const char* base = line.data() + start;
-        const void* comma = std::memchr(base, ',', line.size() - start);
-        const std::size_t len =
-            comma ? static_cast<std::size_t>(static_cast<const char*>(comma) - base)
-                  : line.size() - start;
+        // Cells are short: a plain loop beats a memchr call per cell.
+        const char* end = line.data() + line.size();
+        const char* q = base;
+        while (q != end && *q != ',') ++q;
+        const bool comma = q != end;
+        const std::size_t len = static_cast<std::size_t>(q - base);
         const std::size_t col = start + 1;
         const std::string_view cell = logtext::trim(std::string_view(base, len));
         start += len + 1;  // past the comma (or one past the end)
@@ -276,7 +278,7 @@ bool Parser::row(std::string_view line, bool last_unterminated) {
             std::size_t extra = 1;
             for (char ch : line.substr(start)) extra += ch == ',';
             return fail(start + 1, "too many cells: expected " + std::to_string(n) + ", found " +
-                                   std::to_string(n + extra));
+                                       std::to_string(n + extra));
         }
         double v = 0.0;
         switch (c.kind) {

@@ -1,7 +1,10 @@
 #pragma once
 // Small text helpers shared by the log reader, the writer and the protocol parser.
+#include <charconv>
+#include <cstdint>
 #include <string>
 #include <string_view>
+#include <system_error>
 
 namespace tensorcal::logtext {
 
@@ -29,6 +32,61 @@ inline std::string quote(std::string_view s) {
     }
     if (s.size() > n) out += "...";
     return out;
+}
+
+// Decimal text to double, bit-identical to std::from_chars. Fast path (Clinger): a mantissa of
+// at most 2^53 and a power of ten of at most 22 are both exact doubles, so one multiplication
+// or division rounds correctly. Everything else goes to std::from_chars.
+inline std::from_chars_result parseDouble(const char* b, const char* e, double& value) {
+    static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                        1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                        1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+    const char* p = b;
+    const bool negative = p != e && *p == '-';
+    if (negative) ++p;
+    std::uint64_t m = 0;
+    int digits = 0, scale = 0;
+    const char* int_start = p;
+    while (p != e && static_cast<unsigned>(*p - '0') < 10u) {
+        m = m * 10 + static_cast<unsigned>(*p - '0');
+        ++p;
+        ++digits;
+    }
+    bool any = p != int_start;
+    if (p != e && *p == '.') {
+        ++p;
+        const char* frac = p;
+        while (p != e && static_cast<unsigned>(*p - '0') < 10u) {
+            m = m * 10 + static_cast<unsigned>(*p - '0');
+            ++p;
+            ++digits;
+        }
+        scale = -static_cast<int>(p - frac);
+        any = any || p != frac;
+    }
+    if (any && digits <= 19 && m <= (std::uint64_t(1) << 53)) {
+        int exp10 = 0;
+        bool ok = true;
+        if (p != e && (*p == 'e' || *p == 'E')) {
+            const char* q = p + 1;
+            bool eneg = false;
+            if (q != e && (*q == '-' || *q == '+')) eneg = *q++ == '-';
+            const char* estart = q;
+            while (q != e && static_cast<unsigned>(*q - '0') < 10u && q - estart < 4)
+                exp10 = exp10 * 10 + (*q++ - '0');
+            ok = q != estart && (q == e || static_cast<unsigned>(*q - '0') >= 10u);
+            if (eneg) exp10 = -exp10;
+            p = q;
+        }
+        const int total = exp10 + scale;
+        if (ok && p == e && total >= -22 && total <= 22) {
+            double v = static_cast<double>(m);
+            v = total < 0 ? v / kPow10[-total] : v * kPow10[total];
+            value = negative ? -v : v;
+            return {p, std::errc()};
+        }
+    }
+    return std::from_chars(b, e, value);
 }
 
 }  // namespace tensorcal::logtext

@@ -1,11 +1,13 @@
 // Log v1 reader and writer: round trip, accepted variants, precise error messages.
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 #include "tensorcal/log_io.h"
@@ -280,4 +282,36 @@ TEST(Sha256, KnownVectors) {
               "cdc76e5c9914fb9281a1c7e284d73e67f1809a48a497200e046d39ccc7112cd0");
     EXPECT_EQ(sha256File((dir / "missing").string()), "");
     fs::remove_all(dir);
+}
+
+TEST(LogIo, FastNumberPathMatchesFromChars) {
+    // The reader's fast path must give the same bits as std::from_chars for every form.
+    std::mt19937_64 rng(3);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::uniform_int_distribution<int> ex(-30, 30);
+    const char* formats[] = {"%.17g", "%.6f", "%.3e", "%.15g", "%g", "%.0f", "%.1f"};
+    int checked = 0;
+    for (int k = 0; k < 20000; ++k) {
+        const double v = u(rng) * std::pow(10.0, ex(rng));
+        for (const char* f : formats) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, f, v);
+            const std::string cells[] = {buf, formatNumber(v)};
+            for (const std::string& cell : cells) {
+                const std::string text = log12("0," + cell + ",2,3,4,5,6,7,8,9,10,11,12\n");
+                LogReadResult r = parseLog(text, "n");
+                double expected = 0.0;
+                const char* b = cell.data() + (cell[0] == '+' ? 1 : 0);
+                std::from_chars(b, cell.data() + cell.size(), expected);
+                if (std::fabs(expected) > kMaxLogValue) {
+                    EXPECT_FALSE(r.status.ok());
+                    continue;
+                }
+                ASSERT_TRUE(r.status.ok()) << cell << ": " << r.status.message;
+                ASSERT_TRUE(sameBits(r.log.samples[0].b_nT[0].x(), expected)) << cell;
+                ++checked;
+            }
+        }
+    }
+    EXPECT_GT(checked, 150000);
 }

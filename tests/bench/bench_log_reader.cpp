@@ -1,0 +1,79 @@
+// Log reader throughput: 1 000 000 rows x 13 columns (t + 12 field components), in memory
+// and from a file. Target: <= 1.5 s per million rows (see README "Performance").
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+#include "tensorcal/log_io.h"
+
+using namespace tensorcal;
+
+namespace {
+
+// Full-precision field values as the simulator writes them (17 significant digits).
+const std::string& bigLog(int rows) {
+    static std::string text;
+    static int made = 0;
+    if (made == rows) return text;
+    std::mt19937_64 rng(1);
+    std::normal_distribution<double> n(0.0, 1.0);
+    text =
+        "# tensorcal-log v1\n# layout=cross\n# baseline_m=0.2\n"
+        "t,b1x,b1y,b1z,b2x,b2y,b2z,b3x,b3y,b3z,b4x,b4y,b4z\n";
+    text.reserve(static_cast<std::size_t>(rows) * 240);
+    const double base[3] = {47450.1, 27395.4, 4793.6};
+    for (int r = 0; r < rows; ++r) {
+        text += formatNumber(r * 0.1);
+        for (int s = 0; s < 4; ++s)
+            for (int c = 0; c < 3; ++c) {
+                text += ',';
+                text += formatNumber(base[c] + 3000.0 * n(rng));
+            }
+        text += '\n';
+    }
+    made = rows;
+    return text;
+}
+
+void BM_ParseLog(benchmark::State& state) {
+    const std::string& text = bigLog(static_cast<int>(state.range(0)));
+    for (auto _ : state) {
+        LogReadResult r = parseLog(text, "bench.csv");
+        if (!r.status.ok()) state.SkipWithError(r.status.message.c_str());
+        benchmark::DoNotOptimize(r.log.samples.data());
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_ParseLog)->Arg(1000000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+void BM_ReadLogFile(benchmark::State& state) {
+    const std::string& text = bigLog(static_cast<int>(state.range(0)));
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "tensorcal-bench-log.csv").string();
+    if (!writeFileAtomically(path, text).ok()) state.SkipWithError("cannot write");
+    for (auto _ : state) {
+        LogReadResult r = readLog(path);
+        if (!r.status.ok()) state.SkipWithError(r.status.message.c_str());
+        benchmark::DoNotOptimize(r.log.samples.data());
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+    std::remove(path.c_str());
+}
+BENCHMARK(BM_ReadLogFile)->Arg(1000000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+void BM_WriteLog(benchmark::State& state) {
+    const LogReadResult r = parseLog(bigLog(static_cast<int>(state.range(0))), "bench.csv");
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "tensorcal-bench-out.csv").string();
+    for (auto _ : state) benchmark::DoNotOptimize(writeLog(path, r.log).ok());
+    state.SetItemsProcessed(state.iterations() * state.range(0));
+    std::remove(path.c_str());
+}
+BENCHMARK(BM_WriteLog)->Arg(1000000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -155,6 +155,12 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
                               " parameters: at least " + std::to_string(p) + " needed");
         res.identifiable = false;
         res.verdict = res.status.message;
+        res.correction = ArrayCorrection::identity(4);
+        res.correction_sd = ArrayCorrection::identity(4);
+        for (int s = 2; s < 4; ++s) {
+            res.correction_sd.sensors[s].P.setConstant(std::nan(""));
+            res.correction_sd.sensors[s].Q_nT.setConstant(std::nan(""));
+        }
         return res;
     }
     if (plan.objective == Objective::I1)
@@ -263,9 +269,7 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
             "standard deviations from the components residual (the invariant residual is not "
             "differentiable where the tensor is 0)");
     }
-    CovarianceLimits limits;
-    limits.max_sd = 0.05 * d.field_scale_nT;
-    const CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals, limits);
+    const CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals);
     res.noise_sigma = cov.sigma;
     res.condition_number = cov.condition_number;
 
@@ -307,9 +311,10 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         verdict << "all " << p << " parameters determined (rank " << cov.rank << " of " << p
                 << ", condition number " << cov.condition_number << ")";
     } else {
-        verdict << "not identifiable: " << describeUndetermined(names, cov.determined) << " (rank "
-                << cov.rank << " of " << p << ")";
-        res.status = Status::error(StatusCode::NotIdentifiable, verdict.str());
+        verdict << describeUndetermined(names, cov.determined) << " (rank " << cov.rank << " of "
+                << p << ")";
+        res.status =
+            Status::error(StatusCode::NotIdentifiable, "not identifiable: " + verdict.str());
     }
     res.verdict = verdict.str();
     return res;

@@ -57,23 +57,27 @@ CovarianceReport analyseCovariance(const RFactor& rf, double ssr, long n,
     rep.sigma = n > p ? std::sqrt(std::max(0.0, ssr) / double(n - p)) : nan;
     const double smax = s(0);
     rep.condition_number = s(p - 1) > 0 ? smax / s(p - 1) : std::numeric_limits<double>::infinity();
-    std::vector<bool> good(p, false);
+    // Null directions: numerically zero singular values. Weak directions: determined in
+    // principle, but with a standard deviation beyond any useful value (noise-limited).
+    Eigen::VectorXd null_share = Eigen::VectorXd::Zero(p), var = Eigen::VectorXd::Zero(p),
+                    weak_var = Eigen::VectorXd::Zero(p);
     for (int k = 0; k < p; ++k) {
         const bool null = !(s(k) > smax * limits.relative_null) || smax == 0.0;
-        const double dir_sd = null ? nan : rep.sigma / s(k);
-        good[k] = !null && std::isfinite(dir_sd) && dir_sd <= limits.max_sd;
-        if (good[k]) ++rep.rank;
-    }
-    Eigen::VectorXd var = Eigen::VectorXd::Zero(p), bad = Eigen::VectorXd::Zero(p);
-    for (int k = 0; k < p; ++k) {
-        if (good[k])
-            var += (V.col(k).array().square() / (s(k) * s(k))).matrix();
+        const Eigen::VectorXd v2 = V.col(k).array().square();
+        if (null) {
+            null_share += v2;
+            continue;
+        }
+        const double dir_sd = rep.sigma / s(k);
+        var += v2 / (s(k) * s(k));
+        if (!(std::isfinite(dir_sd) && dir_sd <= limits.max_sd))
+            weak_var += v2 / (s(k) * s(k));
         else
-            bad += V.col(k).array().square().matrix();
+            ++rep.rank;
     }
     for (int j = 0; j < p; ++j) {
-        // A parameter with a visible share in a bad direction is not determined.
-        rep.determined[j] = bad(j) < 1e-4;
+        const double weak_sd = rep.sigma * std::sqrt(weak_var(j));
+        rep.determined[j] = null_share(j) < 1e-4 && !(weak_sd > limits.max_sd);
         if (rep.determined[j]) rep.sd[j] = rep.sigma * std::sqrt(var(j));
     }
     return rep;

@@ -28,8 +28,10 @@ class RFactor {
 struct CovarianceLimits {
     // Singular values below this fraction of the largest are null directions.
     double relative_null = 1e-10;
-    // A direction whose standard deviation exceeds this (scaled units: nT) is not determined.
-    double max_sd = 2750.0;
+    // A parameter whose standard deviation from noise-limited directions exceeds this (scaled
+    // units: nT, so 100 nT = 0.18 % of P at 55000 nT) is not determined: an offset known to
+    // 100 nT is a 500 nT/m tensor error on a 0.2 m baseline.
+    double max_sd = 100.0;
 };
 
 struct CovarianceReport {

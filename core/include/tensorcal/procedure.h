@@ -1,0 +1,191 @@
+#pragma once
+// The guided rotation procedure, pure code: the turntable plan an operator follows, a real-time
+// simulation of an operator following it, static and moving segments detected in the data,
+// orientations counted per rotation axis, attitude coverage on an equal-area map, and the
+// "enough data" verdict from the identifiability of a quick calibration.
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <cstdint>
+#include <random>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "tensorcal/calibration.h"
+#include "tensorcal/dataset.h"
+#include "tensorcal/simulation.h"
+
+namespace tensorcal {
+
+// One turntable position: the table's vertical axis tilted by tilt_deg about the array's
+// x (tilt_axis 0) or y (1) axis, then the table turned to heading_deg about the array's z.
+struct TurntableStep {
+    int tilt_axis = 0;
+    double tilt_deg = 0.0;
+    double heading_deg = 0.0;
+};
+
+struct ProcedurePlan {
+    std::vector<TurntableStep> steps;  // one pass
+    double hold_s = 2.0;               // hold each position at least this long
+    double move_s = 1.0;               // time to reach the next position (simulation)
+    bool two_pass = false;  // pass A: sensors at positions 1 & 3; pass B: 2 & 4, same steps
+
+    int passes() const { return two_pass ? 2 : 1; }
+    int totalSteps() const { return static_cast<int>(steps.size()) * passes(); }
+};
+
+struct PlanOptions {
+    std::vector<double> tilts_x_deg{0.0, 30.0, 60.0, 90.0};
+    std::vector<double> tilts_y_deg{30.0, 60.0};
+    double heading_step_deg = 30.0;  // the table is turned in these steps through 360 deg
+    double hold_s = 2.0;
+    double move_s = 1.0;
+    bool two_pass = false;
+
+    bool isValid(std::string* why) const;
+};
+
+// Tilts about x, then about y; at each tilt the full turn of the table in heading steps.
+ProcedurePlan turntablePlan(const PlanOptions& options = {});
+
+// The array -> world rotation of a step (the simulator's convention: tilt, then heading).
+Eigen::Quaterniond stepAttitude(const TurntableStep& step);
+
+// What the operator does for step `index` (0 .. totalSteps-1), in plain words.
+std::string stepInstruction(const ProcedurePlan& plan, int index);
+
+// An operator following the plan in real time: holds each step for hold_s, then moves to the
+// next in move_s (smooth interpolation). Readings come from the simulator's field and error
+// model (SimulationOptions: field, gradient, target, errors or truth, noise, seed).
+class ProcedureSimulator {
+  public:
+    ProcedureSimulator(const SimulationOptions& simulation, ProcedurePlan plan);
+
+    double duration_s() const;
+    const ProcedurePlan& plan() const { return plan_; }
+    const ArrayCorrection& truth() const { return truth_; }
+    const ArrayGeometry& geometry() const { return sim_.geometry; }
+    // Attitude at t_s; *step = global step index while holding, -1 while moving.
+    Eigen::Quaterniond attitudeAt(double t_s, int* step = nullptr) const;
+    // The sample an instrument would report at t_s (noise drawn from the simulator's seed).
+    // step is the step within its pass while holding, -1 while moving; pass 'A'/'B' when
+    // two-pass, and only the pass's sensors are measured.
+    Sample sampleAt(double t_s);
+
+  private:
+    SimulationOptions sim_;
+    ProcedurePlan plan_;
+    ArrayCorrection truth_;
+    std::vector<Eigen::Matrix3d> inverse_P_;
+    Eigen::Vector3d earth_nT_;
+    std::mt19937_64 rng_;
+    std::normal_distribution<double> noise_{0.0, 1.0};
+};
+
+struct SegmentOptions {
+    double still_nT = 100.0;            // a sample further than this from the run's anchor: moving
+    double min_static_s = 1.0;          // a still run at least this long is a static segment
+    double same_orientation_deg = 2.0;  // field directions closer than this: same orientation
+
+    bool isValid(std::string* why) const;
+};
+
+// A static segment: the array held still. Readings averaged over the segment.
+struct StaticSegment {
+    std::size_t begin = 0, end = 0;  // sample indices [begin, end) in arrival order
+    double t_begin_s = 0.0, t_end_s = 0.0;
+    Readings mean_nT;  // NaN for sensors not measured in the segment
+    char pass = 0;     // 'A' (sensors 1 & 3 only), 'B' (2 & 4 only) or 0 (all)
+    Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // unit field direction, array frame
+    int axis = -1;  // rotation axis (0 x, 1 y, 2 z) from the pass's previous orientation
+    bool new_orientation = true;  // false: repeats an orientation already recorded
+
+    double duration_s() const { return t_end_s - t_begin_s; }
+};
+
+// Incremental segment detector: feed samples in arrival order (any chunking).
+class ProcedureTracker {
+  public:
+    explicit ProcedureTracker(SegmentOptions options = {});
+    void add(std::span<const Sample> samples);
+    void reset();
+
+    std::size_t sampleCount() const { return count_; }
+    bool moving() const { return run_samples_ == 0 || runSeconds() < options_.min_static_s; }
+    double runSeconds() const;  // how long the array has been still now
+    // Completed static segments plus the current run when it is already long enough.
+    std::vector<StaticSegment> segments() const;
+    const SegmentOptions& options() const { return options_; }
+
+  private:
+    void closeRun();
+    StaticSegment makeSegment() const;
+    void classify(StaticSegment& s, const std::vector<StaticSegment>& before) const;
+
+    SegmentOptions options_;
+    std::vector<StaticSegment> done_;
+    std::size_t count_ = 0;
+    // The current still run.
+    std::size_t run_begin_ = 0, run_samples_ = 0;
+    double run_t0_ = 0.0, run_t1_ = 0.0;
+    Eigen::Vector3d anchor_ = Eigen::Vector3d::Zero();
+    int anchor_sensor_ = -1;
+    std::array<Eigen::Vector3d, kMaxSensors> sum_{};
+    std::array<std::size_t, kMaxSensors> n_{};
+};
+
+// Equal-area map of unit directions (Lambert cylindrical): columns split the azimuth, rows
+// split z = sin(elevation) in equal steps, so every cell covers the same solid angle.
+struct CoverageMap {
+    int columns = 12, rows = 6;
+    std::vector<int> counts;  // row-major, row 0 at z = -1
+
+    static int cellOf(const Eigen::Vector3d& direction, int columns, int rows);
+    int covered() const;
+    double fraction() const;
+};
+
+CoverageMap coverageMap(std::span<const Eigen::Vector3d> directions, int columns = 12,
+                        int rows = 6);
+
+struct ProcedureOptions {
+    ArrayGeometry geometry = crossGeometry();
+    bool two_pass = false;
+    int min_orientations = 12;   // distinct orientations (paired steps in two-pass mode)
+    double min_coverage = 0.20;  // fraction of the equal-area cells holding a direction
+};
+
+struct ProcedureAssessment {
+    int orientations = 0;           // usable orientations (paired steps when two-pass)
+    int pass_a = 0, pass_b = 0;     // distinct orientations per pass (two-pass mode)
+    std::array<int, 3> per_axis{};  // new orientations reached by turning about x, y, z
+    CoverageMap coverage;
+    bool calibrated = false;  // the quick calibration ran
+    bool identifiable = false;
+    double condition_number = 0.0;
+    double ct_before_max = 0.0, ct_after_max = 0.0;  // quick calibration, nT/m
+    bool enough = false;
+    std::string verdict;   // plain words: what is missing, or that the data are enough
+    CalibrationData data;  // one complete reading per orientation, for the quick calibration
+};
+
+// Counts, coverage, and a quick linear calibration (uniform field, components) on one mean
+// reading per orientation: "enough" when the calibration is identifiable and the counts
+// and coverage reach the options' minimums.
+ProcedureAssessment assessProcedure(const std::vector<StaticSegment>& segments,
+                                    const ProcedureOptions& options);
+
+// Where the operator is in the plan.
+struct GuideState {
+    int step = 0;          // next step to record, 0 .. totalSteps (== totalSteps: finished)
+    bool holding = false;  // the array is still on a new orientation right now
+    double held_s = 0.0;
+    bool finished = false;
+    std::string instruction;  // what to do next, in plain words
+};
+
+GuideState guideState(const ProcedurePlan& plan, const ProcedureTracker& tracker);
+
+}  // namespace tensorcal

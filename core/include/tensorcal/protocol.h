@@ -14,14 +14,20 @@ namespace tensorcal {
 enum class LineMode { TCS, CSV };
 
 struct ParserCounters {
-    std::uint64_t lines = 0, samples = 0, scalar = 0;
+    std::uint64_t lines = 0, samples = 0, scalar = 0;  // non-empty lines, $TCS/CSV rows, $TCF
     std::uint64_t checksum_errors = 0, malformed = 0, overlong = 0, garbage_bytes = 0;
     std::uint64_t seq_gaps = 0, seq_missing = 0;  // gaps seen, samples missing in them
+    std::uint64_t seq_restarts = 0;               // seq went backwards (device reset)
 };
+
+// A $TCF reading is attached as f_ref to every following sample (a proton magnetometer is
+// slower than the fluxgates) until the next $TCF, but never to a sample more than this many
+// seconds after the $TCF's own t_s, and never after reset().
+inline constexpr double kFRefMaxAge_s = 10.0;
 
 // Incremental parser: feed arbitrary chunks; complete samples are appended to `out`.
 class StreamParser {
-public:
+  public:
     explicit StreamParser(LineMode mode = LineMode::TCS, int sensors = 4,
                           std::size_t max_line = 512);
     // Appends parsed samples to `out` (no allocation per sample beyond `out` growth).
@@ -30,8 +36,13 @@ public:
     std::string lastError() const { return last_error_; }
     void reset();
 
-private:
+  private:
     void parseLine(std::string_view line, std::vector<Sample>& out);
+    void parseTCS(std::string_view line, std::vector<Sample>& out);
+    void parseCSV(std::string_view line, std::vector<Sample>& out);
+    void malformed(const char* why, std::string_view line);
+    void sequence(std::uint64_t seq);
+    void attachFRef(Sample& s) const;
     LineMode mode_;
     int sensors_;
     std::size_t max_line_;
@@ -40,6 +51,7 @@ private:
     bool have_seq_ = false;
     std::uint64_t last_seq_ = 0;
     double pending_f_ref_ = kNotMeasured;
+    double pending_f_ref_t_s_ = 0.0;
     std::vector<int> csv_columns_;  // CSV mode: header column -> field index
     ParserCounters counters_;
     std::string last_error_;

@@ -57,7 +57,9 @@ TEST(BadInputs, EveryLogGivesItsExpectedMessage) {
         skip.skip_bad_rows = true;
         skip.allow_empty = true;
         const LogReadResult s = readLog(path, skip);
-        if (s.status.ok()) {
+        if (c.message.find("no data rows") != std::string::npos) {  // allowed by allow_empty
+            EXPECT_TRUE(s.status.ok() && s.log.samples.empty()) << c.file;
+        } else if (s.status.ok()) {
             EXPECT_GE(s.skipped_rows, 1) << c.file;
             EXPECT_EQ(s.first_skipped, withPath(c.message, path)) << c.file;
         } else {

@@ -1,0 +1,1702 @@
+<?xml version='1.0' encoding='utf-8'?>
+<TS version="2.1" language="en_US">
+<context>
+    <name>ParamRows</name>
+    <message>
+        <source>Sensor %1</source>
+        <translation>Sensor %1</translation>
+    </message>
+    <message>
+        <source>n/d</source>
+        <translation>n/d</translation>
+    </message>
+    <message>
+        <source>P row %1</source>
+        <translation>P row %1</translation>
+    </message>
+    <message>
+        <source>Q (nT)</source>
+        <translation>Q (nT)</translation>
+    </message>
+    <message>
+        <source>scale factor (x, y, z)</source>
+        <translation>scale factor (x, y, z)</translation>
+    </message>
+    <message>
+        <source>non-orthogonality (xy, xz, yz), deg</source>
+        <translation>non-orthogonality (xy, xz, yz), deg</translation>
+    </message>
+    <message>
+        <source>misalignment (x, y, z), deg</source>
+        <translation>misalignment (x, y, z), deg</translation>
+    </message>
+    <message>
+        <source>offset B0 (x, y, z), nT</source>
+        <translation>offset B0 (x, y, z), nT</translation>
+    </message>
+</context>
+<context>
+    <name>QMenu</name>
+    <message>
+        <source>&amp;Language</source>
+        <translation>&amp;Language</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>Language</translation>
+    </message>
+    <message>
+        <source>The language changes when TensorCal is restarted.</source>
+        <translation>The language changes when TensorCal is restarted.</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>&lt;h2&gt;Nothing to calibrate yet&lt;/h2&gt;&lt;p&gt;Connect a device, open a log, or start the demo (File menu or the Acquire tab).&lt;/p&gt;&lt;p&gt;Then rotate the array through many attitudes and press &lt;b&gt;Calibrate&lt;/b&gt; (Ctrl+K).&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;Nothing to calibrate yet&lt;/h2&gt;&lt;p&gt;Connect a device, open a log, or start the demo (File menu or the Acquire tab).&lt;/p&gt;&lt;p&gt;Then rotate the array through many attitudes and press &lt;b&gt;Calibrate&lt;/b&gt; (Ctrl+K).&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Linear (components)</source>
+        <translation>Linear (components)</translation>
+    </message>
+    <message>
+        <source>DA-LM, I1 objective (the paper)</source>
+        <translation>DA-LM, I1 objective (the paper)</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>Default</translation>
+    </message>
+    <message>
+        <source>Cannot create the journal folder %1.</source>
+        <translation>Cannot create the journal folder %1.</translation>
+    </message>
+    <message>
+        <source>%1: no such device (unplugged, or the path is wrong).</source>
+        <translation>%1: no such device (unplugged, or the path is wrong).</translation>
+    </message>
+    <message>
+        <source>%1: permission denied, or the port is open in another program (on Linux, add yourself to the 'dialout' group).</source>
+        <translation>%1: permission denied, or the port is open in another program (on Linux, add yourself to the 'dialout' group).</translation>
+    </message>
+    <message>
+        <source>%1: already open.</source>
+        <translation>%1: already open.</translation>
+    </message>
+    <message>
+        <source>%1: the device disappeared (unplugged or hung up).</source>
+        <translation>%1: the device disappeared (unplugged or hung up).</translation>
+    </message>
+    <message>
+        <source>%1: the device refused the settings (%2).</source>
+        <translation>%1: the device refused the settings (%2).</translation>
+    </message>
+    <message>
+        <source>%1: timed out.</source>
+        <translation>%1: timed out.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+</context>
+<context>
+    <name>Report</name>
+    <message>
+        <source>not recorded in the log</source>
+        <translation>not recorded in the log</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>samples</translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation>max</translation>
+    </message>
+    <message>
+        <source>RMS</source>
+        <translation>RMS</translation>
+    </message>
+    <message>
+        <source>median</source>
+        <translation>median</translation>
+    </message>
+    <message>
+        <source>95th percentile</source>
+        <translation>95th percentile</translation>
+    </message>
+    <message>
+        <source>before correction</source>
+        <translation>before correction</translation>
+    </message>
+    <message>
+        <source>after correction</source>
+        <translation>after correction</translation>
+    </message>
+    <message>
+        <source>TensorCal calibration report</source>
+        <translation>TensorCal calibration report</translation>
+    </message>
+    <message>
+        <source>TensorCal %1 calibration report, %2, log SHA-256 %3</source>
+        <translation>TensorCal %1 calibration report, %2, log SHA-256 %3</translation>
+    </message>
+    <message>
+        <source>Calibration report</source>
+        <translation>Calibration report</translation>
+    </message>
+    <message>
+        <source>Cross-shaped magnetic gradient tensor array, %1 sensors, baseline %2 m</source>
+        <translation>Cross-shaped magnetic gradient tensor array, %1 sensors, baseline %2 m</translation>
+    </message>
+    <message>
+        <source>Date (UTC)</source>
+        <translation>Date (UTC)</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>Operator</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>not recorded</translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation>Site</translation>
+    </message>
+    <message>
+        <source>Instrument</source>
+        <translation>Instrument</translation>
+    </message>
+    <message>
+        <source>Array serials</source>
+        <translation>Array serials</translation>
+    </message>
+    <message>
+        <source>Software</source>
+        <translation>Software</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>Log</translation>
+    </message>
+    <message>
+        <source>Log SHA-256</source>
+        <translation>Log SHA-256</translation>
+    </message>
+    <message>
+        <source>Calibration file</source>
+        <translation>Calibration file</translation>
+    </message>
+    <message>
+        <source>Procedure</source>
+        <translation>Procedure</translation>
+    </message>
+    <message>
+        <source>Tensor norm C_T before and after correction</source>
+        <translation>Tensor norm C_T before and after correction</translation>
+    </message>
+    <message>
+        <source>Distribution of C_T</source>
+        <translation>Distribution of C_T</translation>
+    </message>
+    <message>
+        <source>Invariant I1</source>
+        <translation>Invariant I1</translation>
+    </message>
+    <message>
+        <source>Estimated parameters (value ± standard deviation)</source>
+        <translation>Estimated parameters (value ± standard deviation)</translation>
+    </message>
+    <message>
+        <source>%1: the values below are what the solver reached, not a usable calibration.</source>
+        <translation>%1: the values below are what the solver reached, not a usable calibration.</translation>
+    </message>
+    <message>
+        <source>Correction B = P B_m + Q per sensor; sensors not listed are references (identity).</source>
+        <translation>Correction B = P B_m + Q per sensor; sensors not listed are references (identity).</translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation>Sensor</translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation>Term</translation>
+    </message>
+    <message>
+        <source>column 1 / x</source>
+        <translation>column 1 / x</translation>
+    </message>
+    <message>
+        <source>column 2 / y</source>
+        <translation>column 2 / y</translation>
+    </message>
+    <message>
+        <source>column 3 / z</source>
+        <translation>column 3 / z</translation>
+    </message>
+    <message>
+        <source>Physical errors</source>
+        <translation>Physical errors</translation>
+    </message>
+    <message>
+        <source>From the measurement matrix M = P^-1 = R U: scale factors and non-orthogonality from U, misalignment from the rotation R (degrees), offsets B0 = -M Q (nT).</source>
+        <translation>From the measurement matrix M = P^-1 = R U: scale factors and non-orthogonality from U, misalignment from the rotation R (degrees), offsets B0 = -M Q (nT).</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Quantity</translation>
+    </message>
+    <message>
+        <source>Identifiability</source>
+        <translation>Identifiability</translation>
+    </message>
+    <message>
+        <source>The data determine every estimated parameter.</source>
+        <translation>The data determine every estimated parameter.</translation>
+    </message>
+    <message>
+        <source>The data do NOT determine every estimated parameter.</source>
+        <translation>The data do NOT determine every estimated parameter.</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>Warnings</translation>
+    </message>
+    <message>
+        <source>None.</source>
+        <translation>None.</translation>
+    </message>
+    <message>
+        <source>Solver summary</source>
+        <translation>Solver summary</translation>
+    </message>
+    <message>
+        <source>Positioning check</source>
+        <translation>Positioning check</translation>
+    </message>
+    <message>
+        <source>The log holds %1 samples, %2 of them complete (every sensor measured) and used. The %3 model was fitted with the %4 objective by the %5 pipeline%6. In a uniform field every rotation invariant of the gradient tensor is zero at every attitude, so the invariants after correction measure what is left of the differential sensor errors.</source>
+        <translation>The log holds %1 samples, %2 of them complete (every sensor measured) and used. The %3 model was fitted with the %4 objective by the %5 pipeline%6. In a uniform field every rotation invariant of the gradient tensor is zero at every attitude, so the invariants after correction measure what is left of the differential sensor errors.</translation>
+    </message>
+</context>
+<context>
+    <name>Results</name>
+    <message>
+        <source>Calibrated</source>
+        <translation>Calibrated</translation>
+    </message>
+    <message>
+        <source>Not identifiable: do not use this calibration</source>
+        <translation>Not identifiable: do not use this calibration</translation>
+    </message>
+    <message>
+        <source>Not converged: do not use this calibration</source>
+        <translation>Not converged: do not use this calibration</translation>
+    </message>
+    <message>
+        <source>Cancelled</source>
+        <translation>Cancelled</translation>
+    </message>
+    <message>
+        <source>Calibration failed</source>
+        <translation>Calibration failed</translation>
+    </message>
+    <message>
+        <source>max %1, RMS %2, median %3, p95 %4 %5</source>
+        <translation>max %1, RMS %2, median %3, p95 %4 %5</translation>
+    </message>
+    <message>
+        <source>paper (sensors 3, 4 relative to 1, 2)</source>
+        <translation>paper (sensors 3, 4 relative to 1, 2)</translation>
+    </message>
+    <message>
+        <source>full (one orthogonal frame)</source>
+        <translation>full (one orthogonal frame)</translation>
+    </message>
+    <message>
+        <source>scalar (one sensor)</source>
+        <translation>scalar (one sensor)</translation>
+    </message>
+    <message>
+        <source>default</source>
+        <translation>default</translation>
+    </message>
+    <message>
+        <source>linear</source>
+        <translation>linear</translation>
+    </message>
+    <message>
+        <source>Levenberg-Marquardt</source>
+        <translation>Levenberg-Marquardt</translation>
+    </message>
+    <message>
+        <source>DA-LM</source>
+        <translation>DA-LM</translation>
+    </message>
+    <message>
+        <source>tensor components</source>
+        <translation>tensor components</translation>
+    </message>
+    <message>
+        <source>C_T - c</source>
+        <translation>C_T - c</translation>
+    </message>
+    <message>
+        <source>I1 - c</source>
+        <translation>I1 - c</translation>
+    </message>
+    <message>
+        <source>total field |B| - F</source>
+        <translation>total field |B| - F</translation>
+    </message>
+    <message>
+        <source> (requested: %1)</source>
+        <translation> (requested: %1)</translation>
+    </message>
+    <message>
+        <source>Pipeline: %1</source>
+        <translation>Pipeline: %1</translation>
+    </message>
+    <message>
+        <source>Why: %1</source>
+        <translation>Why: %1</translation>
+    </message>
+    <message>
+        <source>Model: %1; objective: %2</source>
+        <translation>Model: %1; objective: %2</translation>
+    </message>
+    <message>
+        <source>Samples: %1; seed: %2; wall time: %3 s</source>
+        <translation>Samples: %1; seed: %2; wall time: %3 s</translation>
+    </message>
+    <message>
+        <source>Stage %1: %2 iterations, %3 evaluations, cost %4 -&gt; %5, %6 s</source>
+        <translation>Stage %1: %2 iterations, %3 evaluations, cost %4 -&gt; %5, %6 s</translation>
+    </message>
+    <message>
+        <source>Final cost %1; Jacobian condition number %2; noise sigma %3</source>
+        <translation>Final cost %1; Jacobian condition number %2; noise sigma %3</translation>
+    </message>
+    <message>
+        <source>Estimated invariant constant c = %1</source>
+        <translation>Estimated invariant constant c = %1</translation>
+    </message>
+    <message>
+        <source>Samples: %1; seed: %2</source>
+        <translation>Samples: %1; seed: %2</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>Calibration of magnetic gradient tensor arrays.</source>
+        <translation>Calibration of magnetic gradient tensor arrays.</translation>
+    </message>
+    <message>
+        <source>Stream a simulated array.</source>
+        <translation>Stream a simulated array.</translation>
+    </message>
+    <message>
+        <source>Interface language (en, zh_CN).</source>
+        <translation>Interface language (en, zh_CN).</translation>
+    </message>
+    <message>
+        <source>A log file to open.</source>
+        <translation>A log file to open.</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::AcqBanner</name>
+    <message>
+        <source>Dismiss</source>
+        <translation>Dismiss</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::AcquisitionPanel</name>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancel</translation>
+    </message>
+    <message>
+        <source>Log %1</source>
+        <translation>Log %1</translation>
+    </message>
+    <message>
+        <source>Could not open the log: %1</source>
+        <translation>Could not open the log: %1</translation>
+    </message>
+    <message>
+        <source>Open another log...</source>
+        <translation>Open another log...</translation>
+    </message>
+    <message>
+        <source>Demo (simulated array)</source>
+        <translation>Demo (simulated array)</translation>
+    </message>
+    <message>
+        <source>Serial device</source>
+        <translation>Serial device</translation>
+    </message>
+    <message>
+        <source>Log file</source>
+        <translation>Log file</translation>
+    </message>
+    <message>
+        <source>%1× real time</source>
+        <translation>%1× real time</translation>
+    </message>
+    <message>
+        <source>two-pass rig</source>
+        <translation>two-pass rig</translation>
+    </message>
+    <message>
+        <source>Paper Table 1 errors, 100 Hz, turntable plan.</source>
+        <translation>Paper Table 1 errors, 100 Hz, turntable plan.</translation>
+    </message>
+    <message>
+        <source>Open a tensorcal log (or drop one on this window).</source>
+        <translation>Open a tensorcal log (or drop one on this window).</translation>
+    </message>
+    <message>
+        <source>Start demo</source>
+        <translation>Start demo</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>Stop</translation>
+    </message>
+    <message>
+        <source>Source:</source>
+        <translation>Source:</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>Connect</translation>
+    </message>
+    <message>
+        <source>Open log...</source>
+        <translation>Open log...</translation>
+    </message>
+    <message>
+        <source>&amp;Open log...</source>
+        <translation>&amp;Open log...</translation>
+    </message>
+    <message>
+        <source>Start &amp;demo</source>
+        <translation>Start &amp;demo</translation>
+    </message>
+    <message>
+        <source>S&amp;top acquisition</source>
+        <translation>S&amp;top acquisition</translation>
+    </message>
+    <message>
+        <source>&amp;Pause plots</source>
+        <translation>&amp;Pause plots</translation>
+    </message>
+    <message>
+        <source>No session journal (%1): samples are kept in memory only.</source>
+        <translation>No session journal (%1): samples are kept in memory only.</translation>
+    </message>
+    <message>
+        <source>Could not connect: %1</source>
+        <translation>Could not connect: %1</translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation>Retry</translation>
+    </message>
+    <message>
+        <source>Reconnect</source>
+        <translation>Reconnect</translation>
+    </message>
+    <message>
+        <source>End session</source>
+        <translation>End session</translation>
+    </message>
+    <message>
+        <source>Loading %1: %p %</source>
+        <translation>Loading %1: %p %</translation>
+    </message>
+    <message>
+        <source>Open log</source>
+        <translation>Open log</translation>
+    </message>
+    <message>
+        <source>tensorcal logs (*.csv *.log *.txt);;All files (*)</source>
+        <translation>tensorcal logs (*.csv *.log *.txt);;All files (*)</translation>
+    </message>
+    <message>
+        <source>The session of %1 was not closed (the program ended unexpectedly). Its journal %2 (%3 kB) can be recovered.</source>
+        <translation>The session of %1 was not closed (the program ended unexpectedly). Its journal %2 (%3 kB) can be recovered.</translation>
+    </message>
+    <message>
+        <source>Recover</source>
+        <translation>Recover</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>Discard</translation>
+    </message>
+    <message>
+        <source>Recovered %1</source>
+        <translation>Recovered %1</translation>
+    </message>
+    <message>
+        <source>No source</source>
+        <translation>No source</translation>
+    </message>
+    <message>
+        <source>%1 samples/s</source>
+        <translation>%1 samples/s</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>stopped</translation>
+    </message>
+    <message>
+        <source>%L1 samples</source>
+        <translation>%L1 samples</translation>
+    </message>
+    <message>
+        <source>%1 checksum errors</source>
+        <translation>%1 checksum errors</translation>
+    </message>
+    <message>
+        <source>%1 sequence gaps (%2 missing)</source>
+        <translation>%1 sequence gaps (%2 missing)</translation>
+    </message>
+    <message>
+        <source>journal: %L1 rows on disk</source>
+        <translation>journal: %L1 rows on disk</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::CalibApplyView</name>
+    <message>
+        <source>No calibration applied. Load a calibration file (File &gt; Load calibration...) or calibrate first.</source>
+        <translation>No calibration applied. Load a calibration file (File &gt; Load calibration...) or calibrate first.</translation>
+    </message>
+    <message>
+        <source>Show the last</source>
+        <translation>Show the last</translation>
+    </message>
+    <message>
+        <source> samples</source>
+        <translation> samples</translation>
+    </message>
+    <message>
+        <source>How many of the most recent samples the live plot shows.</source>
+        <translation>How many of the most recent samples the live plot shows.</translation>
+    </message>
+    <message>
+        <source>C_T of the stream: raw and corrected</source>
+        <translation>C_T of the stream: raw and corrected</translation>
+    </message>
+    <message>
+        <source>Could not load the calibration:</source>
+        <translation>Could not load the calibration:</translation>
+    </message>
+    <message>
+        <source>This file says its calibration is not identifiable.</source>
+        <translation>This file says its calibration is not identifiable.</translation>
+    </message>
+    <message>
+        <source>Applying &lt;b&gt;%1&lt;/b&gt; to the session's samples (live while acquiring).</source>
+        <translation>Applying &lt;b&gt;%1&lt;/b&gt; to the session's samples (live while acquiring).</translation>
+    </message>
+    <message>
+        <source>No complete samples yet.</source>
+        <translation>No complete samples yet.</translation>
+    </message>
+    <message>
+        <source>Latest C_T: raw %1, corrected %2 nT/m.  RMS over the window: raw %3, corrected %4 nT/m.</source>
+        <translation>Latest C_T: raw %1, corrected %2 nT/m.  RMS over the window: raw %3, corrected %4 nT/m.</translation>
+    </message>
+    <message>
+        <source>Latest C_T (raw): %1 nT/m. No calibration applied.</source>
+        <translation>Latest C_T (raw): %1 nT/m. No calibration applied.</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::CalibSettingsWidget</name>
+    <message>
+        <source>Model</source>
+        <translation>Model</translation>
+    </message>
+    <message>
+        <source>Paper (sensors 3, 4 relative to 1, 2)</source>
+        <translation>Paper (sensors 3, 4 relative to 1, 2)</translation>
+    </message>
+    <message>
+        <source>Full (every sensor to one orthogonal frame)</source>
+        <translation>Full (every sensor to one orthogonal frame)</translation>
+    </message>
+    <message>
+        <source>Scalar (one sensor against |B| = F)</source>
+        <translation>Scalar (one sensor against |B| = F)</translation>
+    </message>
+    <message>
+        <source>Paper: estimates P and Q of sensors 3 and 4 only (24 parameters), treating sensors 1 and 2 as references, as Li &amp; Zhang do.
+Full: calibrates sensor 1 against the total field (|B| = F) and aligns sensors 2-4 to it, so every sensor ends in one orthogonal frame.</source>
+        <translation>Paper: estimates P and Q of sensors 3 and 4 only (24 parameters), treating sensors 1 and 2 as references, as Li &amp; Zhang do.
+Full: calibrates sensor 1 against the total field (|B| = F) and aligns sensors 2-4 to it, so every sensor ends in one orthogonal frame.</translation>
+    </message>
+    <message>
+        <source>Error model</source>
+        <translation>Error model</translation>
+    </message>
+    <message>
+        <source>Automatic (best for model and data)</source>
+        <translation>Automatic (best for model and data)</translation>
+    </message>
+    <message>
+        <source>Tensor components (uniform field)</source>
+        <translation>Tensor components (uniform field)</translation>
+    </message>
+    <message>
+        <source>C_T - c</source>
+        <translation>C_T - c</translation>
+    </message>
+    <message>
+        <source>I1 - c (the paper's)</source>
+        <translation>I1 - c (the paper's)</translation>
+    </message>
+    <message>
+        <source>Total field |B| - F</source>
+        <translation>Total field |B| - F</translation>
+    </message>
+    <message>
+        <source>What the solver drives to zero for every sample.
+Components: every tensor entry (uniform field only; smooth, reaches machine precision).
+C_T - c: the tensor norm.
+I1 - c: the paper's invariant; it has spurious minima and often stalls.
+Total field: the scalar reference sensor against F.</source>
+        <translation>What the solver drives to zero for every sample.
+Components: every tensor entry (uniform field only; smooth, reaches machine precision).
+C_T - c: the tensor norm.
+I1 - c: the paper's invariant; it has spurious minima and often stalls.
+Total field: the scalar reference sensor against F.</translation>
+    </message>
+    <message>
+        <source>Objective</source>
+        <translation>Objective</translation>
+    </message>
+    <message>
+        <source>Uniform field (no gradient at the rotation site)</source>
+        <translation>Uniform field (no gradient at the rotation site)</translation>
+    </message>
+    <message>
+        <source>Checked: the invariants are 0 at every attitude (rotation far from magnetic objects).
+Unchecked: the invariant constant c is estimated too, which is much harder to identify; the verdict will say so.</source>
+        <translation>Checked: the invariants are 0 at every attitude (rotation far from magnetic objects).
+Unchecked: the invariant constant c is estimated too, which is much harder to identify; the verdict will say so.</translation>
+    </message>
+    <message>
+        <source>Solver</source>
+        <translation>Solver</translation>
+    </message>
+    <message>
+        <source>Default (most robust for the data)</source>
+        <translation>Default (most robust for the data)</translation>
+    </message>
+    <message>
+        <source>Linear (closed form)</source>
+        <translation>Linear (closed form)</translation>
+    </message>
+    <message>
+        <source>Levenberg-Marquardt from identity</source>
+        <translation>Levenberg-Marquardt from identity</translation>
+    </message>
+    <message>
+        <source>DA-LM (Dragonfly, then LM: the paper)</source>
+        <translation>DA-LM (Dragonfly, then LM: the paper)</translation>
+    </message>
+    <message>
+        <source>Default picks the most robust pipeline for the data and reports what it picked.
+Linear: closed-form least squares (uniform field, components objective).
+LM: local search from the identity.
+DA-LM: a Dragonfly global search seeds LM, as in the paper; slower.</source>
+        <translation>Default picks the most robust pipeline for the data and reports what it picked.
+Linear: closed-form least squares (uniform field, components objective).
+LM: local search from the identity.
+DA-LM: a Dragonfly global search seeds LM, as in the paper; slower.</translation>
+    </message>
+    <message>
+        <source>Pipeline</source>
+        <translation>Pipeline</translation>
+    </message>
+    <message>
+        <source>Dragonflies per iteration (DA-LM only). More explores better and costs proportionally more time.</source>
+        <translation>Dragonflies per iteration (DA-LM only). More explores better and costs proportionally more time.</translation>
+    </message>
+    <message>
+        <source>DA population</source>
+        <translation>DA population</translation>
+    </message>
+    <message>
+        <source>Dragonfly iterations (DA-LM only) before LM refines the best.</source>
+        <translation>Dragonfly iterations (DA-LM only) before LM refines the best.</translation>
+    </message>
+    <message>
+        <source>DA iterations</source>
+        <translation>DA iterations</translation>
+    </message>
+    <message>
+        <source>Dragonfly search box for P: identity +- this value per entry. It must contain the truth (2 % scale error needs at least 0.02).</source>
+        <translation>Dragonfly search box for P: identity +- this value per entry. It must contain the truth (2 % scale error needs at least 0.02).</translation>
+    </message>
+    <message>
+        <source>DA bound on P (+-)</source>
+        <translation>DA bound on P (+-)</translation>
+    </message>
+    <message>
+        <source> nT</source>
+        <translation> nT</translation>
+    </message>
+    <message>
+        <source>Dragonfly search box for the offsets Q, in nT. The paper's offsets of 114 nT need more than 100 nT.</source>
+        <translation>Dragonfly search box for the offsets Q, in nT. The paper's offsets of 114 nT need more than 100 nT.</translation>
+    </message>
+    <message>
+        <source>DA bound on Q (+-)</source>
+        <translation>DA bound on Q (+-)</translation>
+    </message>
+    <message>
+        <source>Random seed of the Dragonfly search: the same seed and data give the same result.</source>
+        <translation>Random seed of the Dragonfly search: the same seed and data give the same result.</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>Seed</translation>
+    </message>
+    <message>
+        <source>Maximum Levenberg-Marquardt iterations.</source>
+        <translation>Maximum Levenberg-Marquardt iterations.</translation>
+    </message>
+    <message>
+        <source>LM iterations</source>
+        <translation>LM iterations</translation>
+    </message>
+    <message>
+        <source>Restore defaults</source>
+        <translation>Restore defaults</translation>
+    </message>
+    <message>
+        <source>Set every solver setting back to its default.</source>
+        <translation>Set every solver setting back to its default.</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::CalibrationPanel</name>
+    <message>
+        <source>Calibrate</source>
+        <translation>Calibrate</translation>
+    </message>
+    <message>
+        <source>Calibrate the session's samples with these settings (Ctrl+K).</source>
+        <translation>Calibrate the session's samples with these settings (Ctrl+K).</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancel</translation>
+    </message>
+    <message>
+        <source>Stop the running calibration (Esc); the previous result is kept.</source>
+        <translation>Stop the running calibration (Esc); the previous result is kept.</translation>
+    </message>
+    <message>
+        <source>Idle.</source>
+        <translation>Idle.</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>Results</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>Parameters</translation>
+    </message>
+    <message>
+        <source>Compare pipelines</source>
+        <translation>Compare pipelines</translation>
+    </message>
+    <message>
+        <source>Apply to stream</source>
+        <translation>Apply to stream</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate</source>
+        <translation>&amp;Calibrate</translation>
+    </message>
+    <message>
+        <source>Cancel calibration</source>
+        <translation>Cancel calibration</translation>
+    </message>
+    <message>
+        <source>Compare &amp;pipelines</source>
+        <translation>Compare &amp;pipelines</translation>
+    </message>
+    <message>
+        <source>Load &amp;calibration file...</source>
+        <translation>Load &amp;calibration file...</translation>
+    </message>
+    <message>
+        <source>&amp;Export calibration (JSON)...</source>
+        <translation>&amp;Export calibration (JSON)...</translation>
+    </message>
+    <message>
+        <source>Export corrected &amp;log (CSV)...</source>
+        <translation>Export corrected &amp;log (CSV)...</translation>
+    </message>
+    <message>
+        <source>Export &amp;report (PDF)...</source>
+        <translation>Export &amp;report (PDF)...</translation>
+    </message>
+    <message>
+        <source>Export &amp;plot (PNG, SVG, PDF)...</source>
+        <translation>Export &amp;plot (PNG, SVG, PDF)...</translation>
+    </message>
+    <message>
+        <source>No samples: connect a device, open a log, or start the demo.</source>
+        <translation>No samples: connect a device, open a log, or start the demo.</translation>
+    </message>
+    <message>
+        <source>None of the %1 samples has every sensor measured: nothing to calibrate.</source>
+        <translation>None of the %1 samples has every sensor measured: nothing to calibrate.</translation>
+    </message>
+    <message>
+        <source>Invalid settings: %1</source>
+        <translation>Invalid settings: %1</translation>
+    </message>
+    <message>
+        <source>Starting on %1 samples ...</source>
+        <translation>Starting on %1 samples ...</translation>
+    </message>
+    <message>
+        <source>Cancelling ...</source>
+        <translation>Cancelling ...</translation>
+    </message>
+    <message>
+        <source>%1: iteration %2</source>
+        <translation>%1: iteration %2</translation>
+    </message>
+    <message>
+        <source> of %1</source>
+        <translation> of %1</translation>
+    </message>
+    <message>
+        <source>, best cost %1</source>
+        <translation>, best cost %1</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 ms; the previous result is kept.</source>
+        <translation>Cancelled after %1 ms; the previous result is kept.</translation>
+    </message>
+    <message>
+        <source>Failed.</source>
+        <translation>Failed.</translation>
+    </message>
+    <message>
+        <source>Calibration failed: %1</source>
+        <translation>Calibration failed: %1</translation>
+    </message>
+    <message>
+        <source>Finished in %1 s: %2</source>
+        <translation>Finished in %1 s: %2</translation>
+    </message>
+    <message>
+        <source>the latest calibration</source>
+        <translation>the latest calibration</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;No data.&lt;/b&gt;</source>
+        <translation>&lt;b&gt;No data.&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1 samples&lt;/b&gt; from %2</source>
+        <translation>&lt;b&gt;%1 samples&lt;/b&gt; from %2</translation>
+    </message>
+    <message>
+        <source>the live session</source>
+        <translation>the live session</translation>
+    </message>
+    <message>
+        <source>There is no calibration yet: press Calibrate first.</source>
+        <translation>There is no calibration yet: press Calibrate first.</translation>
+    </message>
+    <message>
+        <source>live session</source>
+        <translation>live session</translation>
+    </message>
+    <message>
+        <source>Calibration (*.json)</source>
+        <translation>Calibration (*.json)</translation>
+    </message>
+    <message>
+        <source>Log (*.csv)</source>
+        <translation>Log (*.csv)</translation>
+    </message>
+    <message>
+        <source>PDF report (*.pdf)</source>
+        <translation>PDF report (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Image (*.png);;Vector image (*.svg);;PDF (*.pdf)</source>
+        <translation>Image (*.png);;Vector image (*.svg);;PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>Export</translation>
+    </message>
+    <message>
+        <source>Wrote %1</source>
+        <translation>Wrote %1</translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation>Export failed: %1</translation>
+    </message>
+    <message>
+        <source>Load calibration</source>
+        <translation>Load calibration</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::CompareView</name>
+    <message>
+        <source>Run comparison</source>
+        <translation>Run comparison</translation>
+    </message>
+    <message>
+        <source>Calibrate the same data with the linear closed form, the paper's DA-LM on I1, and the default pipeline, one after another.</source>
+        <translation>Calibrate the same data with the linear closed form, the paper's DA-LM on I1, and the default pipeline, one after another.</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>Cancel</translation>
+    </message>
+    <message>
+        <source>Compare what each pipeline buys on the current data.</source>
+        <translation>Compare what each pipeline buys on the current data.</translation>
+    </message>
+    <message>
+        <source>Case</source>
+        <translation>Case</translation>
+    </message>
+    <message>
+        <source>Pipeline used</source>
+        <translation>Pipeline used</translation>
+    </message>
+    <message>
+        <source>Objective</source>
+        <translation>Objective</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Outcome</translation>
+    </message>
+    <message>
+        <source>C_T max after (nT/m)</source>
+        <translation>C_T max after (nT/m)</translation>
+    </message>
+    <message>
+        <source>C_T RMS after (nT/m)</source>
+        <translation>C_T RMS after (nT/m)</translation>
+    </message>
+    <message>
+        <source>Final cost</source>
+        <translation>Final cost</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>Time (s)</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b3261e'&gt;No complete samples: acquire or open a log first.&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b3261e'&gt;No complete samples: acquire or open a log first.&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>before</translation>
+    </message>
+    <message>
+        <source>Comparison cancelled.</source>
+        <translation>Comparison cancelled.</translation>
+    </message>
+    <message>
+        <source>Done: %1 pipelines on %2 samples.</source>
+        <translation>Done: %1 pipelines on %2 samples.</translation>
+    </message>
+    <message>
+        <source>Running %1 of %2: %3 ...</source>
+        <translation>Running %1 of %2: %3 ...</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::ConvergencePlot</name>
+    <message>
+        <source>Convergence</source>
+        <translation>Convergence</translation>
+    </message>
+    <message>
+        <source>solver step</source>
+        <translation>solver step</translation>
+    </message>
+    <message>
+        <source>best cost</source>
+        <translation>best cost</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::CoverageMapView</name>
+    <message>
+        <source>azimuth 0° (+x)</source>
+        <translation>azimuth 0° (+x)</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::DemoSource</name>
+    <message>
+        <source>Demo: simulated array, paper Table 1 errors, %1 Hz</source>
+        <translation>Demo: simulated array, paper Table 1 errors, %1 Hz</translation>
+    </message>
+    <message>
+        <source>Demo rate must be in (0, 10000] Hz.</source>
+        <translation>Demo rate must be in (0, 10000] Hz.</translation>
+    </message>
+    <message>
+        <source>Demo finished: %1 samples, all %2 turntable steps.</source>
+        <translation>Demo finished: %1 samples, all %2 turntable steps.</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::GuidePanel</name>
+    <message>
+        <source>One pass: four sensors</source>
+        <translation>One pass: four sensors</translation>
+    </message>
+    <message>
+        <source>Two-pass rig: 1 &amp; 3, then 2 &amp; 4</source>
+        <translation>Two-pass rig: 1 &amp; 3, then 2 &amp; 4</translation>
+    </message>
+    <message>
+        <source>%v of %m steps</source>
+        <translation>%v of %m steps</translation>
+    </message>
+    <message>
+        <source>Attitude coverage: field direction in the array frame</source>
+        <translation>Attitude coverage: field direction in the array frame</translation>
+    </message>
+    <message>
+        <source>Waiting for data.</source>
+        <translation>Waiting for data.</translation>
+    </message>
+    <message>
+        <source>Array still for %1 s.</source>
+        <translation>Array still for %1 s.</translation>
+    </message>
+    <message>
+        <source>Array moving.</source>
+        <translation>Array moving.</translation>
+    </message>
+    <message>
+        <source>Pass A: %1, pass B: %2 orientations (%3 paired).</source>
+        <translation>Pass A: %1, pass B: %2 orientations (%3 paired).</translation>
+    </message>
+    <message>
+        <source>%1 orientations recorded.</source>
+        <translation>%1 orientations recorded.</translation>
+    </message>
+    <message>
+        <source>Reached by turning about x: %1, y: %2, z: %3.</source>
+        <translation>Reached by turning about x: %1, y: %2, z: %3.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 equal-area cells hold a direction (%3 %).</source>
+        <translation>%1 of %2 equal-area cells hold a direction (%3 %).</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::HistogramPlot</name>
+    <message>
+        <source>Distribution</source>
+        <translation>Distribution</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>samples</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>before</translation>
+    </message>
+    <message>
+        <source>after</source>
+        <translation>after</translation>
+    </message>
+    <message>
+        <source>Distribution of %1</source>
+        <translation>Distribution of %1</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::InvariantPlot</name>
+    <message>
+        <source>Invariant per sample</source>
+        <translation>Invariant per sample</translation>
+    </message>
+    <message>
+        <source>sample</source>
+        <translation>sample</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>before</translation>
+    </message>
+    <message>
+        <source>after</source>
+        <translation>after</translation>
+    </message>
+    <message>
+        <source>%1 per sample, before and after correction</source>
+        <translation>%1 per sample, before and after correction</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::LivePlot</name>
+    <message>
+        <source>10 s</source>
+        <translation>10 s</translation>
+    </message>
+    <message>
+        <source>30 s</source>
+        <translation>30 s</translation>
+    </message>
+    <message>
+        <source>1 min</source>
+        <translation>1 min</translation>
+    </message>
+    <message>
+        <source>5 min</source>
+        <translation>5 min</translation>
+    </message>
+    <message>
+        <source>All</source>
+        <translation>All</translation>
+    </message>
+    <message>
+        <source>Sensor %1</source>
+        <translation>Sensor %1</translation>
+    </message>
+    <message>
+        <source>C_T only</source>
+        <translation>C_T only</translation>
+    </message>
+    <message>
+        <source>C_T and I1</source>
+        <translation>C_T and I1</translation>
+    </message>
+    <message>
+        <source>C_T and I2</source>
+        <translation>C_T and I2</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>Pause</translation>
+    </message>
+    <message>
+        <source>Freeze the view (acquisition continues). Zooming or panning pauses too; press again to follow the live data.</source>
+        <translation>Freeze the view (acquisition continues). Zooming or panning pauses too; press again to follow the live data.</translation>
+    </message>
+    <message>
+        <source>Autoscale</source>
+        <translation>Autoscale</translation>
+    </message>
+    <message>
+        <source>Fit the vertical axes to the visible data again.</source>
+        <translation>Fit the vertical axes to the visible data again.</translation>
+    </message>
+    <message>
+        <source>Window:</source>
+        <translation>Window:</translation>
+    </message>
+    <message>
+        <source>Components of:</source>
+        <translation>Components of:</translation>
+    </message>
+    <message>
+        <source>B (nT)</source>
+        <translation>B (nT)</translation>
+    </message>
+    <message>
+        <source>|B| (nT)</source>
+        <translation>|B| (nT)</translation>
+    </message>
+    <message>
+        <source>C_T (nT/m)</source>
+        <translation>C_T (nT/m)</translation>
+    </message>
+    <message>
+        <source>I1 ((nT/m)²)</source>
+        <translation>I1 ((nT/m)²)</translation>
+    </message>
+    <message>
+        <source>|B%1|</source>
+        <translation>|B%1|</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>time (s)</translation>
+    </message>
+    <message>
+        <source>I2 ((nT/m)³)</source>
+        <translation>I2 ((nT/m)³)</translation>
+    </message>
+    <message>
+        <source>%1 ms/frame</source>
+        <translation>%1 ms/frame</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::LogLoader</name>
+    <message>
+        <source>%1 unreadable rows skipped (first: %2).</source>
+        <translation>%1 unreadable rows skipped (first: %2).</translation>
+    </message>
+    <message>
+        <source>Loading %1 was cancelled.</source>
+        <translation>Loading %1 was cancelled.</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::MainWindow</name>
+    <message>
+        <source>TensorCal</source>
+        <translation>TensorCal</translation>
+    </message>
+    <message>
+        <source>1  Acquire</source>
+        <translation>1  Acquire</translation>
+    </message>
+    <message>
+        <source>2  Calibrate</source>
+        <translation>2  Calibrate</translation>
+    </message>
+    <message>
+        <source>3  Positioning</source>
+        <translation>3  Positioning</translation>
+    </message>
+    <message>
+        <source>Connect a device, open a log, or start the demo.</source>
+        <translation>Connect a device, open a log, or start the demo.</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>&amp;File</translation>
+    </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>&amp;Tools</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>&amp;View</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>&amp;Help</translation>
+    </message>
+    <message>
+        <source>&amp;About TensorCal</source>
+        <translation>&amp;About TensorCal</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>&amp;Quit</translation>
+    </message>
+    <message>
+        <source>About TensorCal</source>
+        <translation>About TensorCal</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;TensorCal %1&lt;/b&gt;&lt;p&gt;Calibration of cross-shaped magnetic gradient tensor arrays: DA-LM (Li &amp;amp; Zhang) and better.&lt;/p&gt;</source>
+        <translation>&lt;b&gt;TensorCal %1&lt;/b&gt;&lt;p&gt;Calibration of cross-shaped magnetic gradient tensor arrays: DA-LM (Li &amp;amp; Zhang) and better.&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::OverlayPlot</name>
+    <message>
+        <source>C_T after each pipeline</source>
+        <translation>C_T after each pipeline</translation>
+    </message>
+    <message>
+        <source>sample</source>
+        <translation>sample</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::ParamTable</name>
+    <message>
+        <source>No calibration yet.</source>
+        <translation>No calibration yet.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Correction B = P B_m + Q&lt;/b&gt; (value ± standard deviation)</source>
+        <translation>&lt;b&gt;Correction B = P B_m + Q&lt;/b&gt; (value ± standard deviation)</translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation>Sensor</translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation>Term</translation>
+    </message>
+    <message>
+        <source>x / column 1</source>
+        <translation>x / column 1</translation>
+    </message>
+    <message>
+        <source>y / column 2</source>
+        <translation>y / column 2</translation>
+    </message>
+    <message>
+        <source>z / column 3</source>
+        <translation>z / column 3</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Physical errors&lt;/b&gt; (from P = (T L A)&lt;sup&gt;-1&lt;/sup&gt;, Q = -P B&lt;sub&gt;0&lt;/sub&gt;)</source>
+        <translation>&lt;b&gt;Physical errors&lt;/b&gt; (from P = (T L A)&lt;sup&gt;-1&lt;/sup&gt;, Q = -P B&lt;sub&gt;0&lt;/sub&gt;)</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Quantity</translation>
+    </message>
+    <message>
+        <source>1</source>
+        <translation>1</translation>
+    </message>
+    <message>
+        <source>2</source>
+        <translation>2</translation>
+    </message>
+    <message>
+        <source>3</source>
+        <translation>3</translation>
+    </message>
+    <message>
+        <source>No parameters: %1</source>
+        <translation>No parameters: %1</translation>
+    </message>
+    <message>
+        <source>Estimated parameters.</source>
+        <translation>Estimated parameters.</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b3261e'&gt;&lt;b&gt;%1.&lt;/b&gt; The values below are what the solver reached, not a calibration.&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b3261e'&gt;&lt;b&gt;%1.&lt;/b&gt; The values below are what the solver reached, not a calibration.&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>Reference sensors (identity): %1.</source>
+        <translation>Reference sensors (identity): %1.</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::PositioningPanel</name>
+    <message>
+        <source>Simulate Table 2 target</source>
+        <translation>Simulate Table 2 target</translation>
+    </message>
+    <message>
+        <source>The paper's Table 2 case: 2 A m^2 at (1.25, 1.285, -0.75) m, moment +z, Table 1 errors on sensors 3 and 4, 0.05 nT noise</source>
+        <translation>The paper's Table 2 case: 2 A m^2 at (1.25, 1.285, -0.75) m, moment +z, Table 1 errors on sensors 3 and 4, 0.05 nT noise</translation>
+    </message>
+    <message>
+        <source>Locate in session data</source>
+        <translation>Locate in session data</translation>
+    </message>
+    <message>
+        <source>Target rows (segment "target", or every row) of the session's log, with the session's calibration applied</source>
+        <translation>Target rows (segment "target", or every row) of the session's log, with the session's calibration applied</translation>
+    </message>
+    <message>
+        <source>Dipole fit (12 components)</source>
+        <translation>Dipole fit (12 components)</translation>
+    </message>
+    <message>
+        <source>Closed form (Euler)</source>
+        <translation>Closed form (Euler)</translation>
+    </message>
+    <message>
+        <source>Background: subtract the log's when present</source>
+        <translation>Background: subtract the log's when present</translation>
+    </message>
+    <message>
+        <source>Background: ignore the log, fit a uniform field</source>
+        <translation>Background: ignore the log, fit a uniform field</translation>
+    </message>
+    <message>
+        <source>Method:</source>
+        <translation>Method:</translation>
+    </message>
+    <message>
+        <source>Simulate the Table 2 target, or locate a target in the session's log (array static).</source>
+        <translation>Simulate the Table 2 target, or locate a target in the session's log (array static).</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>Quantity</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>Value</translation>
+    </message>
+    <message>
+        <source>simulation</source>
+        <translation>simulation</translation>
+    </message>
+    <message>
+        <source>The calibration changed: locate again to see its effect.</source>
+        <translation>The calibration changed: locate again to see its effect.</translation>
+    </message>
+    <message>
+        <source>Simulate Table 2 &amp;target</source>
+        <translation>Simulate Table 2 &amp;target</translation>
+    </message>
+    <message>
+        <source>&amp;Locate target</source>
+        <translation>&amp;Locate target</translation>
+    </message>
+    <message>
+        <source>The session holds no samples: open a target log or simulate.</source>
+        <translation>The session holds no samples: open a target log or simulate.</translation>
+    </message>
+    <message>
+        <source>A positioning job is running.</source>
+        <translation>A positioning job is running.</translation>
+    </message>
+    <message>
+        <source>Locating (%1)...</source>
+        <translation>Locating (%1)...</translation>
+    </message>
+    <message>
+        <source>Located (%1): %2 target and %3 background samples.</source>
+        <translation>Located (%1): %2 target and %3 background samples.</translation>
+    </message>
+    <message>
+        <source>before: %1</source>
+        <translation>before: %1</translation>
+    </message>
+    <message>
+        <source>after: %1</source>
+        <translation>after: %1</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::PositioningView</name>
+    <message>
+        <source>No positioning result yet: locate the target in the session's data, or simulate the paper's Table 2 target.</source>
+        <translation>No positioning result yet: locate the target in the session's data, or simulate the paper's Table 2 target.</translation>
+    </message>
+    <message>
+        <source>distance error %1: %2 m</source>
+        <translation>distance error %1: %2 m</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>before</translation>
+    </message>
+    <message>
+        <source>uncorrected</source>
+        <translation>uncorrected</translation>
+    </message>
+    <message>
+        <source>after: %1 m</source>
+        <translation>after: %1 m</translation>
+    </message>
+    <message>
+        <source>|m| = %1 A m^2 at %2 m</source>
+        <translation>|m| = %1 A m^2 at %2 m</translation>
+    </message>
+    <message>
+        <source>Plan (x-y), seen from above</source>
+        <translation>Plan (x-y), seen from above</translation>
+    </message>
+    <message>
+        <source>Elevation (x-z), seen from -y</source>
+        <translation>Elevation (x-z), seen from -y</translation>
+    </message>
+    <message>
+        <source>%1 (m)</source>
+        <translation>%1 (m)</translation>
+    </message>
+    <message>
+        <source>uncorrected: (%1, %2) off scale</source>
+        <translation>uncorrected: (%1, %2) off scale</translation>
+    </message>
+    <message>
+        <source>x  before correction</source>
+        <translation>x  before correction</translation>
+    </message>
+    <message>
+        <source>x  uncorrected</source>
+        <translation>x  uncorrected</translation>
+    </message>
+    <message>
+        <source>o  after correction</source>
+        <translation>o  after correction</translation>
+    </message>
+    <message>
+        <source>&lt;&gt; true position</source>
+        <translation>&lt;&gt; true position</translation>
+    </message>
+    <message>
+        <source>shaded: 95 % ellipse</source>
+        <translation>shaded: 95 % ellipse</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::ResultsView</name>
+    <message>
+        <source>Invariant:</source>
+        <translation>Invariant:</translation>
+    </message>
+    <message>
+        <source>C_T (tensor norm)</source>
+        <translation>C_T (tensor norm)</translation>
+    </message>
+    <message>
+        <source>|I1| (second invariant)</source>
+        <translation>|I1| (second invariant)</translation>
+    </message>
+    <message>
+        <source>|I2| (determinant)</source>
+        <translation>|I2| (determinant)</translation>
+    </message>
+    <message>
+        <source>Which rotation invariant to plot. In a uniform field all are 0 for a perfectly calibrated array.</source>
+        <translation>Which rotation invariant to plot. In a uniform field all are 0 for a perfectly calibrated array.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Solver summary&lt;/b&gt;</source>
+        <translation>&lt;b&gt;Solver summary&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;No calibration yet.&lt;/b&gt; Acquire or open a log, then press Calibrate (Ctrl+K).</source>
+        <translation>&lt;b&gt;No calibration yet.&lt;/b&gt; Acquire or open a log, then press Calibrate (Ctrl+K).</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample(s)</source>
+        <translation>
+            <numerusform>%n sample</numerusform><numerusform>%n samples</numerusform></translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>before</translation>
+    </message>
+    <message>
+        <source>after</source>
+        <translation>after</translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation>max</translation>
+    </message>
+    <message>
+        <source>RMS</source>
+        <translation>RMS</translation>
+    </message>
+    <message>
+        <source>median</source>
+        <translation>median</translation>
+    </message>
+    <message>
+        <source>95th percentile</source>
+        <translation>95th percentile</translation>
+    </message>
+    <message>
+        <source>RMS reduced by a factor of %1.</source>
+        <translation>RMS reduced by a factor of %1.</translation>
+    </message>
+    <message>
+        <source>Total field error | |B| - F |: before %1, after %2</source>
+        <translation>Total field error | |B| - F |: before %1, after %2</translation>
+    </message>
+    <message>
+        <source>No warnings.</source>
+        <translation>No warnings.</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>Warnings</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::SerialControls</name>
+    <message>
+        <source>port or path, e.g. /dev/pts/3</source>
+        <translation>port or path, e.g. /dev/pts/3</translation>
+    </message>
+    <message>
+        <source>Pick a port (the list follows plug and unplug) or type a device path.</source>
+        <translation>Pick a port (the list follows plug and unplug) or type a device path.</translation>
+    </message>
+    <message>
+        <source>no parity</source>
+        <translation>no parity</translation>
+    </message>
+    <message>
+        <source>even</source>
+        <translation>even</translation>
+    </message>
+    <message>
+        <source>odd</source>
+        <translation>odd</translation>
+    </message>
+    <message>
+        <source>no flow control</source>
+        <translation>no flow control</translation>
+    </message>
+    <message>
+        <source>RTS/CTS</source>
+        <translation>RTS/CTS</translation>
+    </message>
+    <message>
+        <source>XON/XOFF</source>
+        <translation>XON/XOFF</translation>
+    </message>
+    <message>
+        <source>$TCS: NMEA-style lines with checksum; CSV: the log's columns.</source>
+        <translation>$TCS: NMEA-style lines with checksum; CSV: the log's columns.</translation>
+    </message>
+    <message>
+        <source>Port:</source>
+        <translation>Port:</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::SerialSource</name>
+    <message>
+        <source>Serial %1, %2 baud, %3</source>
+        <translation>Serial %1, %2 baud, %3</translation>
+    </message>
+    <message>
+        <source>No serial port chosen: pick one from the list or type a path.</source>
+        <translation>No serial port chosen: pick one from the list or type a path.</translation>
+    </message>
+    <message>
+        <source>%1 The port was closed; all %2 samples acquired are kept.</source>
+        <translation>%1 The port was closed; all %2 samples acquired are kept.</translation>
+    </message>
+</context>
+</TS>

@@ -1,0 +1,1702 @@
+<?xml version='1.0' encoding='utf-8'?>
+<TS version="2.1" language="zh_CN">
+<context>
+    <name>ParamRows</name>
+    <message>
+        <source>Sensor %1</source>
+        <translation>传感器 %1</translation>
+    </message>
+    <message>
+        <source>n/d</source>
+        <translation>未确定</translation>
+    </message>
+    <message>
+        <source>P row %1</source>
+        <translation>P 第 %1 行</translation>
+    </message>
+    <message>
+        <source>Q (nT)</source>
+        <translation>Q (nT)</translation>
+    </message>
+    <message>
+        <source>scale factor (x, y, z)</source>
+        <translation>标度因数 (x, y, z)</translation>
+    </message>
+    <message>
+        <source>non-orthogonality (xy, xz, yz), deg</source>
+        <translation>非正交角 (xy, xz, yz)，度</translation>
+    </message>
+    <message>
+        <source>misalignment (x, y, z), deg</source>
+        <translation>失准角 (x, y, z)，度</translation>
+    </message>
+    <message>
+        <source>offset B0 (x, y, z), nT</source>
+        <translation>零偏 B0 (x, y, z)，nT</translation>
+    </message>
+</context>
+<context>
+    <name>QMenu</name>
+    <message>
+        <source>&amp;Language</source>
+        <translation>语言(&amp;L)</translation>
+    </message>
+    <message>
+        <source>Language</source>
+        <translation>语言</translation>
+    </message>
+    <message>
+        <source>The language changes when TensorCal is restarted.</source>
+        <translation>重新启动 TensorCal 后语言才会改变。</translation>
+    </message>
+</context>
+<context>
+    <name>QObject</name>
+    <message>
+        <source>&lt;h2&gt;Nothing to calibrate yet&lt;/h2&gt;&lt;p&gt;Connect a device, open a log, or start the demo (File menu or the Acquire tab).&lt;/p&gt;&lt;p&gt;Then rotate the array through many attitudes and press &lt;b&gt;Calibrate&lt;/b&gt; (Ctrl+K).&lt;/p&gt;</source>
+        <translation>&lt;h2&gt;尚无可校正的数据&lt;/h2&gt;&lt;p&gt;连接设备、打开日志或启动演示（“文件”菜单或“采集”页）。&lt;/p&gt;&lt;p&gt;然后将阵列转过多个姿态，再按&lt;b&gt;校正&lt;/b&gt;（Ctrl+K）。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>Linear (components)</source>
+        <translation>线性（分量）</translation>
+    </message>
+    <message>
+        <source>DA-LM, I1 objective (the paper)</source>
+        <translation>DA-LM，I1 目标（论文方法）</translation>
+    </message>
+    <message>
+        <source>Default</source>
+        <translation>默认</translation>
+    </message>
+    <message>
+        <source>Cannot create the journal folder %1.</source>
+        <translation>无法创建日志目录 %1。</translation>
+    </message>
+    <message>
+        <source>%1: no such device (unplugged, or the path is wrong).</source>
+        <translation>%1：没有此设备（已拔出或路径错误）。</translation>
+    </message>
+    <message>
+        <source>%1: permission denied, or the port is open in another program (on Linux, add yourself to the 'dialout' group).</source>
+        <translation>%1：权限不足，或端口已被其他程序打开（在 Linux 上请将自己加入 'dialout' 组）。</translation>
+    </message>
+    <message>
+        <source>%1: already open.</source>
+        <translation>%1：已打开。</translation>
+    </message>
+    <message>
+        <source>%1: the device disappeared (unplugged or hung up).</source>
+        <translation>%1：设备已断开（拔出或挂起）。</translation>
+    </message>
+    <message>
+        <source>%1: the device refused the settings (%2).</source>
+        <translation>%1：设备拒绝了这些设置（%2）。</translation>
+    </message>
+    <message>
+        <source>%1: timed out.</source>
+        <translation>%1：超时。</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+</context>
+<context>
+    <name>Report</name>
+    <message>
+        <source>not recorded in the log</source>
+        <translation>日志中未记录</translation>
+    </message>
+    <message>
+        <source>%1 (%2)</source>
+        <translation>%1 (%2)</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>样本数</translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation>最大值</translation>
+    </message>
+    <message>
+        <source>RMS</source>
+        <translation>均方根</translation>
+    </message>
+    <message>
+        <source>median</source>
+        <translation>中位数</translation>
+    </message>
+    <message>
+        <source>95th percentile</source>
+        <translation>95 百分位</translation>
+    </message>
+    <message>
+        <source>before correction</source>
+        <translation>校正前</translation>
+    </message>
+    <message>
+        <source>after correction</source>
+        <translation>校正后</translation>
+    </message>
+    <message>
+        <source>TensorCal calibration report</source>
+        <translation>TensorCal 校正报告</translation>
+    </message>
+    <message>
+        <source>TensorCal %1 calibration report, %2, log SHA-256 %3</source>
+        <translation>TensorCal %1 校正报告，%2，日志 SHA-256 %3</translation>
+    </message>
+    <message>
+        <source>Calibration report</source>
+        <translation>校正报告</translation>
+    </message>
+    <message>
+        <source>Cross-shaped magnetic gradient tensor array, %1 sensors, baseline %2 m</source>
+        <translation>十字形磁梯度张量阵列，%1 个传感器，基线 %2 m</translation>
+    </message>
+    <message>
+        <source>Date (UTC)</source>
+        <translation>日期 (UTC)</translation>
+    </message>
+    <message>
+        <source>Operator</source>
+        <translation>操作员</translation>
+    </message>
+    <message>
+        <source>not recorded</source>
+        <translation>未记录</translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation>地点</translation>
+    </message>
+    <message>
+        <source>Instrument</source>
+        <translation>仪器</translation>
+    </message>
+    <message>
+        <source>Array serials</source>
+        <translation>阵列序列号</translation>
+    </message>
+    <message>
+        <source>Software</source>
+        <translation>软件</translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation>日志</translation>
+    </message>
+    <message>
+        <source>Log SHA-256</source>
+        <translation>日志 SHA-256</translation>
+    </message>
+    <message>
+        <source>Calibration file</source>
+        <translation>校正文件</translation>
+    </message>
+    <message>
+        <source>Procedure</source>
+        <translation>流程</translation>
+    </message>
+    <message>
+        <source>Tensor norm C_T before and after correction</source>
+        <translation>校正前后的张量范数 C_T</translation>
+    </message>
+    <message>
+        <source>Distribution of C_T</source>
+        <translation>C_T 分布</translation>
+    </message>
+    <message>
+        <source>Invariant I1</source>
+        <translation>不变量 I1</translation>
+    </message>
+    <message>
+        <source>Estimated parameters (value ± standard deviation)</source>
+        <translation>估计参数（值 ± 标准差）</translation>
+    </message>
+    <message>
+        <source>%1: the values below are what the solver reached, not a usable calibration.</source>
+        <translation>%1：以下数值只是求解器到达的结果，不是可用的校正。</translation>
+    </message>
+    <message>
+        <source>Correction B = P B_m + Q per sensor; sensors not listed are references (identity).</source>
+        <translation>每个传感器的校正 B = P B_m + Q；未列出的传感器为参考（单位矩阵）。</translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation>传感器</translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation>项</translation>
+    </message>
+    <message>
+        <source>column 1 / x</source>
+        <translation>第 1 列 / x</translation>
+    </message>
+    <message>
+        <source>column 2 / y</source>
+        <translation>第 2 列 / y</translation>
+    </message>
+    <message>
+        <source>column 3 / z</source>
+        <translation>第 3 列 / z</translation>
+    </message>
+    <message>
+        <source>Physical errors</source>
+        <translation>物理误差</translation>
+    </message>
+    <message>
+        <source>From the measurement matrix M = P^-1 = R U: scale factors and non-orthogonality from U, misalignment from the rotation R (degrees), offsets B0 = -M Q (nT).</source>
+        <translation>由测量矩阵 M = P^-1 = R U 得到：标度因数和非正交角来自 U，失准角来自旋转 R（度），零偏 B0 = -M Q（nT）。</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>量</translation>
+    </message>
+    <message>
+        <source>Identifiability</source>
+        <translation>可辨识性</translation>
+    </message>
+    <message>
+        <source>The data determine every estimated parameter.</source>
+        <translation>数据确定了每个估计参数。</translation>
+    </message>
+    <message>
+        <source>The data do NOT determine every estimated parameter.</source>
+        <translation>数据不能确定所有估计参数。</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>警告</translation>
+    </message>
+    <message>
+        <source>None.</source>
+        <translation>无。</translation>
+    </message>
+    <message>
+        <source>Solver summary</source>
+        <translation>求解器摘要</translation>
+    </message>
+    <message>
+        <source>Positioning check</source>
+        <translation>定位检验</translation>
+    </message>
+    <message>
+        <source>The log holds %1 samples, %2 of them complete (every sensor measured) and used. The %3 model was fitted with the %4 objective by the %5 pipeline%6. In a uniform field every rotation invariant of the gradient tensor is zero at every attitude, so the invariants after correction measure what is left of the differential sensor errors.</source>
+        <translation>日志包含 %1 个样本，其中 %2 个完整（所有传感器均有测量）并被使用。以 %4 目标、通过 %5 流程%6拟合了 %3 模型。在均匀场中，梯度张量的每个旋转不变量在任何姿态下都为零，因此校正后的不变量衡量的是剩余的传感器差分误差。</translation>
+    </message>
+</context>
+<context>
+    <name>Results</name>
+    <message>
+        <source>Calibrated</source>
+        <translation>已校正</translation>
+    </message>
+    <message>
+        <source>Not identifiable: do not use this calibration</source>
+        <translation>不可辨识：请勿使用此校正</translation>
+    </message>
+    <message>
+        <source>Not converged: do not use this calibration</source>
+        <translation>未收敛：请勿使用此校正</translation>
+    </message>
+    <message>
+        <source>Cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <source>Calibration failed</source>
+        <translation>校正失败</translation>
+    </message>
+    <message>
+        <source>max %1, RMS %2, median %3, p95 %4 %5</source>
+        <translation>最大 %1，均方根 %2，中位数 %3，p95 %4 %5</translation>
+    </message>
+    <message>
+        <source>paper (sensors 3, 4 relative to 1, 2)</source>
+        <translation>论文模型（传感器 3、4 相对于 1、2）</translation>
+    </message>
+    <message>
+        <source>full (one orthogonal frame)</source>
+        <translation>完整模型（统一正交坐标系）</translation>
+    </message>
+    <message>
+        <source>scalar (one sensor)</source>
+        <translation>标量模型（单传感器）</translation>
+    </message>
+    <message>
+        <source>default</source>
+        <translation>默认</translation>
+    </message>
+    <message>
+        <source>linear</source>
+        <translation>线性</translation>
+    </message>
+    <message>
+        <source>Levenberg-Marquardt</source>
+        <translation>Levenberg-Marquardt</translation>
+    </message>
+    <message>
+        <source>DA-LM</source>
+        <translation>DA-LM</translation>
+    </message>
+    <message>
+        <source>tensor components</source>
+        <translation>张量分量</translation>
+    </message>
+    <message>
+        <source>C_T - c</source>
+        <translation>C_T - c</translation>
+    </message>
+    <message>
+        <source>I1 - c</source>
+        <translation>I1 - c</translation>
+    </message>
+    <message>
+        <source>total field |B| - F</source>
+        <translation>总场 |B| - F</translation>
+    </message>
+    <message>
+        <source> (requested: %1)</source>
+        <translation>（请求：%1）</translation>
+    </message>
+    <message>
+        <source>Pipeline: %1</source>
+        <translation>流程：%1</translation>
+    </message>
+    <message>
+        <source>Why: %1</source>
+        <translation>原因：%1</translation>
+    </message>
+    <message>
+        <source>Model: %1; objective: %2</source>
+        <translation>模型：%1；目标：%2</translation>
+    </message>
+    <message>
+        <source>Samples: %1; seed: %2; wall time: %3 s</source>
+        <translation>样本：%1；种子：%2；耗时：%3 s</translation>
+    </message>
+    <message>
+        <source>Stage %1: %2 iterations, %3 evaluations, cost %4 -&gt; %5, %6 s</source>
+        <translation>阶段 %1：%2 次迭代，%3 次求值，代价 %4 -&gt; %5，%6 s</translation>
+    </message>
+    <message>
+        <source>Final cost %1; Jacobian condition number %2; noise sigma %3</source>
+        <translation>最终代价 %1；雅可比条件数 %2；噪声标准差 %3</translation>
+    </message>
+    <message>
+        <source>Estimated invariant constant c = %1</source>
+        <translation>估计的不变量常数 c = %1</translation>
+    </message>
+    <message>
+        <source>Samples: %1; seed: %2</source>
+        <translation>样本：%1；种子：%2</translation>
+    </message>
+</context>
+<context>
+    <name>main</name>
+    <message>
+        <source>Calibration of magnetic gradient tensor arrays.</source>
+        <translation>磁梯度张量阵列校正。</translation>
+    </message>
+    <message>
+        <source>Stream a simulated array.</source>
+        <translation>播放模拟阵列数据流。</translation>
+    </message>
+    <message>
+        <source>Interface language (en, zh_CN).</source>
+        <translation>界面语言（en、zh_CN）。</translation>
+    </message>
+    <message>
+        <source>A log file to open.</source>
+        <translation>要打开的日志文件。</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::AcqBanner</name>
+    <message>
+        <source>Dismiss</source>
+        <translation>关闭</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::AcquisitionPanel</name>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Log %1</source>
+        <translation>日志 %1</translation>
+    </message>
+    <message>
+        <source>Could not open the log: %1</source>
+        <translation>无法打开日志：%1</translation>
+    </message>
+    <message>
+        <source>Open another log...</source>
+        <translation>打开其他日志...</translation>
+    </message>
+    <message>
+        <source>Demo (simulated array)</source>
+        <translation>演示（模拟阵列）</translation>
+    </message>
+    <message>
+        <source>Serial device</source>
+        <translation>串口设备</translation>
+    </message>
+    <message>
+        <source>Log file</source>
+        <translation>日志文件</translation>
+    </message>
+    <message>
+        <source>%1× real time</source>
+        <translation>%1× 实时</translation>
+    </message>
+    <message>
+        <source>two-pass rig</source>
+        <translation>两次测量装置</translation>
+    </message>
+    <message>
+        <source>Paper Table 1 errors, 100 Hz, turntable plan.</source>
+        <translation>论文表 1 误差，100 Hz，转台计划。</translation>
+    </message>
+    <message>
+        <source>Open a tensorcal log (or drop one on this window).</source>
+        <translation>打开 tensorcal 日志（或拖放到此窗口）。</translation>
+    </message>
+    <message>
+        <source>Start demo</source>
+        <translation>启动演示</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>Source:</source>
+        <translation>数据源：</translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation>连接</translation>
+    </message>
+    <message>
+        <source>Open log...</source>
+        <translation>打开日志...</translation>
+    </message>
+    <message>
+        <source>&amp;Open log...</source>
+        <translation>打开日志(&amp;O)...</translation>
+    </message>
+    <message>
+        <source>Start &amp;demo</source>
+        <translation>启动演示(&amp;D)</translation>
+    </message>
+    <message>
+        <source>S&amp;top acquisition</source>
+        <translation>停止采集(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;Pause plots</source>
+        <translation>暂停曲线(&amp;P)</translation>
+    </message>
+    <message>
+        <source>No session journal (%1): samples are kept in memory only.</source>
+        <translation>没有会话日志（%1）：样本仅保存在内存中。</translation>
+    </message>
+    <message>
+        <source>Could not connect: %1</source>
+        <translation>无法连接：%1</translation>
+    </message>
+    <message>
+        <source>Retry</source>
+        <translation>重试</translation>
+    </message>
+    <message>
+        <source>Reconnect</source>
+        <translation>重新连接</translation>
+    </message>
+    <message>
+        <source>End session</source>
+        <translation>结束会话</translation>
+    </message>
+    <message>
+        <source>Loading %1: %p %</source>
+        <translation>正在加载 %1：%p %</translation>
+    </message>
+    <message>
+        <source>Open log</source>
+        <translation>打开日志</translation>
+    </message>
+    <message>
+        <source>tensorcal logs (*.csv *.log *.txt);;All files (*)</source>
+        <translation>tensorcal 日志 (*.csv *.log *.txt);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>The session of %1 was not closed (the program ended unexpectedly). Its journal %2 (%3 kB) can be recovered.</source>
+        <translation>%1 的会话未正常关闭（程序意外结束）。可以恢复其日志 %2（%3 kB）。</translation>
+    </message>
+    <message>
+        <source>Recover</source>
+        <translation>恢复</translation>
+    </message>
+    <message>
+        <source>Discard</source>
+        <translation>丢弃</translation>
+    </message>
+    <message>
+        <source>Recovered %1</source>
+        <translation>已恢复 %1</translation>
+    </message>
+    <message>
+        <source>No source</source>
+        <translation>无数据源</translation>
+    </message>
+    <message>
+        <source>%1 samples/s</source>
+        <translation>%1 样本/秒</translation>
+    </message>
+    <message>
+        <source>stopped</source>
+        <translation>已停止</translation>
+    </message>
+    <message>
+        <source>%L1 samples</source>
+        <translation>%L1 个样本</translation>
+    </message>
+    <message>
+        <source>%1 checksum errors</source>
+        <translation>%1 个校验和错误</translation>
+    </message>
+    <message>
+        <source>%1 sequence gaps (%2 missing)</source>
+        <translation>%1 处序号间断（缺失 %2）</translation>
+    </message>
+    <message>
+        <source>journal: %L1 rows on disk</source>
+        <translation>日志：磁盘上 %L1 行</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::CalibApplyView</name>
+    <message>
+        <source>No calibration applied. Load a calibration file (File &gt; Load calibration...) or calibrate first.</source>
+        <translation>未应用校正。请加载校正文件（文件 &gt; 加载校正文件...）或先进行校正。</translation>
+    </message>
+    <message>
+        <source>Show the last</source>
+        <translation>显示最近</translation>
+    </message>
+    <message>
+        <source> samples</source>
+        <translation> 个样本</translation>
+    </message>
+    <message>
+        <source>How many of the most recent samples the live plot shows.</source>
+        <translation>实时曲线显示最近多少个样本。</translation>
+    </message>
+    <message>
+        <source>C_T of the stream: raw and corrected</source>
+        <translation>数据流的 C_T：原始与校正后</translation>
+    </message>
+    <message>
+        <source>Could not load the calibration:</source>
+        <translation>无法加载校正：</translation>
+    </message>
+    <message>
+        <source>This file says its calibration is not identifiable.</source>
+        <translation>该文件表明其校正不可辨识。</translation>
+    </message>
+    <message>
+        <source>Applying &lt;b&gt;%1&lt;/b&gt; to the session's samples (live while acquiring).</source>
+        <translation>正在将 &lt;b&gt;%1&lt;/b&gt; 应用于会话样本（采集时实时更新）。</translation>
+    </message>
+    <message>
+        <source>No complete samples yet.</source>
+        <translation>尚无完整样本。</translation>
+    </message>
+    <message>
+        <source>Latest C_T: raw %1, corrected %2 nT/m.  RMS over the window: raw %3, corrected %4 nT/m.</source>
+        <translation>最新 C_T：原始 %1，校正后 %2 nT/m。窗口内均方根：原始 %3，校正后 %4 nT/m。</translation>
+    </message>
+    <message>
+        <source>Latest C_T (raw): %1 nT/m. No calibration applied.</source>
+        <translation>最新 C_T（原始）：%1 nT/m。未应用校正。</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::CalibSettingsWidget</name>
+    <message>
+        <source>Model</source>
+        <translation>模型</translation>
+    </message>
+    <message>
+        <source>Paper (sensors 3, 4 relative to 1, 2)</source>
+        <translation>论文（传感器 3、4 相对于 1、2）</translation>
+    </message>
+    <message>
+        <source>Full (every sensor to one orthogonal frame)</source>
+        <translation>完整（所有传感器到统一正交坐标系）</translation>
+    </message>
+    <message>
+        <source>Scalar (one sensor against |B| = F)</source>
+        <translation>标量（单传感器，|B| = F）</translation>
+    </message>
+    <message>
+        <source>Paper: estimates P and Q of sensors 3 and 4 only (24 parameters), treating sensors 1 and 2 as references, as Li &amp; Zhang do.
+Full: calibrates sensor 1 against the total field (|B| = F) and aligns sensors 2-4 to it, so every sensor ends in one orthogonal frame.</source>
+        <translation>论文：仅估计传感器 3 和 4 的 P 和 Q（24 个参数），以传感器 1 和 2 为参考，与 Li &amp; Zhang 相同。
+完整：用总场（|B| = F）校正传感器 1，并将传感器 2-4 对准它，使所有传感器处于统一的正交坐标系。</translation>
+    </message>
+    <message>
+        <source>Error model</source>
+        <translation>误差模型</translation>
+    </message>
+    <message>
+        <source>Automatic (best for model and data)</source>
+        <translation>自动（按模型和数据选最佳）</translation>
+    </message>
+    <message>
+        <source>Tensor components (uniform field)</source>
+        <translation>张量分量（均匀场）</translation>
+    </message>
+    <message>
+        <source>C_T - c</source>
+        <translation>C_T - c</translation>
+    </message>
+    <message>
+        <source>I1 - c (the paper's)</source>
+        <translation>I1 - c（论文方法）</translation>
+    </message>
+    <message>
+        <source>Total field |B| - F</source>
+        <translation>总场 |B| - F</translation>
+    </message>
+    <message>
+        <source>What the solver drives to zero for every sample.
+Components: every tensor entry (uniform field only; smooth, reaches machine precision).
+C_T - c: the tensor norm.
+I1 - c: the paper's invariant; it has spurious minima and often stalls.
+Total field: the scalar reference sensor against F.</source>
+        <translation>求解器对每个样本要压到零的量。
+分量：张量的每个元素（仅限均匀场；光滑，可达机器精度）。
+C_T - c：张量范数。
+I1 - c：论文的不变量；存在伪极小值，常常停滞。
+总场：标量参考传感器与 F 比较。</translation>
+    </message>
+    <message>
+        <source>Objective</source>
+        <translation>目标函数</translation>
+    </message>
+    <message>
+        <source>Uniform field (no gradient at the rotation site)</source>
+        <translation>均匀场（旋转场地无梯度）</translation>
+    </message>
+    <message>
+        <source>Checked: the invariants are 0 at every attitude (rotation far from magnetic objects).
+Unchecked: the invariant constant c is estimated too, which is much harder to identify; the verdict will say so.</source>
+        <translation>勾选：不变量在每个姿态下均为 0（在远离磁性物体处旋转）。
+不勾选：同时估计不变量常数 c，这更难辨识；结论中会说明。</translation>
+    </message>
+    <message>
+        <source>Solver</source>
+        <translation>求解器</translation>
+    </message>
+    <message>
+        <source>Default (most robust for the data)</source>
+        <translation>默认（对数据最稳健）</translation>
+    </message>
+    <message>
+        <source>Linear (closed form)</source>
+        <translation>线性（闭式解）</translation>
+    </message>
+    <message>
+        <source>Levenberg-Marquardt from identity</source>
+        <translation>从单位矩阵开始的 Levenberg-Marquardt</translation>
+    </message>
+    <message>
+        <source>DA-LM (Dragonfly, then LM: the paper)</source>
+        <translation>DA-LM（蜻蜓算法后接 LM：论文方法）</translation>
+    </message>
+    <message>
+        <source>Default picks the most robust pipeline for the data and reports what it picked.
+Linear: closed-form least squares (uniform field, components objective).
+LM: local search from the identity.
+DA-LM: a Dragonfly global search seeds LM, as in the paper; slower.</source>
+        <translation>默认：为数据选择最稳健的流程并报告所选流程。
+线性：闭式最小二乘（均匀场，分量目标）。
+LM：从单位矩阵开始的局部搜索。
+DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同；较慢。</translation>
+    </message>
+    <message>
+        <source>Pipeline</source>
+        <translation>流程</translation>
+    </message>
+    <message>
+        <source>Dragonflies per iteration (DA-LM only). More explores better and costs proportionally more time.</source>
+        <translation>每次迭代的蜻蜓数量（仅 DA-LM）。数量越多搜索越充分，耗时也成比例增加。</translation>
+    </message>
+    <message>
+        <source>DA population</source>
+        <translation>DA 种群规模</translation>
+    </message>
+    <message>
+        <source>Dragonfly iterations (DA-LM only) before LM refines the best.</source>
+        <translation>LM 精化最优解之前的蜻蜓算法迭代次数（仅 DA-LM）。</translation>
+    </message>
+    <message>
+        <source>DA iterations</source>
+        <translation>DA 迭代次数</translation>
+    </message>
+    <message>
+        <source>Dragonfly search box for P: identity +- this value per entry. It must contain the truth (2 % scale error needs at least 0.02).</source>
+        <translation>P 的蜻蜓搜索范围：每个元素为单位矩阵 ± 此值。范围必须包含真值（2% 的标度误差至少需要 0.02）。</translation>
+    </message>
+    <message>
+        <source>DA bound on P (+-)</source>
+        <translation>P 的 DA 范围 (±)</translation>
+    </message>
+    <message>
+        <source> nT</source>
+        <translation> nT</translation>
+    </message>
+    <message>
+        <source>Dragonfly search box for the offsets Q, in nT. The paper's offsets of 114 nT need more than 100 nT.</source>
+        <translation>零偏 Q 的蜻蜓搜索范围（nT）。论文中 114 nT 的零偏需要超过 100 nT 的范围。</translation>
+    </message>
+    <message>
+        <source>DA bound on Q (+-)</source>
+        <translation>Q 的 DA 范围 (±)</translation>
+    </message>
+    <message>
+        <source>Random seed of the Dragonfly search: the same seed and data give the same result.</source>
+        <translation>蜻蜓搜索的随机种子：相同的种子和数据给出相同的结果。</translation>
+    </message>
+    <message>
+        <source>Seed</source>
+        <translation>种子</translation>
+    </message>
+    <message>
+        <source>Maximum Levenberg-Marquardt iterations.</source>
+        <translation>Levenberg-Marquardt 最大迭代次数。</translation>
+    </message>
+    <message>
+        <source>LM iterations</source>
+        <translation>LM 迭代次数</translation>
+    </message>
+    <message>
+        <source>Restore defaults</source>
+        <translation>恢复默认值</translation>
+    </message>
+    <message>
+        <source>Set every solver setting back to its default.</source>
+        <translation>将所有求解器设置恢复为默认值。</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::CalibrationPanel</name>
+    <message>
+        <source>Calibrate</source>
+        <translation>校正</translation>
+    </message>
+    <message>
+        <source>Calibrate the session's samples with these settings (Ctrl+K).</source>
+        <translation>用这些设置校正会话样本（Ctrl+K）。</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Stop the running calibration (Esc); the previous result is kept.</source>
+        <translation>停止正在运行的校正（Esc）；保留先前的结果。</translation>
+    </message>
+    <message>
+        <source>Idle.</source>
+        <translation>空闲。</translation>
+    </message>
+    <message>
+        <source>Results</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Parameters</source>
+        <translation>参数</translation>
+    </message>
+    <message>
+        <source>Compare pipelines</source>
+        <translation>流程比较</translation>
+    </message>
+    <message>
+        <source>Apply to stream</source>
+        <translation>应用于数据流</translation>
+    </message>
+    <message>
+        <source>&amp;Calibrate</source>
+        <translation>校正(&amp;C)</translation>
+    </message>
+    <message>
+        <source>Cancel calibration</source>
+        <translation>取消校正</translation>
+    </message>
+    <message>
+        <source>Compare &amp;pipelines</source>
+        <translation>比较流程(&amp;P)</translation>
+    </message>
+    <message>
+        <source>Load &amp;calibration file...</source>
+        <translation>加载校正文件(&amp;C)...</translation>
+    </message>
+    <message>
+        <source>&amp;Export calibration (JSON)...</source>
+        <translation>导出校正 (JSON)(&amp;E)...</translation>
+    </message>
+    <message>
+        <source>Export corrected &amp;log (CSV)...</source>
+        <translation>导出校正后日志 (CSV)(&amp;L)...</translation>
+    </message>
+    <message>
+        <source>Export &amp;report (PDF)...</source>
+        <translation>导出报告 (PDF)(&amp;R)...</translation>
+    </message>
+    <message>
+        <source>Export &amp;plot (PNG, SVG, PDF)...</source>
+        <translation>导出图表 (PNG, SVG, PDF)(&amp;P)...</translation>
+    </message>
+    <message>
+        <source>No samples: connect a device, open a log, or start the demo.</source>
+        <translation>没有样本：请连接设备、打开日志或启动演示。</translation>
+    </message>
+    <message>
+        <source>None of the %1 samples has every sensor measured: nothing to calibrate.</source>
+        <translation>%1 个样本中没有一个测量了所有传感器：无法校正。</translation>
+    </message>
+    <message>
+        <source>Invalid settings: %1</source>
+        <translation>设置无效：%1</translation>
+    </message>
+    <message>
+        <source>Starting on %1 samples ...</source>
+        <translation>开始处理 %1 个样本 ...</translation>
+    </message>
+    <message>
+        <source>Cancelling ...</source>
+        <translation>正在取消 ...</translation>
+    </message>
+    <message>
+        <source>%1: iteration %2</source>
+        <translation>%1：第 %2 次迭代</translation>
+    </message>
+    <message>
+        <source> of %1</source>
+        <translation> / %1</translation>
+    </message>
+    <message>
+        <source>, best cost %1</source>
+        <translation>，最佳代价 %1</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 ms; the previous result is kept.</source>
+        <translation>%1 ms 后已取消；保留先前的结果。</translation>
+    </message>
+    <message>
+        <source>Failed.</source>
+        <translation>失败。</translation>
+    </message>
+    <message>
+        <source>Calibration failed: %1</source>
+        <translation>校正失败：%1</translation>
+    </message>
+    <message>
+        <source>Finished in %1 s: %2</source>
+        <translation>用时 %1 s 完成：%2</translation>
+    </message>
+    <message>
+        <source>the latest calibration</source>
+        <translation>最新校正</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;No data.&lt;/b&gt;</source>
+        <translation>&lt;b&gt;无数据。&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;%1 samples&lt;/b&gt; from %2</source>
+        <translation>&lt;b&gt;%1 个样本&lt;/b&gt;，来自 %2</translation>
+    </message>
+    <message>
+        <source>the live session</source>
+        <translation>实时会话</translation>
+    </message>
+    <message>
+        <source>There is no calibration yet: press Calibrate first.</source>
+        <translation>尚无校正：请先按“校正”。</translation>
+    </message>
+    <message>
+        <source>live session</source>
+        <translation>实时会话</translation>
+    </message>
+    <message>
+        <source>Calibration (*.json)</source>
+        <translation>校正文件 (*.json)</translation>
+    </message>
+    <message>
+        <source>Log (*.csv)</source>
+        <translation>日志 (*.csv)</translation>
+    </message>
+    <message>
+        <source>PDF report (*.pdf)</source>
+        <translation>PDF 报告 (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Image (*.png);;Vector image (*.svg);;PDF (*.pdf)</source>
+        <translation>图像 (*.png);;矢量图像 (*.svg);;PDF (*.pdf)</translation>
+    </message>
+    <message>
+        <source>Export</source>
+        <translation>导出</translation>
+    </message>
+    <message>
+        <source>Wrote %1</source>
+        <translation>已写入 %1</translation>
+    </message>
+    <message>
+        <source>Export failed: %1</source>
+        <translation>导出失败：%1</translation>
+    </message>
+    <message>
+        <source>Load calibration</source>
+        <translation>加载校正</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::CompareView</name>
+    <message>
+        <source>Run comparison</source>
+        <translation>运行比较</translation>
+    </message>
+    <message>
+        <source>Calibrate the same data with the linear closed form, the paper's DA-LM on I1, and the default pipeline, one after another.</source>
+        <translation>依次用线性闭式解、论文的 I1 目标 DA-LM 和默认流程校正同一数据。</translation>
+    </message>
+    <message>
+        <source>Cancel</source>
+        <translation>取消</translation>
+    </message>
+    <message>
+        <source>Compare what each pipeline buys on the current data.</source>
+        <translation>比较各流程在当前数据上的效果。</translation>
+    </message>
+    <message>
+        <source>Case</source>
+        <translation>方案</translation>
+    </message>
+    <message>
+        <source>Pipeline used</source>
+        <translation>所用流程</translation>
+    </message>
+    <message>
+        <source>Objective</source>
+        <translation>目标函数</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>C_T max after (nT/m)</source>
+        <translation>校正后 C_T 最大值 (nT/m)</translation>
+    </message>
+    <message>
+        <source>C_T RMS after (nT/m)</source>
+        <translation>校正后 C_T 均方根 (nT/m)</translation>
+    </message>
+    <message>
+        <source>Final cost</source>
+        <translation>最终代价</translation>
+    </message>
+    <message>
+        <source>Time (s)</source>
+        <translation>时间 (s)</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b3261e'&gt;No complete samples: acquire or open a log first.&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b3261e'&gt;没有完整样本：请先采集或打开日志。&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>校正前</translation>
+    </message>
+    <message>
+        <source>Comparison cancelled.</source>
+        <translation>比较已取消。</translation>
+    </message>
+    <message>
+        <source>Done: %1 pipelines on %2 samples.</source>
+        <translation>完成：%1 个流程，%2 个样本。</translation>
+    </message>
+    <message>
+        <source>Running %1 of %2: %3 ...</source>
+        <translation>正在运行第 %1/%2 个：%3 ...</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::ConvergencePlot</name>
+    <message>
+        <source>Convergence</source>
+        <translation>收敛过程</translation>
+    </message>
+    <message>
+        <source>solver step</source>
+        <translation>求解步</translation>
+    </message>
+    <message>
+        <source>best cost</source>
+        <translation>最佳代价</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::CoverageMapView</name>
+    <message>
+        <source>azimuth 0° (+x)</source>
+        <translation>方位角 0°（+x）</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::DemoSource</name>
+    <message>
+        <source>Demo: simulated array, paper Table 1 errors, %1 Hz</source>
+        <translation>演示：模拟阵列，论文表 1 误差，%1 Hz</translation>
+    </message>
+    <message>
+        <source>Demo rate must be in (0, 10000] Hz.</source>
+        <translation>演示速率必须在 (0, 10000] Hz 之间。</translation>
+    </message>
+    <message>
+        <source>Demo finished: %1 samples, all %2 turntable steps.</source>
+        <translation>演示结束：%1 个样本，全部 %2 个转台步。</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::GuidePanel</name>
+    <message>
+        <source>One pass: four sensors</source>
+        <translation>单次：四个传感器</translation>
+    </message>
+    <message>
+        <source>Two-pass rig: 1 &amp; 3, then 2 &amp; 4</source>
+        <translation>两次装置：先 1 和 3，再 2 和 4</translation>
+    </message>
+    <message>
+        <source>%v of %m steps</source>
+        <translation>%v / %m 步</translation>
+    </message>
+    <message>
+        <source>Attitude coverage: field direction in the array frame</source>
+        <translation>姿态覆盖：阵列坐标系中的磁场方向</translation>
+    </message>
+    <message>
+        <source>Waiting for data.</source>
+        <translation>等待数据。</translation>
+    </message>
+    <message>
+        <source>Array still for %1 s.</source>
+        <translation>阵列已静止 %1 秒。</translation>
+    </message>
+    <message>
+        <source>Array moving.</source>
+        <translation>阵列正在移动。</translation>
+    </message>
+    <message>
+        <source>Pass A: %1, pass B: %2 orientations (%3 paired).</source>
+        <translation>A 次：%1，B 次：%2 个姿态（%3 个配对）。</translation>
+    </message>
+    <message>
+        <source>%1 orientations recorded.</source>
+        <translation>已记录 %1 个姿态。</translation>
+    </message>
+    <message>
+        <source>Reached by turning about x: %1, y: %2, z: %3.</source>
+        <translation>绕 x 轴：%1，绕 y 轴：%2，绕 z 轴：%3。</translation>
+    </message>
+    <message>
+        <source>%1 of %2 equal-area cells hold a direction (%3 %).</source>
+        <translation>%2 个等面积单元中有 %1 个包含方向（%3 %）。</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::HistogramPlot</name>
+    <message>
+        <source>Distribution</source>
+        <translation>分布</translation>
+    </message>
+    <message>
+        <source>samples</source>
+        <translation>样本数</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>校正前</translation>
+    </message>
+    <message>
+        <source>after</source>
+        <translation>校正后</translation>
+    </message>
+    <message>
+        <source>Distribution of %1</source>
+        <translation>%1 的分布</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::InvariantPlot</name>
+    <message>
+        <source>Invariant per sample</source>
+        <translation>各样本的不变量</translation>
+    </message>
+    <message>
+        <source>sample</source>
+        <translation>样本</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>校正前</translation>
+    </message>
+    <message>
+        <source>after</source>
+        <translation>校正后</translation>
+    </message>
+    <message>
+        <source>%1 per sample, before and after correction</source>
+        <translation>各样本的 %1，校正前后</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::LivePlot</name>
+    <message>
+        <source>10 s</source>
+        <translation>10 秒</translation>
+    </message>
+    <message>
+        <source>30 s</source>
+        <translation>30 秒</translation>
+    </message>
+    <message>
+        <source>1 min</source>
+        <translation>1 分钟</translation>
+    </message>
+    <message>
+        <source>5 min</source>
+        <translation>5 分钟</translation>
+    </message>
+    <message>
+        <source>All</source>
+        <translation>全部</translation>
+    </message>
+    <message>
+        <source>Sensor %1</source>
+        <translation>传感器 %1</translation>
+    </message>
+    <message>
+        <source>C_T only</source>
+        <translation>仅 C_T</translation>
+    </message>
+    <message>
+        <source>C_T and I1</source>
+        <translation>C_T 和 I1</translation>
+    </message>
+    <message>
+        <source>C_T and I2</source>
+        <translation>C_T 和 I2</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>暂停</translation>
+    </message>
+    <message>
+        <source>Freeze the view (acquisition continues). Zooming or panning pauses too; press again to follow the live data.</source>
+        <translation>冻结视图（采集继续）。缩放或平移也会暂停；再次按下以跟随实时数据。</translation>
+    </message>
+    <message>
+        <source>Autoscale</source>
+        <translation>自动缩放</translation>
+    </message>
+    <message>
+        <source>Fit the vertical axes to the visible data again.</source>
+        <translation>重新使纵轴适应可见数据。</translation>
+    </message>
+    <message>
+        <source>Window:</source>
+        <translation>窗口：</translation>
+    </message>
+    <message>
+        <source>Components of:</source>
+        <translation>分量：</translation>
+    </message>
+    <message>
+        <source>B (nT)</source>
+        <translation>B (nT)</translation>
+    </message>
+    <message>
+        <source>|B| (nT)</source>
+        <translation>|B| (nT)</translation>
+    </message>
+    <message>
+        <source>C_T (nT/m)</source>
+        <translation>C_T (nT/m)</translation>
+    </message>
+    <message>
+        <source>I1 ((nT/m)²)</source>
+        <translation>I1 ((nT/m)²)</translation>
+    </message>
+    <message>
+        <source>|B%1|</source>
+        <translation>|B%1|</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>时间 (s)</translation>
+    </message>
+    <message>
+        <source>I2 ((nT/m)³)</source>
+        <translation>I2 ((nT/m)³)</translation>
+    </message>
+    <message>
+        <source>%1 ms/frame</source>
+        <translation>%1 ms/帧</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::LogLoader</name>
+    <message>
+        <source>%1 unreadable rows skipped (first: %2).</source>
+        <translation>跳过 %1 个无法读取的行（第一个：%2）。</translation>
+    </message>
+    <message>
+        <source>Loading %1 was cancelled.</source>
+        <translation>已取消加载 %1。</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::MainWindow</name>
+    <message>
+        <source>TensorCal</source>
+        <translation>TensorCal</translation>
+    </message>
+    <message>
+        <source>1  Acquire</source>
+        <translation>1  采集</translation>
+    </message>
+    <message>
+        <source>2  Calibrate</source>
+        <translation>2  校正</translation>
+    </message>
+    <message>
+        <source>3  Positioning</source>
+        <translation>3  定位</translation>
+    </message>
+    <message>
+        <source>Connect a device, open a log, or start the demo.</source>
+        <translation>连接设备、打开日志或启动演示。</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>文件(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Tools</source>
+        <translation>工具(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>视图(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>帮助(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;About TensorCal</source>
+        <translation>关于 TensorCal(&amp;A)</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>退出(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>About TensorCal</source>
+        <translation>关于 TensorCal</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;TensorCal %1&lt;/b&gt;&lt;p&gt;Calibration of cross-shaped magnetic gradient tensor arrays: DA-LM (Li &amp;amp; Zhang) and better.&lt;/p&gt;</source>
+        <translation>&lt;b&gt;TensorCal %1&lt;/b&gt;&lt;p&gt;十字形磁梯度张量阵列校正：DA-LM（Li &amp;amp; Zhang）及更优方法。&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::OverlayPlot</name>
+    <message>
+        <source>C_T after each pipeline</source>
+        <translation>各流程校正后的 C_T</translation>
+    </message>
+    <message>
+        <source>sample</source>
+        <translation>样本</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::ParamTable</name>
+    <message>
+        <source>No calibration yet.</source>
+        <translation>尚无校正。</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Correction B = P B_m + Q&lt;/b&gt; (value ± standard deviation)</source>
+        <translation>&lt;b&gt;校正 B = P B_m + Q&lt;/b&gt;（值 ± 标准差）</translation>
+    </message>
+    <message>
+        <source>Sensor</source>
+        <translation>传感器</translation>
+    </message>
+    <message>
+        <source>Term</source>
+        <translation>项</translation>
+    </message>
+    <message>
+        <source>x / column 1</source>
+        <translation>x / 第 1 列</translation>
+    </message>
+    <message>
+        <source>y / column 2</source>
+        <translation>y / 第 2 列</translation>
+    </message>
+    <message>
+        <source>z / column 3</source>
+        <translation>z / 第 3 列</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Physical errors&lt;/b&gt; (from P = (T L A)&lt;sup&gt;-1&lt;/sup&gt;, Q = -P B&lt;sub&gt;0&lt;/sub&gt;)</source>
+        <translation>&lt;b&gt;物理误差&lt;/b&gt;（由 P = (T L A)&lt;sup&gt;-1&lt;/sup&gt;，Q = -P B&lt;sub&gt;0&lt;/sub&gt; 得到）</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>量</translation>
+    </message>
+    <message>
+        <source>1</source>
+        <translation>1</translation>
+    </message>
+    <message>
+        <source>2</source>
+        <translation>2</translation>
+    </message>
+    <message>
+        <source>3</source>
+        <translation>3</translation>
+    </message>
+    <message>
+        <source>No parameters: %1</source>
+        <translation>无参数：%1</translation>
+    </message>
+    <message>
+        <source>Estimated parameters.</source>
+        <translation>估计参数。</translation>
+    </message>
+    <message>
+        <source>&lt;span style='color:#b3261e'&gt;&lt;b&gt;%1.&lt;/b&gt; The values below are what the solver reached, not a calibration.&lt;/span&gt;</source>
+        <translation>&lt;span style='color:#b3261e'&gt;&lt;b&gt;%1。&lt;/b&gt;以下数值只是求解器到达的结果，不是校正。&lt;/span&gt;</translation>
+    </message>
+    <message>
+        <source>Reference sensors (identity): %1.</source>
+        <translation>参考传感器（单位矩阵）：%1。</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::PositioningPanel</name>
+    <message>
+        <source>Simulate Table 2 target</source>
+        <translation>模拟表 2 目标</translation>
+    </message>
+    <message>
+        <source>The paper's Table 2 case: 2 A m^2 at (1.25, 1.285, -0.75) m, moment +z, Table 1 errors on sensors 3 and 4, 0.05 nT noise</source>
+        <translation>论文表 2 算例：2 A m^2 位于 (1.25, 1.285, -0.75) m，磁矩 +z，传感器 3 和 4 带表 1 误差，噪声 0.05 nT</translation>
+    </message>
+    <message>
+        <source>Locate in session data</source>
+        <translation>在会话数据中定位</translation>
+    </message>
+    <message>
+        <source>Target rows (segment "target", or every row) of the session's log, with the session's calibration applied</source>
+        <translation>会话日志中的目标行（segment 为 "target" 或所有行），并应用会话的校正</translation>
+    </message>
+    <message>
+        <source>Dipole fit (12 components)</source>
+        <translation>偶极子拟合（12 个分量）</translation>
+    </message>
+    <message>
+        <source>Closed form (Euler)</source>
+        <translation>闭式解（欧拉）</translation>
+    </message>
+    <message>
+        <source>Background: subtract the log's when present</source>
+        <translation>背景：若日志中有则扣除</translation>
+    </message>
+    <message>
+        <source>Background: ignore the log, fit a uniform field</source>
+        <translation>背景：忽略日志，拟合均匀场</translation>
+    </message>
+    <message>
+        <source>Method:</source>
+        <translation>方法：</translation>
+    </message>
+    <message>
+        <source>Simulate the Table 2 target, or locate a target in the session's log (array static).</source>
+        <translation>模拟表 2 目标，或在会话日志中定位目标（阵列静止）。</translation>
+    </message>
+    <message>
+        <source>Quantity</source>
+        <translation>量</translation>
+    </message>
+    <message>
+        <source>Value</source>
+        <translation>值</translation>
+    </message>
+    <message>
+        <source>simulation</source>
+        <translation>模拟</translation>
+    </message>
+    <message>
+        <source>The calibration changed: locate again to see its effect.</source>
+        <translation>校正已更改：请重新定位以查看其效果。</translation>
+    </message>
+    <message>
+        <source>Simulate Table 2 &amp;target</source>
+        <translation>模拟表 2 目标(&amp;T)</translation>
+    </message>
+    <message>
+        <source>&amp;Locate target</source>
+        <translation>定位目标(&amp;L)</translation>
+    </message>
+    <message>
+        <source>The session holds no samples: open a target log or simulate.</source>
+        <translation>会话中没有样本：请打开目标日志或进行模拟。</translation>
+    </message>
+    <message>
+        <source>A positioning job is running.</source>
+        <translation>定位任务正在运行。</translation>
+    </message>
+    <message>
+        <source>Locating (%1)...</source>
+        <translation>正在定位（%1）...</translation>
+    </message>
+    <message>
+        <source>Located (%1): %2 target and %3 background samples.</source>
+        <translation>已定位（%1）：%2 个目标样本和 %3 个背景样本。</translation>
+    </message>
+    <message>
+        <source>before: %1</source>
+        <translation>校正前：%1</translation>
+    </message>
+    <message>
+        <source>after: %1</source>
+        <translation>校正后：%1</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::PositioningView</name>
+    <message>
+        <source>No positioning result yet: locate the target in the session's data, or simulate the paper's Table 2 target.</source>
+        <translation>尚无定位结果：请在会话数据中定位目标，或模拟论文表 2 目标。</translation>
+    </message>
+    <message>
+        <source>distance error %1: %2 m</source>
+        <translation>距离误差 %1：%2 m</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>校正前</translation>
+    </message>
+    <message>
+        <source>uncorrected</source>
+        <translation>未校正</translation>
+    </message>
+    <message>
+        <source>after: %1 m</source>
+        <translation>校正后：%1 m</translation>
+    </message>
+    <message>
+        <source>|m| = %1 A m^2 at %2 m</source>
+        <translation>|m| = %1 A m^2，位于 %2 m</translation>
+    </message>
+    <message>
+        <source>Plan (x-y), seen from above</source>
+        <translation>平面图 (x-y)，俯视</translation>
+    </message>
+    <message>
+        <source>Elevation (x-z), seen from -y</source>
+        <translation>立面图 (x-z)，从 -y 方向看</translation>
+    </message>
+    <message>
+        <source>%1 (m)</source>
+        <translation>%1 (m)</translation>
+    </message>
+    <message>
+        <source>uncorrected: (%1, %2) off scale</source>
+        <translation>未校正：(%1, %2) 超出范围</translation>
+    </message>
+    <message>
+        <source>x  before correction</source>
+        <translation>x  校正前</translation>
+    </message>
+    <message>
+        <source>x  uncorrected</source>
+        <translation>x  未校正</translation>
+    </message>
+    <message>
+        <source>o  after correction</source>
+        <translation>o  校正后</translation>
+    </message>
+    <message>
+        <source>&lt;&gt; true position</source>
+        <translation>&lt;&gt; 真实位置</translation>
+    </message>
+    <message>
+        <source>shaded: 95 % ellipse</source>
+        <translation>阴影：95 % 置信椭圆</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::ResultsView</name>
+    <message>
+        <source>Invariant:</source>
+        <translation>不变量：</translation>
+    </message>
+    <message>
+        <source>C_T (tensor norm)</source>
+        <translation>C_T（张量范数）</translation>
+    </message>
+    <message>
+        <source>|I1| (second invariant)</source>
+        <translation>|I1|（第二不变量）</translation>
+    </message>
+    <message>
+        <source>|I2| (determinant)</source>
+        <translation>|I2|（行列式）</translation>
+    </message>
+    <message>
+        <source>Which rotation invariant to plot. In a uniform field all are 0 for a perfectly calibrated array.</source>
+        <translation>要绘制的旋转不变量。在均匀场中，完美校正的阵列所有不变量均为 0。</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Solver summary&lt;/b&gt;</source>
+        <translation>&lt;b&gt;求解器摘要&lt;/b&gt;</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;No calibration yet.&lt;/b&gt; Acquire or open a log, then press Calibrate (Ctrl+K).</source>
+        <translation>&lt;b&gt;尚无校正。&lt;/b&gt;请采集或打开日志，然后按“校正”（Ctrl+K）。</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n sample(s)</source>
+        <translation>
+            <numerusform>%n 个样本</numerusform></translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>校正前</translation>
+    </message>
+    <message>
+        <source>after</source>
+        <translation>校正后</translation>
+    </message>
+    <message>
+        <source>max</source>
+        <translation>最大值</translation>
+    </message>
+    <message>
+        <source>RMS</source>
+        <translation>均方根</translation>
+    </message>
+    <message>
+        <source>median</source>
+        <translation>中位数</translation>
+    </message>
+    <message>
+        <source>95th percentile</source>
+        <translation>95 百分位</translation>
+    </message>
+    <message>
+        <source>RMS reduced by a factor of %1.</source>
+        <translation>均方根降低到原来的 1/%1。</translation>
+    </message>
+    <message>
+        <source>Total field error | |B| - F |: before %1, after %2</source>
+        <translation>总场误差 | |B| - F |：校正前 %1，校正后 %2</translation>
+    </message>
+    <message>
+        <source>No warnings.</source>
+        <translation>无警告。</translation>
+    </message>
+    <message>
+        <source>Warnings</source>
+        <translation>警告</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::SerialControls</name>
+    <message>
+        <source>port or path, e.g. /dev/pts/3</source>
+        <translation>端口或路径，例如 /dev/pts/3</translation>
+    </message>
+    <message>
+        <source>Pick a port (the list follows plug and unplug) or type a device path.</source>
+        <translation>选择端口（列表随插拔更新）或输入设备路径。</translation>
+    </message>
+    <message>
+        <source>no parity</source>
+        <translation>无校验</translation>
+    </message>
+    <message>
+        <source>even</source>
+        <translation>偶校验</translation>
+    </message>
+    <message>
+        <source>odd</source>
+        <translation>奇校验</translation>
+    </message>
+    <message>
+        <source>no flow control</source>
+        <translation>无流控</translation>
+    </message>
+    <message>
+        <source>RTS/CTS</source>
+        <translation>RTS/CTS</translation>
+    </message>
+    <message>
+        <source>XON/XOFF</source>
+        <translation>XON/XOFF</translation>
+    </message>
+    <message>
+        <source>$TCS: NMEA-style lines with checksum; CSV: the log's columns.</source>
+        <translation>$TCS：带校验和的 NMEA 风格行；CSV：日志的列。</translation>
+    </message>
+    <message>
+        <source>Port:</source>
+        <translation>端口：</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::SerialSource</name>
+    <message>
+        <source>Serial %1, %2 baud, %3</source>
+        <translation>串口 %1，%2 波特，%3</translation>
+    </message>
+    <message>
+        <source>No serial port chosen: pick one from the list or type a path.</source>
+        <translation>未选择串口：请从列表中选择或输入路径。</translation>
+    </message>
+    <message>
+        <source>%1 The port was closed; all %2 samples acquired are kept.</source>
+        <translation>%1 端口已关闭；已采集的全部 %2 个样本均保留。</translation>
+    </message>
+</context>
+</TS>

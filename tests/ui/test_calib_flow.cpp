@@ -1,0 +1,248 @@
+// The whole results-side flow on a simulated log: calibrate, cancel once (latency measured,
+// UI back to idle), calibrate again, export JSON, CSV, plots and the report PDF, and check
+// each file against the core result and the simulator's truth.
+#include <QFile>
+#include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QLabel>
+#include <QProcess>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QtTest>
+
+#include "calib_apply_view.h"
+#include "calib_settings.h"
+#include "calibration_panel.h"
+#include "compare_view.h"
+#include "export_files.h"
+#include "main_window.h"
+#include "param_table.h"
+#include "results_view.h"
+#include "session_store.h"
+#include "tensorcal/log_io.h"
+#include "tensorcal/simulation.h"
+#include "tensorcal/tensor.h"
+
+using namespace tensorcal;
+using namespace tensorcal::ui;
+
+namespace {
+
+SimulationResult paperLog(double noise_nT) {
+    SimulationOptions o = paperScenario();
+    o.noise_nT = noise_nT;
+    o.seed = 7;
+    SimulationResult sim = simulate(o);
+    sim.log.setMeta("operator", "A. Tester");
+    sim.log.setMeta("site", "Test field 3");
+    sim.log.setMeta("sensor1_serial", "FG-1001");
+    return sim;
+}
+
+QString run(const QString& program, const QStringList& args) {
+    QProcess p;
+    p.start(program, args);
+    if (!p.waitForFinished(30000)) return {};
+    return QString::fromUtf8(p.readAllStandardOutput());
+}
+
+double jsonNumber(const QJsonValue& v) {
+    return v.toDouble(std::nan(""));
+}
+
+}  // namespace
+
+class TestCalibFlow : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("TensorCalTest");
+        QCoreApplication::setApplicationName("test_calib_flow");
+    }
+
+    void emptySessionSaysWhatToDo() {
+        SessionStore session;
+        CalibrationPanel panel(&session);
+        panel.show();
+        QVERIFY(!panel.startCalibration());
+        QVERIFY(panel.messageLabel()->text().contains("open a log"));
+        QVERIFY(!panel.isRunning());
+        QTemporaryDir dir;
+        const Status st = panel.exportCalibration(dir.filePath("x.json"));
+        QCOMPARE(st.code, StatusCode::BadInput);
+        QVERIFY(!QFile::exists(dir.filePath("x.json")));
+    }
+
+    void wholeFlow() {
+        const SimulationResult sim = paperLog(0.5);
+        SessionStore session;
+        CalibrationPanel panel(&session);
+        panel.resize(1280, 820);
+        panel.show();
+        session.replace(sim.log, "simulated paper scenario");
+
+        // A deliberately long DA-LM run, cancelled while the Dragonfly stage works.
+        CalibrationOptions slow;
+        slow.pipeline = Pipeline::DALM;
+        slow.objective = Objective::CT;
+        slow.da.population = 60;
+        slow.da.iterations = 50000;
+        panel.settings()->setOptions(slow);
+        int ticks = 0;
+        QTimer ticker;
+        connect(&ticker, &QTimer::timeout, [&] { ++ticks; });
+        ticker.start(10);
+        QVERIFY(panel.startCalibration());
+        QVERIFY(panel.isRunning());
+        QVERIFY(!panel.calibrateButton()->isEnabled());
+        QVERIFY(panel.cancelButton()->isEnabled());
+        QTest::qWait(400);
+        QVERIFY2(ticks > 0, "the event loop must keep running during a calibration");
+        panel.cancelCalibration();
+        QTRY_VERIFY_WITH_TIMEOUT(!panel.isRunning(), 20000);
+        qInfo("cancel latency: %.1f ms (event-loop ticks during the run: %d)",
+              panel.lastCancelLatencyMs(), ticks);
+        QVERIFY(panel.lastCancelLatencyMs() >= 0.0);
+        QVERIFY(panel.lastResult());
+        QCOMPARE(panel.lastResult()->status.code, StatusCode::Cancelled);
+        QVERIFY(panel.calibrateButton()->isEnabled());
+        QVERIFY(!panel.cancelButton()->isEnabled());
+        QVERIFY(!session.calibration());  // a cancelled run never replaces a calibration
+
+        // Calibrate again with the defaults, to the end.
+        panel.settings()->restoreDefaults();
+        QSignalSpy done(&panel, &CalibrationPanel::calibrationFinished);
+        QVERIFY(panel.startCalibration());
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 60000);
+        const auto result = session.calibration();
+        QVERIFY(result);
+        QVERIFY2(result->status.ok(), result->status.message.c_str());
+        QVERIFY(result->identifiable);
+        QCOMPARE(int(result->before.size()), 360);
+        QVERIFY(panel.results()->banner()->text().contains("Calibrated"));
+
+        // The estimate against the simulator's truth (Table 1, 0.5 nT noise).
+        const ArrayCorrection truth = relativeTruth(sim.truth);
+        for (int s : {2, 3}) {
+            const auto& est = result->correction.sensors[std::size_t(s)];
+            const auto& tru = truth.sensors[std::size_t(s)];
+            QVERIFY2((est.P - tru.P).cwiseAbs().maxCoeff() < 1e-4, "P differs from the truth");
+            QVERIFY2((est.Q_nT - tru.Q_nT).cwiseAbs().maxCoeff() < 2.0, "Q differs from truth");
+        }
+        // Before ~1e3 nT/m, after at the noise level: the plot and numbers show both.
+        QVERIFY(result->ct_before.max > 1000.0);
+        QVERIFY(result->ct_after.max < 50.0);
+
+        // The parameter table shows both estimated sensors, P rows and Q with sd.
+        QTableWidget* table = panel.parameters()->correctionTable();
+        QCOMPARE(table->rowCount(), 8);
+        QCOMPARE(table->item(0, 0)->text(), QString("Sensor 3"));
+        const QString p00 = QString::number(result->correction.sensors[2].P(0, 0), 'f', 6);
+        QVERIFY2(table->item(0, 2)->text().startsWith(p00), qPrintable(table->item(0, 2)->text()));
+        QVERIFY(table->item(0, 2)->text().contains(QString::fromUtf8("±")));
+        QCOMPARE(panel.parameters()->physicalTable()->rowCount(), 8);
+
+        QTemporaryDir dir;
+        QVERIFY(dir.isValid());
+
+        // JSON: the numbers equal the core result.
+        const QString json_path = dir.filePath("cal.json");
+        QVERIFY(panel.exportCalibration(json_path).ok());
+        QFile jf(json_path);
+        QVERIFY(jf.open(QIODevice::ReadOnly));
+        const QJsonObject root = QJsonDocument::fromJson(jf.readAll()).object();
+        QCOMPARE(root.value("format").toString(), QString("tensorcal-calibration"));
+        const QJsonArray sensors = root.value("sensors").toArray();
+        QCOMPARE(sensors.size(), 4);
+        for (int s = 0; s < 4; ++s) {
+            const QJsonObject js = sensors[s].toObject();
+            const auto& c = result->correction.sensors[std::size_t(s)];
+            for (int i = 0; i < 3; ++i) {
+                QCOMPARE(jsonNumber(js["Q"].toArray()[i]), c.Q_nT(i));
+                for (int k = 0; k < 3; ++k)
+                    QCOMPARE(jsonNumber(js["P"].toArray()[i].toArray()[k]), c.P(i, k));
+            }
+        }
+
+        // Corrected CSV: the tensor of its readings is the result's "after" series.
+        const QString csv_path = dir.filePath("corrected.csv");
+        QVERIFY(panel.exportCorrectedLog(csv_path).ok());
+        const LogReadResult back = readLog(csv_path.toStdString());
+        QVERIFY2(back.status.ok(), back.status.message.c_str());
+        QCOMPARE(back.log.samples.size(), sim.log.samples.size());
+        for (std::size_t i = 0; i < back.log.samples.size(); i += 37) {
+            const double ct =
+                invariants(gradientTensor(back.log.geometry, back.log.samples[i].b_nT)).CT_nT_m;
+            QVERIFY(std::abs(ct - result->after[i].CT_nT_m) <= 1e-6 * (1.0 + ct));
+        }
+
+        // Plots in three formats.
+        for (const char* suffix : {"png", "svg", "pdf"}) {
+            const QString path = dir.filePath(QString("ct.%1").arg(suffix));
+            QVERIFY(panel.exportPlot(path).ok());
+            QVERIFY(QFileInfo(path).size() > 1000);
+        }
+        QVERIFY(!QImage(dir.filePath("ct.png")).isNull());
+        QCOMPARE(panel.exportPlot(dir.filePath("ct.bmp")).code, StatusCode::BadInput);
+
+        // Report PDF: pages and searchable text, including the parameter values.
+        const QString pdf = dir.filePath("report.pdf");
+        QVERIFY(panel.exportReport(pdf).ok());
+        const QString info = run("pdfinfo", {pdf});
+        QVERIFY2(info.contains(QRegularExpression("Pages:\\s+3\\b")), qPrintable(info));
+        const QString text = run("pdftotext", {"-layout", pdf, "-"});
+        for (const QString& needle :
+             {QString("Calibration report"), QString("A. Tester"), QString("Test field 3"),
+              QString("FG-1001"), QString("Sensor 3"), QString("Sensor 4"), p00,
+              QString::number(result->correction.sensors[3].Q_nT(1), 'f', 3),
+              QString("Identifiability"), QString("Calibrated"),
+              QString::fromStdString(logFingerprint(sim.log, "simulated paper scenario")).left(16)})
+            QVERIFY2(text.contains(needle), qPrintable("missing in the report: " + needle));
+    }
+
+    // Not a check: with TENSORCAL_SCREENSHOT_DIR set (tests/scripts/screenshots_results.sh),
+    // the main window after a calibration is saved as PNGs for the README.
+    void screenshots() {
+        const QString out = qEnvironmentVariable("TENSORCAL_SCREENSHOT_DIR");
+        if (out.isEmpty()) QSKIP("set TENSORCAL_SCREENSHOT_DIR to take screenshots");
+        const SimulationResult sim = paperLog(0.5);
+        MainWindow window;
+        window.resize(1400, 860);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.session()->replace(sim.log, "paper-scenario.csv");
+        CalibrationPanel* panel = window.calibration();
+        window.showPanel(panel);
+        QSignalSpy done(panel, &CalibrationPanel::calibrationFinished);
+        QVERIFY(panel->startCalibration());
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 60000);
+        QTest::qWait(200);
+        auto grab = [&](const QString& name) {
+            QTest::qWait(100);
+            QVERIFY(window.grab().save(QDir(out).filePath(name)));
+        };
+        grab("results-invariants.png");
+        panel->results()->setInvariant(InvariantKind::I1);
+        grab("results-i1.png");
+        panel->results()->setInvariant(InvariantKind::CT);
+        panel->resultTabs()->setCurrentWidget(panel->parameters());
+        grab("results-parameters.png");
+        panel->resultTabs()->setCurrentWidget(panel->compare());
+        QSignalSpy compared(panel->compare(), &CompareView::allFinished);
+        QVERIFY(panel->compare()->start());
+        QTRY_VERIFY_WITH_TIMEOUT(compared.count() == 1, 120000);
+        grab("results-compare.png");
+        panel->resultTabs()->setCurrentWidget(panel->applyView());
+        grab("results-apply.png");
+        QVERIFY(panel->exportReport(QDir(out).filePath("report.pdf")).ok());
+        window.session()->clear();
+        grab("results-empty.png");
+    }
+};
+
+QTEST_MAIN(TestCalibFlow)
+#include "test_calib_flow.moc"

@@ -1,0 +1,168 @@
+// tensorcal-sim: a simulated $TCS instrument on a pseudo-terminal. The first stdout line is
+// the slave path; the stream starts when a reader opens it. See README "Simulated instrument".
+#include <CLI/CLI.hpp>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "pty_stream.h"
+#include "sim_scenario.h"
+#include "tensorcal/calibration_file.h"
+#include "tensorcal/device_emulator.h"
+#include "tensorcal/log_io.h"
+#include "tensorcal/version.h"
+
+namespace {
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void onSignal(int) {
+    g_stop = 1;
+}
+
+void installSignals() {
+    struct sigaction sa {};
+    sa.sa_handler = onSignal;
+    sigemptyset(&sa.sa_mask);
+    sa.sa_flags = 0;  // no SA_RESTART: sleeps and writes return early
+    sigaction(SIGINT, &sa, nullptr);
+    sigaction(SIGTERM, &sa, nullptr);
+    std::signal(SIGPIPE, SIG_IGN);
+}
+
+std::string statsJson(const tensorcal::EmulatorCounters& c, const tensorcal::sim::PtyReport& r) {
+    nlohmann::json j = {{"samples_written", r.samples_written},
+                        {"samples_sent", c.samples_sent},
+                        {"dropped", c.dropped},
+                        {"bad_checksum", c.bad_checksum},
+                        {"garbage_bursts", c.garbage_bursts},
+                        {"garbage_bytes", c.garbage_bytes},
+                        {"stalls", c.stalls},
+                        {"hung_up", c.hung_up},
+                        {"last_seq", c.last_seq},
+                        {"late_samples", r.late_samples},
+                        {"reader_wait_s", r.reader_wait_s},
+                        {"stopped", r.message}};
+    return j.dump(2) + "\n";
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+    using namespace tensorcal;
+    CLI::App app{
+        "tensorcal-sim: a simulated four-sensor array streaming the $TCS protocol on a "
+        "pseudo-terminal.\nPrints the pty path on the first line, waits for a reader, "
+        "streams, exits at the end of the stream.\n\nExamples:\n"
+        "  tensorcal-sim --scenario paper --rate 100\n"
+        "  tensorcal-sim --scenario turntable --speed 10 --noise 0.1 --truth truth.json\n"
+        "  tensorcal-sim --replay run.csv --speed 10 --fault checksum --fault-rate 0.01\n"
+        "  tensorcal-sim --scenario random --seed 7 --fault hangup --fault-at 12.5"};
+    app.set_version_flag("--version", std::string("tensorcal-sim ") + versionString());
+    sim::ScenarioConfig sc;
+    EmulatorOptions eo;
+    sim::PtyOptions po;
+    std::string fault = "none", truth_path, stats_path;
+    bool no_wait = false;
+    app.add_option("--scenario", sc.scenario, "paper | random | turntable")->capture_default_str();
+    app.add_option("--replay", sc.replay_path, "replay a tensorcal log instead of simulating");
+    app.add_option("--errors", sc.errors,
+                   "sensor errors: paper | random | none (default: the "
+                   "scenario's: paper for paper/turntable)");
+    app.add_option("--seed", sc.seed, "random seed (errors, attitudes, noise, faults)")
+        ->capture_default_str();
+    app.add_option("--noise", sc.noise_nT, "Gaussian noise per component, nT")
+        ->capture_default_str();
+    app.add_option("--rate", sc.rate_Hz,
+                   "sample rate in Hz (up to 1000); with --replay it "
+                   "re-times the log")
+        ->capture_default_str();
+    app.add_option("--orientations", sc.orientations, "attitudes (0 = the scenario's)");
+    app.add_option("--dwell", sc.dwell_s, "seconds held at each attitude (turntable: 2)");
+    app.add_option("--move", sc.move_s, "turntable: seconds to move to the next attitude")
+        ->capture_default_str();
+    app.add_flag("--two-pass", sc.two_pass, "turntable: sensors 1 & 3 first, then 2 & 4");
+    app.add_option("--gradient", sc.gradient,
+                   "background gradient: g (nT/m) or gxx,gxy,gxz,gyy,gyz");
+    app.add_option("--target", sc.target, "dipole target: paper | x,y,z,mx,my,mz (m, A m^2)");
+    app.add_flag("--f-ref", sc.f_ref, "also send $TCF total-field lines");
+    app.add_option("--speed", eo.speed,
+                   "time factor: 1 real time, 10 faster, 0 as fast as "
+                   "the reader reads")
+        ->capture_default_str();
+    app.add_option("--count", eo.count, "stop after N samples (0 = the whole scenario)");
+    app.add_flag("--loop", eo.loop, "repeat the scenario until --count or a signal");
+    app.add_option("--fault", fault, "inject: none | garbage | drop | checksum | stall | hangup")
+        ->capture_default_str();
+    app.add_option("--fault-rate", eo.fault_rate, "probability per sample of the fault");
+    app.add_option("--fault-at", eo.fault_at_s, "one fault at this stream time (s)");
+    app.add_option("--stall", eo.stall_s, "length of a stall, s")->capture_default_str();
+    app.add_option("--truth", truth_path, "write the simulator's true correction (JSON)");
+    app.add_option("--stats", stats_path,
+                   "write counters (samples written, faults) as JSON at exit");
+    app.add_option("--link", po.link_path, "also make this symlink to the pty slave");
+    app.add_flag("--no-wait", no_wait, "stream at once, even with nobody reading");
+    app.add_option("--reader-timeout", po.reader_timeout_s,
+                   "give up when no reader opens the "
+                   "port within this many seconds");
+    app.add_flag("--linger", po.linger, "keep the port open after the stream until a signal");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? 0 : 1;
+    }
+    po.wait_for_reader = !no_wait;
+    if (!parseFaultKind(fault, &eo.fault)) {
+        std::cerr << "tensorcal-sim: --fault must be none, garbage, drop, checksum, stall or "
+                     "hangup (got '"
+                  << fault << "')\n";
+        return 1;
+    }
+    if (!sc.replay_path.empty() && app.count("--rate") == 0) sc.rate_Hz = 10.0;
+    eo.rate_Hz = !sc.replay_path.empty() && app.count("--rate") ? sc.rate_Hz : 0.0;
+    eo.seed = sc.seed;
+    std::string why;
+    if (!eo.isValid(&why)) {
+        std::cerr << "tensorcal-sim: " << why << "\n";
+        return 1;
+    }
+    sim::ScenarioData data = sim::buildScenario(sc);
+    if (!data.status.ok()) {
+        std::cerr << "tensorcal-sim: " << data.status.message << "\n";
+        return 2;
+    }
+    eo.sensors = data.log.geometry.sensorCount();
+    if (!truth_path.empty()) {
+        if (!data.truth) {
+            std::cerr << "tensorcal-sim: --truth needs a simulated scenario (a replay has no "
+                         "known truth)\n";
+            return 1;
+        }
+        CalibrationProvenance info;
+        info.geometry = data.log.geometry;
+        info.seed = sc.seed;
+        const Status st =
+            writeCalibrationFile(truth_path, makeTruthCalibrationFile(*data.truth, info));
+        if (!st.ok()) {
+            std::cerr << "tensorcal-sim: " << truth_path << ": " << st.message << "\n";
+            return 2;
+        }
+    }
+    installSignals();
+    DeviceEmulator emulator(std::move(data.log), eo);
+    const sim::PtyReport report = sim::runPty(emulator, po, &g_stop);
+    const EmulatorCounters& c = emulator.counters();
+    std::fprintf(stderr,
+                 "tensorcal-sim: %s: %llu samples written (%llu dropped, %llu bad checksum, "
+                 "%llu garbage bursts, %llu stalls, %llu late)\n",
+                 report.message.c_str(), static_cast<unsigned long long>(report.samples_written),
+                 static_cast<unsigned long long>(c.dropped),
+                 static_cast<unsigned long long>(c.bad_checksum),
+                 static_cast<unsigned long long>(c.garbage_bursts),
+                 static_cast<unsigned long long>(c.stalls),
+                 static_cast<unsigned long long>(report.late_samples));
+    if (!stats_path.empty()) {
+        const Status st = writeFileAtomically(stats_path, statsJson(c, report));
+        if (!st.ok()) std::cerr << "tensorcal-sim: " << stats_path << ": " << st.message << "\n";
+    }
+    return report.exit_code;
+}

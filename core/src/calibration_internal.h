@@ -62,6 +62,9 @@ Evaluation evaluate(LsProblem& ls, RFactor* jacobian);
 // Returns false when a design matrix is rank deficient (minimum-norm solution then).
 bool solveComponentsLinear(const PaperData& data, double x[kPaperParams]);
 
+// R factor of the components objective's Jacobian (block diagonal, built from 4-column blocks).
+void componentsRFactor(const PaperData& data, RFactor* rf);
+
 PaperData makePaperData(const CalibrationData& data);
 
 // Per-model entry points (data and options already validated).

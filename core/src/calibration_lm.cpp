@@ -101,7 +101,10 @@ LmOutcome runLm(LsProblem& ls, const CalibrationOptions& o, ProgressSink& sink) 
     LmOutcome out;
     ceres::Solver::Options so;
     so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-    so.linear_solver_type = ceres::DENSE_QR;
+    // QR keeps full precision; past ~100k residual rows the normal equations are several times
+    // faster and, near the optimum of these well-scaled problems, just as accurate.
+    so.linear_solver_type =
+        ls.problem.NumResiduals() > 100000 ? ceres::DENSE_NORMAL_CHOLESKY : ceres::DENSE_QR;
     so.max_num_iterations = o.lm.max_iterations;
     so.function_tolerance = o.lm.function_tolerance;
     so.gradient_tolerance = o.lm.gradient_tolerance;

@@ -255,16 +255,20 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
     sink.setSpan(0.95, 1.0);
     sink.report("covariance", 0, 1, 0.0, 0.0);
     RFactor rf(p);
-    Evaluation ev = evaluate(prob, &rf);
-    res.final_cost = 0.5 * ev.ssr;
+    res.final_cost = paperCost(d, plan.objective, prob.x, with_c);
+    Evaluation ev;
+    if (o.uniform_field) {
+        // Components: R from the block-diagonal structure. Invariants: at C_T = 0 their
+        // residuals have no useful Jacobian (a norm's kink, I1's quadratic zero); in a uniform
+        // field every component is 0 there, so the components residual carries the same
+        // information smoothly.
+        componentsRFactor(d, &rf);
+        ev.ssr = 2.0 * paperCost(d, Objective::Components, prob.x, false);
+        ev.residuals = 6L * static_cast<long>(d.samples.size());
+    } else {
+        ev = evaluate(prob, &rf);
+    }
     if (o.uniform_field && plan.objective != Objective::Components) {
-        // At C_T = 0 the invariant residuals have no useful Jacobian (a norm's kink, I1's
-        // quadratic zero); in a uniform field every component is 0 there, so the components
-        // residual carries the same information smoothly.
-        PaperProblem comp(d, Objective::Components, false, true);
-        std::copy(prob.x, prob.x + kPaperParams, comp.x);
-        rf = RFactor(p);
-        ev = evaluate(comp, &rf);
         res.warnings.push_back(
             "standard deviations from the components residual (the invariant residual is not "
             "differentiable where the tensor is 0)");

@@ -32,6 +32,30 @@ PaperData makePaperData(const CalibrationData& data) {
     return d;
 }
 
+void componentsRFactor(const PaperData& d, RFactor* rf) {
+    // The components Jacobian is block diagonal: for sensor s and row k, the 4 parameters
+    // (dP row k, Q k) see the design -[B / Fs, 1] / L. Stacking each block's R factor gives
+    // the R factor of the whole Jacobian without forming its 6N x 24 rows.
+    const Eigen::Index n = static_cast<Eigen::Index>(d.samples.size());
+    for (int pair = 0; pair < 2; ++pair) {
+        RFactor block(4);
+        Eigen::MatrixXd A(n, 4);
+        const double inv_L = pair == 0 ? d.inv_Lx : d.inv_Ly;
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const Eigen::Vector3d& b = pair == 0 ? d.samples[i].b3 : d.samples[i].b4;
+            A.row(i) << -b.transpose() * d.inv_scale * inv_L, -inv_L;
+        }
+        block.addRows(A);
+        for (int k = 0; k < 3; ++k) {
+            Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(4, rf->params());
+            const int base = pair * kSensorParams;
+            rows.block(0, base + 3 * k, 4, 3) = block.R().leftCols(3);
+            rows.col(base + 9 + k) = block.R().col(3);
+            rf->addRows(rows);
+        }
+    }
+}
+
 bool solveComponentsLinear(const PaperData& d, double x[kPaperParams]) {
     const Eigen::Index n = static_cast<Eigen::Index>(d.samples.size());
     bool full_rank = true;

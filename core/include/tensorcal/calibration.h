@@ -63,7 +63,7 @@ struct LmOptions {
     double function_tolerance = 1e-15;
     double gradient_tolerance = 1e-15;
     double parameter_tolerance = 1e-14;
-    bool analytic = false;  // analytic instead of automatic derivatives (components, scalar)
+    bool analytic = true;  // analytic instead of automatic derivatives (components objective)
 };
 
 struct CalibrationOptions {

@@ -1,0 +1,100 @@
+// Calibration pipelines on the paper scenario and on 100 000 samples; DA evaluations per second.
+// Run: build/bin/bench_solvers (Release). Targets (issue 3, 2 cores): default <= 50 ms on the
+// paper scenario, DA-LM <= 1 s, 100 000 samples <= 2 s.
+#include <benchmark/benchmark.h>
+
+#include "tensorcal/calibration.h"
+#include "tensorcal/dragonfly.h"
+#include "tensorcal/simulation.h"
+
+namespace tensorcal {
+namespace {
+
+CalibrationData makeData(int orientations, double noise_nT) {
+    SimulationOptions so = paperScenario();
+    so.orientations = orientations;
+    so.noise_nT = noise_nT;
+    const SimulationResult sim = simulate(so);
+    CalibrationData d;
+    d.geometry = sim.log.geometry;
+    d.measured_nT = completeReadings(sim.log);
+    return d;
+}
+
+const CalibrationData& paperData() {
+    static const CalibrationData d = makeData(360, 0.0);
+    return d;
+}
+const CalibrationData& bigData() {
+    static const CalibrationData d = makeData(100000, 0.1);
+    return d;
+}
+
+void runPipeline(benchmark::State& state, const CalibrationData& d, Pipeline p,
+                 std::optional<Objective> obj) {
+    CalibrationOptions o;
+    o.pipeline = p;
+    o.objective = obj;
+    for (auto _ : state) {
+        const CalibrationResult r = calibrate(d, o);
+        benchmark::DoNotOptimize(r.final_cost);
+    }
+    state.counters["samples"] = double(d.measured_nT.size());
+}
+
+void BM_PaperDefault(benchmark::State& s) {
+    runPipeline(s, paperData(), Pipeline::Default, {});
+}
+void BM_PaperLinear(benchmark::State& s) {
+    runPipeline(s, paperData(), Pipeline::Linear, {});
+}
+void BM_PaperLmComponents(benchmark::State& s) {
+    runPipeline(s, paperData(), Pipeline::LM, Objective::Components);
+}
+void BM_PaperLmCt(benchmark::State& s) {
+    runPipeline(s, paperData(), Pipeline::LM, Objective::CT);
+}
+void BM_PaperDaLmCt(benchmark::State& s) {
+    runPipeline(s, paperData(), Pipeline::DALM, Objective::CT);
+}
+void BM_100kDefault(benchmark::State& s) {
+    runPipeline(s, bigData(), Pipeline::Default, {});
+}
+void BM_100kLinear(benchmark::State& s) {
+    runPipeline(s, bigData(), Pipeline::Linear, {});
+}
+void BM_100kLmCt(benchmark::State& s) {
+    runPipeline(s, bigData(), Pipeline::LM, Objective::CT);
+}
+
+// Fitness evaluations of the paper's ct cost by the Dragonfly stage, per second.
+void BM_DragonflyEvaluations(benchmark::State& state) {
+    const CalibrationData& d = paperData();
+    CalibrationOptions o;
+    o.pipeline = Pipeline::DALM;
+    o.objective = Objective::CT;
+    o.lm.max_iterations = 1;
+    o.threads = static_cast<int>(state.range(0));
+    long evals = 0;
+    for (auto _ : state) {
+        const CalibrationResult r = calibrate(d, o);
+        evals += r.stages.empty() ? 0 : r.stages[0].evaluations;
+    }
+    state.counters["evaluations_per_s"] =
+        benchmark::Counter(double(evals), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(BM_PaperDefault)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperLinear)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperLmComponents)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperLmCt)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperDaLmCt)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_100kDefault)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_100kLinear)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_100kLmCt)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_DragonflyEvaluations)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace tensorcal
+
+BENCHMARK_MAIN();

@@ -1,0 +1,65 @@
+#pragma once
+// The guided rotation procedure: what to do next, steps recorded, per-axis counts, the
+// coverage map and the "enough data" signal, all computed by core (procedure.h) from the
+// session store, polled on a timer. One-pass or two-pass rig (1 & 3, then 2 & 4).
+#include <QWidget>
+
+#include "tensorcal/procedure.h"
+
+class QComboBox;
+class QLabel;
+class QListWidget;
+class QProgressBar;
+class QTimer;
+
+namespace tensorcal::ui {
+
+class SessionStore;
+class CoverageMapView;
+
+class GuidePanel : public QWidget {
+    Q_OBJECT
+  public:
+    explicit GuidePanel(SessionStore* store, QWidget* parent = nullptr);
+
+    void setTwoPass(bool two_pass);
+    bool twoPass() const { return plan_.two_pass; }
+    void setPlan(const ProcedurePlan& plan);
+    void restart();  // forget what was seen (the store was replaced)
+    void poll();     // reads new samples from the store; what the timer calls
+
+    const GuideState& state() const { return state_; }
+    const ProcedureAssessment& assessment() const { return assessment_; }
+    const ProcedureTracker& tracker() const { return tracker_; }
+    QString instructionText() const;
+    QString verdictText() const;
+
+  signals:
+    void enoughChanged(bool enough);
+
+  private:
+    void assess();
+    void fillSteps();
+
+    SessionStore* store_;
+    ProcedurePlan plan_;
+    ProcedureTracker tracker_;
+    GuideState state_;
+    ProcedureAssessment assessment_;
+    std::size_t consumed_ = 0;
+    std::uint64_t seen_revision_ = ~std::uint64_t(0);
+    std::size_t assessed_segments_ = ~std::size_t(0);
+    int shown_step_ = -1;
+    QComboBox* mode_ = nullptr;
+    QLabel* instruction_ = nullptr;
+    QLabel* motion_ = nullptr;
+    QProgressBar* steps_bar_ = nullptr;
+    QLabel* counts_ = nullptr;
+    QLabel* coverage_label_ = nullptr;
+    CoverageMapView* map_ = nullptr;
+    QLabel* verdict_ = nullptr;
+    QListWidget* steps_ = nullptr;
+    QTimer* timer_ = nullptr;
+};
+
+}  // namespace tensorcal::ui

@@ -95,6 +95,24 @@ TEST(CalibrationPaper, LmOnCtFromIdentityConverges) {
     expectTable1(r, 1e-5, 0.5);
 }
 
+// The paper's own residual, I1 of the measured tensor, from the identity: the method notes
+// measured a stall at max C_T ~3.7e3 nT/m (spurious minima). The engine runs it, warns, and
+// does not pretend: the result stays far from the truth.
+TEST(CalibrationPaper, I1ObjectiveRunsAndWarnsAboutItsSpuriousMinima) {
+    const CalibrationData d = dataFrom(simulate(paperScenario()));
+    CalibrationOptions o;
+    o.pipeline = Pipeline::LM;
+    o.objective = Objective::I1;
+    o.lm.max_iterations = 50;
+    const CalibrationResult r = calibrate(d, o);
+    ASSERT_NE(r.status.code, StatusCode::BadInput) << r.status.message;
+    EXPECT_EQ(r.objective, Objective::I1);
+    ASSERT_FALSE(r.warnings.empty());
+    EXPECT_NE(r.warnings[0].find("spurious minima"), std::string::npos);
+    EXPECT_LT(r.final_cost, r.stages.back().initial_cost);  // I1 itself does fall...
+    EXPECT_GT(r.ct_after.max, 100.0);                       // ...but the tensor does not vanish
+}
+
 // Must-show 4a: rotation about z only leaves the z columns of P3 and P4 inseparable from Q.
 TEST(CalibrationPaper, RotationAboutOneAxisIsNotIdentifiable) {
     SimulationOptions so = paperScenario();

@@ -70,6 +70,8 @@ PositioningPanel::PositioningPanel(SessionStore* session, QWidget* parent)
     split->addWidget(side);
     split->setStretchFactor(0, 3);
     split->setStretchFactor(1, 2);
+    split->setSizes({720, 480});
+    side->setMinimumWidth(380);
     layout->addWidget(split, 1);
 
     watcher_ = new QFutureWatcher<PositioningSummary>(this);

@@ -73,10 +73,29 @@ void PositioningView::renderTo(QPainter& p, const QRectF& rect) const {
         p.restore();
         return;
     }
-    const double gap = rect.width() * 0.02;
-    const double w = (rect.width() - gap) / 2.0;
-    renderProjection(p, QRectF(rect.left(), rect.top(), w, rect.height()), 0, 1);
-    renderProjection(p, QRectF(rect.left() + w + gap, rect.top(), w, rect.height()), 0, 2);
+    const PositioningSummary& s = *summary_;
+    QStringList caption;
+    auto metres = [](double v) { return QString::number(v, 'f', 3); };
+    if (s.truth && std::isfinite(s.errorUncorrected_m()))
+        caption << tr("distance error %1: %2 m")
+                       .arg(s.has_correction ? tr("before") : tr("uncorrected"))
+                       .arg(metres(s.errorUncorrected_m()));
+    if (s.truth && s.has_correction && std::isfinite(s.errorCorrected_m()))
+        caption << tr("after: %1 m").arg(metres(s.errorCorrected_m()));
+    const LocateResult& shown = s.has_correction ? s.corrected : s.uncorrected;
+    if (usable(shown))
+        caption << tr("|m| = %1 A m^2 at %2 m")
+                       .arg(shown.moment_Am2.norm(), 0, 'f', 2)
+                       .arg(metres(shown.distance_m));
+    const double line = QFontMetricsF(p.font()).height() * 1.3;
+    p.setPen(Qt::black);
+    p.drawText(QRectF(rect.left(), rect.top(), rect.width(), line), Qt::AlignCenter,
+               caption.join(QStringLiteral("   |   ")));
+    const QRectF body = rect.adjusted(0, line, 0, 0);
+    const double gap = body.width() * 0.02;
+    const double w = (body.width() - gap) / 2.0;
+    renderProjection(p, QRectF(body.left(), body.top(), w, body.height()), 0, 1);
+    renderProjection(p, QRectF(body.left() + w + gap, body.top(), w, body.height()), 0, 2);
     p.restore();
 }
 
@@ -122,7 +141,7 @@ void PositioningView::renderProjection(QPainter& p, const QRectF& rect, int ah, 
     m.plot = plot;
     m.h0 = 0.5 * (hmin + hmax);
     m.v0 = 0.5 * (vmin + vmax);
-    const double span_h = (hmax - hmin) * 1.15, span_v = (vmax - vmin) * 1.15;
+    const double span_h = (hmax - hmin) * 1.25, span_v = (vmax - vmin) * 1.25;
     m.scale = std::min(plot.width() / span_h, plot.height() / span_v);
 
     // Grid and tick labels.
@@ -194,23 +213,23 @@ void PositioningView::renderProjection(QPainter& p, const QRectF& rect, int ah, 
             p.drawLine(q + QPointF(-5, -5), q + QPointF(5, 5));
             p.drawLine(q + QPointF(-5, 5), q + QPointF(5, -5));
         } else {
-            p.drawEllipse(q, 4.5, 4.5);
+            p.drawEllipse(q, 7.0, 7.0);
         }
     };
-    if (before && !before_off) drawEstimate(s.uncorrected, kBefore, true);
-    if (after) drawEstimate(s.corrected, kAfter, false);
     if (s.truth) {
         const QPointF q = m(s.truth->position_m(ah), s.truth->position_m(av));
         QPainterPath star;
-        star.moveTo(q + QPointF(0, -6));
-        star.lineTo(q + QPointF(6, 0));
-        star.lineTo(q + QPointF(0, 6));
-        star.lineTo(q + QPointF(-6, 0));
+        star.moveTo(q + QPointF(0, -4));
+        star.lineTo(q + QPointF(4, 0));
+        star.lineTo(q + QPointF(0, 4));
+        star.lineTo(q + QPointF(-4, 0));
         star.closeSubpath();
         p.setPen(QPen(kTruth, 1.5));
         p.setBrush(Qt::NoBrush);
         p.drawPath(star);
     }
+    if (before && !before_off) drawEstimate(s.uncorrected, kBefore, true);
+    if (after) drawEstimate(s.corrected, kAfter, false);
     p.setClipping(false);
     if (before && before_off) {  // arrow from the centre towards the far estimate
         const Eigen::Vector3d& x = s.uncorrected.position_m;

@@ -272,9 +272,9 @@ LocateResult locate(const LocateInput& in, const LocateOptions& o) {
                 "3 sigma of the noise (the array is planar; a background log "
                 "resolves it)",
                 mirror.position_m.z()));
-    if (noise_known && sigma > 0.0 && r.residual_rms_nT > 10.0 * sigma)
+    if (noise_known && sigma > 1e-9 && r.residual_rms_nT > 10.0 * sigma)
         r.warnings.push_back(
-            fmt("fit residual %.3g nT is %.0f times the noise: the data do not "
+            fmt("fit residual %.3g nT is %.3g times the noise: the data do not "
                 "fit one dipole (sensor errors, a second source, or motion)",
                 r.residual_rms_nT, r.residual_rms_nT / sigma));
     return r;

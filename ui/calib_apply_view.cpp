@@ -55,6 +55,7 @@ Status CalibApplyView::loadFile(const QString& path) {
         return r.status;
     }
     useCorrection(r.file.correction, QFileInfo(path).fileName());
+    from_file_ = true;
     if (!r.file.identifiable)
         status_->setText(status_->text() + "<br><span style='color:#b3261e'>" +
                          tr("This file says its calibration is not identifiable.") + "</span>");
@@ -64,6 +65,7 @@ Status CalibApplyView::loadFile(const QString& path) {
 void CalibApplyView::useCorrection(const ArrayCorrection& correction, const QString& name) {
     correction_ = correction;
     name_ = name;
+    from_file_ = false;
     status_->setText(tr("Applying <b>%1</b> to the session's samples (live while acquiring).")
                          .arg(name.toHtmlEscaped()));
     seen_revision_ = ~std::uint64_t(0);

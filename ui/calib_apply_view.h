@@ -24,6 +24,7 @@ class CalibApplyView : public QWidget {
     Status loadFile(const QString& path);
     void useCorrection(const ArrayCorrection& correction, const QString& name);
     bool hasCorrection() const { return correction_.has_value(); }
+    bool fromFile() const { return from_file_; }  // false: the latest calibration
     const ArrayCorrection* correction() const { return correction_ ? &*correction_ : nullptr; }
     QString correctionName() const { return name_; }
     void refresh();  // recompute now (the timer calls it when the session changed)
@@ -34,6 +35,7 @@ class CalibApplyView : public QWidget {
     SessionStore* session_;
     std::optional<ArrayCorrection> correction_;
     QString name_;
+    bool from_file_ = false;
     std::uint64_t seen_revision_ = ~std::uint64_t(0);
     double last_ct_after_ = 0.0;
     QLabel* status_ = nullptr;

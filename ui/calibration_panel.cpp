@@ -27,6 +27,8 @@
 #include "language_menu.h"
 #include "main_window.h"
 #include "param_table.h"
+#include "positioning_panel.h"
+#include "positioning_view.h"
 #include "report_writer.h"
 #include "results_text.h"
 #include "results_view.h"
@@ -159,6 +161,7 @@ void CalibrationPanel::shutdown() {
 }
 
 void CalibrationPanel::installActions(MainWindow* window) {
+    window_ = window;
     QMenu* tools = window->toolsMenu();
     calibrate_action_ = tools->addAction(tr("&Calibrate"), this, [this] { startCalibration(); });
     calibrate_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
@@ -173,7 +176,10 @@ void CalibrationPanel::installActions(MainWindow* window) {
     compare->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K));
 
     QMenu* file = window->fileMenu();
-    QAction* first = file->actions().isEmpty() ? nullptr : file->actions().last();
+    // Before Quit, wherever the other panels put their actions.
+    QAction* first = nullptr;
+    for (QAction* a : file->actions())
+        if (a->shortcut() == QKeySequence(QKeySequence::Quit)) first = a;
     auto add = [&](const QString& text, QKeySequence key, auto slot) {
         auto* a = new QAction(text, file);
         a->setShortcut(key);
@@ -300,7 +306,7 @@ void CalibrationPanel::onCalibrationChanged() {
     results_->setResult(result);
     params_->setResult(result.get());
     if (result && result->status.code != StatusCode::BadInput &&
-        result->status.code != StatusCode::Cancelled && !apply_->hasCorrection())
+        result->status.code != StatusCode::Cancelled && !apply_->fromFile())
         apply_->useCorrection(result->correction, tr("the latest calibration"));
     updateDataState();
 }
@@ -354,6 +360,14 @@ Status CalibrationPanel::exportReport(const QString& path) {
     in.log_name = session_->source().isEmpty() ? tr("live session") : session_->source();
     in.log_sha256 = logFingerprint(in.log, session_->source());
     in.result = *result;
+    // The positioning check, when the Positioning tab has one.
+    PositioningView* view =
+        window_ && window_->positioning() ? window_->positioning()->view() : nullptr;
+    if (view && view->hasSummary()) {
+        in.positioning = [view](QPainter& p, const QRectF& r) { view->renderTo(p, r); };
+        for (const auto& [label, value] : summaryRows(*view->summary()))
+            in.positioning_lines << QString::fromStdString(label + ": " + value);
+    }
     return writeReportPdf(path, in);
 }
 

@@ -74,6 +74,7 @@ class CalibrationPanel : public QWidget {
     std::shared_ptr<const CalibrationResult> exportableResult(QString* why) const;
 
     SessionStore* session_;
+    MainWindow* window_ = nullptr;
     CalibRunner* runner_ = nullptr;
     CalibSettingsWidget* settings_ = nullptr;
     ConvergencePlot* convergence_ = nullptr;

@@ -13,6 +13,8 @@ ReportLayout::ReportLayout(QPdfWriter* writer, QPainter* painter, QString footer
     y_ = body_.top();
     base_ = QFont("DejaVu Sans");
     base_.setPointSizeF(9.5);
+    // No ligatures: "fi" must stay two letters for pdftotext and copy-paste.
+    base_.setStyleStrategy(QFont::PreferNoShaping);
     p_->setFont(base_);
 }
 
@@ -84,6 +86,7 @@ void ReportLayout::heading(const QString& text) {
     f.setBold(true);
     const double h = textHeight(text, f, body_.width());
     ensure(h + mm(25));  // never a heading alone at the bottom of a page
+    if (y_ > body_.top()) y_ += mm(2.5);
     p_->setFont(f);
     p_->setPen(QColor(20, 50, 120));
     p_->drawText(QRectF(body_.left(), y_, body_.width(), h), Qt::TextWordWrap, text);
@@ -129,13 +132,21 @@ void ReportLayout::keyValues(const std::vector<std::pair<QString, QString>>& row
     QFont bold = base_;
     bold.setBold(true);
     for (const auto& [key, value] : rows) {
-        const double h = std::max(textHeight(key, bold, key_w), textHeight(value, base_, val_w));
+        // A long unbroken value (a SHA-256) is shrunk to one line, so it copies whole.
+        QFont vf = base_;
+        if (!value.contains(' ')) {
+            const double w = QFontMetricsF(vf, writer_).horizontalAdvance(value);
+            if (w > val_w) vf.setPointSizeF(std::max(5.5, vf.pointSizeF() * val_w / w * 0.97));
+        }
+        const double h = std::max(textHeight(key, bold, key_w), textHeight(value, vf, val_w));
         ensure(h);
         p_->setFont(bold);
         p_->drawText(QRectF(body_.left(), y_, key_w, h), Qt::TextWordWrap, key);
+        p_->setFont(vf);
+        p_->drawText(
+            QRectF(body_.left() + key_w, y_ + (h - textHeight(value, vf, val_w)) / 2, val_w, h),
+            Qt::TextWordWrap, value);
         p_->setFont(base_);
-        p_->drawText(QRectF(body_.left() + key_w, y_, val_w, h),
-                     Qt::TextWordWrap | Qt::TextWrapAnywhere, value);
         y_ += h + mm(0.6);
     }
     y_ += mm(2);
@@ -166,8 +177,8 @@ void ReportLayout::table(const QStringList& headers, const std::vector<QStringLi
         p_->setFont(font);
         double x = body_.left();
         for (int i = 0; i < cells.size() && i < int(w.size()); ++i) {
-            const int align = (i >= 2 && !header ? Qt::AlignRight : Qt::AlignLeft) |
-                              Qt::AlignVCenter | Qt::TextWordWrap;
+            const int align =
+                (i >= 2 ? Qt::AlignRight : Qt::AlignLeft) | Qt::AlignVCenter | Qt::TextWordWrap;
             p_->drawText(QRectF(x + pad, y_ + pad, w[std::size_t(i)] - 2 * pad, h - 2 * pad), align,
                          cells[i]);
             x += w[std::size_t(i)];

@@ -36,6 +36,9 @@ QString serials(const Dataset& log) {
 }
 
 void renderPlot(QwtPlot* plot, QPainter& p, const QRectF& r) {
+    QFont f = plot->font();
+    f.setStyleStrategy(QFont::PreferNoShaping);
+    plot->setFont(f);
     plot->resize(900, int(900 * r.height() / r.width()));
     plot->replot();
     QwtPlotRenderer renderer;
@@ -136,7 +139,8 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
         L.paragraph(
             QCoreApplication::translate(
                 "Report",
-                "The array was rotated through %1 attitudes (%2 complete samples used). The "
+                "The log holds %1 samples, %2 of them complete (every sensor measured) and used. "
+                "The "
                 "%3 model was fitted with the %4 objective by the %5 pipeline%6. In a uniform "
                 "field every rotation invariant of the gradient tensor is zero at every "
                 "attitude, so the invariants after correction measure what is left of the "
@@ -196,8 +200,7 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
                  QCoreApplication::translate("Report", "Quantity"), "1", "2", "3"},
                 tableRows(physicalRows(r)), {0.10, 0.33, 0.19, 0.19, 0.19});
 
-        // Page 4: identifiability, warnings, solver.
-        L.newPage();
+        // Then identifiability, warnings and the solver, flowing on.
         L.heading(QCoreApplication::translate("Report", "Identifiability"));
         L.paragraph(r.identifiable
                         ? QCoreApplication::translate(
@@ -215,7 +218,7 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
         if (in.positioning || !in.positioning_lines.isEmpty()) {
             L.heading(QCoreApplication::translate("Report", "Positioning check"));
             for (const QString& line : in.positioning_lines) L.paragraph(line);
-            if (in.positioning) L.figure(0.6, in.positioning);
+            if (in.positioning) L.figure(0.47, in.positioning);
         }
         L.finish();
         painter.end();

@@ -136,10 +136,15 @@ QStringList solverSummaryLines(const CalibrationResult& r) {
                    .arg(QString::fromStdString(r.pipeline_reason));
     out << QCoreApplication::translate("Results", "Model: %1; objective: %2")
                .arg(modelName(r.model), objectiveName(r.objective));
-    out << QCoreApplication::translate("Results", "Samples: %1; seed: %2; wall time: %3 s")
-               .arg(r.samples)
-               .arg(qulonglong(r.seed))
-               .arg(QString::number(r.wall_seconds, 'f', 2));
+    if (r.wall_seconds > 0.0)
+        out << QCoreApplication::translate("Results", "Samples: %1; seed: %2; wall time: %3 s")
+                   .arg(r.samples)
+                   .arg(qulonglong(r.seed))
+                   .arg(QString::number(r.wall_seconds, 'f', 2));
+    else
+        out << QCoreApplication::translate("Results", "Samples: %1; seed: %2")
+                   .arg(r.samples)
+                   .arg(qulonglong(r.seed));
     for (const StageSummary& s : r.stages) {
         QString line =
             QCoreApplication::translate(

@@ -168,6 +168,16 @@ class TestCalibFlow : public QObject {
             }
         }
 
+        // The file applied to the session's stream gives the result's corrected C_T.
+        CalibApplyView* apply = panel.applyView();
+        QVERIFY(apply->loadFile(json_path).ok());
+        QVERIFY(apply->fromFile());
+        apply->refresh();
+        QVERIFY(std::abs(apply->lastCorrectedCt() - result->after.back().CT_nT_m) <=
+                1e-9 * (1.0 + result->after.back().CT_nT_m));
+        QCOMPARE(apply->loadFile(dir.filePath("missing.json")).ok(), false);
+        QVERIFY(apply->fromFile());  // a failed load keeps what was applied
+
         // Corrected CSV: the tensor of its readings is the result's "after" series.
         const QString csv_path = dir.filePath("corrected.csv");
         QVERIFY(panel.exportCorrectedLog(csv_path).ok());

@@ -626,6 +626,14 @@
         <source>Latest C_T (raw): %1 nT/m. No calibration applied.</source>
         <translation>Latest C_T (raw): %1 nT/m. No calibration applied.</translation>
     </message>
+    <message>
+        <source>raw</source>
+        <translation>raw</translation>
+    </message>
+    <message>
+        <source>corrected</source>
+        <translation>corrected</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CalibSettingsWidget</name>
@@ -1060,8 +1068,12 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper; slower.</translation
 <context>
     <name>tensorcal::ui::CoverageMapView</name>
     <message>
-        <source>azimuth 0° (+x)</source>
-        <translation>azimuth 0° (+x)</translation>
+        <source>0°</source>
+        <translation>0°</translation>
+    </message>
+    <message>
+        <source>0° (+x)</source>
+        <translation>0° (+x)</translation>
     </message>
 </context>
 <context>
@@ -1094,10 +1106,6 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper; slower.</translation
         <translation>%v of %m steps</translation>
     </message>
     <message>
-        <source>Attitude coverage: field direction in the array frame</source>
-        <translation>Attitude coverage: field direction in the array frame</translation>
-    </message>
-    <message>
         <source>Waiting for data.</source>
         <translation>Waiting for data.</translation>
     </message>
@@ -1124,6 +1132,10 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper; slower.</translation
     <message>
         <source>%1 of %2 equal-area cells hold a direction (%3 %).</source>
         <translation>%1 of %2 equal-area cells hold a direction (%3 %).</translation>
+    </message>
+    <message>
+        <source>Attitude coverage: field direction in the array frame (azimuth, elevation)</source>
+        <translation>Attitude coverage: field direction in the array frame (azimuth, elevation)</translation>
     </message>
 </context>
 <context>

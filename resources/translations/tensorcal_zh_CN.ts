@@ -626,6 +626,14 @@
         <source>Latest C_T (raw): %1 nT/m. No calibration applied.</source>
         <translation>最新 C_T（原始）：%1 nT/m。未应用校正。</translation>
     </message>
+    <message>
+        <source>raw</source>
+        <translation>原始</translation>
+    </message>
+    <message>
+        <source>corrected</source>
+        <translation>校正后</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CalibSettingsWidget</name>
@@ -1060,8 +1068,12 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同；较慢�
 <context>
     <name>tensorcal::ui::CoverageMapView</name>
     <message>
-        <source>azimuth 0° (+x)</source>
-        <translation>方位角 0°（+x）</translation>
+        <source>0°</source>
+        <translation>0°</translation>
+    </message>
+    <message>
+        <source>0° (+x)</source>
+        <translation>0°（+x）</translation>
     </message>
 </context>
 <context>
@@ -1094,10 +1106,6 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同；较慢�
         <translation>%v / %m 步</translation>
     </message>
     <message>
-        <source>Attitude coverage: field direction in the array frame</source>
-        <translation>姿态覆盖：阵列坐标系中的磁场方向</translation>
-    </message>
-    <message>
         <source>Waiting for data.</source>
         <translation>等待数据。</translation>
     </message>
@@ -1124,6 +1132,10 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同；较慢�
     <message>
         <source>%1 of %2 equal-area cells hold a direction (%3 %).</source>
         <translation>%2 个等面积单元中有 %1 个包含方向（%3 %）。</translation>
+    </message>
+    <message>
+        <source>Attitude coverage: field direction in the array frame (azimuth, elevation)</source>
+        <translation>姿态覆盖：阵列坐标系中的磁场方向（方位角，仰角）</translation>
     </message>
 </context>
 <context>

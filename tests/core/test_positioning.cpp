@@ -259,3 +259,49 @@ TEST(Positioning, SummaryComparesBeforeAndAfter) {
     std::snprintf(buf, sizeof buf, "%.4f", s.errorUncorrected_m());
     EXPECT_EQ(find("Before correction: distance error (m)"), buf);
 }
+
+// Moment perpendicular to the line of sight: G is singular (condition ~1e10), the closed form
+// says so, and the fit to all twelve components still finds the target.
+TEST(Positioning, DeadZoneIsFlaggedAndTheFitStillLocates) {
+    SimulationOptions o = paperTable2Simulation(3, 0.0, 1);
+    const Eigen::Vector3d r = o.target->position_m;
+    o.target->moment_Am2 = 2.0 * r.cross(Eigen::Vector3d::UnitZ()).normalized();
+    SimulationOptions bg = o;
+    bg.target.reset();
+    const SimulationResult with = simulate(o), without = simulate(bg);
+    LocateInput in;
+    in.target_nT = completeReadings(with.log);
+    in.background_nT = completeReadings(without.log);
+    LocateOptions opt;
+    opt.correction = with.truth;
+    opt.method = LocateMethod::Euler;
+    const LocateResult euler = locate(in, opt);
+    bool dead_zone = false;
+    for (const auto& w : euler.warnings) dead_zone = dead_zone || w.find("dead zone") != w.npos;
+    EXPECT_TRUE(dead_zone);
+    opt.method = LocateMethod::Fit;
+    const LocateResult fit = locate(in, opt);
+    ASSERT_TRUE(fit.status.ok()) << fit.status.message;
+    EXPECT_LT((fit.position_m - r).norm(), 0.01);
+    EXPECT_LT((fit.moment_Am2 - o.target->moment_Am2).norm(), 0.01);
+}
+
+// Without a background log the planar array barely tells z from -z: at 0.05 nT the mirror
+// minimum fits within the noise, and the result says so.
+TEST(Positioning, NoBackgroundWithNoiseWarnsOfTheMirrorAmbiguity) {
+    ArrayCorrection truth;
+    const LocateInput in = withoutBackground(table2Input(8, 0.05, 500, &truth));
+    LocateOptions o;
+    o.correction = truth;
+    const LocateResult r = locate(in, o);
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    bool mirror = false;
+    for (const auto& w : r.warnings) mirror = mirror || w.find("z sign ambiguous") != w.npos;
+    EXPECT_TRUE(mirror);
+    // Either minimum is near the truth or its mirror image.
+    Eigen::Vector3d image = paperTable2Target().position_m;
+    image.z() = -image.z();
+    const double e = std::min((r.position_m - paperTable2Target().position_m).norm(),
+                              (r.position_m - image).norm());
+    EXPECT_LT(e, 0.5);
+}

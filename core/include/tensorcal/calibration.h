@@ -20,7 +20,9 @@ namespace tensorcal {
 
 enum class Objective {
     Components,  // uniform field only: every measured tensor component is 0 (linear LS)
-    CT,          // paper eq. 8 with f = C_T: C_T,i - c
+    CT,          // paper eq. 8 with f = C_T: C_T,i - c (with c = 0 LM minimises the same cost
+                 // as the sum of squared tensor entries: the per-sample C_T residual's
+                 // Jacobian has rank <= 9 in a uniform field and LM on it crawls)
     I1,          // paper eq. 8 with f = I1 of the measured tensor: I1,i - c (the paper's)
     Scalar,      // |P B + Q| - F for the scalar and full models' reference sensor
 };
@@ -47,6 +49,8 @@ struct Progress {
 // Return false to cancel (equivalent to raising the cancel flag).
 using ProgressCallback = std::function<bool(const Progress&)>;
 
+// Defaults: 40 agents x 300 iterations (12 000 evaluations, ~0.1 s on the paper scenario);
+// the box I +- 0.03 and +- 500 nT holds the random errors (2 %, 1 deg, 500 nT).
 struct DragonflyOptions {
     int population = 40;
     int iterations = 300;

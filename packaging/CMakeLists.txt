@@ -59,7 +59,7 @@ set(CPACK_SOURCE_GENERATOR "")
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_PRIORITY optional)
-set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+# Prefix: CPackDeb defaults to /usr; the .tar.gz is relocatable (bin/, lib/tensorcal/, share/).
 set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
     "Calibration of cross-shaped magnetic gradient tensor arrays\n\
  TensorCal records four three-axis fluxgates on a cross while the array is turned,\n\

@@ -36,6 +36,7 @@ CalibApplyView::CalibApplyView(SessionStore* session, QWidget* parent)
     layout->addLayout(row);
     plot_ = new InvariantPlot(this);
     plot_->setTitle(tr("C_T of the stream: raw and corrected"));
+    plot_->setCurveTitles(tr("raw"), tr("corrected"));
     layout->addWidget(plot_, 1);
     timer_ = new QTimer(this);
     timer_->setInterval(250);  // 4 Hz is plenty for reading numbers; painting stays cheap

@@ -75,6 +75,7 @@ CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
     auto* scroll = new QScrollArea(left);
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     settings_ = new CalibSettingsWidget(scroll);
     scroll->setWidget(settings_);
     left_layout->addWidget(scroll, 3);
@@ -123,7 +124,8 @@ CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
     split->addWidget(stack_);
     split->setStretchFactor(0, 1);
     split->setStretchFactor(1, 3);
-    split->setSizes({340, 940});
+    left->setMinimumWidth(settings_->sizeHint().width() + 24);
+    split->setSizes({400, 1000});
 
     compare_->setSources([this] { return calibrationData(session_->snapshot()); },
                          [this] { return settings_->options(); });
@@ -273,8 +275,9 @@ void CalibrationPanel::poll() {
 }
 
 void CalibrationPanel::onFinished(std::shared_ptr<const CalibrationResult> result) {
-    poll();
-    runner_->takeProgress();
+    // The last points (all of them for a fast run) arrive after the worker returned.
+    convergence_->addPoints(runner_->takeProgress());
+    convergence_->replot();
     last_result_ = result;
     setBusy(false);
     progress_->setValue(result->status.code == StatusCode::Cancelled ? 0 : 1000);

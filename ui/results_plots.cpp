@@ -145,6 +145,11 @@ void InvariantPlot::setSeries(const std::vector<Invariants>& before,
     replot();
 }
 
+void InvariantPlot::setCurveTitles(const QString& before, const QString& after) {
+    before_->setTitle(before);
+    after_->setTitle(after);
+}
+
 void InvariantPlot::clearSeries() {
     before_->setSamples(QVector<QPointF>());
     after_->setSamples(QVector<QPointF>());

@@ -36,6 +36,7 @@ class InvariantPlot : public QwtPlot {
     void setSeries(const std::vector<Invariants>& before, const std::vector<Invariants>& after,
                    InvariantKind kind);
     void clearSeries();
+    void setCurveTitles(const QString& before, const QString& after);
 
   private:
     QwtPlotCurve* before_ = nullptr;

@@ -227,6 +227,10 @@ class TestCalibFlow : public QObject {
         window.session()->replace(sim.log, "paper-scenario.csv");
         CalibrationPanel* panel = window.calibration();
         window.showPanel(panel);
+        CalibrationOptions dalm;  // the paper's pipeline: its convergence is worth a look
+        dalm.pipeline = Pipeline::DALM;
+        dalm.objective = Objective::CT;
+        panel->settings()->setOptions(dalm);
         QSignalSpy done(panel, &CalibrationPanel::calibrationFinished);
         QVERIFY(panel->startCalibration());
         QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 60000);

@@ -13,6 +13,7 @@
 #include <QPushButton>
 #include <QSplitter>
 #include <QStackedWidget>
+#include <QStatusBar>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -131,6 +132,10 @@ QWidget* AcquisitionPanel::buildSourceBar() {
     demo_speed_ = new QComboBox(demo);
     demo_speed_->setObjectName("demoSpeed");
     for (double s : {1.0, 2.0, 5.0, 10.0}) demo_speed_->addItem(tr("%1\u00d7 real time").arg(s), s);
+    // For scripted screenshots and demos: TENSORCAL_DEMO_SPEED=10 preselects the speed.
+    const int preset =
+        demo_speed_->findData(qEnvironmentVariableIntValue("TENSORCAL_DEMO_SPEED") * 1.0);
+    if (preset >= 0) demo_speed_->setCurrentIndex(preset);
     demo_two_pass_ = new QCheckBox(tr("two-pass rig"), demo);
     auto* demo_layout = new QHBoxLayout(demo);
     demo_layout->setContentsMargins(0, 0, 0, 0);
@@ -191,6 +196,7 @@ QWidget* AcquisitionPanel::buildSourceBar() {
 }
 
 void AcquisitionPanel::installActions(MainWindow* window) {
+    window_ = window;
     QMenu* file = window->fileMenu();
     QAction* first = file->actions().isEmpty() ? nullptr : file->actions().front();
     auto* open = new QAction(tr("&Open log..."), this);
@@ -231,6 +237,7 @@ bool AcquisitionPanel::beginSession(const Dataset& header, const QString& source
     pipeline_->setJournal(journal_->writer());
     source_name_ = source_name;
     last_status_ = {};
+    if (window_) window_->statusBar()->clearMessage();  // the panel's status line says more
     return true;
 }
 

@@ -97,6 +97,7 @@ class AcquisitionPanel : public QWidget {
     QString source_name_;
     SerialSettings last_serial_;
     bool recovery_checked_ = false;
+    MainWindow* window_ = nullptr;
 };
 
 }  // namespace tensorcal::ui

@@ -22,7 +22,8 @@ void CoverageMapView::paintEvent(QPaintEvent*) {
     p.fillRect(rect(), palette().window());
     const QFontMetrics fm(font());
     const int left = fm.horizontalAdvance("+90\u00b0") + 6, bottom = fm.height() + 4;
-    const QRectF area(left, 4, width() - left - 6, height() - bottom - 8);
+    const int right = fm.horizontalAdvance("180\u00b0") / 2 + 4;
+    const QRectF area(left, 4, width() - left - right, height() - bottom - 8);
     if (area.width() < 20 || area.height() < 20) return;
     const double cw = area.width() / map_.columns, ch = area.height() / map_.rows;
     // Cells: grey = no direction yet, green = covered (darker with more orientations).
@@ -55,7 +56,7 @@ void CoverageMapView::paintEvent(QPaintEvent*) {
         p.drawText(QRectF(0, y - fm.height() / 2.0, left - 4, fm.height()), Qt::AlignRight, text);
     };
     label_y(90, "+90\u00b0");
-    label_y(0, "0\u00b0");
+    label_y(0, tr("0\u00b0"));
     label_y(-90, "\u221290\u00b0");
     const auto label_x = [&](double az_deg, const QString& text) {
         const double x = area.left() + (az_deg + 180.0) / 360.0 * area.width();
@@ -63,7 +64,7 @@ void CoverageMapView::paintEvent(QPaintEvent*) {
     };
     label_x(-180, "\u2212180\u00b0");
     label_x(-90, "\u221290\u00b0");
-    label_x(0, tr("azimuth 0\u00b0 (+x)"));
+    label_x(0, tr("0\u00b0 (+x)"));
     label_x(90, "+90\u00b0");
     label_x(180, "180\u00b0");
 }

@@ -42,6 +42,8 @@ GuidePanel::GuidePanel(SessionStore* store, QWidget* parent) : QWidget(parent), 
     steps_ = new QListWidget(this);
     steps_->setObjectName("guideSteps");
     steps_->setMinimumHeight(90);
+    steps_->setWordWrap(true);
+    steps_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 0, 0, 0);
@@ -50,7 +52,8 @@ GuidePanel::GuidePanel(SessionStore* store, QWidget* parent) : QWidget(parent), 
     layout->addWidget(motion_);
     layout->addWidget(steps_bar_);
     layout->addWidget(counts_);
-    auto* cov = new QGroupBox(tr("Attitude coverage: field direction in the array frame"), this);
+    auto* cov = new QGroupBox(
+        tr("Attitude coverage: field direction in the array frame (azimuth, elevation)"), this);
     auto* cov_layout = new QVBoxLayout(cov);
     cov_layout->setContentsMargins(4, 4, 4, 4);
     cov_layout->addWidget(map_, 1);

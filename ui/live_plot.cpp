@@ -118,6 +118,7 @@ LivePlot::LivePlot(LiveRing* ring, QWidget* parent) : QWidget(parent), ring_(rin
     addCurve(2, channel::kCT, QStringLiteral("C_T"), QColor(20, 20, 20), QwtPlot::yLeft);
     addCurve(2, channel::kI1, QStringLiteral("I1"), QColor(200, 80, 30), QwtPlot::yRight);
     curves_.back().curve->setVisible(false);
+    curves_.back().curve->setItemAttribute(QwtPlotItem::Legend, false);
 
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
@@ -133,6 +134,7 @@ LivePlot::LivePlot(LiveRing* ring, QWidget* parent) : QWidget(parent), ring_(rin
     connect(pause_, &QToolButton::toggled, this, [this](bool on) { setPaused(on); });
     connect(scale, &QToolButton::clicked, this, &LivePlot::autoscale);
 
+    setSensor(0);
     timer_ = new QTimer(this);
     timer_->setTimerType(Qt::PreciseTimer);
     connect(timer_, &QTimer::timeout, this, [this] { refreshNow(false); });
@@ -153,6 +155,9 @@ QwtPlot* LivePlot::makePlot(const QString& y_title, bool x_title) {
     plot->setAxisAutoScale(QwtPlot::yLeft, true);
     plot->setAxisAutoScale(QwtPlot::yRight, true);
     plot->setAxisMaxMinor(QwtPlot::xBottom, 5);
+    // The same label width on every plot, so the three time axes line up.
+    plot->axisScaleDraw(QwtPlot::yLeft)
+        ->setMinimumExtent(plot->fontMetrics().horizontalAdvance("-60,000.0") + 8);
     auto* grid = new QwtPlotGrid;
     grid->setMajorPen(QColor(225, 225, 225), 0.0, Qt::SolidLine);
     grid->attach(plot);
@@ -233,6 +238,7 @@ void LivePlot::setSensor(int sensor) {
 void LivePlot::setRightInvariant(int which) {
     Curve& c = curves_.back();
     c.curve->setVisible(which != 0);
+    c.curve->setItemAttribute(QwtPlotItem::Legend, which != 0);
     c.channel = which == 2 ? channel::kI2 : channel::kI1;
     c.curve->setTitle(which == 2 ? QStringLiteral("I2") : QStringLiteral("I1"));
     plots_[2]->enableAxis(QwtPlot::yRight, which != 0);

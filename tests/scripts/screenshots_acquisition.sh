@@ -15,16 +15,16 @@ HOME=$(mktemp -d)  # fresh settings and journal folder
 export HOME
 trap 'rm -rf "$HOME"' EXIT
 
-shot() {  # window-sized crop of the root window, palette PNG to stay small
-    import -window root "$HOME/raw.png"
-    convert "$HOME/raw.png" -crop 1280x820+0+0 +repage -strip PNG8:"$OUT/$1"
-    echo "$OUT/$1 $(stat -c %s "$OUT/$1") bytes"
-}
-export -f shot
 export OUT BIN
 
+# (xvfb-run is a sh script: the helper is defined inside the session's bash.)
 xvfb-run -a -s "-screen 0 1400x900x24" bash -c '
     set -e
+    shot() {  # window-sized crop of the root window, palette PNG to stay small
+        import -window root "$HOME/raw.png"
+        convert "$HOME/raw.png" -crop 1280x820+0+0 +repage -strip PNG8:"$OUT/$1"
+        echo "$OUT/$1 $(stat -c %s "$OUT/$1") bytes"
+    }
     "$BIN/tensorcal" --demo & app=$!
     sleep 25; shot acquire-demo.png
     kill -9 $app; wait $app 2>/dev/null || true   # a crash: the journal stays open

@@ -196,8 +196,8 @@ void LivePlot::addCurve(int plot, int ch, const QString& title, const QColor& co
     Curve c;
     c.curve = new QwtPlotCurve(title);
     c.series = new LivePlotSeries;
-    c.curve->setData(c.series);  // the curve owns the series
-    c.curve->setPen(color, 1.4);
+    c.curve->setData(c.series);   // the curve owns the series
+    c.curve->setPen(color, 1.0);  // integer width: the raster engine's fast path
     c.curve->setRenderHint(QwtPlotItem::RenderAntialiased, false);
     c.curve->setPaintAttribute(QwtPlotCurve::FilterPoints, true);
     c.curve->setYAxis(y_axis);

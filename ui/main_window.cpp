@@ -41,7 +41,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     restoreState(settings.value("window/state").toByteArray());
 }
 
-MainWindow::~MainWindow() = default;
+// Panels stop their workers before the session store they write to is destroyed, also when
+// the window is deleted without being closed.
+MainWindow::~MainWindow() { shutdownPanels(); }
+
+void MainWindow::shutdownPanels() {
+    acquisition_->shutdown();
+    calibration_->shutdown();
+    positioning_->shutdown();
+}
 
 void MainWindow::buildMenus() {
     file_menu_ = menuBar()->addMenu(tr("&File"));
@@ -76,8 +84,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());
-    acquisition_->shutdown();
-    calibration_->shutdown();
+    shutdownPanels();
     event->accept();
 }
 

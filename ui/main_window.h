@@ -38,6 +38,7 @@ protected:
 private:
     void buildMenus();
     void showAbout();
+    void shutdownPanels();
 
     SessionStore* session_ = nullptr;
     QTabWidget* tabs_ = nullptr;

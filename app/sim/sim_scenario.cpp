@@ -40,6 +40,9 @@ Eigen::Matrix3d presetGradient(double g_nT_m) {
 }
 // The guided procedure's plan (procedure.h) followed by a simulated operator in real time:
 // hold each position, then move smoothly to the next, sampled at the stream's rate.
+// Half a second more at the last position, so its hold is complete when the stream ends.
+constexpr double kTail_s = 0.5;
+
 Status guidedTurntable(const ScenarioConfig& c, const SimulationOptions& o, ScenarioData* out) {
     PlanOptions po;
     po.hold_s = c.dwell_s > 0.0 ? c.dwell_s : 2.0;
@@ -48,7 +51,8 @@ Status guidedTurntable(const ScenarioConfig& c, const SimulationOptions& o, Scen
     std::string why;
     if (!po.isValid(&why)) return bad("turntable plan: " + why);
     ProcedureSimulator operatorSim(o, turntablePlan(po));
-    const auto n = static_cast<std::size_t>(std::floor(operatorSim.duration_s() * c.rate_Hz));
+    const auto n =
+        static_cast<std::size_t>(std::floor((operatorSim.duration_s() + kTail_s) * c.rate_Hz));
     if (n > 50'000'000)
         return bad("the turntable stream would be too long: lower --rate or --dwell");
     Dataset& log = out->log;

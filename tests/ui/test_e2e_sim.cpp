@@ -140,8 +140,8 @@ class TestE2eSim : public QObject {
         QTemporaryDir dir;
         const QString truth = dir.filePath("truth.json"), stats = dir.filePath("stats.json");
         Simulator sim;
-        QVERIFY(sim.start({"--scenario", "turntable", "--dwell", "1", "--move", "0.5", "--rate",
-                           "20", "--speed", streamSpeed(), "--truth", truth, "--stats", stats}));
+        QVERIFY(sim.start({"--scenario", "turntable", "--rate", "20", "--speed", streamSpeed(),
+                           "--truth", truth, "--stats", stats}));
         MainWindow window;
         window.resize(1280, 800);
         window.show();

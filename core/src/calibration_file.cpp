@@ -274,6 +274,9 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
                                                              std::to_string(col) +
                                                              ": not valid JSON: " + what);
         return out;
+    } catch (const json::exception& e) {  // e.g. a number too large for a double
+        out.status = Status::error(StatusCode::BadInput, name + ": not valid JSON: " + e.what());
+        return out;
     }
     CalibrationFile& f = out.file;
     try {

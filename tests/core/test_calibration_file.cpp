@@ -137,6 +137,8 @@ TEST(CalibrationFile, RefusesBadFilesClearly) {
         {"{\"format\": \"tensorcal-calibration\",\n \"version\": }",
          "c.json:2:13: not valid JSON: syntax error while parsing value - unexpected '}'"},
         {"", "c.json:1:1: not valid JSON"},
+        // Found by fuzz_calfile: an overflowing number threw out of the parser.
+        {"{\"format\": \"tensorcal-calibration\", \"version\": 1e99999}", "c.json: not valid JSON"},
         {replaced("\"layout\": \"cross\"", "\"layout\": \"single\""),
          "c.json: sensors must be an array of 1 entries (layout single)"},
         {replaced("\"identifiable\": true", "\"identifiable\": \"yes\""),

@@ -46,8 +46,9 @@ QwtPlotCurve* ConvergencePlot::curveFor(const std::string& stage) {
 
 void ConvergencePlot::addPoints(const std::vector<ProgressPoint>& points) {
     for (const ProgressPoint& p : points) {
-        if (!(p.best_cost >= 0.0) || !std::isfinite(p.best_cost)) continue;
-        const double cost = std::max(p.best_cost, 1e-30);
+        // Stages without a cost (covariance reports 0) have nothing to show on a log axis.
+        if (!(p.best_cost > 0.0) || !std::isfinite(p.best_cost)) continue;
+        const double cost = p.best_cost;
         curveFor(p.stage);
         Series& s = series_[p.stage];
         s.points.append(QPointF(++step_, cost));

@@ -15,9 +15,16 @@ namespace tensorcal {
 
 inline constexpr double kNotMeasured = std::numeric_limits<double>::quiet_NaN();
 
+// Every component NaN: no sensor measured.
+inline Readings notMeasuredReadings() {
+    Readings r;
+    for (auto& v : r) v.setConstant(kNotMeasured);
+    return r;
+}
+
 struct Sample {
     double t_s = 0.0;
-    Readings b_nT;                   // NaN components = sensor not measured in this row
+    Readings b_nT = notMeasuredReadings();  // NaN components = sensor not measured in this row
     double f_ref_nT = kNotMeasured;  // scalar magnetometer, when logged
     int step = -1;                   // orientation index, -1 when absent
     char pass = 0;                   // 'A', 'B' or 0

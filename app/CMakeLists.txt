@@ -3,10 +3,6 @@ file(GLOB TENSORCAL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cl
 add_executable(tensorcal-cli ${TENSORCAL_CLI_SOURCES})
 target_link_libraries(tensorcal-cli PRIVATE tensorcal_core nlohmann_json::nlohmann_json)
 target_include_directories(tensorcal-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-if(TENSORCAL_BUILD_UI)
-  target_link_libraries(tensorcal-cli PRIVATE tensorcal_ui)
-  target_compile_definitions(tensorcal-cli PRIVATE TENSORCAL_HAVE_UI=1)
-endif()
 tensorcal_target_defaults(tensorcal-cli)
 install(TARGETS tensorcal-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
@@ -23,4 +19,11 @@ if(TENSORCAL_BUILD_UI)
   target_link_libraries(tensorcal PRIVATE tensorcal_ui)
   tensorcal_target_defaults(tensorcal)
   install(TARGETS tensorcal RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+  # The PDF report needs Qt; tensorcal-cli execs this so that it never loads Qt itself.
+  add_executable(tensorcal-report report/main.cpp)
+  target_link_libraries(tensorcal-report PRIVATE tensorcal_ui)
+  tensorcal_target_defaults(tensorcal-report)
+  add_dependencies(tensorcal-cli tensorcal-report)
+  install(TARGETS tensorcal-report RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

@@ -8,7 +8,7 @@ set(TENSORCAL_PRIVATE_LIBDIR lib/tensorcal)
 # three programs first), not every test and benchmark.
 set(CMAKE_SKIP_INSTALL_ALL_DEPENDENCY ON)
 
-foreach(program tensorcal tensorcal-cli tensorcal-sim)
+foreach(program tensorcal tensorcal-cli tensorcal-sim tensorcal-report)
   if(TARGET ${program})
     set_target_properties(${program} PROPERTIES INSTALL_RPATH "$ORIGIN/../${TENSORCAL_PRIVATE_LIBDIR}")
   endif()

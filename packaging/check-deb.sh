@@ -30,7 +30,7 @@ command -v dpkg-shlibdeps >/dev/null || fail "dpkg-shlibdeps not found (Debian p
 grep -q '^TENSORCAL_BUILD_UI:BOOL=ON' "$build/CMakeCache.txt" ||
     fail "$build was configured with TENSORCAL_BUILD_UI=OFF: the package must contain the GUI"
 
-programs=(tensorcal tensorcal-cli tensorcal-sim)
+programs=(tensorcal tensorcal-cli tensorcal-sim tensorcal-report)
 note "building ${programs[*]} in $build (no-op when up to date)"
 cmake --build "$build" -j2 --target "${programs[@]}" >"$build/check-deb-build.log" 2>&1 ||
     { tail -20 "$build/check-deb-build.log" >&2; fail "building the programs failed (log: $build/check-deb-build.log)"; }
@@ -64,7 +64,7 @@ stage="$(mktemp -d "${TMPDIR:-/tmp}/check-deb.XXXXXX")"
 trap 'rm -rf "$stage"' EXIT
 dpkg-deb -x "$deb" "$stage/deb"
 root="$stage/deb/usr"
-for f in bin/tensorcal bin/tensorcal-cli bin/tensorcal-sim lib/tensorcal/libqwt.so.6 \
+for f in bin/tensorcal bin/tensorcal-cli bin/tensorcal-sim bin/tensorcal-report lib/tensorcal/libqwt.so.6 \
          share/applications/tensorcal.desktop share/metainfo/io.tensorcal.TensorCal.metainfo.xml \
          share/icons/hicolor/48x48/apps/tensorcal.png share/icons/hicolor/256x256/apps/tensorcal.png \
          share/icons/hicolor/scalable/apps/tensorcal.svg; do
@@ -94,6 +94,10 @@ run_checks() {  # $1 = prefix holding bin/ and lib/tensorcal/
     note "$what: $v"
     v="$(env -u LD_LIBRARY_PATH "$prefix/bin/tensorcal-sim" --version 2>&1)" ||
         fail "$what: tensorcal-sim --version failed: $v"
+    v="$(env -u LD_LIBRARY_PATH QT_QPA_PLATFORM=offscreen timeout 20 "$prefix/bin/tensorcal-report" --version 2>&1)" ||
+        fail "$what: tensorcal-report --version failed: $v"
+    v="$(env -u LD_LIBRARY_PATH "$prefix/bin/tensorcal-cli" report 2>&1 || true)"
+    echo "$v" | grep -q 'required' || fail "$what: tensorcal-cli report does not reach its argument check: $v"
     v="$(env -u LD_LIBRARY_PATH QT_QPA_PLATFORM=offscreen timeout 20 "$prefix/bin/tensorcal" --version 2>&1)" ||
         fail "$what: tensorcal --version failed: $v"
     note "$what: GUI starts and reports: $(echo "$v" | tail -1)"

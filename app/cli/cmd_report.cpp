@@ -1,19 +1,15 @@
-// `tensorcal-cli report LOG CAL.json -o report.pdf`: the GUI's calibration report, headless.
-// The report draws Qwt plots, so a QApplication runs on the offscreen platform.
+// `tensorcal-cli report LOG CAL.json -o report.pdf`: runs tensorcal-report, the GUI's report
+// writer, which lives in a program of its own so that tensorcal-cli never loads Qt.
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "command.h"
-
-#ifdef TENSORCAL_HAVE_UI
-#include <QApplication>
-#include <QFileInfo>
-
-#include "report_writer.h"
-#include "tensorcal/calibration_file.h"
-#include "tensorcal/log_io.h"
-#endif
 
 namespace tensorcal::cli {
 namespace {
@@ -22,53 +18,30 @@ struct ReportArgs {
     std::string log, cal, out, created;
 };
 
-#ifdef TENSORCAL_HAVE_UI
-int runReport(const ReportArgs& a) {
-    if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
-    static int argc = 1;
-    static char name[] = "tensorcal-cli";
-    static char* argv[] = {name, nullptr};
-    QApplication app(argc, argv);
-
-    const LogReadResult log = readLog(a.log);
-    if (!log.status.ok()) {
-        std::cerr << "error: " << log.status.message << "\n";
-        return kBadInput;
-    }
-    const CalibrationFileResult cal = readCalibrationFile(a.cal);
-    if (!cal.status.ok()) {
-        std::cerr << "error: " << cal.status.message << "\n";
-        return kBadInput;
-    }
-    if (int(cal.file.correction.sensors.size()) != log.log.geometry.sensorCount()) {
-        std::cerr << "error: " << a.cal << " calibrates " << cal.file.correction.sensors.size()
-                  << " sensors but " << a.log << " has " << log.log.geometry.sensorCount() << "\n";
-        return kBadInput;
-    }
-    ui::ReportInput in;
-    in.log = log.log;
-    in.log_name = QString::fromStdString(a.log);
-    in.log_sha256 = sha256File(a.log);
-    in.result = ui::resultFromFile(cal.file, log.log);
-    in.calibration_name = QString::fromStdString(a.cal);
-    in.created_utc = QString::fromStdString(a.created);
-    if (in.result.before.empty()) {
-        std::cerr << "error: " << a.log << ": no sample has every sensor measured\n";
-        return kBadInput;
-    }
-    if (!cal.file.log_sha256.empty() && cal.file.log_sha256 != in.log_sha256)
-        in.result.warnings.push_back("The calibration was computed from another log (SHA-256 " +
-                                     cal.file.log_sha256.substr(0, 16) +
-                                     "...): the statistics are those of this log.");
-    const Status st = ui::writeReportPdf(QString::fromStdString(a.out), in);
-    if (!st.ok()) {
-        std::cerr << "error: " << st.message << "\n";
-        return kBadInput;
-    }
-    std::cout << "wrote " << a.out << "\n";
-    return kOk;
+// tensorcal-report sits beside tensorcal-cli, in the build tree and when installed.
+std::string reportProgram() {
+    std::vector<char> buf(4096);
+    const ssize_t n = readlink("/proc/self/exe", buf.data(), buf.size() - 1);
+    if (n <= 0) return "tensorcal-report";
+    std::string self(buf.data(), static_cast<std::size_t>(n));
+    const auto slash = self.rfind('/');
+    return self.substr(0, slash + 1) + "tensorcal-report";
 }
-#endif
+
+int runReport(const ReportArgs& a) {
+    const std::string program = reportProgram();
+    std::vector<std::string> words = {program, a.log, a.cal, "-o", a.out};
+    if (!a.created.empty()) words.insert(words.end(), {"--created", a.created});
+    std::vector<char*> argv;
+    for (std::string& w : words) argv.push_back(w.data());
+    argv.push_back(nullptr);
+    std::cout.flush();
+    std::cerr.flush();
+    execv(program.c_str(), argv.data());
+    std::cerr << "error: cannot run " << program << ": " << std::strerror(errno)
+              << " (the report needs the GUI's libraries: build with TENSORCAL_BUILD_UI=ON)\n";
+    return kUsage;
+}
 
 const CommandRegistration kReport(60, [](CLI::App& root, int& exit_code) {
     auto args = std::make_shared<ReportArgs>();
@@ -82,16 +55,9 @@ const CommandRegistration kReport(60, [](CLI::App& root, int& exit_code) {
                     "Date shown in the header (default: now, UTC, ISO 8601)");
     cmd->footer(
         "Example:\n  tensorcal-cli report rotation.csv cal.json -o report.pdf\n"
-        "Exit codes: 0 written, 1 usage, 2 bad input (the message names the file).");
-    cmd->callback([args, &exit_code] {
-#ifdef TENSORCAL_HAVE_UI
-        exit_code = runReport(*args);
-#else
-        std::cerr << "error: this tensorcal-cli was built without the UI (TENSORCAL_BUILD_UI=OFF); "
-                     "the report needs it\n";
-        exit_code = kUsage;
-#endif
-    });
+        "Exit codes: 0 written, 1 usage, 2 bad input (the message names the file).\n"
+        "The report is drawn by tensorcal-report (installed beside tensorcal-cli).");
+    cmd->callback([args, &exit_code] { exit_code = runReport(*args); });
 });
 
 }  // namespace

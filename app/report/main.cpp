@@ -1,0 +1,92 @@
+// tensorcal-report LOG CAL.json -o report.pdf: the GUI's calibration report, headless.
+// A program of its own so that tensorcal-cli never loads Qt: `tensorcal-cli report` execs this,
+// and every other command starts in a few milliseconds.
+#include <CLI/CLI.hpp>
+#include <QApplication>
+#include <iostream>
+#include <string>
+
+#include "report_writer.h"
+#include "tensorcal/calibration_file.h"
+#include "tensorcal/log_io.h"
+#include "tensorcal/version.h"
+
+namespace {
+
+using namespace tensorcal;
+constexpr int kOk = 0, kUsage = 1, kBadInput = 2;
+
+struct ReportArgs {
+    std::string log, cal, out, created;
+};
+
+int runReport(const ReportArgs& a) {
+    if (!qEnvironmentVariableIsSet("QT_QPA_PLATFORM")) qputenv("QT_QPA_PLATFORM", "offscreen");
+    static int argc = 1;
+    static char name[] = "tensorcal-report";
+    static char* argv[] = {name, nullptr};
+    QApplication app(argc, argv);
+
+    const LogReadResult log = readLog(a.log);
+    if (!log.status.ok()) {
+        std::cerr << "error: " << log.status.message << "\n";
+        return kBadInput;
+    }
+    const CalibrationFileResult cal = readCalibrationFile(a.cal);
+    if (!cal.status.ok()) {
+        std::cerr << "error: " << cal.status.message << "\n";
+        return kBadInput;
+    }
+    if (int(cal.file.correction.sensors.size()) != log.log.geometry.sensorCount()) {
+        std::cerr << "error: " << a.cal << " calibrates " << cal.file.correction.sensors.size()
+                  << " sensors but " << a.log << " has " << log.log.geometry.sensorCount() << "\n";
+        return kBadInput;
+    }
+    ui::ReportInput in;
+    in.log = log.log;
+    in.log_name = QString::fromStdString(a.log);
+    in.log_sha256 = sha256File(a.log);
+    in.result = ui::resultFromFile(cal.file, log.log);
+    in.calibration_name = QString::fromStdString(a.cal);
+    in.created_utc = QString::fromStdString(a.created);
+    if (in.result.before.empty()) {
+        std::cerr << "error: " << a.log << ": no sample has every sensor measured\n";
+        return kBadInput;
+    }
+    if (!cal.file.log_sha256.empty() && cal.file.log_sha256 != in.log_sha256)
+        in.result.warnings.push_back("The calibration was computed from another log (SHA-256 " +
+                                     cal.file.log_sha256.substr(0, 16) +
+                                     "...): the statistics are those of this log.");
+    const Status st = ui::writeReportPdf(QString::fromStdString(a.out), in);
+    if (!st.ok()) {
+        std::cerr << "error: " << st.message << "\n";
+        return kBadInput;
+    }
+    std::cout << "wrote " << a.out << "\n";
+    return kOk;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    ReportArgs args;
+    CLI::App app{"Write the calibration report (PDF) of a calibration file applied to a log.",
+                 "tensorcal-report"};
+    app.set_version_flag("--version", std::string("tensorcal-report ") + versionString());
+    app.add_option("LOG", args.log, "The log the calibration is checked on (tensorcal log v1)")
+        ->required();
+    app.add_option("CAL", args.cal, "The calibration file (JSON)")->required();
+    app.add_option("-o,--output", args.out, "The report to write (PDF)")->required();
+    app.add_option("--created", args.created,
+                   "Date shown in the header (default: now, UTC, ISO 8601)");
+    app.footer(
+        "Example:\n  tensorcal-report rotation.csv cal.json -o report.pdf\n"
+        "Exit codes: 0 written, 1 usage, 2 bad input (the message names the file).");
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        const int code = app.exit(e);
+        return code == 0 ? kOk : kUsage;
+    }
+    return runReport(args);
+}

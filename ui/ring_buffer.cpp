@@ -9,8 +9,16 @@
 namespace tensorcal::ui {
 
 LiveRing::LiveRing(std::size_t capacity) : capacity_(std::max<std::size_t>(capacity, 16)) {
+    allocate();
+}
+
+void LiveRing::allocate() {
     t_.assign(capacity_, 0.0);
     v_.assign(capacity_ * channel::kCount, 0.0f);
+    for (int l = 0; l < kLevels; ++l) {
+        blocks_[l] = (capacity_ >> kShift[l]) + 2;
+        ext_[l].assign(blocks_[l] * channel::kCount, Extreme{0.0f, 0.0f, 0, 0});
+    }
 }
 
 void LiveRing::clear(std::size_t capacity) {
@@ -18,10 +26,9 @@ void LiveRing::clear(std::size_t capacity) {
         std::lock_guard lock(mutex_);
         if (capacity > 0 && capacity != capacity_) {
             capacity_ = std::max<std::size_t>(capacity, 16);
-            t_.assign(capacity_, 0.0);
-            v_.assign(capacity_ * channel::kCount, 0.0f);
+            allocate();
         }
-        head_ = count_ = 0;
+        count_ = 0;
         pushed_ = 0;
     }
     revision_.fetch_add(1, std::memory_order_release);
@@ -58,13 +65,32 @@ void LiveRing::push(std::span<const Sample> samples, const ArrayGeometry& geomet
     {
         std::lock_guard lock(mutex_);
         for (std::size_t k = 0; k < samples.size(); ++k) {
-            t_[head_] = samples[k].t_s;
-            std::copy_n(rows.data() + k * channel::kCount, channel::kCount,
-                        v_.data() + head_ * channel::kCount);
-            head_ = (head_ + 1) % capacity_;
+            const std::size_t at = static_cast<std::size_t>(pushed_ % capacity_);
+            const float* row = rows.data() + k * channel::kCount;
+            t_[at] = samples[k].t_s;
+            for (int ch = 0; ch < channel::kCount; ++ch)
+                v_[static_cast<std::size_t>(ch) * capacity_ + at] = row[ch];
+            for (int l = 0; l < kLevels; ++l) {
+                const std::uint64_t block = pushed_ >> kShift[l];
+                const auto offset = static_cast<std::uint16_t>(pushed_ - (block << kShift[l]));
+                Extreme* e = ext_[l].data() + static_cast<std::size_t>(block % blocks_[l]);
+                for (int ch = 0; ch < channel::kCount; ++ch, e += blocks_[l]) {
+                    if (offset == 0) *e = Extreme{kNaN, kNaN, 0, 0};  // a new block starts
+                    const float v = row[ch];
+                    if (std::isnan(v)) continue;
+                    if (std::isnan(e->min) || v < e->min) {
+                        e->min = v;
+                        e->imin = offset;
+                    }
+                    if (std::isnan(e->max) || v > e->max) {
+                        e->max = v;
+                        e->imax = offset;
+                    }
+                }
+            }
+            ++pushed_;
             count_ = std::min(count_ + 1, capacity_);
         }
-        pushed_ += samples.size();
     }
     revision_.fetch_add(1, std::memory_order_release);
 }
@@ -117,35 +143,80 @@ std::size_t LiveRing::visible(int ch, double t0_s, double t1_s, int max_points,
     hi = std::min(hi + 1, count_);
     if (hi <= lo) return 0;
     const std::size_t n = hi - lo;
-    auto value = [&](std::size_t logical) {
-        return v_[physical(logical) * channel::kCount + static_cast<std::size_t>(ch)];
+    const std::uint64_t first = pushed_ - count_;  // absolute index of logical 0
+    auto point = [&](std::uint64_t j) {
+        return QPointF(t_[static_cast<std::size_t>(j % capacity_)], value(ch, j));
     };
     const std::size_t buckets = static_cast<std::size_t>(std::max(max_points, 1));
     if (n <= 2 * buckets) {
         out.reserve(static_cast<qsizetype>(n));
-        for (std::size_t i = lo; i < hi; ++i) {
-            const float v = value(i);
-            if (!std::isnan(v)) out.append(QPointF(t_[physical(i)], v));
-        }
+        for (std::uint64_t j = first + lo; j < first + hi; ++j)
+            if (!std::isnan(value(ch, j))) out.append(point(j));
         return n;
     }
     // Min and max per bucket, in the order they occur: the envelope survives decimation.
+    // Each bucket is covered left to right by the largest aligned blocks that fit, and raw
+    // values at its ragged ends; strict comparisons keep the first extreme, as a scan would.
     out.reserve(static_cast<qsizetype>(2 * buckets));
+    std::size_t reads = 0;
+    const float* values = v_.data() + static_cast<std::size_t>(ch) * capacity_;
     for (std::size_t b = 0; b < buckets; ++b) {
-        const std::size_t a = lo + n * b / buckets, e = lo + n * (b + 1) / buckets;
-        std::size_t imin = e, imax = e;
-        for (std::size_t i = a; i < e; ++i) {
-            const float v = value(i);
-            if (std::isnan(v)) continue;
-            if (imin == e || v < value(imin)) imin = i;
-            if (imax == e || v > value(imax)) imax = i;
+        const std::uint64_t a = first + lo + n * b / buckets;
+        const std::uint64_t e = first + lo + n * (b + 1) / buckets;
+        // Ring positions relative to the bucket start: one division per level per bucket,
+        // not one per read (the walk is otherwise dominated by them).
+        const std::size_t a_at = static_cast<std::size_t>(a % capacity_);
+        std::uint64_t a_block[kLevels];
+        std::size_t a_slot[kLevels];
+        for (int l = 0; l < kLevels; ++l) {
+            a_block[l] = a >> kShift[l];
+            a_slot[l] = static_cast<std::size_t>(a_block[l] % blocks_[l]);
+        }
+        float vmin = std::numeric_limits<float>::quiet_NaN(), vmax = vmin;
+        std::uint64_t imin = e, imax = e;
+        for (std::uint64_t j = a; j < e;) {
+            int l = kLevels - 1;
+            while (l >= 0 && ((j & ((std::uint64_t(1) << kShift[l]) - 1)) != 0 ||
+                              j + (std::uint64_t(1) << kShift[l]) > e))
+                --l;
+            ++reads;
+            if (l < 0) {
+                std::size_t at = a_at + static_cast<std::size_t>(j - a);
+                if (at >= capacity_) at -= capacity_;
+                const float v = values[at];
+                if (!std::isnan(v)) {
+                    if (imin == e || v < vmin) {
+                        vmin = v;
+                        imin = j;
+                    }
+                    if (imax == e || v > vmax) {
+                        vmax = v;
+                        imax = j;
+                    }
+                }
+                ++j;
+                continue;
+            }
+            std::size_t slot = a_slot[l] + static_cast<std::size_t>((j >> kShift[l]) - a_block[l]);
+            if (slot >= blocks_[l]) slot -= blocks_[l];
+            const Extreme& x = ext_[l][static_cast<std::size_t>(ch) * blocks_[l] + slot];
+            if (!std::isnan(x.min)) {
+                if (imin == e || x.min < vmin) {
+                    vmin = x.min;
+                    imin = j + x.imin;
+                }
+                if (imax == e || x.max > vmax) {
+                    vmax = x.max;
+                    imax = j + x.imax;
+                }
+            }
+            j += std::uint64_t(1) << kShift[l];
         }
         if (imin == e) continue;
-        const std::size_t first = std::min(imin, imax), second = std::max(imin, imax);
-        out.append(QPointF(t_[physical(first)], value(first)));
-        if (second != first) out.append(QPointF(t_[physical(second)], value(second)));
+        out.append(point(std::min(imin, imax)));
+        if (imin != imax) out.append(point(std::max(imin, imax)));
     }
-    return n;
+    return reads;
 }
 
 }  // namespace tensorcal::ui

@@ -8,7 +8,7 @@ void SessionStore::append(std::span<const Sample> samples) {
     if (samples.empty()) return;
     {
         std::lock_guard lock(mutex_);
-        dataset_.samples.insert(dataset_.samples.end(), samples.begin(), samples.end());
+        samples_.insert(samples_.end(), samples.begin(), samples.end());
     }
     revision_.fetch_add(1, std::memory_order_release);
 }
@@ -16,6 +16,9 @@ void SessionStore::append(std::span<const Sample> samples) {
 void SessionStore::replace(Dataset dataset, const QString& source) {
     {
         std::lock_guard lock(mutex_);
+        samples_.assign(std::make_move_iterator(dataset.samples.begin()),
+                        std::make_move_iterator(dataset.samples.end()));
+        dataset.samples = {};
         dataset_ = std::move(dataset);
         source_ = source;
         calibration_.reset();
@@ -33,7 +36,7 @@ void SessionStore::clear(const ArrayGeometry& geometry) {
 
 std::size_t SessionStore::size() const {
     std::lock_guard lock(mutex_);
-    return dataset_.samples.size();
+    return samples_.size();
 }
 
 QString SessionStore::source() const {
@@ -43,13 +46,15 @@ QString SessionStore::source() const {
 
 Dataset SessionStore::snapshot() const {
     std::lock_guard lock(mutex_);
-    return dataset_;
+    Dataset copy = dataset_;
+    copy.samples.assign(samples_.begin(), samples_.end());
+    return copy;
 }
 
 std::size_t SessionStore::copySamples(std::size_t from, std::size_t count,
                                       std::vector<Sample>& out) const {
     std::lock_guard lock(mutex_);
-    const auto& s = dataset_.samples;
+    const auto& s = samples_;
     if (from >= s.size()) return 0;
     const std::size_t n = std::min(count, s.size() - from);
     out.insert(out.end(), s.begin() + static_cast<std::ptrdiff_t>(from),

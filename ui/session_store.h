@@ -3,6 +3,7 @@
 // thread under a short lock; views poll revision() on their own timers and copy what they show.
 #include <QObject>
 #include <QString>
+#include <deque>
 #include <memory>
 #include <mutex>
 #include <span>
@@ -14,7 +15,7 @@ namespace tensorcal::ui {
 
 class SessionStore : public QObject {
     Q_OBJECT
-public:
+  public:
     explicit SessionStore(QObject* parent = nullptr);
 
     // Any thread. Appends samples to the current dataset.
@@ -35,13 +36,16 @@ public:
     void setCalibration(std::shared_ptr<const CalibrationResult> result);
     std::shared_ptr<const CalibrationResult> calibration() const;
 
-signals:
+  signals:
     void datasetReplaced();
     void calibrationChanged();
 
-private:
+  private:
     mutable std::mutex mutex_;
-    Dataset dataset_;
+    Dataset dataset_;  // everything but the samples
+    // A deque, not a vector: appending never moves what is already stored, so a long run
+    // has no reallocation stalls (copying 10 minutes at 1 kHz holds the lock for ~40 ms).
+    std::deque<Sample> samples_;
     QString source_;
     std::shared_ptr<const CalibrationResult> calibration_;
     std::atomic<std::uint64_t> revision_{0};

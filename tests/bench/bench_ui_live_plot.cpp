@@ -5,6 +5,8 @@
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
+#include <qwt_plot.h>
+
 #include <QApplication>
 #include <QElapsedTimer>
 #include <QTimer>
@@ -49,7 +51,18 @@ double cpuSeconds() {
            static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
 }
 
-// One iteration = one 33 ms frame of 1 kHz data: push 33 samples, then redraw.
+// Counts the paint events of a widget, to prove the frame bench really paints.
+class PaintCounter : public QObject {
+  public:
+    int paints = 0;
+    bool eventFilter(QObject* o, QEvent* e) override {
+        if (e->type() == QEvent::Paint) ++paints;
+        return QObject::eventFilter(o, e);
+    }
+};
+
+// One iteration = one 33 ms frame of 1 kHz data: push 33 samples, refresh the curves (copy
+// the visible range, decimated), then paint (the event loop's update requests).
 // Arg: plot window in seconds (0 = everything, up to 10 minutes in the ring).
 void BM_FrameAt1kHz(benchmark::State& state) {
     const double window_s = static_cast<double>(state.range(0));
@@ -62,29 +75,42 @@ void BM_FrameAt1kHz(benchmark::State& state) {
     plot.show();
     QApplication::processEvents();
     plot.setWindowSeconds(window_s);
+    PaintCounter counter;
+    plot.plot(2)->canvas()->installEventFilter(&counter);
     // Prefill 5 minutes so the window and the ring are realistic.
     std::size_t next = 300 * 1000;
     pipeline.push(std::span(samples).first(next));
-    double frame_ms = 0.0, push_us = 0.0, max_frame_ms = 0.0;
+    QApplication::processEvents();
+    counter.paints = 0;
+    double frame_ms = 0.0, refresh_ms = 0.0, push_us = 0.0, max_frame_ms = 0.0, max_push_us = 0.0;
     std::int64_t frames = 0;
     for (auto _ : state) {
         if (next + 33 > samples.size()) next = 300 * 1000;
         QElapsedTimer t;
         t.start();
         pipeline.push(std::span(samples).subspan(next, 33));
-        const double pushed = static_cast<double>(t.nsecsElapsed()) / 1e3;
+        const double pushed_us = static_cast<double>(t.nsecsElapsed()) / 1e3;
         next += 33;
+        t.restart();
         plot.refreshNow(true);
+        const double refreshed_ms = static_cast<double>(t.nsecsElapsed()) / 1e6;
+        QApplication::processEvents();  // paints the three plots
         const double ms = static_cast<double>(t.nsecsElapsed()) / 1e6;
         frame_ms += ms;
-        push_us += pushed;
+        refresh_ms += refreshed_ms;
+        push_us += pushed_us;
+        max_push_us = std::max(max_push_us, pushed_us);
         max_frame_ms = std::max(max_frame_ms, ms);
         ++frames;
     }
-    state.counters["frame_ms"] = frame_ms / static_cast<double>(frames);
+    const double f = static_cast<double>(frames);
+    state.counters["frame_ms"] = frame_ms / f;  // refresh + paint
+    state.counters["refresh_ms"] = refresh_ms / f;
     state.counters["max_frame_ms"] = max_frame_ms;
-    state.counters["ingest_us_per_sample"] = push_us / (33.0 * static_cast<double>(frames));
+    state.counters["ingest_us_per_sample"] = push_us / (33.0 * f);
+    state.counters["max_push33_us"] = max_push_us;
     state.counters["points_CT"] = plot.curvePoints(2, 0);
+    state.counters["paints_per_frame"] = static_cast<double>(counter.paints) / f;
 }
 BENCHMARK(BM_FrameAt1kHz)->Arg(10)->Arg(30)->Arg(300)->Arg(0)->Unit(benchmark::kMillisecond);
 

@@ -1,0 +1,39 @@
+#pragma once
+// A least-squares problem whose residuals are linear in the parameters, r(x) = r0 + J (x - x0),
+// has, up to a constant, the same cost, gradient and Gauss-Newton matrix as the p residuals
+// R (x - x0) + Q^T r0 with J = Q R. LM therefore takes the same steps on p rows instead of m:
+// on the components objective (6 rows per sample) that is the difference between a solve that
+// grows with the data and one that does not.
+#include <ceres/ceres.h>
+
+#include <Eigen/Dense>
+#include <vector>
+
+namespace tensorcal::detail {
+
+struct LinearCompression {
+    Eigen::MatrixXd R;       // p x p, upper triangular
+    Eigen::VectorXd qtr0;    // Q^T r0
+    Eigen::VectorXd x0;      // where the problem was linearised
+    double ssr_rest = 0.0;   // the part of the sum of squares no parameter change can remove
+    std::vector<int> sizes;  // parameter block sizes, in order
+    long rows = 0;           // residuals compressed
+};
+
+// Linearises `problem` at the current values of `blocks` and compresses it by a streaming
+// Householder QR of [J r0]. Only valid when every residual is linear in the parameters.
+LinearCompression compressLinear(ceres::Problem& problem, const std::vector<double*>& blocks,
+                                 const std::vector<int>& sizes);
+
+// The compressed residuals R (x - x0) + Q^T r0 over the original parameter blocks.
+class CompressedLinearCost : public ceres::CostFunction {
+  public:
+    explicit CompressedLinearCost(LinearCompression c);
+    bool Evaluate(double const* const* parameters, double* residuals,
+                  double** jacobians) const override;
+
+  private:
+    LinearCompression c_;
+};
+
+}  // namespace tensorcal::detail

@@ -25,10 +25,12 @@ struct Stats {
     double mean = 0, sd = 0, min = 0, max = 0, p50 = 0, p95 = 0;
 };
 
-Stats stats(std::vector<double> v) {
+// Sum, spread and extremes in one pass; percentiles by nth_element, p95 only in the part
+// above p50, so the values are partitioned twice, not sorted. Reorders `v`.
+Stats stats(std::vector<double>& v) {
     Stats s;
     if (v.empty()) return s;
-    double sum = 0, sq = 0;
+    double sum = 0;
     s.min = s.max = v[0];
     for (double x : v) {
         sum += x;
@@ -36,15 +38,18 @@ Stats stats(std::vector<double> v) {
         s.max = std::max(s.max, x);
     }
     s.mean = sum / double(v.size());
+    double sq = 0;
     for (double x : v) sq += (x - s.mean) * (x - s.mean);
     s.sd = v.size() > 1 ? std::sqrt(sq / double(v.size() - 1)) : 0.0;
-    auto pct = [&](double q) {
-        const auto k = static_cast<std::size_t>(std::llround(q * double(v.size() - 1)));
-        std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-        return v[k];
+    auto rank = [&](double q) {
+        return static_cast<std::ptrdiff_t>(std::llround(q * double(v.size() - 1)));
     };
-    s.p50 = pct(0.5);
-    s.p95 = pct(0.95);
+    const std::ptrdiff_t k50 = rank(0.5), k95 = rank(0.95);
+    std::nth_element(v.begin(), v.begin() + k50, v.end());
+    s.p50 = v[static_cast<std::size_t>(k50)];
+    // Everything after k50 is >= p50, and k95 >= k50: the p95 element is in that part.
+    std::nth_element(v.begin() + k50, v.begin() + k95, v.end());
+    s.p95 = v[static_cast<std::size_t>(k95)];
     return s;
 }
 
@@ -153,7 +158,21 @@ int run(const InvariantsArgs& a) {
                   << (two_pass ? " (no step appears in both passes)" : "") << "\n";
         return kBadInput;
     }
-    const Stats sct = stats(ct), si1 = stats(i1), si2 = stats(i2);
+    // Text output needs the values only for the statistics: reorder them in place. JSON
+    // prints them per sample afterwards, in order: statistics on copies then.
+    Stats sct, si1, si2;
+    if (a.json) {
+        std::vector<double> c = ct;
+        sct = stats(c);
+        c = i1;
+        si1 = stats(c);
+        c = i2;
+        si2 = stats(c);
+    } else {
+        sct = stats(ct);
+        si1 = stats(i1);
+        si2 = stats(i2);
+    }
     if (a.json) {
         std::string out = "{\n  \"log\": " + jsonString(a.log) +
                           ",\n  \"calibration\": " + (a.cal.empty() ? "null" : jsonString(a.cal)) +

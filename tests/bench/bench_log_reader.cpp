@@ -1,5 +1,7 @@
 // Log reader throughput: 1 000 000 rows x 13 columns (t + 12 field components), in memory
-// and from a file. Target: <= 1.5 s per million rows (see README "Performance").
+// and from a file, in one thread and in two (second argument; 0 = the reader's default).
+// Target: <= 1.5 s per million rows (see README "Performance"). Wall time is what the target
+// means: with two threads the process CPU time is about twice the wall time.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -39,30 +41,44 @@ const std::string& bigLog(int rows) {
 
 void BM_ParseLog(benchmark::State& state) {
     const std::string& text = bigLog(static_cast<int>(state.range(0)));
+    LogReadOptions options;
+    options.threads = static_cast<int>(state.range(1));
     for (auto _ : state) {
-        LogReadResult r = parseLog(text, "bench.csv");
+        LogReadResult r = parseLog(text, "bench.csv", options);
         if (!r.status.ok()) state.SkipWithError(r.status.message.c_str());
         benchmark::DoNotOptimize(r.log.samples.data());
     }
     state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
     state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(BM_ParseLog)->Arg(1000000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_ParseLog)
+    ->ArgsProduct({{1000000}, {1, 2}})
+    ->ArgNames({"rows", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_ReadLogFile(benchmark::State& state) {
     const std::string& text = bigLog(static_cast<int>(state.range(0)));
     const std::string path =
         (std::filesystem::temp_directory_path() / "tensorcal-bench-log.csv").string();
     if (!writeFileAtomically(path, text).ok()) state.SkipWithError("cannot write");
+    LogReadOptions options;
+    options.threads = static_cast<int>(state.range(1));
     for (auto _ : state) {
-        LogReadResult r = readLog(path);
+        LogReadResult r = readLog(path, options);
         if (!r.status.ok()) state.SkipWithError(r.status.message.c_str());
         benchmark::DoNotOptimize(r.log.samples.data());
     }
     state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
     std::remove(path.c_str());
 }
-BENCHMARK(BM_ReadLogFile)->Arg(1000000)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
+BENCHMARK(BM_ReadLogFile)
+    ->ArgsProduct({{1000000}, {1, 2, 0}})
+    ->ArgNames({"rows", "threads"})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 void BM_WriteLog(benchmark::State& state) {
     const LogReadResult r = parseLog(bigLog(static_cast<int>(state.range(0))), "bench.csv");

@@ -22,6 +22,10 @@ inline constexpr double kMaxLogValue = 1e9;  // nT; beyond any fluxgate's range
 struct LogReadOptions {
     bool skip_bad_rows = false;  // report and skip unparsable rows instead of failing
     bool allow_empty = false;    // a header without rows is ok (journals just started)
+    // Rows are parsed in this many threads, the text split at line starts; the result is the
+    // same bit for bit. 0: up to 4 (one per core) for texts of several MB, 1: the caller's
+    // thread only. With a progress callback it is always 1.
+    int threads = 0;
     // Called every ~64k rows with bytes read and total bytes; return false to cancel.
     std::function<bool(std::uint64_t done, std::uint64_t total)> progress;
 };

@@ -14,7 +14,7 @@ namespace tensorcal::cli {
 namespace {
 
 struct CalibrateArgs {
-    std::string log, out, model = "paper", objective, pipeline = "default";
+    std::string log, out, model = "paper", objective, pipeline = "default", ct_residual = "entries";
     std::uint64_t seed = 1;
     int population = DragonflyOptions{}.population, iterations = DragonflyOptions{}.iterations;
     double p_bound = DragonflyOptions{}.p_bound, q_bound = DragonflyOptions{}.q_bound_nT;
@@ -78,6 +78,11 @@ int run(const CalibrateArgs& a) {
     if (!parsePipeline(a.pipeline, &o.pipeline)) {
         std::cerr << "calibrate: --pipeline must be default, linear, lm or da-lm, got '"
                   << a.pipeline << "'\n";
+        return kUsage;
+    }
+    if (!parseCtResidual(a.ct_residual, &o.ct_residual)) {
+        std::cerr << "calibrate: --ct-residual must be entries or per-sample, got '"
+                  << a.ct_residual << "'\n";
         return kUsage;
     }
     o.uniform_field = !a.non_uniform;
@@ -147,6 +152,10 @@ const CommandRegistration kCalibrate(20, [](CLI::App& root, int& exit_code) {
                     "components | ct | i1 (paper model), scalar (full/scalar); default: best for "
                     "the model and data");
     cmd->add_option("--pipeline", args->pipeline, "default | linear | lm | da-lm")
+        ->capture_default_str();
+    cmd->add_option("--ct-residual", args->ct_residual,
+                    "objective ct, c = 0: entries (7 squared tensor entries per sample) | "
+                    "per-sample (the paper's C_T,i)")
         ->capture_default_str();
     cmd->add_option("--seed", args->seed, "Dragonfly seed")->capture_default_str();
     cmd->add_option("--da-population", args->population, "Dragonfly population")

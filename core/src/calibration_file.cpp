@@ -164,6 +164,7 @@ CalibrationFile makeCalibrationFile(const CalibrationResult& r, const Calibratio
     f.verdict = r.verdict;
     f.warnings = r.warnings;
     f.invariant_constant = r.invariant_constant;
+    f.ct_residual = r.ct_residual;
     f.ct_before = r.ct_before;
     f.ct_after = r.ct_after;
     f.field_before = r.field_before;
@@ -225,6 +226,7 @@ std::string calibrationFileText(const CalibrationFile& f) {
         {"objective", objectiveName(f.objective)},
         {"pipeline", pipelineName(f.pipeline)},
         {"pipeline_reason", f.pipeline_reason},
+        {"ct_residual", f.ct_residual ? json(toString(*f.ct_residual)) : json(nullptr)},
         {"seed", f.seed},
         {"identifiable", f.identifiable},
         {"verdict", f.verdict},
@@ -323,6 +325,12 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
                     {Pipeline::Default, Pipeline::Linear, Pipeline::LM, Pipeline::DALM}))
             throw Bad("unknown pipeline '" + pipeline + "'");
         f.pipeline_reason = getString(j, "pipeline_reason");
+        if (j.contains("ct_residual") && !j["ct_residual"].is_null()) {
+            const std::string ctr = getString(j, "ct_residual");
+            CtResidual parsed;
+            if (!parseCtResidual(ctr, &parsed)) throw Bad("unknown ct_residual '" + ctr + "'");
+            f.ct_residual = parsed;
+        }
         if (j.contains("seed") && j["seed"].is_number_unsigned())
             f.seed = j["seed"].get<std::uint64_t>();
         const json& ident = field(j, "identifiable", "");

@@ -38,7 +38,8 @@ struct LsProblem {
 // The paper model's problem: blocks x3 (12), x4 (12) and, when with_c, c (1).
 class PaperProblem : public LsProblem {
   public:
-    PaperProblem(const PaperData& data, Objective objective, bool with_c, bool analytic);
+    PaperProblem(const PaperData& data, Objective objective, bool with_c, bool analytic,
+                 CtResidual ct_residual = CtResidual::Entries);
     double x[kPaperParams + 1] = {};
 };
 

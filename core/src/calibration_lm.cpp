@@ -44,7 +44,8 @@ int LsProblem::paramCount() const {
     return n;
 }
 
-PaperProblem::PaperProblem(const PaperData& data, Objective objective, bool with_c, bool analytic) {
+PaperProblem::PaperProblem(const PaperData& data, Objective objective, bool with_c, bool analytic,
+                           CtResidual ct_residual) {
     const int n = static_cast<int>(data.samples.size());
     blocks = {x, x + kSensorParams};
     sizes = {kSensorParams, kSensorParams};
@@ -65,7 +66,7 @@ PaperProblem::PaperProblem(const PaperData& data, Objective objective, bool with
         }
         return;
     }
-    if (objective == Objective::CT && !with_c) {
+    if (objective == Objective::CT && !with_c && ct_residual == CtResidual::Entries) {
         for (int b = 0; b < n; b += kInvariantChunk) {
             const int e = std::min(n, b + kInvariantChunk);
             problem.AddResidualBlock(

@@ -6,6 +6,7 @@
 
 #include "calibration_internal.h"
 #include "tensorcal/dragonfly.h"
+#include "trust_region.h"
 
 namespace tensorcal::detail {
 namespace {
@@ -107,6 +108,28 @@ std::string boundName(int k) {
 
 }  // namespace
 
+}  // namespace tensorcal::detail
+
+namespace tensorcal {
+
+const char* toString(CtResidual r) {
+    return r == CtResidual::PerSample ? "per-sample" : "entries";
+}
+
+bool parseCtResidual(const std::string& t, CtResidual* out) {
+    if (t == "entries")
+        *out = CtResidual::Entries;
+    else if (t == "per-sample")
+        *out = CtResidual::PerSample;
+    else
+        return false;
+    return true;
+}
+
+}  // namespace tensorcal
+
+namespace tensorcal::detail {
+
 std::vector<std::string> sensorParamNames(int sensor) {
     std::vector<std::string> names;
     const char digit = static_cast<char>('1' + sensor);
@@ -168,8 +191,15 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
             "objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the "
             "tensor is not 0; LM often stalls in these spurious minima (ct converges)");
 
+    // With c free the residual is C_T,i - c per sample whatever was asked; with c = 0 the
+    // option picks the factorisation.
+    const bool per_sample =
+        plan.objective == Objective::CT && (with_c || o.ct_residual == CtResidual::PerSample);
+    if (plan.objective == Objective::CT)
+        res.ct_residual = per_sample ? CtResidual::PerSample : CtResidual::Entries;
     const PaperData d = makePaperData(data);
-    PaperProblem prob(d, plan.objective, with_c, o.lm.analytic);
+    PaperProblem prob(d, plan.objective, with_c, o.lm.analytic,
+                      per_sample ? CtResidual::PerSample : CtResidual::Entries);
     ProgressSink sink(o);
     const bool run_lm = plan.pipeline != Pipeline::Linear || plan.polish;
 
@@ -238,12 +268,19 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
     }
     if (run_lm) {
         sink.setSpan(plan.pipeline == Pipeline::DALM ? 0.8 : 0.2, 0.95);
-        const LmOutcome lm = runLm(prob, o, sink);
+        // The literal per-sample C_T with c = 0 has a rank-9 Jacobian on which Ceres' LM
+        // crawls (see trust_region.h); with c free Ceres' LM is kept.
+        const bool trust_region = per_sample && !with_c;
+        const LmOutcome lm = trust_region ? runTrustRegionLm(prob, o, sink) : runLm(prob, o, sink);
         res.stages.push_back(lm.stage);
-        if (plan.objective == Objective::CT && !with_c)
+        if (plan.objective == Objective::CT && !with_c && !per_sample)
             res.stages.back().message +=
-                " (ct with c = 0 solved as the equivalent sum of squared tensor entries: same "
-                "cost, full-rank Gauss-Newton model)";
+                " (ct residual 'entries': c = 0 solved as the equivalent sum of squared tensor "
+                "entries, same cost, full-rank Gauss-Newton model)";
+        else if (plan.objective == Objective::CT)
+            res.stages.back().message +=
+                with_c ? " (ct residual 'per-sample': C_T,i - c, one per sample, c estimated)"
+                       : " (ct residual 'per-sample': the paper's C_T,i, one per sample)";
         if (lm.status.code == StatusCode::Cancelled || lm.status.code == StatusCode::BadInput) {
             res.status = lm.status;
             return res;

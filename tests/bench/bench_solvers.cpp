@@ -31,15 +31,19 @@ const CalibrationData& bigData() {
 }
 
 void runPipeline(benchmark::State& state, const CalibrationData& d, Pipeline p,
-                 std::optional<Objective> obj) {
+                 std::optional<Objective> obj, CtResidual residual = CtResidual::Entries) {
     CalibrationOptions o;
     o.pipeline = p;
     o.objective = obj;
+    o.ct_residual = residual;
+    CalibrationResult r;
     for (auto _ : state) {
-        const CalibrationResult r = calibrate(d, o);
+        r = calibrate(d, o);
         benchmark::DoNotOptimize(r.final_cost);
     }
     state.counters["samples"] = double(d.measured_nT.size());
+    state.counters["max_ct_nT_m"] = r.ct_after.max;
+    state.counters["lm_iterations"] = r.stages.empty() ? 0.0 : double(r.stages.back().iterations);
 }
 
 void BM_PaperDefault(benchmark::State& s) {
@@ -54,8 +58,14 @@ void BM_PaperLmComponents(benchmark::State& s) {
 void BM_PaperLmCt(benchmark::State& s) {
     runPipeline(s, paperData(), Pipeline::LM, Objective::CT);
 }
+void BM_PaperLmCtPerSample(benchmark::State& s) {
+    runPipeline(s, paperData(), Pipeline::LM, Objective::CT, CtResidual::PerSample);
+}
 void BM_PaperDaLmCt(benchmark::State& s) {
     runPipeline(s, paperData(), Pipeline::DALM, Objective::CT);
+}
+void BM_PaperDaLmCtPerSample(benchmark::State& s) {
+    runPipeline(s, paperData(), Pipeline::DALM, Objective::CT, CtResidual::PerSample);
 }
 void BM_100kDefault(benchmark::State& s) {
     runPipeline(s, bigData(), Pipeline::Default, {});
@@ -65,6 +75,9 @@ void BM_100kLinear(benchmark::State& s) {
 }
 void BM_100kLmCt(benchmark::State& s) {
     runPipeline(s, bigData(), Pipeline::LM, Objective::CT);
+}
+void BM_100kLmCtPerSample(benchmark::State& s) {
+    runPipeline(s, bigData(), Pipeline::LM, Objective::CT, CtResidual::PerSample);
 }
 
 // Fitness evaluations of the paper's ct cost by the Dragonfly stage, per second.
@@ -88,10 +101,13 @@ BENCHMARK(BM_PaperDefault)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperLinear)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperLmComponents)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperLmCt)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperLmCtPerSample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperDaLmCt)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperDaLmCtPerSample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_100kDefault)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_100kLinear)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_100kLmCt)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_100kLmCtPerSample)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_DragonflyEvaluations)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -6,10 +6,15 @@ Usage: tests/bench/compare_scipy.py BUILD_BIN_DIR [--samples N] [--noise NT]
 Data: `tensorcal-cli simulate --scenario paper` (Table 1 errors). Both solvers start at the
 identity with the same scaled parameters (P = I + dP / Fs, Q in nT) and minimise the same cost,
 0.5 * sum r^2 with r in nT/m:
-  components: the 6 measured tensor entries per sample;
-  ct:         C_T per sample (SciPy, the paper's residual); TensorCal minimises the same cost
-              0.5 * sum C_T^2 through the equivalent 7 squared tensor entries per sample.
+  components:     the 6 measured tensor entries per sample;
+  ct entries:     0.5 * sum C_T^2 as 7 tensor entries per sample (both sides; TensorCal's
+                  default `--ct-residual entries`);
+  ct per-sample:  the paper's residual, C_T per sample, on both sides (`--ct-residual
+                  per-sample`); SciPy with finite differences (its default) and with the analytic
+                  Jacobian ("jac"), the same derivatives TensorCal gets from automatic
+                  differentiation.
 The TensorCal time is the whole CLI process (read log, solve, covariance, write JSON).
+Max C_T is over the samples after the fit (nT/m).
 """
 import argparse
 import os
@@ -48,6 +53,12 @@ def residuals_factory(b, L=0.2):
         gx, gy = columns(x)
         return np.concatenate([gx, gy], axis=1).ravel()
 
+    def entries(x):
+        gx, gy = columns(x)
+        r2 = np.sqrt(2.0)
+        return np.stack([gx[:, 0], gx[:, 1], r2 * gx[:, 2], gy[:, 0], gy[:, 1], r2 * gy[:, 2],
+                         gx[:, 0] + gy[:, 1]], axis=1).ravel()
+
     def ct(x):
         gx, gy = columns(x)
         zz = gx[:, 0] + gy[:, 1]
@@ -55,17 +66,32 @@ def residuals_factory(b, L=0.2):
              + 2 * gy[:, 2] ** 2 + zz ** 2)
         return np.sqrt(s)
 
-    return {"components": components, "ct": ct}
+    def ct_jac(x):
+        gx, gy = columns(x)
+        zz = gx[:, 0] + gy[:, 1]
+        c = ct(x)[:, None]
+        wx = np.stack([gx[:, 0] + zz, gx[:, 1], 2 * gx[:, 2]], axis=1) / c  # dC/dgx
+        wy = np.stack([gy[:, 0], gy[:, 1] + zz, 2 * gy[:, 2]], axis=1) / c
+        J = np.zeros((len(c), 24))
+        for k in range(3):
+            J[:, 3 * k:3 * k + 3] = -wx[:, k:k + 1] * b3 / (Fs * L)
+            J[:, 9 + k] = -wx[:, k] / L
+            J[:, 12 + 3 * k:15 + 3 * k] = -wy[:, k:k + 1] * b4 / (Fs * L)
+            J[:, 21 + k] = -wy[:, k] / L
+        return J
+
+    return {"components": components, "entries": entries, "ct": ct, "ct_jac": ct_jac}
 
 
-def run_cli(cli, log, objective, out):
+def run_cli(cli, log, args, out):
     t0 = time.perf_counter()
-    p = subprocess.run([cli, "calibrate", log, "-o", out, "--pipeline", "lm", "--objective",
-                        objective, "-q"], capture_output=True, text=True)
+    p = subprocess.run([cli, "calibrate", log, "-o", out, "--pipeline", "lm", "-q"] + args,
+                       capture_output=True, text=True)
     wall = time.perf_counter() - t0
     m = re.findall(r"stage levenberg-marquardt: .*?cost \S+ -> (\S+),", p.stdout)
     cost = float(m[-1]) if m else float("nan")
-    return wall, cost, p.returncode
+    ct = re.findall(r"C_T after\s+max\s+(\S+)", p.stdout)
+    return wall, cost, float(ct[0]) if ct else float("nan"), p.returncode
 
 
 def main():
@@ -80,16 +106,24 @@ def main():
         subprocess.run([cli, "simulate", "--scenario", "paper", "--samples", str(a.samples),
                         "--noise", str(a.noise), "-o", log], check=True, capture_output=True)
         res = residuals_factory(read_log(log))
-        print(f"{'objective':<11} {'SciPy s':>9} {'SciPy cost':>12} {'nfev':>6} "
-              f"{'TensorCal s':>12} {'TensorCal cost':>15} {'time ratio':>11}")
-        for name in ("components", "ct"):
+        print(f"{'objective':<24} {'SciPy s':>8} {'SciPy cost':>11} {'max C_T':>9} {'nfev':>6} "
+              f"{'TensorCal s':>11} {'TC cost':>10} {'TC max C_T':>10} {'time ratio':>10}")
+        rows = [("components", "components", None, ["--objective", "components"]),
+                ("ct entries", "entries", None, ["--objective", "ct", "--ct-residual", "entries"]),
+                ("ct per-sample", "ct", None,
+                 ["--objective", "ct", "--ct-residual", "per-sample"]),
+                ("ct per-sample (jac)", "ct", "ct_jac",
+                 ["--objective", "ct", "--ct-residual", "per-sample"])]
+        for label, fun, jac, args in rows:
             t0 = time.perf_counter()
-            r = least_squares(res[name], np.zeros(24), method="lm", xtol=1e-15, ftol=1e-15,
-                              gtol=1e-15, x_scale="jac")
+            r = least_squares(res[fun], np.zeros(24), jac=res[jac] if jac else "2-point",
+                              method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15, x_scale="jac")
             t_sp = time.perf_counter() - t0
-            t_tc, c_tc, rc = run_cli(cli, log, name, os.path.join(tmp, name + ".json"))
-            print(f"{name:<11} {t_sp:9.3f} {r.cost:12.4e} {r.nfev:6d} {t_tc:12.3f} "
-                  f"{c_tc:15.4e} {t_tc / t_sp:10.1%}" + ("" if rc == 0 else f"  (exit {rc})"))
+            ct_sp = res["ct"](r.x).max()
+            t_tc, c_tc, ct_tc, rc = run_cli(cli, log, args, os.path.join(tmp, fun + ".json"))
+            print(f"{label:<24} {t_sp:8.3f} {r.cost:11.3e} {ct_sp:9.2e} {r.nfev:6d} {t_tc:11.3f} "
+                  f"{c_tc:10.3e} {ct_tc:10.2e} {t_tc / t_sp:9.1%}"
+                  + ("" if rc == 0 else f"  (exit {rc})"))
     return 0
 
 

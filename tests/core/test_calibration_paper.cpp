@@ -81,8 +81,8 @@ TEST(CalibrationPaper, LinearAloneAndLmFromIdentityAgree) {
     EXPECT_LE(lm.ct_after.max, 1e-6);
 }
 
-// C_T from the identity with scaled parameters converges (method notes section 4), but the
-// square root at 0 limits precision: the notes measured ~5e-3 nT/m.
+// C_T from the identity with scaled parameters converges (method notes section 4). The default
+// 'entries' residual; the paper's per-sample one is in test_calibration_ct_residual.cpp.
 TEST(CalibrationPaper, LmOnCtFromIdentityConverges) {
     const CalibrationData d = dataFrom(simulate(paperScenario()));
     CalibrationOptions o;

@@ -20,11 +20,16 @@ namespace tensorcal {
 
 enum class Objective {
     Components,  // uniform field only: every measured tensor component is 0 (linear LS)
-    CT,          // paper eq. 8 with f = C_T: C_T,i - c (with c = 0 LM minimises the same cost
-                 // as the sum of squared tensor entries: the per-sample C_T residual's
-                 // Jacobian has rank <= 9 in a uniform field and LM on it crawls)
+    CT,          // paper eq. 8 with f = C_T: C_T,i - c (with c = 0 posed as CtResidual says)
     I1,          // paper eq. 8 with f = I1 of the measured tensor: I1,i - c (the paper's)
     Scalar,      // |P B + Q| - F for the scalar and full models' reference sensor
+};
+
+// How the ct objective with c = 0 is posed to LM (same cost 0.5 sum C_T^2, same minimiser).
+enum class CtResidual {
+    Entries,    // 7 squared tensor entries per sample: full-rank Gauss-Newton model (Ceres LM)
+    PerSample,  // the paper's literal residual C_T,i, one per sample; its Jacobian has rank <= 9
+                // in a uniform field, so it runs on an exact trust-region LM (trust_region.h)
 };
 
 enum class Pipeline {
@@ -36,6 +41,8 @@ enum class Pipeline {
 
 const char* toString(Objective o);
 const char* toString(Pipeline p);
+const char* toString(CtResidual r);  // "entries", "per-sample"
+bool parseCtResidual(const std::string& text, CtResidual* out);
 bool parseObjective(const std::string& text, Objective* out);
 bool parsePipeline(const std::string& text, Pipeline* out);
 
@@ -75,6 +82,8 @@ struct CalibrationOptions {
     std::optional<Objective> objective;  // unset = the model's and data's best
     Pipeline pipeline = Pipeline::Default;
     bool uniform_field = true;  // false: the invariant constant c is estimated
+    // ct objective with c = 0 only; with c free the residual C_T,i - c is always per sample.
+    CtResidual ct_residual = CtResidual::Entries;
     // Total field for the scalar and full models; unset = per-sample f_ref when given, else
     // the median of |B| of the reference sensor (absolute scale then not determined).
     std::optional<double> field_nT;
@@ -133,6 +142,7 @@ struct CalibrationResult {
     ArrayCorrection correction_sd;  // standard deviations of P and Q entries
     std::vector<Parameter> parameters;
     std::optional<double> invariant_constant;  // c, when estimated (nT/m for CT)
+    std::optional<CtResidual> ct_residual;     // the residual LM ran, when the objective is ct
 
     std::vector<Invariants> before, after;    // per sample
     ResidualStats ct_before, ct_after;        // C_T statistics, nT/m

@@ -16,6 +16,7 @@
 #include <thread>
 #include <vector>
 
+#include "fast_double.h"
 #include "log_text.h"
 #include "tensorcal/log_io.h"
 
@@ -127,9 +128,7 @@ bool RowParser::number(std::string_view cell, const Column& c, std::size_t col, 
     const char* b = cell.data();
     const char* e = b + cell.size();
     if (b != e && *b == '+') ++b;  // from_chars rejects a leading '+'
-    // Full-precision cells (17 digits, the simulator's and the writer's usual form) never take
-    // the exact fast path: go straight to from_chars instead of scanning them twice.
-    auto [p, ec] = e - b > 17 ? std::from_chars(b, e, *value) : logtext::parseDouble(b, e, *value);
+    auto [p, ec] = fastdouble::parse(b, e, *value);
     if (ec == std::errc::result_out_of_range)
         return fail(col, "number out of range in column " + c.name + ", found '" +
                              logtext::quote(cell) + "'");

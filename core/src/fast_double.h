@@ -226,8 +226,9 @@ inline bool eiselLemire(std::uint64_t w, int q, bool negative, double& value) {
     return true;
 }
 
-// Same contract as std::from_chars(b, e, value) in general format.
-inline std::from_chars_result parse(const char* b, const char* e, double& value) {
+// The number at the start of [b, e) when it ends at e or at a ',' and the fast paths decide
+// its value (then exactly from_chars' value); nullptr otherwise, for the caller's slow path.
+inline const char* numberCell(const char* b, const char* e, double& value) {
     static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
                                         1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
                                         1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
@@ -247,7 +248,7 @@ inline std::from_chars_result parse(const char* b, const char* e, double& value)
         scale = -static_cast<int>(p - frac);
         any = any || p != frac;
     }
-    if (!any || n > 19) return std::from_chars(b, e, value);
+    if (!any || n > 19) return nullptr;
     int exp10 = 0;
     if (p != e && (*p == 'e' || *p == 'E')) {
         const char* q = p + 1;
@@ -256,26 +257,31 @@ inline std::from_chars_result parse(const char* b, const char* e, double& value)
         const char* estart = q;
         while (q != e && static_cast<unsigned>(*q - '0') < 10u && q - estart < 4)
             exp10 = exp10 * 10 + (*q++ - '0');
-        if (q == estart || (q != e && static_cast<unsigned>(*q - '0') < 10u))
-            return std::from_chars(b, e, value);
+        if (q == estart || (q != e && static_cast<unsigned>(*q - '0') < 10u)) return nullptr;
         if (eneg) exp10 = -exp10;
         p = q;
     }
-    if (p != e) return std::from_chars(b, e, value);  // let from_chars say where it stops
+    if (p != e && *p != ',') return nullptr;
     const int q = exp10 + scale;
     if (m == 0) {
         value = negative ? -0.0 : 0.0;
-        return {p, std::errc()};
+        return p;
     }
     if (m <= (std::uint64_t(1) << 53) && q >= -22 && q <= 22) {
         double v = static_cast<double>(m);
         v = q < 0 ? v / kPow10[-q] : v * kPow10[q];
         value = negative ? -v : v;
-        return {p, std::errc()};
+        return p;
     }
-    if (q >= kMinPow5 && q <= kMaxPow5 && eiselLemire(m, q, negative, value))
-        return {p, std::errc()};
-    return std::from_chars(b, e, value);
+    if (q >= kMinPow5 && q <= kMaxPow5 && eiselLemire(m, q, negative, value)) return p;
+    return nullptr;
+}
+
+// Same contract as std::from_chars(b, e, value) in general format.
+inline std::from_chars_result parse(const char* b, const char* e, double& value) {
+    const char* p = numberCell(b, e, value);
+    if (p == e) return {p, std::errc()};
+    return std::from_chars(b, e, value);  // also says where a bad cell stops
 }
 
 }  // namespace tensorcal::fastdouble

@@ -158,10 +158,20 @@ bool RowParser::row(std::string_view line, bool last_unterminated, Sample& s) {
                                                            : "too few cells: expected " + what);
         }
         const char* base = line.data() + start;
-        // Cells are short: a plain loop beats a memchr call per cell.
         const char* end = line.data() + line.size();
-        const char* q = base;
-        while (q != end && *q != ',') ++q;
+        // Number cells: parsed where they stand, the parser finding the comma. A cell it
+        // cannot decide (empty, spaces, odd forms, bad text, out of range) goes the slow way.
+        double fast = 0.0;
+        const char* q = nullptr;
+        if (c.kind == Kind::B || c.kind == Kind::Time || c.kind == Kind::FRef) {
+            q = fastdouble::numberCell(base, end, fast);
+            if (q && c.kind != Kind::Time && !(std::fabs(fast) <= kMaxLogValue)) q = nullptr;
+        }
+        const bool fast_cell = q != nullptr;
+        if (!fast_cell) {
+            q = base;  // cells are short: a plain loop beats a memchr call per cell
+            while (q != end && *q != ',') ++q;
+        }
         const bool comma = q != end;
         const std::size_t len = static_cast<std::size_t>(q - base);
         const std::size_t col = start + 1;
@@ -176,6 +186,11 @@ bool RowParser::row(std::string_view line, bool last_unterminated, Sample& s) {
         double v = 0.0;
         switch (c.kind) {
             case Kind::B:
+                if (fast_cell) {
+                    s.b_nT[c.sensor](c.axis) = fast;
+                    ++filled[c.sensor];
+                    break;
+                }
                 if (cell.empty()) {
                     if (!empty_col[c.sensor]) empty_col[c.sensor] = col;
                     break;
@@ -185,12 +200,19 @@ bool RowParser::row(std::string_view line, bool last_unterminated, Sample& s) {
                 ++filled[c.sensor];
                 break;
             case Kind::Time:
+                if (fast_cell) {
+                    s.t_s = fast;
+                    break;
+                }
                 if (cell.empty())
                     return fail(col, "expected a time in column t, found an empty cell");
                 if (!number(cell, c, col, &s.t_s)) return false;
                 break;
             case Kind::FRef:
-                if (!cell.empty() && !number(cell, c, col, &s.f_ref_nT)) return false;
+                if (fast_cell)
+                    s.f_ref_nT = fast;
+                else if (!cell.empty() && !number(cell, c, col, &s.f_ref_nT))
+                    return false;
                 break;
             case Kind::Step:
                 if (cell.empty()) break;

@@ -6,8 +6,10 @@ BIG.csv: ROWS rows x 13 columns (t, b1x..b4z) of full-precision simulated readin
 
     tests/bench/compare_numpy.py --cli build/bin/tensorcal-cli [--rows 1000000] [--keep FILE]
 
-Both wall time and CPU time (user + sys) are printed: on a busy machine CPU time is the fairer
-measure. Best of --repeat runs for the CLI, one run for numpy (it is the slow side).
+Both wall time and CPU time (user + sys) are printed, each the best of --repeat runs. The CLI
+parses in two threads on a two-core machine, so its CPU time is the sum over both threads: the
+CPU ratio is the pessimistic one, and the fairer one on a busy machine, where wall times of a
+two-thread process suffer most. --check passes when either ratio is under 20 %.
 """
 import argparse
 import os
@@ -70,6 +72,7 @@ def main():
                 break  # the header row
     size_mb = os.path.getsize(path) / 1e6
 
+    load0 = f"{os.getloadavg()[0]:.2f}"
     cli_wall, cli_cpu = [], []
     for _ in range(a.repeat):
         c0, t0 = children_cpu(), time.perf_counter()
@@ -77,15 +80,21 @@ def main():
         cli_wall.append(time.perf_counter() - t0)
         cli_cpu.append(children_cpu() - c0)
 
-    c0, t0 = self_cpu(), time.perf_counter()
-    data = np.loadtxt(path, delimiter=",", comments="#", skiprows=skip)
-    np_wall, np_cpu = time.perf_counter() - t0, self_cpu() - c0
+    np_walls, np_cpus = [], []
+    for _ in range(a.repeat):
+        c0, t0 = self_cpu(), time.perf_counter()
+        data = np.loadtxt(path, delimiter=",", comments="#", skiprows=skip)
+        np_walls.append(time.perf_counter() - t0)
+        np_cpus.append(self_cpu() - c0)
+    np_wall, np_cpu = min(np_walls), min(np_cpus)
 
     print(f"file: {path} ({data.shape[0]} rows x {data.shape[1]} columns, {size_mb:.0f} MB)")
     print(f"tensorcal-cli invariants: wall {min(cli_wall):.3f} s, cpu {min(cli_cpu):.3f} s"
           f" (best of {a.repeat})")
-    print(f"numpy.loadtxt (read only): wall {np_wall:.3f} s, cpu {np_cpu:.3f} s")
+    print(f"numpy.loadtxt (read only): wall {np_wall:.3f} s, cpu {np_cpu:.3f} s"
+          f" (best of {a.repeat}, numpy {np.__version__})")
     ratio_wall, ratio_cpu = min(cli_wall) / np_wall, min(cli_cpu) / np_cpu
+    print(f"load average before/after: {load0} / {os.getloadavg()[0]:.2f} on {os.cpu_count()} cores")
     print(f"ratio: wall {100 * ratio_wall:.1f} %, cpu {100 * ratio_cpu:.1f} % (target < 20 %)")
     if tmpdir:
         os.remove(path)

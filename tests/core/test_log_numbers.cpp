@@ -31,6 +31,16 @@ std::string compare(const std::string& text) {
         std::snprintf(buf, sizeof buf, ": %.17g vs from_chars %.17g", a, b);
         return text + buf;
     }
+    // In a row: numberCell() either declines or stops at the comma with from_chars' bits.
+    const std::string row = text + ",7";
+    double c = 0.0;
+    const char* stop = fastdouble::numberCell(row.data(), row.data() + row.size(), c);
+    if (stop && text.find(',') == std::string::npos) {  // "1,5" is two cells in a row
+        if (stop != row.data() + text.size()) return text + ": cell end differs";
+        if (y.ec != std::errc() || y.ptr != last) return text + ": accepted a bad cell";
+        if (std::bit_cast<std::uint64_t>(c) != std::bit_cast<std::uint64_t>(b))
+            return text + ": cell value differs";
+    }
     return "";
 }
 

@@ -107,6 +107,9 @@ struct ScalarFit {
     std::vector<Parameter> parameters;
     std::vector<double> field_before, field_after;
     double sigma = 0.0, condition = 0.0, final_cost = 0.0;
+    // Covariance of the 9 fitted values (upper P in units of 1 / scale, Q in nT) and the scale.
+    Eigen::MatrixXd covariance;
+    double scale = 1.0;
     bool identifiable = true;
     std::string verdict;
     StageSummary stage;
@@ -167,6 +170,8 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
     const CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals);
     fit.sigma = cov.sigma;
     fit.condition = cov.condition_number;
+    fit.covariance = covarianceMatrix(rf, cov.sigma);
+    fit.scale = d.scale;
     fit.correction.P = d.P0;
     fit.correction.Q_nT = d.Q0;
     fit.sd.P.setZero();
@@ -299,12 +304,26 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
             st.final_cost += 0.5 * ssr;
             st.initial_cost += 0.5 * rhs.squaredNorm();
             const CovarianceReport cov = analyseCovariance(rf, ssr, n);
+            // Sensor 1's own uncertainty, to first order: x depends on its 9 parameters
+            // through the target ref(k) = sum_b P1(k, b) b1(b) + Q1(k), so
+            // cov(x) += (A^+ G) C1 (A^+ G)^T with G = d ref(k) / d theta1.
+            Eigen::MatrixXd G = Eigen::MatrixXd::Zero(n, kScalarParams);
+            for (int u = 0; u < 6; ++u)
+                if (kUpper[u][0] == k)
+                    for (int i = 0; i < n; ++i)
+                        G(i, u) = data.measured_nT[i][0](kUpper[u][1]) / fit.scale;
+            G.col(6 + k).setOnes();
+            const Eigen::MatrixXd X = cod.solve(G);  // 4 x 9
+            const Eigen::VectorXd ref_var = (X * fit.covariance * X.transpose()).diagonal();
+            auto total_sd = [&](int j) {
+                return std::sqrt(cov.sd[j] * cov.sd[j] + std::max(0.0, ref_var(j)));
+            };
             for (int j = 0; j < 3; ++j) {
                 c.P(k, j) = (k == j ? 1.0 : 0.0) + x(j) / scale;
-                sd.P(k, j) = cov.sd[j] / scale;
+                sd.P(k, j) = total_sd(j) / scale;
             }
             c.Q_nT(k) = x(3);
-            sd.Q_nT(k) = cov.sd[3];
+            sd.Q_nT(k) = total_sd(3);
             for (int j = 0; j < 4; ++j) {
                 Parameter p;
                 p.name = names[j < 3 ? 3 * k + j : 9 + k];
@@ -323,14 +342,13 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
             verdict << "; " << describeUndetermined(sensor_names, sensor_determined);
     }
     st.iterations = 1;
-    st.message = "sensors 2-4 aligned to corrected sensor 1 (closed form, QR)";
+    st.message =
+        "sensors 2-4 aligned to corrected sensor 1 (closed form, QR); their sds include sensor "
+        "1's calibration uncertainty (first-order propagation)";
     st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     res.stages.push_back(st);
     verdict << "; sensors 2-4 aligned to sensor 1 (the array frame is sensor 1's frame)";
     res.verdict = verdict.str();
-    res.warnings.push_back(
-        "full model: standard deviations of sensors 2-4 ignore sensor 1's own calibration "
-        "uncertainty");
     if (!res.identifiable && res.status.ok())
         res.status = Status::error(StatusCode::NotIdentifiable, "not identifiable: " + res.verdict);
     return res;

@@ -83,6 +83,19 @@ CovarianceReport analyseCovariance(const RFactor& rf, double ssr, long n,
     return rep;
 }
 
+Eigen::MatrixXd covarianceMatrix(const RFactor& rf, double sigma, const CovarianceLimits& limits) {
+    const int p = rf.params();
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(p, p);
+    if (p == 0 || !std::isfinite(sigma)) return C;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(rf.R(), Eigen::ComputeFullV);
+    const Eigen::VectorXd s = svd.singularValues();
+    const Eigen::MatrixXd& V = svd.matrixV();
+    for (int k = 0; k < p; ++k)
+        if (s(k) > s(0) * limits.relative_null && s(0) > 0.0)
+            C += (sigma * sigma / (s(k) * s(k))) * V.col(k) * V.col(k).transpose();
+    return C;
+}
+
 std::string describeUndetermined(const std::vector<std::string>& names,
                                  const std::vector<bool>& determined) {
     // Group by sensor prefix ("P3", "Q3" -> sensor "3"): recognise "column a of P with Q".

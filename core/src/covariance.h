@@ -45,6 +45,11 @@ struct CovarianceReport {
 CovarianceReport analyseCovariance(const RFactor& R, double ssr, long residual_count,
                                    const CovarianceLimits& limits = {});
 
+// Full covariance sigma^2 (R^T R)^+ over the directions that are not null (scaled units), for
+// propagating one fit's uncertainty into another (e.g. the full model's reference sensor).
+Eigen::MatrixXd covarianceMatrix(const RFactor& R, double sigma,
+                                 const CovarianceLimits& limits = {});
+
 // Plain-words description of the undetermined parameters (names in the same order as sd).
 std::string describeUndetermined(const std::vector<std::string>& names,
                                  const std::vector<bool>& determined);

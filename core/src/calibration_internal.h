@@ -32,6 +32,9 @@ struct LsProblem {
     ceres::Problem problem;
     std::vector<double*> blocks;  // in parameter-vector order
     std::vector<int> sizes;
+    // Every residual is linear in the parameters: LM then runs on the QR-compressed problem
+    // (linear_compression.h), the same steps at a cost independent of the sample count.
+    bool linear = false;
     int paramCount() const;
 };
 

@@ -2,6 +2,7 @@
 #include <chrono>
 
 #include "calibration_internal.h"
+#include "linear_compression.h"
 
 namespace tensorcal::detail {
 namespace {
@@ -10,10 +11,11 @@ constexpr int kComponentsChunk = 256;
 
 class LmCallback : public ceres::IterationCallback {
   public:
-    LmCallback(ProgressSink& sink, int max_iterations) : sink_(sink), max_(max_iterations) {}
+    LmCallback(ProgressSink& sink, int max_iterations, double cost_offset)
+        : sink_(sink), max_(max_iterations), offset_(cost_offset) {}
     ceres::CallbackReturnType operator()(const ceres::IterationSummary& s) override {
         const double frac = max_ > 0 ? std::min(1.0, double(s.iteration) / max_) : 0.0;
-        if (!sink_.report("levenberg-marquardt", s.iteration, max_, s.cost, frac))
+        if (!sink_.report("levenberg-marquardt", s.iteration, max_, s.cost + offset_, frac))
             return ceres::SOLVER_ABORT;
         return ceres::SOLVER_CONTINUE;
     }
@@ -21,6 +23,7 @@ class LmCallback : public ceres::IterationCallback {
   private:
     ProgressSink& sink_;
     int max_;
+    double offset_;
 };
 }  // namespace
 
@@ -64,6 +67,7 @@ PaperProblem::PaperProblem(const PaperData& data, Objective objective, bool with
                 problem.AddResidualBlock(cost, nullptr, blocks[pair]);
             }
         }
+        linear = true;
         return;
     }
     if (objective == Objective::CT && !with_c && ct_residual == CtResidual::Entries) {
@@ -75,6 +79,7 @@ PaperProblem::PaperProblem(const PaperData& data, Objective objective, bool with
                                                                7 * (e - b)),
                 nullptr, blocks[0], blocks[1]);
         }
+        linear = true;  // the 7 tensor entries are linear in P and Q
         return;
     }
     if (with_c) {
@@ -102,10 +107,22 @@ LmOutcome runLm(LsProblem& ls, const CalibrationOptions& o, ProgressSink& sink) 
     LmOutcome out;
     ceres::Solver::Options so;
     so.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
+    const auto t0 = std::chrono::steady_clock::now();  // includes the compression
+    ceres::Problem* target = &ls.problem;
+    ceres::Problem compressed;
+    double cost_offset = 0.0;
+    long rows = ls.problem.NumResiduals();
+    if (ls.linear) {
+        LinearCompression c = compressLinear(ls.problem, ls.blocks, ls.sizes);
+        cost_offset = 0.5 * c.ssr_rest;
+        rows = c.rows;
+        compressed.AddResidualBlock(new CompressedLinearCost(std::move(c)), nullptr, ls.blocks);
+        target = &compressed;
+    }
     // QR keeps full precision; past ~100k residual rows the normal equations are several times
     // faster and, near the optimum of these well-scaled problems, just as accurate.
     so.linear_solver_type =
-        ls.problem.NumResiduals() > 100000 ? ceres::DENSE_NORMAL_CHOLESKY : ceres::DENSE_QR;
+        target->NumResiduals() > 100000 ? ceres::DENSE_NORMAL_CHOLESKY : ceres::DENSE_QR;
     so.max_num_iterations = o.lm.max_iterations;
     so.function_tolerance = o.lm.function_tolerance;
     so.gradient_tolerance = o.lm.gradient_tolerance;
@@ -113,7 +130,7 @@ LmOutcome runLm(LsProblem& ls, const CalibrationOptions& o, ProgressSink& sink) 
     so.num_threads = 1;  // one thread: sums in a fixed order, so results never depend on cores
     so.logging_type = ceres::SILENT;
     so.minimizer_progress_to_stdout = false;
-    LmCallback callback(sink, o.lm.max_iterations);
+    LmCallback callback(sink, o.lm.max_iterations, cost_offset);
     so.callbacks.push_back(&callback);
     std::string why;
     if (!so.IsValid(&why)) {
@@ -121,17 +138,20 @@ LmOutcome runLm(LsProblem& ls, const CalibrationOptions& o, ProgressSink& sink) 
         return out;
     }
     ceres::Solver::Summary summary;
-    const auto t0 = std::chrono::steady_clock::now();
-    ceres::Solve(so, &ls.problem, &summary);
+    ceres::Solve(so, target, &summary);
     out.stage.stage = "levenberg-marquardt";
     out.stage.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out.stage.iterations = static_cast<int>(summary.iterations.size()) - 1;
     out.stage.evaluations = summary.num_residual_evaluations;
-    out.stage.initial_cost = summary.initial_cost;
-    out.stage.final_cost = summary.final_cost;
+    out.stage.initial_cost = summary.initial_cost + cost_offset;
+    out.stage.final_cost = summary.final_cost + cost_offset;
     out.stage.message = ceres::TerminationTypeToString(summary.termination_type) +
                         std::string(": ") + summary.message;
+    if (ls.linear)
+        out.stage.message += " (linear residual: LM on its QR-compressed form, " +
+                             std::to_string(rows) + " rows to " +
+                             std::to_string(target->NumResiduals()) + ")";
     if (summary.termination_type == ceres::USER_FAILURE || sink.stopped())
         out.status = Status::error(StatusCode::Cancelled, "calibration cancelled");
     else if (summary.termination_type == ceres::FAILURE)

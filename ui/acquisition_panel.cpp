@@ -225,7 +225,7 @@ void AcquisitionPanel::setJournalDirectory(const QString& directory) {
 bool AcquisitionPanel::beginSession(const Dataset& header, const QString& source_name) {
     banner_->dismiss();
     session_->replace(header, source_name);
-    ring_->clear(std::size_t(1) << 18);
+    ring_->clear(std::size_t(1) << 19);  // 8.7 min at 1 kHz: the 5 min window is full
     pipeline_->setGeometry(header.geometry);
     plot_->setTensorAvailable(header.geometry.hasTensor());
     plot_->setWindowSeconds(30.0);
@@ -431,6 +431,8 @@ void AcquisitionPanel::updateStatus() {
               << tr("%1 sequence gaps (%2 missing)")
                      .arg(last_status_.seq_gaps)
                      .arg(last_status_.seq_missing);
+    // CSV mode has no checksum or sequence: a broken row shows here or nowhere.
+    if (last_status_.malformed) parts << tr("%1 unreadable lines").arg(last_status_.malformed);
     if (JournalWriter* j = journal_->writer())
         parts << tr("journal: %L1 rows on disk").arg(j->written());
     status_->setText(parts.join(QStringLiteral("  \u00b7  ")));

@@ -1,6 +1,7 @@
 #include "ring_buffer.h"
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <limits>
 
@@ -213,8 +214,14 @@ std::size_t LiveRing::visible(int ch, double t0_s, double t1_s, int max_points,
             j += std::uint64_t(1) << kShift[l];
         }
         if (imin == e) continue;
-        out.append(point(std::min(imin, imax)));
-        if (imin != imax) out.append(point(std::max(imin, imax)));
+        // The first and the last bucket also keep their edge samples: the curve then ends
+        // at the newest value, not at an extreme up to one column earlier.
+        std::uint64_t keep[4] = {std::min(imin, imax), std::max(imin, imax), e, e};
+        if (b == 0 && !std::isnan(value(ch, a))) keep[2] = a;
+        if (b + 1 == buckets && !std::isnan(value(ch, e - 1))) keep[3] = e - 1;
+        std::sort(std::begin(keep), std::end(keep));
+        for (int k = 0; k < 4 && keep[k] != e; ++k)
+            if (k == 0 || keep[k] != keep[k - 1]) out.append(point(keep[k]));
     }
     return reads;
 }

@@ -48,7 +48,8 @@ class LiveRing {
     // Points of `channel` with t in [t0_s, t1_s] (plus one either side so lines reach the
     // edges): entries [lo, hi) of the ring, n = hi - lo. More than 2 * max_points: bucket b
     // is entries [lo + n * b / max_points, lo + n * (b + 1) / max_points), and gives its
-    // first minimum and first maximum in time order (one point if they coincide). NaN
+    // first minimum and first maximum in time order (one point if they coincide), the
+    // first bucket also its first entry and the last bucket its last entry. NaN
     // values are skipped. Returns the number of values and block extremes read (the work).
     std::size_t visible(int channel, double t0_s, double t1_s, int max_points,
                         QVector<QPointF>& out) const;

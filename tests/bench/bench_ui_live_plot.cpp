@@ -2,20 +2,40 @@
 // and the live plot, offscreen. Reports frame time, ingest cost per sample and, in the
 // real-time case, frames drawn, samples lost, input-to-plot latency and CPU use.
 //   build-x/bin/bench_ui_live_plot --benchmark_counters_tabular=true
+// The long real-path run (not in CTest): tensorcal-sim at 1 kHz on a pseudo-terminal into the
+// acquisition panel (serial source, store, ring, journal, live plot, guide) for N seconds:
+//   TENSORCAL_BENCH_PTY_S=600 build-x/bin/bench_ui_live_plot --benchmark_filter=SerialPty
+// (TENSORCAL_BENCH_PTY_WINDOW_S sets the plot window, default 300 s.)
 #include <benchmark/benchmark.h>
 #include <sys/resource.h>
 
 #include <qwt_plot.h>
 
+#include <qwt_plot_curve.h>
+#include <qwt_series_data.h>
+
 #include <QApplication>
 #include <QElapsedTimer>
+#include <QEventLoop>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
 #include <QTimer>
+#include <algorithm>
 #include <chrono>
+#include <cstdlib>
+#include <functional>
+#include <numeric>
 
 #include "acq_pipeline.h"
+#include "acquisition_panel.h"
 #include "demo_source.h"
+#include "journal_session.h"
 #include "live_plot.h"
 #include "ring_buffer.h"
+#include "serial_source.h"
 #include "session_store.h"
 #include "tensorcal/procedure.h"
 
@@ -150,7 +170,10 @@ void BM_RealTime1kHz(benchmark::State& state) {
         wall.start();
         QString error;
         demo.start(&pipeline, &error);
-        while (wall.elapsed() < 20000) QApplication::processEvents(QEventLoop::AllEvents, 5);
+        // A real event loop (a processEvents() spin would burn a core and inflate CPU %).
+        QEventLoop loop;
+        QTimer::singleShot(20000, &loop, &QEventLoop::quit);
+        loop.exec();
         demo.stop();
         const double seconds = static_cast<double>(wall.elapsed()) / 1000.0;
         const double expected = std::floor(seconds * kRate_Hz);
@@ -170,6 +193,182 @@ void BM_RealTime1kHz(benchmark::State& state) {
 }
 BENCHMARK(BM_RealTime1kHz)->Iterations(1)->Unit(benchmark::kSecond);
 
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
+}
+
+// Times the paint events of the plot canvases (the part of a frame refreshNow() leaves to
+// the event loop), and notes when the C_T canvas last finished painting.
+class PaintTimer : public QObject {
+  public:
+    std::vector<double> paints_ms;
+    QWidget* last_canvas = nullptr;
+    std::function<void()> after_last;  // called after the C_T canvas painted
+    bool eventFilter(QObject* o, QEvent* e) override {
+        if (e->type() != QEvent::Paint || inside_) return QObject::eventFilter(o, e);
+        inside_ = true;
+        QElapsedTimer t;
+        t.start();
+        o->event(e);  // the canvas paints now, inside the backing store's paint
+        paints_ms.push_back(static_cast<double>(t.nsecsElapsed()) / 1e6);
+        inside_ = false;
+        if (o == last_canvas && after_last) after_last();
+        return true;
+    }
+
+  private:
+    bool inside_ = false;
+};
+
+// tensorcal-sim writes $TCS at 1 kHz (4 sensors) to a pty; the acquisition panel reads it as
+// the GUI would. Counts samples written (simulator), parsed, stored, ring, journalled (read
+// back from disk); event-loop lateness of a 10 ms timer; refresh and paint time; fps;
+// input-to-plot latency; CPU of this process (GUI, serial reader, journal, guide).
+void BM_SerialPty1kHz(benchmark::State& state) {
+    const double seconds = static_cast<double>(state.range(0));
+    const char* w = std::getenv("TENSORCAL_BENCH_PTY_WINDOW_S");
+    const double window_s = w ? std::atof(w) : 300.0;
+    const QString sim = QCoreApplication::applicationDirPath() + "/tensorcal-sim";
+    if (!QFile::exists(sim)) {
+        state.SkipWithError("tensorcal-sim is not built next to the benchmark");
+        return;
+    }
+    for (auto _ : state) {
+        QTemporaryDir dir;
+        const QString stats = dir.filePath("sim-stats.json");
+        const auto count = static_cast<qint64>(seconds * kRate_Hz);
+        QProcess proc;
+        proc.start(sim, {"--scenario", "turntable", "--rate", "1000", "--loop", "--count",
+                         QString::number(count), "--reader-timeout", "30", "--stats", stats});
+        if (!proc.waitForStarted(10000) || !proc.waitForReadyRead(30000)) {
+            state.SkipWithError("tensorcal-sim did not start");
+            return;
+        }
+        const QString pty = QString::fromLocal8Bit(proc.readLine()).trimmed();
+
+        SessionStore store;
+        AcquisitionPanel panel(&store);
+        panel.setJournalDirectory(dir.filePath("journal"));
+        panel.resize(1400, 900);
+        panel.show();
+        LivePlot* plot = panel.livePlot();
+        PaintTimer painter;
+        for (int i = 0; i < 3; ++i) plot->plot(i)->canvas()->installEventFilter(&painter);
+        painter.last_canvas = plot->plot(2)->canvas();
+
+        // Input-to-plot latency. The simulator emits sample t at (its start + t); that start
+        // is estimated as min over the run of (arrival - t), so the latency below is the
+        // delay beyond the fastest arrival seen (it leaves out the minimal pty transit).
+        using Clock = std::chrono::steady_clock;
+        double offset_s = 1e300;
+        std::vector<std::pair<double, double>> drawn;  // (paint done, newest t drawn)
+        const auto since = [t0 = Clock::now()](Clock::time_point t) {
+            return std::chrono::duration<double>(t - t0).count();
+        };
+        QwtPlotCurve* ct = nullptr;
+        for (QwtPlotItem* item : plot->plot(2)->itemList(QwtPlotItem::Rtti_PlotCurve))
+            if (!ct) ct = static_cast<QwtPlotCurve*>(item);
+        painter.after_last = [&] {
+            if (ct && ct->dataSize() > 0)
+                drawn.emplace_back(since(Clock::now()), ct->sample(ct->dataSize() - 1).x());
+        };
+
+        SerialSettings settings;
+        settings.port = pty;
+        if (!panel.startSerial(settings)) {
+            state.SkipWithError("the panel could not open the pty");
+            return;
+        }
+        plot->setWindowSeconds(window_s);
+
+        // Event-loop lateness: a 10 ms timer measuring how late each tick comes.
+        std::vector<double> late_ms, refresh_ms;
+        QElapsedTimer tick;
+        tick.start();
+        quint64 frames_seen = plot->frames();
+        ParserCounters parsed;  // the source goes away when the simulator hangs up
+        QTimer probe;
+        probe.setTimerType(Qt::PreciseTimer);
+        QObject::connect(&probe, &QTimer::timeout, [&] {
+            late_ms.push_back(std::max(0.0, static_cast<double>(tick.nsecsElapsed()) / 1e6 - 10.0));
+            tick.restart();
+            if (auto* serial = dynamic_cast<SerialSource*>(panel.source()))
+                parsed = serial->counters();
+            if (plot->frames() != frames_seen) {
+                frames_seen = plot->frames();
+                refresh_ms.push_back(plot->lastFrameMs());
+            }
+            double first = 0.0, last = 0.0;
+            if (panel.ring()->timeRange(&first, &last)) {
+                const double pushed = since(panel.pipeline()->lastPush());
+                offset_s = std::min(offset_s, pushed - last);
+            }
+        });
+        const quint64 frames0 = plot->frames();
+        const double cpu0 = cpuSeconds();
+        QElapsedTimer wall;
+        wall.start();
+        probe.start(10);
+        QEventLoop loop;
+        QObject::connect(&proc, &QProcess::finished, &loop, &QEventLoop::quit);
+        QTimer::singleShot(static_cast<int>(seconds * 1000.0 + 60000.0), &loop, &QEventLoop::quit);
+        loop.exec();  // until the simulator has written and drained everything
+        probe.stop();
+        const double wall_s = static_cast<double>(wall.elapsed()) / 1000.0;
+        const double cpu_s = cpuSeconds() - cpu0;
+        // Whatever is still in flight reaches the store within a moment.
+        QElapsedTimer settle;
+        settle.start();
+        while (settle.elapsed() < 3000 && store.size() < static_cast<std::size_t>(count))
+            QApplication::processEvents(QEventLoop::AllEvents, 50);
+        const quint64 frames = plot->frames() - frames0;
+
+        const QString journal_path = panel.journal()->currentPath();
+        if (JournalWriter* j = panel.journal()->writer()) j->flush();
+        const JournalRecovery on_disk = JournalSession::recover(journal_path);
+        QFile f(stats);
+        f.open(QIODevice::ReadOnly);
+        const QJsonObject sim_stats = QJsonDocument::fromJson(f.readAll()).object();
+        const double written = sim_stats.value("samples_written").toDouble(-1.0);
+
+        std::vector<double> latency_ms;
+        for (const auto& [painted, t] : drawn)
+            if (t > 0.0) latency_ms.push_back(1000.0 * (painted - (offset_s + t)));
+        std::vector<double> frame_paint_ms;  // the three canvases of a frame
+        for (std::size_t i = 0; i + 2 < painter.paints_ms.size(); i += 3)
+            frame_paint_ms.push_back(painter.paints_ms[i] + painter.paints_ms[i + 1] +
+                                     painter.paints_ms[i + 2]);
+
+        state.counters["written"] = written;
+        state.counters["parsed"] = static_cast<double>(parsed.samples);
+        state.counters["stored"] = static_cast<double>(store.size());
+        state.counters["ring"] = static_cast<double>(panel.ring()->totalPushed());
+        state.counters["journalled"] = static_cast<double>(on_disk.log.samples.size());
+        state.counters["lost"] = written - static_cast<double>(store.size());
+        state.counters["bad_lines"] =
+            static_cast<double>(parsed.checksum_errors + parsed.malformed + parsed.seq_missing);
+        state.counters["sim_late"] = sim_stats.value("late_samples").toDouble(-1.0);
+        state.counters["wall_s"] = wall_s;
+        state.counters["fps"] = static_cast<double>(frames) / wall_s;
+        state.counters["loop_late_p99_ms"] = percentile(late_ms, 0.99);
+        state.counters["loop_late_max_ms"] = percentile(late_ms, 1.0);
+        state.counters["refresh_mean_ms"] =
+            refresh_ms.empty() ? 0.0
+                               : std::accumulate(refresh_ms.begin(), refresh_ms.end(), 0.0) /
+                                     static_cast<double>(refresh_ms.size());
+        state.counters["refresh_max_ms"] = plot->maxFrameMs();
+        state.counters["paint_p50_ms"] = percentile(frame_paint_ms, 0.5);
+        state.counters["paint_p99_ms"] = percentile(frame_paint_ms, 0.99);
+        state.counters["latency_p50_ms"] = percentile(latency_ms, 0.5);
+        state.counters["latency_p99_ms"] = percentile(latency_ms, 0.99);
+        state.counters["latency_max_ms"] = percentile(latency_ms, 1.0);
+        state.counters["cpu_percent"] = 100.0 * cpu_s / wall_s;  // of one core
+        panel.shutdown();
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -177,6 +376,12 @@ int main(int argc, char** argv) {
             qgetenv("QT_QPA_PLATFORM").isEmpty() ? "offscreen" : qgetenv("QT_QPA_PLATFORM"));
     QApplication app(argc, argv);
     benchmark::Initialize(&argc, argv);
+    // Real time for minutes: only on request, never in a plain run.
+    if (const char* pty_s = std::getenv("TENSORCAL_BENCH_PTY_S"))
+        benchmark::RegisterBenchmark("BM_SerialPty1kHz", BM_SerialPty1kHz)
+            ->Arg(std::atoi(pty_s))
+            ->Iterations(1)
+            ->Unit(benchmark::kSecond);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
     return 0;

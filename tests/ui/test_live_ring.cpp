@@ -3,6 +3,7 @@
 // gaps, ties and spikes; and the work stays bounded by the columns, not the window.
 #include <QtTest>
 #include <cmath>
+#include <set>
 #include <vector>
 
 #include "ring_buffer.h"
@@ -70,9 +71,10 @@ QVector<QPointF> bruteForce(const Pushed& all, std::size_t capacity, double t0, 
             if (imax == e || all.v[i] > all.v[imax]) imax = i;
         }
         if (imin == e) continue;
-        const std::size_t p = std::min(imin, imax), q = std::max(imin, imax);
-        out.append(QPointF(all.t[p], all.v[p]));
-        if (q != p) out.append(QPointF(all.t[q], all.v[q]));
+        std::set<std::size_t> keep = {imin, imax};            // ordered, without duplicates
+        if (b == 0 && !std::isnan(all.v[a])) keep.insert(a);  // the curve reaches both edges
+        if (b + 1 == buckets && !std::isnan(all.v[e - 1])) keep.insert(e - 1);
+        for (std::size_t i : keep) out.append(QPointF(all.t[i], all.v[i]));
     }
     return out;
 }
@@ -146,7 +148,9 @@ class TestLiveRing : public QObject {
         pushRange(ring, all, 0, 300'000);
         QVector<QPointF> got;
         ring.visible(kChannel, 0.0, 300.0, 640, got);
-        QVERIFY(got.size() <= 2 * 640);
+        QVERIFY(got.size() <= 2 * 640 + 2);
+        // The curve ends at the newest sample, not at an extreme of the last column.
+        QCOMPARE(got.back(), QPointF(all.t.back(), all.v.back()));
         // Every spike (value >= 950) of the window is drawn, at its own time.
         int spikes = 0;
         for (std::size_t i = 0; i < all.v.size(); ++i) {

@@ -29,7 +29,7 @@ LinearCompression compressLinear(ceres::Problem& problem, const std::vector<doub
 
     // Rows of the augmented matrix [R z; 0 rho] carried from chunk to chunk, then the chunk.
     const int top = p + 1;
-    Eigen::MatrixXd m(top + kChunkRows, p + 1);
+    Eigen::MatrixXd m(top + std::min(kChunkRows, J.num_rows), p + 1);
     Eigen::MatrixXd carried = Eigen::MatrixXd::Zero(top, p + 1);
     for (int begin = 0; begin < J.num_rows; begin += kChunkRows) {
         const int n = std::min(kChunkRows, J.num_rows - begin);

@@ -16,7 +16,7 @@
 #include <thread>
 #include <vector>
 
-#include "fast_double.h"
+#include "number_cell.h"
 #include "log_text.h"
 #include "tensorcal/log_io.h"
 
@@ -128,7 +128,7 @@ bool RowParser::number(std::string_view cell, const Column& c, std::size_t col, 
     const char* b = cell.data();
     const char* e = b + cell.size();
     if (b != e && *b == '+') ++b;  // from_chars rejects a leading '+'
-    auto [p, ec] = fastdouble::parse(b, e, *value);
+    auto [p, ec] = numbers::parse(b, e, *value);
     if (ec == std::errc::result_out_of_range)
         return fail(col, "number out of range in column " + c.name + ", found '" +
                              logtext::quote(cell) + "'");
@@ -164,7 +164,7 @@ bool RowParser::row(std::string_view line, bool last_unterminated, Sample& s) {
         double fast = 0.0;
         const char* q = nullptr;
         if (c.kind == Kind::B || c.kind == Kind::Time || c.kind == Kind::FRef) {
-            q = fastdouble::numberCell(base, end, fast);
+            q = numbers::numberCell(base, end, fast);
             if (q && c.kind != Kind::Time && !(std::fabs(fast) <= kMaxLogValue)) q = nullptr;
         }
         const bool fast_cell = q != nullptr;

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """SciPy least_squares (MINPACK LM) versus `tensorcal-cli calibrate` on the same data and objective.
 
-Usage: tests/bench/compare_scipy.py BUILD_BIN_DIR [--samples N] [--noise NT]
+Usage: tests/bench/compare_scipy.py BUILD_BIN_DIR [--samples N] [--noise NT] [--repeat K]
 
 Data: `tensorcal-cli simulate --scenario paper` (Table 1 errors). Both solvers start at the
 identity with the same scaled parameters (P = I + dP / Fs, Q in nT) and minimise the same cost,
@@ -13,7 +13,9 @@ identity with the same scaled parameters (P = I + dP / Fs, Q in nT) and minimise
                   per-sample`); SciPy with finite differences (its default) and with the analytic
                   Jacobian ("jac"), the same derivatives TensorCal gets from automatic
                   differentiation.
-The TensorCal time is the whole CLI process (read log, solve, covariance, write JSON).
+The TensorCal time is the whole CLI process (start, read log, solve, covariance, write JSON);
+both times are the best of --repeat runs (the machine is shared; the best run is the least
+disturbed one). The load average is printed so a reader can judge the figures.
 Max C_T is over the samples after the fit (nT/m).
 """
 import argparse
@@ -83,11 +85,13 @@ def residuals_factory(b, L=0.2):
     return {"components": components, "entries": entries, "ct": ct, "ct_jac": ct_jac}
 
 
-def run_cli(cli, log, args, out):
-    t0 = time.perf_counter()
-    p = subprocess.run([cli, "calibrate", log, "-o", out, "--pipeline", "lm", "-q"] + args,
-                       capture_output=True, text=True)
-    wall = time.perf_counter() - t0
+def run_cli(cli, log, args, out, repeat):
+    wall = float("inf")
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        p = subprocess.run([cli, "calibrate", log, "-o", out, "--pipeline", "lm", "-q"] + args,
+                           capture_output=True, text=True)
+        wall = min(wall, time.perf_counter() - t0)
     m = re.findall(r"stage levenberg-marquardt: .*?cost \S+ -> (\S+),", p.stdout)
     cost = float(m[-1]) if m else float("nan")
     ct = re.findall(r"C_T after\s+max\s+(\S+)", p.stdout)
@@ -99,7 +103,10 @@ def main():
     ap.add_argument("bin")
     ap.add_argument("--samples", type=int, default=360)
     ap.add_argument("--noise", type=float, default=0.0)
+    ap.add_argument("--repeat", type=int, default=5)
     a = ap.parse_args()
+    print(f"load average {os.getloadavg()[0]:.2f}; {a.samples} samples, noise {a.noise} nT; "
+          f"best of {a.repeat}")
     cli = os.path.join(a.bin, "tensorcal-cli")
     with tempfile.TemporaryDirectory() as tmp:
         log = os.path.join(tmp, "paper.csv")
@@ -115,12 +122,15 @@ def main():
                 ("ct per-sample (jac)", "ct", "ct_jac",
                  ["--objective", "ct", "--ct-residual", "per-sample"])]
         for label, fun, jac, args in rows:
-            t0 = time.perf_counter()
-            r = least_squares(res[fun], np.zeros(24), jac=res[jac] if jac else "2-point",
-                              method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15, x_scale="jac")
-            t_sp = time.perf_counter() - t0
+            t_sp = float("inf")
+            for _ in range(a.repeat):
+                t0 = time.perf_counter()
+                r = least_squares(res[fun], np.zeros(24), jac=res[jac] if jac else "2-point",
+                                  method="lm", xtol=1e-15, ftol=1e-15, gtol=1e-15, x_scale="jac")
+                t_sp = min(t_sp, time.perf_counter() - t0)
             ct_sp = res["ct"](r.x).max()
-            t_tc, c_tc, ct_tc, rc = run_cli(cli, log, args, os.path.join(tmp, fun + ".json"))
+            t_tc, c_tc, ct_tc, rc = run_cli(cli, log, args, os.path.join(tmp, fun + ".json"),
+                                            a.repeat)
             print(f"{label:<24} {t_sp:8.3f} {r.cost:11.3e} {ct_sp:9.2e} {r.nfev:6d} {t_tc:11.3f} "
                   f"{c_tc:10.3e} {ct_tc:10.2e} {t_tc / t_sp:9.1%}"
                   + ("" if rc == 0 else f"  (exit {rc})"))

@@ -1,5 +1,5 @@
-// The log reader's own decimal parser (core/src/fast_double.h) against std::from_chars: the
-// same bits, the same stop position and the same error for every input tried.
+// The log reader's number cells (core/src/number_cell.h, fast_float) against std::from_chars:
+// the same bits, the same stop position and the same error for every input tried.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -10,7 +10,7 @@
 #include <random>
 #include <string>
 
-#include "fast_double.h"
+#include "number_cell.h"
 #include "tensorcal/log_io.h"
 
 using namespace tensorcal;
@@ -22,7 +22,7 @@ std::string compare(const std::string& text) {
     double a = 12345.0, b = 12345.0;
     const char* first = text.data();
     const char* last = text.data() + text.size();
-    const auto x = fastdouble::parse(first, last, a);
+    const auto x = numbers::parse(first, last, a);
     const auto y = std::from_chars(first, last, b);
     if (x.ec != y.ec) return text + ": error differs";
     if (x.ptr != y.ptr) return text + ": stop differs";
@@ -34,7 +34,7 @@ std::string compare(const std::string& text) {
     // In a row: numberCell() either declines or stops at the comma with from_chars' bits.
     const std::string row = text + ",7";
     double c = 0.0;
-    const char* stop = fastdouble::numberCell(row.data(), row.data() + row.size(), c);
+    const char* stop = numbers::numberCell(row.data(), row.data() + row.size(), c);
     if (stop && text.find(',') == std::string::npos) {  // "1,5" is two cells in a row
         if (stop != row.data() + text.size()) return text + ": cell end differs";
         if (y.ec != std::errc() || y.ptr != last) return text + ": accepted a bad cell";
@@ -45,17 +45,6 @@ std::string compare(const std::string& text) {
 }
 
 }  // namespace
-
-TEST(LogNumbers, TableHasKnownEntries) {
-    // 5^0, 5^1, 5^-1 and 5^22 (exact) written out by hand.
-    EXPECT_EQ(fastdouble::kPow5[0 - fastdouble::kMinPow5][0], 0x8000000000000000u);
-    EXPECT_EQ(fastdouble::kPow5[1 - fastdouble::kMinPow5][0], 0xA000000000000000u);
-    EXPECT_EQ(fastdouble::kPow5[-1 - fastdouble::kMinPow5][0], 0xCCCCCCCCCCCCCCCCu);
-    EXPECT_EQ(fastdouble::kPow5[-1 - fastdouble::kMinPow5][1], 0xCCCCCCCCCCCCCCCDu);
-    // 5^22 = 2384185791015625 = 0x878678326EAC9 (52 bits): shifted up by 76.
-    EXPECT_EQ(fastdouble::kPow5[22 - fastdouble::kMinPow5][0], 0x878678326EAC9000u);
-    EXPECT_EQ(fastdouble::kPow5[22 - fastdouble::kMinPow5][1], 0u);
-}
 
 TEST(LogNumbers, HandPickedForms) {
     const char* cases[] = {

@@ -30,8 +30,9 @@ void printStats(const char* label, const ResidualStats& s, const char* unit) {
 }
 
 void printSummary(const CalibrationResult& r) {
-    std::cout << "model " << toString(r.model) << ", objective " << toString(r.objective)
-              << ", pipeline " << toString(r.pipeline_used) << " (requested "
+    std::cout << "model " << toString(r.model) << ", objective " << toString(r.objective);
+    if (r.ct_residual) std::cout << " (residual " << toString(*r.ct_residual) << ")";
+    std::cout << ", pipeline " << toString(r.pipeline_used) << " (requested "
               << toString(r.pipeline_requested) << "), " << r.samples << " samples, "
               << std::setprecision(3) << r.wall_seconds * 1e3 << " ms\n";
     if (!r.pipeline_reason.empty()) std::cout << "  why: " << r.pipeline_reason << "\n";

@@ -97,7 +97,8 @@ struct InvariantChunkCost {
 // of the completed tensor, so 7 residuals per sample (T00, T10, sqrt2 T20, T01, T11, sqrt2 T21,
 // T00 + T11) give exactly 0.5 sum C_T^2. Same cost and minimiser, but a full-rank Gauss-Newton
 // model: the per-sample C_T residual's Jacobian has rank <= 9 at any point of a uniform field
-// (each row is a quadratic form in the 4-vector (B, 1) on a sphere), so LM on it crawls.
+// (each row is a quadratic form in the 4-vector (B, 1) on a sphere): Ceres' LM crawls on it,
+// and the per-sample option needs the exact trust-region LM of trust_region.h.
 struct CtSquaresChunkCost {
     const PaperData* data;
     int begin, end;

@@ -48,15 +48,54 @@ void ConvergencePlot::addPoints(const std::vector<ProgressPoint>& points) {
     for (const ProgressPoint& p : points) {
         // Stages without a cost (covariance reports 0) have nothing to show on a log axis.
         if (!(p.best_cost > 0.0) || !std::isfinite(p.best_cost)) continue;
-        const double cost = p.best_cost;
         curveFor(p.stage);
-        Series& s = series_[p.stage];
-        s.points.append(QPointF(++step_, cost));
-        lo_ = lo_ == 0.0 ? cost : std::min(lo_, cost);
-        hi_ = std::max(hi_, cost);
+        series_[p.stage].points.append(QPointF(++step_, p.best_cost));
     }
     if (points.empty()) return;
     for (auto& [stage, s] : series_) s.curve->setSamples(s.points);
+    rescale();
+}
+
+void ConvergencePlot::showStages(const std::vector<StageSummary>& stages) {
+    std::map<std::string, QVector<QPointF>> live;
+    for (auto& [stage, s] : series_) live[stage] = s.points;
+    detachItems(QwtPlotItem::Rtti_PlotCurve, true);
+    series_.clear();
+    step_ = 0;
+    auto add = [this](Series& s, double cost) {
+        // A cost of exactly 0 cannot be drawn on a log axis.
+        if (cost > 0.0 && std::isfinite(cost)) s.points.append(QPointF(step_, cost));
+    };
+    for (const StageSummary& st : stages) {
+        curveFor(st.stage);
+        Series& s = series_[st.stage];
+        // The stage starts where the previous one ended (same x), so the curves join.
+        add(s, st.initial_cost);
+        for (const QPointF& p : live[st.stage]) {
+            ++step_;
+            add(s, p.y());
+        }
+        if (live[st.stage].isEmpty() || live[st.stage].back().y() != st.final_cost) {
+            ++step_;
+            add(s, st.final_cost);
+        }
+        s.curve->setSamples(s.points);
+    }
+    rescale();
+}
+
+QVector<QPointF> ConvergencePlot::stagePoints(const std::string& stage) const {
+    const auto it = series_.find(stage);
+    return it == series_.end() ? QVector<QPointF>() : it->second.points;
+}
+
+void ConvergencePlot::rescale() {
+    lo_ = hi_ = 0.0;
+    for (const auto& [stage, s] : series_)
+        for (const QPointF& p : s.points) {
+            lo_ = lo_ == 0.0 ? p.y() : std::min(lo_, p.y());
+            hi_ = std::max(hi_, p.y());
+        }
     setAxisScale(QwtPlot::xBottom, 0.0, std::max(10, step_));
     if (lo_ > 0.0) {
         const double a = std::pow(10.0, std::floor(std::log10(lo_)));

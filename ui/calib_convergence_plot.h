@@ -1,6 +1,7 @@
 #pragma once
 // Live convergence: best cost against solver step on a log axis, one curve per stage, so the
-// Dragonfly plateau and the LM descent are told apart at a glance.
+// Dragonfly plateau and the LM descent are told apart at a glance. When the run ends, every
+// stage's initial and final cost are drawn too, so a closed form's one-step drop shows.
 #include <qwt_plot.h>
 #include <map>
 #include <string>
@@ -19,9 +20,14 @@ class ConvergencePlot : public QwtPlot {
     // Appends points; call replot() (or let the caller's timer do it) afterwards.
     void addPoints(const std::vector<ProgressPoint>& points);
     int pointCount() const { return step_; }
+    // Redraws each stage as initial cost, the live points, final cost (the result's stages).
+    void showStages(const std::vector<StageSummary>& stages);
+    // The points drawn for a stage (tests).
+    QVector<QPointF> stagePoints(const std::string& stage) const;
 
   private:
     QwtPlotCurve* curveFor(const std::string& stage);
+    void rescale();
 
     struct Series {
         QwtPlotCurve* curve = nullptr;

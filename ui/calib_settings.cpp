@@ -56,6 +56,19 @@ CalibSettingsWidget::CalibSettingsWidget(QWidget* parent) : QWidget(parent) {
            "Total field: the scalar reference sensor against F."));
     model_form->addRow(tr("Objective"), objective_);
 
+    ct_residual_ = new QComboBox(model_box);
+    ct_residual_->setObjectName("ct_residual");
+    ct_residual_->addItem(tr("Tensor entries (same cost, faster)"), int(CtResidual::Entries));
+    ct_residual_->addItem(tr("Per sample C_T (the paper's)"), int(CtResidual::PerSample));
+    ct_residual_->setToolTip(
+        tr("How the C_T objective is posed to Levenberg-Marquardt (C_T or automatic "
+           "objective only).\nTensor entries: 7 squared tensor entries per sample; the same "
+           "cost 1/2 sum C_T^2 and the same minimum, with a full-rank Gauss-Newton model, "
+           "about 10 times faster.\nPer sample C_T: the paper's literal residual, one C_T per "
+           "sample, solved by an exact trust-region LM.\nWith the invariant constant c "
+           "estimated (field not uniform) the residual is always per sample."));
+    model_form->addRow(tr("C_T residual"), ct_residual_);
+
     uniform_ = new QCheckBox(tr("Uniform field (no gradient at the rotation site)"), model_box);
     uniform_->setObjectName("uniform");
     uniform_->setToolTip(
@@ -137,7 +150,7 @@ CalibSettingsWidget::CalibSettingsWidget(QWidget* parent) : QWidget(parent) {
     layout->addStretch(1);
 
     restoreDefaults();
-    for (QComboBox* box : {model_, objective_, pipeline_})
+    for (QComboBox* box : {model_, objective_, ct_residual_, pipeline_})
         connect(box, &QComboBox::currentIndexChanged, this, [this] {
             updateEnabled();
             emit changed();
@@ -154,6 +167,7 @@ CalibrationOptions CalibSettingsWidget::options() const {
     o.model = static_cast<ModelKind>(model_->currentData().toInt());
     const int objective = objective_->currentData().toInt();
     if (objective != kAuto) o.objective = static_cast<Objective>(objective);
+    o.ct_residual = static_cast<CtResidual>(ct_residual_->currentData().toInt());
     o.pipeline = static_cast<Pipeline>(pipeline_->currentData().toInt());
     o.uniform_field = uniform_->isChecked();
     o.da.population = population_->value();
@@ -168,6 +182,7 @@ CalibrationOptions CalibSettingsWidget::options() const {
 void CalibSettingsWidget::setOptions(const CalibrationOptions& o) {
     model_->setCurrentIndex(comboIndexOf(model_, int(o.model)));
     objective_->setCurrentIndex(comboIndexOf(objective_, o.objective ? int(*o.objective) : kAuto));
+    ct_residual_->setCurrentIndex(comboIndexOf(ct_residual_, int(o.ct_residual)));
     pipeline_->setCurrentIndex(comboIndexOf(pipeline_, int(o.pipeline)));
     uniform_->setChecked(o.uniform_field);
     population_->setValue(o.da.population);
@@ -191,6 +206,9 @@ void CalibSettingsWidget::updateEnabled() {
                        static_cast<QWidget*>(p_bound_), static_cast<QWidget*>(q_bound_),
                        static_cast<QWidget*>(seed_)})
         w->setEnabled(da);
+    // The residual only poses the ct objective; automatic may pick ct.
+    const int objective = objective_->currentData().toInt();
+    ct_residual_->setEnabled(objective == kAuto || objective == int(Objective::CT));
 }
 
 void CalibSettingsWidget::load(QSettings& s) {
@@ -205,6 +223,11 @@ void CalibSettingsWidget::load(QSettings& s) {
     if (parsePipeline(s.value("solver/pipeline", toString(o.pipeline)).toString().toStdString(),
                       &pipeline))
         o.pipeline = pipeline;
+    CtResidual residual{};
+    if (parseCtResidual(
+            s.value("solver/ct_residual", toString(o.ct_residual)).toString().toStdString(),
+            &residual))
+        o.ct_residual = residual;
     o.uniform_field = s.value("solver/uniform_field", o.uniform_field).toBool();
     o.da.population = s.value("solver/da_population", o.da.population).toInt();
     o.da.iterations = s.value("solver/da_iterations", o.da.iterations).toInt();
@@ -220,6 +243,7 @@ void CalibSettingsWidget::save(QSettings& s) const {
     s.setValue("solver/model", toString(o.model));
     s.setValue("solver/objective", o.objective ? QString(toString(*o.objective)) : "auto");
     s.setValue("solver/pipeline", toString(o.pipeline));
+    s.setValue("solver/ct_residual", toString(o.ct_residual));
     s.setValue("solver/uniform_field", o.uniform_field);
     s.setValue("solver/da_population", o.da.population);
     s.setValue("solver/da_iterations", o.da.iterations);

@@ -34,6 +34,7 @@ class CalibSettingsWidget : public QWidget {
 
     QComboBox* model_ = nullptr;
     QComboBox* objective_ = nullptr;
+    QComboBox* ct_residual_ = nullptr;
     QComboBox* pipeline_ = nullptr;
     QCheckBox* uniform_ = nullptr;
     QSpinBox* population_ = nullptr;

@@ -97,6 +97,7 @@ CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
     left_layout->addWidget(progress_);
     stage_ = new QLabel(tr("Idle."), left);
     stage_->setObjectName("stageLabel");
+    stage_->setWordWrap(true);
     left_layout->addWidget(stage_);
     message_ = new QLabel(left);
     message_->setObjectName("messageLabel");
@@ -235,6 +236,9 @@ bool CalibrationPanel::startCalibration() {
     convergence_->reset();
     progress_->setValue(0);
     stage_->setText(tr("Starting on %1 samples ...").arg(data.measured_nT.size()));
+    run_revision_ = session_->revision();
+    run_samples_ = log.samples.size();
+    stage_shows_run_ = true;
     showMessage(QString(), false);
     runner_->start(std::move(data), options);
     setBusy(true);
@@ -277,6 +281,8 @@ void CalibrationPanel::poll() {
 void CalibrationPanel::onFinished(std::shared_ptr<const CalibrationResult> result) {
     // The last points (all of them for a fast run) arrive after the worker returned.
     convergence_->addPoints(runner_->takeProgress());
+    // Each stage's initial and final cost: a closed form reports a single step otherwise.
+    convergence_->showStages(result->stages);
     convergence_->replot();
     last_result_ = result;
     setBusy(false);
@@ -317,6 +323,20 @@ void CalibrationPanel::onCalibrationChanged() {
 void CalibrationPanel::updateDataState() {
     seen_revision_ = session_->revision();
     const std::size_t n = session_->size();
+    // "Finished ... Calibrated" must not outlive the data it is about.
+    if (stage_shows_run_ && !runner_->running() && seen_revision_ != run_revision_) {
+        stage_shows_run_ = false;
+        progress_->setValue(0);
+        if (!session_->calibration()) {
+            stage_->setText(tr("Idle."));
+            convergence_->reset();
+        } else {
+            const std::size_t added = n > run_samples_ ? n - run_samples_ : 0;
+            stage_->setText(tr("New data since the last calibration (%1 more samples): press "
+                               "Calibrate to include them.")
+                                .arg(added));
+        }
+    }
     const QString source = session_->source();
     data_label_->setText(n == 0 ? tr("<b>No data.</b>")
                                 : tr("<b>%1 samples</b> from %2")

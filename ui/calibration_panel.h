@@ -58,6 +58,8 @@ class CalibrationPanel : public QWidget {
     QPushButton* calibrateButton() const { return calibrate_; }
     QPushButton* cancelButton() const { return cancel_; }
     QLabel* messageLabel() const { return message_; }
+    QLabel* stageLabel() const { return stage_; }
+    QProgressBar* progressBar() const { return progress_; }
 
   signals:
     void calibrationFinished();
@@ -95,6 +97,10 @@ class CalibrationPanel : public QWidget {
     QAction* cancel_action_ = nullptr;
     std::shared_ptr<const CalibrationResult> last_result_;
     std::uint64_t seen_revision_ = ~std::uint64_t(0);
+    // The data the last run saw: the stage label speaks of that run until the data change.
+    std::uint64_t run_revision_ = 0;
+    std::size_t run_samples_ = 0;
+    bool stage_shows_run_ = false;
     bool shut_down_ = false;
 };
 

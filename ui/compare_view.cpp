@@ -8,12 +8,30 @@
 #include <QTableWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
+#include <cmath>
+
 #include "calib_runner.h"
+#include "param_rows.h"
 #include "results_plots.h"
 #include "results_text.h"
 
 namespace tensorcal::ui {
 namespace {
+enum Column {
+    kCase,
+    kPipeline,
+    kObjective,
+    kResidual,
+    kOutcome,
+    kCtMax,
+    kCtRms,
+    kSdP,
+    kSdQ,
+    kTime,
+    kColumns
+};
+
 QColor caseColour(std::size_t i) {
     static const QColor colours[] = {QColor(20, 140, 90), QColor(220, 120, 20), QColor(30, 90, 200),
                                      QColor(120, 60, 170)};
@@ -27,20 +45,41 @@ QString num(double v) {
 
 std::vector<CompareCase> defaultCompareCases(const CalibrationOptions& base) {
     std::vector<CompareCase> cases;
-    CalibrationOptions linear = base;
-    linear.pipeline = Pipeline::Linear;
-    linear.objective = Objective::Components;
-    cases.push_back({QObject::tr("Linear (components)"), linear});
+    // The paper as written: DA-LM with eq. 8 on C_T, one residual per sample.
     CalibrationOptions paper = base;
     paper.pipeline = Pipeline::DALM;
-    paper.objective = Objective::I1;
-    cases.push_back({QObject::tr("DA-LM, I1 objective (the paper)"), paper});
+    paper.objective = Objective::CT;
+    paper.ct_residual = CtResidual::PerSample;
+    cases.push_back({QObject::tr("DA-LM, per-sample C_T (the paper)"), paper});
+    // The paper's other invariant.
+    CalibrationOptions i1 = paper;
+    i1.objective = Objective::I1;
+    cases.push_back({QObject::tr("DA-LM, I1 (the paper's alternative)"), i1});
+    // Same search and cost, our residual: what the entries form buys in time alone.
+    CalibrationOptions entries = paper;
+    entries.ct_residual = CtResidual::Entries;
+    cases.push_back({QObject::tr("DA-LM, C_T entries (ours)"), entries});
     CalibrationOptions def = base;
     def.pipeline = Pipeline::Default;
     def.objective.reset();
-    cases.push_back({QObject::tr("Default"), def});
+    def.ct_residual = CtResidual::Entries;
+    cases.push_back({QObject::tr("Default (ours)"), def});
     return cases;
 }
+
+namespace {
+// NaN when an estimated entry's sd is not determined.
+double largestSd(const CalibrationResult& r, bool offsets) {
+    double out = 0.0;
+    for (int s : estimatedSensors(r)) {
+        if (s >= int(r.correction_sd.sensors.size())) continue;
+        const SensorCorrection& sd = r.correction_sd.sensors[std::size_t(s)];
+        if (offsets ? sd.Q_nT.hasNaN() : sd.P.hasNaN()) return std::nan("");
+        out = std::max(out, offsets ? sd.Q_nT.cwiseAbs().maxCoeff() : sd.P.cwiseAbs().maxCoeff());
+    }
+    return out;
+}
+}  // namespace
 
 CompareView::CompareView(QWidget* parent) : QWidget(parent) {
     setObjectName("CompareView");
@@ -49,8 +88,9 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
     run_ = new QPushButton(tr("Run comparison"), this);
     run_->setObjectName("runComparison");
     run_->setToolTip(
-        tr("Calibrate the same data with the linear closed form, the paper's DA-LM "
-           "on I1, and the default pipeline, one after another."));
+        tr("Calibrate the same data with the paper's DA-LM (per-sample C_T, then I1), DA-LM "
+           "on our C_T entries residual, and the default pipeline, one after another. "
+           "The Dragonfly and LM settings are the Calibrate tab's."));
     cancel_ = new QPushButton(tr("Cancel"), this);
     cancel_->setEnabled(false);
     status_ = new QLabel(tr("Compare what each pipeline buys on the current data."), this);
@@ -61,15 +101,22 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
     layout->addLayout(row);
 
     auto* split = new QSplitter(Qt::Vertical, this);
-    table_ = new QTableWidget(0, 8, split);
+    table_ = new QTableWidget(0, kColumns, split);
     table_->setObjectName("compareTable");
+    // Two-line headers keep all ten columns on screen at 1280 px.
     table_->setHorizontalHeaderLabels(
-        {tr("Case"), tr("Pipeline used"), tr("Objective"), tr("Outcome"),
-         tr("C_T max after (nT/m)"), tr("C_T RMS after (nT/m)"), tr("Final cost"), tr("Time (s)")});
+        {tr("Case"), tr("Pipeline\nused"), tr("Objective"), tr("C_T\nresidual"), tr("Outcome"),
+         tr("C_T max\nafter (nT/m)"), tr("C_T RMS\nafter (nT/m)"), tr("Largest sd\nof P"),
+         tr("Largest sd\nof Q (nT)"), tr("Time (s)")});
+    table_->horizontalHeaderItem(kSdP)->setToolTip(
+        tr("Largest standard deviation of an estimated P entry (dimensionless)."));
+    table_->horizontalHeaderItem(kSdQ)->setToolTip(
+        tr("Largest standard deviation of an estimated offset Q, in nT."));
     table_->verticalHeader()->setVisible(false);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setStretchLastSection(true);
+    table_->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
     split->addWidget(table_);
     plot_ = new OverlayPlot(split);
     split->addWidget(plot_);
@@ -143,8 +190,11 @@ void CompareView::onFinished(std::shared_ptr<const CalibrationResult> result) {
     runner_->takeProgress();
     if (result->status.code != StatusCode::Cancelled) {
         addRow(cases_[next_], *result);
+        // Cases on the same minimum coincide: later ones dashed and dotted so each shows.
+        static const Qt::PenStyle styles[] = {Qt::SolidLine, Qt::SolidLine, Qt::DashLine,
+                                              Qt::DotLine};
         plot_->addCurve(cases_[next_].name, invariantColumn(result->after, InvariantKind::CT),
-                        caseColour(next_));
+                        caseColour(next_), styles[next_ % 4]);
         results_.push_back(result);
     }
     ++next_;
@@ -155,19 +205,29 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
     const int i = table_->rowCount();
     table_->insertRow(i);
     const bool usable = r.status.code != StatusCode::BadInput;
+    const QString residual = r.ct_residual ? QString(toString(*r.ct_residual)) : QString("-");
+    const double sd_p = largestSd(r, false), sd_q = largestSd(r, true);
+    auto sd = [usable](double v) {
+        return !usable ? QString("-") : std::isnan(v) ? tr("n/d") : num(v);
+    };
     const QStringList cells = {c.name,
                                pipelineName(r.pipeline_used),
                                objectiveName(r.objective),
+                               residual,
                                outcomeTitle(outcomeOf(r)).section(':', 0, 0),
                                usable ? num(r.ct_after.max) : "-",
                                usable ? num(r.ct_after.rms) : "-",
-                               usable ? num(r.final_cost) : "-",
+                               sd(sd_p),
+                               sd(sd_q),
                                QString::number(r.wall_seconds, 'f', 2)};
     for (int k = 0; k < cells.size(); ++k) {
         auto* item = new QTableWidgetItem(cells[k]);
-        if (k >= 4) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
-        if (k == 3) item->setForeground(QColor(outcomeColour(outcomeOf(r))));
-        if (!r.status.ok() || !r.warnings.empty()) item->setToolTip(verdictText(r));
+        if (k >= kCtMax) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        if (k == kOutcome) item->setForeground(QColor(outcomeColour(outcomeOf(r))));
+        // The final cost is in the objective's own units, so it is a tooltip, not a column.
+        QString tip = tr("Final cost %1 (%2)").arg(num(r.final_cost), objectiveName(r.objective));
+        if (!r.status.ok() || !r.warnings.empty()) tip += '\n' + verdictText(r);
+        item->setToolTip(tip);
         table_->setItem(i, k, item);
     }
 }

@@ -1,6 +1,7 @@
 #pragma once
-// Pipelines side by side on the same data: linear, the paper's DA-LM on I1, and the default,
-// run one after another on a worker; a table of what each reached and their curves overlaid.
+// Pipelines side by side on the same data: the paper's DA-LM (per-sample C_T, and I1), DA-LM on
+// our C_T entries residual, and the default, run one after another on a worker; a table of
+// what each reached (C_T, time, largest sds) and their C_T curves overlaid.
 #include <QWidget>
 #include <functional>
 #include <memory>
@@ -22,7 +23,7 @@ struct CompareCase {
     CalibrationOptions options;
 };
 
-// The three cases, with the Dragonfly settings taken from `base`.
+// The four cases, with the Dragonfly and LM settings taken from `base`.
 std::vector<CompareCase> defaultCompareCases(const CalibrationOptions& base);
 
 class CompareView : public QWidget {

@@ -4,6 +4,7 @@
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_grid.h>
 #include <qwt_plot_histogram.h>
+#include <qwt_scale_draw.h>
 #include <qwt_scale_engine.h>
 #include <QPen>
 #include <algorithm>
@@ -69,7 +70,9 @@ HistogramPlot::HistogramPlot(QWidget* parent) : QwtPlot(parent) {
     styleLogPlot(this, tr("Distribution"), QStringLiteral("C_T (nT/m)"), tr("samples"));
     // Counts are linear, the values logarithmic.
     setAxisScaleEngine(QwtPlot::yLeft, new QwtLinearScaleEngine);
+    setAxisScaleDraw(QwtPlot::yLeft, new QwtScaleDraw);
     setAxisScaleEngine(QwtPlot::xBottom, new QwtLogScaleEngine);
+    setPowerOfTenLabels(this, QwtPlot::xBottom);
     before_ = makeHistogram(this, tr("before"), beforeColour());
     after_ = makeHistogram(this, tr("after"), afterColour());
     setMinimumSize(260, 200);

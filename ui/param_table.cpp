@@ -90,6 +90,8 @@ void ParamTable::setResult(const CalibrationResult* result) {
                             "the solver reached, not a calibration.</span>")
                              .arg(outcomeTitle(outcomeOf(*result)));
     if (!refs.isEmpty()) note += ' ' + tr("Reference sensors (identity): %1.").arg(refs.join(", "));
+    // Which fit produced these numbers: a per-sample and an entries fit differ in the sds.
+    note += "<br>" + fitDescription(*result).toHtmlEscaped() + '.';
     note_->setText(note);
 }
 

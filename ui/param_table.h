@@ -17,6 +17,7 @@ class ParamTable : public QWidget {
 
     QTableWidget* correctionTable() const { return correction_; }
     QTableWidget* physicalTable() const { return physical_; }
+    QLabel* note() const { return note_; }
 
   private:
     QLabel* note_ = nullptr;

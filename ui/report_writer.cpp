@@ -122,7 +122,7 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
             {QCoreApplication::translate("Report", "Instrument"),
              metaOr(in.log, "instrument", QCoreApplication::translate("Report", "not recorded"))},
             {QCoreApplication::translate("Report", "Array serials"), serials(in.log)},
-            {QCoreApplication::translate("Report", "Software"),
+            {QCoreApplication::translate("Report", "Report written by"),
              QString("TensorCal %1").arg(versionString())},
             {QCoreApplication::translate("Report", "Log"), in.log_name},
             {QCoreApplication::translate("Report", "Log SHA-256"),
@@ -131,6 +131,21 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
         if (!in.calibration_name.isEmpty())
             header.push_back(
                 {QCoreApplication::translate("Report", "Calibration file"), in.calibration_name});
+        if (!in.calibration_software.isEmpty() || !in.calibration_created_utc.isEmpty())
+            header.push_back(
+                {QCoreApplication::translate("Report", "Calibrated by"),
+                 QCoreApplication::translate("Report", "TensorCal %1 on %2")
+                     .arg(in.calibration_software.isEmpty()
+                              ? QCoreApplication::translate("Report", "(version not recorded)")
+                              : in.calibration_software,
+                          in.calibration_created_utc.isEmpty()
+                              ? QCoreApplication::translate("Report", "(date not recorded)")
+                              : in.calibration_created_utc)});
+        if (!in.calibration_log_sha256.empty() && in.calibration_log_sha256 != in.log_sha256)
+            header.push_back({QCoreApplication::translate("Report", "Calibrated from log"),
+                              QString::fromStdString(in.calibration_log_sha256)});
+        // What ran, in one line a reviewer can check against the procedure.
+        header.push_back({QCoreApplication::translate("Report", "Fit"), fitDescription(r)});
         L.keyValues(header);
         const Outcome outcome = outcomeOf(r);
         L.banner(outcomeTitle(outcome), verdictText(r), QColor(outcomeColour(outcome)));
@@ -147,7 +162,7 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
                 "differential sensor errors.")
                 .arg(in.log.samples.size())
                 .arg(r.samples > 0 ? r.samples : int(r.before.size()))
-                .arg(modelName(r.model), objectiveName(r.objective), pipelineName(r.pipeline_used),
+                .arg(modelName(r.model), objectiveWithResidual(r), pipelineName(r.pipeline_used),
                      r.pipeline_reason.empty()
                          ? QString()
                          : " (" + QString::fromStdString(r.pipeline_reason) + ")"));
@@ -164,6 +179,24 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
             hist.setValues(invariantColumn(r.before, InvariantKind::CT),
                            invariantColumn(r.after, InvariantKind::CT), "C_T (nT/m)");
             L.figure(0.38, [&](QPainter& p, const QRectF& rect) { renderPlot(&hist, p, rect); });
+        }
+        if (r.field_before.max > 0.0 || r.field_after.max > 0.0) {
+            // Scalar and full models: the reference sensor against the total field.
+            L.heading(QCoreApplication::translate("Report", "Total field error | |B| - F |"));
+            auto row = [](const QString& name, const ResidualStats& st) {
+                return QStringList{name, QString::number(st.max, 'g', 5),
+                                   QString::number(st.rms, 'g', 5), QString::number(st.p50, 'g', 5),
+                                   QString::number(st.p95, 'g', 5)};
+            };
+            L.table(
+                {QCoreApplication::translate("Report", "| |B| - F | (nT)"),
+                 QCoreApplication::translate("Report", "max"),
+                 QCoreApplication::translate("Report", "RMS"),
+                 QCoreApplication::translate("Report", "median"),
+                 QCoreApplication::translate("Report", "95th percentile")},
+                {row(QCoreApplication::translate("Report", "before correction"), r.field_before),
+                 row(QCoreApplication::translate("Report", "after correction"), r.field_after)},
+                {0.28, 0.18, 0.18, 0.18, 0.18});
         }
         L.heading(QCoreApplication::translate("Report", "Invariant I1"));
         invariantFigures(L, r, InvariantKind::I1);
@@ -270,7 +303,15 @@ CalibrationResult resultFromFile(const CalibrationFile& file, const Dataset& log
     r.ct_after = residualStats(ct_a);
     r.field_before = file.field_before;
     r.field_after = file.field_after;
+    r.ct_residual = file.ct_residual;
     return r;
+}
+
+void setFileProvenance(ReportInput& in, const CalibrationFile& file, const QString& name) {
+    in.calibration_name = name;
+    in.calibration_software = QString::fromStdString(file.software_version);
+    in.calibration_created_utc = QString::fromStdString(file.created_utc);
+    in.calibration_log_sha256 = file.log_sha256;
 }
 
 }  // namespace tensorcal::ui

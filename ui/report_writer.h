@@ -23,7 +23,10 @@ struct ReportInput {
     std::string log_sha256;    // fingerprint of the log
     CalibrationResult result;  // before/after series, parameters, verdict
     QString calibration_name;  // the calibration file, when the report comes from one
-    QString created_utc;       // empty = now
+    // The file's own provenance (who computed it, when, from which log), when from a file.
+    QString calibration_software, calibration_created_utc;
+    std::string calibration_log_sha256;
+    QString created_utc;  // empty = now
     // Optional positioning check: a drawing and its summary lines.
     std::function<void(QPainter&, const QRectF&)> positioning;
     QStringList positioning_lines;
@@ -35,5 +38,7 @@ Status writeReportPdf(const QString& path, const ReportInput& input);
 // for reports of a loaded file): correction, uncertainties and verdict from the file, the
 // invariants before and after recomputed from the log.
 CalibrationResult resultFromFile(const CalibrationFile& file, const Dataset& log);
+// The calibration file's name and provenance into the report's header.
+void setFileProvenance(ReportInput& input, const CalibrationFile& file, const QString& name);
 
 }  // namespace tensorcal::ui

@@ -4,6 +4,7 @@
 #include <qwt_plot_canvas.h>
 #include <qwt_plot_curve.h>
 #include <qwt_plot_grid.h>
+#include <qwt_scale_draw.h>
 #include <qwt_scale_engine.h>
 #include <qwt_text.h>
 #include <QPen>
@@ -22,6 +23,14 @@ QwtPlotCurve* makeCurve(QwtPlot* plot, const QString& title, const QColor& colou
     curve->attach(plot);
     return curve;
 }
+
+class PowerOfTenDraw : public QwtScaleDraw {
+  public:
+    QwtText label(double value) const override {
+        QwtText t(powerOfTenLabel(value), QwtText::RichText);
+        return t;
+    }
+};
 
 void setLogRange(QwtPlot* plot, double lo, double hi) {
     if (!(lo > 0.0) || !(hi > 0.0)) {
@@ -85,6 +94,20 @@ QColor afterColour() {
     return QColor(30, 90, 200);
 }
 
+QString powerOfTenLabel(double value) {
+    if (!(value > 0.0)) return QString::number(value, 'g', 3);
+    const double e = std::log10(value);
+    const double n = std::round(e);
+    if (std::abs(e - n) > 1e-9) return QString::number(value, 'g', 3);
+    if (n == 0.0) return QStringLiteral("1");
+    if (n == 1.0) return QStringLiteral("10");
+    return QStringLiteral("10<sup>%1</sup>").arg(int(n));
+}
+
+void setPowerOfTenLabels(QwtPlot* plot, int axis) {
+    plot->setAxisScaleDraw(axis, new PowerOfTenDraw);
+}
+
 void styleLogPlot(QwtPlot* plot, const QString& title, const QString& x_title,
                   const QString& y_title) {
     plot->setCanvasBackground(Qt::white);
@@ -103,6 +126,7 @@ void styleLogPlot(QwtPlot* plot, const QString& title, const QString& x_title,
     plot->setAxisTitle(QwtPlot::xBottom, x_title);
     plot->setAxisTitle(QwtPlot::yLeft, y_title);
     plot->setAxisScaleEngine(QwtPlot::yLeft, new QwtLogScaleEngine);
+    setPowerOfTenLabels(plot, QwtPlot::yLeft);
     auto* grid = new QwtPlotGrid;
     grid->setMajorPen(QPen(QColor(220, 220, 220), 0.0, Qt::DotLine));
     grid->attach(plot);
@@ -168,19 +192,25 @@ void OverlayPlot::clearCurves() {
 }
 
 void OverlayPlot::addCurve(const QString& name, const std::vector<double>& values,
-                           const QColor& colour) {
+                           const QColor& colour, Qt::PenStyle style) {
     double lo = INFINITY, hi = 0.0;
     std::vector<double> x, y;
     logSeries(values, &x, &y, &lo, &hi);
-    makeCurve(this, name, colour)->setSamples(x.data(), y.data(), int(x.size()));
+    QwtPlotCurve* curve = makeCurve(this, name, colour);
+    curve->setPen(QPen(colour, style == Qt::SolidLine ? 1.4 : 1.8, style));
+    curve->setSamples(x.data(), y.data(), int(x.size()));
+    double n = 1.0;
     // Union of every curve's range.
     for (const QwtPlotItem* item : itemList(QwtPlotItem::Rtti_PlotCurve)) {
         const QRectF r = static_cast<const QwtPlotCurve*>(item)->boundingRect();
         if (r.isValid()) {
             lo = std::min(lo, r.top());
             hi = std::max(hi, r.bottom());
+            n = std::max(n, r.right());
         }
     }
+    // The samples fill the width (Qwt's autoscale runs on to the next round number).
+    setAxisScale(QwtPlot::xBottom, 0.0, n + 1.0);
     setLogRange(this, lo, hi);
     replot();
 }

@@ -22,6 +22,10 @@ std::vector<double> invariantColumn(const std::vector<Invariants>& series, Invar
 // A white, gridded plot with a legend and a log y axis: the house style of every plot.
 void styleLogPlot(QwtPlot* plot, const QString& title, const QString& x_title,
                   const QString& y_title);
+// Labels a log axis 10^n at powers of ten (Qwt's default mixes "1e+11" and "100,000").
+void setPowerOfTenLabels(QwtPlot* plot, int axis);
+// "10^n" as rich text for a power of ten, else the value with 3 significant digits.
+QString powerOfTenLabel(double value);
 
 // Colours used throughout (before red, after blue), chosen to survive greyscale printing.
 QColor beforeColour();
@@ -49,7 +53,9 @@ class OverlayPlot : public QwtPlot {
   public:
     explicit OverlayPlot(QWidget* parent = nullptr);
     void clearCurves();
-    void addCurve(const QString& name, const std::vector<double>& values, const QColor& colour);
+    // A dashed or dotted style keeps curves that coincide (same minimum) visible.
+    void addCurve(const QString& name, const std::vector<double>& values, const QColor& colour,
+                  Qt::PenStyle style = Qt::SolidLine);
 };
 
 // Points for a log axis: |v| clamped to a floor, x = sample index.

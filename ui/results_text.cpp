@@ -124,6 +124,27 @@ QString objectiveName(Objective o) {
     return {};
 }
 
+QString ctResidualName(CtResidual r) {
+    switch (r) {
+        case CtResidual::Entries:
+            return QCoreApplication::translate("Results", "tensor entries");
+        case CtResidual::PerSample:
+            return QCoreApplication::translate("Results", "per-sample C_T, the paper's");
+    }
+    return {};
+}
+
+QString objectiveWithResidual(const CalibrationResult& r) {
+    if (r.objective != Objective::CT || !r.ct_residual) return objectiveName(r.objective);
+    return QCoreApplication::translate("Results", "%1 (residual: %2)")
+        .arg(objectiveName(r.objective), ctResidualName(*r.ct_residual));
+}
+
+QString fitDescription(const CalibrationResult& r) {
+    return QCoreApplication::translate("Results", "Model: %1; objective: %2; pipeline: %3")
+        .arg(modelName(r.model), objectiveWithResidual(r), pipelineName(r.pipeline_used));
+}
+
 QStringList solverSummaryLines(const CalibrationResult& r) {
     QStringList out;
     QString pipeline = pipelineName(r.pipeline_used);
@@ -135,7 +156,7 @@ QStringList solverSummaryLines(const CalibrationResult& r) {
         out << QCoreApplication::translate("Results", "Why: %1")
                    .arg(QString::fromStdString(r.pipeline_reason));
     out << QCoreApplication::translate("Results", "Model: %1; objective: %2")
-               .arg(modelName(r.model), objectiveName(r.objective));
+               .arg(modelName(r.model), objectiveWithResidual(r));
     if (r.wall_seconds > 0.0)
         out << QCoreApplication::translate("Results", "Samples: %1; seed: %2; wall time: %3 s")
                    .arg(r.samples)

@@ -27,5 +27,10 @@ QStringList solverSummaryLines(const CalibrationResult& result);
 QString modelName(ModelKind kind);
 QString pipelineName(Pipeline pipeline);
 QString objectiveName(Objective objective);
+QString ctResidualName(CtResidual residual);  // "tensor entries", "per-sample C_T, the paper's"
+// The objective with the residual LM ran when it is ct: "C_T - c (residual: tensor entries)".
+QString objectiveWithResidual(const CalibrationResult& result);
+// "Model ...; objective ...; pipeline ..." in one line, for the parameter and compare views.
+QString fitDescription(const CalibrationResult& result);
 
 }  // namespace tensorcal::ui

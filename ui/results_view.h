@@ -24,6 +24,7 @@ class ResultsView : public QWidget {
     InvariantPlot* invariantPlot() const { return invariant_plot_; }
     HistogramPlot* histogramPlot() const { return histogram_; }
     QLabel* banner() const { return banner_; }
+    QPlainTextEdit* summary() const { return summary_; }
     QLabel* statsLabel() const { return stats_; }
     void setInvariant(InvariantKind kind);
 

@@ -47,7 +47,7 @@ int runReport(const ReportArgs& a) {
     in.log_name = QString::fromStdString(a.log);
     in.log_sha256 = sha256File(a.log);
     in.result = ui::resultFromFile(cal.file, log.log);
-    in.calibration_name = QString::fromStdString(a.cal);
+    ui::setFileProvenance(in, cal.file, QString::fromStdString(a.cal));
     in.created_utc = QString::fromStdString(a.created);
     if (in.result.before.empty()) {
         std::cerr << "error: " << a.log << ": no sample has every sensor measured\n";

@@ -100,6 +100,22 @@
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
+    <message>
+        <source>DA-LM, C_T entries (ours)</source>
+        <translation>DA-LM, C_T entries (ours)</translation>
+    </message>
+    <message>
+        <source>DA-LM, I1 (the paper's alternative)</source>
+        <translation>DA-LM, I1 (the paper's alternative)</translation>
+    </message>
+    <message>
+        <source>DA-LM, per-sample C_T (the paper)</source>
+        <translation>DA-LM, per-sample C_T (the paper)</translation>
+    </message>
+    <message>
+        <source>Default (ours)</source>
+        <translation>Default (ours)</translation>
+    </message>
 </context>
 <context>
     <name>Report</name>
@@ -287,6 +303,42 @@
         <source>The log holds %1 samples, %2 of them complete (every sensor measured) and used. The %3 model was fitted with the %4 objective by the %5 pipeline%6. In a uniform field every rotation invariant of the gradient tensor is zero at every attitude, so the invariants after correction measure what is left of the differential sensor errors.</source>
         <translation>The log holds %1 samples, %2 of them complete (every sensor measured) and used. The %3 model was fitted with the %4 objective by the %5 pipeline%6. In a uniform field every rotation invariant of the gradient tensor is zero at every attitude, so the invariants after correction measure what is left of the differential sensor errors.</translation>
     </message>
+    <message>
+        <source>(date not recorded)</source>
+        <translation>(date not recorded)</translation>
+    </message>
+    <message>
+        <source>(version not recorded)</source>
+        <translation>(version not recorded)</translation>
+    </message>
+    <message>
+        <source>Calibrated by</source>
+        <translation>Calibrated by</translation>
+    </message>
+    <message>
+        <source>Calibrated from log</source>
+        <translation>Calibrated from log</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>Fit</translation>
+    </message>
+    <message>
+        <source>TensorCal %1 on %2</source>
+        <translation>TensorCal %1 on %2</translation>
+    </message>
+    <message>
+        <source>Total field error | |B| - F |</source>
+        <translation>Total field error | |B| - F |</translation>
+    </message>
+    <message>
+        <source>| |B| - F | (nT)</source>
+        <translation>| |B| - F | (nT)</translation>
+    </message>
+    <message>
+        <source>Report written by</source>
+        <translation>Report written by</translation>
+    </message>
 </context>
 <context>
     <name>Results</name>
@@ -393,6 +445,22 @@
     <message>
         <source>Samples: %1; seed: %2</source>
         <translation>Samples: %1; seed: %2</translation>
+    </message>
+    <message>
+        <source>%1 (residual: %2)</source>
+        <translation>%1 (residual: %2)</translation>
+    </message>
+    <message>
+        <source>Model: %1; objective: %2; pipeline: %3</source>
+        <translation>Model: %1; objective: %2; pipeline: %3</translation>
+    </message>
+    <message>
+        <source>per-sample C_T, the paper's</source>
+        <translation>per-sample C_T, the paper's</translation>
+    </message>
+    <message>
+        <source>tensor entries</source>
+        <translation>tensor entries</translation>
     </message>
 </context>
 <context>
@@ -803,6 +871,28 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper; slower.</translation
         <source>Set every solver setting back to its default.</source>
         <translation>Set every solver setting back to its default.</translation>
     </message>
+    <message>
+        <source>C_T residual</source>
+        <translation>C_T residual</translation>
+    </message>
+    <message>
+        <source>How the C_T objective is posed to Levenberg-Marquardt (C_T or automatic objective only).
+Tensor entries: 7 squared tensor entries per sample; the same cost 1/2 sum C_T^2 and the same minimum, with a full-rank Gauss-Newton model, about 10 times faster.
+Per sample C_T: the paper's literal residual, one C_T per sample, solved by an exact trust-region LM.
+With the invariant constant c estimated (field not uniform) the residual is always per sample.</source>
+        <translation>How the C_T objective is posed to Levenberg-Marquardt (C_T or automatic objective only).
+Tensor entries: 7 squared tensor entries per sample; the same cost 1/2 sum C_T^2 and the same minimum, with a full-rank Gauss-Newton model, about 10 times faster.
+Per sample C_T: the paper's literal residual, one C_T per sample, solved by an exact trust-region LM.
+With the invariant constant c estimated (field not uniform) the residual is always per sample.</translation>
+    </message>
+    <message>
+        <source>Per sample C_T (the paper's)</source>
+        <translation>Per sample C_T (the paper's)</translation>
+    </message>
+    <message>
+        <source>Tensor entries (same cost, faster)</source>
+        <translation>Tensor entries (same cost, faster)</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CalibrationPanel</name>
@@ -978,6 +1068,10 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper; slower.</translation
         <source>Load calibration</source>
         <translation>Load calibration</translation>
     </message>
+    <message>
+        <source>New data since the last calibration (%1 more samples): press Calibrate to include them.</source>
+        <translation>New data since the last calibration (%1 more samples): press Calibrate to include them.</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CompareView</name>
@@ -1048,6 +1142,62 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper; slower.</translation
     <message>
         <source>Running %1 of %2: %3 ...</source>
         <translation>Running %1 of %2: %3 ...</translation>
+    </message>
+    <message>
+        <source>C_T
+residual</source>
+        <translation>C_T
+residual</translation>
+    </message>
+    <message>
+        <source>C_T RMS
+after (nT/m)</source>
+        <translation>C_T RMS
+after (nT/m)</translation>
+    </message>
+    <message>
+        <source>C_T max
+after (nT/m)</source>
+        <translation>C_T max
+after (nT/m)</translation>
+    </message>
+    <message>
+        <source>Calibrate the same data with the paper's DA-LM (per-sample C_T, then I1), DA-LM on our C_T entries residual, and the default pipeline, one after another. The Dragonfly and LM settings are the Calibrate tab's.</source>
+        <translation>Calibrate the same data with the paper's DA-LM (per-sample C_T, then I1), DA-LM on our C_T entries residual, and the default pipeline, one after another. The Dragonfly and LM settings are the Calibrate tab's.</translation>
+    </message>
+    <message>
+        <source>Final cost %1 (%2)</source>
+        <translation>Final cost %1 (%2)</translation>
+    </message>
+    <message>
+        <source>Largest sd
+of P</source>
+        <translation>Largest sd
+of P</translation>
+    </message>
+    <message>
+        <source>Largest sd
+of Q (nT)</source>
+        <translation>Largest sd
+of Q (nT)</translation>
+    </message>
+    <message>
+        <source>Largest standard deviation of an estimated P entry (dimensionless).</source>
+        <translation>Largest standard deviation of an estimated P entry (dimensionless).</translation>
+    </message>
+    <message>
+        <source>Largest standard deviation of an estimated offset Q, in nT.</source>
+        <translation>Largest standard deviation of an estimated offset Q, in nT.</translation>
+    </message>
+    <message>
+        <source>Pipeline
+used</source>
+        <translation>Pipeline
+used</translation>
+    </message>
+    <message>
+        <source>n/d</source>
+        <translation>n/d</translation>
     </message>
 </context>
 <context>

@@ -100,6 +100,22 @@
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
+    <message>
+        <source>DA-LM, C_T entries (ours)</source>
+        <translation>DA-LM，C_T 张量分量残差（本软件）</translation>
+    </message>
+    <message>
+        <source>DA-LM, I1 (the paper's alternative)</source>
+        <translation>DA-LM，I1（论文的另一目标）</translation>
+    </message>
+    <message>
+        <source>DA-LM, per-sample C_T (the paper)</source>
+        <translation>DA-LM，逐样本 C_T（论文）</translation>
+    </message>
+    <message>
+        <source>Default (ours)</source>
+        <translation>默认（本软件）</translation>
+    </message>
 </context>
 <context>
     <name>Report</name>
@@ -287,6 +303,42 @@
         <source>The log holds %1 samples, %2 of them complete (every sensor measured) and used. The %3 model was fitted with the %4 objective by the %5 pipeline%6. In a uniform field every rotation invariant of the gradient tensor is zero at every attitude, so the invariants after correction measure what is left of the differential sensor errors.</source>
         <translation>日志包含 %1 个样本，其中 %2 个完整（所有传感器均有测量）并被使用。以 %4 目标、通过 %5 流程%6拟合了 %3 模型。在均匀场中，梯度张量的每个旋转不变量在任何姿态下都为零，因此校正后的不变量衡量的是剩余的传感器差分误差。</translation>
     </message>
+    <message>
+        <source>(date not recorded)</source>
+        <translation>（未记录日期）</translation>
+    </message>
+    <message>
+        <source>(version not recorded)</source>
+        <translation>（未记录版本）</translation>
+    </message>
+    <message>
+        <source>Calibrated by</source>
+        <translation>标定软件</translation>
+    </message>
+    <message>
+        <source>Calibrated from log</source>
+        <translation>标定所用日志</translation>
+    </message>
+    <message>
+        <source>Fit</source>
+        <translation>拟合</translation>
+    </message>
+    <message>
+        <source>TensorCal %1 on %2</source>
+        <translation>TensorCal %1，%2</translation>
+    </message>
+    <message>
+        <source>Total field error | |B| - F |</source>
+        <translation>总场误差 | |B| - F |</translation>
+    </message>
+    <message>
+        <source>| |B| - F | (nT)</source>
+        <translation>| |B| - F | (nT)</translation>
+    </message>
+    <message>
+        <source>Report written by</source>
+        <translation>报告生成软件</translation>
+    </message>
 </context>
 <context>
     <name>Results</name>
@@ -393,6 +445,22 @@
     <message>
         <source>Samples: %1; seed: %2</source>
         <translation>样本：%1；种子：%2</translation>
+    </message>
+    <message>
+        <source>%1 (residual: %2)</source>
+        <translation>%1（残差：%2）</translation>
+    </message>
+    <message>
+        <source>Model: %1; objective: %2; pipeline: %3</source>
+        <translation>模型：%1；目标函数：%2；流程：%3</translation>
+    </message>
+    <message>
+        <source>per-sample C_T, the paper's</source>
+        <translation>逐样本 C_T，论文的</translation>
+    </message>
+    <message>
+        <source>tensor entries</source>
+        <translation>张量分量</translation>
     </message>
 </context>
 <context>
@@ -803,6 +871,28 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同；较慢�
         <source>Set every solver setting back to its default.</source>
         <translation>将所有求解器设置恢复为默认值。</translation>
     </message>
+    <message>
+        <source>C_T residual</source>
+        <translation>C_T 残差</translation>
+    </message>
+    <message>
+        <source>How the C_T objective is posed to Levenberg-Marquardt (C_T or automatic objective only).
+Tensor entries: 7 squared tensor entries per sample; the same cost 1/2 sum C_T^2 and the same minimum, with a full-rank Gauss-Newton model, about 10 times faster.
+Per sample C_T: the paper's literal residual, one C_T per sample, solved by an exact trust-region LM.
+With the invariant constant c estimated (field not uniform) the residual is always per sample.</source>
+        <translation>C_T 目标函数以何种残差交给 Levenberg-Marquardt（仅用于 C_T 或自动目标函数）。
+张量分量：每个样本 7 个张量分量的平方；代价同为 1/2 sum C_T^2，极小点相同，高斯-牛顿模型满秩，约快 10 倍。
+逐样本 C_T：论文原文的残差，每个样本一个 C_T，由精确的信赖域 LM 求解。
+估计不变量常数 c 时（磁场不均匀），残差总是逐样本的。</translation>
+    </message>
+    <message>
+        <source>Per sample C_T (the paper's)</source>
+        <translation>逐样本 C_T（论文的）</translation>
+    </message>
+    <message>
+        <source>Tensor entries (same cost, faster)</source>
+        <translation>张量分量（代价相同，更快）</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CalibrationPanel</name>
@@ -978,6 +1068,10 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同；较慢�
         <source>Load calibration</source>
         <translation>加载校正</translation>
     </message>
+    <message>
+        <source>New data since the last calibration (%1 more samples): press Calibrate to include them.</source>
+        <translation>上次标定后有新数据（新增 %1 个样本）：按“标定”以纳入这些数据。</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CompareView</name>
@@ -1048,6 +1142,62 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同；较慢�
     <message>
         <source>Running %1 of %2: %3 ...</source>
         <translation>正在运行第 %1/%2 个：%3 ...</translation>
+    </message>
+    <message>
+        <source>C_T
+residual</source>
+        <translation>C_T
+残差</translation>
+    </message>
+    <message>
+        <source>C_T RMS
+after (nT/m)</source>
+        <translation>校正后 C_T
+RMS (nT/m)</translation>
+    </message>
+    <message>
+        <source>C_T max
+after (nT/m)</source>
+        <translation>校正后 C_T
+最大值 (nT/m)</translation>
+    </message>
+    <message>
+        <source>Calibrate the same data with the paper's DA-LM (per-sample C_T, then I1), DA-LM on our C_T entries residual, and the default pipeline, one after another. The Dragonfly and LM settings are the Calibrate tab's.</source>
+        <translation>依次用论文的 DA-LM（逐样本 C_T，然后 I1）、采用本软件 C_T 张量分量残差的 DA-LM 和默认流程标定同一组数据。蜻蜓算法和 LM 的设置取自“标定”页。</translation>
+    </message>
+    <message>
+        <source>Final cost %1 (%2)</source>
+        <translation>最终代价 %1（%2）</translation>
+    </message>
+    <message>
+        <source>Largest sd
+of P</source>
+        <translation>P 的
+最大标准差</translation>
+    </message>
+    <message>
+        <source>Largest sd
+of Q (nT)</source>
+        <translation>Q 的最大
+标准差 (nT)</translation>
+    </message>
+    <message>
+        <source>Largest standard deviation of an estimated P entry (dimensionless).</source>
+        <translation>估计的 P 元素中最大的标准差（无量纲）。</translation>
+    </message>
+    <message>
+        <source>Largest standard deviation of an estimated offset Q, in nT.</source>
+        <translation>估计的零偏 Q 中最大的标准差，单位 nT。</translation>
+    </message>
+    <message>
+        <source>Pipeline
+used</source>
+        <translation>所用
+流程</translation>
+    </message>
+    <message>
+        <source>n/d</source>
+        <translation>未确定</translation>
     </message>
 </context>
 <context>

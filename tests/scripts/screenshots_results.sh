@@ -14,3 +14,7 @@ export HOME=$work QT_QPA_PLATFORM=${QT_QPA_PLATFORM:-offscreen} TENSORCAL_SCREEN
 "$bin/test_calib_flow" screenshots
 for f in "$work"/results-*.png; do cp "$f" "$out/"; done
 pdftoppm -png -r 60 -f 1 -l 1 "$work/report.pdf" "$work/page"
+# pdftoppm pads the page number to the page count's width (page-1.png, page-01.png).
+page=$(ls "$work"/page-*1.png | head -1)
+cp "$page" "$out/report-page1.png"
+ls -l "$out"/results-*.png "$out/report-page1.png"

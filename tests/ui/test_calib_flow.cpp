@@ -7,7 +7,9 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QPlainTextEdit>
 #include <QProcess>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -15,6 +17,7 @@
 #include <QtTest>
 
 #include "calib_apply_view.h"
+#include "calib_convergence_plot.h"
 #include "calib_settings.h"
 #include "calibration_panel.h"
 #include "compare_view.h"
@@ -212,6 +215,84 @@ class TestCalibFlow : public QObject {
               QString("Identifiability"), QString("Calibrated"),
               QString::fromStdString(logFingerprint(sim.log, "simulated paper scenario")).left(16)})
             QVERIFY2(text.contains(needle), qPrintable("missing in the report: " + needle));
+    }
+
+    void ctResidualReachesTheResult() {
+        const SimulationResult sim = paperLog(0.5);
+        SessionStore session;
+        CalibrationPanel panel(&session);
+        panel.show();
+        session.replace(sim.log, "simulated paper scenario");
+        CalibrationOptions o;
+        o.pipeline = Pipeline::LM;
+        o.objective = Objective::CT;
+        o.ct_residual = CtResidual::PerSample;
+        panel.settings()->setOptions(o);
+        QCOMPARE(panel.settings()->options().ct_residual, CtResidual::PerSample);
+        QSignalSpy done(&panel, &CalibrationPanel::calibrationFinished);
+        QVERIFY(panel.startCalibration());
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 60000);
+        auto result = session.calibration();
+        QVERIFY(result && result->ct_residual);
+        QCOMPARE(*result->ct_residual, CtResidual::PerSample);
+        QVERIFY(panel.results()->summary()->toPlainText().contains("per-sample C_T"));
+        QVERIFY(panel.parameters()->note()->text().contains("per-sample C_T"));
+
+        o.ct_residual = CtResidual::Entries;
+        panel.settings()->setOptions(o);
+        QVERIFY(panel.startCalibration());
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 2, 60000);
+        result = session.calibration();
+        QVERIFY(result && result->ct_residual);
+        QCOMPARE(*result->ct_residual, CtResidual::Entries);
+        QVERIFY(panel.results()->summary()->toPlainText().contains("residual: tensor entries"));
+    }
+
+    void stageLabelAndConvergenceFollowTheData() {
+        const SimulationResult sim = paperLog(0.5);
+        SessionStore session;
+        CalibrationPanel panel(&session);
+        panel.show();
+        session.replace(sim.log, "simulated paper scenario");
+        CalibrationOptions linear;
+        linear.pipeline = Pipeline::Linear;
+        linear.objective = Objective::Components;
+        panel.settings()->setOptions(linear);
+        QSignalSpy done(&panel, &CalibrationPanel::calibrationFinished);
+        QVERIFY(panel.startCalibration());
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 60000);
+        QVERIFY(panel.stageLabel()->text().startsWith("Finished in"));
+        QCOMPARE(panel.progressBar()->value(), 1000);
+
+        // The closed form's drop: its initial and final cost, not only the final one.
+        const auto result = session.calibration();
+        QVERIFY(result);
+        QCOMPARE(result->stages.front().stage, std::string("linear"));
+        const QVector<QPointF> pts = panel.convergence()->stagePoints("linear");
+        QCOMPARE(pts.size(), 2);
+        QCOMPARE(pts.front().y(), result->stages.front().initial_cost);
+        QCOMPARE(pts.back().y(), result->stages.front().final_cost);
+        // Raw data are ~1e3 nT/m off, the fit at the 0.5 nT noise: many decades apart.
+        QVERIFY(pts.front().y() > 1e4 * pts.back().y());
+
+        // New data: the label no longer claims the current data are calibrated.
+        const std::vector<Sample> more(sim.log.samples.begin(), sim.log.samples.begin() + 5);
+        session.append(more);
+        QTRY_VERIFY_WITH_TIMEOUT(!panel.stageLabel()->text().startsWith("Finished"), 2000);
+        QVERIFY2(panel.stageLabel()->text().startsWith(
+                     "New data since the last calibration (5 more samples)"),
+                 qPrintable(panel.stageLabel()->text()));
+        QCOMPARE(panel.progressBar()->value(), 0);
+        QVERIFY(session.calibration());  // the result itself is kept
+
+        // Cleared: idle, and the convergence of a result that is gone is gone too.
+        QVERIFY(panel.startCalibration());
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 2, 60000);
+        QVERIFY(panel.stageLabel()->text().startsWith("Finished in"));
+        session.clear();
+        QTRY_COMPARE_WITH_TIMEOUT(panel.stageLabel()->text(), QString("Idle."), 2000);
+        QCOMPARE(panel.convergence()->pointCount(), 0);
+        QVERIFY(panel.convergence()->stagePoints("linear").isEmpty());
     }
 
     // Not a check: with TENSORCAL_SCREENSHOT_DIR set (tests/scripts/screenshots_results.sh),

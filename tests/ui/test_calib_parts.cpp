@@ -1,6 +1,8 @@
 // The results side's pieces, against worked-out values: log histogram bins, parameter rows
 // from known sensor errors, verdicts (never a success when not identifiable), solver settings
-// persisted through QSettings, and the report of a non-identifiable fit.
+// persisted through QSettings (the C_T residual too), the comparison's cases, and the report of
+// a non-identifiable fit.
+#include <QComboBox>
 #include <QLabel>
 #include <QProcess>
 #include <QSettings>
@@ -8,9 +10,11 @@
 #include <QtTest>
 
 #include "calib_settings.h"
+#include "compare_view.h"
 #include "histogram_plot.h"
 #include "param_rows.h"
 #include "report_writer.h"
+#include "results_plots.h"
 #include "results_text.h"
 #include "results_view.h"
 
@@ -127,6 +131,114 @@ class TestCalibParts : public QObject {
         b.restoreDefaults();
         QVERIFY(!b.options().objective);
         QCOMPARE(b.options().da.population, CalibrationOptions{}.da.population);
+    }
+
+    void ctResidualChoiceReachesTheOptions() {
+        CalibSettingsWidget w;
+        auto* box = w.findChild<QComboBox*>("ct_residual");
+        auto* objective = w.findChild<QComboBox*>("objective");
+        QVERIFY(box && objective);
+        // Defaults: automatic objective (may pick ct), entries residual, choice enabled.
+        QCOMPARE(w.options().ct_residual, CtResidual::Entries);
+        QVERIFY(box->isEnabled());
+        box->setCurrentIndex(box->findData(int(CtResidual::PerSample)));
+        QCOMPARE(w.options().ct_residual, CtResidual::PerSample);
+        objective->setCurrentIndex(objective->findData(int(Objective::Components)));
+        QVERIFY(!box->isEnabled());  // the residual only poses the ct objective
+        objective->setCurrentIndex(objective->findData(int(Objective::I1)));
+        QVERIFY(!box->isEnabled());
+        objective->setCurrentIndex(objective->findData(int(Objective::CT)));
+        QVERIFY(box->isEnabled());
+        QVERIFY(box->toolTip().contains("paper"));
+
+        QTemporaryDir dir;
+        QSettings store(dir.filePath("s.ini"), QSettings::IniFormat);
+        w.save(store);
+        QCOMPARE(store.value("solver/ct_residual").toString(), QString("per-sample"));
+        CalibSettingsWidget b;
+        b.load(store);
+        QCOMPARE(b.options().ct_residual, CtResidual::PerSample);
+        b.restoreDefaults();
+        QCOMPARE(b.options().ct_residual, CtResidual::Entries);
+    }
+
+    void compareRunsThePaperBesideOurs() {
+        CalibrationOptions base;
+        base.da.population = 12;
+        base.da.seed = 9;
+        base.ct_residual = CtResidual::PerSample;  // the form's choice must not leak into ours
+        const std::vector<CompareCase> cases = defaultCompareCases(base);
+        QCOMPARE(int(cases.size()), 4);
+        const CalibrationOptions& paper = cases[0].options;
+        QCOMPARE(paper.pipeline, Pipeline::DALM);
+        QVERIFY(paper.objective && *paper.objective == Objective::CT);
+        QCOMPARE(paper.ct_residual, CtResidual::PerSample);
+        QCOMPARE(paper.da.population, 12);  // the Dragonfly settings are the form's
+        QVERIFY(cases[1].options.objective && *cases[1].options.objective == Objective::I1);
+        QCOMPARE(cases[2].options.ct_residual, CtResidual::Entries);
+        QCOMPARE(cases[2].options.pipeline, Pipeline::DALM);
+        QCOMPARE(cases[3].options.pipeline, Pipeline::Default);
+        QVERIFY(!cases[3].options.objective);
+        QCOMPARE(cases[3].options.ct_residual, CtResidual::Entries);
+    }
+
+    void summaryNamesTheResidual() {
+        CalibrationResult r;
+        r.objective = Objective::CT;
+        r.ct_residual = CtResidual::PerSample;
+        const QString lines = solverSummaryLines(r).join('\n');
+        QVERIFY2(lines.contains("objective: C_T - c (residual: per-sample C_T, the paper's)"),
+                 qPrintable(lines));
+        r.ct_residual = CtResidual::Entries;
+        QVERIFY(fitDescription(r).contains("C_T - c (residual: tensor entries)"));
+        r.objective = Objective::Components;
+        r.ct_residual.reset();
+        QVERIFY(!fitDescription(r).contains("residual"));
+    }
+
+    void powerOfTenLabels() {
+        QCOMPARE(powerOfTenLabel(1e-18), QString("10<sup>-18</sup>"));
+        QCOMPARE(powerOfTenLabel(1e5), QString("10<sup>5</sup>"));
+        QCOMPARE(powerOfTenLabel(10.0), QString("10"));
+        QCOMPARE(powerOfTenLabel(1.0), QString("1"));
+        QCOMPARE(powerOfTenLabel(2e3), QString("2e+03"));
+    }
+
+    void reportNamesTheFitAndItsProvenance() {
+        CalibrationResult r;
+        r.objective = Objective::CT;
+        r.ct_residual = CtResidual::PerSample;
+        r.pipeline_requested = r.pipeline_used = Pipeline::DALM;
+        r.correction = ArrayCorrection::identity(4);
+        Invariants inv;
+        inv.CT_nT_m = 900.0;
+        r.before.assign(10, inv);
+        inv.CT_nT_m = 2.0;
+        r.after.assign(10, inv);
+        CalibrationFile file;
+        file.software_version = "9.8.7-test";
+        file.created_utc = "2031-01-02T03:04:05Z";
+        file.log_sha256 = std::string(64, 'b');
+        ReportInput in;
+        in.result = r;
+        in.log_name = "rotation.csv";
+        in.log_sha256 = std::string(64, 'a');
+        setFileProvenance(in, file, "cal.json");
+        QTemporaryDir dir;
+        const QString pdf = dir.filePath("r.pdf");
+        QVERIFY(writeReportPdf(pdf, in).ok());
+        if (qEnvironmentVariableIsSet("KEEP_PDF")) writeReportPdf("/tmp/r-prov.pdf", in);
+        QProcess p;
+        p.start("pdftotext", {pdf, "-"});
+        QVERIFY(p.waitForFinished(30000));
+        const QString text = QString::fromUtf8(p.readAllStandardOutput()).simplified();
+        QVERIFY2(text.contains("residual: per-sample C_T, the paper's"), qPrintable(text));
+        QVERIFY(text.contains("DA-LM"));
+        QVERIFY(text.contains("TensorCal 9.8.7-test on 2031-01-02T03:04:05Z"));
+        // The file's log differs from this one: both fingerprints in full.
+        QVERIFY(text.contains("Calibrated from log"));
+        QVERIFY(text.contains(QString(64, 'b')));
+        QVERIFY(text.contains(QString(64, 'a')));
     }
 
     void reportOfNonIdentifiableFitSaysSo() {

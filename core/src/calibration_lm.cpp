@@ -112,10 +112,14 @@ LmOutcome runLm(LsProblem& ls, const CalibrationOptions& o, ProgressSink& sink) 
     ceres::Problem compressed;
     double cost_offset = 0.0;
     long rows = ls.problem.NumResiduals();
+    double initial_cost = 0.0;
+    std::string method;
     if (ls.linear) {
         LinearCompression c = compressLinear(ls.problem, ls.blocks, ls.sizes);
         cost_offset = 0.5 * c.ssr_rest;
+        initial_cost = 0.5 * c.ssr_initial;
         rows = c.rows;
+        method = c.method;
         compressed.AddResidualBlock(new CompressedLinearCost(std::move(c)), nullptr, ls.blocks);
         target = &compressed;
     }
@@ -144,12 +148,18 @@ LmOutcome runLm(LsProblem& ls, const CalibrationOptions& o, ProgressSink& sink) 
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out.stage.iterations = static_cast<int>(summary.iterations.size()) - 1;
     out.stage.evaluations = summary.num_residual_evaluations;
-    out.stage.initial_cost = summary.initial_cost + cost_offset;
-    out.stage.final_cost = summary.final_cost + cost_offset;
+    out.stage.initial_cost = summary.initial_cost;
+    out.stage.final_cost = summary.final_cost;
+    if (ls.linear) {  // the costs of the problem itself, not of its compressed form
+        out.stage.initial_cost = initial_cost;
+        ceres::Problem::EvaluateOptions eo;
+        eo.num_threads = 1;
+        ls.problem.Evaluate(eo, &out.stage.final_cost, nullptr, nullptr, nullptr);
+    }
     out.stage.message = ceres::TerminationTypeToString(summary.termination_type) +
                         std::string(": ") + summary.message;
     if (ls.linear)
-        out.stage.message += " (linear residual: LM on its QR-compressed form, " +
+        out.stage.message += " (linear residual: LM on its compressed form (" + method + "), " +
                              std::to_string(rows) + " rows to " +
                              std::to_string(target->NumResiduals()) + ")";
     if (summary.termination_type == ceres::USER_FAILURE || sink.stopped())

@@ -1,12 +1,69 @@
 #include "linear_compression.h"
 
 #include <algorithm>
+#include <functional>
+#include <map>
 #include <numeric>
 
 namespace tensorcal::detail {
 namespace {
+
 constexpr int kChunkRows = 2048;
+// The Gram matrix squares the condition number: accept its Cholesky factor only while
+// cond(J)^2 * eps stays near 1e-10, else redo the work by QR (exact to cond(J) * eps).
+constexpr double kMaxGramCondition = 1e3;
+
+using Chunk = Eigen::Ref<const Eigen::MatrixXd>;  // rows of [J r0]
+
+// Calls `use` with consecutive chunks of rows of [J r0], evaluated block by block (no copy
+// of the whole Jacobian is ever made). Returns the number of rows.
+long forEachChunk(ceres::Problem& problem, const std::vector<double*>& blocks,
+                  const std::vector<int>& sizes, int p, const std::function<void(Chunk)>& use) {
+    std::map<const double*, int> offset;
+    for (std::size_t b = 0, o = 0; b < blocks.size(); o += std::size_t(sizes[b]), ++b)
+        offset[blocks[b]] = int(o);
+    std::vector<ceres::ResidualBlockId> ids;
+    problem.GetResidualBlocks(&ids);
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(kChunkRows, p + 1);
+    int fill = 0;
+    long rows = 0;
+    std::vector<double> r, jac;
+    std::vector<double*> params, jacs;
+    for (ceres::ResidualBlockId id : ids) {
+        const int n = problem.GetCostFunctionForResidualBlock(id)->num_residuals();
+        problem.GetParameterBlocksForResidualBlock(id, &params);
+        int width = 0;
+        for (double* q : params) width += problem.ParameterBlockSize(q);
+        if (fill + n > m.rows()) {
+            if (fill > 0) use(m.topRows(fill));
+            fill = 0;
+            if (n > m.rows()) m = Eigen::MatrixXd::Zero(n, p + 1);
+        }
+        r.assign(std::size_t(n), 0.0);
+        jac.assign(std::size_t(n) * std::size_t(width), 0.0);
+        jacs.clear();
+        for (std::size_t b = 0, o = 0; b < params.size(); ++b) {
+            jacs.push_back(jac.data() + o);
+            o += std::size_t(n) * std::size_t(problem.ParameterBlockSize(params[b]));
+        }
+        double cost = 0.0;
+        problem.EvaluateResidualBlock(id, false, &cost, r.data(), jacs.data());
+        m.middleRows(fill, n).setZero();
+        for (std::size_t b = 0; b < params.size(); ++b) {
+            const int size = problem.ParameterBlockSize(params[b]);
+            const int col = offset.at(params[b]);
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j < size; ++j) m(fill + i, col + j) = jacs[b][i * size + j];
+        }
+        for (int i = 0; i < n; ++i) m(fill + i, p) = r[std::size_t(i)];
+        fill += n;
+        rows += n;
+    }
+    if (fill > 0) use(m.topRows(fill));
+    return rows;
 }
+
+}  // namespace
 
 LinearCompression compressLinear(ceres::Problem& problem, const std::vector<double*>& blocks,
                                  const std::vector<int>& sizes) {
@@ -17,36 +74,48 @@ LinearCompression compressLinear(ceres::Problem& problem, const std::vector<doub
     for (std::size_t b = 0, k = 0; b < blocks.size(); ++b)
         for (int j = 0; j < sizes[b]; ++j) c.x0[static_cast<Eigen::Index>(k++)] = blocks[b][j];
 
-    ceres::Problem::EvaluateOptions eo;
-    eo.parameter_blocks = blocks;
-    eo.apply_loss_function = false;
-    eo.num_threads = 1;
-    double cost = 0.0;
-    std::vector<double> r0;
-    ceres::CRSMatrix J;
-    problem.Evaluate(eo, &cost, &r0, nullptr, &J);
-    c.rows = J.num_rows;
-
-    // Rows of the augmented matrix [R z; 0 rho] carried from chunk to chunk, then the chunk.
-    const int top = p + 1;
-    Eigen::MatrixXd m(top + std::min(kChunkRows, J.num_rows), p + 1);
-    Eigen::MatrixXd carried = Eigen::MatrixXd::Zero(top, p + 1);
-    for (int begin = 0; begin < J.num_rows; begin += kChunkRows) {
-        const int n = std::min(kChunkRows, J.num_rows - begin);
-        m.setZero();
-        m.topRows(top) = carried;
-        for (int i = 0; i < n; ++i) {
-            const int row = begin + i;
-            for (int k = J.rows[row]; k < J.rows[row + 1]; ++k) m(top + i, J.cols[k]) = J.values[k];
-            m(top + i, p) = r0[static_cast<std::size_t>(row)];
-        }
-        Eigen::Ref<Eigen::MatrixXd> view = m.topRows(top + n);
-        const Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(view);  // in place
-        carried = m.topRows(top).triangularView<Eigen::Upper>();
+    // Fast path: the Gram matrix of [J r0] (a blocked rank update), then Cholesky.
+    Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(p + 1, p + 1);
+    c.rows = forEachChunk(problem, blocks, sizes, p, [&](Chunk m) {
+        gram.selfadjointView<Eigen::Lower>().rankUpdate(m.transpose());
+    });
+    const Eigen::MatrixXd g = gram.selfadjointView<Eigen::Lower>();
+    c.ssr_initial = g(p, p);
+    if (p == 0 || c.rows == 0) {
+        c.R = Eigen::MatrixXd::Zero(p, p);
+        c.qtr0 = Eigen::VectorXd::Zero(p);
+        c.ssr_rest = c.ssr_initial;
+        return c;
     }
+    const Eigen::LLT<Eigen::MatrixXd> llt(g.topLeftCorner(p, p));
+    if (llt.info() == Eigen::Success) {
+        const Eigen::MatrixXd R = llt.matrixU();
+        const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(R).singularValues();
+        if (sv(p - 1) > 0.0 && sv(0) / sv(p - 1) < kMaxGramCondition) {
+            c.R = R;
+            c.qtr0 = R.transpose().triangularView<Eigen::Lower>().solve(g.col(p).head(p));
+            c.ssr_rest = std::max(0.0, c.ssr_initial - c.qtr0.squaredNorm());
+            c.method = "Gram";
+            return c;
+        }
+    }
+
+    // Ill-conditioned or rank deficient: a streaming Householder QR of [J r0], carrying the
+    // (p + 1) rows of the augmented triangle [R z; 0 rho] from chunk to chunk.
+    const int top = p + 1;
+    Eigen::MatrixXd carried = Eigen::MatrixXd::Zero(top, p + 1);
+    Eigen::MatrixXd stack;
+    forEachChunk(problem, blocks, sizes, p, [&](Chunk m) {
+        stack.resize(top + m.rows(), p + 1);
+        stack.topRows(top) = carried;
+        stack.bottomRows(m.rows()) = m;
+        const Eigen::HouseholderQR<Eigen::Ref<Eigen::MatrixXd>> qr(stack);  // in place
+        carried = stack.topRows(top).triangularView<Eigen::Upper>();
+    });
     c.R = carried.topLeftCorner(p, p);
     c.qtr0 = carried.col(p).head(p);
     c.ssr_rest = carried(p, p) * carried(p, p);
+    c.method = "QR";
     return c;
 }
 

@@ -12,16 +12,22 @@
 namespace tensorcal::detail {
 
 struct LinearCompression {
-    Eigen::MatrixXd R;       // p x p, upper triangular
-    Eigen::VectorXd qtr0;    // Q^T r0
-    Eigen::VectorXd x0;      // where the problem was linearised
-    double ssr_rest = 0.0;   // the part of the sum of squares no parameter change can remove
-    std::vector<int> sizes;  // parameter block sizes, in order
-    long rows = 0;           // residuals compressed
+    Eigen::MatrixXd R;     // p x p, upper triangular
+    Eigen::VectorXd qtr0;  // Q^T r0
+    Eigen::VectorXd x0;    // where the problem was linearised
+    // The part of the sum of squares no parameter change can remove. Exact from the QR; from
+    // the Gram matrix a difference of large numbers, so report costs from the full problem.
+    double ssr_rest = 0.0;
+    double ssr_initial = 0.0;  // |r0|^2
+    std::vector<int> sizes;    // parameter block sizes, in order
+    long rows = 0;             // residuals compressed
+    const char* method = "";   // "Gram" (Cholesky of J^T J, well conditioned) or "QR"
 };
 
-// Linearises `problem` at the current values of `blocks` and compresses it by a streaming
-// Householder QR of [J r0]. Only valid when every residual is linear in the parameters.
+// Linearises `problem` at the current values of `blocks` and compresses it: by the Cholesky
+// factor of the Gram matrix of [J r0] when J is well conditioned (cond < 1e3, so cond^2 eps
+// stays near 1e-10), else by a streaming Householder QR. Only valid when every residual is
+// linear in the parameters.
 LinearCompression compressLinear(ceres::Problem& problem, const std::vector<double*>& blocks,
                                  const std::vector<int>& sizes);
 

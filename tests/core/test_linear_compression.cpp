@@ -48,14 +48,15 @@ double solve(ceres::Problem& p) {
 
 }  // namespace
 
-TEST(LinearCompression, SameSolutionAndCostAsTheFullProblem) {
+// Column 4 scaled by `scale`: 1 keeps J well conditioned (the Gram path), 1e4 does not (QR).
+void sameSolutionAndCost(double scale, const char* method) {
     const int m = 5000;  // more than two of the compressor's chunks
     std::mt19937 rng(7);
     std::normal_distribution<double> g(0.0, 1.0);
     Eigen::MatrixXd A(m, 5);
     Eigen::VectorXd b(m);
     for (int i = 0; i < m; ++i) {
-        for (int j = 0; j < 5; ++j) A(i, j) = g(rng) * (j == 4 ? 1e3 : 1.0);  // uneven scales
+        for (int j = 0; j < 5; ++j) A(i, j) = g(rng) * (j == 4 ? scale : 1.0);
         b[i] = 3.0 * A(i, 0) - 2.0 * A(i, 3) + 0.5 * g(rng);
     }
     const Eigen::VectorXd exact = A.colPivHouseholderQr().solve(b);
@@ -73,6 +74,7 @@ TEST(LinearCompression, SameSolutionAndCostAsTheFullProblem) {
                              small[1]);
     const LinearCompression c = compressLinear(src, {small[0], small[1]}, {3, 2});
     EXPECT_EQ(c.rows, m);
+    EXPECT_STREQ(c.method, method);
     // The compressed problem at the start point has the full problem's cost (minus the rest).
     ceres::Problem cp;
     cp.AddResidualBlock(new CompressedLinearCost(c), nullptr, small[0], small[1]);
@@ -81,17 +83,49 @@ TEST(LinearCompression, SameSolutionAndCostAsTheFullProblem) {
     double full_start_cost = 0.0;
     fp.Evaluate(ceres::Problem::EvaluateOptions(), &full_start_cost, nullptr, nullptr, nullptr);
     EXPECT_NEAR(start_cost + 0.5 * c.ssr_rest, full_start_cost, 1e-9 * full_start_cost);
+    EXPECT_NEAR(0.5 * c.ssr_initial, full_start_cost, 1e-12 * full_start_cost);
 
     const double full_cost = solve(fp);
     const double small_cost = solve(cp) + 0.5 * c.ssr_rest;
     EXPECT_NEAR(full_cost, exact_cost, 1e-10 * exact_cost);
-    EXPECT_NEAR(small_cost, exact_cost, 1e-10 * exact_cost);
+    EXPECT_NEAR(small_cost, exact_cost, 1e-8 * exact_cost);  // ssr_rest: a difference (Gram)
     for (int j = 0; j < 3; ++j)
         EXPECT_NEAR(small[0][j], exact[j], 1e-10 * (1 + std::abs(exact[j])));
     for (int j = 0; j < 2; ++j)
         EXPECT_NEAR(small[1][j], exact[3 + j], 1e-10 * (1 + std::abs(exact[3 + j])));
     EXPECT_NEAR(exact[0], 3.0, 0.05);  // the data were made from these coefficients
     EXPECT_NEAR(exact[3], -2.0, 0.05);
+}
+
+TEST(LinearCompression, WellConditionedGoesByTheGramMatrix) {
+    sameSolutionAndCost(1.0, "Gram");
+}
+
+TEST(LinearCompression, IllConditionedGoesByQr) {
+    sameSolutionAndCost(1e4, "QR");
+}
+
+TEST(LinearCompression, RankDeficientGoesByQr) {
+    // Two equal columns: the Gram matrix is singular, QR still compresses exactly.
+    const int m = 300;
+    Eigen::MatrixXd A(m, 5);
+    Eigen::VectorXd b(m);
+    std::mt19937 rng(3);
+    std::normal_distribution<double> g(0.0, 1.0);
+    for (int i = 0; i < m; ++i) {
+        for (int j = 0; j < 4; ++j) A(i, j) = g(rng);
+        A(i, 4) = A(i, 0);
+        b[i] = g(rng);
+    }
+    double x[2][3] = {{0, 0, 0}, {0, 0}};
+    ceres::Problem src;
+    src.AddResidualBlock(new RowsCost(A, b, 0, m), nullptr, x[0], x[1]);
+    const LinearCompression c = compressLinear(src, {x[0], x[1]}, {3, 2});
+    EXPECT_STREQ(c.method, "QR");
+    // |R dx + z|^2 + rest = |A dx - b|^2 for any dx (x0 = 0 here).
+    const Eigen::VectorXd dx = (Eigen::VectorXd(5) << 0.3, -1, 2, 0.5, 0.1).finished();
+    EXPECT_NEAR((c.R * dx + c.qtr0).squaredNorm() + c.ssr_rest, (A * dx - b).squaredNorm(),
+                1e-9 * (A * dx - b).squaredNorm());
 }
 
 TEST(LinearCompression, NoRowsLeavesAZeroProblem) {

@@ -69,8 +69,11 @@ void ConvergencePlot::showStages(const std::vector<StageSummary>& stages) {
     for (const StageSummary& st : stages) {
         curveFor(st.stage);
         Series& s = series_[st.stage];
-        // The stage starts where the previous one ended (same x), so the curves join.
-        add(s, st.initial_cost);
+        // The stage starts where the previous one ended (same x), so the curves join. A
+        // Dragonfly population can start worse than the identity its initial cost is taken
+        // at; that start is left out rather than drawn as a climb of the best cost.
+        const QVector<QPointF>& pts = live[st.stage];
+        if (pts.isEmpty() || st.initial_cost >= pts.front().y()) add(s, st.initial_cost);
         for (const QPointF& p : live[st.stage]) {
             ++step_;
             add(s, p.y());

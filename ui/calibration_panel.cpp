@@ -17,6 +17,7 @@
 #include <QTabWidget>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "calib_apply_view.h"
 #include "calib_convergence_plot.h"
@@ -78,7 +79,10 @@ CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     settings_ = new CalibSettingsWidget(scroll);
     scroll->setWidget(settings_);
-    left_layout->addWidget(scroll, 3);
+    // The whole form when the screen allows (no scroll bar hiding "Restore defaults"); the
+    // convergence plot takes the rest.
+    scroll->setMinimumHeight(std::min(settings_->sizeHint().height(), 520));
+    left_layout->addWidget(scroll, 0);
     auto* buttons = new QHBoxLayout;
     calibrate_ = new QPushButton(tr("Calibrate"), left);
     calibrate_->setObjectName("calibrateButton");
@@ -105,7 +109,7 @@ CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
     message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
     left_layout->addWidget(message_);
     convergence_ = new ConvergencePlot(left);
-    left_layout->addWidget(convergence_, 2);
+    left_layout->addWidget(convergence_, 1);
     split->addWidget(left);
 
     // Right: the empty state, or the result tabs.

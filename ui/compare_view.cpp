@@ -107,15 +107,20 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
     table_->setHorizontalHeaderLabels(
         {tr("Case"), tr("Pipeline\nused"), tr("Objective"), tr("C_T\nresidual"), tr("Outcome"),
          tr("C_T max\nafter (nT/m)"), tr("C_T RMS\nafter (nT/m)"), tr("Largest sd\nof P"),
-         tr("Largest sd\nof Q (nT)"), tr("Time (s)")});
+         tr("Largest sd\nof Q (nT)"), tr("Time (ms)")});
     table_->horizontalHeaderItem(kSdP)->setToolTip(
         tr("Largest standard deviation of an estimated P entry (dimensionless)."));
     table_->horizontalHeaderItem(kSdQ)->setToolTip(
         tr("Largest standard deviation of an estimated offset Q, in nT."));
     table_->verticalHeader()->setVisible(false);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    // Numbers fit their text; the case names wrap in what is left, so Time stays on screen.
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->horizontalHeader()->setSectionResizeMode(kCase, QHeaderView::Stretch);
+    table_->horizontalHeader()->setStretchLastSection(false);
+    table_->setWordWrap(true);
+    table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
     table_->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
     split->addWidget(table_);
     plot_ = new OverlayPlot(split);
@@ -174,10 +179,21 @@ void CompareView::runNext() {
     if (next_ >= cases_.size() || cancelled_) {
         run_->setEnabled(true);
         cancel_->setEnabled(false);
-        status_->setText(cancelled_ ? tr("Comparison cancelled.")
-                                    : tr("Done: %1 pipelines on %2 samples.")
-                                          .arg(results_.size())
-                                          .arg(data_.measured_nT.size()));
+        QString text = cancelled_ ? tr("Comparison cancelled.")
+                                  : tr("Done: %1 pipelines on %2 samples.")
+                                        .arg(results_.size())
+                                        .arg(data_.measured_nT.size());
+        // Identical after-curves draw on top of each other: say so rather than hide one.
+        bool same = false;
+        auto close = [](double a, double b) { return std::abs(a - b) <= 1e-6 * std::abs(b); };
+        for (std::size_t i = 0; i < results_.size(); ++i)
+            for (std::size_t k = i + 1; k < results_.size(); ++k)
+                same = same || (close(results_[i]->ct_after.max, results_[k]->ct_after.max) &&
+                                close(results_[i]->ct_after.rms, results_[k]->ct_after.rms));
+        if (same)
+            text += ' ' + tr("Cases with the same C_T statistics reached the same minimum; "
+                             "their curves coincide (dashed and dotted on top).");
+        status_->setText(text);
         emit allFinished();
         return;
     }
@@ -210,16 +226,12 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
     auto sd = [usable](double v) {
         return !usable ? QString("-") : std::isnan(v) ? tr("n/d") : num(v);
     };
-    const QStringList cells = {c.name,
-                               pipelineName(r.pipeline_used),
-                               objectiveName(r.objective),
-                               residual,
-                               outcomeTitle(outcomeOf(r)).section(':', 0, 0),
+    const QStringList cells = {c.name, pipelineName(r.pipeline_used), objectiveName(r.objective),
+                               residual, outcomeTitle(outcomeOf(r)).section(':', 0, 0),
                                usable ? num(r.ct_after.max) : "-",
-                               usable ? num(r.ct_after.rms) : "-",
-                               sd(sd_p),
-                               sd(sd_q),
-                               QString::number(r.wall_seconds, 'f', 2)};
+                               usable ? num(r.ct_after.rms) : "-", sd(sd_p), sd(sd_q),
+                               // ms to 3 digits: the closed form takes well under 10 ms.
+                               QString::number(r.wall_seconds * 1e3, 'g', 3)};
     for (int k = 0; k < cells.size(); ++k) {
         auto* item = new QTableWidgetItem(cells[k]);
         if (k >= kCtMax) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);

@@ -56,25 +56,65 @@ std::vector<ParamRow> correctionRows(const CalibrationResult& result) {
     return rows;
 }
 
+PhysicalErrors physicalSd(const SensorCorrection& c, const SensorCorrection& sd) {
+    using Vec12 = Eigen::Matrix<double, 12, 1>;
+    auto flat = [](const PhysicalErrors& e) {
+        Vec12 v;
+        v << e.scale, e.nonorthogonality_deg, e.misalignment_deg, e.offset_nT;
+        return v;
+    };
+    auto entry = [](SensorCorrection& x, int j) -> double& {
+        return j < 9 ? x.P(j / 3, j % 3) : x.Q_nT(j - 9);
+    };
+    Vec12 var = Vec12::Zero();
+    for (int j = 0; j < 12; ++j) {
+        SensorCorrection s = sd;
+        const double sigma = entry(s, j);
+        if (std::isnan(sigma)) var.setConstant(std::nan(""));
+        if (std::isnan(sigma)) break;
+        if (sigma == 0.0) continue;
+        // Steps far above rounding, far below the curvature of decompose().
+        const double h = j < 9 ? 1e-6 : 1e-3;
+        SensorCorrection plus = c, minus = c;
+        entry(plus, j) += h;
+        entry(minus, j) -= h;
+        const Vec12 d = (flat(decompose(plus)) - flat(decompose(minus))) / (2.0 * h);
+        var += (d * sigma).cwiseAbs2();
+    }
+    const Vec12 out = var.cwiseSqrt();
+    PhysicalErrors e;
+    e.scale = out.segment<3>(0);
+    e.nonorthogonality_deg = out.segment<3>(3);
+    e.misalignment_deg = out.segment<3>(6);
+    e.offset_nT = out.segment<3>(9);
+    return e;
+}
+
 std::vector<ParamRow> physicalRows(const CalibrationResult& result) {
     std::vector<ParamRow> rows;
-    auto cells = [](const Eigen::Vector3d& v, int decimals) {
-        return std::array<QString, 3>{QString::number(v.x(), 'f', decimals),
-                                      QString::number(v.y(), 'f', decimals),
-                                      QString::number(v.z(), 'f', decimals)};
-    };
     for (int s : estimatedSensors(result)) {
         if (s >= int(result.correction.sensors.size())) continue;
-        const PhysicalErrors e = decompose(result.correction.sensors[std::size_t(s)]);
+        const SensorCorrection& c = result.correction.sensors[std::size_t(s)];
+        const PhysicalErrors e = decompose(c);
+        const bool has_sd = sdKnown(result, s);
+        const PhysicalErrors sd =
+            has_sd ? physicalSd(c, result.correction_sd.sensors[std::size_t(s)]) : PhysicalErrors{};
+        auto cells = [has_sd](const Eigen::Vector3d& v, const Eigen::Vector3d& sd, int decimals) {
+            std::array<QString, 3> out;
+            for (int k = 0; k < 3; ++k)
+                out[std::size_t(k)] = has_sd ? valueWithSd(v(k), sd(k), decimals)
+                                             : QString::number(v(k), 'f', decimals);
+            return out;
+        };
         rows.push_back({s, QCoreApplication::translate("ParamRows", "scale factor (x, y, z)"),
-                        cells(e.scale, 6)});
+                        cells(e.scale, sd.scale, 6)});
         rows.push_back(
             {s, QCoreApplication::translate("ParamRows", "non-orthogonality (xy, xz, yz), deg"),
-             cells(e.nonorthogonality_deg, 4)});
+             cells(e.nonorthogonality_deg, sd.nonorthogonality_deg, 4)});
         rows.push_back({s, QCoreApplication::translate("ParamRows", "misalignment (x, y, z), deg"),
-                        cells(e.misalignment_deg, 4)});
+                        cells(e.misalignment_deg, sd.misalignment_deg, 4)});
         rows.push_back({s, QCoreApplication::translate("ParamRows", "offset B0 (x, y, z), nT"),
-                        cells(e.offset_nT, 2)});
+                        cells(e.offset_nT, sd.offset_nT, 2)});
     }
     return rows;
 }

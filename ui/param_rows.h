@@ -20,8 +20,14 @@ std::vector<int> estimatedSensors(const CalibrationResult& result);
 
 // P rows and Q with standard deviations ("1.005299 ± 2.1e-07"; "not determined").
 std::vector<ParamRow> correctionRows(const CalibrationResult& result);
-// Scale factors, non-orthogonality and misalignment (degrees), offsets (nT) from decompose().
+// Scale factors, non-orthogonality and misalignment (degrees), offsets (nT) from decompose(),
+// each ± its first-order standard deviation (physicalSd) when the sds are known.
 std::vector<ParamRow> physicalRows(const CalibrationResult& result);
+
+// Standard deviations of decompose(correction), propagated to first order (central
+// differences) from the sds of the 12 P and Q entries, taken as independent: results and
+// files keep no correlations. NaN everywhere when an entry's sd is not determined.
+PhysicalErrors physicalSd(const SensorCorrection& correction, const SensorCorrection& sd);
 
 QString valueWithSd(double value, double sd, int decimals);
 QString sensorName(int sensor);  // "Sensor 3"

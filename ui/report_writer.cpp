@@ -229,6 +229,11 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
             "From the measurement matrix M = P^-1 = R U: scale factors and "
             "non-orthogonality from U, misalignment from the rotation R (degrees), "
             "offsets B0 = -M Q (nT)."));
+        L.paragraph(QCoreApplication::translate(
+            "Report",
+            "Their standard deviations are propagated to first order from those of P and Q, "
+            "taking the entries as independent (correlations are not kept), so they are "
+            "indicative."));
         L.table({QCoreApplication::translate("Report", "Sensor"),
                  QCoreApplication::translate("Report", "Quantity"), "1", "2", "3"},
                 tableRows(physicalRows(r)), {0.10, 0.33, 0.19, 0.19, 0.19});

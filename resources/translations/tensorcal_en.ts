@@ -339,6 +339,10 @@
         <source>Report written by</source>
         <translation>Report written by</translation>
     </message>
+    <message>
+        <source>Their standard deviations are propagated to first order from those of P and Q, taking the entries as independent (correlations are not kept), so they are indicative.</source>
+        <translation>Their standard deviations are propagated to first order from those of P and Q, taking the entries as independent (correlations are not kept), so they are indicative.</translation>
+    </message>
 </context>
 <context>
     <name>Results</name>
@@ -1199,6 +1203,14 @@ used</translation>
         <source>n/d</source>
         <translation>n/d</translation>
     </message>
+    <message>
+        <source>Cases with the same C_T statistics reached the same minimum; their curves coincide (dashed and dotted on top).</source>
+        <translation>Cases with the same C_T statistics reached the same minimum; their curves coincide (dashed and dotted on top).</translation>
+    </message>
+    <message>
+        <source>Time (ms)</source>
+        <translation>Time (ms)</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::ConvergencePlot</name>
@@ -1571,6 +1583,10 @@ used</translation>
     <message>
         <source>Reference sensors (identity): %1.</source>
         <translation>Reference sensors (identity): %1.</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Physical errors&lt;/b&gt; (from P = (T L A)&lt;sup&gt;-1&lt;/sup&gt;, Q = -P B&lt;sub&gt;0&lt;/sub&gt;; ± first-order sd, entries taken as independent)</source>
+        <translation>&lt;b&gt;Physical errors&lt;/b&gt; (from P = (T L A)&lt;sup&gt;-1&lt;/sup&gt;, Q = -P B&lt;sub&gt;0&lt;/sub&gt;; ± first-order sd, entries taken as independent)</translation>
     </message>
 </context>
 <context>

@@ -339,6 +339,10 @@
         <source>Report written by</source>
         <translation>报告生成软件</translation>
     </message>
+    <message>
+        <source>Their standard deviations are propagated to first order from those of P and Q, taking the entries as independent (correlations are not kept), so they are indicative.</source>
+        <translation>其标准差由 P 和 Q 的标准差按一阶传播得到，并假定各元素相互独立（未保留相关性），因此仅供参考。</translation>
+    </message>
 </context>
 <context>
     <name>Results</name>
@@ -1199,6 +1203,14 @@ used</source>
         <source>n/d</source>
         <translation>未确定</translation>
     </message>
+    <message>
+        <source>Cases with the same C_T statistics reached the same minimum; their curves coincide (dashed and dotted on top).</source>
+        <translation>C_T 统计相同的方案达到了同一极小点；它们的曲线重合（虚线和点线在上层）。</translation>
+    </message>
+    <message>
+        <source>Time (ms)</source>
+        <translation>耗时 (ms)</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::ConvergencePlot</name>
@@ -1571,6 +1583,10 @@ used</source>
     <message>
         <source>Reference sensors (identity): %1.</source>
         <translation>参考传感器（单位矩阵）：%1。</translation>
+    </message>
+    <message>
+        <source>&lt;b&gt;Physical errors&lt;/b&gt; (from P = (T L A)&lt;sup&gt;-1&lt;/sup&gt;, Q = -P B&lt;sub&gt;0&lt;/sub&gt;; ± first-order sd, entries taken as independent)</source>
+        <translation>&lt;b&gt;物理误差&lt;/b&gt;（由 P = (T L A)&lt;sup&gt;-1&lt;/sup&gt;、Q = -P B&lt;sub&gt;0&lt;/sub&gt; 得到；± 为一阶标准差，假定各元素相互独立）</translation>
     </message>
 </context>
 <context>

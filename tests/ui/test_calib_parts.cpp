@@ -62,17 +62,43 @@ class TestCalibParts : public QObject {
         QCOMPARE(estimatedSensors(r), std::vector<int>{2});
         const auto rows = physicalRows(r);
         QCOMPARE(int(rows.size()), 4);
-        QCOMPARE(rows[0].cells[0], QString("1.010000"));
-        QCOMPARE(rows[0].cells[1], QString("0.990000"));
-        QCOMPARE(rows[2].cells[2], QString("0.5000"));
-        QCOMPARE(rows[3].cells[0], QString("100.00"));
-        QCOMPARE(rows[3].cells[1], QString("-50.00"));
+        const QString pm = QString::fromUtf8(" ± ");
+        QVERIFY(rows[0].cells[0].startsWith("1.010000" + pm));
+        QVERIFY(rows[0].cells[1].startsWith("0.990000" + pm));
+        QVERIFY(rows[2].cells[2].startsWith("0.5000" + pm));
+        QVERIFY(rows[3].cells[0].startsWith("100.00" + pm));
+        QVERIFY(rows[3].cells[1].startsWith("-50.00" + pm));
         const auto corr = correctionRows(r);
         QCOMPARE(int(corr.size()), 4);
         QVERIFY(corr[0].cells[0].endsWith(QString::fromUtf8(" ± 1e-07")));
         QVERIFY(corr[3].cells[0].endsWith(QString::fromUtf8(" ± 0.01")));
         r.correction_sd.sensors[2].Q_nT(1) = std::nan("");
         QVERIFY(correctionRows(r)[3].cells[1].endsWith("n/d"));
+    }
+
+    void physicalSdToFirstOrder() {
+        // M = diag(1.01, 0.99, 1.002), no misalignment: P = M^-1, B0 = (100, -50, 25) nT.
+        SensorErrors e;
+        e.scale = {1.01, 0.99, 1.002};
+        e.offset_nT = {100.0, -50.0, 25.0};
+        const SensorCorrection c = e.correction();
+        SensorCorrection sd;
+        sd.P.setConstant(1e-7);
+        sd.Q_nT.setConstant(0.01);
+        const PhysicalErrors out = physicalSd(c, sd);
+        // Scale k is K_kk of M = T K; dM = -M dP M, so d scale_k = -M_kk^2 dP_kk.
+        QVERIFY(std::abs(out.scale(0) - 1.01 * 1.01 * 1e-7) < 1e-3 * 1e-7);
+        QVERIFY(std::abs(out.scale(1) - 0.99 * 0.99 * 1e-7) < 1e-3 * 1e-7);
+        // B0 = -M Q: dB0 = -M dQ + M dP M Q = -M dQ - M dP B0, so for x:
+        // M_00 sd_Q from Q_x, M_00 |B0_k| sd_P from P_0k (k = 0, 1, 2).
+        const double sx =
+            std::sqrt(std::pow(1.01 * 0.01, 2) +
+                      std::pow(1.01 * 1e-7, 2) * (100.0 * 100.0 + 50.0 * 50.0 + 25.0 * 25.0));
+        QVERIFY2(std::abs(out.offset_nT(0) - sx) < 1e-6 * sx,
+                 qPrintable(QString::number(out.offset_nT(0), 'g', 12)));
+        QVERIFY(out.misalignment_deg.allFinite() && out.misalignment_deg.minCoeff() > 0.0);
+        sd.Q_nT(2) = std::nan("");
+        QVERIFY(std::isnan(physicalSd(c, sd).scale(0)));
     }
 
     void notIdentifiableIsNeverSuccess() {

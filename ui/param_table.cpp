@@ -60,14 +60,14 @@ ParamTable::ParamTable(QWidget* parent) : QWidget(parent) {
         this,
         {tr("Sensor"), tr("Term"), tr("x / column 1"), tr("y / column 2"), tr("z / column 3")},
         "correctionTable");
-    layout->addWidget(correction_, 3);
+    layout->addWidget(correction_, 1);
     layout->addWidget(
         new QLabel(tr("<b>Physical errors</b> (from P = (T L A)<sup>-1</sup>, "
                       "Q = -P B<sub>0</sub>; ± first-order sd, entries taken as independent)"),
                    this));
     physical_ =
         makeTable(this, {tr("Sensor"), tr("Quantity"), tr("1"), tr("2"), tr("3")}, "physicalTable");
-    layout->addWidget(physical_, 2);
+    layout->addWidget(physical_, 1);
 }
 
 void ParamTable::setResult(const CalibrationResult* result) {

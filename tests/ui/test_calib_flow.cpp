@@ -14,6 +14,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QTranslator>
 #include <QtTest>
 
 #include "calib_apply_view.h"
@@ -300,6 +301,14 @@ class TestCalibFlow : public QObject {
     void screenshots() {
         const QString out = qEnvironmentVariable("TENSORCAL_SCREENSHOT_DIR");
         if (out.isEmpty()) QSKIP("set TENSORCAL_SCREENSHOT_DIR to take screenshots");
+        // TENSORCAL_SCREENSHOT_LANG=zh_CN: the same views translated, to check they render.
+        QTranslator translator;
+        const QString lang = qEnvironmentVariable("TENSORCAL_SCREENSHOT_LANG");
+        if (!lang.isEmpty()) {
+            QVERIFY2(translator.load(QString(":/i18n/tensorcal_%1.qm").arg(lang)),
+                     qPrintable("no translation " + lang));
+            QCoreApplication::installTranslator(&translator);
+        }
         const SimulationResult sim = paperLog(0.5);
         MainWindow window;
         window.resize(1400, 860);

@@ -43,7 +43,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
 // Panels stop their workers before the session store they write to is destroyed, also when
 // the window is deleted without being closed.
-MainWindow::~MainWindow() { shutdownPanels(); }
+MainWindow::~MainWindow() {
+    shutdownPanels();
+}
 
 void MainWindow::shutdownPanels() {
     acquisition_->shutdown();
@@ -71,7 +73,9 @@ void MainWindow::startDemo() {
     acquisition_->startDemo();
 }
 
-void MainWindow::showPanel(QWidget* panel) { tabs_->setCurrentWidget(panel); }
+void MainWindow::showPanel(QWidget* panel) {
+    tabs_->setCurrentWidget(panel);
+}
 
 void MainWindow::showAbout() {
     QMessageBox::about(this, tr("About TensorCal"),

@@ -14,7 +14,7 @@ class PositioningPanel;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
-public:
+  public:
     explicit MainWindow(QWidget* parent = nullptr);
     ~MainWindow() override;
 
@@ -32,10 +32,10 @@ public:
     void startDemo();
     void showPanel(QWidget* panel);
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* event) override;
 
-private:
+  private:
     void buildMenus();
     void showAbout();
     void shutdownPanels();

@@ -1,8 +1,8 @@
 #include "ring_buffer.h"
 
 #include <algorithm>
-#include <iterator>
 #include <cmath>
+#include <iterator>
 #include <limits>
 
 #include "tensorcal/tensor.h"

@@ -1,8 +1,8 @@
 // tensorcal-cli: everything the GUI computes, headless.
+#include <unistd.h>
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
-#include <unistd.h>
 
 #include "command.h"
 #include "tensorcal/version.h"
@@ -12,13 +12,16 @@ std::vector<CommandEntry>& commandRegistry() {
     static std::vector<CommandEntry> registry;
     return registry;
 }
-bool stderrIsTerminal() { return isatty(fileno(stderr)) != 0; }
+bool stderrIsTerminal() {
+    return isatty(fileno(stderr)) != 0;
+}
 }  // namespace tensorcal::cli
 
 int main(int argc, char** argv) {
     using namespace tensorcal::cli;
-    CLI::App app{"TensorCal: calibration of cross-shaped magnetic gradient tensor arrays.\n"
-                 "Run 'tensorcal-cli COMMAND --help' for a command's options and examples."};
+    CLI::App app{
+        "TensorCal: calibration of cross-shaped magnetic gradient tensor arrays.\n"
+        "Run 'tensorcal-cli COMMAND --help' for a command's options and examples."};
     app.set_version_flag("--version", std::string("tensorcal-cli ") + tensorcal::versionString());
     app.require_subcommand(0, 1);
     int exit_code = kOk;

@@ -23,16 +23,16 @@ int main(int argc, char** argv) {
     parser.addHelpOption();
     parser.addVersionOption();
     QCommandLineOption demo("demo", QApplication::translate("main", "Stream a simulated array."));
-    QCommandLineOption lang("lang", QApplication::translate("main", "Interface language (en, zh_CN)."),
-                            "code");
+    QCommandLineOption lang(
+        "lang", QApplication::translate("main", "Interface language (en, zh_CN)."), "code");
     parser.addOption(demo);
     parser.addOption(lang);
     parser.addPositionalArgument("log", QApplication::translate("main", "A log file to open."));
     parser.process(app);
 
-    const QString code = parser.isSet(lang)
-                             ? parser.value(lang)
-                             : QSettings().value("ui/language", QLocale::system().name()).toString();
+    const QString code =
+        parser.isSet(lang) ? parser.value(lang)
+                           : QSettings().value("ui/language", QLocale::system().name()).toString();
     QTranslator translator;
     if (translator.load(QString(":/i18n/tensorcal_%1.qm").arg(code)))
         QApplication::installTranslator(&translator);

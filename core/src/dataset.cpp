@@ -95,8 +95,10 @@ std::vector<Readings> completeReadings(const Dataset& log) {
     out.reserve(log.samples.size());
     bool partial = false;
     for (const Sample& s : log.samples)
-        if (log.allMeasured(s)) out.push_back(s.b_nT);
-        else partial = true;
+        if (log.allMeasured(s))
+            out.push_back(s.b_nT);
+        else
+            partial = true;
     if (partial && log.has_step && out.empty()) {
         const Dataset paired = pairTwoPass(log);
         for (const Sample& s : paired.samples) out.push_back(s.b_nT);

@@ -26,12 +26,17 @@ ArrayGeometry singleGeometry() {
     return g;
 }
 
-const char* toString(Layout layout) { return layout == Layout::Cross ? "cross" : "single"; }
+const char* toString(Layout layout) {
+    return layout == Layout::Cross ? "cross" : "single";
+}
 
 bool parseLayout(const std::string& text, Layout* out) {
-    if (text == "cross") *out = Layout::Cross;
-    else if (text == "single") *out = Layout::Single;
-    else return false;
+    if (text == "cross")
+        *out = Layout::Cross;
+    else if (text == "single")
+        *out = Layout::Single;
+    else
+        return false;
     return true;
 }
 

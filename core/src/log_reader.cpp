@@ -16,8 +16,8 @@
 #include <thread>
 #include <vector>
 
-#include "number_cell.h"
 #include "log_text.h"
+#include "number_cell.h"
 #include "tensorcal/log_io.h"
 
 namespace tensorcal {

@@ -71,18 +71,25 @@ PhysicalErrors decompose(const SensorCorrection& correction) {
 
 const char* toString(ModelKind kind) {
     switch (kind) {
-        case ModelKind::Paper: return "paper";
-        case ModelKind::Full: return "full";
-        case ModelKind::Scalar: return "scalar";
+        case ModelKind::Paper:
+            return "paper";
+        case ModelKind::Full:
+            return "full";
+        case ModelKind::Scalar:
+            return "scalar";
     }
     return "paper";
 }
 
 bool parseModel(const std::string& text, ModelKind* out) {
-    if (text == "paper") *out = ModelKind::Paper;
-    else if (text == "full") *out = ModelKind::Full;
-    else if (text == "scalar") *out = ModelKind::Scalar;
-    else return false;
+    if (text == "paper")
+        *out = ModelKind::Paper;
+    else if (text == "full")
+        *out = ModelKind::Full;
+    else if (text == "scalar")
+        *out = ModelKind::Scalar;
+    else
+        return false;
     return true;
 }
 

@@ -134,7 +134,8 @@ SimulationResult simulate(const SimulationOptions& o) {
     const int ns = o.geometry.sensorCount();
     res.truth = ArrayCorrection::identity(ns);
     for (int i = 0; i < ns; ++i) {
-        if (i < static_cast<int>(o.truth.size())) res.truth.sensors[i] = o.truth[i];
+        if (i < static_cast<int>(o.truth.size()))
+            res.truth.sensors[i] = o.truth[i];
         else if (i < static_cast<int>(o.errors.size()))
             res.truth.sensors[i] = o.errors[i].correction();
     }

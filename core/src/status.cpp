@@ -5,16 +5,24 @@ namespace tensorcal {
 
 const char* toString(StatusCode code) {
     switch (code) {
-        case StatusCode::Ok: return "ok";
-        case StatusCode::BadInput: return "bad input";
-        case StatusCode::NotIdentifiable: return "not identifiable";
-        case StatusCode::NotConverged: return "not converged";
-        case StatusCode::Cancelled: return "cancelled";
-        case StatusCode::IoError: return "i/o error";
+        case StatusCode::Ok:
+            return "ok";
+        case StatusCode::BadInput:
+            return "bad input";
+        case StatusCode::NotIdentifiable:
+            return "not identifiable";
+        case StatusCode::NotConverged:
+            return "not converged";
+        case StatusCode::Cancelled:
+            return "cancelled";
+        case StatusCode::IoError:
+            return "i/o error";
     }
     return "unknown";
 }
 
-const char* versionString() { return TENSORCAL_VERSION; }
+const char* versionString() {
+    return TENSORCAL_VERSION;
+}
 
 }  // namespace tensorcal

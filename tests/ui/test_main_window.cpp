@@ -8,7 +8,7 @@ using tensorcal::ui::MainWindow;
 
 class TestMainWindow : public QObject {
     Q_OBJECT
-private slots:
+  private slots:
     void opensOffscreenWithThreePanels() {
         MainWindow window;
         window.show();

@@ -45,7 +45,7 @@ struct CalibrationFile {
     std::string verdict;
     std::vector<std::string> warnings;
     std::optional<double> invariant_constant;
-    std::optional<CtResidual> ct_residual;  // objective ct: the residual LM ran
+    std::optional<CtResidual> ct_residual;    // objective ct: the residual LM ran
     ResidualStats ct_before, ct_after;        // nT/m
     ResidualStats field_before, field_after;  // nT
     double final_cost = 0.0, noise_sigma = 0.0, condition_number = 0.0;

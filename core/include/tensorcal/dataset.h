@@ -25,10 +25,10 @@ inline Readings notMeasuredReadings() {
 struct Sample {
     double t_s = 0.0;
     Readings b_nT = notMeasuredReadings();  // NaN components = sensor not measured in this row
-    double f_ref_nT = kNotMeasured;  // scalar magnetometer, when logged
-    int step = -1;                   // orientation index, -1 when absent
-    char pass = 0;                   // 'A', 'B' or 0
-    int segment = -1;                // index into Dataset::segment_names, -1 when absent
+    double f_ref_nT = kNotMeasured;         // scalar magnetometer, when logged
+    int step = -1;                          // orientation index, -1 when absent
+    char pass = 0;                          // 'A', 'B' or 0
+    int segment = -1;                       // index into Dataset::segment_names, -1 when absent
 
     bool measured(int sensor) const { return !std::isnan(b_nT[sensor].x()); }
 };

@@ -23,7 +23,7 @@ struct JournalOptions {
 };
 
 class JournalWriter {
-public:
+  public:
     JournalWriter() = default;
     ~JournalWriter();
     JournalWriter(const JournalWriter&) = delete;
@@ -43,7 +43,7 @@ public:
     std::uint64_t written() const { return written_.load(); }  // rows handed to the OS
     Status lastError() const;
 
-private:
+  private:
     void run();
 
     std::string path_;

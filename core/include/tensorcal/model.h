@@ -12,7 +12,9 @@ struct SensorCorrection {
     Eigen::Matrix3d P = Eigen::Matrix3d::Identity();
     Eigen::Vector3d Q_nT = Eigen::Vector3d::Zero();
 
-    Eigen::Vector3d apply(const Eigen::Vector3d& measured_nT) const { return P * measured_nT + Q_nT; }
+    Eigen::Vector3d apply(const Eigen::Vector3d& measured_nT) const {
+        return P * measured_nT + Q_nT;
+    }
     static SensorCorrection identity() { return {}; }
 };
 
@@ -28,7 +30,7 @@ struct ArrayCorrection {
 // U upper triangular with positive diagonal = scale * non-orthogonality, R a rotation
 // (misalignment). Angles in degrees, offsets in nT (B_0 = -M Q).
 struct PhysicalErrors {
-    Eigen::Vector3d scale = Eigen::Vector3d::Ones();             // per axis, 1 = ideal
+    Eigen::Vector3d scale = Eigen::Vector3d::Ones();                 // per axis, 1 = ideal
     Eigen::Vector3d nonorthogonality_deg = Eigen::Vector3d::Zero();  // (xy, xz, yz) axis angles
     Eigen::Vector3d misalignment_deg = Eigen::Vector3d::Zero();  // rotation vector of R (x, y, z)
     Eigen::Vector3d offset_nT = Eigen::Vector3d::Zero();         // B_0

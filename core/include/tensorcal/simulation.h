@@ -39,23 +39,23 @@ struct SimulationOptions {
     Eigen::Matrix3d gradient_nT_m = Eigen::Matrix3d::Zero();
     std::optional<DipoleTarget> target;
     AttitudeSchedule schedule = AttitudeSchedule::PaperAxes;
-    int orientations = 360;          // total number of attitudes
-    int samples_per_orientation = 1; // dwell: repeated samples at each attitude
+    int orientations = 360;           // total number of attitudes
+    int samples_per_orientation = 1;  // dwell: repeated samples at each attitude
     double sample_rate_Hz = 10.0;
-    double noise_nT = 0.0;           // Gaussian, per component
+    double noise_nT = 0.0;  // Gaussian, per component
     std::uint64_t seed = 1;
     // Sensor errors: the measured reading is B_m = M B_true + B_0 with M, B_0 from `errors`.
     std::vector<SensorErrors> errors;  // empty = ideal sensors
     // Explicit true corrections per sensor (B_m = P^-1 (B_true - Q)); overrides `errors`.
     std::vector<SensorCorrection> truth;
-    bool log_f_ref = false;            // write |B| at the array centre as f_ref
-    bool two_pass = false;             // paper 3.2 rig: pass A (1 & 3), then pass B (2 & 4)
+    bool log_f_ref = false;  // write |B| at the array centre as f_ref
+    bool two_pass = false;   // paper 3.2 rig: pass A (1 & 3), then pass B (2 & 4)
 };
 
 struct RandomErrorRanges {
-    double scale = 0.02;          // +- fraction
-    double angle_deg = 1.0;       // +- non-orthogonality and misalignment
-    double offset_nT = 500.0;     // +-
+    double scale = 0.02;       // +- fraction
+    double angle_deg = 1.0;    // +- non-orthogonality and misalignment
+    double offset_nT = 500.0;  // +-
 };
 
 // Errors drawn uniformly within the ranges for each sensor, deterministic for a seed.
@@ -70,10 +70,10 @@ SimulationOptions paperScenario();
 DipoleTarget paperTable2Target();
 
 struct SimulationResult {
-    Dataset log;                          // what the instrument would write
+    Dataset log;                               // what the instrument would write
     std::vector<Eigen::Quaterniond> attitude;  // per sample: world -> array rotation
-    std::vector<Readings> true_nT;        // per sample, error-free and noise-free
-    ArrayCorrection truth;                // per-sensor correction that undoes the errors
+    std::vector<Readings> true_nT;             // per sample, error-free and noise-free
+    ArrayCorrection truth;                     // per-sensor correction that undoes the errors
 };
 
 SimulationResult simulate(const SimulationOptions& options);

@@ -6,11 +6,11 @@ namespace tensorcal {
 
 enum class StatusCode {
     Ok = 0,
-    BadInput,          // malformed file, invalid options, missing columns
-    NotIdentifiable,   // the data cannot determine the parameters
-    NotConverged,      // the solver stopped before its tolerances
-    Cancelled,         // the caller's cancel flag was raised
-    IoError,           // the file system refused
+    BadInput,         // malformed file, invalid options, missing columns
+    NotIdentifiable,  // the data cannot determine the parameters
+    NotConverged,     // the solver stopped before its tolerances
+    Cancelled,        // the caller's cancel flag was raised
+    IoError,          // the file system refused
 };
 
 struct Status {

@@ -19,9 +19,9 @@ using Readings = std::array<Eigen::Vector3d, kMaxSensors>;  // per sensor, nT
 Eigen::Matrix3d gradientTensor(const ArrayGeometry& geometry, const Readings& corrected_nT);
 
 struct Invariants {
-    double I0 = 0.0;    // trace, nT/m
-    double I1 = 0.0;    // sum of principal 2x2 minors, (nT/m)^2
-    double I2 = 0.0;    // determinant, (nT/m)^3
+    double I0 = 0.0;       // trace, nT/m
+    double I1 = 0.0;       // sum of principal 2x2 minors, (nT/m)^2
+    double I2 = 0.0;       // determinant, (nT/m)^3
     double CT_nT_m = 0.0;  // Frobenius norm sqrt(sum T_ij^2), nT/m
 };
 

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Every C++ source is formatted by the repository's .clang-format (clang-format 14, Debian 12).
+# Args: BIN_DIR TESTS_DIR. Fix with: clang-format -i $(git ls-files '*.cpp' '*.h')
+set -u
+root=$(cd "$2/.." && pwd)
+command -v clang-format >/dev/null || { echo "FAIL: clang-format is not installed"; exit 1; }
+mapfile -t files < <(cd "$root" && find app core ui tests -name '*.cpp' -o -name '*.h' | sort)
+[ ${#files[@]} -gt 50 ] || { echo "FAIL: only ${#files[@]} sources found under $root"; exit 1; }
+out=$(cd "$root" && clang-format --dry-run --Werror "${files[@]}" 2>&1)
+if [ -n "$out" ]; then
+  echo "$out" | grep 'error:' | cut -d: -f1 | sort | uniq -c | sed 's/^/FAIL: not formatted: /'
+  exit 1
+fi
+echo "ok: ${#files[@]} sources formatted"

@@ -6,6 +6,8 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <system_error>
+#include <thread>
 #include <vector>
 
 #include "command.h"
@@ -98,6 +100,21 @@ void appendArray(std::string& out, const char* name, const std::vector<double>& 
     out += "]";
 }
 
+// f(begin, end) over [0, n) split in two, the second half on a thread of its own when one
+// can be had (else here).
+template <typename F>
+void runInTwo(std::size_t n, F f) {
+    const std::size_t half = n / 2;
+    std::thread other;
+    try {
+        other = std::thread([&] { f(half, n); });
+    } catch (const std::system_error&) {
+        f(half, n);
+    }
+    f(0, half);
+    if (other.joinable()) other.join();
+}
+
 int run(const InvariantsArgs& a) {
     LogReadOptions options;
     options.skip_bad_rows = a.skip_bad_rows;
@@ -139,20 +156,32 @@ int run(const InvariantsArgs& a) {
     int unpaired = 0;
     const Dataset paired = two_pass ? pairTwoPass(raw, &unpaired) : Dataset{};
     const Dataset& log = two_pass ? paired : raw;
-    std::vector<double> t, ct, i1, i2;
-    t.reserve(log.samples.size());
-    ct.reserve(log.samples.size());
-    i1.reserve(log.samples.size());
-    i2.reserve(log.samples.size());
-    for (const Sample& s : log.samples) {
-        if (!log.allMeasured(s)) continue;
-        const Invariants inv =
-            invariants(gradientTensor(log.geometry, applyCorrection(correction, s.b_nT)));
-        t.push_back(s.t_s);
-        ct.push_back(inv.CT_nT_m);
-        i1.push_back(inv.I1);
-        i2.push_back(inv.I2);
-    }
+    // Per sample, in two halves on two threads; incomplete samples are dropped afterwards, so
+    // the output keeps the log's order whatever the threads do.
+    const std::size_t n = log.samples.size();
+    std::vector<double> t(n), ct(n), i1(n), i2(n);
+    std::vector<char> keep(n, 0);
+    auto work = [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            const Sample& s = log.samples[k];
+            if (!log.allMeasured(s)) continue;
+            const Invariants inv =
+                invariants(gradientTensor(log.geometry, applyCorrection(correction, s.b_nT)));
+            t[k] = s.t_s;
+            ct[k] = inv.CT_nT_m;
+            i1[k] = inv.I1;
+            i2[k] = inv.I2;
+            keep[k] = 1;
+        }
+    };
+    runInTwo(n, work);
+    std::size_t kept = 0;
+    for (std::size_t k = 0; k < n; ++k)
+        if (keep[k]) {
+            t[kept] = t[k], ct[kept] = ct[k], i1[kept] = i1[k], i2[kept] = i2[k];
+            ++kept;
+        }
+    for (std::vector<double>* v : {&t, &ct, &i1, &i2}) v->resize(kept);
     if (ct.empty()) {
         std::cerr << "invariants: " << a.log << ": no sample has every sensor measured"
                   << (two_pass ? " (no step appears in both passes)" : "") << "\n";
@@ -161,18 +190,18 @@ int run(const InvariantsArgs& a) {
     // Text output needs the values only for the statistics: reorder them in place. JSON
     // prints them per sample afterwards, in order: statistics on copies then.
     Stats sct, si1, si2;
-    if (a.json) {
-        std::vector<double> c = ct;
-        sct = stats(c);
-        c = i1;
-        si1 = stats(c);
-        c = i2;
-        si2 = stats(c);
-    } else {
-        sct = stats(ct);
-        si1 = stats(i1);
-        si2 = stats(i2);
-    }
+    std::vector<double> cct, ci1, ci2;
+    if (a.json) cct = ct, ci1 = i1, ci2 = i2;
+    std::vector<double>& vct = a.json ? cct : ct;
+    std::vector<double>& vi1 = a.json ? ci1 : i1;
+    std::vector<double>& vi2 = a.json ? ci2 : i2;
+    runInTwo(3, [&](std::size_t begin, std::size_t end) {
+        for (std::size_t k = begin; k < end; ++k) {
+            if (k == 0) sct = stats(vct);
+            if (k == 1) si1 = stats(vi1);
+            if (k == 2) si2 = stats(vi2);
+        }
+    });
     if (a.json) {
         std::string out = "{\n  \"log\": " + jsonString(a.log) +
                           ",\n  \"calibration\": " + (a.cal.empty() ? "null" : jsonString(a.cal)) +

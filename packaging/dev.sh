@@ -68,7 +68,8 @@ case "${1:-}" in
   fuzz)
     setup
     install_packages clang libclang-rt-14-dev
-    build fuzz
+    cmake --preset fuzz >/dev/null
+    cmake --build --preset fuzz -j "$jobs" --target fuzz_log fuzz_calfile fuzz_protocol
     secs=${2:-60}
     for f in build-fuzz/bin/fuzz_*; do
       name=$(basename "$f")

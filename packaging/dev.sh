@@ -76,8 +76,13 @@ case "${1:-}" in
       corpus=$(mktemp -d)
       cp -r "tests/fuzz/corpus/${name#fuzz_}/." "$corpus/" 2>/dev/null || true
       echo "dev.sh: $name for $secs s"
-      "$f" -max_total_time="$secs" -print_final_stats=1 "$corpus" 2>&1 | tail -n 3
-      rm -rf "$corpus"
+      if ! "$f" -max_total_time="$secs" -print_final_stats=1 "$corpus" >"$corpus.log" 2>&1; then
+        grep -v '^#[0-9]' "$corpus.log" | tail -n 40  # the finding, without progress lines
+        rm -rf "$corpus" "$corpus.log"
+        exit 1
+      fi
+      tail -n 3 "$corpus.log"
+      rm -rf "$corpus" "$corpus.log"
     done
     ;;
   *)

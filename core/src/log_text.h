@@ -9,7 +9,10 @@
 namespace tensorcal::logtext {
 
 inline std::string_view trim(std::string_view s) {
-    while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+    // '\r' at both ends: the writer turns a stray CR into a space, so a key read as "\r x"
+    // must already read as "x" (found by fuzz_log).
+    while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\r'))
+        s.remove_prefix(1);
     while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r'))
         s.remove_suffix(1);
     return s;

@@ -315,3 +315,23 @@ TEST(LogIo, FastNumberPathMatchesFromChars) {
     }
     EXPECT_GT(checked, 150000);
 }
+
+// Regression (fuzz_log): a CR before a metadata key was kept as part of an unknown key
+// "\r layout", which the writer wrote as " layout" and the next read took for the real key.
+// Both reads must now see the same key.
+TEST(LogIo, CarriageReturnBeforeAKeyReadsLikeTheWrittenFile) {
+    const std::string head = "# tensorcal-log v1\n#\r layout=0ross\nt,b1x,b1y,b1z\n0,1,2,3\n";
+    const LogReadResult r = parseLog(head, "cr.csv");
+    ASSERT_FALSE(r.status.ok());
+    EXPECT_NE(r.status.message.find("layout='0ross'"), std::string::npos) << r.status.message;
+    const LogReadResult ok =
+        parseLog("# tensorcal-log v1\n#\r layout=single\n#\r\tnote=\r x\nt,b1x,b1y,b1z\n0,1,2,3\n",
+                 "cr.csv");
+    ASSERT_TRUE(ok.status.ok()) << ok.status.message;
+    EXPECT_EQ(ok.log.geometry.layout, Layout::Single);
+    ASSERT_TRUE(ok.log.meta("note"));
+    EXPECT_EQ(*ok.log.meta("note"), "x");
+    const LogReadResult again = parseLog(logHeaderText(ok.log) + "0,1,2,3\n", "again.csv");
+    ASSERT_TRUE(again.status.ok()) << again.status.message;
+    EXPECT_EQ(*again.log.meta("note"), "x");
+}

@@ -1,7 +1,6 @@
 // A real pseudo-terminal: the test writes $TCS lines on the master side, the serial source
 // reads the slave through QSerialPort into the pipeline and the session store.
 #include <fcntl.h>
-#include <pty.h>
 #include <unistd.h>
 
 #include <QSignalSpy>
@@ -11,6 +10,7 @@
 #include "acq_pipeline.h"
 #include "acquisition_panel.h"
 #include "journal_session.h"
+#include "pty_fixture.h"
 #include "ring_buffer.h"
 #include "serial_source.h"
 #include "session_store.h"
@@ -21,33 +21,6 @@ using namespace tensorcal;
 using namespace tensorcal::ui;
 
 namespace {
-
-struct Pty {
-    int master = -1;
-    QString slave;
-    Pty() {
-        int slave_fd = -1;
-        char name[256] = {};
-        if (openpty(&master, &slave_fd, name, nullptr, nullptr) == 0) {
-            slave = QString::fromLocal8Bit(name);
-            ::close(slave_fd);  // the serial source opens its own descriptor
-        }
-    }
-    ~Pty() { closeMaster(); }
-    void closeMaster() {
-        if (master >= 0) ::close(master);
-        master = -1;
-    }
-    bool write(const std::string& bytes) const {
-        std::size_t done = 0;
-        while (done < bytes.size()) {
-            const ssize_t n = ::write(master, bytes.data() + done, bytes.size() - done);
-            if (n < 0) return false;
-            done += static_cast<std::size_t>(n);
-        }
-        return true;
-    }
-};
 
 std::vector<Sample> simulatedSamples(int n) {
     SimulationOptions o = paperScenario();

@@ -1,7 +1,6 @@
 // CSV serial mode through a real pseudo-terminal: the test writes the log's own lines (header
 // block, header row, rows) on the master side; the serial source reads the slave in CSV mode
 // into the pipeline and the session store. Broken rows are counted and shown, never silent.
-#include <pty.h>
 #include <unistd.h>
 
 #include <QtTest>
@@ -9,6 +8,7 @@
 
 #include "acq_pipeline.h"
 #include "acquisition_panel.h"
+#include "pty_fixture.h"
 #include "ring_buffer.h"
 #include "serial_source.h"
 #include "session_store.h"
@@ -19,31 +19,6 @@ using namespace tensorcal;
 using namespace tensorcal::ui;
 
 namespace {
-
-struct Pty {
-    int master = -1;
-    QString slave;
-    Pty() {
-        int slave_fd = -1;
-        char name[256] = {};
-        if (openpty(&master, &slave_fd, name, nullptr, nullptr) == 0) {
-            slave = QString::fromLocal8Bit(name);
-            ::close(slave_fd);  // the serial source opens its own descriptor
-        }
-    }
-    ~Pty() {
-        if (master >= 0) ::close(master);
-    }
-    bool write(const std::string& bytes) const {
-        std::size_t done = 0;
-        while (done < bytes.size()) {
-            const ssize_t n = ::write(master, bytes.data() + done, bytes.size() - done);
-            if (n < 0) return false;
-            done += static_cast<std::size_t>(n);
-        }
-        return true;
-    }
-};
 
 // A simulated log with step and pass columns, as the log writer would save it.
 Dataset simulatedLog(int n) {

@@ -127,8 +127,8 @@ int RowParser::segmentIndex(std::string_view name) {
 bool RowParser::number(std::string_view cell, const Column& c, std::size_t col, double* value) {
     const char* b = cell.data();
     const char* e = b + cell.size();
-    if (b != e && *b == '+') ++b;  // from_chars rejects a leading '+'
-    auto [p, ec] = numbers::parse(b, e, *value);
+    if (b != e && *b == '+') ++b;                  // from_chars rejects a leading '+'
+    auto [p, ec] = std::from_chars(b, e, *value);  // row() tried numbers::numberCell already
     if (ec == std::errc::result_out_of_range)
         return fail(col, "number out of range in column " + c.name + ", found '" +
                              logtext::quote(cell) + "'");

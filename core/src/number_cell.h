@@ -4,7 +4,6 @@
 // is scanned once. Results are from_chars' results bit for bit (tests/core/test_log_numbers).
 #include <fast_float/fast_float.h>
 
-#include <charconv>
 #include <cmath>
 #include <system_error>
 
@@ -18,12 +17,6 @@ inline const char* numberCell(const char* b, const char* e, double& value) {
     if (r.ec != std::errc() || r.ptr == b || !std::isfinite(value) || value == 0.0) return nullptr;
     if (r.ptr != e && *r.ptr != ',') return nullptr;
     return r.ptr;
-}
-
-// Same contract as std::from_chars(b, e, value) in general format.
-inline std::from_chars_result parse(const char* b, const char* e, double& value) {
-    if (const char* p = numberCell(b, e, value); p == e) return {p, std::errc()};
-    return std::from_chars(b, e, value);  // also says where a bad cell stops, and why
 }
 
 }  // namespace tensorcal::numbers

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "random_draw.h"
 #include "tensorcal/calibration.h"
 #include "tensorcal/simulation.h"
 
@@ -23,17 +24,8 @@ TEST(CalibrationCoverage, HundredRandomDrawsCoverTheTruth) {
     int rms_ok = 0;
     double worst_rms_ratio = 1.0;
     for (int draw = 0; draw < kDraws; ++draw) {
-        SimulationOptions so = paperScenario();
-        so.truth.clear();
-        so.errors = randomErrors(4, RandomErrorRanges{}, 1000 + draw);
-        so.schedule = AttitudeSchedule::Random;
-        so.orientations = 200;
-        so.noise_nT = 0.1;
-        so.seed = 77 + draw;
-        const SimulationResult sim = simulate(so);
-        CalibrationData d;
-        d.geometry = sim.log.geometry;
-        d.measured_nT = completeReadings(sim.log);
+        const SimulationResult sim = testing::simulateRandomDraw(200, 1000 + draw, 77 + draw);
+        const CalibrationData d = testing::calibrationData(sim);
         const CalibrationResult r = calibrate(d, CalibrationOptions{});
         ASSERT_TRUE(r.status.ok()) << "draw " << draw << ": " << r.status.message;
         ASSERT_EQ(r.parameters.size(), 24u);

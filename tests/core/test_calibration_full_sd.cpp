@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "random_draw.h"
 #include "tensorcal/calibration.h"
 #include "tensorcal/simulation.h"
 
@@ -37,17 +38,8 @@ TEST(CalibrationFullSd, SensorsTwoToFourCoverTheTruth) {
     constexpr int kDraws = 100;
     std::vector<int> inside(36, 0);
     for (int draw = 0; draw < kDraws; ++draw) {
-        SimulationOptions so = paperScenario();
-        so.truth.clear();
-        so.errors = randomErrors(4, RandomErrorRanges{}, 500 + draw);
-        so.schedule = AttitudeSchedule::Random;
-        so.orientations = 400;
-        so.noise_nT = 0.1;
-        so.seed = 900 + draw;
-        const SimulationResult sim = simulate(so);
-        CalibrationData d;
-        d.geometry = sim.log.geometry;
-        d.measured_nT = completeReadings(sim.log);
+        const SimulationResult sim = testing::simulateRandomDraw(400, 500 + draw, 900 + draw);
+        const CalibrationData d = testing::calibrationData(sim);
         CalibrationOptions o;
         o.model = ModelKind::Full;
         o.field_nT = 55000.0;

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "random_draw.h"
 #include "tensorcal/calibration.h"
 #include "tensorcal/simulation.h"
 
@@ -29,9 +30,7 @@ TEST(CalibrationScalar, SimulatedSensorMatchesTruthUpToRotation) {
     so.orientations = 500;
     so.noise_nT = 0.5;
     const SimulationResult sim = simulate(so);
-    CalibrationData d;
-    d.geometry = sim.log.geometry;
-    d.measured_nT = completeReadings(sim.log);
+    const CalibrationData d = testing::calibrationData(sim);
     CalibrationOptions o;
     o.model = ModelKind::Scalar;
     o.field_nT = 55000.0;
@@ -55,16 +54,8 @@ TEST(CalibrationScalar, SimulatedSensorMatchesTruthUpToRotation) {
 }
 
 TEST(CalibrationScalar, FullModelAlignsAllSensorsToOneFrame) {
-    SimulationOptions so = paperScenario();
-    so.truth.clear();
-    so.errors = randomErrors(4, RandomErrorRanges{}, 9);
-    so.schedule = AttitudeSchedule::Random;
-    so.orientations = 400;
-    so.noise_nT = 0.1;
-    const SimulationResult sim = simulate(so);
-    CalibrationData d;
-    d.geometry = sim.log.geometry;
-    d.measured_nT = completeReadings(sim.log);
+    const SimulationResult sim = testing::simulateRandomDraw(400, 9);
+    const CalibrationData d = testing::calibrationData(sim);
     CalibrationOptions o;
     o.model = ModelKind::Full;
     o.field_nT = 55000.0;

@@ -6,6 +6,7 @@ target_include_directories(tensorcal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inc
 target_link_libraries(tensorcal_core PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(tensorcal_core PRIVATE TENSORCAL_VERSION="${PROJECT_VERSION}")
 set_target_properties(tensorcal_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
-find_package(OpenSSL REQUIRED COMPONENTS Crypto)
-target_link_libraries(tensorcal_core PRIVATE OpenSSL::Crypto)  # SHA-256 for provenance
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
+target_link_libraries(tensorcal_core PRIVATE PkgConfig::NETTLE)  # SHA-256 for provenance
 tensorcal_target_defaults(tensorcal_core)

@@ -1,5 +1,6 @@
-// SHA-256 through OpenSSL's EVP interface (Debian libssl), streamed in 1 MiB blocks.
-#include <openssl/evp.h>
+// SHA-256 through nettle (Debian nettle-dev): small, and free of OpenSSL's start-up cost, which
+// was a fifth of a short `tensorcal-cli calibrate` run. nettle picks SHA-NI at run time.
+#include <nettle/sha2.h>
 
 #include <cstdio>
 #include <memory>
@@ -10,32 +11,25 @@
 namespace tensorcal {
 namespace {
 
-using Ctx = std::unique_ptr<EVP_MD_CTX, decltype(&EVP_MD_CTX_free)>;
-
-std::string hex(const unsigned char* digest, unsigned int length) {
+std::string finish(sha256_ctx& ctx) {
     static const char* kDigits = "0123456789abcdef";
-    std::string out(2 * length, '0');
-    for (unsigned int i = 0; i < length; ++i) {
+    unsigned char digest[SHA256_DIGEST_SIZE];
+    sha256_digest(&ctx, SHA256_DIGEST_SIZE, digest);
+    std::string out(2 * SHA256_DIGEST_SIZE, '0');
+    for (int i = 0; i < SHA256_DIGEST_SIZE; ++i) {
         out[2 * i] = kDigits[digest[i] >> 4];
         out[2 * i + 1] = kDigits[digest[i] & 15];
     }
     return out;
 }
 
-std::string finish(EVP_MD_CTX* ctx) {
-    unsigned char digest[EVP_MAX_MD_SIZE];
-    unsigned int length = 0;
-    if (EVP_DigestFinal_ex(ctx, digest, &length) != 1) return {};
-    return hex(digest, length);
-}
-
 }  // namespace
 
 std::string sha256(std::string_view bytes) {
-    Ctx ctx(EVP_MD_CTX_new(), &EVP_MD_CTX_free);
-    if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1) return {};
-    if (EVP_DigestUpdate(ctx.get(), bytes.data(), bytes.size()) != 1) return {};
-    return finish(ctx.get());
+    sha256_ctx ctx;
+    sha256_init(&ctx);
+    sha256_update(&ctx, bytes.size(), reinterpret_cast<const uint8_t*>(bytes.data()));
+    return finish(ctx);
 }
 
 // Empty string when the file cannot be read.
@@ -43,14 +37,14 @@ std::string sha256File(const std::string& path) {
     std::unique_ptr<FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "rb"),
                                                        &std::fclose);
     if (!file) return {};
-    Ctx ctx(EVP_MD_CTX_new(), &EVP_MD_CTX_free);
-    if (!ctx || EVP_DigestInit_ex(ctx.get(), EVP_sha256(), nullptr) != 1) return {};
-    std::vector<char> buffer(1 << 20);
+    sha256_ctx ctx;
+    sha256_init(&ctx);
+    std::vector<uint8_t> buffer(1 << 20);
     std::size_t n = 0;
     while ((n = std::fread(buffer.data(), 1, buffer.size(), file.get())) > 0)
-        if (EVP_DigestUpdate(ctx.get(), buffer.data(), n) != 1) return {};
+        sha256_update(&ctx, n, buffer.data());
     if (std::ferror(file.get())) return {};
-    return finish(ctx.get());
+    return finish(ctx);
 }
 
 }  // namespace tensorcal

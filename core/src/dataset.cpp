@@ -19,6 +19,17 @@ void Dataset::setMeta(const std::string& key, const std::string& value) {
     metadata.emplace_back(key, value);
 }
 
+void Dataset::append(std::span<const Sample> rows) {
+    samples.insert(samples.end(), rows.begin(), rows.end());
+    padExtraColumns();
+}
+
+void Dataset::padExtraColumns() {
+    if (extra_values.size() < extra_names.size()) extra_values.resize(extra_names.size());
+    for (auto& column : extra_values)
+        if (column.size() < samples.size()) column.resize(samples.size());
+}
+
 int Dataset::segmentIndex(const std::string& name) {
     for (std::size_t i = 0; i < segment_names.size(); ++i)
         if (segment_names[i] == name) return static_cast<int>(i);

@@ -141,6 +141,46 @@ TEST(LogIo, ReadsValuesGeometryAndMetadata) {
     EXPECT_EQ(u.step, -1);
 }
 
+TEST(LogIo, AppendedSamplesKeepTheirExtraCells) {
+    const std::string text = std::string("# tensorcal-log v1\n") +
+                             "t,b1x,b1y,b1z,b2x,b2y,b2z,b3x,b3y,b3z,b4x,b4y,b4z,temp_C,note\n"
+                             "0,1,2,3,4,5,6,7,8,9,10,11,12,20.5,first\n"
+                             "1,1,2,3,4,5,6,7,8,9,10,11,12,21.0,second\n";
+    LogReadResult r = parseLog(text, "x.csv");
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    Dataset& log = r.log;
+    std::vector<Sample> more(2, log.samples[0]);
+    more[0].t_s = 2.0;
+    more[1].t_s = 3.0;
+    log.append(more);
+    ASSERT_EQ(log.samples.size(), 4u);
+    ASSERT_EQ(log.extra_values.size(), 2u);
+    // One cell per sample: the appended rows' cells are empty, the read ones unchanged.
+    EXPECT_EQ(log.extra_values[0], (std::vector<std::string>{"20.5", "21.0", "", ""}));
+    EXPECT_EQ(log.extra_values[1], (std::vector<std::string>{"first", "second", "", ""}));
+
+    // Written and read back, each row keeps its own cells.
+    std::string written = logHeaderText(log);
+    for (std::size_t i = 0; i < log.samples.size(); ++i)
+        written += logRowText(log, log.samples[i], i);
+    const LogReadResult back = parseLog(written, "back.csv");
+    ASSERT_TRUE(back.status.ok()) << back.status.message;
+    ASSERT_EQ(back.log.samples.size(), 4u);
+    EXPECT_EQ(back.log.samples[3].t_s, 3.0);
+    EXPECT_EQ(back.log.extra_values, log.extra_values);
+
+    // A header with extra names but no cells yet (a live session's): columns are made.
+    Dataset live;
+    live.extra_names = {"temp_C"};
+    live.append(more);
+    live.append(more);
+    ASSERT_EQ(live.extra_values.size(), 1u);
+    EXPECT_EQ(live.extra_values[0].size(), 4u);
+    live.samples.push_back(more[0]);  // by hand: padExtraColumns() realigns
+    live.padExtraColumns();
+    EXPECT_EQ(live.extra_values[0], std::vector<std::string>(5));
+}
+
 TEST(LogIo, SingleLayoutNeedsOnlySensorOne) {
     LogReadResult r =
         parseLog("# tensorcal-log v1\n# layout=single\nt,b1x,b1y,b1z\n0,1,2,3\n", "s");

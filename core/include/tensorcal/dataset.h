@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <string>
 #include <utility>
 #include <vector>
@@ -39,10 +40,16 @@ struct Dataset {
     std::vector<Sample> samples;
     std::vector<std::string> segment_names;
     bool has_f_ref = false, has_step = false, has_pass = false;
-    // Extra named columns, kept verbatim: extra_values[column][row].
+    // Extra named columns, kept verbatim: extra_values[column][row], one cell per sample once
+    // padExtraColumns() or append() has run (a log reader's result always is).
     std::vector<std::string> extra_names;
     std::vector<std::vector<std::string>> extra_values;
 
+    // Appends samples; each gets an empty cell in every extra column, so a row's cells stay
+    // with its sample.
+    void append(std::span<const Sample> rows);
+    // One column per extra name and one cell per sample: short columns get empty cells.
+    void padExtraColumns();
     const std::string* meta(const std::string& key) const;
     void setMeta(const std::string& key, const std::string& value);
     int segmentIndex(const std::string& name);  // adds the name when new

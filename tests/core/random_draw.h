@@ -22,6 +22,7 @@ inline SimulationResult simulateRandomDraw(int orientations, std::uint64_t error
     return simulate(so);
 }
 
+// The data the solvers take from any simulation: its complete readings, no f_ref.
 inline CalibrationData calibrationData(const SimulationResult& sim) {
     CalibrationData d;
     d.geometry = sim.log.geometry;

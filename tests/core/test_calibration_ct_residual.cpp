@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "calibration_internal.h"
+#include "random_draw.h"
 #include "tensorcal/calibration.h"
 #include "tensorcal/calibration_file.h"
 #include "tensorcal/simulation.h"
@@ -17,11 +18,7 @@ namespace {
 CalibrationData paperData(double noise_nT = 0.0) {
     SimulationOptions so = paperScenario();
     so.noise_nT = noise_nT;
-    const SimulationResult sim = simulate(so);
-    CalibrationData d;
-    d.geometry = sim.log.geometry;
-    d.measured_nT = completeReadings(sim.log);
-    return d;
+    return testing::calibrationData(simulate(so));
 }
 
 CalibrationOptions ctOptions(Pipeline p, CtResidual residual) {
@@ -184,8 +181,7 @@ TEST(CalibrationCtResidual, ResultAndFileNameTheResidual) {
 
     SimulationOptions so = paperScenario();
     so.gradient_nT_m << 100, 80, -40, 80, -150, 60, -40, 60, 50;
-    const SimulationResult sim = simulate(so);
-    d.measured_nT = completeReadings(sim.log);
+    d = testing::calibrationData(simulate(so));
     o = ctOptions(Pipeline::LM, CtResidual::Entries);
     o.uniform_field = false;
     o.lm.max_iterations = 20;

@@ -4,19 +4,12 @@
 
 #include <cmath>
 
+#include "random_draw.h"
 #include "tensorcal/calibration.h"
 #include "tensorcal/simulation.h"
 
 namespace tensorcal {
 namespace {
-
-CalibrationData dataFrom(const SimulationOptions& so) {
-    const SimulationResult sim = simulate(so);
-    CalibrationData d;
-    d.geometry = sim.log.geometry;
-    d.measured_nT = completeReadings(sim.log);
-    return d;
-}
 
 CalibrationOptions daLm(std::uint64_t seed, int threads) {
     CalibrationOptions o;
@@ -31,7 +24,7 @@ CalibrationOptions daLm(std::uint64_t seed, int threads) {
 
 // Must-show 2: the paper's own result, max C_T <= 0.15 nT/m, over several seeds.
 TEST(CalibrationDaLm, PaperScenarioCtReachesPaperResult) {
-    const CalibrationData d = dataFrom(paperScenario());
+    const CalibrationData d = testing::calibrationData(simulate(paperScenario()));
     const ArrayCorrection truth = paperTable1Correction();
     for (std::uint64_t seed : {1u, 2u, 3u}) {
         const CalibrationResult r = calibrate(d, daLm(seed, 2));
@@ -51,7 +44,7 @@ TEST(CalibrationDaLm, PaperScenarioCtReachesPaperResult) {
 
 // Must-show 5: same seed, same result on 1 or 2 threads (bit for bit).
 TEST(CalibrationDaLm, SameSeedSameResultOnOneOrTwoThreads) {
-    const CalibrationData d = dataFrom(paperScenario());
+    const CalibrationData d = testing::calibrationData(simulate(paperScenario()));
     const CalibrationResult one = calibrate(d, daLm(7, 1));
     const CalibrationResult two = calibrate(d, daLm(7, 2));
     ASSERT_TRUE(one.status.ok()) << one.status.message;
@@ -70,7 +63,7 @@ TEST(CalibrationDaLm, SameSeedSameResultOnOneOrTwoThreads) {
 TEST(CalibrationDaLm, NonUniformDefaultEstimatesTheConstant) {
     SimulationOptions so = paperScenario();
     so.gradient_nT_m << 100, 80, -40, 80, -150, 60, -40, 60, 50;
-    const CalibrationData d = dataFrom(so);
+    const CalibrationData d = testing::calibrationData(simulate(so));
     // The true constant: C_T of the symmetric traceless background.
     Eigen::Matrix3d g = so.gradient_nT_m;
     g = 0.5 * (g + g.transpose()).eval();

@@ -4,18 +4,12 @@
 #include <atomic>
 #include <cmath>
 
+#include "random_draw.h"
 #include "tensorcal/calibration.h"
 #include "tensorcal/simulation.h"
 
 namespace tensorcal {
 namespace {
-
-CalibrationData dataFrom(const SimulationResult& sim) {
-    CalibrationData d;
-    d.geometry = sim.log.geometry;
-    d.measured_nT = completeReadings(sim.log);
-    return d;
-}
 
 void expectTable1(const CalibrationResult& r, double p_tol, double q_tol) {
     const ArrayCorrection truth = paperTable1Correction();
@@ -39,7 +33,7 @@ void expectTable1(const CalibrationResult& r, double p_tol, double q_tol) {
 TEST(CalibrationPaper, DefaultPipelineReachesTable1) {
     const SimulationResult sim = simulate(paperScenario());
     CalibrationOptions o;
-    const CalibrationResult r = calibrate(dataFrom(sim), o);
+    const CalibrationResult r = calibrate(testing::calibrationData(sim), o);
     ASSERT_TRUE(r.status.ok()) << r.status.message;
     EXPECT_EQ(r.samples, 360);
     // The paper's before range (measured independently: 1799-3295 nT/m).
@@ -66,7 +60,7 @@ TEST(CalibrationPaper, DefaultPipelineReachesTable1) {
 }
 
 TEST(CalibrationPaper, LinearAloneAndLmFromIdentityAgree) {
-    const CalibrationData d = dataFrom(simulate(paperScenario()));
+    const CalibrationData d = testing::calibrationData(simulate(paperScenario()));
     CalibrationOptions o;
     o.pipeline = Pipeline::Linear;
     const CalibrationResult lin = calibrate(d, o);
@@ -84,7 +78,7 @@ TEST(CalibrationPaper, LinearAloneAndLmFromIdentityAgree) {
 // C_T from the identity with scaled parameters converges (method notes section 4). The default
 // 'entries' residual; the paper's per-sample one is in test_calibration_ct_residual.cpp.
 TEST(CalibrationPaper, LmOnCtFromIdentityConverges) {
-    const CalibrationData d = dataFrom(simulate(paperScenario()));
+    const CalibrationData d = testing::calibrationData(simulate(paperScenario()));
     CalibrationOptions o;
     o.pipeline = Pipeline::LM;
     o.objective = Objective::CT;
@@ -99,7 +93,7 @@ TEST(CalibrationPaper, LmOnCtFromIdentityConverges) {
 // measured a stall at max C_T ~3.7e3 nT/m (spurious minima). The engine runs it, warns, and
 // does not pretend: the result stays far from the truth.
 TEST(CalibrationPaper, I1ObjectiveRunsAndWarnsAboutItsSpuriousMinima) {
-    const CalibrationData d = dataFrom(simulate(paperScenario()));
+    const CalibrationData d = testing::calibrationData(simulate(paperScenario()));
     CalibrationOptions o;
     o.pipeline = Pipeline::LM;
     o.objective = Objective::I1;
@@ -119,7 +113,8 @@ TEST(CalibrationPaper, RotationAboutOneAxisIsNotIdentifiable) {
     so.schedule = AttitudeSchedule::ZOnly;
     so.orientations = 120;
     so.noise_nT = 0.1;
-    const CalibrationResult r = calibrate(dataFrom(simulate(so)), CalibrationOptions{});
+    const CalibrationResult r =
+        calibrate(testing::calibrationData(simulate(so)), CalibrationOptions{});
     EXPECT_EQ(r.status.code, StatusCode::NotIdentifiable) << r.status.message;
     EXPECT_FALSE(r.identifiable);
     EXPECT_NE(r.verdict.find("z column of P3"), std::string::npos) << r.verdict;
@@ -142,7 +137,8 @@ TEST(CalibrationPaper, RotationAboutOneAxisIsNotIdentifiable) {
 TEST(CalibrationPaper, TooFewSamplesIsNotIdentifiable) {
     SimulationOptions so = paperScenario();
     so.orientations = 12;
-    const CalibrationResult r = calibrate(dataFrom(simulate(so)), CalibrationOptions{});
+    const CalibrationResult r =
+        calibrate(testing::calibrationData(simulate(so)), CalibrationOptions{});
     EXPECT_EQ(r.status.code, StatusCode::NotIdentifiable);
     EXPECT_FALSE(r.identifiable);
     EXPECT_NE(r.status.message.find("24 parameters"), std::string::npos) << r.status.message;
@@ -153,17 +149,17 @@ TEST(CalibrationPaper, BadDataAndOptionsAreReportedNotThrown) {
     CalibrationData empty;
     EXPECT_EQ(calibrate(empty, {}).status.code, StatusCode::BadInput);
 
-    CalibrationData d = dataFrom(simulate(paperScenario()));
+    CalibrationData d = testing::calibrationData(simulate(paperScenario()));
     d.measured_nT[7][2].y() = std::nan("");
     const CalibrationResult nan_r = calibrate(d, {});
     EXPECT_EQ(nan_r.status.code, StatusCode::BadInput);
     EXPECT_NE(nan_r.status.message.find("sample 8"), std::string::npos) << nan_r.status.message;
 
-    CalibrationData single = dataFrom(simulate(paperScenario()));
+    CalibrationData single = testing::calibrationData(simulate(paperScenario()));
     single.geometry = singleGeometry();
     EXPECT_EQ(calibrate(single, {}).status.code, StatusCode::BadInput);
 
-    const CalibrationData ok = dataFrom(simulate(paperScenario()));
+    const CalibrationData ok = testing::calibrationData(simulate(paperScenario()));
     CalibrationOptions o;
     o.da.population = 0;
     EXPECT_EQ(calibrate(ok, o).status.code, StatusCode::BadInput);
@@ -181,7 +177,7 @@ TEST(CalibrationPaper, BadDataAndOptionsAreReportedNotThrown) {
 }
 
 TEST(CalibrationPaper, CancelFlagStopsTheSolver) {
-    const CalibrationData d = dataFrom(simulate(paperScenario()));
+    const CalibrationData d = testing::calibrationData(simulate(paperScenario()));
     std::atomic<bool> cancel{true};
     CalibrationOptions o;
     o.pipeline = Pipeline::DALM;

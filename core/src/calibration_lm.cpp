@@ -88,6 +88,12 @@ PaperProblem::PaperProblem(const PaperData& data, Objective objective, bool with
     }
     for (int b = 0; b < n; b += kInvariantChunk) {
         const int e = std::min(n, b + kInvariantChunk);
+        if (analytic && objective == Objective::CT) {
+            std::vector<double*> used(blocks.begin(), blocks.end());
+            problem.AddResidualBlock(new CtPerSampleAnalyticCost(&data, b, e, with_c), nullptr,
+                                     used);
+            continue;
+        }
         auto* functor = new InvariantChunkCost{&data, b, e, objective};
         if (with_c) {
             problem.AddResidualBlock(

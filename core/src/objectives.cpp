@@ -23,6 +23,42 @@ bool ComponentsAnalyticCost::Evaluate(double const* const* parameters, double* r
     return true;
 }
 
+bool CtPerSampleAnalyticCost::Evaluate(double const* const* parameters, double* residuals,
+                                       double** jacobians) const {
+    const PaperData& d = *data_;
+    const double* x3 = parameters[0];
+    const double* x4 = parameters[1];
+    const double c = with_c_ ? parameters[2][0] : 0.0;
+    double* J3 = jacobians ? jacobians[0] : nullptr;
+    double* J4 = jacobians ? jacobians[1] : nullptr;
+    double* Jc = jacobians && with_c_ ? jacobians[2] : nullptr;
+    for (int i = begin_; i < end_; ++i) {
+        const PaperSample& s = d.samples[i];
+        double gx[3], gy[3];
+        tensorColumn(x3, s.d13, s.b3, d.inv_scale, d.inv_Lx, gx);
+        tensorColumn(x4, s.d24, s.b4, d.inv_scale, d.inv_Ly, gy);
+        const double ct = ctOf(gx, gy);
+        const int row = i - begin_;
+        residuals[row] = ct - c;
+        if (Jc) Jc[row] = -1.0;
+        if (!J3 && !J4) continue;
+        // dC/dgx and dC/dgy, then dg/dx = -(b / Fs, 1) / L per column entry.
+        const double zz = gx[0] + gy[1];
+        const double wx[3] = {(gx[0] + zz) / ct, gx[1] / ct, 2.0 * gx[2] / ct};
+        const double wy[3] = {gy[0] / ct, (gy[1] + zz) / ct, 2.0 * gy[2] / ct};
+        auto fill = [&d](double* out, const double w[3], const Eigen::Vector3d& b, double inv_L) {
+            for (int k = 0; k < 3; ++k) {
+                const double a = -w[k] * inv_L;
+                for (int j = 0; j < 3; ++j) out[3 * k + j] = a * b[j] * d.inv_scale;
+                out[9 + k] = a;
+            }
+        };
+        if (J3) fill(J3 + row * kSensorParams, wx, s.b3, d.inv_Lx);
+        if (J4) fill(J4 + row * kSensorParams, wy, s.b4, d.inv_Ly);
+    }
+    return true;
+}
+
 double paperCost(const PaperData& data, Objective objective, const double* x, bool with_c) {
     double sum = 0.0;
     if (objective == Objective::Components) {

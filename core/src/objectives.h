@@ -159,6 +159,27 @@ class ComponentsAnalyticCost : public ceres::CostFunction {
     ComponentsChunkCost functor_;
 };
 
+// The per-sample C_T,i - c of InvariantChunkCost (objective ct) with its analytic Jacobian:
+// dC/dg = (entry weights * g) / C, chained through the linear tensor columns. Parameter blocks
+// x3, x4 and, when with_c, c.
+class CtPerSampleAnalyticCost : public ceres::CostFunction {
+  public:
+    CtPerSampleAnalyticCost(const PaperData* data, int begin, int end, bool with_c)
+        : data_(data), begin_(begin), end_(end), with_c_(with_c) {
+        set_num_residuals(end - begin);
+        mutable_parameter_block_sizes()->push_back(kSensorParams);
+        mutable_parameter_block_sizes()->push_back(kSensorParams);
+        if (with_c) mutable_parameter_block_sizes()->push_back(1);
+    }
+    bool Evaluate(double const* const* parameters, double* residuals,
+                  double** jacobians) const override;
+
+  private:
+    const PaperData* data_;
+    int begin_, end_;
+    bool with_c_;
+};
+
 // 0.5 * sum of squared residuals at x (24 values, plus c when with_c), plain doubles.
 double paperCost(const PaperData& data, Objective objective, const double* x, bool with_c);
 

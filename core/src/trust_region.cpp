@@ -1,5 +1,6 @@
 #include "trust_region.h"
 
+#include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <Eigen/SVD>
 #include <chrono>
@@ -9,10 +10,84 @@
 namespace tensorcal::detail {
 namespace {
 
+constexpr double kMaxGramCondition = 1e4;
+
 struct Point {
     double cost = 0.0;
     Eigen::VectorXd r;
     Eigen::MatrixXd J;  // dense: these problems have <= 25 parameters
+};
+
+// The problem's residual blocks evaluated one by one into buffers allocated once
+// (Problem::Evaluate builds a new evaluator and a sparse Jacobian on every call).
+class DenseEvaluator {
+  public:
+    explicit DenseEvaluator(LsProblem& ls) : ls_(ls) {
+        std::vector<int> offsets;
+        int col = 0;
+        for (int s : ls.sizes) offsets.push_back((col += s) - s);
+        std::vector<ceres::ResidualBlockId> ids;
+        ls.problem.GetResidualBlocks(&ids);
+        for (ceres::ResidualBlockId id : ids) {
+            Block b;
+            b.cost = ls.problem.GetCostFunctionForResidualBlock(id);
+            b.row = rows_;
+            ls.problem.GetParameterBlocksForResidualBlock(id, &b.params);
+            for (double* p : b.params)
+                for (std::size_t k = 0; k < ls.blocks.size(); ++k)
+                    if (ls.blocks[k] == p) b.cols.push_back(offsets[k]);
+            rows_ += b.cost->num_residuals();
+            blocks_.push_back(std::move(b));
+        }
+        for (Block& b : blocks_) {
+            const std::vector<int32_t>& sizes = b.cost->parameter_block_sizes();
+            b.jac.resize(sizes.size());
+            for (std::size_t k = 0; k < sizes.size(); ++k)
+                b.jac[k].resize(std::size_t(b.cost->num_residuals()) * sizes[k]);
+        }
+        cols_ = col;
+    }
+
+    long rows() const { return rows_; }
+
+    // Cost (and Jacobian when asked) at x; false when not finite.
+    bool evaluate(const Eigen::VectorXd& x, bool with_jacobian, Point* pt) {
+        int k = 0;
+        for (std::size_t b = 0; b < ls_.blocks.size(); ++b)
+            for (int j = 0; j < ls_.sizes[b]; ++j) ls_.blocks[b][j] = x(k++);
+        pt->r.resize(rows_);
+        if (with_jacobian) pt->J.setZero(rows_, cols_);
+        std::vector<double*> jac_ptrs;
+        for (Block& b : blocks_) {
+            jac_ptrs.clear();
+            for (auto& v : b.jac) jac_ptrs.push_back(v.data());
+            if (!b.cost->Evaluate(b.params.data(), pt->r.data() + b.row,
+                                  with_jacobian ? jac_ptrs.data() : nullptr))
+                return false;
+            if (!with_jacobian) continue;
+            const int n = b.cost->num_residuals();
+            const std::vector<int32_t>& sizes = b.cost->parameter_block_sizes();
+            for (std::size_t q = 0; q < sizes.size(); ++q)
+                pt->J.block(b.row, b.cols[q], n, sizes[q]) = Eigen::Map<
+                    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+                    b.jac[q].data(), n, sizes[q]);
+        }
+        pt->cost = 0.5 * pt->r.squaredNorm();
+        return std::isfinite(pt->cost) && (!with_jacobian || pt->J.allFinite());
+    }
+
+  private:
+    struct Block {
+        const ceres::CostFunction* cost = nullptr;
+        std::vector<double*> params;
+        std::vector<int> cols;                 // first column of each parameter block
+        std::vector<std::vector<double>> jac;  // row-major, one per parameter block
+        long row = 0;
+    };
+    LsProblem& ls_;
+    std::vector<Block> blocks_;
+    long rows_ = 0;
+    int cols_ = 0;
 };
 
 Eigen::VectorXd getX(const LsProblem& ls) {
@@ -21,32 +96,6 @@ Eigen::VectorXd getX(const LsProblem& ls) {
     for (std::size_t b = 0; b < ls.blocks.size(); ++b)
         for (int j = 0; j < ls.sizes[b]; ++j) x(k++) = ls.blocks[b][j];
     return x;
-}
-
-void setX(LsProblem& ls, const Eigen::VectorXd& x) {
-    int k = 0;
-    for (std::size_t b = 0; b < ls.blocks.size(); ++b)
-        for (int j = 0; j < ls.sizes[b]; ++j) ls.blocks[b][j] = x(k++);
-}
-
-// Cost (and Jacobian when asked) at x; false when not finite.
-bool evaluateAt(LsProblem& ls, const Eigen::VectorXd& x, bool with_jacobian, Point* pt) {
-    setX(ls, x);
-    ceres::Problem::EvaluateOptions eo;
-    eo.parameter_blocks = ls.blocks;
-    eo.apply_loss_function = false;
-    std::vector<double> r;
-    ceres::CRSMatrix J;
-    if (!ls.problem.Evaluate(eo, &pt->cost, &r, nullptr, with_jacobian ? &J : nullptr))
-        return false;
-    pt->r = Eigen::Map<const Eigen::VectorXd>(r.data(), Eigen::Index(r.size()));
-    if (with_jacobian) {
-        pt->J.setZero(J.num_rows, J.num_cols);
-        for (int i = 0; i < J.num_rows; ++i)
-            for (int k = J.rows[i]; k < J.rows[i + 1]; ++k) pt->J(i, J.cols[k]) = J.values[k];
-        if (!pt->J.allFinite()) return false;
-    }
-    return std::isfinite(pt->cost);
 }
 
 // The step p (scaled variables) minimising |R p + qtr| with |p| <= Delta, from the SVD of R:
@@ -94,92 +143,133 @@ Eigen::VectorXd trustRegionStep(const Eigen::VectorXd& uf, const Eigen::VectorXd
 
 }  // namespace
 
+// The radius update and the acceptance and stopping tests are MINPACK's lmder (the solver
+// SciPy's least_squares(method='lm') calls), so both take the same path on the same problem.
 LmOutcome runTrustRegionLm(LsProblem& ls, const CalibrationOptions& o, ProgressSink& sink) {
     LmOutcome out;
     out.stage.stage = "levenberg-marquardt";
     const auto t0 = std::chrono::steady_clock::now();
     const int p = ls.paramCount();
+    DenseEvaluator eval(ls);
     Eigen::VectorXd x = getX(ls);
-    Point cur;
+    Point cur, trial;
     int evaluations = 1;
-    if (!evaluateAt(ls, x, true, &cur)) {
+    if (!eval.evaluate(x, true, &cur)) {
         out.status = Status::error(StatusCode::NotConverged, "residual not finite at the start");
         return out;
     }
     out.stage.initial_cost = cur.cost;
-    // Column scaling from the Jacobian, never decreasing (SciPy's x_scale = 'jac').
+    // Column scaling from the Jacobian, never decreasing (MINPACK mode 1, SciPy x_scale='jac').
     Eigen::VectorXd scale_inv = cur.J.colwise().norm().transpose();
     for (int j = 0; j < p; ++j)
         if (!(scale_inv(j) > 0)) scale_inv(j) = 1.0;
-    double delta = x.cwiseProduct(scale_inv).norm();
-    if (!(delta > 0)) delta = 1.0;
+    constexpr double kFactor = 100.0;  // MINPACK's initial step bound
+    double delta = kFactor * x.cwiseProduct(scale_inv).norm();
+    if (!(delta > 0)) delta = kFactor;
     double alpha = 0.0;
     std::string why = "iteration limit";
     int it = 0;
     bool converged = false;
+    Eigen::MatrixXd aug(eval.rows(), p + 1);
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(eval.rows(), p + 1);
+    Eigen::MatrixXd gram(p + 1, p + 1);
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(p, p, Eigen::ComputeFullU | Eigen::ComputeFullV);
     while (it < o.lm.max_iterations && !converged) {
-        const Eigen::MatrixXd Jh = cur.J * scale_inv.cwiseInverse().asDiagonal();
-        const Eigen::VectorXd g = Jh.transpose() * cur.r;
-        if (g.lpNorm<Eigen::Infinity>() < o.lm.gradient_tolerance) {
+        aug.leftCols(p).noalias() = cur.J * scale_inv.cwiseInverse().asDiagonal();
+        aug.col(p) = cur.r;
+        const Eigen::VectorXd g = aug.leftCols(p).transpose() * cur.r;
+        // MINPACK's gradient test: the largest cosine between r and a column of J.
+        const double fnorm = cur.r.norm();
+        if (fnorm == 0.0 || g.lpNorm<Eigen::Infinity>() <= o.lm.gradient_tolerance * fnorm) {
             why = "gradient tolerance reached";
             converged = true;
             break;
         }
-        // QR of [Jh r]: R and Q^T r without forming Q (one pass over the tall matrix).
-        Eigen::MatrixXd aug(Jh.rows(), p + 1);
-        aug.leftCols(p) = Jh;
-        aug.col(p) = cur.r;
-        const Eigen::HouseholderQR<Eigen::MatrixXd> qr(std::move(aug));
-        const Eigen::MatrixXd Raug = qr.matrixQR().topRows(p + 1).triangularView<Eigen::Upper>();
-        const Eigen::MatrixXd R = Raug.topLeftCorner(p, p);
-        const Eigen::VectorXd qtr = Raug.col(p).head(p);
-        const Eigen::JacobiSVD<Eigen::MatrixXd> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
+        // R and Q^T r of [Jh r]: from the Cholesky factor of its Gram matrix while Jh is well
+        // conditioned (the step is only a model; cond^2 eps <= 1e-8 leaves it exact enough),
+        // else by Householder QR, which the rank-deficient start of this problem needs.
+        Eigen::MatrixXd R(p, p);
+        Eigen::VectorXd qtr(p);
+        bool have_r = false;
+        gram.setZero();
+        gram.selfadjointView<Eigen::Lower>().rankUpdate(aug.transpose());
+        const Eigen::LLT<Eigen::MatrixXd> llt(gram.topLeftCorner(p, p));
+        if (llt.info() == Eigen::Success) {
+            R = llt.matrixU();
+            qtr = llt.matrixL().solve(gram.row(p).head(p).transpose());
+            svd.compute(R);
+            const Eigen::VectorXd& sv = svd.singularValues();
+            have_r = sv(p - 1) > 0.0 && sv(0) < kMaxGramCondition * sv(p - 1);
+        }
+        if (!have_r) {
+            qr.compute(aug);
+            R = qr.matrixQR().topLeftCorner(p, p).triangularView<Eigen::Upper>();
+            qtr = qr.matrixQR().col(p).head(p);
+            svd.compute(R);
+        }
         const Eigen::VectorXd uf = svd.matrixU().transpose() * qtr;
-        double reduction = -1.0;
-        for (int tries = 0; reduction <= 0.0 && tries < 100; ++tries) {
-            const Eigen::VectorXd step_h =
-                trustRegionStep(uf, svd.singularValues(), svd.matrixV(), delta,
-                                static_cast<long>(cur.r.size()), &alpha);
-            const double step_norm = step_h.norm();
-            const double predicted = -(g.dot(step_h) + 0.5 * (R * step_h).squaredNorm());
-            const Eigen::VectorXd step = step_h.cwiseQuotient(scale_inv);
-            const Eigen::VectorXd x_new = x + step;
-            Point trial;
+        const double xnorm = x.cwiseProduct(scale_inv).norm();
+        for (int tries = 0;; ++tries) {
+            const Eigen::VectorXd step_h = trustRegionStep(uf, svd.singularValues(), svd.matrixV(),
+                                                           delta, eval.rows(), &alpha);
+            const double pnorm = step_h.norm();
+            if (it == 0) delta = std::min(delta, pnorm);
+            const Eigen::VectorXd x_new = x + step_h.cwiseQuotient(scale_inv);
             ++evaluations;
-            const bool finite = evaluateAt(ls, x_new, false, &trial);
-            reduction = finite ? cur.cost - trial.cost : -1.0;
-            const double ratio = predicted > 0                      ? reduction / predicted
-                                 : predicted == 0 && reduction == 0 ? 1.0
-                                                                    : 0.0;
-            if (!finite || ratio < 0.25)
-                delta = 0.25 * step_norm;
-            else if (ratio > 0.75 && step_norm > 0.95 * delta)
-                delta *= 2.0;
-            const bool f_conv =
-                reduction >= 0 && reduction < o.lm.function_tolerance * cur.cost && ratio > 0.25;
-            const bool x_conv =
-                step.norm() < o.lm.parameter_tolerance * (o.lm.parameter_tolerance + x.norm());
-            if (reduction > 0) {
+            const bool finite = eval.evaluate(x_new, false, &trial);
+            // Reductions relative to the current cost, as MINPACK's actred and prered.
+            const double actred =
+                finite && trial.cost < cur.cost ? 1.0 - trial.cost / cur.cost : -1.0;
+            const double gp = g.dot(step_h);
+            const double prered = -(gp + 0.5 * (R * step_h).squaredNorm()) / cur.cost;
+            const double dirder = gp / (2.0 * cur.cost);
+            // prered >= 0 for an exact step; a model that predicts no decrease earns no trust.
+            const double ratio = prered > 0.0 ? actred / prered : 0.0;
+            if (ratio <= 0.25) {
+                double temp = actred >= 0.0 ? 0.5 : 0.5 * dirder / (dirder + 0.5 * actred);
+                if (!finite || 0.1 * std::sqrt(trial.cost) >= std::sqrt(cur.cost) || temp < 0.1)
+                    temp = 0.1;
+                delta = temp * std::min(delta, pnorm / 0.1);
+                alpha /= temp;
+            } else if (alpha == 0.0 || ratio >= 0.75) {
+                delta = pnorm / 0.5;
+                alpha *= 0.5;
+            }
+            const bool accepted = ratio >= 1e-4;
+            if (accepted) {
                 x = x_new;
-                if (!evaluateAt(ls, x, true, &cur)) {
+                if (!eval.evaluate(x, true, &cur)) {
                     out.status =
                         Status::error(StatusCode::NotConverged, "Jacobian not finite during LM");
                     return out;
                 }
                 scale_inv = scale_inv.cwiseMax(cur.J.colwise().norm().transpose());
             }
-            if (f_conv || x_conv) {
-                why = f_conv ? "function tolerance reached" : "parameter tolerance reached";
+            const double ftol = o.lm.function_tolerance;
+            if (std::abs(actred) <= ftol && prered <= ftol && 0.5 * ratio <= 1.0) {
+                why = "function tolerance reached";
                 converged = true;
+            } else if (delta <= o.lm.parameter_tolerance * xnorm) {
+                why = "parameter tolerance reached";
+                converged = true;
+            } else if (!(delta > 0.0)) {
+                why = "step bound vanished";
+                converged = true;
+            }
+            if (accepted || converged || sink.stopped()) break;
+            if (tries == 100) {
+                why = "no decrease in 100 trial steps";
                 break;
             }
         }
+        if (why.rfind("no decrease", 0) == 0) break;
         ++it;
         if (!sink.report("levenberg-marquardt", it, o.lm.max_iterations, cur.cost,
                          double(it) / o.lm.max_iterations))
             break;
     }
-    setX(ls, x);
+    for (int k = 0, b = 0; b < int(ls.blocks.size()); ++b)
+        for (int j = 0; j < ls.sizes[b]; ++j) ls.blocks[b][j] = x(k++);
     out.stage.iterations = it;
     out.stage.evaluations = evaluations;
     out.stage.final_cost = cur.cost;

@@ -74,7 +74,7 @@ struct LmOptions {
     double function_tolerance = 1e-15;
     double gradient_tolerance = 1e-15;
     double parameter_tolerance = 1e-14;
-    bool analytic = true;  // analytic instead of automatic derivatives (components objective)
+    bool analytic = true;  // analytic derivatives (components, per-sample ct) instead of autodiff
 };
 
 struct CalibrationOptions {

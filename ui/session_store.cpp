@@ -48,6 +48,7 @@ Dataset SessionStore::snapshot() const {
     std::lock_guard lock(mutex_);
     Dataset copy = dataset_;
     copy.samples.assign(samples_.begin(), samples_.end());
+    copy.padExtraColumns();  // appended samples have empty cells in a loaded log's extras
     return copy;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "results_plots.h"
+#include "results_text.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -36,7 +37,7 @@ void ConvergencePlot::reset() {
 QwtPlotCurve* ConvergencePlot::curveFor(const std::string& stage) {
     Series& s = series_[stage];
     if (!s.curve) {
-        s.curve = new QwtPlotCurve(QString::fromStdString(stage));
+        s.curve = new QwtPlotCurve(stageName(stage));
         s.curve->setPen(QPen(stageColour(int(series_.size()) - 1), 1.6));
         s.curve->setRenderHint(QwtPlotItem::RenderAntialiased, true);
         s.curve->attach(this);

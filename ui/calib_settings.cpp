@@ -155,7 +155,10 @@ CalibSettingsWidget::CalibSettingsWidget(QWidget* parent) : QWidget(parent) {
             updateEnabled();
             emit changed();
         });
-    connect(uniform_, &QCheckBox::toggled, this, &CalibSettingsWidget::changed);
+    connect(uniform_, &QCheckBox::toggled, this, [this] {
+        updateEnabled();
+        emit changed();
+    });
     for (QSpinBox* box : {population_, iterations_, seed_, lm_iterations_})
         connect(box, &QSpinBox::valueChanged, this, &CalibSettingsWidget::changed);
     for (QDoubleSpinBox* box : {p_bound_, q_bound_})
@@ -209,6 +212,12 @@ void CalibSettingsWidget::updateEnabled() {
     // The residual only poses the ct objective; automatic may pick ct.
     const int objective = objective_->currentData().toInt();
     ct_residual_->setEnabled(objective == kAuto || objective == int(Objective::CT));
+    // A uniform field has c = 0: the invariant itself is driven to zero.
+    const bool uniform = uniform_->isChecked();
+    objective_->setItemText(objective_->findData(int(Objective::CT)),
+                            uniform ? tr("C_T") : tr("C_T - c"));
+    objective_->setItemText(objective_->findData(int(Objective::I1)),
+                            uniform ? tr("I1 (the paper's)") : tr("I1 - c (the paper's)"));
 }
 
 void CalibSettingsWidget::load(QSettings& s) {

@@ -275,8 +275,8 @@ void CalibrationPanel::poll() {
     convergence_->replot();
     const ProgressPoint& p = points.back();
     progress_->setValue(int(std::clamp(p.fraction, 0.0, 1.0) * 1000));
-    progress_->setFormat(QString("%1 %p%").arg(QString::fromStdString(p.stage)));
-    QString text = tr("%1: iteration %2").arg(QString::fromStdString(p.stage)).arg(p.iteration);
+    progress_->setFormat(QString("%1 %p%").arg(stageName(p.stage)));
+    QString text = tr("%1: iteration %2").arg(stageName(p.stage)).arg(p.iteration);
     if (p.iterations > 0) text += tr(" of %1").arg(p.iterations);
     text += tr(", best cost %1").arg(QString::number(p.best_cost, 'g', 4));
     stage_->setText(text);

@@ -226,8 +226,8 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
     auto sd = [usable](double v) {
         return !usable ? QString("-") : std::isnan(v) ? tr("n/d") : num(v);
     };
-    const QStringList cells = {c.name, pipelineName(r.pipeline_used), objectiveName(r.objective),
-                               residual, outcomeTitle(outcomeOf(r)).section(':', 0, 0),
+    const QStringList cells = {c.name, pipelineName(r.pipeline_used), objectiveName(r), residual,
+                               outcomeTitle(outcomeOf(r)).section(':', 0, 0),
                                usable ? num(r.ct_after.max) : "-",
                                usable ? num(r.ct_after.rms) : "-", sd(sd_p), sd(sd_q),
                                // ms to 3 digits: the closed form takes well under 10 ms.
@@ -237,7 +237,7 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
         if (k >= kCtMax) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         if (k == kOutcome) item->setForeground(QColor(outcomeColour(outcomeOf(r))));
         // The final cost is in the objective's own units, so it is a tooltip, not a column.
-        QString tip = tr("Final cost %1 (%2)").arg(num(r.final_cost), objectiveName(r.objective));
+        QString tip = tr("Final cost %1 (%2)").arg(num(r.final_cost), objectiveName(r));
         if (!r.status.ok() || !r.warnings.empty()) tip += '\n' + verdictText(r);
         item->setToolTip(tip);
         table_->setItem(i, k, item);

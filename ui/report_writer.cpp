@@ -226,9 +226,9 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
         L.heading(QCoreApplication::translate("Report", "Physical errors"));
         L.paragraph(QCoreApplication::translate(
             "Report",
-            "From the measurement matrix M = P^-1 = R U: scale factors and "
-            "non-orthogonality from U, misalignment from the rotation R (degrees), "
-            "offsets B0 = -M Q (nT)."));
+            "From P = (T L A)^-1, Q = -P B0: scale factors from L, non-orthogonality "
+            "from A, misalignment from the rotation T (degrees), offsets B0 = -(T L A) Q "
+            "(nT)."));
         L.paragraph(QCoreApplication::translate(
             "Report",
             "Their standard deviations are propagated to first order from those of P and Q, "

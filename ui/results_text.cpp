@@ -124,6 +124,27 @@ QString objectiveName(Objective o) {
     return {};
 }
 
+QString objectiveName(const CalibrationResult& r) {
+    if (r.invariant_constant) return objectiveName(r.objective);
+    switch (r.objective) {  // c = 0: the invariant itself is the residual
+        case Objective::CT:
+            return QCoreApplication::translate("Results", "C_T");
+        case Objective::I1:
+            return QCoreApplication::translate("Results", "I1");
+        default:
+            return objectiveName(r.objective);
+    }
+}
+
+QString stageName(const std::string& stage) {
+    if (stage == "linear") return QCoreApplication::translate("Results", "linear");
+    if (stage == "dragonfly") return QCoreApplication::translate("Results", "Dragonfly");
+    if (stage == "levenberg-marquardt")
+        return QCoreApplication::translate("Results", "Levenberg-Marquardt");
+    if (stage == "covariance") return QCoreApplication::translate("Results", "covariance");
+    return QString::fromStdString(stage);
+}
+
 QString ctResidualName(CtResidual r) {
     switch (r) {
         case CtResidual::Entries:
@@ -135,9 +156,9 @@ QString ctResidualName(CtResidual r) {
 }
 
 QString objectiveWithResidual(const CalibrationResult& r) {
-    if (r.objective != Objective::CT || !r.ct_residual) return objectiveName(r.objective);
+    if (r.objective != Objective::CT || !r.ct_residual) return objectiveName(r);
     return QCoreApplication::translate("Results", "%1 (residual: %2)")
-        .arg(objectiveName(r.objective), ctResidualName(*r.ct_residual));
+        .arg(objectiveName(r), ctResidualName(*r.ct_residual));
 }
 
 QString fitDescription(const CalibrationResult& r) {
@@ -170,7 +191,7 @@ QStringList solverSummaryLines(const CalibrationResult& r) {
         QString line =
             QCoreApplication::translate(
                 "Results", "Stage %1: %2 iterations, %3 evaluations, cost %4 -> %5, %6 s")
-                .arg(QString::fromStdString(s.stage))
+                .arg(stageName(s.stage))
                 .arg(s.iterations)
                 .arg(s.evaluations)
                 .arg(num(s.initial_cost), num(s.final_cost), QString::number(s.seconds, 'f', 2));

@@ -27,6 +27,12 @@ QStringList solverSummaryLines(const CalibrationResult& result);
 QString modelName(ModelKind kind);
 QString pipelineName(Pipeline pipeline);
 QString objectiveName(Objective objective);
+// The objective as a result posed it: "C_T" rather than "C_T - c" when c was not estimated
+// (a uniform field, c = 0).
+QString objectiveName(const CalibrationResult& result);
+// A solver stage for people: the core's ids ("linear", "dragonfly", "levenberg-marquardt",
+// "covariance") translated, any other id as it is.
+QString stageName(const std::string& stage);
 QString ctResidualName(CtResidual residual);  // "tensor entries", "per-sample C_T, the paper's"
 // The objective with the residual LM ran when it is ct: "C_T - c (residual: tensor entries)".
 QString objectiveWithResidual(const CalibrationResult& result);

@@ -1,4 +1,5 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
     <name>ParamRows</name>
@@ -57,18 +58,6 @@
         <translation>&lt;h2&gt;Nothing to calibrate yet&lt;/h2&gt;&lt;p&gt;Connect a device, open a log, or start the demo (File menu or the Acquire tab).&lt;/p&gt;&lt;p&gt;Then rotate the array through many attitudes and press &lt;b&gt;Calibrate&lt;/b&gt; (Ctrl+K).&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>Linear (components)</source>
-        <translation>Linear (components)</translation>
-    </message>
-    <message>
-        <source>DA-LM, I1 objective (the paper)</source>
-        <translation>DA-LM, I1 objective (the paper)</translation>
-    </message>
-    <message>
-        <source>Default</source>
-        <translation>Default</translation>
-    </message>
-    <message>
         <source>Cannot create the journal folder %1.</source>
         <translation>Cannot create the journal folder %1.</translation>
     </message>
@@ -77,8 +66,8 @@
         <translation>%1: no such device (unplugged, or the path is wrong).</translation>
     </message>
     <message>
-        <source>%1: permission denied, or the port is open in another program (on Linux, add yourself to the 'dialout' group).</source>
-        <translation>%1: permission denied, or the port is open in another program (on Linux, add yourself to the 'dialout' group).</translation>
+        <source>%1: permission denied, or the port is open in another program (on Linux, add yourself to the &apos;dialout&apos; group).</source>
+        <translation>%1: permission denied, or the port is open in another program (on Linux, add yourself to the &apos;dialout&apos; group).</translation>
     </message>
     <message>
         <source>%1: already open.</source>
@@ -105,8 +94,8 @@
         <translation>DA-LM, C_T entries (ours)</translation>
     </message>
     <message>
-        <source>DA-LM, I1 (the paper's alternative)</source>
-        <translation>DA-LM, I1 (the paper's alternative)</translation>
+        <source>DA-LM, I1 (the paper&apos;s alternative)</source>
+        <translation>DA-LM, I1 (the paper&apos;s alternative)</translation>
     </message>
     <message>
         <source>DA-LM, per-sample C_T (the paper)</source>
@@ -196,10 +185,6 @@
         <translation>Array serials</translation>
     </message>
     <message>
-        <source>Software</source>
-        <translation>Software</translation>
-    </message>
-    <message>
         <source>Log</source>
         <translation>Log</translation>
     </message>
@@ -262,10 +247,6 @@
     <message>
         <source>Physical errors</source>
         <translation>Physical errors</translation>
-    </message>
-    <message>
-        <source>From the measurement matrix M = P^-1 = R U: scale factors and non-orthogonality from U, misalignment from the rotation R (degrees), offsets B0 = -M Q (nT).</source>
-        <translation>From the measurement matrix M = P^-1 = R U: scale factors and non-orthogonality from U, misalignment from the rotation R (degrees), offsets B0 = -M Q (nT).</translation>
     </message>
     <message>
         <source>Quantity</source>
@@ -342,6 +323,10 @@
     <message>
         <source>Their standard deviations are propagated to first order from those of P and Q, taking the entries as independent (correlations are not kept), so they are indicative.</source>
         <translation>Their standard deviations are propagated to first order from those of P and Q, taking the entries as independent (correlations are not kept), so they are indicative.</translation>
+    </message>
+    <message>
+        <source>From P = (T L A)^-1, Q = -P B0: scale factors from L, non-orthogonality from A, misalignment from the rotation T (degrees), offsets B0 = -(T L A) Q (nT).</source>
+        <translation>From P = (T L A)^-1, Q = -P B0: scale factors from L, non-orthogonality from A, misalignment from the rotation T (degrees), offsets B0 = -(T L A) Q (nT).</translation>
     </message>
 </context>
 <context>
@@ -459,12 +444,28 @@
         <translation>Model: %1; objective: %2; pipeline: %3</translation>
     </message>
     <message>
-        <source>per-sample C_T, the paper's</source>
-        <translation>per-sample C_T, the paper's</translation>
+        <source>per-sample C_T, the paper&apos;s</source>
+        <translation>per-sample C_T, the paper&apos;s</translation>
     </message>
     <message>
         <source>tensor entries</source>
         <translation>tensor entries</translation>
+    </message>
+    <message>
+        <source>C_T</source>
+        <translation>C_T</translation>
+    </message>
+    <message>
+        <source>I1</source>
+        <translation>I1</translation>
+    </message>
+    <message>
+        <source>Dragonfly</source>
+        <translation>Dragonfly</translation>
+    </message>
+    <message>
+        <source>covariance</source>
+        <translation>covariance</translation>
     </message>
 </context>
 <context>
@@ -651,6 +652,10 @@
         <source>journal: %L1 rows on disk</source>
         <translation>journal: %L1 rows on disk</translation>
     </message>
+    <message>
+        <source>%1 unreadable lines</source>
+        <translation>%1 unreadable lines</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CalibApplyView</name>
@@ -683,8 +688,8 @@
         <translation>This file says its calibration is not identifiable.</translation>
     </message>
     <message>
-        <source>Applying &lt;b&gt;%1&lt;/b&gt; to the session's samples (live while acquiring).</source>
-        <translation>Applying &lt;b&gt;%1&lt;/b&gt; to the session's samples (live while acquiring).</translation>
+        <source>Applying &lt;b&gt;%1&lt;/b&gt; to the session&apos;s samples (live while acquiring).</source>
+        <translation>Applying &lt;b&gt;%1&lt;/b&gt; to the session&apos;s samples (live while acquiring).</translation>
     </message>
     <message>
         <source>No complete samples yet.</source>
@@ -748,8 +753,8 @@ Full: calibrates sensor 1 against the total field (|B| = F) and aligns sensors 2
         <translation>C_T - c</translation>
     </message>
     <message>
-        <source>I1 - c (the paper's)</source>
-        <translation>I1 - c (the paper's)</translation>
+        <source>I1 - c (the paper&apos;s)</source>
+        <translation>I1 - c (the paper&apos;s)</translation>
     </message>
     <message>
         <source>Total field |B| - F</source>
@@ -759,12 +764,12 @@ Full: calibrates sensor 1 against the total field (|B| = F) and aligns sensors 2
         <source>What the solver drives to zero for every sample.
 Components: every tensor entry (uniform field only; smooth, reaches machine precision).
 C_T - c: the tensor norm.
-I1 - c: the paper's invariant; it has spurious minima and often stalls.
+I1 - c: the paper&apos;s invariant; it has spurious minima and often stalls.
 Total field: the scalar reference sensor against F.</source>
         <translation>What the solver drives to zero for every sample.
 Components: every tensor entry (uniform field only; smooth, reaches machine precision).
 C_T - c: the tensor norm.
-I1 - c: the paper's invariant; it has spurious minima and often stalls.
+I1 - c: the paper&apos;s invariant; it has spurious minima and often stalls.
 Total field: the scalar reference sensor against F.</translation>
     </message>
     <message>
@@ -844,8 +849,8 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper; slower.</translation
         <translation> nT</translation>
     </message>
     <message>
-        <source>Dragonfly search box for the offsets Q, in nT. The paper's offsets of 114 nT need more than 100 nT.</source>
-        <translation>Dragonfly search box for the offsets Q, in nT. The paper's offsets of 114 nT need more than 100 nT.</translation>
+        <source>Dragonfly search box for the offsets Q, in nT. The paper&apos;s offsets of 114 nT need more than 100 nT.</source>
+        <translation>Dragonfly search box for the offsets Q, in nT. The paper&apos;s offsets of 114 nT need more than 100 nT.</translation>
     </message>
     <message>
         <source>DA bound on Q (+-)</source>
@@ -882,20 +887,28 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper; slower.</translation
     <message>
         <source>How the C_T objective is posed to Levenberg-Marquardt (C_T or automatic objective only).
 Tensor entries: 7 squared tensor entries per sample; the same cost 1/2 sum C_T^2 and the same minimum, with a full-rank Gauss-Newton model, about 10 times faster.
-Per sample C_T: the paper's literal residual, one C_T per sample, solved by an exact trust-region LM.
+Per sample C_T: the paper&apos;s literal residual, one C_T per sample, solved by an exact trust-region LM.
 With the invariant constant c estimated (field not uniform) the residual is always per sample.</source>
         <translation>How the C_T objective is posed to Levenberg-Marquardt (C_T or automatic objective only).
 Tensor entries: 7 squared tensor entries per sample; the same cost 1/2 sum C_T^2 and the same minimum, with a full-rank Gauss-Newton model, about 10 times faster.
-Per sample C_T: the paper's literal residual, one C_T per sample, solved by an exact trust-region LM.
+Per sample C_T: the paper&apos;s literal residual, one C_T per sample, solved by an exact trust-region LM.
 With the invariant constant c estimated (field not uniform) the residual is always per sample.</translation>
     </message>
     <message>
-        <source>Per sample C_T (the paper's)</source>
-        <translation>Per sample C_T (the paper's)</translation>
+        <source>Per sample C_T (the paper&apos;s)</source>
+        <translation>Per sample C_T (the paper&apos;s)</translation>
     </message>
     <message>
         <source>Tensor entries (same cost, faster)</source>
         <translation>Tensor entries (same cost, faster)</translation>
+    </message>
+    <message>
+        <source>C_T</source>
+        <translation>C_T</translation>
+    </message>
+    <message>
+        <source>I1 (the paper&apos;s)</source>
+        <translation>I1 (the paper&apos;s)</translation>
     </message>
 </context>
 <context>
@@ -905,8 +918,8 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <translation>Calibrate</translation>
     </message>
     <message>
-        <source>Calibrate the session's samples with these settings (Ctrl+K).</source>
-        <translation>Calibrate the session's samples with these settings (Ctrl+K).</translation>
+        <source>Calibrate the session&apos;s samples with these settings (Ctrl+K).</source>
+        <translation>Calibrate the session&apos;s samples with these settings (Ctrl+K).</translation>
     </message>
     <message>
         <source>Cancel</source>
@@ -1084,10 +1097,6 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <translation>Run comparison</translation>
     </message>
     <message>
-        <source>Calibrate the same data with the linear closed form, the paper's DA-LM on I1, and the default pipeline, one after another.</source>
-        <translation>Calibrate the same data with the linear closed form, the paper's DA-LM on I1, and the default pipeline, one after another.</translation>
-    </message>
-    <message>
         <source>Cancel</source>
         <translation>Cancel</translation>
     </message>
@@ -1100,10 +1109,6 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <translation>Case</translation>
     </message>
     <message>
-        <source>Pipeline used</source>
-        <translation>Pipeline used</translation>
-    </message>
-    <message>
         <source>Objective</source>
         <translation>Objective</translation>
     </message>
@@ -1112,24 +1117,8 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <translation>Outcome</translation>
     </message>
     <message>
-        <source>C_T max after (nT/m)</source>
-        <translation>C_T max after (nT/m)</translation>
-    </message>
-    <message>
-        <source>C_T RMS after (nT/m)</source>
-        <translation>C_T RMS after (nT/m)</translation>
-    </message>
-    <message>
-        <source>Final cost</source>
-        <translation>Final cost</translation>
-    </message>
-    <message>
-        <source>Time (s)</source>
-        <translation>Time (s)</translation>
-    </message>
-    <message>
-        <source>&lt;span style='color:#b3261e'&gt;No complete samples: acquire or open a log first.&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b3261e'&gt;No complete samples: acquire or open a log first.&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b3261e&apos;&gt;No complete samples: acquire or open a log first.&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b3261e&apos;&gt;No complete samples: acquire or open a log first.&lt;/span&gt;</translation>
     </message>
     <message>
         <source>before</source>
@@ -1166,8 +1155,8 @@ after (nT/m)</source>
 after (nT/m)</translation>
     </message>
     <message>
-        <source>Calibrate the same data with the paper's DA-LM (per-sample C_T, then I1), DA-LM on our C_T entries residual, and the default pipeline, one after another. The Dragonfly and LM settings are the Calibrate tab's.</source>
-        <translation>Calibrate the same data with the paper's DA-LM (per-sample C_T, then I1), DA-LM on our C_T entries residual, and the default pipeline, one after another. The Dragonfly and LM settings are the Calibrate tab's.</translation>
+        <source>Calibrate the same data with the paper&apos;s DA-LM (per-sample C_T, then I1), DA-LM on our C_T entries residual, and the default pipeline, one after another. The Dragonfly and LM settings are the Calibrate tab&apos;s.</source>
+        <translation>Calibrate the same data with the paper&apos;s DA-LM (per-sample C_T, then I1), DA-LM on our C_T entries residual, and the default pipeline, one after another. The Dragonfly and LM settings are the Calibrate tab&apos;s.</translation>
     </message>
     <message>
         <source>Final cost %1 (%2)</source>
@@ -1549,10 +1538,6 @@ used</translation>
         <translation>z / column 3</translation>
     </message>
     <message>
-        <source>&lt;b&gt;Physical errors&lt;/b&gt; (from P = (T L A)&lt;sup&gt;-1&lt;/sup&gt;, Q = -P B&lt;sub&gt;0&lt;/sub&gt;)</source>
-        <translation>&lt;b&gt;Physical errors&lt;/b&gt; (from P = (T L A)&lt;sup&gt;-1&lt;/sup&gt;, Q = -P B&lt;sub&gt;0&lt;/sub&gt;)</translation>
-    </message>
-    <message>
         <source>Quantity</source>
         <translation>Quantity</translation>
     </message>
@@ -1577,8 +1562,8 @@ used</translation>
         <translation>Estimated parameters.</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b3261e'&gt;&lt;b&gt;%1.&lt;/b&gt; The values below are what the solver reached, not a calibration.&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b3261e'&gt;&lt;b&gt;%1.&lt;/b&gt; The values below are what the solver reached, not a calibration.&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b3261e&apos;&gt;&lt;b&gt;%1.&lt;/b&gt; The values below are what the solver reached, not a calibration.&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b3261e&apos;&gt;&lt;b&gt;%1.&lt;/b&gt; The values below are what the solver reached, not a calibration.&lt;/span&gt;</translation>
     </message>
     <message>
         <source>Reference sensors (identity): %1.</source>
@@ -1596,16 +1581,16 @@ used</translation>
         <translation>Simulate Table 2 target</translation>
     </message>
     <message>
-        <source>The paper's Table 2 case: 2 A m^2 at (1.25, 1.285, -0.75) m, moment +z, Table 1 errors on sensors 3 and 4, 0.05 nT noise</source>
-        <translation>The paper's Table 2 case: 2 A m^2 at (1.25, 1.285, -0.75) m, moment +z, Table 1 errors on sensors 3 and 4, 0.05 nT noise</translation>
+        <source>The paper&apos;s Table 2 case: 2 A m^2 at (1.25, 1.285, -0.75) m, moment +z, Table 1 errors on sensors 3 and 4, 0.05 nT noise</source>
+        <translation>The paper&apos;s Table 2 case: 2 A m^2 at (1.25, 1.285, -0.75) m, moment +z, Table 1 errors on sensors 3 and 4, 0.05 nT noise</translation>
     </message>
     <message>
         <source>Locate in session data</source>
         <translation>Locate in session data</translation>
     </message>
     <message>
-        <source>Target rows (segment "target", or every row) of the session's log, with the session's calibration applied</source>
-        <translation>Target rows (segment "target", or every row) of the session's log, with the session's calibration applied</translation>
+        <source>Target rows (segment &quot;target&quot;, or every row) of the session&apos;s log, with the session&apos;s calibration applied</source>
+        <translation>Target rows (segment &quot;target&quot;, or every row) of the session&apos;s log, with the session&apos;s calibration applied</translation>
     </message>
     <message>
         <source>Dipole fit (12 components)</source>
@@ -1616,8 +1601,8 @@ used</translation>
         <translation>Closed form (Euler)</translation>
     </message>
     <message>
-        <source>Background: subtract the log's when present</source>
-        <translation>Background: subtract the log's when present</translation>
+        <source>Background: subtract the log&apos;s when present</source>
+        <translation>Background: subtract the log&apos;s when present</translation>
     </message>
     <message>
         <source>Background: ignore the log, fit a uniform field</source>
@@ -1628,8 +1613,8 @@ used</translation>
         <translation>Method:</translation>
     </message>
     <message>
-        <source>Simulate the Table 2 target, or locate a target in the session's log (array static).</source>
-        <translation>Simulate the Table 2 target, or locate a target in the session's log (array static).</translation>
+        <source>Simulate the Table 2 target, or locate a target in the session&apos;s log (array static).</source>
+        <translation>Simulate the Table 2 target, or locate a target in the session&apos;s log (array static).</translation>
     </message>
     <message>
         <source>Quantity</source>
@@ -1683,8 +1668,8 @@ used</translation>
 <context>
     <name>tensorcal::ui::PositioningView</name>
     <message>
-        <source>No positioning result yet: locate the target in the session's data, or simulate the paper's Table 2 target.</source>
-        <translation>No positioning result yet: locate the target in the session's data, or simulate the paper's Table 2 target.</translation>
+        <source>No positioning result yet: locate the target in the session&apos;s data, or simulate the paper&apos;s Table 2 target.</source>
+        <translation>No positioning result yet: locate the target in the session&apos;s data, or simulate the paper&apos;s Table 2 target.</translation>
     </message>
     <message>
         <source>distance error %1: %2 m</source>
@@ -1776,7 +1761,9 @@ used</translation>
     <message numerus="yes">
         <source>%n sample(s)</source>
         <translation>
-            <numerusform>%n sample</numerusform><numerusform>%n samples</numerusform></translation>
+            <numerusform>%n sample</numerusform>
+            <numerusform>%n samples</numerusform>
+        </translation>
     </message>
     <message>
         <source>before</source>
@@ -1854,8 +1841,8 @@ used</translation>
         <translation>XON/XOFF</translation>
     </message>
     <message>
-        <source>$TCS: NMEA-style lines with checksum; CSV: the log's columns.</source>
-        <translation>$TCS: NMEA-style lines with checksum; CSV: the log's columns.</translation>
+        <source>$TCS: NMEA-style lines with checksum; CSV: the log&apos;s columns.</source>
+        <translation>$TCS: NMEA-style lines with checksum; CSV: the log&apos;s columns.</translation>
     </message>
     <message>
         <source>Port:</source>

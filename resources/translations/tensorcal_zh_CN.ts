@@ -1,4 +1,5 @@
-<?xml version='1.0' encoding='utf-8'?>
+<?xml version="1.0" encoding="utf-8"?>
+<!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
     <name>ParamRows</name>
@@ -57,18 +58,6 @@
         <translation>&lt;h2&gt;尚无可校正的数据&lt;/h2&gt;&lt;p&gt;连接设备、打开日志或启动演示（“文件”菜单或“采集”页）。&lt;/p&gt;&lt;p&gt;然后将阵列转过多个姿态，再按&lt;b&gt;校正&lt;/b&gt;（Ctrl+K）。&lt;/p&gt;</translation>
     </message>
     <message>
-        <source>Linear (components)</source>
-        <translation>线性（分量）</translation>
-    </message>
-    <message>
-        <source>DA-LM, I1 objective (the paper)</source>
-        <translation>DA-LM，I1 目标（论文方法）</translation>
-    </message>
-    <message>
-        <source>Default</source>
-        <translation>默认</translation>
-    </message>
-    <message>
         <source>Cannot create the journal folder %1.</source>
         <translation>无法创建日志目录 %1。</translation>
     </message>
@@ -77,8 +66,8 @@
         <translation>%1：没有此设备（已拔出或路径错误）。</translation>
     </message>
     <message>
-        <source>%1: permission denied, or the port is open in another program (on Linux, add yourself to the 'dialout' group).</source>
-        <translation>%1：权限不足，或端口已被其他程序打开（在 Linux 上请将自己加入 'dialout' 组）。</translation>
+        <source>%1: permission denied, or the port is open in another program (on Linux, add yourself to the &apos;dialout&apos; group).</source>
+        <translation>%1：权限不足，或端口已被其他程序打开（在 Linux 上请将自己加入 &apos;dialout&apos; 组）。</translation>
     </message>
     <message>
         <source>%1: already open.</source>
@@ -105,7 +94,7 @@
         <translation>DA-LM，C_T 张量分量残差（本软件）</translation>
     </message>
     <message>
-        <source>DA-LM, I1 (the paper's alternative)</source>
+        <source>DA-LM, I1 (the paper&apos;s alternative)</source>
         <translation>DA-LM，I1（论文的另一目标）</translation>
     </message>
     <message>
@@ -196,10 +185,6 @@
         <translation>阵列序列号</translation>
     </message>
     <message>
-        <source>Software</source>
-        <translation>软件</translation>
-    </message>
-    <message>
         <source>Log</source>
         <translation>日志</translation>
     </message>
@@ -262,10 +247,6 @@
     <message>
         <source>Physical errors</source>
         <translation>物理误差</translation>
-    </message>
-    <message>
-        <source>From the measurement matrix M = P^-1 = R U: scale factors and non-orthogonality from U, misalignment from the rotation R (degrees), offsets B0 = -M Q (nT).</source>
-        <translation>由测量矩阵 M = P^-1 = R U 得到：标度因数和非正交角来自 U，失准角来自旋转 R（度），零偏 B0 = -M Q（nT）。</translation>
     </message>
     <message>
         <source>Quantity</source>
@@ -342,6 +323,10 @@
     <message>
         <source>Their standard deviations are propagated to first order from those of P and Q, taking the entries as independent (correlations are not kept), so they are indicative.</source>
         <translation>其标准差由 P 和 Q 的标准差按一阶传播得到，并假定各元素相互独立（未保留相关性），因此仅供参考。</translation>
+    </message>
+    <message>
+        <source>From P = (T L A)^-1, Q = -P B0: scale factors from L, non-orthogonality from A, misalignment from the rotation T (degrees), offsets B0 = -(T L A) Q (nT).</source>
+        <translation>由 P = (T L A)^-1、Q = -P B0 得到：标度因数来自 L，非正交角来自 A，失准角来自旋转 T（度），零偏 B0 = -(T L A) Q（nT）。</translation>
     </message>
 </context>
 <context>
@@ -459,12 +444,28 @@
         <translation>模型：%1；目标函数：%2；流程：%3</translation>
     </message>
     <message>
-        <source>per-sample C_T, the paper's</source>
+        <source>per-sample C_T, the paper&apos;s</source>
         <translation>逐样本 C_T，论文的</translation>
     </message>
     <message>
         <source>tensor entries</source>
         <translation>张量分量</translation>
+    </message>
+    <message>
+        <source>C_T</source>
+        <translation>C_T</translation>
+    </message>
+    <message>
+        <source>I1</source>
+        <translation>I1</translation>
+    </message>
+    <message>
+        <source>Dragonfly</source>
+        <translation>蜻蜓算法</translation>
+    </message>
+    <message>
+        <source>covariance</source>
+        <translation>协方差</translation>
     </message>
 </context>
 <context>
@@ -651,6 +652,10 @@
         <source>journal: %L1 rows on disk</source>
         <translation>日志：磁盘上 %L1 行</translation>
     </message>
+    <message>
+        <source>%1 unreadable lines</source>
+        <translation>%1 行无法读取</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CalibApplyView</name>
@@ -683,7 +688,7 @@
         <translation>该文件表明其校正不可辨识。</translation>
     </message>
     <message>
-        <source>Applying &lt;b&gt;%1&lt;/b&gt; to the session's samples (live while acquiring).</source>
+        <source>Applying &lt;b&gt;%1&lt;/b&gt; to the session&apos;s samples (live while acquiring).</source>
         <translation>正在将 &lt;b&gt;%1&lt;/b&gt; 应用于会话样本（采集时实时更新）。</translation>
     </message>
     <message>
@@ -748,7 +753,7 @@ Full: calibrates sensor 1 against the total field (|B| = F) and aligns sensors 2
         <translation>C_T - c</translation>
     </message>
     <message>
-        <source>I1 - c (the paper's)</source>
+        <source>I1 - c (the paper&apos;s)</source>
         <translation>I1 - c（论文方法）</translation>
     </message>
     <message>
@@ -759,7 +764,7 @@ Full: calibrates sensor 1 against the total field (|B| = F) and aligns sensors 2
         <source>What the solver drives to zero for every sample.
 Components: every tensor entry (uniform field only; smooth, reaches machine precision).
 C_T - c: the tensor norm.
-I1 - c: the paper's invariant; it has spurious minima and often stalls.
+I1 - c: the paper&apos;s invariant; it has spurious minima and often stalls.
 Total field: the scalar reference sensor against F.</source>
         <translation>求解器对每个样本要压到零的量。
 分量：张量的每个元素（仅限均匀场；光滑，可达机器精度）。
@@ -844,7 +849,7 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同；较慢�
         <translation> nT</translation>
     </message>
     <message>
-        <source>Dragonfly search box for the offsets Q, in nT. The paper's offsets of 114 nT need more than 100 nT.</source>
+        <source>Dragonfly search box for the offsets Q, in nT. The paper&apos;s offsets of 114 nT need more than 100 nT.</source>
         <translation>零偏 Q 的蜻蜓搜索范围（nT）。论文中 114 nT 的零偏需要超过 100 nT 的范围。</translation>
     </message>
     <message>
@@ -882,7 +887,7 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同；较慢�
     <message>
         <source>How the C_T objective is posed to Levenberg-Marquardt (C_T or automatic objective only).
 Tensor entries: 7 squared tensor entries per sample; the same cost 1/2 sum C_T^2 and the same minimum, with a full-rank Gauss-Newton model, about 10 times faster.
-Per sample C_T: the paper's literal residual, one C_T per sample, solved by an exact trust-region LM.
+Per sample C_T: the paper&apos;s literal residual, one C_T per sample, solved by an exact trust-region LM.
 With the invariant constant c estimated (field not uniform) the residual is always per sample.</source>
         <translation>C_T 目标函数以何种残差交给 Levenberg-Marquardt（仅用于 C_T 或自动目标函数）。
 张量分量：每个样本 7 个张量分量的平方；代价同为 1/2 sum C_T^2，极小点相同，高斯-牛顿模型满秩，约快 10 倍。
@@ -890,12 +895,20 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
 估计不变量常数 c 时（磁场不均匀），残差总是逐样本的。</translation>
     </message>
     <message>
-        <source>Per sample C_T (the paper's)</source>
+        <source>Per sample C_T (the paper&apos;s)</source>
         <translation>逐样本 C_T（论文的）</translation>
     </message>
     <message>
         <source>Tensor entries (same cost, faster)</source>
         <translation>张量分量（代价相同，更快）</translation>
+    </message>
+    <message>
+        <source>C_T</source>
+        <translation>C_T</translation>
+    </message>
+    <message>
+        <source>I1 (the paper&apos;s)</source>
+        <translation>I1（论文方法）</translation>
     </message>
 </context>
 <context>
@@ -905,7 +918,7 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <translation>校正</translation>
     </message>
     <message>
-        <source>Calibrate the session's samples with these settings (Ctrl+K).</source>
+        <source>Calibrate the session&apos;s samples with these settings (Ctrl+K).</source>
         <translation>用这些设置校正会话样本（Ctrl+K）。</translation>
     </message>
     <message>
@@ -1084,10 +1097,6 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <translation>运行比较</translation>
     </message>
     <message>
-        <source>Calibrate the same data with the linear closed form, the paper's DA-LM on I1, and the default pipeline, one after another.</source>
-        <translation>依次用线性闭式解、论文的 I1 目标 DA-LM 和默认流程校正同一数据。</translation>
-    </message>
-    <message>
         <source>Cancel</source>
         <translation>取消</translation>
     </message>
@@ -1100,10 +1109,6 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <translation>方案</translation>
     </message>
     <message>
-        <source>Pipeline used</source>
-        <translation>所用流程</translation>
-    </message>
-    <message>
         <source>Objective</source>
         <translation>目标函数</translation>
     </message>
@@ -1112,24 +1117,8 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <translation>结果</translation>
     </message>
     <message>
-        <source>C_T max after (nT/m)</source>
-        <translation>校正后 C_T 最大值 (nT/m)</translation>
-    </message>
-    <message>
-        <source>C_T RMS after (nT/m)</source>
-        <translation>校正后 C_T 均方根 (nT/m)</translation>
-    </message>
-    <message>
-        <source>Final cost</source>
-        <translation>最终代价</translation>
-    </message>
-    <message>
-        <source>Time (s)</source>
-        <translation>时间 (s)</translation>
-    </message>
-    <message>
-        <source>&lt;span style='color:#b3261e'&gt;No complete samples: acquire or open a log first.&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b3261e'&gt;没有完整样本：请先采集或打开日志。&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b3261e&apos;&gt;No complete samples: acquire or open a log first.&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b3261e&apos;&gt;没有完整样本：请先采集或打开日志。&lt;/span&gt;</translation>
     </message>
     <message>
         <source>before</source>
@@ -1166,7 +1155,7 @@ after (nT/m)</source>
 最大值 (nT/m)</translation>
     </message>
     <message>
-        <source>Calibrate the same data with the paper's DA-LM (per-sample C_T, then I1), DA-LM on our C_T entries residual, and the default pipeline, one after another. The Dragonfly and LM settings are the Calibrate tab's.</source>
+        <source>Calibrate the same data with the paper&apos;s DA-LM (per-sample C_T, then I1), DA-LM on our C_T entries residual, and the default pipeline, one after another. The Dragonfly and LM settings are the Calibrate tab&apos;s.</source>
         <translation>依次用论文的 DA-LM（逐样本 C_T，然后 I1）、采用本软件 C_T 张量分量残差的 DA-LM 和默认流程标定同一组数据。蜻蜓算法和 LM 的设置取自“标定”页。</translation>
     </message>
     <message>
@@ -1549,10 +1538,6 @@ used</source>
         <translation>z / 第 3 列</translation>
     </message>
     <message>
-        <source>&lt;b&gt;Physical errors&lt;/b&gt; (from P = (T L A)&lt;sup&gt;-1&lt;/sup&gt;, Q = -P B&lt;sub&gt;0&lt;/sub&gt;)</source>
-        <translation>&lt;b&gt;物理误差&lt;/b&gt;（由 P = (T L A)&lt;sup&gt;-1&lt;/sup&gt;，Q = -P B&lt;sub&gt;0&lt;/sub&gt; 得到）</translation>
-    </message>
-    <message>
         <source>Quantity</source>
         <translation>量</translation>
     </message>
@@ -1577,8 +1562,8 @@ used</source>
         <translation>估计参数。</translation>
     </message>
     <message>
-        <source>&lt;span style='color:#b3261e'&gt;&lt;b&gt;%1.&lt;/b&gt; The values below are what the solver reached, not a calibration.&lt;/span&gt;</source>
-        <translation>&lt;span style='color:#b3261e'&gt;&lt;b&gt;%1。&lt;/b&gt;以下数值只是求解器到达的结果，不是校正。&lt;/span&gt;</translation>
+        <source>&lt;span style=&apos;color:#b3261e&apos;&gt;&lt;b&gt;%1.&lt;/b&gt; The values below are what the solver reached, not a calibration.&lt;/span&gt;</source>
+        <translation>&lt;span style=&apos;color:#b3261e&apos;&gt;&lt;b&gt;%1。&lt;/b&gt;以下数值只是求解器到达的结果，不是校正。&lt;/span&gt;</translation>
     </message>
     <message>
         <source>Reference sensors (identity): %1.</source>
@@ -1596,7 +1581,7 @@ used</source>
         <translation>模拟表 2 目标</translation>
     </message>
     <message>
-        <source>The paper's Table 2 case: 2 A m^2 at (1.25, 1.285, -0.75) m, moment +z, Table 1 errors on sensors 3 and 4, 0.05 nT noise</source>
+        <source>The paper&apos;s Table 2 case: 2 A m^2 at (1.25, 1.285, -0.75) m, moment +z, Table 1 errors on sensors 3 and 4, 0.05 nT noise</source>
         <translation>论文表 2 算例：2 A m^2 位于 (1.25, 1.285, -0.75) m，磁矩 +z，传感器 3 和 4 带表 1 误差，噪声 0.05 nT</translation>
     </message>
     <message>
@@ -1604,8 +1589,8 @@ used</source>
         <translation>在会话数据中定位</translation>
     </message>
     <message>
-        <source>Target rows (segment "target", or every row) of the session's log, with the session's calibration applied</source>
-        <translation>会话日志中的目标行（segment 为 "target" 或所有行），并应用会话的校正</translation>
+        <source>Target rows (segment &quot;target&quot;, or every row) of the session&apos;s log, with the session&apos;s calibration applied</source>
+        <translation>会话日志中的目标行（segment 为 &quot;target&quot; 或所有行），并应用会话的校正</translation>
     </message>
     <message>
         <source>Dipole fit (12 components)</source>
@@ -1616,7 +1601,7 @@ used</source>
         <translation>闭式解（欧拉）</translation>
     </message>
     <message>
-        <source>Background: subtract the log's when present</source>
+        <source>Background: subtract the log&apos;s when present</source>
         <translation>背景：若日志中有则扣除</translation>
     </message>
     <message>
@@ -1628,7 +1613,7 @@ used</source>
         <translation>方法：</translation>
     </message>
     <message>
-        <source>Simulate the Table 2 target, or locate a target in the session's log (array static).</source>
+        <source>Simulate the Table 2 target, or locate a target in the session&apos;s log (array static).</source>
         <translation>模拟表 2 目标，或在会话日志中定位目标（阵列静止）。</translation>
     </message>
     <message>
@@ -1683,7 +1668,7 @@ used</source>
 <context>
     <name>tensorcal::ui::PositioningView</name>
     <message>
-        <source>No positioning result yet: locate the target in the session's data, or simulate the paper's Table 2 target.</source>
+        <source>No positioning result yet: locate the target in the session&apos;s data, or simulate the paper&apos;s Table 2 target.</source>
         <translation>尚无定位结果：请在会话数据中定位目标，或模拟论文表 2 目标。</translation>
     </message>
     <message>
@@ -1776,7 +1761,8 @@ used</source>
     <message numerus="yes">
         <source>%n sample(s)</source>
         <translation>
-            <numerusform>%n 个样本</numerusform></translation>
+            <numerusform>%n 个样本</numerusform>
+        </translation>
     </message>
     <message>
         <source>before</source>
@@ -1854,7 +1840,7 @@ used</source>
         <translation>XON/XOFF</translation>
     </message>
     <message>
-        <source>$TCS: NMEA-style lines with checksum; CSV: the log's columns.</source>
+        <source>$TCS: NMEA-style lines with checksum; CSV: the log&apos;s columns.</source>
         <translation>$TCS：带校验和的 NMEA 风格行；CSV：日志的列。</translation>
     </message>
     <message>

@@ -8,7 +8,6 @@
 #include <QJsonObject>
 #include <QLabel>
 #include <QPlainTextEdit>
-#include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QTableWidget>
@@ -20,6 +19,7 @@
 #include "calib_apply_view.h"
 #include "calib_convergence_plot.h"
 #include "calib_settings.h"
+#include "calib_test_support.h"
 #include "calibration_panel.h"
 #include "compare_view.h"
 #include "export_files.h"
@@ -47,26 +47,34 @@ SimulationResult paperLog(double noise_nT) {
     return sim;
 }
 
-QString run(const QString& program, const QStringList& args) {
-    QProcess p;
-    p.start(program, args);
-    if (!p.waitForFinished(30000)) return {};
-    return QString::fromUtf8(p.readAllStandardOutput());
-}
-
 double jsonNumber(const QJsonValue& v) {
     return v.toDouble(std::nan(""));
 }
+
+// A shown calibration panel on a session holding a log, as each panel test starts.
+struct PanelOnLog {
+    explicit PanelOnLog(const Dataset& log) : panel(&session) {
+        panel.show();
+        session.replace(log, "simulated paper scenario");
+    }
+    // Starts a run with the form's settings; true when it finished within a minute.
+    bool calibrate() {
+        const auto before = done.count();
+        return panel.startCalibration() &&
+               QTest::qWaitFor([&] { return done.count() > before; }, 60000);
+    }
+
+    SessionStore session;
+    CalibrationPanel panel;
+    QSignalSpy done{&panel, &CalibrationPanel::calibrationFinished};
+};
 
 }  // namespace
 
 class TestCalibFlow : public QObject {
     Q_OBJECT
   private slots:
-    void initTestCase() {
-        QCoreApplication::setOrganizationName("TensorCalTest");
-        QCoreApplication::setApplicationName("test_calib_flow");
-    }
+    void initTestCase() { useTestSettings("test_calib_flow"); }
 
     void emptySessionSaysWhatToDo() {
         SessionStore session;
@@ -83,11 +91,10 @@ class TestCalibFlow : public QObject {
 
     void wholeFlow() {
         const SimulationResult sim = paperLog(0.5);
-        SessionStore session;
-        CalibrationPanel panel(&session);
+        PanelOnLog f(sim.log);
+        CalibrationPanel& panel = f.panel;
+        const SessionStore& session = f.session;
         panel.resize(1280, 820);
-        panel.show();
-        session.replace(sim.log, "simulated paper scenario");
 
         // A deliberately long DA-LM run, cancelled while the Dragonfly stage works.
         CalibrationOptions slow;
@@ -119,9 +126,7 @@ class TestCalibFlow : public QObject {
 
         // Calibrate again with the defaults, to the end.
         panel.settings()->restoreDefaults();
-        QSignalSpy done(&panel, &CalibrationPanel::calibrationFinished);
-        QVERIFY(panel.startCalibration());
-        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 60000);
+        QVERIFY(f.calibrate());
         const auto result = session.calibration();
         QVERIFY(result);
         QVERIFY2(result->status.ok(), result->status.message.c_str());
@@ -206,9 +211,9 @@ class TestCalibFlow : public QObject {
         // Report PDF: pages and searchable text, including the parameter values.
         const QString pdf = dir.filePath("report.pdf");
         QVERIFY(panel.exportReport(pdf).ok());
-        const QString info = run("pdfinfo", {pdf});
+        const QString info = toolOutput("pdfinfo", {pdf});
         QVERIFY2(info.contains(QRegularExpression("Pages:\\s+3\\b")), qPrintable(info));
-        const QString text = run("pdftotext", {"-layout", pdf, "-"});
+        const QString text = toolOutput("pdftotext", {"-layout", pdf, "-"});
         for (const QString& needle :
              {QString("Calibration report"), QString("A. Tester"), QString("Test field 3"),
               QString("FG-1001"), QString("Sensor 3"), QString("Sensor 4"), p00,
@@ -219,21 +224,16 @@ class TestCalibFlow : public QObject {
     }
 
     void ctResidualReachesTheResult() {
-        const SimulationResult sim = paperLog(0.5);
-        SessionStore session;
-        CalibrationPanel panel(&session);
-        panel.show();
-        session.replace(sim.log, "simulated paper scenario");
+        PanelOnLog f(paperLog(0.5).log);
+        CalibrationPanel& panel = f.panel;
         CalibrationOptions o;
         o.pipeline = Pipeline::LM;
         o.objective = Objective::CT;
         o.ct_residual = CtResidual::PerSample;
         panel.settings()->setOptions(o);
         QCOMPARE(panel.settings()->options().ct_residual, CtResidual::PerSample);
-        QSignalSpy done(&panel, &CalibrationPanel::calibrationFinished);
-        QVERIFY(panel.startCalibration());
-        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 60000);
-        auto result = session.calibration();
+        QVERIFY(f.calibrate());
+        auto result = f.session.calibration();
         QVERIFY(result && result->ct_residual);
         QCOMPARE(*result->ct_residual, CtResidual::PerSample);
         QVERIFY(panel.results()->summary()->toPlainText().contains("per-sample C_T"));
@@ -241,9 +241,8 @@ class TestCalibFlow : public QObject {
 
         o.ct_residual = CtResidual::Entries;
         panel.settings()->setOptions(o);
-        QVERIFY(panel.startCalibration());
-        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 2, 60000);
-        result = session.calibration();
+        QVERIFY(f.calibrate());
+        result = f.session.calibration();
         QVERIFY(result && result->ct_residual);
         QCOMPARE(*result->ct_residual, CtResidual::Entries);
         QVERIFY(panel.results()->summary()->toPlainText().contains("residual: tensor entries"));
@@ -251,17 +250,14 @@ class TestCalibFlow : public QObject {
 
     void stageLabelAndConvergenceFollowTheData() {
         const SimulationResult sim = paperLog(0.5);
-        SessionStore session;
-        CalibrationPanel panel(&session);
-        panel.show();
-        session.replace(sim.log, "simulated paper scenario");
+        PanelOnLog f(sim.log);
+        CalibrationPanel& panel = f.panel;
+        SessionStore& session = f.session;
         CalibrationOptions linear;
         linear.pipeline = Pipeline::Linear;
         linear.objective = Objective::Components;
         panel.settings()->setOptions(linear);
-        QSignalSpy done(&panel, &CalibrationPanel::calibrationFinished);
-        QVERIFY(panel.startCalibration());
-        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 60000);
+        QVERIFY(f.calibrate());
         QVERIFY(panel.stageLabel()->text().startsWith("Finished in"));
         QCOMPARE(panel.progressBar()->value(), 1000);
 
@@ -287,8 +283,7 @@ class TestCalibFlow : public QObject {
         QVERIFY(session.calibration());  // the result itself is kept
 
         // Cleared: idle, and the convergence of a result that is gone is gone too.
-        QVERIFY(panel.startCalibration());
-        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 2, 60000);
+        QVERIFY(f.calibrate());
         QVERIFY(panel.stageLabel()->text().startsWith("Finished in"));
         session.clear();
         QTRY_COMPARE_WITH_TIMEOUT(panel.stageLabel()->text(), QString("Idle."), 2000);

@@ -2,14 +2,19 @@
 // from known sensor errors, verdicts (never a success when not identifiable), solver settings
 // persisted through QSettings (the C_T residual too), the comparison's cases, and the report of
 // a non-identifiable fit.
+#include <qwt_plot_curve.h>
+#include <qwt_text.h>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QLabel>
-#include <QProcess>
 #include <QSettings>
 #include <QTemporaryDir>
+#include <QTranslator>
 #include <QtTest>
 
+#include "calib_convergence_plot.h"
 #include "calib_settings.h"
+#include "calib_test_support.h"
 #include "compare_view.h"
 #include "histogram_plot.h"
 #include "param_rows.h"
@@ -21,13 +26,40 @@
 using namespace tensorcal;
 using namespace tensorcal::ui;
 
+namespace {
+
+// A result with n samples at C_T before_nT_m before and after_nT_m after correction: what a
+// report needs besides the parameters.
+CalibrationResult reportable(int n, double before_nT_m, double after_nT_m) {
+    CalibrationResult r;
+    r.correction = ArrayCorrection::identity(4);
+    Invariants inv;
+    inv.CT_nT_m = before_nT_m;
+    r.before.assign(std::size_t(n), inv);
+    inv.CT_nT_m = after_nT_m;
+    r.after.assign(std::size_t(n), inv);
+    return r;
+}
+
+// The report of in as one line of text (pdftotext); empty when it could not be written.
+QString reportText(const ReportInput& in, const QString& pdf) {
+    if (!writeReportPdf(pdf, in).ok()) return {};
+    return toolOutput("pdftotext", {pdf, "-"}).simplified();
+}
+
+QStringList curveTitles(const ConvergencePlot& plot) {
+    QStringList out;
+    for (const QwtPlotItem* item : plot.itemList(QwtPlotItem::Rtti_PlotCurve))
+        out << item->title().text();
+    return out;
+}
+
+}  // namespace
+
 class TestCalibParts : public QObject {
     Q_OBJECT
   private slots:
-    void initTestCase() {
-        QCoreApplication::setOrganizationName("TensorCalTest");
-        QCoreApplication::setApplicationName("test_calib_parts");
-    }
+    void initTestCase() { useTestSettings("test_calib_parts"); }
 
     void histogramBinsAreLogSpaced() {
         // The zero is floored at 1e-12, so 1e-12 .. 1e3: 15 decades in 9 bins.
@@ -212,14 +244,78 @@ class TestCalibParts : public QObject {
         CalibrationResult r;
         r.objective = Objective::CT;
         r.ct_residual = CtResidual::PerSample;
+        r.invariant_constant = 289.8;  // c estimated: a non-uniform field
         const QString lines = solverSummaryLines(r).join('\n');
         QVERIFY2(lines.contains("objective: C_T - c (residual: per-sample C_T, the paper's)"),
                  qPrintable(lines));
         r.ct_residual = CtResidual::Entries;
-        QVERIFY(fitDescription(r).contains("C_T - c (residual: tensor entries)"));
+        r.invariant_constant.reset();  // a uniform field: c = 0 is no term of the residual
+        QVERIFY2(fitDescription(r).contains("objective: C_T (residual: tensor entries)"),
+                 qPrintable(fitDescription(r)));
         r.objective = Objective::Components;
         r.ct_residual.reset();
         QVERIFY(!fitDescription(r).contains("residual"));
+    }
+
+    void objectiveNamesDropCWhenItIsZero() {
+        CalibrationResult r;
+        r.objective = Objective::CT;
+        QCOMPARE(objectiveName(r), QString("C_T"));
+        r.objective = Objective::I1;
+        QCOMPARE(objectiveName(r), QString("I1"));
+        r.invariant_constant = -12.5;
+        QCOMPARE(objectiveName(r), QString("I1 - c"));
+        r.objective = Objective::CT;
+        QCOMPARE(objectiveName(r), QString("C_T - c"));
+        r.objective = Objective::Scalar;  // no constant of its own: the name is unchanged
+        QCOMPARE(objectiveName(r), objectiveName(Objective::Scalar));
+
+        // The form says the same as soon as the field is declared uniform or not.
+        CalibSettingsWidget w;
+        auto* objective = w.findChild<QComboBox*>("objective");
+        auto* uniform = w.findChild<QCheckBox*>("uniform");
+        QVERIFY(objective && uniform);
+        const int ct = objective->findData(int(Objective::CT));
+        const int i1 = objective->findData(int(Objective::I1));
+        QVERIFY(uniform->isChecked());  // the default
+        QCOMPARE(objective->itemText(ct), QString("C_T"));
+        QCOMPARE(objective->itemText(i1), QString("I1 (the paper's)"));
+        uniform->setChecked(false);
+        QCOMPARE(objective->itemText(ct), QString("C_T - c"));
+        QCOMPARE(objective->itemText(i1), QString("I1 - c (the paper's)"));
+    }
+
+    void stageNamesInEnglishAndChinese() {
+        QCOMPARE(stageName("linear"), QString("linear"));
+        QCOMPARE(stageName("dragonfly"), QString("Dragonfly"));
+        QCOMPARE(stageName("levenberg-marquardt"), QString("Levenberg-Marquardt"));
+        QCOMPARE(stageName("covariance"), QString("covariance"));
+        QCOMPARE(stageName("polish-2"), QString("polish-2"));  // unknown: the id itself
+
+        // The convergence legend names the stages so; the series stay keyed by id.
+        ConvergencePlot plot;
+        plot.addPoints({{"dragonfly", 1, 10, 5.0, 0.1},
+                        {"levenberg-marquardt", 1, 10, 2.0, 0.5},
+                        {"polish-2", 1, 1, 1.0, 0.9}});
+        QCOMPARE(curveTitles(plot), (QStringList{"Dragonfly", "Levenberg-Marquardt", "polish-2"}));
+        QCOMPARE(plot.stagePoints("dragonfly").size(), 1);
+
+        QTranslator zh;
+        QVERIFY(zh.load(":/i18n/tensorcal_zh_CN.qm"));
+        QCoreApplication::installTranslator(&zh);
+        const QString dragonfly = stageName("dragonfly"), lm = stageName("levenberg-marquardt"),
+                      linear = stageName("linear"), covariance = stageName("covariance"),
+                      unknown = stageName("polish-2");
+        ConvergencePlot translated;
+        translated.addPoints({{"linear", 1, 1, 3.0, 0.1}});
+        const QStringList titles = curveTitles(translated);
+        QCoreApplication::removeTranslator(&zh);
+        QCOMPARE(dragonfly, QString::fromUtf8("蜻蜓算法"));
+        QCOMPARE(lm, QString("Levenberg-Marquardt"));  // a name, kept in Latin letters
+        QCOMPARE(linear, QString::fromUtf8("线性"));
+        QCOMPARE(covariance, QString::fromUtf8("协方差"));
+        QCOMPARE(unknown, QString("polish-2"));
+        QCOMPARE(titles, QStringList{QString::fromUtf8("线性")});
     }
 
     void powerOfTenLabels() {
@@ -231,16 +327,10 @@ class TestCalibParts : public QObject {
     }
 
     void reportNamesTheFitAndItsProvenance() {
-        CalibrationResult r;
+        CalibrationResult r = reportable(10, 900.0, 2.0);
         r.objective = Objective::CT;
         r.ct_residual = CtResidual::PerSample;
         r.pipeline_requested = r.pipeline_used = Pipeline::DALM;
-        r.correction = ArrayCorrection::identity(4);
-        Invariants inv;
-        inv.CT_nT_m = 900.0;
-        r.before.assign(10, inv);
-        inv.CT_nT_m = 2.0;
-        r.after.assign(10, inv);
         CalibrationFile file;
         file.software_version = "9.8.7-test";
         file.created_utc = "2031-01-02T03:04:05Z";
@@ -251,15 +341,12 @@ class TestCalibParts : public QObject {
         in.log_sha256 = std::string(64, 'a');
         setFileProvenance(in, file, "cal.json");
         QTemporaryDir dir;
-        const QString pdf = dir.filePath("r.pdf");
-        QVERIFY(writeReportPdf(pdf, in).ok());
+        const QString text = reportText(in, dir.filePath("r.pdf"));
         if (qEnvironmentVariableIsSet("KEEP_PDF")) writeReportPdf("/tmp/r-prov.pdf", in);
-        QProcess p;
-        p.start("pdftotext", {pdf, "-"});
-        QVERIFY(p.waitForFinished(30000));
-        const QString text = QString::fromUtf8(p.readAllStandardOutput()).simplified();
         QVERIFY2(text.contains("residual: per-sample C_T, the paper's"), qPrintable(text));
         QVERIFY(text.contains("DA-LM"));
+        // The physical errors named as on screen and in the method notes: P = (T L A)^-1.
+        QVERIFY2(text.contains("From P = (T L A)^-1, Q = -P B0"), qPrintable(text));
         QVERIFY(text.contains("TensorCal 9.8.7-test on 2031-01-02T03:04:05Z"));
         // The file's log differs from this one: both fingerprints in full.
         QVERIFY(text.contains("Calibrated from log"));
@@ -268,30 +355,19 @@ class TestCalibParts : public QObject {
     }
 
     void reportOfNonIdentifiableFitSaysSo() {
-        CalibrationResult r;
+        CalibrationResult r = reportable(20, 1200.0, 3.0);
         r.identifiable = false;
         r.verdict = "Rotation about z only: the data do not determine P3 row 3.";
         r.warnings = {"Condition number 3.2e+14."};
-        r.correction = ArrayCorrection::identity(4);
         r.correction_sd = ArrayCorrection::identity(4);
-        Invariants inv;
-        inv.CT_nT_m = 1200.0;
-        r.before.assign(20, inv);
-        inv.CT_nT_m = 3.0;
-        r.after.assign(20, inv);
         ReportInput in;
         in.result = r;
         in.log_name = "z-only.csv";
         in.log_sha256 = std::string(64, 'a');
         QTemporaryDir dir;
-        const QString pdf = dir.filePath("r.pdf");
-        const Status st = writeReportPdf(pdf, in);
+        const QString text = reportText(in, dir.filePath("r.pdf"));
         if (qEnvironmentVariableIsSet("KEEP_PDF")) writeReportPdf("/tmp/r-nonid.pdf", in);
-        QVERIFY2(st.ok(), st.message.c_str());
-        QProcess p;
-        p.start("pdftotext", {pdf, "-"});
-        QVERIFY(p.waitForFinished(30000));
-        const QString text = QString::fromUtf8(p.readAllStandardOutput()).simplified();
+        QVERIFY2(!text.isEmpty(), "no report written");
         QVERIFY(text.contains("Not identifiable"));
         QVERIFY(text.contains("do NOT determine"));
         QVERIFY(text.contains("Condition number 3.2e+14."));

@@ -19,12 +19,14 @@ option(TENSORCAL_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
 option(TENSORCAL_FUZZ "Build libFuzzer targets (clang only)" OFF)
 
 include(TensorCalWarnings)
+include(TensorCalStaticCeres)
 include(GNUInstallDirs)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(Threads REQUIRED)
+tensorcal_static_ceres_deps()
 
 add_subdirectory(core)
 if(TENSORCAL_BUILD_UI)

@@ -4,6 +4,9 @@ add_executable(tensorcal-cli ${TENSORCAL_CLI_SOURCES})
 target_link_libraries(tensorcal-cli PRIVATE tensorcal_core nlohmann_json::nlohmann_json)
 target_include_directories(tensorcal-cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 tensorcal_target_defaults(tensorcal-cli)
+if(TENSORCAL_STATIC_CERES_ACTIVE)
+  target_link_options(tensorcal-cli PRIVATE -static-libstdc++ -static-libgcc)  # see TensorCalStaticCeres
+endif()
 install(TARGETS tensorcal-cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 file(GLOB TENSORCAL_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sim/*.cpp)

@@ -39,7 +39,7 @@ std::string sha256File(const std::string& path) {
     if (!file) return {};
     sha256_ctx ctx;
     sha256_init(&ctx);
-    std::vector<uint8_t> buffer(1 << 20);
+    std::vector<uint8_t> buffer(1 << 16);  // 64 KiB: a larger buffer costs more in page faults
     std::size_t n = 0;
     while ((n = std::fread(buffer.data(), 1, buffer.size(), file.get())) > 0)
         sha256_update(&ctx, n, buffer.data());

@@ -2,11 +2,13 @@
 // Pieces shared by the calibration pipelines (not part of the public API).
 #include <ceres/ceres.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "covariance.h"
+#include "linear_compression.h"
 #include "objectives.h"
 #include "tensorcal/calibration.h"
 
@@ -35,6 +37,9 @@ struct LsProblem {
     // Every residual is linear in the parameters: LM then runs on the QR-compressed problem
     // (linear_compression.h), the same steps at a cost independent of the sample count.
     bool linear = false;
+    // Optional fast compression for a linear problem from its structure; false (e.g. J not
+    // well conditioned) falls back to the generic compressLinear.
+    std::function<bool(LinearCompression*)> compress;
     int paramCount() const;
 };
 
@@ -44,6 +49,9 @@ class PaperProblem : public LsProblem {
     PaperProblem(const PaperData& data, Objective objective, bool with_c, bool analytic,
                  CtResidual ct_residual = CtResidual::Entries);
     double x[kPaperParams + 1] = {};
+
+  private:
+    void setStructuredCompression(const PaperData& data, bool entries);
 };
 
 struct LmOutcome {

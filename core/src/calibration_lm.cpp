@@ -68,6 +68,7 @@ PaperProblem::PaperProblem(const PaperData& data, Objective objective, bool with
             }
         }
         linear = true;
+        setStructuredCompression(data, false);
         return;
     }
     if (objective == Objective::CT && !with_c && ct_residual == CtResidual::Entries) {
@@ -80,6 +81,7 @@ PaperProblem::PaperProblem(const PaperData& data, Objective objective, bool with
                 nullptr, blocks[0], blocks[1]);
         }
         linear = true;  // the 7 tensor entries are linear in P and Q
+        setStructuredCompression(data, true);
         return;
     }
     if (with_c) {
@@ -109,6 +111,16 @@ PaperProblem::PaperProblem(const PaperData& data, Objective objective, bool with
     }
 }
 
+void PaperProblem::setStructuredCompression(const PaperData& data, bool entries) {
+    compress = [this, d = &data, entries](LinearCompression* c) {
+        c->sizes = sizes;
+        c->x0 = Eigen::Map<const Eigen::VectorXd>(x, kPaperParams);
+        if (!compressFromGram(paperLinearGram(*d, entries, x, &c->rows), c)) return false;
+        c->method = "structured Gram";
+        return true;
+    };
+}
+
 LmOutcome runLm(LsProblem& ls, const CalibrationOptions& o, ProgressSink& sink) {
     LmOutcome out;
     ceres::Solver::Options so;
@@ -121,7 +133,9 @@ LmOutcome runLm(LsProblem& ls, const CalibrationOptions& o, ProgressSink& sink) 
     double initial_cost = 0.0;
     std::string method;
     if (ls.linear) {
-        LinearCompression c = compressLinear(ls.problem, ls.blocks, ls.sizes);
+        LinearCompression c;
+        c.rows = 0;
+        if (!ls.compress || !ls.compress(&c)) c = compressLinear(ls.problem, ls.blocks, ls.sizes);
         cost_offset = 0.5 * c.ssr_rest;
         initial_cost = 0.5 * c.ssr_initial;
         rows = c.rows;

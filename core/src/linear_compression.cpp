@@ -65,6 +65,27 @@ long forEachChunk(ceres::Problem& problem, const std::vector<double*>& blocks,
 
 }  // namespace
 
+bool compressFromGram(const Eigen::MatrixXd& gram, LinearCompression* c) {
+    const Eigen::Index p = gram.rows() - 1;
+    c->ssr_initial = gram(p, p);
+    if (p == 0 || c->rows == 0) {
+        c->R = Eigen::MatrixXd::Zero(p, p);
+        c->qtr0 = Eigen::VectorXd::Zero(p);
+        c->ssr_rest = c->ssr_initial;
+        return true;
+    }
+    const Eigen::LLT<Eigen::MatrixXd> llt(gram.topLeftCorner(p, p));
+    if (llt.info() != Eigen::Success) return false;
+    const Eigen::MatrixXd R = llt.matrixU();
+    const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(R).singularValues();
+    if (!(sv(p - 1) > 0.0 && sv(0) / sv(p - 1) < kMaxGramCondition)) return false;
+    c->R = R;
+    c->qtr0 = R.transpose().triangularView<Eigen::Lower>().solve(gram.col(p).head(p));
+    c->ssr_rest = std::max(0.0, c->ssr_initial - c->qtr0.squaredNorm());
+    c->method = "Gram";
+    return true;
+}
+
 LinearCompression compressLinear(ceres::Problem& problem, const std::vector<double*>& blocks,
                                  const std::vector<int>& sizes) {
     LinearCompression c;
@@ -80,25 +101,7 @@ LinearCompression compressLinear(ceres::Problem& problem, const std::vector<doub
         gram.selfadjointView<Eigen::Lower>().rankUpdate(m.transpose());
     });
     const Eigen::MatrixXd g = gram.selfadjointView<Eigen::Lower>();
-    c.ssr_initial = g(p, p);
-    if (p == 0 || c.rows == 0) {
-        c.R = Eigen::MatrixXd::Zero(p, p);
-        c.qtr0 = Eigen::VectorXd::Zero(p);
-        c.ssr_rest = c.ssr_initial;
-        return c;
-    }
-    const Eigen::LLT<Eigen::MatrixXd> llt(g.topLeftCorner(p, p));
-    if (llt.info() == Eigen::Success) {
-        const Eigen::MatrixXd R = llt.matrixU();
-        const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(R).singularValues();
-        if (sv(p - 1) > 0.0 && sv(0) / sv(p - 1) < kMaxGramCondition) {
-            c.R = R;
-            c.qtr0 = R.transpose().triangularView<Eigen::Lower>().solve(g.col(p).head(p));
-            c.ssr_rest = std::max(0.0, c.ssr_initial - c.qtr0.squaredNorm());
-            c.method = "Gram";
-            return c;
-        }
-    }
+    if (compressFromGram(g, &c)) return c;
 
     // Ill-conditioned or rank deficient: a streaming Householder QR of [J r0], carrying the
     // (p + 1) rows of the augmented triangle [R z; 0 rho] from chunk to chunk.

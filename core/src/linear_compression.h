@@ -31,6 +31,11 @@ struct LinearCompression {
 LinearCompression compressLinear(ceres::Problem& problem, const std::vector<double*>& blocks,
                                  const std::vector<int>& sizes);
 
+// Fills R, qtr0 and the sums of squares of `c` from the full Gram matrix [J r0]^T [J r0]
+// ((p + 1) x (p + 1); c->rows already set). False, leaving them unset, when J is not well
+// conditioned enough for the Gram route (see compressLinear).
+bool compressFromGram(const Eigen::MatrixXd& gram, LinearCompression* c);
+
 // The compressed residuals R (x - x0) + Q^T r0 over the original parameter blocks.
 class CompressedLinearCost : public ceres::CostFunction {
   public:

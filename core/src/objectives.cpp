@@ -59,6 +59,61 @@ bool CtPerSampleAnalyticCost::Evaluate(double const* const* parameters, double* 
     return true;
 }
 
+Eigen::MatrixXd paperLinearGram(const PaperData& d, bool entries, const double* x, long* rows) {
+    // M = W^T W over g = (gx0, gx1, gx2, gy0, gy1, gy2).
+    Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Identity();
+    if (entries) {
+        Eigen::Matrix<double, 7, 6> W = Eigen::Matrix<double, 7, 6>::Zero();
+        const double root2 = std::sqrt(2.0);
+        const double diag[6] = {1.0, 1.0, root2, 1.0, 1.0, root2};
+        for (int a = 0; a < 6; ++a) W(a, a) = diag[a];
+        W(6, 0) = W(6, 4) = 1.0;  // Bzz = -(Bxx + Byy)
+        M = W.transpose() * W;
+    }
+    Eigen::Matrix4d S33 = Eigen::Matrix4d::Zero(), S44 = S33, S34 = S33;
+    Eigen::Matrix<double, 4, 6> T = Eigen::Matrix<double, 4, 6>::Zero();  // sums of u (M g)_a
+    double rr = 0.0;
+    for (const PaperSample& s : d.samples) {
+        Eigen::Matrix<double, 6, 1> g;
+        tensorColumn(x, s.d13, s.b3, d.inv_scale, d.inv_Lx, g.data());
+        tensorColumn(x + kSensorParams, s.d24, s.b4, d.inv_scale, d.inv_Ly, g.data() + 3);
+        const Eigen::Vector4d u3(s.b3[0] * d.inv_scale * d.inv_Lx, s.b3[1] * d.inv_scale * d.inv_Lx,
+                                 s.b3[2] * d.inv_scale * d.inv_Lx, d.inv_Lx);
+        const Eigen::Vector4d u4(s.b4[0] * d.inv_scale * d.inv_Ly, s.b4[1] * d.inv_scale * d.inv_Ly,
+                                 s.b4[2] * d.inv_scale * d.inv_Ly, d.inv_Ly);
+        const Eigen::Matrix<double, 6, 1> h = M * g;
+        rr += g.dot(h);
+        S33.noalias() += u3 * u3.transpose();
+        S44.noalias() += u4 * u4.transpose();
+        S34.noalias() += u3 * u4.transpose();
+        T.leftCols<3>().noalias() += u3 * h.head<3>().transpose();
+        T.rightCols<3>().noalias() += u4 * h.tail<3>().transpose();
+    }
+    // The 4 parameters g_a depends on: (3k, 3k+1, 3k+2, 9+k) of x3 (a = k) or x4 (a = 3 + k).
+    auto index = [](int a, int i) {
+        const int k = a % 3, base = a < 3 ? 0 : kSensorParams;
+        return base + (i < 3 ? 3 * k + i : 9 + k);
+    };
+    constexpr int p = kPaperParams;
+    Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(p + 1, p + 1);
+    for (int a = 0; a < 6; ++a) {
+        for (int b = 0; b < 6; ++b) {
+            if (M(a, b) == 0.0) continue;
+            const Eigen::Matrix4d S =
+                a < 3 ? (b < 3 ? S33 : S34) : (b < 3 ? Eigen::Matrix4d(S34.transpose()) : S44);
+            for (int i = 0; i < 4; ++i)
+                for (int j = 0; j < 4; ++j) gram(index(a, i), index(b, j)) += M(a, b) * S(i, j);
+        }
+        for (int i = 0; i < 4; ++i) {
+            gram(index(a, i), p) = -T(i, a);
+            gram(p, index(a, i)) = -T(i, a);
+        }
+    }
+    gram(p, p) = rr;
+    *rows = long(d.samples.size()) * (entries ? 7 : 6);
+    return gram;
+}
+
 double paperCost(const PaperData& data, Objective objective, const double* x, bool with_c) {
     double sum = 0.0;
     if (objective == Objective::Components) {

@@ -180,6 +180,13 @@ class CtPerSampleAnalyticCost : public ceres::CostFunction {
     bool with_c_;
 };
 
+// [J r]^T [J r] (25 x 25) of a linear paper residual at x: components (6 per sample) or, with
+// `entries`, the ct objective's 7 weighted tensor entries. Every row of J is a fixed weighting
+// W of -u3 = -(b3 / Fs, 1) / Lx in one 4-block of x3 or -u4 in one of x4, so J^T J is
+// assembled from the 4 x 4 sums of u3 u3^T, u4 u4^T, u3 u4^T weighted by M = W^T W:
+// O(16 n) work instead of the O(625 n) of a generic Gram matrix. `rows` gets the row count.
+Eigen::MatrixXd paperLinearGram(const PaperData& data, bool entries, const double* x, long* rows);
+
 // 0.5 * sum of squared residuals at x (24 values, plus c when with_c), plain doubles.
 double paperCost(const PaperData& data, Objective objective, const double* x, bool with_c);
 

@@ -1,6 +1,7 @@
-// The analytic per-sample C_T cost must give the residuals and Jacobian that Ceres' automatic
-// differentiation of the templated residual (InvariantChunkCost) gives, with and without the
-// invariant constant c, at the identity and at random parameters off it.
+// Hand-derived forms of the paper objectives against the generic machinery: the analytic
+// per-sample C_T cost against Ceres' automatic differentiation of InvariantChunkCost (with and
+// without c), and the structured Gram matrix of the linear residuals against the generic
+// block-by-block compression, at the identity and at random parameters off it.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -92,6 +93,41 @@ TEST(CtPerSampleAnalyticCost, EvaluatesWithoutJacobians) {
     double nonzero = 0.0;
     for (double v : j4) nonzero = std::max(nonzero, std::abs(v));
     EXPECT_GT(nonzero, 0.0);
+}
+
+// components and ct entries: the structured Gram route gives the R, Q^T r and sums of squares
+// of the generic compression of the same Ceres problem.
+TEST(PaperLinearGram, MatchesGenericCompression) {
+    SimulationOptions so = paperScenario();
+    so.noise_nT = 0.1;
+    const detail::PaperData d = detail::makePaperData(testing::calibrationData(simulate(so)));
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> dev(0.0, 300.0);
+    for (Objective objective : {Objective::Components, Objective::CT}) {
+        for (int trial = 0; trial < 3; ++trial) {
+            detail::PaperProblem prob(d, objective, false, true, CtResidual::Entries);
+            ASSERT_TRUE(prob.linear);
+            if (trial > 0)
+                for (int k = 0; k < detail::kPaperParams; ++k) prob.x[k] = dev(rng);
+            const detail::LinearCompression generic =
+                detail::compressLinear(prob.problem, prob.blocks, prob.sizes);
+            detail::LinearCompression fast;
+            long rows = 0;
+            const Eigen::MatrixXd gram =
+                detail::paperLinearGram(d, objective == Objective::CT, prob.x, &rows);
+            fast.rows = rows;
+            ASSERT_TRUE(detail::compressFromGram(gram, &fast));
+            EXPECT_EQ(rows, generic.rows);
+            EXPECT_EQ(rows, long(d.samples.size()) * (objective == Objective::CT ? 7 : 6));
+            ASSERT_STREQ(generic.method, "Gram");
+            const double r_scale = generic.R.cwiseAbs().maxCoeff();
+            EXPECT_LE((fast.R - generic.R).cwiseAbs().maxCoeff(), 1e-10 * r_scale);
+            const double q_scale = generic.qtr0.cwiseAbs().maxCoeff();
+            EXPECT_LE((fast.qtr0 - generic.qtr0).cwiseAbs().maxCoeff(), 1e-9 * q_scale);
+            EXPECT_NEAR(fast.ssr_initial, generic.ssr_initial, 1e-12 * generic.ssr_initial);
+            EXPECT_NEAR(fast.ssr_rest, generic.ssr_rest, 1e-6 * generic.ssr_initial);
+        }
+    }
 }
 
 }  // namespace

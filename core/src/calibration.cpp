@@ -163,20 +163,29 @@ ResidualStats residualStats(std::span<const double> values) {
     ResidualStats s;
     if (values.empty()) return s;
     std::vector<double> a(values.size());
-    double sum = 0.0, sq = 0.0;
+    double sum = 0.0, sq = 0.0, largest = 0.0;
     for (std::size_t i = 0; i < values.size(); ++i) {
         a[i] = std::abs(values[i]);
+        largest = std::max(largest, a[i]);
         sum += values[i];
         sq += values[i] * values[i];
     }
-    std::sort(a.begin(), a.end());
-    const auto pct = [&a](double q) {
+    // Linear interpolation between order statistics lo and lo + 1, found by selection
+    // (O(n); a full sort was a tenth of a 30 000-sample calibrate). Quantiles are asked in
+    // increasing order, so each selection runs on what lies above the previous one.
+    std::size_t settled = 0;  // a[settled..] all lie at or above a[settled - 1]
+    const auto pct = [&a, &settled](double q) {
         const double pos = q * double(a.size() - 1);
         const std::size_t lo = static_cast<std::size_t>(pos);
-        const std::size_t hi = std::min(a.size() - 1, lo + 1);
-        return a[lo] + (a[hi] - a[lo]) * (pos - double(lo));
+        if (lo >= settled)
+            std::nth_element(a.begin() + long(settled), a.begin() + long(lo), a.end());
+        const double lo_value = a[lo];
+        const double hi_value =
+            lo + 1 < a.size() ? *std::min_element(a.begin() + long(lo) + 1, a.end()) : lo_value;
+        settled = std::max(settled, lo + 1);
+        return lo_value + (hi_value - lo_value) * (pos - double(lo));
     };
-    s.max = a.back();
+    s.max = largest;
     s.rms = std::sqrt(sq / double(a.size()));
     s.mean = sum / double(a.size());
     s.p50 = pct(0.50);
@@ -188,14 +197,20 @@ ResidualStats residualStats(std::span<const double> values) {
 CalibrationData calibrationData(const Dataset& log) {
     CalibrationData d;
     d.geometry = log.geometry;
-    const Dataset paired = [&] {
-        for (const Sample& s : log.samples)
-            if (log.allMeasured(s)) return log;
-        return log.has_step ? pairTwoPass(log) : log;
-    }();
-    bool all_f = paired.has_f_ref;
-    for (const Sample& s : paired.samples) {
-        if (!paired.allMeasured(s)) continue;
+    // A complete log is used as it is (no copy); only a two-pass log is paired first.
+    Dataset paired_copy;
+    const Dataset* paired = &log;
+    if (std::none_of(log.samples.begin(), log.samples.end(),
+                     [&log](const Sample& s) { return log.allMeasured(s); }) &&
+        log.has_step) {
+        paired_copy = pairTwoPass(log);
+        paired = &paired_copy;
+    }
+    bool all_f = paired->has_f_ref;
+    d.measured_nT.reserve(paired->samples.size());
+    d.f_ref_nT.reserve(paired->samples.size());
+    for (const Sample& s : paired->samples) {
+        if (!paired->allMeasured(s)) continue;
         d.measured_nT.push_back(s.b_nT);
         d.f_ref_nT.push_back(s.f_ref_nT);
         all_f = all_f && std::isfinite(s.f_ref_nT) && s.f_ref_nT > 0.0;

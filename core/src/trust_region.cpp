@@ -194,7 +194,10 @@ LmOutcome runTrustRegionLm(LsProblem& ls, const CalibrationOptions& o, ProgressS
         gram.setZero();
         gram.selfadjointView<Eigen::Lower>().rankUpdate(aug.transpose());
         const Eigen::LLT<Eigen::MatrixXd> llt(gram.topLeftCorner(p, p));
-        if (llt.info() == Eigen::Success) {
+        // The ratio of R's extreme diagonal entries bounds cond(R) from below: when it already
+        // rules the Gram route out, skip the SVD that would only confirm it.
+        const auto diag = llt.matrixLLT().diagonal().cwiseAbs();
+        if (llt.info() == Eigen::Success && diag.maxCoeff() < kMaxGramCondition * diag.minCoeff()) {
             R = llt.matrixU();
             qtr = llt.matrixL().solve(gram.row(p).head(p).transpose());
             svd.compute(R);

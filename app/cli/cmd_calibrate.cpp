@@ -1,6 +1,7 @@
 // `tensorcal-cli calibrate LOG -o CAL.json`: runs calibrate() on a log, writes the calibration.
 #include <cmath>
 #include <cstdio>
+#include <future>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -102,6 +103,8 @@ int run(const CalibrateArgs& a) {
         std::cerr << "calibrate: " << why << "\n";
         return kUsage;
     }
+    // The provenance hash needs only the file: it runs on the second core meanwhile.
+    std::future<std::string> log_sha256 = std::async(std::launch::async, sha256File, a.log);
     const LogReadResult lr = readLog(a.log);
     if (!lr.status.ok()) {
         std::cerr << "calibrate: " << lr.status.message << "\n";
@@ -128,6 +131,7 @@ int run(const CalibrateArgs& a) {
     printSummary(r);
     CalibrationProvenance info;
     info.log_path = a.log;
+    info.log_sha256 = log_sha256.get();
     info.geometry = data.geometry;
     const Status ws = writeCalibrationFile(a.out, r, info);
     if (!ws.ok()) {

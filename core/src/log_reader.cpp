@@ -635,7 +635,8 @@ LogReadResult readLog(const std::string& path, const LogReadOptions& options) {
     }
     if (S_ISREG(st.st_mode) && st.st_size > 0) {
         const auto size = static_cast<std::size_t>(st.st_size);
-        void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE, fd, 0);
+        // MAP_POPULATE maps the whole (cached) file at once instead of fault by fault.
+        void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
         ::close(fd);
         if (map == MAP_FAILED) {
             result.status =

@@ -26,13 +26,13 @@ struct ArrayCorrection {
 };
 
 // The physical errors an operator thinks in, recovered from a correction.
-// The measurement matrix M = P^-1 = T L A is split as M = R * U (polar-like QR split):
-// U upper triangular with positive diagonal = scale * non-orthogonality, R a rotation
-// (misalignment). Angles in degrees, offsets in nT (B_0 = -M Q).
+// The measurement matrix M = P^-1 = T L A is split as M = T K: K = L A lower triangular with
+// positive diagonal (row norms = scales, angles between rows = non-orthogonality), T a
+// rotation (misalignment). Angles in degrees, offsets in nT (B_0 = -M Q).
 struct PhysicalErrors {
     Eigen::Vector3d scale = Eigen::Vector3d::Ones();                 // per axis, 1 = ideal
     Eigen::Vector3d nonorthogonality_deg = Eigen::Vector3d::Zero();  // (xy, xz, yz) axis angles
-    Eigen::Vector3d misalignment_deg = Eigen::Vector3d::Zero();  // rotation vector of R (x, y, z)
+    Eigen::Vector3d misalignment_deg = Eigen::Vector3d::Zero();  // rotation vector of T (x, y, z)
     Eigen::Vector3d offset_nT = Eigen::Vector3d::Zero();         // B_0
 };
 

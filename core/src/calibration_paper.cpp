@@ -178,6 +178,7 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
                               " parameters: at least " + std::to_string(p) + " needed");
         res.identifiable = false;
         res.verdict = res.status.message;
+        res.too_few_samples = SampleShortfall{n, p, p};
         res.correction = ArrayCorrection::identity(4);
         res.correction_sd = ArrayCorrection::identity(4);
         for (int s = 2; s < 4; ++s) {
@@ -313,6 +314,7 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
     const CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals);
     res.noise_sigma = cov.sigma;
     res.condition_number = cov.condition_number;
+    res.rank = cov.rank;
 
     std::vector<std::string> names = sensorParamNames(2);
     for (const std::string& s : sensorParamNames(3)) names.push_back(s);

@@ -112,6 +112,7 @@ struct ScalarFit {
     double scale = 1.0;
     bool identifiable = true;
     std::string verdict;
+    std::optional<SampleShortfall> too_few_samples;
     StageSummary stage;
 };
 
@@ -145,6 +146,7 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
                                        std::to_string(2 * kScalarParams) + " needed");
         fit.identifiable = false;
         fit.verdict = fit.status.message;
+        fit.too_few_samples = SampleShortfall{n, kScalarParams, 2 * kScalarParams};
         return fit;
     }
     if (!ellipsoidGuess(d, F_mean)) {
@@ -232,6 +234,7 @@ CalibrationResult calibrateScalar(const CalibrationData& data, const Calibration
     res.status = fit.status;
     res.identifiable = fit.identifiable;
     res.verdict = fit.verdict;
+    res.too_few_samples = fit.too_few_samples;
     if (!fit.status.ok() && fit.parameters.empty()) return res;
     res.correction.sensors[o.sensor] = fit.correction;
     res.correction_sd.sensors[o.sensor] = fit.sd;
@@ -265,6 +268,7 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
     res.identifiable = fit.identifiable;
     if (!fit.status.ok() && fit.parameters.empty()) {
         res.verdict = fit.verdict;
+        res.too_few_samples = fit.too_few_samples;
         return res;
     }
     res.stages.push_back(fit.stage);

@@ -2,10 +2,13 @@
 
 #include <Eigen/QR>
 #include <Eigen/SVD>
+#include <cctype>
 #include <cmath>
 #include <limits>
 #include <map>
 #include <sstream>
+
+#include "tensorcal/calibration.h"
 
 namespace tensorcal::detail {
 namespace {
@@ -98,22 +101,46 @@ Eigen::MatrixXd covarianceMatrix(const RFactor& rf, double sigma, const Covarian
 
 std::string describeUndetermined(const std::vector<std::string>& names,
                                  const std::vector<bool>& determined) {
+    std::ostringstream out;
+    const char* axis_name = "xyz";
+    bool first = true;
+    for (const UndeterminedGroup& g : undeterminedGroups(names, determined)) {
+        if (!first) out << "; ";
+        first = false;
+        if (g.column >= 0) {
+            const char a = axis_name[g.column];
+            out << "the " << a << " column of P" << g.sensor << " cannot be separated from Q"
+                << g.sensor << " (the field's " << a << " component hardly varies: rotations about "
+                << a << " only?)";
+        } else {
+            if (!g.sensor.empty()) out << "sensor " << g.sensor << ": ";
+            for (std::size_t k = 0; k < g.names.size(); ++k) out << (k ? ", " : "") << g.names[k];
+            out << " not determined";
+        }
+    }
+    return out.str();
+}
+
+}  // namespace tensorcal::detail
+
+namespace tensorcal {
+
+std::vector<UndeterminedGroup> undeterminedGroups(const std::vector<std::string>& names,
+                                                  const std::vector<bool>& determined) {
     // Group by sensor prefix ("P3", "Q3" -> sensor "3"): recognise "column a of P with Q".
     std::map<std::string, std::vector<std::string>> by_sensor;
-    std::vector<std::string> loose;
-    for (std::size_t j = 0; j < names.size(); ++j) {
+    std::vector<UndeterminedGroup> loose;
+    for (std::size_t j = 0; j < names.size() && j < determined.size(); ++j) {
         if (determined[j]) continue;
         const std::string& n = names[j];
         if (n.size() >= 2 && (n[0] == 'P' || n[0] == 'Q') &&
             std::isdigit(static_cast<unsigned char>(n[1])))
             by_sensor[n.substr(1, 1)].push_back(n);
         else
-            loose.push_back(n);
+            loose.push_back({"", -1, {n}});
     }
-    std::ostringstream out;
-    bool first = true;
-    const char* axis_name = "xyz";
-    for (const auto& [sensor, list] : by_sensor) {
+    std::vector<UndeterminedGroup> out;
+    for (auto& [sensor, list] : by_sensor) {
         int column_count[3] = {0, 0, 0}, q = 0, other = 0;
         for (const std::string& n : list) {
             if (n[0] == 'Q')
@@ -123,29 +150,15 @@ std::string describeUndetermined(const std::vector<std::string>& names,
             else
                 ++other;
         }
-        if (!first) out << "; ";
-        first = false;
-        int col = -1;
+        UndeterminedGroup g{sensor, -1, std::move(list)};
         for (int a = 0; a < 3; ++a)
             if (column_count[a] == 3 && column_count[(a + 1) % 3] == 0 &&
-                column_count[(a + 2) % 3] == 0)
-                col = a;
-        if (col >= 0 && q == 3 && other == 0) {
-            out << "the " << axis_name[col] << " column of P" << sensor
-                << " cannot be separated from Q" << sensor << " (the field's " << axis_name[col]
-                << " component hardly varies: rotations about " << axis_name[col] << " only?)";
-        } else {
-            out << "sensor " << sensor << ": ";
-            for (std::size_t k = 0; k < list.size(); ++k) out << (k ? ", " : "") << list[k];
-            out << " not determined";
-        }
+                column_count[(a + 2) % 3] == 0 && q == 3 && other == 0)
+                g.column = a;
+        out.push_back(std::move(g));
     }
-    for (const std::string& n : loose) {
-        if (!first) out << "; ";
-        first = false;
-        out << n << " not determined";
-    }
-    return out.str();
+    for (UndeterminedGroup& g : loose) out.push_back(std::move(g));
+    return out;
 }
 
-}  // namespace tensorcal::detail
+}  // namespace tensorcal

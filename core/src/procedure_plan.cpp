@@ -64,26 +64,38 @@ Eigen::Quaterniond stepAttitude(const TurntableStep& s) {
            Eigen::Quaterniond(Eigen::AngleAxisd(s.heading_deg * kDeg, Eigen::Vector3d::UnitZ()));
 }
 
-std::string stepInstruction(const ProcedurePlan& plan, int index) {
+StepDescription describeStep(const ProcedurePlan& plan, int index) {
+    StepDescription d;
     const int n = static_cast<int>(plan.steps.size());
-    if (n == 0) return "The plan has no steps.";
+    d.hold_s = plan.hold_s;
+    if (n == 0) return d;
     index = std::clamp(index, 0, plan.totalSteps() - 1);
     const int k = index % n;
-    const TurntableStep& s = plan.steps[static_cast<std::size_t>(k)];
+    d.number = k + 1;
+    d.of = n;
+    if (plan.two_pass) d.pass = index < n ? 'A' : 'B';
+    d.step = plan.steps[static_cast<std::size_t>(k)];
+    const TurntableStep* before = k > 0 ? &plan.steps[static_cast<std::size_t>(k - 1)] : nullptr;
+    d.new_tilt =
+        !before || before->tilt_deg != d.step.tilt_deg || before->tilt_axis != d.step.tilt_axis;
+    return d;
+}
+
+std::string stepInstruction(const ProcedurePlan& plan, int index) {
+    const StepDescription d = describeStep(plan, index);
+    if (d.of == 0) return "The plan has no steps.";
     std::string text;
-    if (plan.two_pass)
+    if (d.pass)
         text = std::string("Pass ") +
-               (index < n ? "A (sensors at 1 & 3)" : "B (sensors at 2 & 4)") + ", step " +
-               std::to_string(k + 1) + " of " + std::to_string(n) + ": ";
+               (d.pass == 'A' ? "A (sensors at 1 & 3)" : "B (sensors at 2 & 4)") + ", step " +
+               std::to_string(d.number) + " of " + std::to_string(d.of) + ": ";
     else
-        text = "Step " + std::to_string(k + 1) + " of " + std::to_string(n) + ": ";
-    const bool new_tilt = k == 0 ||
-                          plan.steps[static_cast<std::size_t>(k - 1)].tilt_deg != s.tilt_deg ||
-                          plan.steps[static_cast<std::size_t>(k - 1)].tilt_axis != s.tilt_axis;
-    if (new_tilt)
-        text += "tilt the vertical axis to " + degrees(s.tilt_deg) + " about " +
-                (s.tilt_axis == 1 ? "y" : "x") + ", ";
-    text += "turn the table to " + degrees(s.heading_deg) + ", hold " + number(plan.hold_s) + " s.";
+        text = "Step " + std::to_string(d.number) + " of " + std::to_string(d.of) + ": ";
+    if (d.new_tilt)
+        text += "tilt the vertical axis to " + degrees(d.step.tilt_deg) + " about " +
+                (d.step.tilt_axis == 1 ? "y" : "x") + ", ";
+    text +=
+        "turn the table to " + degrees(d.step.heading_deg) + ", hold " + number(d.hold_s) + " s.";
     return text;
 }
 

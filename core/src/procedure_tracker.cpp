@@ -204,9 +204,10 @@ ProcedureAssessment assessProcedure(const std::vector<StaticSegment>& segments,
     }
     a.orientations = static_cast<int>(a.data.measured_nT.size());
 
+    a.min_orientations = options.min_orientations;
+    a.min_coverage = options.min_coverage;
     std::vector<std::string> missing;
-    // 24 parameters, 6 equations per orientation: below 5 the quick calibration cannot run.
-    if (a.orientations >= 5 && options.geometry.hasTensor()) {
+    if (a.orientations >= kQuickCalibrationOrientations && options.geometry.hasTensor()) {
         CalibrationOptions co;
         co.model = ModelKind::Paper;
         co.objective = Objective::Components;
@@ -224,7 +225,8 @@ ProcedureAssessment assessProcedure(const std::vector<StaticSegment>& segments,
                 "the quick calibration is not identifiable yet (turn about "
                 "another axis)");
     } else {
-        missing.push_back("the quick calibration needs at least 5 orientations");
+        missing.push_back("the quick calibration needs at least " +
+                          std::to_string(kQuickCalibrationOrientations) + " orientations");
     }
     if (a.orientations < options.min_orientations)
         missing.push_back(std::to_string(options.min_orientations) + " orientations needed, " +
@@ -265,6 +267,8 @@ GuideState guideState(const ProcedurePlan& plan, const ProcedureTracker& tracker
     g.step = std::min(count_a, n) + (plan.two_pass ? std::min(count_b, n) : 0);
     g.held_s = tracker.runSeconds();
     g.holding = current_new;
+    g.hold_countdown = g.holding && g.held_s < plan.hold_s;
+    g.change_sensors = plan.two_pass && count_a >= n && count_b == 0 && !g.holding;
     g.finished = g.step >= plan.totalSteps();
     if (n == 0) {
         g.instruction = "The plan has no steps.";
@@ -273,15 +277,15 @@ GuideState guideState(const ProcedurePlan& plan, const ProcedureTracker& tracker
     char held[96];
     std::snprintf(held, sizeof held, "Hold still: %.1f of %.0f s. ", g.held_s, plan.hold_s);
     if (g.finished) {
-        g.instruction = g.holding && g.held_s < plan.hold_s ? held : "";
+        g.instruction = g.hold_countdown ? held : "";
         g.instruction +=
             "All " + std::to_string(plan.totalSteps()) + " steps recorded: open the Calibrate tab.";
         return g;
     }
     std::string next = "Next: " + stepInstruction(plan, g.step);
-    if (plan.two_pass && count_a >= n && count_b == 0 && !g.holding)
+    if (g.change_sensors)
         next = "Pass A done. Move the sensors to positions 2 & 4, then repeat the steps. " + next;
-    if (g.holding && g.held_s < plan.hold_s)
+    if (g.hold_countdown)
         g.instruction = held + next;
     else
         g.instruction = next;

@@ -57,6 +57,8 @@ TEST(CalibrationPaper, DefaultPipelineReachesTable1) {
     ASSERT_EQ(r.after.size(), 360u);
     EXPECT_GT(r.condition_number, 1.0);
     EXPECT_TRUE(std::isfinite(r.condition_number));
+    EXPECT_EQ(r.rank, 24);  // the verdict's numbers, for other words than the verdict's
+    EXPECT_FALSE(r.too_few_samples);
 }
 
 TEST(CalibrationPaper, LinearAloneAndLmFromIdentityAgree) {
@@ -128,6 +130,19 @@ TEST(CalibrationPaper, RotationAboutOneAxisIsNotIdentifiable) {
         EXPECT_TRUE(z_col || p.name[0] == 'Q') << p.name;
     }
     EXPECT_EQ(undetermined, 12);  // 3 z-column entries + 3 offsets, per sensor
+    EXPECT_EQ(r.rank, 18);        // 3 null directions per sensor: P's z column with Q
+    std::vector<std::string> names;
+    std::vector<bool> determined;
+    for (const Parameter& p : r.parameters) {
+        names.push_back(p.name);
+        determined.push_back(p.determined);
+    }
+    const std::vector<UndeterminedGroup> groups = undeterminedGroups(names, determined);
+    ASSERT_EQ(groups.size(), 2u);
+    EXPECT_EQ(groups[0].sensor, "3");
+    EXPECT_EQ(groups[0].column, 2);
+    EXPECT_EQ(groups[0].names.size(), 6u);
+    EXPECT_EQ(groups[1].sensor, "4");
     // The x and y columns are still found.
     const ArrayCorrection truth = paperTable1Correction();
     EXPECT_NEAR(r.correction.sensors[2].P(0, 0), truth.sensors[2].P(0, 0), 1e-4);
@@ -143,6 +158,10 @@ TEST(CalibrationPaper, TooFewSamplesIsNotIdentifiable) {
     EXPECT_FALSE(r.identifiable);
     EXPECT_NE(r.status.message.find("24 parameters"), std::string::npos) << r.status.message;
     EXPECT_TRUE(r.stages.empty());
+    ASSERT_TRUE(r.too_few_samples);
+    EXPECT_EQ(r.too_few_samples->samples, 12);
+    EXPECT_EQ(r.too_few_samples->parameters, 24);
+    EXPECT_EQ(r.too_few_samples->needed, 24);
 }
 
 TEST(CalibrationPaper, BadDataAndOptionsAreReportedNotThrown) {

@@ -46,6 +46,18 @@ TEST(ProcedurePlan, DefaultPlanHasSixTiltsOfTwelveHeadings) {
     EXPECT_EQ(p2.totalSteps(), 144);
     EXPECT_NE(stepInstruction(p2, 72).find("Pass B (sensors at 2 & 4), step 1 of 72"),
               std::string::npos);
+    // The same as data, for the GUI's own words.
+    const StepDescription d = describeStep(p2, 84);
+    EXPECT_EQ(d.pass, 'B');
+    EXPECT_EQ(d.number, 13);
+    EXPECT_EQ(d.of, 72);
+    EXPECT_TRUE(d.new_tilt);  // step 13 of a pass starts the 30 deg tilt
+    EXPECT_DOUBLE_EQ(d.step.tilt_deg, 30.0);
+    EXPECT_DOUBLE_EQ(d.hold_s, 2.0);
+    EXPECT_FALSE(describeStep(p2, 85).new_tilt);
+    EXPECT_DOUBLE_EQ(describeStep(p2, 85).step.heading_deg, 30.0);
+    EXPECT_EQ(describeStep(plan, 5).pass, 0);
+    EXPECT_EQ(describeStep(ProcedurePlan{}, 0).of, 0);
     PlanOptions bad;
     bad.heading_step_deg = 0.0;
     std::string why;
@@ -156,6 +168,7 @@ TEST(ProcedureAssessment, TableTurnsAloneAreNotEnoughTheFullPlanIs) {
     EXPECT_TRUE(z_only.calibrated);
     EXPECT_FALSE(z_only.identifiable);
     EXPECT_FALSE(z_only.enough);
+    EXPECT_EQ(z_only.min_orientations, 12);
     EXPECT_NE(z_only.verdict.find("not identifiable"), std::string::npos) << z_only.verdict;
 
     tracker.add(std::span(samples).subspan(static_cast<std::size_t>(12 * 3.0 * 50.0)));
@@ -191,11 +204,13 @@ TEST(GuideState, FollowsTheOperatorThroughTheSteps) {
     g = until(1.5);  // counted, still holding
     EXPECT_EQ(g.step, 1);
     EXPECT_TRUE(g.holding);
+    EXPECT_TRUE(g.hold_countdown);
     EXPECT_NE(g.instruction.find("Hold still"), std::string::npos) << g.instruction;
     EXPECT_NE(g.instruction.find("Step 2 of 72"), std::string::npos) << g.instruction;
     g = until(2.5);  // moving to step 2
     EXPECT_EQ(g.step, 1);
     EXPECT_FALSE(g.holding);
+    EXPECT_FALSE(g.hold_countdown);
     EXPECT_EQ(g.instruction.find("Hold still"), std::string::npos) << g.instruction;
     g = until(3.0 * 36 + 1.5);  // holding step 37
     EXPECT_EQ(g.step, 37);
@@ -219,6 +234,7 @@ TEST(GuideState, TwoPassRigPairsMatchedSteps) {
     tracker.add(std::span(samples).first(pass_a_end));
     GuideState g = guideState(plan, tracker);
     EXPECT_EQ(g.step, 72);
+    EXPECT_TRUE(g.change_sensors);
     EXPECT_NE(g.instruction.find("Move the sensors to positions 2 & 4"), std::string::npos)
         << g.instruction;
     ProcedureOptions options;

@@ -130,6 +130,24 @@ struct StageSummary {
     std::string message;  // e.g. Ceres' termination reason
 };
 
+// Too few (complete) samples for the parameters: the fit did not run.
+struct SampleShortfall {
+    int samples = 0;
+    int parameters = 0;
+    int needed = 0;
+};
+
+// Undetermined parameters as the verdict groups them. Per sensor ("3" for P3 and Q3): the
+// `column` (0 x, 1 y, 2 z) of P that cannot be separated from Q, or else a list; a name
+// without a sensor (c) is a group of its own. Names in the order given.
+struct UndeterminedGroup {
+    std::string sensor;  // empty for names without a sensor
+    int column = -1;     // >= 0: that column of P and all of Q; names lists them
+    std::vector<std::string> names;
+};
+std::vector<UndeterminedGroup> undeterminedGroups(const std::vector<std::string>& names,
+                                                  const std::vector<bool>& determined);
+
 struct CalibrationResult {
     Status status;
     ModelKind model = ModelKind::Paper;
@@ -152,6 +170,9 @@ struct CalibrationResult {
     double condition_number = 0.0;
     bool identifiable = true;
     std::string verdict;  // plain words
+    // The verdict's numbers, for putting it in other words (the GUI's translations).
+    int rank = 0;  // paper model: determined directions of the covariance, of parameters.size()
+    std::optional<SampleShortfall> too_few_samples;
     std::vector<std::string> warnings;
     std::vector<StageSummary> stages;
     std::uint64_t seed = 0;

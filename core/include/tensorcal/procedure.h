@@ -53,6 +53,19 @@ ProcedurePlan turntablePlan(const PlanOptions& options = {});
 // The array -> world rotation of a step (the simulator's convention: tilt, then heading).
 Eigen::Quaterniond stepAttitude(const TurntableStep& step);
 
+// A step of the plan as data: what stepInstruction() says, for other words (the GUI's).
+struct StepDescription {
+    int number = 0;         // 1-based within its pass; 0 when the plan has no steps
+    int of = 0;             // steps per pass
+    char pass = 0;          // 'A' (sensors at 1 & 3) or 'B' (2 & 4) in two-pass plans, else 0
+    bool new_tilt = false;  // the tilt changes here: the operator tilts before turning
+    TurntableStep step;
+    double hold_s = 0.0;
+};
+
+// Step `index` (clamped to 0 .. totalSteps-1).
+StepDescription describeStep(const ProcedurePlan& plan, int index);
+
 // What the operator does for step `index` (0 .. totalSteps-1), in plain words.
 std::string stepInstruction(const ProcedurePlan& plan, int index);
 
@@ -150,6 +163,9 @@ struct CoverageMap {
 CoverageMap coverageMap(std::span<const Eigen::Vector3d> directions, int columns = 12,
                         int rows = 6);
 
+// The quick calibration's 24 parameters, 6 equations per orientation: fewer cannot run.
+inline constexpr int kQuickCalibrationOrientations = 5;
+
 struct ProcedureOptions {
     ArrayGeometry geometry = crossGeometry();
     bool two_pass = false;
@@ -166,6 +182,8 @@ struct ProcedureAssessment {
     bool identifiable = false;
     double condition_number = 0.0;
     double ct_before_max = 0.0, ct_after_max = 0.0;  // quick calibration, nT/m
+    int min_orientations = 0;  // the options' minimums the verdict compares with
+    double min_coverage = 0.0;
     bool enough = false;
     std::string verdict;   // plain words: what is missing, or that the data are enough
     CalibrationData data;  // one complete reading per orientation, for the quick calibration
@@ -182,6 +200,8 @@ struct GuideState {
     int step = 0;          // next step to record, 0 .. totalSteps (== totalSteps: finished)
     bool holding = false;  // the array is still on a new orientation right now
     double held_s = 0.0;
+    bool hold_countdown = false;  // holding, held_s < hold_s: "hold still" leads the instruction
+    bool change_sensors = false;  // two-pass: pass A done, B not begun: move the sensors
     bool finished = false;
     std::string instruction;  // what to do next, in plain words
 };

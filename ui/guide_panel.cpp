@@ -9,6 +9,7 @@
 #include <QVBoxLayout>
 
 #include "coverage_map.h"
+#include "guide_text.h"
 #include "session_store.h"
 
 namespace tensorcal::ui {
@@ -91,8 +92,7 @@ void GuidePanel::setPlan(const ProcedurePlan& plan) {
 
 void GuidePanel::fillSteps() {
     steps_->clear();
-    for (int k = 0; k < plan_.totalSteps(); ++k)
-        steps_->addItem(QString::fromStdString(stepInstruction(plan_, k)));
+    for (int k = 0; k < plan_.totalSteps(); ++k) steps_->addItem(guideStepText(plan_, k));
     steps_bar_->setRange(0, plan_.totalSteps());
     shown_step_ = -1;
 }
@@ -117,7 +117,7 @@ void GuidePanel::poll() {
     consumed_ += store_->copySamples(consumed_, std::size_t(1) << 22, fresh);
     tracker_.add(fresh);
     state_ = guideState(plan_, tracker_);
-    instruction_->setText(QString::fromStdString(state_.instruction));
+    instruction_->setText(guideInstructionText(plan_, state_));
     motion_->setText(tracker_.sampleCount() == 0 ? tr("Waiting for data.")
                      : tracker_.runSeconds() > 0.3
                          ? tr("Array still for %1 s.").arg(tracker_.runSeconds(), 0, 'f', 1)
@@ -131,7 +131,7 @@ void GuidePanel::poll() {
             f.setBold(k == state_.step);
             item->setFont(f);
             item->setForeground(k < state_.step ? QColor(0, 120, 0) : palette().text().color());
-            const QString text = QString::fromStdString(stepInstruction(plan_, k));
+            const QString text = guideStepText(plan_, k);
             item->setText(k < state_.step ? QStringLiteral("\u2713 ") + text : text);
         }
         if (state_.step < steps_->count())
@@ -168,7 +168,7 @@ void GuidePanel::assess() {
                                  .arg(a.coverage.covered())
                                  .arg(a.coverage.counts.size())
                                  .arg(qRound(100 * a.coverage.fraction())));
-    verdict_->setText(QString::fromStdString(a.verdict));
+    verdict_->setText(guideVerdictText(a));
     verdict_->setStyleSheet(a.enough ? "background:#d9f2d9; border:1px solid #7cc47c; "
                                        "border-radius:3px; font-weight:bold;"
                                      : "background:#f4f4f4; border:1px solid #cfcfcf; "
@@ -181,6 +181,11 @@ QString GuidePanel::instructionText() const {
 }
 QString GuidePanel::verdictText() const {
     return verdict_->text();
+}
+QStringList GuidePanel::stepTexts() const {
+    QStringList out;
+    for (int k = 0; k < steps_->count(); ++k) out << steps_->item(k)->text();
+    return out;
 }
 
 }  // namespace tensorcal::ui

@@ -1,7 +1,9 @@
 #pragma once
 // The guided rotation procedure: what to do next, steps recorded, per-axis counts, the
 // coverage map and the "enough data" signal, all computed by core (procedure.h) from the
-// session store, polled on a timer. One-pass or two-pass rig (1 & 3, then 2 & 4).
+// session store, polled on a timer. One-pass or two-pass rig (1 & 3, then 2 & 4). The
+// sentences are the interface language's (guide_text.h), not core's English.
+#include <QStringList>
 #include <QWidget>
 
 #include "tensorcal/procedure.h"
@@ -33,6 +35,7 @@ class GuidePanel : public QWidget {
     const ProcedureTracker& tracker() const { return tracker_; }
     QString instructionText() const;
     QString verdictText() const;
+    QStringList stepTexts() const;  // the step list as shown
 
   signals:
     void enoughChanged(bool enough);

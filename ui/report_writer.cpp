@@ -18,6 +18,7 @@
 #include "results_plots.h"
 #include "results_text.h"
 #include "tensorcal/version.h"
+#include "verdict_text.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -163,9 +164,7 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
                 .arg(in.log.samples.size())
                 .arg(r.samples > 0 ? r.samples : int(r.before.size()))
                 .arg(modelName(r.model), objectiveWithResidual(r), pipelineName(r.pipeline_used),
-                     r.pipeline_reason.empty()
-                         ? QString()
-                         : " (" + QString::fromStdString(r.pipeline_reason) + ")"));
+                     r.pipeline_reason.empty() ? QString() : " (" + pipelineReasonText(r) + ")"));
 
         L.heading(
             QCoreApplication::translate("Report", "Tensor norm C_T before and after correction"));

@@ -3,6 +3,8 @@
 #include <QCoreApplication>
 #include <cmath>
 
+#include "verdict_text.h"
+
 namespace tensorcal::ui {
 namespace {
 QString num(double v) {
@@ -57,10 +59,10 @@ QString outcomeColour(Outcome o) {
 }
 
 QString verdictText(const CalibrationResult& r) {
-    QString text = QString::fromStdString(r.verdict);
+    QString text = calibrationVerdictText(r);
     if (!r.status.ok() && !r.status.message.empty() && r.status.message != r.verdict) {
         if (!text.isEmpty()) text += ' ';
-        text += QString::fromStdString(r.status.message);
+        text += statusMessageText(r);
     }
     if (text.isEmpty()) text = outcomeTitle(outcomeOf(r));
     return text;
@@ -174,8 +176,7 @@ QStringList solverSummaryLines(const CalibrationResult& r) {
                         .arg(pipelineName(r.pipeline_requested));
     out << QCoreApplication::translate("Results", "Pipeline: %1").arg(pipeline);
     if (!r.pipeline_reason.empty())
-        out << QCoreApplication::translate("Results", "Why: %1")
-                   .arg(QString::fromStdString(r.pipeline_reason));
+        out << QCoreApplication::translate("Results", "Why: %1").arg(pipelineReasonText(r));
     out << QCoreApplication::translate("Results", "Model: %1; objective: %2")
                .arg(modelName(r.model), objectiveWithResidual(r));
     if (r.wall_seconds > 0.0)

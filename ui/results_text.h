@@ -13,7 +13,7 @@ enum class Outcome { Success, NotIdentifiable, NotConverged, Cancelled, Failed }
 Outcome outcomeOf(const CalibrationResult& result);
 QString outcomeTitle(Outcome outcome);                 // "Calibrated", "Not identifiable", ...
 QString outcomeColour(Outcome outcome);                // CSS colour for the banner
-QString verdictText(const CalibrationResult& result);  // the verdict sentence(s)
+QString verdictText(const CalibrationResult& result);  // the verdict sentence(s), translated
 QStringList warningLines(const CalibrationResult& result);
 
 // "max 2.31e+03  RMS 1.78e+03  p95 ..." with the unit.

@@ -2,6 +2,100 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
+    <name>Guide</name>
+    <message>
+        <source>The plan has no steps.</source>
+        <translation>The plan has no steps.</translation>
+    </message>
+    <message>
+        <source>tilt the vertical axis to %1 about %2, turn the table to %3, hold %4 s.</source>
+        <translation>tilt the vertical axis to %1 about %2, turn the table to %3, hold %4 s.</translation>
+    </message>
+    <message>
+        <source>turn the table to %1, hold %2 s.</source>
+        <translation>turn the table to %1, hold %2 s.</translation>
+    </message>
+    <message>
+        <source>Pass A (sensors at 1 &amp; 3), step %1 of %2: %3</source>
+        <translation>Pass A (sensors at 1 &amp; 3), step %1 of %2: %3</translation>
+    </message>
+    <message>
+        <source>Pass B (sensors at 2 &amp; 4), step %1 of %2: %3</source>
+        <translation>Pass B (sensors at 2 &amp; 4), step %1 of %2: %3</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: %3</source>
+        <translation>Step %1 of %2: %3</translation>
+    </message>
+    <message>
+        <source>All %1 steps recorded: open the Calibrate tab.</source>
+        <translation>All %1 steps recorded: open the Calibrate tab.</translation>
+    </message>
+    <message>
+        <source>Next: %1</source>
+        <translation>Next: %1</translation>
+    </message>
+    <message>
+        <source>Pass A done. Move the sensors to positions 2 &amp; 4, then repeat the steps. %1</source>
+        <translation>Pass A done. Move the sensors to positions 2 &amp; 4, then repeat the steps. %1</translation>
+    </message>
+    <message>
+        <source>Hold still: %1 of %2 s. %3</source>
+        <translation>Hold still: %1 of %2 s. %3</translation>
+    </message>
+    <message>
+        <source>Enough data: %1 orientations, coverage %2, quick calibration identifiable (max C_T %3 -&gt; %4 nT/m).</source>
+        <translation>Enough data: %1 orientations, coverage %2, quick calibration identifiable (max C_T %3 -&gt; %4 nT/m).</translation>
+    </message>
+    <message>
+        <source>the quick calibration needs at least %1 orientations</source>
+        <translation>the quick calibration needs at least %1 orientations</translation>
+    </message>
+    <message>
+        <source>the quick calibration is not identifiable yet (turn about another axis)</source>
+        <translation>the quick calibration is not identifiable yet (turn about another axis)</translation>
+    </message>
+    <message>
+        <source>%1 orientations needed, %2 recorded</source>
+        <translation>%1 orientations needed, %2 recorded</translation>
+    </message>
+    <message>
+        <source>coverage %1 of the %2 needed</source>
+        <translation>coverage %1 of the %2 needed</translation>
+    </message>
+    <message>
+        <source>Not enough data yet: %1.</source>
+        <translation>Not enough data yet: %1.</translation>
+    </message>
+    <message>
+        <source>; </source>
+        <translation>; </translation>
+    </message>
+</context>
+<context>
+    <name>Ids</name>
+    <message>
+        <source>components</source>
+        <translation>components</translation>
+    </message>
+    <message>
+        <source>ct</source>
+        <translation>ct</translation>
+    </message>
+    <message>
+        <source>i1</source>
+        <translation>i1</translation>
+    </message>
+    <message>
+        <source>lm</source>
+        <translation>lm</translation>
+    </message>
+    <message>
+        <source>da-lm</source>
+        <translation>da-lm</translation>
+    </message>
+</context>
+<context>
     <name>ParamRows</name>
     <message>
         <source>Sensor %1</source>
@@ -466,6 +560,86 @@
     <message>
         <source>covariance</source>
         <translation>covariance</translation>
+    </message>
+    <message>
+        <source>the %1 column of P%2 cannot be separated from Q%2 (the field&apos;s %1 component hardly varies: rotations about %1 only?)</source>
+        <translation>the %1 column of P%2 cannot be separated from Q%2 (the field&apos;s %1 component hardly varies: rotations about %1 only?)</translation>
+    </message>
+    <message>
+        <source>%1 not determined</source>
+        <translation>%1 not determined</translation>
+    </message>
+    <message>
+        <source>sensor %1: %2 not determined</source>
+        <translation>sensor %1: %2 not determined</translation>
+    </message>
+    <message>
+        <source>; </source>
+        <translation>; </translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation>%1; %2</translation>
+    </message>
+    <message>
+        <source>sensor %1: offset, scale and non-orthogonality determined (condition number %2)</source>
+        <translation>sensor %1: offset, scale and non-orthogonality determined (condition number %2)</translation>
+    </message>
+    <message>
+        <source>its rotation is not observable from |B| (P reported upper triangular, in the sensor&apos;s own x axis and x-y plane)</source>
+        <translation>its rotation is not observable from |B| (P reported upper triangular, in the sensor&apos;s own x axis and x-y plane)</translation>
+    </message>
+    <message>
+        <source>%1 complete samples for %2 parameters: at least %3 needed</source>
+        <translation>%1 complete samples for %2 parameters: at least %3 needed</translation>
+    </message>
+    <message>
+        <source>%1 samples for %2 parameters: at least %3 needed</source>
+        <translation>%1 samples for %2 parameters: at least %3 needed</translation>
+    </message>
+    <message>
+        <source>all %1 parameters determined (rank %2 of %1, condition number %3)</source>
+        <translation>all %1 parameters determined (rank %2 of %1, condition number %3)</translation>
+    </message>
+    <message>
+        <source>%1 (rank %2 of %3)</source>
+        <translation>%1 (rank %2 of %3)</translation>
+    </message>
+    <message>
+        <source>sensors 2-4 aligned to sensor 1 (the array frame is sensor 1&apos;s frame)</source>
+        <translation>sensors 2-4 aligned to sensor 1 (the array frame is sensor 1&apos;s frame)</translation>
+    </message>
+    <message>
+        <source>scalar model: LM on |P B + Q| - F from an algebraic ellipsoid fit</source>
+        <translation>scalar model: LM on |P B + Q| - F from an algebraic ellipsoid fit</translation>
+    </message>
+    <message>
+        <source>full model: sensor 1 by LM on |P B + Q| - F (ellipsoid-fit start), then sensors 2-4 aligned to corrected sensor 1 by closed-form linear least squares (uniform field)</source>
+        <translation>full model: sensor 1 by LM on |P B + Q| - F (ellipsoid-fit start), then sensors 2-4 aligned to corrected sensor 1 by closed-form linear least squares (uniform field)</translation>
+    </message>
+    <message>
+        <source>uniform field: closed-form linear least squares on the tensor components (the global optimum of sum C_T^2), then an LM polish on the %1 residual</source>
+        <translation>uniform field: closed-form linear least squares on the tensor components (the global optimum of sum C_T^2), then an LM polish on the %1 residual</translation>
+    </message>
+    <message>
+        <source>non-uniform field: the tensor is not 0, only its invariants are constant, so DA global search then LM on the %1 residual with the constant c estimated (C_T is the invariant that converges; I1 of the measured tensor has spurious minima)</source>
+        <translation>non-uniform field: the tensor is not 0, only its invariants are constant, so DA global search then LM on the %1 residual with the constant c estimated (C_T is the invariant that converges; I1 of the measured tensor has spurious minima)</translation>
+    </message>
+    <message>
+        <source>requested: closed-form linear least squares</source>
+        <translation>requested: closed-form linear least squares</translation>
+    </message>
+    <message>
+        <source>requested: %1</source>
+        <translation>requested: %1</translation>
+    </message>
+    <message>
+        <source>not identifiable: %1</source>
+        <translation>not identifiable: %1</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>, </translation>
     </message>
 </context>
 <context>

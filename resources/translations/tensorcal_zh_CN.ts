@@ -2,6 +2,100 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
+    <name>Guide</name>
+    <message>
+        <source>The plan has no steps.</source>
+        <translation>计划中没有步骤。</translation>
+    </message>
+    <message>
+        <source>tilt the vertical axis to %1 about %2, turn the table to %3, hold %4 s.</source>
+        <translation>将竖轴绕 %2 轴倾斜至 %1，转台转至 %3，保持 %4 秒。</translation>
+    </message>
+    <message>
+        <source>turn the table to %1, hold %2 s.</source>
+        <translation>转台转至 %1，保持 %2 秒。</translation>
+    </message>
+    <message>
+        <source>Pass A (sensors at 1 &amp; 3), step %1 of %2: %3</source>
+        <translation>A 次（传感器装在 1、3 号位），第 %1 步（共 %2 步）：%3</translation>
+    </message>
+    <message>
+        <source>Pass B (sensors at 2 &amp; 4), step %1 of %2: %3</source>
+        <translation>B 次（传感器装在 2、4 号位），第 %1 步（共 %2 步）：%3</translation>
+    </message>
+    <message>
+        <source>Step %1 of %2: %3</source>
+        <translation>第 %1 步（共 %2 步）：%3</translation>
+    </message>
+    <message>
+        <source>All %1 steps recorded: open the Calibrate tab.</source>
+        <translation>%1 步已全部记录，请打开“校正”页。</translation>
+    </message>
+    <message>
+        <source>Next: %1</source>
+        <translation>下一步：%1</translation>
+    </message>
+    <message>
+        <source>Pass A done. Move the sensors to positions 2 &amp; 4, then repeat the steps. %1</source>
+        <translation>A 次完成。请将传感器移至 2、4 号位，再重复各步。%1</translation>
+    </message>
+    <message>
+        <source>Hold still: %1 of %2 s. %3</source>
+        <translation>保持静止：%1 / %2 秒。%3</translation>
+    </message>
+    <message>
+        <source>Enough data: %1 orientations, coverage %2, quick calibration identifiable (max C_T %3 -&gt; %4 nT/m).</source>
+        <translation>数据已足够：%1 个姿态，覆盖率 %2，快速校正可辨识（C_T 最大值 %3 → %4 nT/m）。</translation>
+    </message>
+    <message>
+        <source>the quick calibration needs at least %1 orientations</source>
+        <translation>快速校正至少需要 %1 个姿态</translation>
+    </message>
+    <message>
+        <source>the quick calibration is not identifiable yet (turn about another axis)</source>
+        <translation>快速校正尚不可辨识（请绕另一轴转动）</translation>
+    </message>
+    <message>
+        <source>%1 orientations needed, %2 recorded</source>
+        <translation>需要 %1 个姿态，已记录 %2 个</translation>
+    </message>
+    <message>
+        <source>coverage %1 of the %2 needed</source>
+        <translation>覆盖率 %1，需要 %2</translation>
+    </message>
+    <message>
+        <source>Not enough data yet: %1.</source>
+        <translation>数据尚不足：%1。</translation>
+    </message>
+    <message>
+        <source>; </source>
+        <translation>；</translation>
+    </message>
+</context>
+<context>
+    <name>Ids</name>
+    <message>
+        <source>components</source>
+        <translation>张量分量</translation>
+    </message>
+    <message>
+        <source>ct</source>
+        <translation>C_T</translation>
+    </message>
+    <message>
+        <source>i1</source>
+        <translation>I1</translation>
+    </message>
+    <message>
+        <source>lm</source>
+        <translation>Levenberg-Marquardt</translation>
+    </message>
+    <message>
+        <source>da-lm</source>
+        <translation>DA-LM</translation>
+    </message>
+</context>
+<context>
     <name>ParamRows</name>
     <message>
         <source>Sensor %1</source>
@@ -466,6 +560,86 @@
     <message>
         <source>covariance</source>
         <translation>协方差</translation>
+    </message>
+    <message>
+        <source>the %1 column of P%2 cannot be separated from Q%2 (the field&apos;s %1 component hardly varies: rotations about %1 only?)</source>
+        <translation>P%2 的 %1 列无法与 Q%2 分离（磁场 %1 分量几乎不变：是否只绕 %1 轴转动？）</translation>
+    </message>
+    <message>
+        <source>%1 not determined</source>
+        <translation>%1 未确定</translation>
+    </message>
+    <message>
+        <source>sensor %1: %2 not determined</source>
+        <translation>传感器 %1：%2 未确定</translation>
+    </message>
+    <message>
+        <source>; </source>
+        <translation>；</translation>
+    </message>
+    <message>
+        <source>%1; %2</source>
+        <translation>%1；%2</translation>
+    </message>
+    <message>
+        <source>sensor %1: offset, scale and non-orthogonality determined (condition number %2)</source>
+        <translation>传感器 %1：零偏、标度因数和非正交角均已确定（条件数 %2）</translation>
+    </message>
+    <message>
+        <source>its rotation is not observable from |B| (P reported upper triangular, in the sensor&apos;s own x axis and x-y plane)</source>
+        <translation>其旋转无法由 |B| 观测（P 按上三角形式给出，以该传感器自身的 x 轴和 x-y 平面为基准）</translation>
+    </message>
+    <message>
+        <source>%1 complete samples for %2 parameters: at least %3 needed</source>
+        <translation>完整样本 %1 个，待估参数 %2 个：至少需要 %3 个样本</translation>
+    </message>
+    <message>
+        <source>%1 samples for %2 parameters: at least %3 needed</source>
+        <translation>样本 %1 个，待估参数 %2 个：至少需要 %3 个样本</translation>
+    </message>
+    <message>
+        <source>all %1 parameters determined (rank %2 of %1, condition number %3)</source>
+        <translation>全部 %1 个参数均已确定（秩 %2/%1，条件数 %3）</translation>
+    </message>
+    <message>
+        <source>%1 (rank %2 of %3)</source>
+        <translation>%1（秩 %2/%3）</translation>
+    </message>
+    <message>
+        <source>sensors 2-4 aligned to sensor 1 (the array frame is sensor 1&apos;s frame)</source>
+        <translation>传感器 2–4 已对准传感器 1（阵列坐标系即传感器 1 的坐标系）</translation>
+    </message>
+    <message>
+        <source>scalar model: LM on |P B + Q| - F from an algebraic ellipsoid fit</source>
+        <translation>标量模型：以代数椭球拟合为初值，用 LM 求解 |P B + Q| - F</translation>
+    </message>
+    <message>
+        <source>full model: sensor 1 by LM on |P B + Q| - F (ellipsoid-fit start), then sensors 2-4 aligned to corrected sensor 1 by closed-form linear least squares (uniform field)</source>
+        <translation>完整模型：传感器 1 以椭球拟合为初值，用 LM 求解 |P B + Q| - F；再用闭式线性最小二乘将传感器 2–4 对准校正后的传感器 1（均匀场）</translation>
+    </message>
+    <message>
+        <source>uniform field: closed-form linear least squares on the tensor components (the global optimum of sum C_T^2), then an LM polish on the %1 residual</source>
+        <translation>均匀场：先对张量分量做闭式线性最小二乘（即 sum C_T^2 的全局最优），再以“%1”残差做 LM 精修</translation>
+    </message>
+    <message>
+        <source>non-uniform field: the tensor is not 0, only its invariants are constant, so DA global search then LM on the %1 residual with the constant c estimated (C_T is the invariant that converges; I1 of the measured tensor has spurious minima)</source>
+        <translation>非均匀场：张量不为 0，只有其不变量为常数，因此先做 DA 全局搜索，再以“%1”残差做 LM，并估计常数 c（C_T 这一不变量能收敛；实测张量的 I1 有伪极小值）</translation>
+    </message>
+    <message>
+        <source>requested: closed-form linear least squares</source>
+        <translation>按指定：闭式线性最小二乘</translation>
+    </message>
+    <message>
+        <source>requested: %1</source>
+        <translation>按指定：%1</translation>
+    </message>
+    <message>
+        <source>not identifiable: %1</source>
+        <translation>不可辨识：%1</translation>
+    </message>
+    <message>
+        <source>, </source>
+        <translation>、</translation>
     </message>
 </context>
 <context>

@@ -1,0 +1,14 @@
+#pragma once
+// The guided procedure's sentences in the interface language, composed from core's structured
+// state (procedure.h). In English they read as core's own strings, which the CLI prints.
+#include <QString>
+
+#include "tensorcal/procedure.h"
+
+namespace tensorcal::ui {
+
+QString guideStepText(const ProcedurePlan& plan, int index);  // stepInstruction()
+QString guideInstructionText(const ProcedurePlan& plan, const GuideState& state);  // .instruction
+QString guideVerdictText(const ProcedureAssessment& assessment);                   // .verdict
+
+}  // namespace tensorcal::ui

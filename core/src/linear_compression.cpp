@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <functional>
-#include <map>
 #include <numeric>
+
+#include "residual_blocks.h"
 
 namespace tensorcal::detail {
 namespace {
@@ -19,48 +20,22 @@ using Chunk = Eigen::Ref<const Eigen::MatrixXd>;  // rows of [J r0]
 // of the whole Jacobian is ever made). Returns the number of rows.
 long forEachChunk(ceres::Problem& problem, const std::vector<double*>& blocks,
                   const std::vector<int>& sizes, int p, const std::function<void(Chunk)>& use) {
-    std::map<const double*, int> offset;
-    for (std::size_t b = 0, o = 0; b < blocks.size(); o += std::size_t(sizes[b]), ++b)
-        offset[blocks[b]] = int(o);
-    std::vector<ceres::ResidualBlockId> ids;
-    problem.GetResidualBlocks(&ids);
+    ResidualBlocks rb(problem, blocks, sizes);
     Eigen::MatrixXd m = Eigen::MatrixXd::Zero(kChunkRows, p + 1);
-    int fill = 0;
-    long rows = 0;
-    std::vector<double> r, jac;
-    std::vector<double*> params, jacs;
-    for (ceres::ResidualBlockId id : ids) {
-        const int n = problem.GetCostFunctionForResidualBlock(id)->num_residuals();
-        problem.GetParameterBlocksForResidualBlock(id, &params);
-        int width = 0;
-        for (double* q : params) width += problem.ParameterBlockSize(q);
+    long fill = 0;
+    for (int b = 0; b < rb.count(); ++b) {
+        const int n = rb.rows(b);
         if (fill + n > m.rows()) {
             if (fill > 0) use(m.topRows(fill));
             fill = 0;
-            if (n > m.rows()) m = Eigen::MatrixXd::Zero(n, p + 1);
+            if (n > m.rows()) m.resize(n, p + 1);
         }
-        r.assign(std::size_t(n), 0.0);
-        jac.assign(std::size_t(n) * std::size_t(width), 0.0);
-        jacs.clear();
-        for (std::size_t b = 0, o = 0; b < params.size(); ++b) {
-            jacs.push_back(jac.data() + o);
-            o += std::size_t(n) * std::size_t(problem.ParameterBlockSize(params[b]));
-        }
-        double cost = 0.0;
-        problem.EvaluateResidualBlock(id, false, &cost, r.data(), jacs.data());
         m.middleRows(fill, n).setZero();
-        for (std::size_t b = 0; b < params.size(); ++b) {
-            const int size = problem.ParameterBlockSize(params[b]);
-            const int col = offset.at(params[b]);
-            for (int i = 0; i < n; ++i)
-                for (int j = 0; j < size; ++j) m(fill + i, col + j) = jacs[b][i * size + j];
-        }
-        for (int i = 0; i < n; ++i) m(fill + i, p) = r[std::size_t(i)];
+        rb.evaluate(b, m.col(p).data() + fill, &m, fill);
         fill += n;
-        rows += n;
     }
     if (fill > 0) use(m.topRows(fill));
-    return rows;
+    return rb.rows();
 }
 
 }  // namespace

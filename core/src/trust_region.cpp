@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "residual_blocks.h"
+
 namespace tensorcal::detail {
 namespace {
 
@@ -18,77 +20,20 @@ struct Point {
     Eigen::MatrixXd J;  // dense: these problems have <= 25 parameters
 };
 
-// The problem's residual blocks evaluated one by one into buffers allocated once
-// (Problem::Evaluate builds a new evaluator and a sparse Jacobian on every call).
-class DenseEvaluator {
-  public:
-    explicit DenseEvaluator(LsProblem& ls) : ls_(ls) {
-        std::vector<int> offsets;
-        int col = 0;
-        for (int s : ls.sizes) offsets.push_back((col += s) - s);
-        std::vector<ceres::ResidualBlockId> ids;
-        ls.problem.GetResidualBlocks(&ids);
-        for (ceres::ResidualBlockId id : ids) {
-            Block b;
-            b.cost = ls.problem.GetCostFunctionForResidualBlock(id);
-            b.row = rows_;
-            ls.problem.GetParameterBlocksForResidualBlock(id, &b.params);
-            for (double* p : b.params)
-                for (std::size_t k = 0; k < ls.blocks.size(); ++k)
-                    if (ls.blocks[k] == p) b.cols.push_back(offsets[k]);
-            rows_ += b.cost->num_residuals();
-            blocks_.push_back(std::move(b));
-        }
-        for (Block& b : blocks_) {
-            const std::vector<int32_t>& sizes = b.cost->parameter_block_sizes();
-            b.jac.resize(sizes.size());
-            for (std::size_t k = 0; k < sizes.size(); ++k)
-                b.jac[k].resize(std::size_t(b.cost->num_residuals()) * sizes[k]);
-        }
-        cols_ = col;
-    }
-
-    long rows() const { return rows_; }
-
-    // Cost (and Jacobian when asked) at x; false when not finite.
-    bool evaluate(const Eigen::VectorXd& x, bool with_jacobian, Point* pt) {
-        int k = 0;
-        for (std::size_t b = 0; b < ls_.blocks.size(); ++b)
-            for (int j = 0; j < ls_.sizes[b]; ++j) ls_.blocks[b][j] = x(k++);
-        pt->r.resize(rows_);
-        if (with_jacobian) pt->J.setZero(rows_, cols_);
-        std::vector<double*> jac_ptrs;
-        for (Block& b : blocks_) {
-            jac_ptrs.clear();
-            for (auto& v : b.jac) jac_ptrs.push_back(v.data());
-            if (!b.cost->Evaluate(b.params.data(), pt->r.data() + b.row,
-                                  with_jacobian ? jac_ptrs.data() : nullptr))
-                return false;
-            if (!with_jacobian) continue;
-            const int n = b.cost->num_residuals();
-            const std::vector<int32_t>& sizes = b.cost->parameter_block_sizes();
-            for (std::size_t q = 0; q < sizes.size(); ++q)
-                pt->J.block(b.row, b.cols[q], n, sizes[q]) = Eigen::Map<
-                    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-                    b.jac[q].data(), n, sizes[q]);
-        }
-        pt->cost = 0.5 * pt->r.squaredNorm();
-        return std::isfinite(pt->cost) && (!with_jacobian || pt->J.allFinite());
-    }
-
-  private:
-    struct Block {
-        const ceres::CostFunction* cost = nullptr;
-        std::vector<double*> params;
-        std::vector<int> cols;                 // first column of each parameter block
-        std::vector<std::vector<double>> jac;  // row-major, one per parameter block
-        long row = 0;
-    };
-    LsProblem& ls_;
-    std::vector<Block> blocks_;
-    long rows_ = 0;
-    int cols_ = 0;
-};
+// Cost (and Jacobian when asked) of `blocks` at x; false when not finite.
+bool evaluateAt(LsProblem& ls, ResidualBlocks& blocks, const Eigen::VectorXd& x, bool with_jacobian,
+                Point* pt) {
+    for (std::size_t b = 0, k = 0; b < ls.blocks.size(); ++b)
+        for (int j = 0; j < ls.sizes[b]; ++j) ls.blocks[b][j] = x(Eigen::Index(k++));
+    pt->r.resize(blocks.rows());
+    if (with_jacobian) pt->J.setZero(blocks.rows(), ls.paramCount());
+    for (int b = 0; b < blocks.count(); ++b)
+        if (!blocks.evaluate(b, pt->r.data() + blocks.firstRow(b), with_jacobian ? &pt->J : nullptr,
+                             blocks.firstRow(b)))
+            return false;
+    pt->cost = 0.5 * pt->r.squaredNorm();
+    return std::isfinite(pt->cost) && (!with_jacobian || pt->J.allFinite());
+}
 
 Eigen::VectorXd getX(const LsProblem& ls) {
     Eigen::VectorXd x(ls.paramCount());
@@ -150,11 +95,12 @@ LmOutcome runTrustRegionLm(LsProblem& ls, const CalibrationOptions& o, ProgressS
     out.stage.stage = "levenberg-marquardt";
     const auto t0 = std::chrono::steady_clock::now();
     const int p = ls.paramCount();
-    DenseEvaluator eval(ls);
+    ResidualBlocks blocks(ls.problem, ls.blocks, ls.sizes);
+    const long rows = blocks.rows();
     Eigen::VectorXd x = getX(ls);
     Point cur, trial;
     int evaluations = 1;
-    if (!eval.evaluate(x, true, &cur)) {
+    if (!evaluateAt(ls, blocks, x, true, &cur)) {
         out.status = Status::error(StatusCode::NotConverged, "residual not finite at the start");
         return out;
     }
@@ -170,8 +116,8 @@ LmOutcome runTrustRegionLm(LsProblem& ls, const CalibrationOptions& o, ProgressS
     std::string why = "iteration limit";
     int it = 0;
     bool converged = false;
-    Eigen::MatrixXd aug(eval.rows(), p + 1);
-    Eigen::HouseholderQR<Eigen::MatrixXd> qr(eval.rows(), p + 1);
+    Eigen::MatrixXd aug(rows, p + 1);
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(rows, p + 1);
     Eigen::MatrixXd gram(p + 1, p + 1);
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(p, p, Eigen::ComputeFullU | Eigen::ComputeFullV);
     while (it < o.lm.max_iterations && !converged) {
@@ -213,13 +159,13 @@ LmOutcome runTrustRegionLm(LsProblem& ls, const CalibrationOptions& o, ProgressS
         const Eigen::VectorXd uf = svd.matrixU().transpose() * qtr;
         const double xnorm = x.cwiseProduct(scale_inv).norm();
         for (int tries = 0;; ++tries) {
-            const Eigen::VectorXd step_h = trustRegionStep(uf, svd.singularValues(), svd.matrixV(),
-                                                           delta, eval.rows(), &alpha);
+            const Eigen::VectorXd step_h =
+                trustRegionStep(uf, svd.singularValues(), svd.matrixV(), delta, rows, &alpha);
             const double pnorm = step_h.norm();
             if (it == 0) delta = std::min(delta, pnorm);
             const Eigen::VectorXd x_new = x + step_h.cwiseQuotient(scale_inv);
             ++evaluations;
-            const bool finite = eval.evaluate(x_new, false, &trial);
+            const bool finite = evaluateAt(ls, blocks, x_new, false, &trial);
             // Reductions relative to the current cost, as MINPACK's actred and prered.
             const double actred =
                 finite && trial.cost < cur.cost ? 1.0 - trial.cost / cur.cost : -1.0;
@@ -241,7 +187,7 @@ LmOutcome runTrustRegionLm(LsProblem& ls, const CalibrationOptions& o, ProgressS
             const bool accepted = ratio >= 1e-4;
             if (accepted) {
                 x = x_new;
-                if (!eval.evaluate(x, true, &cur)) {
+                if (!evaluateAt(ls, blocks, x, true, &cur)) {
                     out.status =
                         Status::error(StatusCode::NotConverged, "Jacobian not finite during LM");
                     return out;

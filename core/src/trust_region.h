@@ -9,8 +9,9 @@
 // curvature of |G|. Ceres' LM damps with mu = 1 / radius and halves the radius ever faster on
 // failed steps but grows it by < x3 on good ones; on this problem the radius collapses to
 // ~1e-4 within 20 iterations and the solve crawls (max C_T ~407 nT/m after 200 iterations,
-// ~405 after 5000). Bounding the step length itself, as here, converges in ~100 iterations.
-// Residuals and Jacobians still come from the Ceres problem (automatic derivatives).
+// ~405 after 5000). Bounding the step length itself, as here, converges in ~70 iterations
+// with noise, ~145 without. Residuals and Jacobians come from the Ceres problem's cost
+// functions, called directly (analytic for the per-sample C_T, objectives.h).
 #include "calibration_internal.h"
 
 namespace tensorcal::detail {

@@ -19,7 +19,7 @@ QColor stageColour(int index) {
 
 ConvergencePlot::ConvergencePlot(QWidget* parent) : QwtPlot(parent) {
     setObjectName("ConvergencePlot");
-    styleLogPlot(this, tr("Convergence"), tr("solver step"), tr("best cost"));
+    styleLogPlot(this, tr("Convergence"), tr("solver step"), tr("cost"));  // short: the plot is low
     setMinimumSize(260, 180);
     reset();
 }

@@ -60,7 +60,9 @@ QString outcomeColour(Outcome o) {
 
 QString verdictText(const CalibrationResult& r) {
     QString text = calibrationVerdictText(r);
-    if (!r.status.ok() && !r.status.message.empty() && r.status.message != r.verdict) {
+    // A not-identifiable status only repeats the verdict ("not identifiable: " + verdict).
+    const bool repeats = r.status.code == StatusCode::NotIdentifiable && !text.isEmpty();
+    if (!r.status.ok() && !repeats && !r.status.message.empty() && r.status.message != r.verdict) {
         if (!text.isEmpty()) text += ' ';
         text += statusMessageText(r);
     }

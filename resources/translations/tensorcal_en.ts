@@ -1386,8 +1386,8 @@ used</translation>
         <translation>solver step</translation>
     </message>
     <message>
-        <source>best cost</source>
-        <translation>best cost</translation>
+        <source>cost</source>
+        <translation>cost</translation>
     </message>
 </context>
 <context>

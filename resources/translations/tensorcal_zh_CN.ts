@@ -1386,8 +1386,8 @@ used</source>
         <translation>求解步</translation>
     </message>
     <message>
-        <source>best cost</source>
-        <translation>最佳代价</translation>
+        <source>cost</source>
+        <translation>代价</translation>
     </message>
 </context>
 <context>

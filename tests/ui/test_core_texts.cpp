@@ -200,9 +200,10 @@ class TestCoreTexts : public QObject {
                      good.contains(QString::fromUtf8("秩 24/24")),
                  qPrintable(good));
         const QString z_only = verdictText(all_[1]);
-        QVERIFY2(z_only.contains(QString::fromUtf8("P3 的 z 列")) &&
-                     z_only.contains(QString::fromUtf8("不可辨识")),
-                 qPrintable(z_only));
+        // Said once: the banner's title says "not identifiable", the body gives the verdict.
+        QVERIFY2(z_only.count(QString::fromUtf8("P3 的 z 列")) == 1, qPrintable(z_only));
+        QVERIFY2(outcomeTitle(outcomeOf(all_[1])).contains(QString::fromUtf8("不可辨识")),
+                 qPrintable(outcomeTitle(outcomeOf(all_[1]))));
         // The banner shows it so.
         ResultsView view;
         CalibrationResult shown = all_[1];

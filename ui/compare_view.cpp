@@ -221,7 +221,9 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
     const int i = table_->rowCount();
     table_->insertRow(i);
     const bool usable = r.status.code != StatusCode::BadInput;
-    const QString residual = r.ct_residual ? QString(toString(*r.ct_residual)) : QString("-");
+    const QString residual = !r.ct_residual                            ? QString("-")
+                             : *r.ct_residual == CtResidual::PerSample ? tr("per sample")
+                                                                       : tr("entries");
     const double sd_p = largestSd(r, false), sd_q = largestSd(r, true);
     auto sd = [usable](double v) {
         return !usable ? QString("-") : std::isnan(v) ? tr("n/d") : num(v);

@@ -1374,6 +1374,14 @@ used</translation>
         <source>Time (ms)</source>
         <translation>Time (ms)</translation>
     </message>
+    <message>
+        <source>per sample</source>
+        <translation>per sample</translation>
+    </message>
+    <message>
+        <source>entries</source>
+        <translation>entries</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::ConvergencePlot</name>

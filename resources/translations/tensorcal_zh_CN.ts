@@ -1374,6 +1374,14 @@ used</source>
         <source>Time (ms)</source>
         <translation>耗时 (ms)</translation>
     </message>
+    <message>
+        <source>per sample</source>
+        <translation>逐样本</translation>
+    </message>
+    <message>
+        <source>entries</source>
+        <translation>张量分量</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::ConvergencePlot</name>

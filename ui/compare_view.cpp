@@ -241,6 +241,7 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
         // The final cost is in the objective's own units, so it is a tooltip, not a column.
         QString tip = tr("Final cost %1 (%2)").arg(num(r.final_cost), objectiveName(r));
         if (!r.status.ok() || !r.warnings.empty()) tip += '\n' + verdictText(r);
+        for (const QString& w : warningLines(r)) tip += '\n' + w;
         item->setToolTip(tip);
         table_->setItem(i, k, item);
     }

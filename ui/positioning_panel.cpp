@@ -14,6 +14,7 @@
 #include "main_window.h"
 #include "positioning_view.h"
 #include "session_store.h"
+#include "warning_text.h"
 
 namespace tensorcal::ui {
 
@@ -201,10 +202,10 @@ void PositioningPanel::showSummary(const PositioningSummary& s) {
     }
     QStringList w;
     for (const std::string& text : s.uncorrected.warnings)
-        w << tr("before: %1").arg(QString::fromStdString(text));
+        w << tr("before: %1").arg(warningText(text));
     if (s.has_correction)
         for (const std::string& text : s.corrected.warnings)
-            w << tr("after: %1").arg(QString::fromStdString(text));
+            w << tr("after: %1").arg(warningText(text));
     warnings_->setText(w.join("\n"));
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "verdict_text.h"
+#include "warning_text.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -72,7 +73,7 @@ QString verdictText(const CalibrationResult& r) {
 
 QStringList warningLines(const CalibrationResult& r) {
     QStringList out;
-    for (const std::string& w : r.warnings) out << QString::fromStdString(w);
+    for (const std::string& w : r.warnings) out << warningText(w);
     return out;
 }
 

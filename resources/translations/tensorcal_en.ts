@@ -643,6 +643,89 @@
     </message>
 </context>
 <context>
+    <name>Warnings</name>
+    <message>
+        <source>objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the tensor is not 0; LM often stalls in these spurious minima (ct converges)</source>
+        <translation>objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the tensor is not 0; LM often stalls in these spurious minima (ct converges)</translation>
+    </message>
+    <message>
+        <source>dragonfly result at the bound of %1 (box [%2, %3] in scaled units): consider wider DA bounds</source>
+        <translation>dragonfly result at the bound of %1 (box [%2, %3] in scaled units): consider wider DA bounds</translation>
+    </message>
+    <message>
+        <source>standard deviations from the components residual (the invariant residual is not differentiable where the tensor is 0)</source>
+        <translation>standard deviations from the components residual (the invariant residual is not differentiable where the tensor is 0)</translation>
+    </message>
+    <message>
+        <source>no total field given (--field) and no f_ref column: F = median |B| = %1 nT, so the absolute scale of the sensor is not determined</source>
+        <translation>no total field given (--field) and no f_ref column: F = median |B| = %1 nT, so the absolute scale of the sensor is not determined</translation>
+    </message>
+    <message>
+        <source>ellipsoid fit failed (readings do not span an ellipsoid): LM starts from a sphere</source>
+        <translation>ellipsoid fit failed (readings do not span an ellipsoid): LM starts from a sphere</translation>
+    </message>
+    <message>
+        <source>pipeline &apos;%1&apos; does not apply to the scalar model: LM from the ellipsoid fit</source>
+        <translation>pipeline '%1' does not apply to the scalar model: LM from the ellipsoid fit</translation>
+    </message>
+    <message>
+        <source>LM stopped at the iteration limit (%1)</source>
+        <translation>LM stopped at the iteration limit (%1)</translation>
+    </message>
+    <message>
+        <source>Jacobian not finite during LM</source>
+        <translation>Jacobian not finite during LM</translation>
+    </message>
+    <message>
+        <source>LM failed: %1</source>
+        <translation>LM failed: %1</translation>
+    </message>
+    <message>
+        <source>gradient signal over one baseline (%1 nT) is under 20 times the noise (%2 nT): the target is too far for the baseline</source>
+        <translation>gradient signal over one baseline (%1 nT) is under 20 times the noise (%2 nT): the target is too far for the baseline</translation>
+    </message>
+    <message>
+        <source>no calibration and no background log: uncorrected sensor errors enter the gradient directly</source>
+        <translation>no calibration and no background log: uncorrected sensor errors enter the gradient directly</translation>
+    </message>
+    <message>
+        <source>tensor ill-conditioned (condition %1): the moment is nearly perpendicular to the line of sight (dead zone)</source>
+        <translation>tensor ill-conditioned (condition %1): the moment is nearly perpendicular to the line of sight (dead zone)</translation>
+    </message>
+    <message>
+        <source>target within %1 baselines: closed-form finite-difference error ~%2 m</source>
+        <translation>target within %1 baselines: closed-form finite-difference error ~%2 m</translation>
+    </message>
+    <message>
+        <source>STAR (4 C_T / |grad C_T|) needs the tensor at several points and this log has one array position: range bracketed from NSS and |B| (within a factor of 2), no position</source>
+        <translation>STAR (4 C_T / |grad C_T|) needs the tensor at several points and this log has one array position: range bracketed from NSS and |B| (within a factor of 2), no position</translation>
+    </message>
+    <message>
+        <source>closed-form truncation error expected ~%1 m (2.3 (L/r)^2 r)</source>
+        <translation>closed-form truncation error expected ~%1 m (2.3 (L/r)^2 r)</translation>
+    </message>
+    <message>
+        <source>one sample: noise estimated from the fit residual</source>
+        <translation>one sample: noise estimated from the fit residual</translation>
+    </message>
+    <message>
+        <source>the data do not determine the position (singular fit Jacobian)</source>
+        <translation>the data do not determine the position (singular fit Jacobian)</translation>
+    </message>
+    <message>
+        <source>position poorly determined: sd %1 m at %2 m</source>
+        <translation>position poorly determined: sd %1 m at %2 m</translation>
+    </message>
+    <message>
+        <source>z sign ambiguous: the mirror position (z = %1 m) fits within 3 sigma of the noise (the array is planar; a background log resolves it)</source>
+        <translation>z sign ambiguous: the mirror position (z = %1 m) fits within 3 sigma of the noise (the array is planar; a background log resolves it)</translation>
+    </message>
+    <message>
+        <source>fit residual %1 nT is %2 times the noise: the data do not fit one dipole (sensor errors, a second source, or motion)</source>
+        <translation>fit residual %1 nT is %2 times the noise: the data do not fit one dipole (sensor errors, a second source, or motion)</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>Calibration of magnetic gradient tensor arrays.</source>

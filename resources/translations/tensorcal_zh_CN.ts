@@ -643,6 +643,89 @@
     </message>
 </context>
 <context>
+    <name>Warnings</name>
+    <message>
+        <source>objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the tensor is not 0; LM often stalls in these spurious minima (ct converges)</source>
+        <translation>目标函数 I1：实测张量不对称，其 I1 在张量不为 0 的大片区域上为 0；LM 常停滞于这些伪极小值（C_T 可收敛）</translation>
+    </message>
+    <message>
+        <source>dragonfly result at the bound of %1 (box [%2, %3] in scaled units): consider wider DA bounds</source>
+        <translation>蜻蜓算法结果位于 %1 的搜索边界上（缩放单位下的范围 [%2, %3]）：请考虑放宽 DA 搜索范围</translation>
+    </message>
+    <message>
+        <source>standard deviations from the components residual (the invariant residual is not differentiable where the tensor is 0)</source>
+        <translation>标准差由张量分量残差求得（不变量残差在张量为 0 处不可微）</translation>
+    </message>
+    <message>
+        <source>no total field given (--field) and no f_ref column: F = median |B| = %1 nT, so the absolute scale of the sensor is not determined</source>
+        <translation>未给出总场（--field），也无 f_ref 列：取 F = |B| 的中位数 = %1 nT，因此传感器的绝对标度未确定</translation>
+    </message>
+    <message>
+        <source>ellipsoid fit failed (readings do not span an ellipsoid): LM starts from a sphere</source>
+        <translation>椭球拟合失败（读数不构成椭球）：LM 以球面为初值</translation>
+    </message>
+    <message>
+        <source>pipeline &apos;%1&apos; does not apply to the scalar model: LM from the ellipsoid fit</source>
+        <translation>流程“%1”不适用于标量模型：以椭球拟合为初值用 LM 求解</translation>
+    </message>
+    <message>
+        <source>LM stopped at the iteration limit (%1)</source>
+        <translation>LM 达到迭代次数上限（%1）而停止</translation>
+    </message>
+    <message>
+        <source>Jacobian not finite during LM</source>
+        <translation>LM 迭代中雅可比矩阵出现非有限值</translation>
+    </message>
+    <message>
+        <source>LM failed: %1</source>
+        <translation>LM 失败：%1</translation>
+    </message>
+    <message>
+        <source>gradient signal over one baseline (%1 nT) is under 20 times the noise (%2 nT): the target is too far for the baseline</source>
+        <translation>一个基线上的梯度信号（%1 nT）不到噪声（%2 nT）的 20 倍：对此基线而言目标过远</translation>
+    </message>
+    <message>
+        <source>no calibration and no background log: uncorrected sensor errors enter the gradient directly</source>
+        <translation>既无校正也无背景日志：未校正的传感器误差直接进入梯度</translation>
+    </message>
+    <message>
+        <source>tensor ill-conditioned (condition %1): the moment is nearly perpendicular to the line of sight (dead zone)</source>
+        <translation>张量病态（条件数 %1）：磁矩几乎垂直于视线方向（盲区）</translation>
+    </message>
+    <message>
+        <source>target within %1 baselines: closed-form finite-difference error ~%2 m</source>
+        <translation>目标距离在 %1 个基线以内：闭式解的有限差分误差约 %2 m</translation>
+    </message>
+    <message>
+        <source>STAR (4 C_T / |grad C_T|) needs the tensor at several points and this log has one array position: range bracketed from NSS and |B| (within a factor of 2), no position</source>
+        <translation>STAR（4 C_T / |grad C_T|）需要多个位置上的张量，而本日志只有一个阵列位置：仅由 NSS 和 |B| 给出距离范围（误差在 2 倍以内），不给出位置</translation>
+    </message>
+    <message>
+        <source>closed-form truncation error expected ~%1 m (2.3 (L/r)^2 r)</source>
+        <translation>闭式解的截断误差预计约 %1 m（2.3 (L/r)^2 r）</translation>
+    </message>
+    <message>
+        <source>one sample: noise estimated from the fit residual</source>
+        <translation>只有一个样本：噪声由拟合残差估计</translation>
+    </message>
+    <message>
+        <source>the data do not determine the position (singular fit Jacobian)</source>
+        <translation>数据不能确定位置（拟合的雅可比矩阵奇异）</translation>
+    </message>
+    <message>
+        <source>position poorly determined: sd %1 m at %2 m</source>
+        <translation>位置确定精度差：距离 %2 m 处标准差 %1 m</translation>
+    </message>
+    <message>
+        <source>z sign ambiguous: the mirror position (z = %1 m) fits within 3 sigma of the noise (the array is planar; a background log resolves it)</source>
+        <translation>z 的符号不确定：镜像位置（z = %1 m）的拟合差异在噪声的 3 倍标准差以内（阵列为平面；提供背景日志可消除）</translation>
+    </message>
+    <message>
+        <source>fit residual %1 nT is %2 times the noise: the data do not fit one dipole (sensor errors, a second source, or motion)</source>
+        <translation>拟合残差 %1 nT，为噪声的 %2 倍：数据不符合单个偶极子（传感器误差、另有磁源或运动）</translation>
+    </message>
+</context>
+<context>
     <name>main</name>
     <message>
         <source>Calibration of magnetic gradient tensor arrays.</source>

@@ -2,11 +2,10 @@
 // calibration's verdicts, the pipeline's reason), as the GUI words them: in English exactly
 // core's text, under the zh_CN translation Chinese with no English sentence left.
 #include <QLabel>
-#include <QRegularExpression>
-#include <QTranslator>
 #include <QtTest>
 
 #include "calib_test_support.h"
+#include "chinese_text.h"
 #include "guide_panel.h"
 #include "guide_text.h"
 #include "results_text.h"
@@ -20,24 +19,6 @@ using namespace tensorcal;
 using namespace tensorcal::ui;
 
 namespace {
-
-// Two English words in a row (letters only, so P3[2][0], C_T, nT/m and LM do not count).
-bool hasEnglishSentence(const QString& text) {
-    static const QRegularExpression words(QStringLiteral("[A-Za-z]{3,}[ ,:]+[A-Za-z]{3,}"));
-    return words.match(text).hasMatch();
-}
-
-bool hasChinese(const QString& text) {
-    for (QChar c : text)
-        if (c.unicode() >= 0x4e00 && c.unicode() <= 0x9fff) return true;
-    return false;
-}
-
-#define CHECK_CHINESE(text)                                                                    \
-    do {                                                                                       \
-        const QString t_ = (text);                                                             \
-        QVERIFY2(hasChinese(t_) && !hasEnglishSentence(t_), qPrintable("not Chinese: " + t_)); \
-    } while (false)
 
 // A guide fed with the simulated operator through a session store, as the Acquire tab runs it.
 struct GuideRun {
@@ -146,7 +127,7 @@ class TestCoreTexts : public QObject {
     }
 
     void chineseGuide() {
-        Translation zh;
+        ZhTranslation zh;
         GuideRun run(turntablePlan());
         run.feed(0.4);
         const QString first = run.guide.instructionText();
@@ -188,7 +169,7 @@ class TestCoreTexts : public QObject {
     }
 
     void chineseVerdicts() {
-        Translation zh;
+        ZhTranslation zh;
         for (const CalibrationResult& r : all_) {
             CHECK_CHINESE(verdictText(r));
             CHECK_CHINESE(pipelineReasonText(r));
@@ -217,15 +198,6 @@ class TestCoreTexts : public QObject {
     }
 
   private:
-    // The zh_CN translation installed for a scope.
-    struct Translation {
-        QTranslator translator;
-        Translation() {
-            if (!translator.load(":/i18n/tensorcal_zh_CN.qm")) qFatal("no zh_CN translation");
-            QCoreApplication::installTranslator(&translator);
-        }
-        ~Translation() { QCoreApplication::removeTranslator(&translator); }
-    };
     std::vector<CalibrationResult> all_;
 };
 

@@ -29,6 +29,7 @@
 #include "main_window.h"
 #include "param_table.h"
 #include "positioning_panel.h"
+#include "positioning_text.h"
 #include "positioning_view.h"
 #include "report_writer.h"
 #include "results_text.h"
@@ -392,8 +393,10 @@ Status CalibrationPanel::exportReport(const QString& path) {
         window_ && window_->positioning() ? window_->positioning()->view() : nullptr;
     if (view && view->hasSummary()) {
         in.positioning = [view](QPainter& p, const QRectF& r) { view->renderTo(p, r); };
-        for (const auto& [label, value] : summaryRows(*view->summary()))
-            in.positioning_lines << QString::fromStdString(label + ": " + value);
+        const PositioningSummary& summary = *view->summary();
+        for (const SummaryRow& row : summaryRows(summary))
+            in.positioning_lines << tr("%1: %2").arg(positioningRowLabel(row),
+                                                     positioningRowValue(row, summary));
     }
     return writeReportPdf(path, in);
 }

@@ -12,6 +12,7 @@
 #include <QtConcurrent/QtConcurrent>
 
 #include "main_window.h"
+#include "positioning_text.h"
 #include "positioning_view.h"
 #include "session_store.h"
 #include "warning_text.h"
@@ -196,9 +197,9 @@ void PositioningPanel::showSummary(const PositioningSummary& s) {
     const auto rows = summaryRows(s);
     numbers_->setRowCount(static_cast<int>(rows.size()));
     for (int k = 0; k < static_cast<int>(rows.size()); ++k) {
-        const auto& [label, value] = rows[static_cast<std::size_t>(k)];
-        numbers_->setItem(k, 0, new QTableWidgetItem(QString::fromStdString(label)));
-        numbers_->setItem(k, 1, new QTableWidgetItem(QString::fromStdString(value)));
+        const SummaryRow& row = rows[static_cast<std::size_t>(k)];
+        numbers_->setItem(k, 0, new QTableWidgetItem(positioningRowLabel(row)));
+        numbers_->setItem(k, 1, new QTableWidgetItem(positioningRowValue(row, s)));
     }
     QStringList w;
     for (const std::string& text : s.uncorrected.warnings)

@@ -185,36 +185,44 @@ std::string describe(const LocateResult& r) {
     return m;
 }
 
-void addResult(std::vector<std::pair<std::string, std::string>>& rows, const char* label,
+void addResult(std::vector<SummaryRow>& rows, const char* stage, const char* label,
                const LocateResult& r, double error_m, bool has_truth) {
-    const std::string l = label;
+    auto add = [&](const char* quantity, const char* what, std::string value) {
+        rows.push_back({std::string(stage) + "." + quantity, std::string(label) + ": " + what,
+                        std::move(value)});
+    };
     if (!r.status.ok()) {
-        rows.emplace_back(l + ": status", r.status.message);
+        add("status", "status", r.status.message);
         return;
     }
-    rows.emplace_back(l + ": position (m)", triple(r.position_m, "(%.4f, %.4f, %.4f)"));
-    rows.emplace_back(l + ": position sd (m)", triple(r.position_sd_m, "(%.2g, %.2g, %.2g)"));
-    rows.emplace_back(l + ": distance (m)", number(r.distance_m, "%.4f"));
-    if (has_truth) rows.emplace_back(l + ": distance error (m)", number(error_m, "%.4f"));
-    rows.emplace_back(l + ": moment (A m^2)", triple(r.moment_Am2, "(%.3f, %.3f, %.3f)"));
-    rows.emplace_back(l + ": |moment| (A m^2)", number(r.moment_Am2.norm(), "%.3f"));
-    rows.emplace_back(l + ": fit residual rms (nT)", number(r.residual_rms_nT, "%.3g"));
-    rows.emplace_back(l + ": warnings", std::to_string(r.warnings.size()));
+    add("position", "position (m)", triple(r.position_m, "(%.4f, %.4f, %.4f)"));
+    add("position_sd", "position sd (m)", triple(r.position_sd_m, "(%.2g, %.2g, %.2g)"));
+    add("distance", "distance (m)", number(r.distance_m, "%.4f"));
+    if (has_truth) add("distance_error", "distance error (m)", number(error_m, "%.4f"));
+    add("moment", "moment (A m^2)", triple(r.moment_Am2, "(%.3f, %.3f, %.3f)"));
+    add("moment_norm", "|moment| (A m^2)", number(r.moment_Am2.norm(), "%.3f"));
+    add("residual_rms", "fit residual rms (nT)", number(r.residual_rms_nT, "%.3g"));
+    add("warnings", "warnings", std::to_string(r.warnings.size()));
 }
 }  // namespace
 
-std::vector<std::pair<std::string, std::string>> summaryRows(const PositioningSummary& s) {
-    std::vector<std::pair<std::string, std::string>> rows;
-    rows.emplace_back("Method", describe(s.corrected));
+std::vector<SummaryRow> summaryRows(const PositioningSummary& s) {
+    std::vector<SummaryRow> rows;
+    rows.push_back({"method", "Method", describe(s.corrected)});
     if (s.truth) {
-        rows.emplace_back("True position (m)", triple(s.truth->position_m, "(%.4f, %.4f, %.4f)"));
-        rows.emplace_back("True moment (A m^2)", triple(s.truth->moment_Am2, "(%.3f, %.3f, %.3f)"));
+        rows.push_back({"true_position", "True position (m)",
+                        triple(s.truth->position_m, "(%.4f, %.4f, %.4f)")});
+        rows.push_back({"true_moment", "True moment (A m^2)",
+                        triple(s.truth->moment_Am2, "(%.3f, %.3f, %.3f)")});
     }
     const bool truth = s.truth.has_value();
-    addResult(rows, s.has_correction ? "Before correction" : "Uncorrected", s.uncorrected,
-              s.errorUncorrected_m(), truth);
-    if (s.has_correction)
-        addResult(rows, "After correction", s.corrected, s.errorCorrected_m(), truth);
+    if (s.has_correction) {
+        addResult(rows, "before", "Before correction", s.uncorrected, s.errorUncorrected_m(),
+                  truth);
+        addResult(rows, "after", "After correction", s.corrected, s.errorCorrected_m(), truth);
+    } else {
+        addResult(rows, "uncorrected", "Uncorrected", s.uncorrected, s.errorUncorrected_m(), truth);
+    }
     return rows;
 }
 

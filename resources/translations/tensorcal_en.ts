@@ -131,6 +131,93 @@
     </message>
 </context>
 <context>
+    <name>PositioningRows</name>
+    <message>
+        <source>Method</source>
+        <translation>Method</translation>
+    </message>
+    <message>
+        <source>True position (m)</source>
+        <translation>True position (m)</translation>
+    </message>
+    <message>
+        <source>True moment (A m^2)</source>
+        <translation>True moment (A m^2)</translation>
+    </message>
+    <message>
+        <source>Before correction</source>
+        <translation>Before correction</translation>
+    </message>
+    <message>
+        <source>After correction</source>
+        <translation>After correction</translation>
+    </message>
+    <message>
+        <source>Uncorrected</source>
+        <translation>Uncorrected</translation>
+    </message>
+    <message>
+        <source>status</source>
+        <translation>status</translation>
+    </message>
+    <message>
+        <source>position (m)</source>
+        <translation>position (m)</translation>
+    </message>
+    <message>
+        <source>position sd (m)</source>
+        <translation>position sd (m)</translation>
+    </message>
+    <message>
+        <source>distance (m)</source>
+        <translation>distance (m)</translation>
+    </message>
+    <message>
+        <source>distance error (m)</source>
+        <translation>distance error (m)</translation>
+    </message>
+    <message>
+        <source>moment (A m^2)</source>
+        <translation>moment (A m^2)</translation>
+    </message>
+    <message>
+        <source>|moment| (A m^2)</source>
+        <translation>|moment| (A m^2)</translation>
+    </message>
+    <message>
+        <source>fit residual rms (nT)</source>
+        <translation>fit residual rms (nT)</translation>
+    </message>
+    <message>
+        <source>warnings</source>
+        <translation>warnings</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
+    </message>
+    <message>
+        <source>euler</source>
+        <translation>euler</translation>
+    </message>
+    <message>
+        <source>fit</source>
+        <translation>fit</translation>
+    </message>
+    <message>
+        <source>star</source>
+        <translation>star</translation>
+    </message>
+    <message>
+        <source>, uniform background fitted</source>
+        <translation>, uniform background fitted</translation>
+    </message>
+    <message>
+        <source>, background log subtracted</source>
+        <translation>, background log subtracted</translation>
+    </message>
+</context>
+<context>
     <name>QMenu</name>
     <message>
         <source>&amp;Language</source>
@@ -666,7 +753,7 @@
     </message>
     <message>
         <source>pipeline &apos;%1&apos; does not apply to the scalar model: LM from the ellipsoid fit</source>
-        <translation>pipeline '%1' does not apply to the scalar model: LM from the ellipsoid fit</translation>
+        <translation>pipeline &apos;%1&apos; does not apply to the scalar model: LM from the ellipsoid fit</translation>
     </message>
     <message>
         <source>LM stopped at the iteration limit (%1)</source>
@@ -1345,6 +1432,10 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
     <message>
         <source>New data since the last calibration (%1 more samples): press Calibrate to include them.</source>
         <translation>New data since the last calibration (%1 more samples): press Calibrate to include them.</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1: %2</translation>
     </message>
 </context>
 <context>

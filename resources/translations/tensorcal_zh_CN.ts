@@ -131,6 +131,93 @@
     </message>
 </context>
 <context>
+    <name>PositioningRows</name>
+    <message>
+        <source>Method</source>
+        <translation>方法</translation>
+    </message>
+    <message>
+        <source>True position (m)</source>
+        <translation>真实位置 (m)</translation>
+    </message>
+    <message>
+        <source>True moment (A m^2)</source>
+        <translation>真实磁矩 (A m^2)</translation>
+    </message>
+    <message>
+        <source>Before correction</source>
+        <translation>校正前</translation>
+    </message>
+    <message>
+        <source>After correction</source>
+        <translation>校正后</translation>
+    </message>
+    <message>
+        <source>Uncorrected</source>
+        <translation>未校正</translation>
+    </message>
+    <message>
+        <source>status</source>
+        <translation>状态</translation>
+    </message>
+    <message>
+        <source>position (m)</source>
+        <translation>位置 (m)</translation>
+    </message>
+    <message>
+        <source>position sd (m)</source>
+        <translation>位置标准差 (m)</translation>
+    </message>
+    <message>
+        <source>distance (m)</source>
+        <translation>距离 (m)</translation>
+    </message>
+    <message>
+        <source>distance error (m)</source>
+        <translation>距离误差 (m)</translation>
+    </message>
+    <message>
+        <source>moment (A m^2)</source>
+        <translation>磁矩 (A m^2)</translation>
+    </message>
+    <message>
+        <source>|moment| (A m^2)</source>
+        <translation>|磁矩| (A m^2)</translation>
+    </message>
+    <message>
+        <source>fit residual rms (nT)</source>
+        <translation>拟合残差均方根 (nT)</translation>
+    </message>
+    <message>
+        <source>warnings</source>
+        <translation>警告数</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>euler</source>
+        <translation>闭式解（欧拉）</translation>
+    </message>
+    <message>
+        <source>fit</source>
+        <translation>偶极子拟合</translation>
+    </message>
+    <message>
+        <source>star</source>
+        <translation>STAR</translation>
+    </message>
+    <message>
+        <source>, uniform background fitted</source>
+        <translation>，拟合均匀背景</translation>
+    </message>
+    <message>
+        <source>, background log subtracted</source>
+        <translation>，扣除背景日志</translation>
+    </message>
+</context>
+<context>
     <name>QMenu</name>
     <message>
         <source>&amp;Language</source>
@@ -1345,6 +1432,10 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
     <message>
         <source>New data since the last calibration (%1 more samples): press Calibrate to include them.</source>
         <translation>上次标定后有新数据（新增 %1 个样本）：按“标定”以纳入这些数据。</translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation>%1：%2</translation>
     </message>
 </context>
 <context>

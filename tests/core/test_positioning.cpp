@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "tensorcal/positioning.h"
 #include "tensorcal/simulation.h"
@@ -248,8 +249,8 @@ TEST(Positioning, SummaryComparesBeforeAndAfter) {
     EXPECT_LT(s.errorCorrected_m(), 0.02);
     const auto rows = summaryRows(s);
     auto find = [&](const std::string& label) {
-        for (const auto& [l, v] : rows)
-            if (l == label) return v;
+        for (const SummaryRow& r : rows)
+            if (r.label == label) return r.value;
         return std::string("missing: ") + label;
     };
     EXPECT_EQ(find("True position (m)"), "(1.2500, 1.2850, -0.7500)");
@@ -258,6 +259,11 @@ TEST(Positioning, SummaryComparesBeforeAndAfter) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%.4f", s.errorUncorrected_m());
     EXPECT_EQ(find("Before correction: distance error (m)"), buf);
+    // Views name rows by id (the GUI translates them): every row has one, none repeats.
+    std::set<std::string> ids;
+    for (const SummaryRow& r : rows) EXPECT_TRUE(ids.insert(r.id).second) << r.id;
+    EXPECT_TRUE(ids.count("true_position") && ids.count("after.distance_error") &&
+                ids.count("before.position"));
 }
 
 // Moment perpendicular to the line of sight: G is singular (condition ~1e10), the closed form

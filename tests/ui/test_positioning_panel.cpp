@@ -38,8 +38,8 @@ class TestPositioningPanel : public QObject {
         const auto rows = summaryRows(expected);
         QCOMPARE(panel.numbers()->rowCount(), int(rows.size()));
         for (int k = 0; k < int(rows.size()); ++k) {
-            QCOMPARE(panel.numbers()->item(k, 0)->text().toStdString(), rows[k].first);
-            QCOMPARE(panel.numbers()->item(k, 1)->text().toStdString(), rows[k].second);
+            QCOMPARE(panel.numbers()->item(k, 0)->text().toStdString(), rows[k].label);
+            QCOMPARE(panel.numbers()->item(k, 1)->text().toStdString(), rows[k].value);
         }
     }
     static QString value(const PositioningPanel& panel, const QString& label) {

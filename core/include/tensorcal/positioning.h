@@ -148,8 +148,17 @@ struct PositioningSummary {
 PositioningSummary summarizePositioning(const LocateInput& input, const LocateOptions& options,
                                         const std::optional<DipoleTarget>& truth = {});
 
-// Plain-text rows (label, value) for printing in a report or a table.
-std::vector<std::pair<std::string, std::string>> summaryRows(const PositioningSummary& s);
+// One plain-text row for printing in a report or a table. `id` names the row for views that
+// label it in another language; `label` is the English text printed.
+struct SummaryRow {
+    std::string id;  // "method", "true_position", "true_moment", or "<stage>.<quantity>" with
+                     // stage before / after / uncorrected and quantity status, position,
+                     // position_sd, distance, distance_error, moment, moment_norm, residual_rms,
+                     // warnings
+    std::string label;
+    std::string value;
+};
+std::vector<SummaryRow> summaryRows(const PositioningSummary& s);
 
 // The paper's Table 2 case for demos and tests: a static array (identity attitude) with
 // `samples` readings of the target, another `samples` of background only (segment column

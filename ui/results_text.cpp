@@ -203,8 +203,9 @@ QStringList solverSummaryLines(const CalibrationResult& r) {
         out << line;
     }
     out << QCoreApplication::translate(
-               "Results", "Final cost %1; Jacobian condition number %2; noise sigma %3")
-               .arg(num(r.final_cost), num(r.condition_number), num(r.noise_sigma));
+               "Results", "Final cost %1; Jacobian condition number %2; noise sigma %3 %4")
+               .arg(num(r.final_cost), num(r.condition_number), num(r.noise_sigma),
+                    QString::fromUtf8(noiseSigmaUnit(r)));
     if (r.invariant_constant)
         out << QCoreApplication::translate("Results", "Estimated invariant constant c = %1")
                    .arg(num(*r.invariant_constant));

@@ -56,8 +56,8 @@ void printSummary(const CalibrationResult& r) {
                   << p.sd << (p.determined ? "" : "  not determined") << "\n";
     if (r.invariant_constant)
         std::cout << "  invariant constant c = " << *r.invariant_constant << "\n";
-    std::cout << "  noise sigma " << std::setprecision(4) << r.noise_sigma << ", condition number "
-              << r.condition_number << "\n";
+    std::cout << "  noise sigma " << std::setprecision(4) << r.noise_sigma << ' '
+              << noiseSigmaUnit(r) << ", condition number " << r.condition_number << "\n";
     std::cout << (r.identifiable ? "identifiable: " : "NOT identifiable: ") << r.verdict << "\n";
     for (const std::string& w : r.warnings) std::cout << "warning: " << w << "\n";
 }

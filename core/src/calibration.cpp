@@ -194,6 +194,12 @@ ResidualStats residualStats(std::span<const double> values) {
     return s;
 }
 
+const char* noiseSigmaUnit(const CalibrationResult& r) {
+    if (r.model != ModelKind::Paper) return "nT";
+    // In a uniform field the sds come from the components residual whatever the objective.
+    return r.invariant_constant && r.objective == Objective::I1 ? "(nT/m)^2" : "nT/m";
+}
+
 CalibrationData calibrationData(const Dataset& log) {
     CalibrationData d;
     d.geometry = log.geometry;

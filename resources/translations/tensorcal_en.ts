@@ -605,8 +605,8 @@
         <translation>Stage %1: %2 iterations, %3 evaluations, cost %4 -&gt; %5, %6 s</translation>
     </message>
     <message>
-        <source>Final cost %1; Jacobian condition number %2; noise sigma %3</source>
-        <translation>Final cost %1; Jacobian condition number %2; noise sigma %3</translation>
+        <source>Final cost %1; Jacobian condition number %2; noise sigma %3 %4</source>
+        <translation>Final cost %1; Jacobian condition number %2; noise sigma %3 %4</translation>
     </message>
     <message>
         <source>Estimated invariant constant c = %1</source>

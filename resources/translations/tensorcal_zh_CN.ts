@@ -605,8 +605,8 @@
         <translation>阶段 %1：%2 次迭代，%3 次求值，代价 %4 -&gt; %5，%6 s</translation>
     </message>
     <message>
-        <source>Final cost %1; Jacobian condition number %2; noise sigma %3</source>
-        <translation>最终代价 %1；雅可比条件数 %2；噪声标准差 %3</translation>
+        <source>Final cost %1; Jacobian condition number %2; noise sigma %3 %4</source>
+        <translation>最终代价 %1；雅可比条件数 %2；噪声标准差 %3 %4</translation>
     </message>
     <message>
         <source>Estimated invariant constant c = %1</source>

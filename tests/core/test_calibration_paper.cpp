@@ -29,6 +29,26 @@ void expectTable1(const CalibrationResult& r, double p_tol, double q_tol) {
     }
 }
 
+// The reported noise is the simulated one, in the unit named: a component of the tensor is a
+// difference of two readings over L, so sigma = sqrt(2) * 0.1 nT / 0.2 m = 0.707 nT/m.
+TEST(CalibrationPaper, NoiseSigmaIsTheSensorNoiseInTensorUnits) {
+    SimulationOptions so = paperScenario();
+    so.noise_nT = 0.1;
+    so.orientations = 1000;
+    const CalibrationResult r = calibrate(testing::calibrationData(simulate(so)), {});
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_STREQ(noiseSigmaUnit(r), "nT/m");
+    EXPECT_NEAR(r.noise_sigma, std::sqrt(2.0) * 0.1 / 0.2, 0.03);
+    CalibrationResult scalar;
+    scalar.model = ModelKind::Scalar;
+    EXPECT_STREQ(noiseSigmaUnit(scalar), "nT");
+    CalibrationResult i1 = r;
+    i1.objective = Objective::I1;
+    EXPECT_STREQ(noiseSigmaUnit(i1), "nT/m") << "uniform field: sds from the components";
+    i1.invariant_constant = 100.0;
+    EXPECT_STREQ(noiseSigmaUnit(i1), "(nT/m)^2");
+}
+
 // Must-show 1: noise-free paper scenario, default pipeline, machine precision.
 TEST(CalibrationPaper, DefaultPipelineReachesTable1) {
     const SimulationResult sim = simulate(paperScenario());

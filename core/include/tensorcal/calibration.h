@@ -180,6 +180,10 @@ struct CalibrationResult {
     double wall_seconds = 0.0;
 };
 
+// The unit of noise_sigma: the residual the covariance was whitened with ("nT/m" for the tensor
+// components and C_T, "(nT/m)^2" for I1 with c estimated, "nT" for the scalar and full models).
+const char* noiseSigmaUnit(const CalibrationResult& result);
+
 CalibrationResult calibrate(const CalibrationData& data, const CalibrationOptions& options);
 
 }  // namespace tensorcal

@@ -124,7 +124,7 @@ bool PositioningPanel::simulateTable2(int samples, double noise_nT, std::uint64_
     LocateInput in;
     const Status st = makeLocateInput(sim.log, nullptr, &in);
     if (!st.ok()) {
-        showMessage(QString::fromStdString(st.message), true);
+        showMessage(warningText(st.message), true);
         return false;
     }
     LocateOptions o = optionsFromControls();
@@ -141,7 +141,7 @@ bool PositioningPanel::locateSession() {
     LocateInput in;
     const Status st = makeLocateInput(ds, nullptr, &in);
     if (!st.ok()) {
-        showMessage(QString::fromStdString(st.message), true);
+        showMessage(warningText(st.message), true);
         return false;
     }
     LocateOptions o = optionsFromControls();
@@ -182,7 +182,7 @@ void PositioningPanel::onFinished() {
     showSummary(s);
     const Status& st = s.corrected.status;
     if (!st.ok())
-        showMessage(QString::fromStdString(st.message), true);
+        showMessage(warningText(st.message), true);
     else
         showMessage(tr("Located (%1): %2 target and %3 background samples.")
                         .arg(source_)

@@ -3,6 +3,8 @@
 #include <QCoreApplication>
 #include <cstring>
 
+#include "warning_text.h"
+
 namespace tensorcal::ui {
 namespace {
 
@@ -85,6 +87,8 @@ QString positioningRowLabel(const SummaryRow& row) {
 
 QString positioningRowValue(const SummaryRow& row, const PositioningSummary& summary) {
     const QString core = QString::fromStdString(row.value);
+    const std::string status = ".status";
+    if (row.id.size() > status.size() && row.id.ends_with(status)) return warningText(row.value);
     if (row.id != "method" || methodFor(summary.corrected, false) != core) return core;
     return methodFor(summary.corrected, true);
 }

@@ -2,7 +2,8 @@
 // The positioning summary's rows (core's summaryRows) in the interface language. Rows are
 // named by core's stable id; an id this table does not know (a newer core) keeps core's English
 // label. The method row's value is composed from the result's fields and shown translated only
-// when its English composition is core's text.
+// when its English composition is core's text; a status row's message goes through
+// warningText.
 #include <QString>
 
 #include "tensorcal/positioning.h"

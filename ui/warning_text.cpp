@@ -100,6 +100,23 @@ const Format kFormats[] = {
                        "fit residual %1 nT is %2 times the noise: the data do not fit one dipole "
                        "(sensor errors, a second source, or motion)"),
      "nn"},
+    // Positioning status messages (why locate gave no result).
+    {QT_TRANSLATE_NOOP("Warnings", "positioning needs a four-sensor tensor array (layout=cross)"),
+     ""},
+    {QT_TRANSLATE_NOOP("Warnings", "no target samples"), ""},
+    {QT_TRANSLATE_NOOP("Warnings", "the correction has fewer than 4 sensors"), ""},
+    {QT_TRANSLATE_NOOP("Warnings", "target readings are not finite"), ""},
+    {QT_TRANSLATE_NOOP("Warnings",
+                       "range from invariants needs the anomaly: give a background log (or a "
+                       "\"background\" segment)"),
+     ""},
+    {QT_TRANSLATE_NOOP("Warnings",
+                       "the closed form needs the anomaly B: give a background log (or a "
+                       "\"background\" segment), or use the fit"),
+     ""},
+    {QT_TRANSLATE_NOOP("Warnings", "the tensor is singular: no closed-form position"), ""},
+    {QT_TRANSLATE_NOOP("Warnings", "cancelled"), ""},
+    {QT_TRANSLATE_NOOP("Warnings", "the dipole fit found no solution"), ""},
 };
 
 // The anchored expression of a format: its text literal, each %k a capture of its kind.

@@ -811,6 +811,42 @@
         <source>fit residual %1 nT is %2 times the noise: the data do not fit one dipole (sensor errors, a second source, or motion)</source>
         <translation>fit residual %1 nT is %2 times the noise: the data do not fit one dipole (sensor errors, a second source, or motion)</translation>
     </message>
+    <message>
+        <source>positioning needs a four-sensor tensor array (layout=cross)</source>
+        <translation>positioning needs a four-sensor tensor array (layout=cross)</translation>
+    </message>
+    <message>
+        <source>no target samples</source>
+        <translation>no target samples</translation>
+    </message>
+    <message>
+        <source>the correction has fewer than 4 sensors</source>
+        <translation>the correction has fewer than 4 sensors</translation>
+    </message>
+    <message>
+        <source>target readings are not finite</source>
+        <translation>target readings are not finite</translation>
+    </message>
+    <message>
+        <source>range from invariants needs the anomaly: give a background log (or a &quot;background&quot; segment)</source>
+        <translation>range from invariants needs the anomaly: give a background log (or a &quot;background&quot; segment)</translation>
+    </message>
+    <message>
+        <source>the closed form needs the anomaly B: give a background log (or a &quot;background&quot; segment), or use the fit</source>
+        <translation>the closed form needs the anomaly B: give a background log (or a &quot;background&quot; segment), or use the fit</translation>
+    </message>
+    <message>
+        <source>the tensor is singular: no closed-form position</source>
+        <translation>the tensor is singular: no closed-form position</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelled</translation>
+    </message>
+    <message>
+        <source>the dipole fit found no solution</source>
+        <translation>the dipole fit found no solution</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

@@ -811,6 +811,42 @@
         <source>fit residual %1 nT is %2 times the noise: the data do not fit one dipole (sensor errors, a second source, or motion)</source>
         <translation>拟合残差 %1 nT，为噪声的 %2 倍：数据不符合单个偶极子（传感器误差、另有磁源或运动）</translation>
     </message>
+    <message>
+        <source>positioning needs a four-sensor tensor array (layout=cross)</source>
+        <translation>定位需要四传感器张量阵列（layout=cross）</translation>
+    </message>
+    <message>
+        <source>no target samples</source>
+        <translation>没有目标样本</translation>
+    </message>
+    <message>
+        <source>the correction has fewer than 4 sensors</source>
+        <translation>校正中的传感器少于 4 个</translation>
+    </message>
+    <message>
+        <source>target readings are not finite</source>
+        <translation>目标读数不是有限值</translation>
+    </message>
+    <message>
+        <source>range from invariants needs the anomaly: give a background log (or a &quot;background&quot; segment)</source>
+        <translation>由不变量求距离需要异常场：请提供背景日志（或 segment 为 &quot;background&quot; 的行）</translation>
+    </message>
+    <message>
+        <source>the closed form needs the anomaly B: give a background log (or a &quot;background&quot; segment), or use the fit</source>
+        <translation>闭式解需要异常场 B：请提供背景日志（或 segment 为 &quot;background&quot; 的行），或改用偶极子拟合</translation>
+    </message>
+    <message>
+        <source>the tensor is singular: no closed-form position</source>
+        <translation>张量奇异：无法给出闭式解位置</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <source>the dipole fit found no solution</source>
+        <translation>偶极子拟合未找到解</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

@@ -27,14 +27,19 @@ bool runPanel(PositioningPanel& panel, bool fit_background) {
 }
 
 // The same input without a calibration (the "Uncorrected" rows) and one that fails (a status
-// row), straight from core.
+// row: no target samples, the closed form without a background), straight from core.
 std::vector<PositioningSummary> coreSummaries(const PositioningPanel& panel) {
     LocateOptions raw = panel.lastOptions();
     raw.correction = {};
     LocateInput empty = panel.lastInput();
     empty.target_nT.clear();
+    LocateInput no_background = panel.lastInput();  // the closed form then has no anomaly
+    no_background.background_nT.clear();
+    LocateOptions euler = panel.lastOptions();
+    euler.method = LocateMethod::Euler;
     return {summarizePositioning(panel.lastInput(), raw, paperTable2Target()),
-            summarizePositioning(empty, panel.lastOptions(), paperTable2Target())};
+            summarizePositioning(empty, panel.lastOptions(), paperTable2Target()),
+            summarizePositioning(no_background, euler, paperTable2Target())};
 }
 
 }  // namespace
@@ -84,10 +89,18 @@ class TestPositioningText : public QObject {
             }
         }
         QVERIFY(rows_seen > 20);
+        // For a look at what else of core's English the tab still shows.
+        panel.resize(1200, 560);
+        panel.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&panel));
+        QVERIFY(panel.grab().toImage().save("/tmp/positioning_panel_zh_CN.png"));
+        const std::vector<PositioningSummary> failing = coreSummaries(panel);
+        QVERIFY(!failing[1].corrected.status.ok() && !failing[2].corrected.status.ok());
         std::set<std::string> ids;
-        for (const PositioningSummary& s : coreSummaries(panel))
+        for (const PositioningSummary& s : failing)
             for (const SummaryRow& row : summaryRows(s)) {
                 CHECK_CHINESE(positioningRowLabel(row));
+                if (row.id.ends_with(".status")) CHECK_CHINESE(positioningRowValue(row, s));
                 ids.insert(row.id);
             }
         QVERIFY(ids.count("uncorrected.position") && ids.count("after.status"));

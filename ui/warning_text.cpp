@@ -100,7 +100,22 @@ const Format kFormats[] = {
                        "fit residual %1 nT is %2 times the noise: the data do not fit one dipole "
                        "(sensor errors, a second source, or motion)"),
      "nn"},
-    // Positioning status messages (why locate gave no result).
+    // Positioning status messages (why the logs give no input, why locate gave no result).
+    {QT_TRANSLATE_NOOP("Warnings",
+                       "a two-pass log cannot be split by segment for positioning: log target "
+                       "and background as separate files"),
+     ""},
+    {QT_TRANSLATE_NOOP("Warnings",
+                       "the log has a segment column with \"background\" but no segment named "
+                       "\"target\""),
+     ""},
+    {QT_TRANSLATE_NOOP("Warnings", "the background log's layout differs from the target log's"),
+     ""},
+    {QT_TRANSLATE_NOOP("Warnings", "the background log has no sample with every sensor measured"),
+     ""},
+    {QT_TRANSLATE_NOOP("Warnings",
+                       "no target sample with every sensor measured (segment \"target\")"),
+     ""},
     {QT_TRANSLATE_NOOP("Warnings", "positioning needs a four-sensor tensor array (layout=cross)"),
      ""},
     {QT_TRANSLATE_NOOP("Warnings", "no target samples"), ""},

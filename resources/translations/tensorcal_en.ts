@@ -847,6 +847,26 @@
         <source>the dipole fit found no solution</source>
         <translation>the dipole fit found no solution</translation>
     </message>
+    <message>
+        <source>a two-pass log cannot be split by segment for positioning: log target and background as separate files</source>
+        <translation>a two-pass log cannot be split by segment for positioning: log target and background as separate files</translation>
+    </message>
+    <message>
+        <source>the log has a segment column with &quot;background&quot; but no segment named &quot;target&quot;</source>
+        <translation>the log has a segment column with &quot;background&quot; but no segment named &quot;target&quot;</translation>
+    </message>
+    <message>
+        <source>the background log&apos;s layout differs from the target log&apos;s</source>
+        <translation>the background log&apos;s layout differs from the target log&apos;s</translation>
+    </message>
+    <message>
+        <source>the background log has no sample with every sensor measured</source>
+        <translation>the background log has no sample with every sensor measured</translation>
+    </message>
+    <message>
+        <source>no target sample with every sensor measured (segment &quot;target&quot;)</source>
+        <translation>no target sample with every sensor measured (segment &quot;target&quot;)</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

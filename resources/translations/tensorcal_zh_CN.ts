@@ -847,6 +847,26 @@
         <source>the dipole fit found no solution</source>
         <translation>偶极子拟合未找到解</translation>
     </message>
+    <message>
+        <source>a two-pass log cannot be split by segment for positioning: log target and background as separate files</source>
+        <translation>两次测量的日志不能按 segment 拆分用于定位：请将目标和背景分别记录为单独的文件</translation>
+    </message>
+    <message>
+        <source>the log has a segment column with &quot;background&quot; but no segment named &quot;target&quot;</source>
+        <translation>日志的 segment 列中有 &quot;background&quot;，但没有名为 &quot;target&quot; 的段</translation>
+    </message>
+    <message>
+        <source>the background log&apos;s layout differs from the target log&apos;s</source>
+        <translation>背景日志的阵列布局与目标日志不同</translation>
+    </message>
+    <message>
+        <source>the background log has no sample with every sensor measured</source>
+        <translation>背景日志中没有所有传感器均有测量的样本</translation>
+    </message>
+    <message>
+        <source>no target sample with every sensor measured (segment &quot;target&quot;)</source>
+        <translation>没有所有传感器均有测量的目标样本（segment 为 &quot;target&quot;）</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

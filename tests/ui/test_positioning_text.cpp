@@ -12,6 +12,7 @@
 #include "positioning_text.h"
 #include "session_store.h"
 #include "tensorcal/positioning.h"
+#include "warning_text.h"
 
 using namespace tensorcal;
 using namespace tensorcal::ui;
@@ -105,6 +106,23 @@ class TestPositioningText : public QObject {
             }
         QVERIFY(ids.count("uncorrected.position") && ids.count("after.status"));
         panel.shutdown();
+    }
+
+    // Why a log gives no positioning input (shown on the tab's message line), from core.
+    void inputMessagesInChinese() {
+        Dataset no_target = simulatePaperTable2(2).log;
+        for (std::string& name : no_target.segment_names)
+            if (name == "target") name = "other";
+        Dataset empty = simulatePaperTable2(2).log;
+        empty.samples.clear();
+        for (const Dataset* log : {&no_target, &empty}) {
+            LocateInput in;
+            const Status st = makeLocateInput(*log, nullptr, &in);
+            QVERIFY(!st.ok());
+            QCOMPARE(warningText(st.message).toStdString(), st.message);  // English: core's
+            ZhTranslation zh;
+            CHECK_CHINESE(warningText(st.message));
+        }
     }
 
     // An id the GUI does not know, or a known id whose English is no longer core's, shows

@@ -281,6 +281,8 @@ CalibrationResult resultFromFile(const CalibrationFile& file, const Dataset& log
     r.identifiable = file.identifiable;
     r.verdict = file.verdict;
     r.warnings = file.warnings;
+    r.stages = file.stages;
+    r.ct_residual = file.ct_residual;
     r.final_cost = file.final_cost;
     r.noise_sigma = file.noise_sigma;
     r.condition_number = file.condition_number;

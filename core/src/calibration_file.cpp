@@ -163,6 +163,7 @@ CalibrationFile makeCalibrationFile(const CalibrationResult& r, const Calibratio
     f.identifiable = r.identifiable;
     f.verdict = r.verdict;
     f.warnings = r.warnings;
+    f.stages = r.stages;
     f.invariant_constant = r.invariant_constant;
     f.ct_residual = r.ct_residual;
     f.ct_before = r.ct_before;
@@ -212,6 +213,15 @@ std::string calibrationFileText(const CalibrationFile& f) {
     }
     json positions = json::array();
     for (const auto& p : f.geometry.positions_m) positions.push_back(vec(p));
+    json stages = json::array();
+    for (const StageSummary& st : f.stages)
+        stages.push_back({{"stage", st.stage},
+                          {"iterations", st.iterations},
+                          {"evaluations", st.evaluations},
+                          {"initial_cost", num(st.initial_cost)},
+                          {"final_cost", num(st.final_cost)},
+                          {"seconds", num(st.seconds)},
+                          {"message", st.message}});
     json j = {
         {"format", kFormat},
         {"version", kCalibrationFileVersion},
@@ -231,6 +241,7 @@ std::string calibrationFileText(const CalibrationFile& f) {
         {"identifiable", f.identifiable},
         {"verdict", f.verdict},
         {"warnings", f.warnings},
+        {"stages", stages},
         {"invariant_constant", f.invariant_constant ? num(*f.invariant_constant) : json(nullptr)},
         {"residuals",
          {{"ct_before_nT_m", stats(f.ct_before)},
@@ -342,6 +353,32 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
             for (const json& w : j["warnings"]) {
                 if (!w.is_string()) throw Bad("warnings must be an array of strings");
                 f.warnings.push_back(w.get<std::string>());
+            }
+        }
+        if (j.contains("stages")) {  // optional: older files have no stage list
+            if (!j["stages"].is_array()) throw Bad("stages must be an array");
+            for (std::size_t k = 0; k < j["stages"].size(); ++k) {
+                const json& e = j["stages"][k];
+                const std::string path = "stages[" + std::to_string(k) + "]";
+                if (!e.is_object()) throw Bad(path + " must be an object");
+                StageSummary st;
+                st.stage = getString(e, "stage");
+                auto count = [&](const char* key) {
+                    const json& v = field(e, key, path + ".");
+                    if (!v.is_number_integer() || v.get<long long>() < 0 ||
+                        v.get<long long>() > std::numeric_limits<int>::max())
+                        throw Bad(path + "." + key + " must be a count");
+                    return static_cast<int>(v.get<long long>());
+                };
+                st.iterations = count("iterations");
+                st.evaluations = count("evaluations");
+                st.initial_cost =
+                    getNum(field(e, "initial_cost", path + "."), path + ".initial_cost", true);
+                st.final_cost =
+                    getNum(field(e, "final_cost", path + "."), path + ".final_cost", true);
+                st.seconds = getNum(field(e, "seconds", path + "."), path + ".seconds", true);
+                st.message = getString(e, "message");
+                f.stages.push_back(st);
             }
         }
         if (j.contains("invariant_constant") && !j["invariant_constant"].is_null())

@@ -34,6 +34,8 @@ CalibrationResult paperResult() {
     r.ct_after = {0.15, 0.05, 0.04, 0.03, 0.1, 0.12};
     r.condition_number = 1.25e6;
     r.samples = 360;
+    r.stages = {{"dragonfly", 300, 12040, 1.3e9, 3.49e8, 0.375, "population 40"},
+                {"levenberg-marquardt", 127, 129, 3.49e8, 3.4e-19, 0.045, "CONVERGENCE: \"x\""}};
     return r;
 }
 
@@ -81,6 +83,17 @@ TEST(CalibrationFile, RoundTripKeepsEveryValue) {
     EXPECT_EQ(f.seed, 42u);
     EXPECT_FALSE(f.identifiable);
     EXPECT_EQ(f.warnings, paperResult().warnings);
+    ASSERT_EQ(f.stages.size(), 2u);
+    for (std::size_t k = 0; k < 2; ++k) {
+        const StageSummary &got = f.stages[k], want = paperResult().stages[k];
+        EXPECT_EQ(got.stage, want.stage);
+        EXPECT_EQ(got.iterations, want.iterations);
+        EXPECT_EQ(got.evaluations, want.evaluations);
+        EXPECT_EQ(got.initial_cost, want.initial_cost);
+        EXPECT_EQ(got.final_cost, want.final_cost);
+        EXPECT_EQ(got.seconds, want.seconds);
+        EXPECT_EQ(got.message, want.message);
+    }
     ASSERT_TRUE(f.invariant_constant.has_value());
     EXPECT_EQ(*f.invariant_constant, 289.8);
     EXPECT_EQ(f.ct_before.max, 3295.0);
@@ -144,6 +157,14 @@ TEST(CalibrationFile, RefusesBadFilesClearly) {
         {replaced("\"identifiable\": true", "\"identifiable\": \"yes\""),
          "c.json: identifiable must be true or false"},
         {replaced("\"id\": 2", "\"id\": 1"), "c.json: sensors[1].id 1 appears twice"},
+        {replaced("\"stages\": []", "\"stages\": {}"), "c.json: stages must be an array"},
+        {replaced("\"stages\": []", "\"stages\": [{\"stage\": \"linear\", \"iterations\": -1}]"),
+         "c.json: stages[0].iterations must be a count"},
+        {replaced("\"stages\": []",
+                  "\"stages\": [{\"stage\": \"linear\", \"iterations\": 1, "
+                  "\"evaluations\": 2, \"initial_cost\": 1}]"),
+         "c.json: missing field stages[0].final_cost"},
+        {replaced("\"stages\": [],", ""), ""},  // files written before the stage list
     };
     for (const Case& c : cases) {
         CalibrationFileResult r = parseCalibrationFile(c.text, "c.json");

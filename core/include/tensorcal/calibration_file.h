@@ -44,6 +44,7 @@ struct CalibrationFile {
     bool identifiable = true;
     std::string verdict;
     std::vector<std::string> warnings;
+    std::vector<StageSummary> stages;  // what ran, in order (the solver summary)
     std::optional<double> invariant_constant;
     std::optional<CtResidual> ct_residual;    // objective ct: the residual LM ran
     ResidualStats ct_before, ct_after;        // nT/m

@@ -3,6 +3,7 @@
 // paper scenario, DA-LM <= 1 s, 100 000 samples <= 2 s.
 #include <benchmark/benchmark.h>
 
+#include "core/random_draw.h"
 #include "tensorcal/calibration.h"
 #include "tensorcal/dragonfly.h"
 #include "tensorcal/simulation.h"
@@ -14,11 +15,7 @@ CalibrationData makeData(int orientations, double noise_nT) {
     SimulationOptions so = paperScenario();
     so.orientations = orientations;
     so.noise_nT = noise_nT;
-    const SimulationResult sim = simulate(so);
-    CalibrationData d;
-    d.geometry = sim.log.geometry;
-    d.measured_nT = completeReadings(sim.log);
-    return d;
+    return testing::calibrationData(simulate(so));
 }
 
 const CalibrationData& paperData() {

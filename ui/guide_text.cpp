@@ -7,25 +7,22 @@
 namespace tensorcal::ui {
 namespace {
 // Numbers printed as core prints them (printf rounds halves to even, QString::number up).
-QString number(double v) {
+QString printed(const char* format, double v) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
+    std::snprintf(buf, sizeof buf, format, v);
     return QString::fromLatin1(buf);
+}
+QString number(double v) {
+    return printed("%g", v);
 }
 QString fixed0(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.0f", v);
-    return QString::fromLatin1(buf);
+    return printed("%.0f", v);
 }
 QString fixed1(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.1f", v);
-    return QString::fromLatin1(buf);
+    return printed("%.1f", v);
 }
 QString fixed2(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f", v);
-    return QString::fromLatin1(buf);
+    return printed("%.2f", v);
 }
 QString degrees(double v) {
     return number(v) + QChar(0x00b0);

@@ -5,6 +5,9 @@
 #include <unistd.h>
 
 #include <QString>
+#include <QtGlobal>
+#include <cerrno>
+#include <cstring>
 #include <string>
 
 struct Pty {
@@ -25,12 +28,25 @@ struct Pty {
         if (master >= 0) ::close(master);
         master = -1;
     }
+    // Retries what a busy machine can make transient (a signal, a full buffer, the slave
+    // between close and reopen); anything else, or 2 s of it, fails and says why.
     bool write(const std::string& bytes) const {
         std::size_t done = 0;
+        int retries = 0;
         while (done < bytes.size()) {
             const ssize_t n = ::write(master, bytes.data() + done, bytes.size() - done);
-            if (n < 0) return false;
-            done += static_cast<std::size_t>(n);
+            if (n >= 0) {
+                done += static_cast<std::size_t>(n);
+                continue;
+            }
+            const int e = errno;
+            if ((e == EINTR || e == EAGAIN || e == EIO) && ++retries < 2000) {
+                ::usleep(1000);
+                continue;
+            }
+            qWarning("pty write failed after %zu of %zu bytes: %s", done, bytes.size(),
+                     std::strerror(e));
+            return false;
         }
         return true;
     }

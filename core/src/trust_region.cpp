@@ -166,9 +166,10 @@ LmOutcome runTrustRegionLm(LsProblem& ls, const CalibrationOptions& o, ProgressS
             const Eigen::VectorXd x_new = x + step_h.cwiseQuotient(scale_inv);
             ++evaluations;
             const bool finite = evaluateAt(ls, blocks, x_new, false, &trial);
-            // Reductions relative to the current cost, as MINPACK's actred and prered.
+            // Reductions relative to the current cost, as MINPACK's actred and prered (actred
+            // is -1 only for a step that grew |r| tenfold, so a tie can meet ftol).
             const double actred =
-                finite && trial.cost < cur.cost ? 1.0 - trial.cost / cur.cost : -1.0;
+                finite && 0.01 * trial.cost < cur.cost ? 1.0 - trial.cost / cur.cost : -1.0;
             const double gp = g.dot(step_h);
             const double prered = -(gp + 0.5 * (R * step_h).squaredNorm()) / cur.cost;
             const double dirder = gp / (2.0 * cur.cost);
@@ -176,8 +177,7 @@ LmOutcome runTrustRegionLm(LsProblem& ls, const CalibrationOptions& o, ProgressS
             const double ratio = prered > 0.0 ? actred / prered : 0.0;
             if (ratio <= 0.25) {
                 double temp = actred >= 0.0 ? 0.5 : 0.5 * dirder / (dirder + 0.5 * actred);
-                if (!finite || 0.1 * std::sqrt(trial.cost) >= std::sqrt(cur.cost) || temp < 0.1)
-                    temp = 0.1;
+                if (!finite || 0.01 * trial.cost >= cur.cost || temp < 0.1) temp = 0.1;
                 delta = temp * std::min(delta, pnorm / 0.1);
                 alpha /= temp;
             } else if (alpha == 0.0 || ratio >= 0.75) {

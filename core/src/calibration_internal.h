@@ -48,6 +48,9 @@ class PaperProblem : public LsProblem {
   public:
     PaperProblem(const PaperData& data, Objective objective, bool with_c, bool analytic,
                  CtResidual ct_residual = CtResidual::Entries);
+    // blocks and compress point into this object: it must stay where it was built.
+    PaperProblem(PaperProblem&&) = delete;
+    PaperProblem& operator=(PaperProblem&&) = delete;
     double x[kPaperParams + 1] = {};
 
   private:

@@ -134,7 +134,6 @@ LmOutcome runLm(LsProblem& ls, const CalibrationOptions& o, ProgressSink& sink) 
     std::string method;
     if (ls.linear) {
         LinearCompression c;
-        c.rows = 0;
         if (!ls.compress || !ls.compress(&c)) c = compressLinear(ls.problem, ls.blocks, ls.sizes);
         cost_offset = 0.5 * c.ssr_rest;
         initial_cost = 0.5 * c.ssr_initial;

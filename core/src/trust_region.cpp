@@ -20,11 +20,24 @@ struct Point {
     Eigen::MatrixXd J;  // dense: these problems have <= 25 parameters
 };
 
+Eigen::VectorXd getX(const LsProblem& ls) {
+    Eigen::VectorXd x(ls.paramCount());
+    int k = 0;
+    for (std::size_t b = 0; b < ls.blocks.size(); ++b)
+        for (int j = 0; j < ls.sizes[b]; ++j) x(k++) = ls.blocks[b][j];
+    return x;
+}
+
+void setX(LsProblem& ls, const Eigen::VectorXd& x) {
+    int k = 0;
+    for (std::size_t b = 0; b < ls.blocks.size(); ++b)
+        for (int j = 0; j < ls.sizes[b]; ++j) ls.blocks[b][j] = x(k++);
+}
+
 // Cost (and Jacobian when asked) of `blocks` at x; false when not finite.
 bool evaluateAt(LsProblem& ls, ResidualBlocks& blocks, const Eigen::VectorXd& x, bool with_jacobian,
                 Point* pt) {
-    for (std::size_t b = 0, k = 0; b < ls.blocks.size(); ++b)
-        for (int j = 0; j < ls.sizes[b]; ++j) ls.blocks[b][j] = x(Eigen::Index(k++));
+    setX(ls, x);
     pt->r.resize(blocks.rows());
     if (with_jacobian) pt->J.setZero(blocks.rows(), ls.paramCount());
     for (int b = 0; b < blocks.count(); ++b)
@@ -33,14 +46,6 @@ bool evaluateAt(LsProblem& ls, ResidualBlocks& blocks, const Eigen::VectorXd& x,
             return false;
     pt->cost = 0.5 * pt->r.squaredNorm();
     return std::isfinite(pt->cost) && (!with_jacobian || pt->J.allFinite());
-}
-
-Eigen::VectorXd getX(const LsProblem& ls) {
-    Eigen::VectorXd x(ls.paramCount());
-    int k = 0;
-    for (std::size_t b = 0; b < ls.blocks.size(); ++b)
-        for (int j = 0; j < ls.sizes[b]; ++j) x(k++) = ls.blocks[b][j];
-    return x;
 }
 
 // The step p (scaled variables) minimising |R p + qtr| with |p| <= Delta, from the SVD of R:
@@ -217,8 +222,7 @@ LmOutcome runTrustRegionLm(LsProblem& ls, const CalibrationOptions& o, ProgressS
                          double(it) / o.lm.max_iterations))
             break;
     }
-    for (int k = 0, b = 0; b < int(ls.blocks.size()); ++b)
-        for (int j = 0; j < ls.sizes[b]; ++j) ls.blocks[b][j] = x(k++);
+    setX(ls, x);
     out.stage.iterations = it;
     out.stage.evaluations = evaluations;
     out.stage.final_cost = cur.cost;

@@ -1,5 +1,6 @@
 # tensorcal_core: the headless library. Eigen and Ceres only; never Qt.
-file(GLOB TENSORCAL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# One folder per concern under src/ (model, io, calibration, positioning, acquisition, simulation).
+file(GLOB_RECURSE TENSORCAL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 add_library(tensorcal_core STATIC ${TENSORCAL_CORE_SOURCES})
 target_include_directories(tensorcal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)

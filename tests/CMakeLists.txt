@@ -1,4 +1,5 @@
-# Every tests/core/test_*.cpp is one GoogleTest executable, every tests/ui/test_*.cpp one QtTest.
+# Every tests/core/**/test_*.cpp is one GoogleTest executable, every tests/ui/**/test_*.cpp one
+# QtTest. The folders mirror core/src and ui.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -21,6 +22,7 @@ function(tensorcal_ui_test source)
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE tensorcal_ui Qt6::Test)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # ui/pty_fixture.h
   target_compile_definitions(${name} PRIVATE TENSORCAL_TEST_DATA="${TENSORCAL_TEST_DATA}"
                                              TENSORCAL_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
   tensorcal_target_defaults(${name})
@@ -29,13 +31,13 @@ function(tensorcal_ui_test source)
                        ENVIRONMENT "QT_QPA_PLATFORM=offscreen;HOME=${CMAKE_BINARY_DIR}/test-home")
 endfunction()
 
-file(GLOB CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
+file(GLOB_RECURSE CORE_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
 foreach(t ${CORE_TESTS})
   tensorcal_core_test(${t})
 endforeach()
 
 if(TENSORCAL_BUILD_UI)
-  file(GLOB UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/test_*.cpp)
+  file(GLOB_RECURSE UI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/test_*.cpp)
   foreach(t ${UI_TESTS})
     tensorcal_ui_test(${t})
   endforeach()

@@ -1,5 +1,7 @@
 # tensorcal_ui: Qt widgets and view models over tensorcal_core. No numerics here.
-file(GLOB TENSORCAL_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
+# One folder per panel (acquire, calibrate, positioning, report), plus sources, session, widgets,
+# shell and text. Includes are written from ui/: "session/session_store.h".
+file(GLOB_RECURSE TENSORCAL_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
                                                 ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
 add_library(tensorcal_ui STATIC ${TENSORCAL_UI_SOURCES})
 target_include_directories(tensorcal_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -8,7 +8,7 @@
 #include <QTranslator>
 #include <cstdio>
 
-#include "main_window.h"
+#include "shell/main_window.h"
 #include "tensorcal/version.h"
 
 int main(int argc, char** argv) {

@@ -6,7 +6,7 @@
 #include <iostream>
 #include <string>
 
-#include "report_writer.h"
+#include "report/report_writer.h"
 #include "tensorcal/calibration_file.h"
 #include "tensorcal/log_io.h"
 #include "tensorcal/version.h"

@@ -29,15 +29,15 @@
 #include <functional>
 #include <numeric>
 
-#include "acq_pipeline.h"
-#include "acquisition_panel.h"
-#include "demo_source.h"
-#include "journal_session.h"
-#include "live_plot.h"
-#include "ring_buffer.h"
-#include "serial_source.h"
-#include "session_store.h"
+#include "acquire/acq_pipeline.h"
+#include "acquire/acquisition_panel.h"
+#include "session/journal_session.h"
+#include "session/ring_buffer.h"
+#include "session/session_store.h"
+#include "sources/demo_source.h"
+#include "sources/serial_source.h"
 #include "tensorcal/procedure.h"
+#include "widgets/live_plot.h"
 
 using namespace tensorcal;
 using namespace tensorcal::ui;

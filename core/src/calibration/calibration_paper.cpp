@@ -1,0 +1,366 @@
+// The paper model: P3, Q3, P4, Q4 relative to sensors 1 and 2 (plus c for a non-uniform field).
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <thread>
+
+#include "calibration/calibration_internal.h"
+#include "calibration/trust_region.h"
+#include "tensorcal/dragonfly.h"
+
+namespace tensorcal::detail {
+namespace {
+
+struct Plan {
+    Objective objective = Objective::Components;
+    Pipeline pipeline = Pipeline::Linear;
+    bool polish = false;  // Default, uniform field: LM after the closed form
+    std::string reason;
+};
+
+Status makePlan(const CalibrationOptions& o, Plan* plan) {
+    const bool uniform = o.uniform_field;
+    if (o.objective == Objective::Scalar)
+        return Status::error(StatusCode::BadInput,
+                             "objective 'scalar' belongs to the scalar and full models");
+    if (o.objective == Objective::Components && !uniform)
+        return Status::error(StatusCode::BadInput,
+                             "objective 'components' needs a uniform field (every tensor component "
+                             "is 0 only there); use 'ct' for a non-uniform field");
+    switch (o.pipeline) {
+        case Pipeline::Default:
+            if (uniform) {
+                plan->objective = o.objective.value_or(Objective::Components);
+                plan->pipeline = Pipeline::Linear;
+                plan->polish = true;
+                plan->reason =
+                    "uniform field: closed-form linear least squares on the tensor components (the "
+                    "global optimum of sum C_T^2), then an LM polish on the " +
+                    std::string(toString(plan->objective)) + " residual";
+            } else {
+                plan->objective = o.objective.value_or(Objective::CT);
+                plan->pipeline = Pipeline::DALM;
+                plan->reason =
+                    "non-uniform field: the tensor is not 0, only its invariants are constant, so "
+                    "DA global search then LM on the " +
+                    std::string(toString(plan->objective)) +
+                    " residual with the constant c estimated (C_T is the invariant that converges; "
+                    "I1 of the measured tensor has spurious minima)";
+            }
+            return Status::success();
+        case Pipeline::Linear:
+            if (!uniform)
+                return Status::error(StatusCode::BadInput,
+                                     "the linear pipeline needs a uniform field (--uniform)");
+            if (o.objective && *o.objective != Objective::Components)
+                return Status::error(StatusCode::BadInput,
+                                     "the linear pipeline solves the components objective only");
+            plan->objective = Objective::Components;
+            plan->pipeline = Pipeline::Linear;
+            plan->reason = "requested: closed-form linear least squares";
+            return Status::success();
+        case Pipeline::LM:
+        case Pipeline::DALM:
+            plan->objective = o.objective.value_or(
+                uniform && o.pipeline == Pipeline::LM ? Objective::Components : Objective::CT);
+            plan->pipeline = o.pipeline;
+            plan->reason = std::string("requested: ") + toString(o.pipeline);
+            return Status::success();
+    }
+    return Status::success();
+}
+
+// The DA search box in scaled units, from the physical bounds.
+void daBox(const PaperData& d, const CalibrationOptions& o, Objective obj, bool with_c,
+           std::vector<double>* lb, std::vector<double>* ub) {
+    for (int s = 0; s < 2; ++s) {
+        for (int k = 0; k < 9; ++k) lb->push_back(-o.da.p_bound * d.field_scale_nT);
+        for (int k = 0; k < 3; ++k) lb->push_back(-o.da.q_bound_nT);
+    }
+    for (double v : *lb) ub->push_back(-v);
+    if (!with_c) return;
+    double lo = 0.0, hi = o.da.c_bound;
+    if (hi <= 0.0) {  // from the raw data: the constant sits below the raw invariant's extreme
+        const double zero[kPaperParams] = {};
+        for (const PaperSample& s : d.samples) {
+            const double f = invariantResidual(d, s, obj, zero, zero + kSensorParams, 0.0);
+            lo = std::min(lo, f);
+            hi = std::max(hi, f);
+        }
+        if (hi <= lo) hi = lo + 1.0;
+    } else if (obj == Objective::I1) {
+        lo = -o.da.c_bound;
+    }
+    lb->push_back(lo);
+    ub->push_back(hi);
+}
+
+std::string boundName(int k) {
+    if (k == kPaperParams) return "c";
+    const int sensor = k / kSensorParams + 3, j = k % kSensorParams;
+    std::ostringstream n;
+    if (j < 9)
+        n << "P" << sensor << "[" << j / 3 << "][" << j % 3 << "]";
+    else
+        n << "Q" << sensor << "[" << j - 9 << "]";
+    return n.str();
+}
+
+}  // namespace
+
+}  // namespace tensorcal::detail
+
+namespace tensorcal {
+
+const char* toString(CtResidual r) {
+    return r == CtResidual::PerSample ? "per-sample" : "entries";
+}
+
+bool parseCtResidual(const std::string& t, CtResidual* out) {
+    if (t == "entries")
+        *out = CtResidual::Entries;
+    else if (t == "per-sample")
+        *out = CtResidual::PerSample;
+    else
+        return false;
+    return true;
+}
+
+}  // namespace tensorcal
+
+namespace tensorcal::detail {
+
+std::vector<std::string> sensorParamNames(int sensor) {
+    std::vector<std::string> names;
+    const char digit = static_cast<char>('1' + sensor);
+    for (int k = 0; k < 3; ++k)
+        for (int j = 0; j < 3; ++j) {
+            std::string n = "P";
+            n += digit;
+            n += '[';
+            n += static_cast<char>('0' + k);
+            n += "][";
+            n += static_cast<char>('0' + j);
+            n += ']';
+            names.push_back(n);
+        }
+    for (int k = 0; k < 3; ++k) {
+        std::string n = "Q";
+        n += digit;
+        n += '[';
+        n += static_cast<char>('0' + k);
+        n += ']';
+        names.push_back(n);
+    }
+    return names;
+}
+
+CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationOptions& o) {
+    CalibrationResult res;
+    res.model = ModelKind::Paper;
+    res.pipeline_requested = o.pipeline;
+    res.seed = o.da.seed;
+    Plan plan;
+    if (Status st = makePlan(o, &plan); !st.ok()) {
+        res.status = st;
+        return res;
+    }
+    res.objective = plan.objective;
+    res.pipeline_used = plan.pipeline;
+    res.pipeline_reason = plan.reason;
+    const bool with_c = !o.uniform_field && plan.objective != Objective::Components;
+    const int p = kPaperParams + (with_c ? 1 : 0);
+    const int n = static_cast<int>(data.measured_nT.size());
+    if (n < p) {
+        res.status =
+            Status::error(StatusCode::NotIdentifiable,
+                          std::to_string(n) + " complete samples for " + std::to_string(p) +
+                              " parameters: at least " + std::to_string(p) + " needed");
+        res.identifiable = false;
+        res.verdict = res.status.message;
+        res.too_few_samples = SampleShortfall{n, p, p};
+        res.correction = ArrayCorrection::identity(4);
+        res.correction_sd = ArrayCorrection::identity(4);
+        for (int s = 2; s < 4; ++s) {
+            res.correction_sd.sensors[s].P.setConstant(std::nan(""));
+            res.correction_sd.sensors[s].Q_nT.setConstant(std::nan(""));
+        }
+        return res;
+    }
+    if (plan.objective == Objective::I1)
+        res.warnings.push_back(
+            "objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the "
+            "tensor is not 0; LM often stalls in these spurious minima (ct converges)");
+
+    // With c free the residual is C_T,i - c per sample whatever was asked; with c = 0 the
+    // option picks the factorisation.
+    const bool per_sample =
+        plan.objective == Objective::CT && (with_c || o.ct_residual == CtResidual::PerSample);
+    if (plan.objective == Objective::CT)
+        res.ct_residual = per_sample ? CtResidual::PerSample : CtResidual::Entries;
+    const PaperData d = makePaperData(data);
+    PaperProblem prob(d, plan.objective, with_c, o.lm.analytic,
+                      per_sample ? CtResidual::PerSample : CtResidual::Entries);
+    ProgressSink sink(o);
+    const bool run_lm = plan.pipeline != Pipeline::Linear || plan.polish;
+
+    if (plan.pipeline == Pipeline::Linear) {
+        sink.setSpan(0.0, run_lm ? 0.2 : 0.9);
+        const auto t0 = std::chrono::steady_clock::now();
+        StageSummary st;
+        st.stage = "linear";
+        st.initial_cost = paperCost(d, Objective::Components, prob.x, false);
+        const bool full_rank = solveComponentsLinear(d, prob.x);
+        st.final_cost = paperCost(d, Objective::Components, prob.x, false);
+        st.iterations = 1;
+        st.evaluations = 2;
+        st.message = full_rank ? "closed form (QR)" : "closed form: design matrix rank deficient";
+        st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        res.stages.push_back(st);
+        sink.report("linear", 1, 1, st.final_cost, 1.0);
+    } else if (plan.pipeline == Pipeline::DALM) {
+        sink.setSpan(0.0, 0.8);
+        DragonflyProblem dp;
+        daBox(d, o, plan.objective, with_c, &dp.lower, &dp.upper);
+        dp.fitness = [&d, &plan, with_c](const double* x) {
+            return paperCost(d, plan.objective, x, with_c);
+        };
+        DragonflySettings ds;
+        ds.population = o.da.population;
+        ds.iterations = o.da.iterations;
+        ds.seed = o.da.seed;
+        ds.threads = o.threads > 0 ? o.threads : std::max(1u, std::thread::hardware_concurrency());
+        ds.cancel = o.cancel;
+        ds.progress = [&sink](int it, int its, double best) {
+            return sink.report("dragonfly", it, its, best, double(it) / its);
+        };
+        const auto t0 = std::chrono::steady_clock::now();
+        const DragonflyResult dr = dragonfly(dp, ds);
+        StageSummary st;
+        st.stage = "dragonfly";
+        st.iterations = dr.iterations;
+        st.evaluations = static_cast<int>(dr.evaluations);
+        st.initial_cost = paperCost(d, plan.objective, prob.x, with_c);
+        st.final_cost = dr.best_fitness;
+        st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        std::ostringstream msg;
+        msg << "population " << ds.population << ", iterations " << ds.iterations << ", seed "
+            << ds.seed << "; bounds P +-" << o.da.p_bound << ", Q +-" << o.da.q_bound_nT << " nT";
+        if (with_c) msg << ", c [" << dp.lower.back() << ", " << dp.upper.back() << "]";
+        st.message = msg.str();
+        res.stages.push_back(st);
+        if (!dr.status.ok()) {
+            res.status = dr.status;
+            return res;
+        }
+        for (std::size_t k = 0; k < dr.best.size(); ++k) {
+            prob.x[k] = dr.best[k];
+            const double margin = 1e-3 * (dp.upper[k] - dp.lower[k]);
+            if (dr.best[k] <= dp.lower[k] + margin || dr.best[k] >= dp.upper[k] - margin)
+                res.warnings.push_back("dragonfly result at the bound of " + boundName(int(k)) +
+                                       " (box [" + std::to_string(dp.lower[k]) + ", " +
+                                       std::to_string(dp.upper[k]) +
+                                       "] in scaled units): consider wider DA bounds");
+        }
+    }
+    if (sink.stopped()) {
+        res.status = Status::error(StatusCode::Cancelled, "calibration cancelled");
+        return res;
+    }
+    if (run_lm) {
+        sink.setSpan(plan.pipeline == Pipeline::DALM ? 0.8 : 0.2, 0.95);
+        // The literal per-sample C_T with c = 0 has a rank-9 Jacobian on which Ceres' LM
+        // crawls (see trust_region.h); with c free Ceres' LM is kept.
+        const bool trust_region = per_sample && !with_c;
+        const LmOutcome lm = trust_region ? runTrustRegionLm(prob, o, sink) : runLm(prob, o, sink);
+        res.stages.push_back(lm.stage);
+        if (plan.objective == Objective::CT && !with_c && !per_sample)
+            res.stages.back().message +=
+                " (ct residual 'entries': c = 0 solved as the equivalent sum of squared tensor "
+                "entries, same cost, full-rank Gauss-Newton model)";
+        else if (plan.objective == Objective::CT)
+            res.stages.back().message +=
+                with_c ? " (ct residual 'per-sample': C_T,i - c, one per sample, c estimated)"
+                       : " (ct residual 'per-sample': the paper's C_T,i, one per sample)";
+        if (lm.status.code == StatusCode::Cancelled || lm.status.code == StatusCode::BadInput) {
+            res.status = lm.status;
+            return res;
+        }
+        if (!lm.status.ok()) res.warnings.push_back(lm.status.message);
+    }
+
+    // Covariance and identifiability at the solution.
+    sink.setSpan(0.95, 1.0);
+    sink.report("covariance", 0, 1, 0.0, 0.0);
+    RFactor rf(p);
+    res.final_cost = paperCost(d, plan.objective, prob.x, with_c);
+    Evaluation ev;
+    if (o.uniform_field) {
+        // Components: R from the block-diagonal structure. Invariants: at C_T = 0 their
+        // residuals have no useful Jacobian (a norm's kink, I1's quadratic zero); in a uniform
+        // field every component is 0 there, so the components residual carries the same
+        // information smoothly.
+        componentsRFactor(d, &rf);
+        ev.ssr = 2.0 * paperCost(d, Objective::Components, prob.x, false);
+        ev.residuals = 6L * static_cast<long>(d.samples.size());
+    } else {
+        ev = evaluate(prob, &rf);
+    }
+    if (o.uniform_field && plan.objective != Objective::Components) {
+        res.warnings.push_back(
+            "standard deviations from the components residual (the invariant residual is not "
+            "differentiable where the tensor is 0)");
+    }
+    const CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals);
+    res.noise_sigma = cov.sigma;
+    res.condition_number = cov.condition_number;
+    res.rank = cov.rank;
+
+    std::vector<std::string> names = sensorParamNames(2);
+    for (const std::string& s : sensorParamNames(3)) names.push_back(s);
+    if (with_c) names.push_back("c");
+    res.correction = ArrayCorrection::identity(4);
+    res.correction_sd = ArrayCorrection::identity(4);
+    for (auto& s : res.correction_sd.sensors) s.P.setZero();
+    for (int s = 0; s < 2; ++s) {
+        SensorCorrection& c = res.correction.sensors[2 + s];
+        SensorCorrection& sd = res.correction_sd.sensors[2 + s];
+        const double* x = prob.x + s * kSensorParams;
+        const double* xsd = cov.sd.data() + s * kSensorParams;
+        for (int k = 0; k < 3; ++k) {
+            for (int j = 0; j < 3; ++j) {
+                c.P(k, j) += x[3 * k + j] * d.inv_scale;
+                sd.P(k, j) = xsd[3 * k + j] * d.inv_scale;
+            }
+            c.Q_nT(k) = x[9 + k];
+            sd.Q_nT(k) = xsd[9 + k];
+        }
+    }
+    for (int j = 0; j < p; ++j) {
+        Parameter par;
+        par.name = names[j];
+        par.sensor = j < kPaperParams ? 2 + j / kSensorParams : -1;
+        const bool is_p = j < kPaperParams && j % kSensorParams < 9;
+        const double unit = is_p ? d.inv_scale : 1.0;
+        par.value = (is_p && (j % kSensorParams) % 4 == 0 ? 1.0 : 0.0) + prob.x[j] * unit;
+        par.sd = cov.sd[j] * unit;
+        par.determined = cov.determined[j];
+        res.parameters.push_back(par);
+        if (!par.determined) res.identifiable = false;
+    }
+    if (with_c) res.invariant_constant = prob.x[kPaperParams];
+    std::ostringstream verdict;
+    if (res.identifiable) {
+        verdict << "all " << p << " parameters determined (rank " << cov.rank << " of " << p
+                << ", condition number " << cov.condition_number << ")";
+    } else {
+        verdict << describeUndetermined(names, cov.determined) << " (rank " << cov.rank << " of "
+                << p << ")";
+        res.status =
+            Status::error(StatusCode::NotIdentifiable, "not identifiable: " + verdict.str());
+    }
+    res.verdict = verdict.str();
+    return res;
+}
+
+}  // namespace tensorcal::detail

@@ -1,0 +1,361 @@
+// The scalar model (one sensor, |P B + Q| = F) and the full model (sensor 1 scalar-calibrated,
+// sensors 2-4 aligned to it by linear least squares in a uniform field).
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "calibration/calibration_internal.h"
+
+namespace tensorcal::detail {
+namespace {
+
+constexpr int kScalarParams = 9;  // upper-triangular P (6, scaled) + Q (3)
+constexpr int kUpper[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
+
+struct ScalarData {
+    std::vector<Eigen::Vector3d> b;  // measured readings of the sensor (nT)
+    std::vector<double> F;           // target total field per sample (nT)
+    Eigen::Matrix3d P0 = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d Q0 = Eigen::Vector3d::Zero();
+    double scale = 50000.0, inv_scale = 1.0 / 50000.0;
+};
+
+// | (P0 + dP / Fs) b + Q0 + dQ | - F for the samples of one chunk.
+struct ScalarChunkCost {
+    const ScalarData* d;
+    int begin, end;
+    template <typename T>
+    bool operator()(const T* x, T* r) const {
+        T P[3][3];
+        for (int k = 0; k < 3; ++k)
+            for (int j = 0; j < 3; ++j) P[k][j] = T(d->P0(k, j));
+        for (int u = 0; u < 6; ++u) P[kUpper[u][0]][kUpper[u][1]] += x[u] * d->inv_scale;
+        for (int i = begin; i < end; ++i) {
+            const Eigen::Vector3d& b = d->b[i];
+            T s = T(0.0);
+            for (int k = 0; k < 3; ++k) {
+                const T c = P[k][0] * b[0] + P[k][1] * b[1] + P[k][2] * b[2] + d->Q0[k] + x[6 + k];
+                s += c * c;
+            }
+            using std::sqrt;
+            r[i - begin] = sqrt(s) - d->F[i];
+        }
+        return true;
+    }
+};
+
+class ScalarProblem : public LsProblem {
+  public:
+    explicit ScalarProblem(const ScalarData& d) {
+        blocks = {x};
+        sizes = {kScalarParams};
+        const int n = static_cast<int>(d.b.size());
+        for (int b = 0; b < n; b += 256) {
+            const int e = std::min(n, b + 256);
+            problem.AddResidualBlock(
+                new ceres::AutoDiffCostFunction<ScalarChunkCost, ceres::DYNAMIC, kScalarParams>(
+                    new ScalarChunkCost{&d, b, e}, e - b),
+                nullptr, x);
+        }
+    }
+    double x[kScalarParams] = {};
+};
+
+// Algebraic ellipsoid fit in units of Fs: u^T M u + 2 n^T u + d = 0 with u = b / Fs, then
+// P0 with P0^T P0 = F^2 M / k (k = c^T M c - d, c the centre). Keeps P0 = I, Q0 = -centre
+// (a sphere) when the quadric is not an ellipsoid.
+bool ellipsoidGuess(ScalarData& d, double F) {
+    const int n = static_cast<int>(d.b.size());
+    Eigen::MatrixXd D(n, 10);
+    for (int i = 0; i < n; ++i) {
+        const Eigen::Vector3d u = d.b[i] * d.inv_scale;
+        D.row(i) << u.x() * u.x(), u.y() * u.y(), u.z() * u.z(), 2 * u.x() * u.y(),
+            2 * u.x() * u.z(), 2 * u.y() * u.z(), 2 * u.x(), 2 * u.y(), 2 * u.z(), 1.0;
+    }
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(D, Eigen::ComputeThinV);
+    Eigen::VectorXd v = svd.matrixV().col(9);
+    Eigen::Matrix3d M;
+    M << v(0), v(3), v(4), v(3), v(1), v(5), v(4), v(5), v(2);
+    if (M.trace() < 0) {  // the null vector's sign is arbitrary
+        M = -M;
+        v = -v;
+    }
+    const Eigen::Vector3d nv(v(6), v(7), v(8));
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(M);
+    if (es.eigenvalues().minCoeff() <= 0) return false;
+    const Eigen::Vector3d c = -M.inverse() * nv;
+    const double k = c.dot(M * c) - v(9);
+    if (!(k > 0)) return false;
+    const Eigen::Matrix3d Mn = M / k * (F * F * d.inv_scale * d.inv_scale);  // in nT units
+    // Upper-triangular U with U^T U = Mn: the Cholesky factor L^T.
+    Eigen::LLT<Eigen::Matrix3d> llt(Mn);
+    if (llt.info() != Eigen::Success) return false;
+    const Eigen::Matrix3d U = llt.matrixU();
+    d.P0 = U;
+    d.Q0 = -U * (c * d.scale);
+    return true;
+}
+
+struct ScalarFit {
+    Status status;
+    SensorCorrection correction, sd;
+    std::vector<Parameter> parameters;
+    std::vector<double> field_before, field_after;
+    double sigma = 0.0, condition = 0.0, final_cost = 0.0;
+    // Covariance of the 9 fitted values (upper P in units of 1 / scale, Q in nT) and the scale.
+    Eigen::MatrixXd covariance;
+    double scale = 1.0;
+    bool identifiable = true;
+    std::string verdict;
+    std::optional<SampleShortfall> too_few_samples;
+    StageSummary stage;
+};
+
+ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, int sensor,
+                    std::vector<std::string>* warnings, ProgressSink& sink) {
+    ScalarFit fit;
+    ScalarData d;
+    const int n = static_cast<int>(data.measured_nT.size());
+    for (const Readings& r : data.measured_nT) d.b.push_back(r[sensor]);
+    std::vector<double> mags;
+    for (const auto& b : d.b) mags.push_back(b.norm());
+    std::nth_element(mags.begin(), mags.begin() + n / 2, mags.end());
+    const double median = mags[n / 2];
+    if (o.field_nT) {
+        d.F.assign(n, *o.field_nT);
+    } else if (!data.f_ref_nT.empty()) {
+        d.F = data.f_ref_nT;
+    } else {
+        d.F.assign(n, median);
+        warnings->push_back(
+            "no total field given (--field) and no f_ref column: F = median |B| = " +
+            std::to_string(median) + " nT, so the absolute scale of the sensor is not determined");
+    }
+    d.scale = median > 0 ? median : 50000.0;
+    d.inv_scale = 1.0 / d.scale;
+    double F_mean = 0.0;
+    for (double f : d.F) F_mean += f / n;
+    if (n < 2 * kScalarParams) {
+        fit.status = Status::error(StatusCode::NotIdentifiable,
+                                   std::to_string(n) + " samples for 9 parameters: at least " +
+                                       std::to_string(2 * kScalarParams) + " needed");
+        fit.identifiable = false;
+        fit.verdict = fit.status.message;
+        fit.too_few_samples = SampleShortfall{n, kScalarParams, 2 * kScalarParams};
+        return fit;
+    }
+    if (!ellipsoidGuess(d, F_mean)) {
+        d.P0.setIdentity();
+        d.P0 *= F_mean / median;
+        warnings->push_back(
+            "ellipsoid fit failed (readings do not span an ellipsoid): LM starts "
+            "from a sphere");
+    }
+    for (int i = 0; i < n; ++i) fit.field_before.push_back(d.b[i].norm() - d.F[i]);
+    ScalarProblem prob(d);
+    const LmOutcome lm = runLm(prob, o, sink);
+    fit.stage = lm.stage;
+    fit.stage.message = "from the algebraic ellipsoid fit; " + fit.stage.message;
+    if (lm.status.code == StatusCode::Cancelled || lm.status.code == StatusCode::BadInput) {
+        fit.status = lm.status;
+        return fit;
+    }
+    if (!lm.status.ok()) warnings->push_back(lm.status.message);
+    RFactor rf(kScalarParams);
+    const Evaluation ev = evaluate(prob, &rf);
+    fit.final_cost = 0.5 * ev.ssr;
+    const CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals);
+    fit.sigma = cov.sigma;
+    fit.condition = cov.condition_number;
+    fit.covariance = covarianceMatrix(rf, cov.sigma);
+    fit.scale = d.scale;
+    fit.correction.P = d.P0;
+    fit.correction.Q_nT = d.Q0;
+    fit.sd.P.setZero();
+    const std::vector<std::string> all = sensorParamNames(sensor);
+    std::vector<std::string> names;
+    for (int u = 0; u < 6; ++u) {
+        const int k = kUpper[u][0], j = kUpper[u][1];
+        fit.correction.P(k, j) += prob.x[u] * d.inv_scale;
+        fit.sd.P(k, j) = cov.sd[u] * d.inv_scale;
+        names.push_back(all[3 * k + j]);
+    }
+    for (int k = 0; k < 3; ++k) {
+        fit.correction.Q_nT(k) += prob.x[6 + k];
+        fit.sd.Q_nT(k) = cov.sd[6 + k];
+        names.push_back(all[9 + k]);
+    }
+    for (int j = 0; j < kScalarParams; ++j) {
+        Parameter p;
+        p.name = names[j];
+        p.sensor = sensor;
+        p.value = j < 6 ? fit.correction.P(kUpper[j][0], kUpper[j][1]) : fit.correction.Q_nT(j - 6);
+        p.sd = j < 6 ? fit.sd.P(kUpper[j][0], kUpper[j][1]) : fit.sd.Q_nT(j - 6);
+        p.determined = cov.determined[j];
+        fit.identifiable = fit.identifiable && p.determined;
+        fit.parameters.push_back(p);
+    }
+    for (int i = 0; i < n; ++i)
+        fit.field_after.push_back(fit.correction.apply(d.b[i]).norm() - d.F[i]);
+    std::ostringstream v;
+    if (fit.identifiable)
+        v << "sensor " << sensor + 1 << ": offset, scale and non-orthogonality determined ("
+          << "condition number " << cov.condition_number << ")";
+    else
+        v << describeUndetermined(names, cov.determined);
+    v << "; its rotation is not observable from |B| (P reported upper triangular, in the "
+         "sensor's own x axis and x-y plane)";
+    fit.verdict = v.str();
+    return fit;
+}
+
+}  // namespace
+
+CalibrationResult calibrateScalar(const CalibrationData& data, const CalibrationOptions& o) {
+    CalibrationResult res;
+    res.model = ModelKind::Scalar;
+    res.objective = Objective::Scalar;
+    res.pipeline_requested = o.pipeline;
+    res.pipeline_used = Pipeline::LM;
+    res.pipeline_reason = "scalar model: LM on |P B + Q| - F from an algebraic ellipsoid fit";
+    if (o.pipeline == Pipeline::Linear || o.pipeline == Pipeline::DALM)
+        res.warnings.push_back(std::string("pipeline '") + toString(o.pipeline) +
+                               "' does not apply to the scalar model: LM from the ellipsoid fit");
+    ProgressSink sink(o);
+    ScalarFit fit = scalarFit(data, o, o.sensor, &res.warnings, sink);
+    res.correction = ArrayCorrection::identity(data.geometry.sensorCount());
+    res.correction_sd = ArrayCorrection::identity(data.geometry.sensorCount());
+    for (auto& s : res.correction_sd.sensors) s.P.setZero();
+    res.status = fit.status;
+    res.identifiable = fit.identifiable;
+    res.verdict = fit.verdict;
+    res.too_few_samples = fit.too_few_samples;
+    if (!fit.status.ok() && fit.parameters.empty()) return res;
+    res.correction.sensors[o.sensor] = fit.correction;
+    res.correction_sd.sensors[o.sensor] = fit.sd;
+    res.parameters = fit.parameters;
+    res.stages.push_back(fit.stage);
+    res.field_before = residualStats(fit.field_before);
+    res.field_after = residualStats(fit.field_after);
+    res.noise_sigma = fit.sigma;
+    res.condition_number = fit.condition;
+    res.final_cost = fit.final_cost;
+    if (!res.identifiable && res.status.ok())
+        res.status = Status::error(StatusCode::NotIdentifiable, "not identifiable: " + res.verdict);
+    return res;
+}
+
+CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOptions& o) {
+    CalibrationResult res;
+    res.model = ModelKind::Full;
+    res.objective = Objective::Scalar;
+    res.pipeline_requested = o.pipeline;
+    res.pipeline_used = Pipeline::Linear;
+    res.pipeline_reason =
+        "full model: sensor 1 by LM on |P B + Q| - F (ellipsoid-fit start), then sensors 2-4 "
+        "aligned to corrected sensor 1 by closed-form linear least squares (uniform field)";
+    ProgressSink sink(o);
+    sink.setSpan(0.0, 0.8);
+    ScalarFit fit = scalarFit(data, o, 0, &res.warnings, sink);
+    res.correction = ArrayCorrection::identity(4);
+    res.correction_sd = ArrayCorrection::identity(4);
+    res.status = fit.status;
+    res.identifiable = fit.identifiable;
+    if (!fit.status.ok() && fit.parameters.empty()) {
+        res.verdict = fit.verdict;
+        res.too_few_samples = fit.too_few_samples;
+        return res;
+    }
+    res.stages.push_back(fit.stage);
+    res.correction.sensors[0] = fit.correction;
+    res.correction_sd.sensors[0] = fit.sd;
+    res.parameters = fit.parameters;
+    res.field_before = residualStats(fit.field_before);
+    res.field_after = residualStats(fit.field_after);
+    res.noise_sigma = fit.sigma;
+    res.condition_number = fit.condition;
+    res.final_cost = fit.final_cost;
+    const auto t0 = std::chrono::steady_clock::now();
+    const int n = static_cast<int>(data.measured_nT.size());
+    std::vector<Eigen::Vector3d> ref(n);
+    for (int i = 0; i < n; ++i) ref[i] = fit.correction.apply(data.measured_nT[i][0]);
+    const double scale = fit.field_after.empty() ? 50000.0 : std::max(1.0, ref[0].norm());
+    std::ostringstream verdict;
+    verdict << fit.verdict;
+    StageSummary st;
+    st.stage = "linear";
+    for (int s = 1; s < 4; ++s) {
+        Eigen::MatrixXd A(n, 4);
+        for (int i = 0; i < n; ++i) A.row(i) << data.measured_nT[i][s].transpose() / scale, 1.0;
+        Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
+        RFactor rf(4);
+        rf.addRows(A);
+        const std::vector<std::string> names = sensorParamNames(s);
+        std::vector<std::string> sensor_names;
+        std::vector<bool> sensor_determined;
+        SensorCorrection& c = res.correction.sensors[s];
+        SensorCorrection& sd = res.correction_sd.sensors[s];
+        for (int k = 0; k < 3; ++k) {
+            Eigen::VectorXd rhs(n);
+            for (int i = 0; i < n; ++i) rhs(i) = ref[i](k) - data.measured_nT[i][s](k);
+            const Eigen::Vector4d x = cod.solve(rhs);
+            const double ssr = (A * x - rhs).squaredNorm();
+            st.final_cost += 0.5 * ssr;
+            st.initial_cost += 0.5 * rhs.squaredNorm();
+            const CovarianceReport cov = analyseCovariance(rf, ssr, n);
+            // Sensor 1's own uncertainty, to first order: x depends on its 9 parameters
+            // through the target ref(k) = sum_b P1(k, b) b1(b) + Q1(k), so
+            // cov(x) += (A^+ G) C1 (A^+ G)^T with G = d ref(k) / d theta1.
+            Eigen::MatrixXd G = Eigen::MatrixXd::Zero(n, kScalarParams);
+            for (int u = 0; u < 6; ++u)
+                if (kUpper[u][0] == k)
+                    for (int i = 0; i < n; ++i)
+                        G(i, u) = data.measured_nT[i][0](kUpper[u][1]) / fit.scale;
+            G.col(6 + k).setOnes();
+            const Eigen::MatrixXd X = cod.solve(G);  // 4 x 9
+            const Eigen::VectorXd ref_var = (X * fit.covariance * X.transpose()).diagonal();
+            auto total_sd = [&](int j) {
+                return std::sqrt(cov.sd[j] * cov.sd[j] + std::max(0.0, ref_var(j)));
+            };
+            for (int j = 0; j < 3; ++j) {
+                c.P(k, j) = (k == j ? 1.0 : 0.0) + x(j) / scale;
+                sd.P(k, j) = total_sd(j) / scale;
+            }
+            c.Q_nT(k) = x(3);
+            sd.Q_nT(k) = total_sd(3);
+            for (int j = 0; j < 4; ++j) {
+                Parameter p;
+                p.name = names[j < 3 ? 3 * k + j : 9 + k];
+                p.sensor = s;
+                p.value = j < 3 ? c.P(k, j) : c.Q_nT(k);
+                p.sd = j < 3 ? sd.P(k, j) : sd.Q_nT(k);
+                p.determined = cov.determined[j];
+                res.identifiable = res.identifiable && p.determined;
+                res.parameters.push_back(p);
+                sensor_names.push_back(p.name);
+                sensor_determined.push_back(p.determined);
+            }
+        }
+        if (std::find(sensor_determined.begin(), sensor_determined.end(), false) !=
+            sensor_determined.end())
+            verdict << "; " << describeUndetermined(sensor_names, sensor_determined);
+    }
+    st.iterations = 1;
+    st.message =
+        "sensors 2-4 aligned to corrected sensor 1 (closed form, QR); their sds include sensor "
+        "1's calibration uncertainty (first-order propagation)";
+    st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    res.stages.push_back(st);
+    verdict << "; sensors 2-4 aligned to sensor 1 (the array frame is sensor 1's frame)";
+    res.verdict = verdict.str();
+    if (!res.identifiable && res.status.ok())
+        res.status = Status::error(StatusCode::NotIdentifiable, "not identifiable: " + res.verdict);
+    return res;
+}
+
+}  // namespace tensorcal::detail

@@ -1,0 +1,164 @@
+#include "calibration/covariance.h"
+
+#include <Eigen/QR>
+#include <Eigen/SVD>
+#include <cctype>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "tensorcal/calibration.h"
+
+namespace tensorcal::detail {
+namespace {
+constexpr int kChunkRows = 2048;
+}
+
+RFactor::RFactor(int params)
+    : p_(params), R_(Eigen::MatrixXd::Zero(params, params)), pending_(kChunkRows, params) {}
+
+void RFactor::flush() {
+    if (pending_rows_ == 0) return;
+    Eigen::MatrixXd stack(p_ + pending_rows_, p_);
+    stack.topRows(p_) = R_;
+    stack.bottomRows(pending_rows_) = pending_.topRows(pending_rows_);
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr(stack);
+    R_ = qr.matrixQR().topRows(p_).triangularView<Eigen::Upper>();
+    pending_rows_ = 0;
+}
+
+void RFactor::addRows(const Eigen::MatrixXd& rows) {
+    for (Eigen::Index i = 0; i < rows.rows(); ++i) {
+        pending_.row(pending_rows_++) = rows.row(i);
+        if (pending_rows_ == kChunkRows) flush();
+    }
+    flush();
+}
+
+void RFactor::addCrs(const ceres::CRSMatrix& J) {
+    for (int i = 0; i < J.num_rows; ++i) {
+        pending_.row(pending_rows_).setZero();
+        for (int k = J.rows[i]; k < J.rows[i + 1]; ++k)
+            pending_(pending_rows_, J.cols[k]) = J.values[k];
+        if (++pending_rows_ == kChunkRows) flush();
+    }
+    flush();
+}
+
+CovarianceReport analyseCovariance(const RFactor& rf, double ssr, long n,
+                                   const CovarianceLimits& limits) {
+    CovarianceReport rep;
+    const int p = rf.params();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    rep.sd.assign(p, nan);
+    rep.determined.assign(p, false);
+    if (p == 0) return rep;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(rf.R(), Eigen::ComputeFullV);
+    const Eigen::VectorXd s = svd.singularValues();
+    const Eigen::MatrixXd& V = svd.matrixV();
+    rep.sigma = n > p ? std::sqrt(std::max(0.0, ssr) / double(n - p)) : nan;
+    const double smax = s(0);
+    rep.condition_number = s(p - 1) > 0 ? smax / s(p - 1) : std::numeric_limits<double>::infinity();
+    // Null directions: numerically zero singular values. Weak directions: determined in
+    // principle, but with a standard deviation beyond any useful value (noise-limited).
+    Eigen::VectorXd null_share = Eigen::VectorXd::Zero(p), var = Eigen::VectorXd::Zero(p),
+                    weak_var = Eigen::VectorXd::Zero(p);
+    for (int k = 0; k < p; ++k) {
+        const bool null = !(s(k) > smax * limits.relative_null) || smax == 0.0;
+        const Eigen::VectorXd v2 = V.col(k).array().square();
+        if (null) {
+            null_share += v2;
+            continue;
+        }
+        const double dir_sd = rep.sigma / s(k);
+        var += v2 / (s(k) * s(k));
+        if (!(std::isfinite(dir_sd) && dir_sd <= limits.max_sd))
+            weak_var += v2 / (s(k) * s(k));
+        else
+            ++rep.rank;
+    }
+    for (int j = 0; j < p; ++j) {
+        const double weak_sd = rep.sigma * std::sqrt(weak_var(j));
+        rep.determined[j] = null_share(j) < 1e-4 && !(weak_sd > limits.max_sd);
+        if (rep.determined[j]) rep.sd[j] = rep.sigma * std::sqrt(var(j));
+    }
+    return rep;
+}
+
+Eigen::MatrixXd covarianceMatrix(const RFactor& rf, double sigma, const CovarianceLimits& limits) {
+    const int p = rf.params();
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(p, p);
+    if (p == 0 || !std::isfinite(sigma)) return C;
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(rf.R(), Eigen::ComputeFullV);
+    const Eigen::VectorXd s = svd.singularValues();
+    const Eigen::MatrixXd& V = svd.matrixV();
+    for (int k = 0; k < p; ++k)
+        if (s(k) > s(0) * limits.relative_null && s(0) > 0.0)
+            C += (sigma * sigma / (s(k) * s(k))) * V.col(k) * V.col(k).transpose();
+    return C;
+}
+
+std::string describeUndetermined(const std::vector<std::string>& names,
+                                 const std::vector<bool>& determined) {
+    std::ostringstream out;
+    const char* axis_name = "xyz";
+    bool first = true;
+    for (const UndeterminedGroup& g : undeterminedGroups(names, determined)) {
+        if (!first) out << "; ";
+        first = false;
+        if (g.column >= 0) {
+            const char a = axis_name[g.column];
+            out << "the " << a << " column of P" << g.sensor << " cannot be separated from Q"
+                << g.sensor << " (the field's " << a << " component hardly varies: rotations about "
+                << a << " only?)";
+        } else {
+            if (!g.sensor.empty()) out << "sensor " << g.sensor << ": ";
+            for (std::size_t k = 0; k < g.names.size(); ++k) out << (k ? ", " : "") << g.names[k];
+            out << " not determined";
+        }
+    }
+    return out.str();
+}
+
+}  // namespace tensorcal::detail
+
+namespace tensorcal {
+
+std::vector<UndeterminedGroup> undeterminedGroups(const std::vector<std::string>& names,
+                                                  const std::vector<bool>& determined) {
+    // Group by sensor prefix ("P3", "Q3" -> sensor "3"): recognise "column a of P with Q".
+    std::map<std::string, std::vector<std::string>> by_sensor;
+    std::vector<UndeterminedGroup> loose;
+    for (std::size_t j = 0; j < names.size() && j < determined.size(); ++j) {
+        if (determined[j]) continue;
+        const std::string& n = names[j];
+        if (n.size() >= 2 && (n[0] == 'P' || n[0] == 'Q') &&
+            std::isdigit(static_cast<unsigned char>(n[1])))
+            by_sensor[n.substr(1, 1)].push_back(n);
+        else
+            loose.push_back({"", -1, {n}});
+    }
+    std::vector<UndeterminedGroup> out;
+    for (auto& [sensor, list] : by_sensor) {
+        int column_count[3] = {0, 0, 0}, q = 0, other = 0;
+        for (const std::string& n : list) {
+            if (n[0] == 'Q')
+                ++q;
+            else if (n.size() >= 8 && n[2] == '[' && n[5] == '[')
+                ++column_count[n[6] - '0'];
+            else
+                ++other;
+        }
+        UndeterminedGroup g{sensor, -1, std::move(list)};
+        for (int a = 0; a < 3; ++a)
+            if (column_count[a] == 3 && column_count[(a + 1) % 3] == 0 &&
+                column_count[(a + 2) % 3] == 0 && q == 3 && other == 0)
+                g.column = a;
+        out.push_back(std::move(g));
+    }
+    for (UndeterminedGroup& g : loose) out.push_back(std::move(g));
+    return out;
+}
+
+}  // namespace tensorcal

@@ -1,0 +1,407 @@
+// tensorcal log v1 reader: one pass over the bytes (mmap for files); the header and metadata here,
+// the rows in io/log_rows. Errors name FILE:LINE:COL and what was expected.
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+#include <exception>
+#include <optional>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+#include "io/log_text.h"
+#include "io/number_cell.h"
+#include "tensorcal/log_io.h"
+
+namespace tensorcal {
+namespace {
+
+using logrows::Column;
+using logrows::ColumnLayout;
+using logrows::Kind;
+using logrows::RowChunk;
+
+class Parser {
+  public:
+    Parser(std::string_view text, const std::string& name, const LogReadOptions& options,
+           LogReadResult& out)
+        : text_(text), name_(name), options_(options), out_(out) {}
+
+    Status run();
+
+  private:
+    Status metadata();
+    Status header(std::string_view line);
+    Status rows();
+    int chunkCount() const;
+    std::string where(std::size_t col) const {
+        std::string out = name_;
+        out += ':';
+        out += std::to_string(line_no_);
+        if (col) {
+            out += ':';
+            out += std::to_string(col);
+        }
+        return out;
+    }
+    Status bad(std::size_t col, const std::string& message) const {
+        return Status::error(StatusCode::BadInput, where(col) + ": " + message);
+    }
+    // Next line without its terminator; false at the end of the text.
+    bool nextLine(std::string_view* line, bool* unterminated);
+
+    std::string_view text_;
+    const std::string& name_;
+    const LogReadOptions& options_;
+    LogReadResult& out_;
+    std::size_t pos_ = 0;
+    std::int64_t line_no_ = 0;
+    ColumnLayout layout_;
+};
+
+bool Parser::nextLine(std::string_view* line, bool* unterminated) {
+    if (pos_ >= text_.size()) return false;
+    const char* begin = text_.data() + pos_;
+    const std::size_t left = text_.size() - pos_;
+    const void* nl = std::memchr(begin, '\n', left);
+    std::size_t length = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - begin) : left;
+    *unterminated = nl == nullptr;
+    pos_ += length + (nl ? 1 : 0);
+    if (length > 0 && begin[length - 1] == '\r') --length;  // CRLF
+    *line = std::string_view(begin, length);
+    ++line_no_;
+    return true;
+}
+Status Parser::run() {
+    if (text_.size() >= 2 &&
+        ((text_[0] == '\xFF' && text_[1] == '\xFE') || (text_[0] == '\xFE' && text_[1] == '\xFF')))
+        return Status::error(StatusCode::BadInput,
+                             name_ + ":1:1: the file is UTF-16; save it as UTF-8");
+    if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = 3;  // UTF-8 BOM: accepted, skipped
+    if (text_.size() == pos_)
+        return Status::error(StatusCode::BadInput,
+                             name_ + ": the file is empty (expected '# tensorcal-log v1')");
+    Status s = metadata();
+    if (!s.ok()) return s;
+    return rows();
+}
+
+Status Parser::metadata() {
+    std::string_view line;
+    bool unterminated = false;
+    nextLine(&line, &unterminated);
+    const std::string_view first = logtext::trim(line);
+    if (first.substr(0, 1) != "#" ||
+        logtext::trim(first.substr(1)).substr(0, 13) != "tensorcal-log")
+        return bad(1, "not a tensorcal log: the first line must be '# tensorcal-log v1', found '" +
+                          logtext::quote(line) + "'");
+    const std::string_view version = logtext::trim(logtext::trim(first.substr(1)).substr(13));
+    if (version != "v1")
+        return bad(
+            1, "unknown log version '" + logtext::quote(version) + "' (this TensorCal reads v1)");
+    out_.log.metadata.clear();
+    out_.log.metadata.emplace_back("tensorcal-log", "v1");
+    std::optional<std::int64_t> layout_line, baseline_line;
+    while (nextLine(&line, &unterminated)) {
+        const std::string_view t = logtext::trim(line);
+        if (t.empty()) continue;
+        if (t[0] != '#') {
+            Status s = header(line);
+            if (!s.ok()) return s;
+            break;
+        }
+        const std::string_view body = logtext::trim(t.substr(1));
+        const auto eq = body.find('=');
+        if (eq == std::string_view::npos) continue;  // a comment
+        const std::string key(logtext::trim(body.substr(0, eq)));
+        const std::string value(logtext::trim(body.substr(eq + 1)));
+        if (key.empty()) continue;
+        out_.log.setMeta(key, value);
+        if (key == "layout") layout_line = line_no_;
+        if (key == "baseline_m") baseline_line = line_no_;
+    }
+    if (layout_.columns.empty())
+        return Status::error(StatusCode::BadInput,
+                             name_ + ":" + std::to_string(line_no_) +
+                                 ": expected a header row (t,b1x,b1y,...) after the metadata, "
+                                 "found the end of the file");
+    return Status::success();
+}
+
+Status Parser::header(std::string_view line) {
+    Dataset& log = out_.log;
+    // Geometry first: it decides which b columns are required.
+    Layout layout = Layout::Cross;
+    if (const std::string* l = log.meta("layout"); l && !parseLayout(*l, &layout))
+        return Status::error(
+            StatusCode::BadInput,
+            name_ + ": metadata layout='" + logtext::quote(*l) + "' is not 'cross' or 'single'");
+    double baseline_m = 0.2;
+    if (const std::string* b = log.meta("baseline_m")) {
+        const char* e = b->data() + b->size();
+        auto [p, ec] = std::from_chars(b->data(), e, baseline_m);
+        if (ec != std::errc() || p != e || !std::isfinite(baseline_m) || baseline_m <= 0.0)
+            return Status::error(StatusCode::BadInput, name_ + ": metadata baseline_m='" +
+                                                           logtext::quote(*b) +
+                                                           "' is not a positive number of metres");
+    }
+    log.geometry = layout == Layout::Cross ? crossGeometry(baseline_m) : singleGeometry();
+    layout_.sensors = log.geometry.sensorCount();
+
+    bool seen_b[kMaxSensors][3] = {};
+    bool seen_t = false;
+    std::size_t col = 1;
+    std::size_t start = 0;
+    for (;;) {
+        const auto comma = line.find(',', start);
+        const std::string_view raw = line.substr(
+            start, comma == std::string_view::npos ? line.size() - start : comma - start);
+        const std::string name(logtext::trim(raw));
+        const std::size_t cell_col = start + 1;
+        if (name.empty())
+            return bad(cell_col,
+                       "empty column name in the header (column " + std::to_string(col) + ")");
+        for (std::size_t k = 0; k < layout_.columns.size(); ++k)
+            if (layout_.columns[k].name == name)
+                return bad(cell_col, "duplicate column '" + logtext::quote(name) + "' (columns " +
+                                         std::to_string(k + 1) + " and " + std::to_string(col) +
+                                         ")");
+        Column c;
+        c.name = name;
+        if (name == "t") {
+            c.kind = Kind::Time;
+            seen_t = true;
+        } else if (name == "f_ref") {
+            c.kind = Kind::FRef;
+            log.has_f_ref = true;
+        } else if (name == "step") {
+            c.kind = Kind::Step;
+            log.has_step = true;
+        } else if (name == "pass") {
+            c.kind = Kind::Pass;
+            log.has_pass = true;
+        } else if (name == "segment") {
+            c.kind = Kind::Segment;
+        } else if (name.size() == 3 && name[0] == 'b' && name[1] >= '1' &&
+                   name[1] < '1' + layout_.sensors && name[2] >= 'x' && name[2] <= 'z') {
+            c.kind = Kind::B;
+            c.sensor = name[1] - '1';
+            c.axis = name[2] - 'x';
+            seen_b[c.sensor][c.axis] = true;
+        } else {
+            c.kind = Kind::Extra;
+            c.extra = static_cast<int>(log.extra_names.size());
+            log.extra_names.push_back(name);
+        }
+        layout_.columns.push_back(std::move(c));
+        ++col;
+        if (comma == std::string_view::npos) break;
+        start = comma + 1;
+    }
+    if (!seen_t) return bad(0, "the header has no 't' column (time in s)");
+    for (int i = 0; i < layout_.sensors; ++i)
+        for (int a = 0; a < 3; ++a)
+            if (!seen_b[i][a])
+                return bad(
+                    0, std::string("the header has no column b") + char('1' + i) + char('x' + a) +
+                           " (layout " + toString(layout) + " needs b1" +
+                           (layout_.sensors > 1 ? "..b" + std::to_string(layout_.sensors) : "") +
+                           " x,y,z)");
+    layout_.extras = log.extra_names.size();
+    return Status::success();
+}
+
+int Parser::chunkCount() const {
+    if (options_.progress) return 1;  // progress and cancel stay on the caller's thread
+    if (options_.threads > 0) return std::min(options_.threads, 64);
+    constexpr std::size_t kMinBytesPerThread = std::size_t(4) << 20;  // below: threads cost more
+    const std::size_t bytes = text_.size() - pos_;
+    const unsigned hw = std::thread::hardware_concurrency();
+    const std::size_t n = std::min<std::size_t>({hw ? hw : 1, 4, bytes / kMinBytesPerThread});
+    return static_cast<int>(std::max<std::size_t>(n, 1));
+}
+
+// Rows in up to chunkCount() chunks split at line starts, parsed in parallel and merged in
+// order, so the result is the one-thread result bit for bit. A chunk after the first does not
+// know its first line number while it runs; when it has a bad row, it is parsed again (up to
+// that row) once the lines before it are counted, so messages name the right line.
+Status Parser::rows() {
+    Dataset& log = out_.log;
+    const std::size_t begin = pos_, size = text_.size();
+    std::vector<RowChunk> chunks(1);
+    chunks[0].begin = begin;
+    const int want = chunkCount();
+    for (int k = 1; k < want; ++k) {
+        const std::size_t at =
+            begin + (size - begin) / static_cast<std::size_t>(want) * static_cast<std::size_t>(k);
+        if (at <= chunks.back().begin) continue;
+        const void* nl = std::memchr(text_.data() + at, '\n', size - at);
+        if (!nl) break;
+        const std::size_t next =
+            static_cast<std::size_t>(static_cast<const char*>(nl) - text_.data()) + 1;
+        if (next >= size) break;
+        if (next <= chunks.back().begin) continue;
+        chunks.back().end = next;
+        chunks.emplace_back().begin = next;
+    }
+    chunks.back().end = size;
+    chunks[0].line_base = line_no_;
+    // The first chunk holds everything in the end: reserve for all rows at once.
+    chunks[0].samples.reserve(logrows::estimateRows(text_, begin, size));
+    for (std::size_t k = 1; k < chunks.size(); ++k)
+        chunks[k].samples.reserve(logrows::estimateRows(text_, chunks[k].begin, chunks[k].end));
+
+    const bool skip = options_.skip_bad_rows;
+    {
+        std::vector<std::thread> workers;
+        std::vector<std::exception_ptr> errors(chunks.size());
+        for (std::size_t k = 1; k < chunks.size(); ++k) {
+            auto work = [&, k] {
+                try {
+                    logrows::parseChunk(text_, name_, layout_, options_, skip, chunks[k]);
+                } catch (...) {
+                    errors[k] = std::current_exception();
+                }
+            };
+            try {
+                workers.emplace_back(work);
+            } catch (const std::system_error&) {
+                work();  // no thread to be had: parse it here
+            }
+        }
+        try {
+            logrows::parseChunk(text_, name_, layout_, options_, skip, chunks[0]);
+        } catch (...) {
+            errors[0] = std::current_exception();
+        }
+        for (std::thread& w : workers) w.join();
+        for (const std::exception_ptr& e : errors)
+            if (e) std::rethrow_exception(e);
+    }
+
+    std::int64_t line_base = chunks[0].line_base;
+    for (std::size_t k = 0; k < chunks.size(); ++k) {
+        RowChunk& c = chunks[k];
+        const bool need_message = !c.status.ok() || (c.skipped > 0 && out_.skipped_rows == 0);
+        if (k > 0 && need_message && c.status.code != StatusCode::Cancelled) {
+            RowChunk again;
+            again.begin = c.begin;
+            again.end = c.end;
+            again.line_base = line_base;
+            logrows::parseChunk(text_, name_, layout_, options_, false, again);
+            if (!c.status.ok())
+                c.status = again.status;
+            else
+                c.first_skipped = again.status.message;
+        }
+        if (!c.status.ok()) return c.status;
+        if (c.skipped > 0 && out_.skipped_rows == 0) out_.first_skipped = c.first_skipped;
+        out_.skipped_rows += c.skipped;
+        line_base += c.lines;
+    }
+
+    RowChunk& first = chunks[0];
+    log.samples = std::move(first.samples);
+    log.extra_values = std::move(first.extra_values);
+    log.segment_names = std::move(first.segment_names);
+    std::size_t total = log.samples.size();
+    for (std::size_t k = 1; k < chunks.size(); ++k) total += chunks[k].samples.size();
+    log.samples.reserve(total);
+    for (std::size_t k = 1; k < chunks.size(); ++k) {
+        RowChunk& c = chunks[k];
+        const std::size_t from = log.samples.size();
+        log.samples.insert(log.samples.end(), c.samples.begin(), c.samples.end());
+        if (!c.segment_names.empty()) {
+            // Names new to this chunk come after the earlier chunks' names, in the order they
+            // first appear: the one-thread order.
+            std::vector<int> global(c.segment_names.size());
+            for (std::size_t i = 0; i < c.segment_names.size(); ++i)
+                global[i] = log.segmentIndex(c.segment_names[i]);
+            for (std::size_t i = from; i < log.samples.size(); ++i)
+                if (log.samples[i].segment >= 0)
+                    log.samples[i].segment =
+                        global[static_cast<std::size_t>(log.samples[i].segment)];
+        }
+        for (std::size_t e = 0; e < c.extra_values.size(); ++e) {
+            auto& dst = log.extra_values[e];
+            dst.insert(dst.end(), std::make_move_iterator(c.extra_values[e].begin()),
+                       std::make_move_iterator(c.extra_values[e].end()));
+        }
+        std::vector<Sample>().swap(c.samples);  // release as we go
+    }
+    if (log.samples.empty() && !options_.allow_empty)
+        return Status::error(
+            StatusCode::BadInput,
+            name_ + ": no data rows after the header" +
+                (out_.skipped_rows ? " (" + std::to_string(out_.skipped_rows) + " bad rows skipped)"
+                                   : std::string()));
+    return Status::success();
+}
+
+}  // namespace
+
+LogReadResult parseLog(std::string_view text, const std::string& name,
+                       const LogReadOptions& options) {
+    LogReadResult result;
+    Parser parser(text, name, options, result);
+    result.status = parser.run();
+    if (!result.status.ok()) result.log.samples.clear();
+    return result;
+}
+
+LogReadResult readLog(const std::string& path, const LogReadOptions& options) {
+    LogReadResult result;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
+        result.status =
+            Status::error(StatusCode::IoError, path + ": cannot open: " + std::strerror(errno));
+        return result;
+    }
+    struct stat st {};
+    if (::fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
+        ::close(fd);
+        result.status = Status::error(StatusCode::IoError, path + ": not a readable file");
+        return result;
+    }
+    if (S_ISREG(st.st_mode) && st.st_size > 0) {
+        const auto size = static_cast<std::size_t>(st.st_size);
+        // MAP_POPULATE maps the whole (cached) file at once instead of fault by fault.
+        void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+        ::close(fd);
+        if (map == MAP_FAILED) {
+            result.status =
+                Status::error(StatusCode::IoError, path + ": cannot map: " + std::strerror(errno));
+            return result;
+        }
+        ::madvise(map, size, MADV_SEQUENTIAL);
+        result = parseLog(std::string_view(static_cast<const char*>(map), size), path, options);
+        ::munmap(map, size);
+        return result;
+    }
+    // Pipes and other streams: read everything, then parse.
+    std::string text;
+    char buffer[1 << 16];
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            ::close(fd);
+            result.status =
+                Status::error(StatusCode::IoError, path + ": read failed: " + std::strerror(errno));
+            return result;
+        }
+        if (n == 0) break;
+        text.append(buffer, static_cast<std::size_t>(n));
+    }
+    ::close(fd);
+    return parseLog(text, path, options);
+}
+
+}  // namespace tensorcal

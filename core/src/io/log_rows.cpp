@@ -1,0 +1,255 @@
+// Row parsing of a tensorcal log v1: std::from_chars per cell, no per-cell allocation.
+// Errors name FILE:LINE:COL and what was expected.
+#include "io/log_rows.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstring>
+
+#include "io/log_text.h"
+#include "io/number_cell.h"
+
+namespace tensorcal::logrows {
+namespace {
+
+// Rows in [chunk.begin, chunk.end): no state shared with other chunks but the column layout.
+class RowParser {
+  public:
+    RowParser(std::string_view text, const std::string& name, const ColumnLayout& layout,
+              const LogReadOptions& options, bool skip_bad_rows, RowChunk& out)
+        : text_(text),
+          name_(name),
+          layout_(layout),
+          options_(options),
+          skip_bad_rows_(skip_bad_rows),
+          out_(out),
+          pos_(out.begin),
+          end_(out.end) {}
+
+    void run();
+
+  private:
+    // Parses one data row into `s`; false with `error_` set on a bad row.
+    bool row(std::string_view line, bool last_unterminated, Sample& s);
+    bool number(std::string_view cell, const Column& c, std::size_t col, double* value);
+    bool fail(std::size_t col, std::string message);
+    int segmentIndex(std::string_view name);
+    // Next line without its terminator; false at the end of the chunk.
+    bool nextLine(std::string_view* line, bool* unterminated);
+
+    std::string_view text_;
+    const std::string& name_;
+    const ColumnLayout& layout_;
+    const LogReadOptions& options_;
+    const bool skip_bad_rows_;
+    RowChunk& out_;
+    std::size_t pos_, end_;
+    std::vector<std::string_view> extra_cells_;
+    std::string error_;
+};
+
+bool RowParser::nextLine(std::string_view* line, bool* unterminated) {
+    if (pos_ >= end_) return false;
+    const char* begin = text_.data() + pos_;
+    const std::size_t left = end_ - pos_;
+    const void* nl = std::memchr(begin, '\n', left);
+    std::size_t length = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - begin) : left;
+    *unterminated = nl == nullptr;
+    pos_ += length + (nl ? 1 : 0);
+    if (length > 0 && begin[length - 1] == '\r') --length;  // CRLF
+    *line = std::string_view(begin, length);
+    ++out_.lines;
+    return true;
+}
+
+bool RowParser::fail(std::size_t col, std::string message) {
+    error_ = name_;
+    error_ += ':';
+    error_ += std::to_string(out_.line_base + out_.lines);
+    if (col) {
+        error_ += ':';
+        error_ += std::to_string(col);
+    }
+    error_ += ": ";
+    error_ += message;
+    return false;
+}
+
+int RowParser::segmentIndex(std::string_view name) {
+    auto& names = out_.segment_names;
+    for (std::size_t i = 0; i < names.size(); ++i)
+        if (names[i] == name) return static_cast<int>(i);
+    names.emplace_back(name);
+    return static_cast<int>(names.size() - 1);
+}
+
+bool RowParser::number(std::string_view cell, const Column& c, std::size_t col, double* value) {
+    const char* b = cell.data();
+    const char* e = b + cell.size();
+    if (b != e && *b == '+') ++b;                  // from_chars rejects a leading '+'
+    auto [p, ec] = std::from_chars(b, e, *value);  // row() tried numbers::numberCell already
+    if (ec == std::errc::result_out_of_range)
+        return fail(col, "number out of range in column " + c.name + ", found '" +
+                             logtext::quote(cell) + "'");
+    if (ec != std::errc() || p != e)
+        return fail(col, "expected a number in column " + c.name + ", found '" +
+                             logtext::quote(cell) + "'");
+    if (!std::isfinite(*value))
+        return fail(col, "NaN or infinity in column " + c.name +
+                             " (leave the cell empty for 'not measured')");
+    if ((c.kind == Kind::B || c.kind == Kind::FRef) && std::fabs(*value) > kMaxLogValue)
+        return fail(
+            col, "value " + logtext::quote(cell) + " in column " + c.name + " is beyond +-1e9 nT");
+    return true;
+}
+
+bool RowParser::row(std::string_view line, bool last_unterminated, Sample& s) {
+    int filled[kMaxSensors] = {0, 0, 0, 0};
+    std::size_t empty_col[kMaxSensors] = {0, 0, 0, 0};
+    std::size_t start = 0;
+    const std::vector<Column>& columns = layout_.columns;
+    const std::size_t n = columns.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        const Column& c = columns[k];
+        if (start > line.size()) {
+            const std::string what = std::to_string(n) + " cells, found " + std::to_string(k);
+            return fail(line.size() + 1, last_unterminated ? "truncated last row: expected " + what
+                                                           : "too few cells: expected " + what);
+        }
+        const char* base = line.data() + start;
+        const char* end = line.data() + line.size();
+        // Number cells: parsed where they stand, the parser finding the comma. A cell it
+        // cannot decide (empty, spaces, odd forms, bad text, out of range) goes the slow way.
+        double fast = 0.0;
+        const char* q = nullptr;
+        if (c.kind == Kind::B || c.kind == Kind::Time || c.kind == Kind::FRef) {
+            q = numbers::numberCell(base, end, fast);
+            if (q && c.kind != Kind::Time && !(std::fabs(fast) <= kMaxLogValue)) q = nullptr;
+        }
+        const bool fast_cell = q != nullptr;
+        if (!fast_cell) {
+            q = base;  // cells are short: a plain loop beats a memchr call per cell
+            while (q != end && *q != ',') ++q;
+        }
+        const bool comma = q != end;
+        const std::size_t len = static_cast<std::size_t>(q - base);
+        const std::size_t col = start + 1;
+        const std::string_view cell = logtext::trim(std::string_view(base, len));
+        start += len + 1;  // past the comma (or one past the end)
+        if (k + 1 == n && comma) {
+            std::size_t extra = 1;
+            for (char ch : line.substr(start)) extra += ch == ',';
+            return fail(start + 1, "too many cells: expected " + std::to_string(n) + ", found " +
+                                       std::to_string(n + extra));
+        }
+        double v = 0.0;
+        switch (c.kind) {
+            case Kind::B:
+                if (fast_cell) {
+                    s.b_nT[c.sensor](c.axis) = fast;
+                    ++filled[c.sensor];
+                    break;
+                }
+                if (cell.empty()) {
+                    if (!empty_col[c.sensor]) empty_col[c.sensor] = col;
+                    break;
+                }
+                if (!number(cell, c, col, &v)) return false;
+                s.b_nT[c.sensor](c.axis) = v;
+                ++filled[c.sensor];
+                break;
+            case Kind::Time:
+                if (fast_cell) {
+                    s.t_s = fast;
+                    break;
+                }
+                if (cell.empty())
+                    return fail(col, "expected a time in column t, found an empty cell");
+                if (!number(cell, c, col, &s.t_s)) return false;
+                break;
+            case Kind::FRef:
+                if (fast_cell)
+                    s.f_ref_nT = fast;
+                else if (!cell.empty() && !number(cell, c, col, &s.f_ref_nT))
+                    return false;
+                break;
+            case Kind::Step:
+                if (cell.empty()) break;
+                {
+                    auto [p, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), s.step);
+                    if (ec != std::errc() || p != cell.data() + cell.size() || s.step < 0)
+                        return fail(col, "expected a step number >= 0 in column step, found '" +
+                                             logtext::quote(cell) + "'");
+                }
+                break;
+            case Kind::Pass:
+                if (cell.empty()) break;
+                if (cell != "A" && cell != "B")
+                    return fail(col, "expected A or B in column pass, found '" +
+                                         logtext::quote(cell) + "'");
+                s.pass = cell[0];
+                break;
+            case Kind::Segment:
+                if (!cell.empty()) s.segment = segmentIndex(cell);
+                break;
+            case Kind::Extra:
+                extra_cells_[static_cast<std::size_t>(c.extra)] = cell;
+                break;
+        }
+    }
+    for (int i = 0; i < layout_.sensors; ++i)
+        if (filled[i] != 0 && filled[i] != 3)
+            return fail(empty_col[i],
+                        "sensor " + std::to_string(i + 1) + " is only partly measured (fill b" +
+                            std::to_string(i + 1) + "x,y,z or leave all three empty)");
+    return true;
+}
+
+void RowParser::run() {
+    extra_cells_.assign(layout_.extras, {});
+    out_.extra_values.assign(layout_.extras, {});
+    std::string_view line;
+    bool unterminated = false;
+    std::uint64_t counter = 0;
+    std::vector<Sample>& samples = out_.samples;
+    while (nextLine(&line, &unterminated)) {
+        if (line.empty() || line[0] == '#') continue;
+        if (logtext::trim(line).empty()) continue;
+        if (options_.progress && (++counter & 0xFFFF) == 0 &&
+            !options_.progress(pos_, text_.size())) {
+            out_.status = Status::error(StatusCode::Cancelled, name_ + ": reading cancelled");
+            return;
+        }
+        Sample& s = samples.emplace_back();  // every sensor not measured until its cells say so
+        if (!row(line, unterminated, s)) {
+            samples.pop_back();
+            if (!skip_bad_rows_) {
+                out_.status = Status::error(StatusCode::BadInput, error_);
+                return;
+            }
+            if (out_.skipped++ == 0) out_.first_skipped = error_;
+            continue;
+        }
+        for (std::size_t k = 0; k < extra_cells_.size(); ++k)
+            out_.extra_values[k].emplace_back(extra_cells_[k]);
+    }
+}
+
+}  // namespace
+
+std::size_t estimateRows(std::string_view text, std::size_t begin, std::size_t end) {
+    if (begin >= end) return 0;
+    const void* nl = std::memchr(text.data() + begin, '\n', end - begin);
+    const std::size_t first =
+        nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - (text.data() + begin)) + 1
+           : end - begin;
+    return (end - begin) / std::max<std::size_t>(first, 8) + 16;
+}
+
+void parseChunk(std::string_view text, const std::string& name, const ColumnLayout& layout,
+                const LogReadOptions& options, bool skip_bad_rows, RowChunk& chunk) {
+    RowParser(text, name, layout, options, skip_bad_rows, chunk).run();
+}
+
+}  // namespace tensorcal::logrows

@@ -1,0 +1,50 @@
+#pragma once
+// Row parsing of a tensorcal log v1: the column layout the header produced, and the rows of
+// one byte range parsed with no state shared with other ranges (so ranges run in parallel).
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "tensorcal/log_io.h"
+
+namespace tensorcal::logrows {
+
+enum class Kind { Time, B, FRef, Step, Pass, Segment, Extra };
+
+struct Column {
+    Kind kind = Kind::Extra;
+    int sensor = 0, axis = 0;  // Kind::B
+    int extra = -1;            // Kind::Extra: index into extra_names
+    std::string name;
+};
+
+// Where the header put each column, shared read-only by every row chunk.
+struct ColumnLayout {
+    std::vector<Column> columns;
+    int sensors = 4;
+    std::size_t extras = 0;
+};
+
+// The rows of one byte range [begin, end) that starts at a line start. Chunks are parsed
+// independently (possibly in parallel) and merged in order; see Parser::rows().
+struct RowChunk {
+    std::size_t begin = 0, end = 0;
+    std::int64_t line_base = 0;  // lines before `begin` (0 for a chunk parsed blind)
+    std::int64_t lines = 0;      // lines consumed
+    std::vector<Sample> samples;
+    std::vector<std::vector<std::string>> extra_values;
+    std::vector<std::string> segment_names;
+    std::int64_t skipped = 0;
+    std::string first_skipped;
+    Status status;
+};
+
+// Rows from the first row's length: memory stays proportional to the samples.
+std::size_t estimateRows(std::string_view text, std::size_t begin, std::size_t end);
+
+// Parses the rows of [chunk.begin, chunk.end) into chunk.
+void parseChunk(std::string_view text, const std::string& name, const ColumnLayout& layout,
+                const LogReadOptions& options, bool skip_bad_rows, RowChunk& chunk);
+
+}  // namespace tensorcal::logrows

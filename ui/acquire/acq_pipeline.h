@@ -1,0 +1,45 @@
+#pragma once
+// Where acquired samples go, from any thread: the session store (everything), the live ring
+// (bounded, for the plots) and the session journal (on disk, flushed by its own thread).
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <span>
+
+#include "session/ring_buffer.h"
+#include "tensorcal/journal.h"
+
+namespace tensorcal::ui {
+
+class SessionStore;
+
+class AcqPipeline {
+  public:
+    AcqPipeline(SessionStore* store, LiveRing* ring);
+
+    // Any thread, in arrival order (one producer at a time).
+    void push(std::span<const Sample> samples);
+    // GUI thread, no source running. The journal (may be null) receives every sample pushed.
+    void setJournal(JournalWriter* journal) { journal_.store(journal); }
+    JournalWriter* journal() const { return journal_.load(); }
+    void setGeometry(const ArrayGeometry& geometry);
+
+    std::uint64_t pushed() const { return pushed_.load(std::memory_order_acquire); }
+    // Steady-clock time of the last push (for input-to-plot latency).
+    std::chrono::steady_clock::time_point lastPush() const;
+    SessionStore* store() const { return store_; }
+    LiveRing* ring() const { return ring_; }
+
+  private:
+    SessionStore* store_;
+    LiveRing* ring_;
+    std::atomic<JournalWriter*> journal_{nullptr};
+    mutable std::mutex mutex_;
+    ArrayGeometry geometry_ = crossGeometry();
+    std::atomic<std::uint64_t> pushed_{0};
+    std::atomic<std::int64_t> last_push_ns_{0};
+};
+
+}  // namespace tensorcal::ui

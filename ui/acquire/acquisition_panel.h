@@ -1,0 +1,103 @@
+#pragma once
+// The operator's acquisition tab: a source bar (demo, serial device, log file), a banner for
+// what needs attention (unplug, recovery, load errors), the live plots and the rotation
+// guide. It composes sub-widgets and owns the pipeline: store + live ring + journal.
+#include <QWidget>
+#include <memory>
+
+#include "sources/acq_source.h"
+#include "sources/serial_source.h"
+
+class QCheckBox;
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QStackedWidget;
+class QTimer;
+
+namespace tensorcal::ui {
+
+class SessionStore;
+class MainWindow;
+class LiveRing;
+class LivePlot;
+class AcqPipeline;
+class GuidePanel;
+class LogLoader;
+class JournalSession;
+class SerialControls;
+class AcqBanner;
+
+class AcquisitionPanel : public QWidget {
+    Q_OBJECT
+  public:
+    AcquisitionPanel(SessionStore* session, QWidget* parent = nullptr);
+    ~AcquisitionPanel() override;
+
+    void installActions(MainWindow* window);
+    void shutdown();  // stops the source, closes and archives the journal
+    void openLog(const QString& path);
+    void startDemo();
+    // Connects a serial device; continue_session keeps the samples (reconnect after unplug).
+    bool startSerial(const SerialSettings& settings, bool continue_session = false);
+    void stopSource();
+
+    // For tests and the benchmark.
+    AcqPipeline* pipeline() const { return pipeline_.get(); }
+    LiveRing* ring() const { return ring_.get(); }
+    LivePlot* livePlot() const { return plot_; }
+    GuidePanel* guide() const { return guide_; }
+    AcqSource* source() const { return source_.get(); }
+    JournalSession* journal() const { return journal_.get(); }
+    void setJournalDirectory(const QString& directory);
+    QString statusText() const;
+    QString bannerText() const;
+    bool loading() const;
+    void checkForRecovery();  // offers recovery of an unfinished journal (run once at start)
+
+  signals:
+    void logLoaded(const QString& path);
+    void sourceFinished(const QString& reason);
+
+  protected:
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+  private:
+    QWidget* buildSourceBar();
+    bool beginSession(const Dataset& header, const QString& source_name);
+    void attachSource(std::unique_ptr<AcqSource> source);
+    void onSourceFinished(const QString& reason, bool error);
+    void updateStatus();
+    void chooseLog();
+    void recover(const QString& path);
+
+    SessionStore* session_;
+    std::unique_ptr<LiveRing> ring_;
+    std::unique_ptr<AcqPipeline> pipeline_;
+    std::unique_ptr<JournalSession> journal_;
+    std::unique_ptr<AcqSource> source_;
+    LogLoader* loader_ = nullptr;
+    LivePlot* plot_ = nullptr;
+    GuidePanel* guide_ = nullptr;
+    AcqBanner* banner_ = nullptr;
+    QComboBox* source_kind_ = nullptr;
+    QStackedWidget* source_pages_ = nullptr;
+    QComboBox* demo_speed_ = nullptr;
+    QCheckBox* demo_two_pass_ = nullptr;
+    SerialControls* serial_ = nullptr;
+    QPushButton* start_ = nullptr;
+    QPushButton* stop_ = nullptr;
+    QProgressBar* progress_ = nullptr;
+    QPushButton* cancel_load_ = nullptr;
+    QLabel* status_ = nullptr;
+    QTimer* status_timer_ = nullptr;
+    SourceStatus last_status_;
+    QString source_name_;
+    SerialSettings last_serial_;
+    bool recovery_checked_ = false;
+    MainWindow* window_ = nullptr;
+};
+
+}  // namespace tensorcal::ui

@@ -1,0 +1,265 @@
+#include "calibrate/calib_settings.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace tensorcal::ui {
+namespace {
+
+// Combo item data: -1 means "automatic" (objective unset).
+constexpr int kAuto = -1;
+
+int comboIndexOf(QComboBox* box, int value) {
+    const int i = box->findData(value);
+    return i < 0 ? 0 : i;
+}
+
+}  // namespace
+
+CalibSettingsWidget::CalibSettingsWidget(QWidget* parent) : QWidget(parent) {
+    setObjectName("CalibSettings");
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+
+    auto* model_box = new QGroupBox(tr("Model"), this);
+    auto* model_form = new QFormLayout(model_box);
+    model_ = new QComboBox(model_box);
+    model_->setObjectName("model");
+    model_->addItem(tr("Paper (sensors 3, 4 relative to 1, 2)"), int(ModelKind::Paper));
+    model_->addItem(tr("Full (every sensor to one orthogonal frame)"), int(ModelKind::Full));
+    model_->addItem(tr("Scalar (one sensor against |B| = F)"), int(ModelKind::Scalar));
+    model_->setToolTip(
+        tr("Paper: estimates P and Q of sensors 3 and 4 only (24 parameters), treating sensors 1 "
+           "and 2 as references, as Li & Zhang do.\nFull: calibrates sensor 1 against the total "
+           "field (|B| = F) and aligns sensors 2-4 to it, so every sensor ends in one "
+           "orthogonal frame."));
+    model_form->addRow(tr("Error model"), model_);
+
+    objective_ = new QComboBox(model_box);
+    objective_->setObjectName("objective");
+    objective_->addItem(tr("Automatic (best for model and data)"), kAuto);
+    objective_->addItem(tr("Tensor components (uniform field)"), int(Objective::Components));
+    objective_->addItem(tr("C_T - c"), int(Objective::CT));
+    objective_->addItem(tr("I1 - c (the paper's)"), int(Objective::I1));
+    objective_->addItem(tr("Total field |B| - F"), int(Objective::Scalar));
+    objective_->setToolTip(
+        tr("What the solver drives to zero for every sample.\nComponents: every tensor entry "
+           "(uniform field only; smooth, reaches machine precision).\nC_T - c: the tensor "
+           "norm.\nI1 - c: the paper's invariant; it has spurious minima and often stalls.\n"
+           "Total field: the scalar reference sensor against F."));
+    model_form->addRow(tr("Objective"), objective_);
+
+    ct_residual_ = new QComboBox(model_box);
+    ct_residual_->setObjectName("ct_residual");
+    ct_residual_->addItem(tr("Tensor entries (same cost, faster)"), int(CtResidual::Entries));
+    ct_residual_->addItem(tr("Per sample C_T (the paper's)"), int(CtResidual::PerSample));
+    ct_residual_->setToolTip(
+        tr("How the C_T objective is posed to Levenberg-Marquardt (C_T or automatic "
+           "objective only).\nTensor entries: 7 squared tensor entries per sample; the same "
+           "cost 1/2 sum C_T^2 and the same minimum, with a full-rank Gauss-Newton model, "
+           "about 10 times faster.\nPer sample C_T: the paper's literal residual, one C_T per "
+           "sample, solved by an exact trust-region LM.\nWith the invariant constant c "
+           "estimated (field not uniform) the residual is always per sample."));
+    model_form->addRow(tr("C_T residual"), ct_residual_);
+
+    uniform_ = new QCheckBox(tr("Uniform field (no gradient at the rotation site)"), model_box);
+    uniform_->setObjectName("uniform");
+    uniform_->setToolTip(
+        tr("Checked: the invariants are 0 at every attitude (rotation far from magnetic "
+           "objects).\nUnchecked: the invariant constant c is estimated too, which is much "
+           "harder to identify; the verdict will say so."));
+    model_form->addRow(uniform_);
+    layout->addWidget(model_box);
+
+    auto* solver_box = new QGroupBox(tr("Solver"), this);
+    auto* solver_form = new QFormLayout(solver_box);
+    pipeline_ = new QComboBox(solver_box);
+    pipeline_->setObjectName("pipeline");
+    pipeline_->addItem(tr("Default (most robust for the data)"), int(Pipeline::Default));
+    pipeline_->addItem(tr("Linear (closed form)"), int(Pipeline::Linear));
+    pipeline_->addItem(tr("Levenberg-Marquardt from identity"), int(Pipeline::LM));
+    pipeline_->addItem(tr("DA-LM (Dragonfly, then LM: the paper)"), int(Pipeline::DALM));
+    pipeline_->setToolTip(
+        tr("Default picks the most robust pipeline for the data and reports what it picked.\n"
+           "Linear: closed-form least squares (uniform field, components objective).\nLM: "
+           "local search from the identity.\nDA-LM: a Dragonfly global search seeds LM, as "
+           "in the paper; slower."));
+    solver_form->addRow(tr("Pipeline"), pipeline_);
+
+    population_ = new QSpinBox(solver_box);
+    population_->setObjectName("population");
+    population_->setRange(4, 2000);
+    population_->setToolTip(
+        tr("Dragonflies per iteration (DA-LM only). More explores better "
+           "and costs proportionally more time."));
+    solver_form->addRow(tr("DA population"), population_);
+
+    iterations_ = new QSpinBox(solver_box);
+    iterations_->setObjectName("iterations");
+    iterations_->setRange(1, 100000);
+    iterations_->setToolTip(tr("Dragonfly iterations (DA-LM only) before LM refines the best."));
+    solver_form->addRow(tr("DA iterations"), iterations_);
+
+    p_bound_ = new QDoubleSpinBox(solver_box);
+    p_bound_->setObjectName("p_bound");
+    p_bound_->setDecimals(4);
+    p_bound_->setRange(0.0001, 1.0);
+    p_bound_->setSingleStep(0.005);
+    p_bound_->setToolTip(
+        tr("Dragonfly search box for P: identity +- this value per entry. It "
+           "must contain the truth (2 % scale error needs at least 0.02)."));
+    solver_form->addRow(tr("DA bound on P (+-)"), p_bound_);
+
+    q_bound_ = new QDoubleSpinBox(solver_box);
+    q_bound_->setObjectName("q_bound_nT");
+    q_bound_->setDecimals(1);
+    q_bound_->setRange(1.0, 100000.0);
+    q_bound_->setSingleStep(50.0);
+    q_bound_->setSuffix(tr(" nT"));
+    q_bound_->setToolTip(
+        tr("Dragonfly search box for the offsets Q, in nT. The paper's "
+           "offsets of 114 nT need more than 100 nT."));
+    solver_form->addRow(tr("DA bound on Q (+-)"), q_bound_);
+
+    seed_ = new QSpinBox(solver_box);
+    seed_->setObjectName("seed");
+    seed_->setRange(0, 1 << 30);
+    seed_->setToolTip(
+        tr("Random seed of the Dragonfly search: the same seed and data give "
+           "the same result."));
+    solver_form->addRow(tr("Seed"), seed_);
+
+    lm_iterations_ = new QSpinBox(solver_box);
+    lm_iterations_->setObjectName("lm_iterations");
+    lm_iterations_->setRange(1, 10000);
+    lm_iterations_->setToolTip(tr("Maximum Levenberg-Marquardt iterations."));
+    solver_form->addRow(tr("LM iterations"), lm_iterations_);
+    layout->addWidget(solver_box);
+
+    auto* defaults = new QPushButton(tr("Restore defaults"), this);
+    defaults->setToolTip(tr("Set every solver setting back to its default."));
+    connect(defaults, &QPushButton::clicked, this, &CalibSettingsWidget::restoreDefaults);
+    layout->addWidget(defaults);
+    layout->addStretch(1);
+
+    restoreDefaults();
+    for (QComboBox* box : {model_, objective_, ct_residual_, pipeline_})
+        connect(box, &QComboBox::currentIndexChanged, this, [this] {
+            updateEnabled();
+            emit changed();
+        });
+    connect(uniform_, &QCheckBox::toggled, this, [this] {
+        updateEnabled();
+        emit changed();
+    });
+    for (QSpinBox* box : {population_, iterations_, seed_, lm_iterations_})
+        connect(box, &QSpinBox::valueChanged, this, &CalibSettingsWidget::changed);
+    for (QDoubleSpinBox* box : {p_bound_, q_bound_})
+        connect(box, &QDoubleSpinBox::valueChanged, this, &CalibSettingsWidget::changed);
+}
+
+CalibrationOptions CalibSettingsWidget::options() const {
+    CalibrationOptions o;
+    o.model = static_cast<ModelKind>(model_->currentData().toInt());
+    const int objective = objective_->currentData().toInt();
+    if (objective != kAuto) o.objective = static_cast<Objective>(objective);
+    o.ct_residual = static_cast<CtResidual>(ct_residual_->currentData().toInt());
+    o.pipeline = static_cast<Pipeline>(pipeline_->currentData().toInt());
+    o.uniform_field = uniform_->isChecked();
+    o.da.population = population_->value();
+    o.da.iterations = iterations_->value();
+    o.da.p_bound = p_bound_->value();
+    o.da.q_bound_nT = q_bound_->value();
+    o.da.seed = static_cast<std::uint64_t>(seed_->value());
+    o.lm.max_iterations = lm_iterations_->value();
+    return o;
+}
+
+void CalibSettingsWidget::setOptions(const CalibrationOptions& o) {
+    model_->setCurrentIndex(comboIndexOf(model_, int(o.model)));
+    objective_->setCurrentIndex(comboIndexOf(objective_, o.objective ? int(*o.objective) : kAuto));
+    ct_residual_->setCurrentIndex(comboIndexOf(ct_residual_, int(o.ct_residual)));
+    pipeline_->setCurrentIndex(comboIndexOf(pipeline_, int(o.pipeline)));
+    uniform_->setChecked(o.uniform_field);
+    population_->setValue(o.da.population);
+    iterations_->setValue(o.da.iterations);
+    p_bound_->setValue(o.da.p_bound);
+    q_bound_->setValue(o.da.q_bound_nT);
+    seed_->setValue(static_cast<int>(o.da.seed));
+    lm_iterations_->setValue(o.lm.max_iterations);
+    updateEnabled();
+}
+
+void CalibSettingsWidget::restoreDefaults() {
+    setOptions(CalibrationOptions{});
+}
+
+void CalibSettingsWidget::updateEnabled() {
+    const auto pipeline = static_cast<Pipeline>(pipeline_->currentData().toInt());
+    // Default may pick DA-LM, so its settings stay editable there.
+    const bool da = pipeline == Pipeline::DALM || pipeline == Pipeline::Default;
+    for (QWidget* w : {static_cast<QWidget*>(population_), static_cast<QWidget*>(iterations_),
+                       static_cast<QWidget*>(p_bound_), static_cast<QWidget*>(q_bound_),
+                       static_cast<QWidget*>(seed_)})
+        w->setEnabled(da);
+    // The residual only poses the ct objective; automatic may pick ct.
+    const int objective = objective_->currentData().toInt();
+    ct_residual_->setEnabled(objective == kAuto || objective == int(Objective::CT));
+    // A uniform field has c = 0: the invariant itself is driven to zero.
+    const bool uniform = uniform_->isChecked();
+    objective_->setItemText(objective_->findData(int(Objective::CT)),
+                            uniform ? tr("C_T") : tr("C_T - c"));
+    objective_->setItemText(objective_->findData(int(Objective::I1)),
+                            uniform ? tr("I1 (the paper's)") : tr("I1 - c (the paper's)"));
+}
+
+void CalibSettingsWidget::load(QSettings& s) {
+    CalibrationOptions o;
+    ModelKind model{};
+    if (parseModel(s.value("solver/model", toString(o.model)).toString().toStdString(), &model))
+        o.model = model;
+    Objective objective{};
+    const QString obj = s.value("solver/objective", "auto").toString();
+    if (obj != "auto" && parseObjective(obj.toStdString(), &objective)) o.objective = objective;
+    Pipeline pipeline{};
+    if (parsePipeline(s.value("solver/pipeline", toString(o.pipeline)).toString().toStdString(),
+                      &pipeline))
+        o.pipeline = pipeline;
+    CtResidual residual{};
+    if (parseCtResidual(
+            s.value("solver/ct_residual", toString(o.ct_residual)).toString().toStdString(),
+            &residual))
+        o.ct_residual = residual;
+    o.uniform_field = s.value("solver/uniform_field", o.uniform_field).toBool();
+    o.da.population = s.value("solver/da_population", o.da.population).toInt();
+    o.da.iterations = s.value("solver/da_iterations", o.da.iterations).toInt();
+    o.da.p_bound = s.value("solver/da_p_bound", o.da.p_bound).toDouble();
+    o.da.q_bound_nT = s.value("solver/da_q_bound_nT", o.da.q_bound_nT).toDouble();
+    o.da.seed = s.value("solver/seed", qulonglong(o.da.seed)).toULongLong();
+    o.lm.max_iterations = s.value("solver/lm_iterations", o.lm.max_iterations).toInt();
+    setOptions(o);
+}
+
+void CalibSettingsWidget::save(QSettings& s) const {
+    const CalibrationOptions o = options();
+    s.setValue("solver/model", toString(o.model));
+    s.setValue("solver/objective", o.objective ? QString(toString(*o.objective)) : "auto");
+    s.setValue("solver/pipeline", toString(o.pipeline));
+    s.setValue("solver/ct_residual", toString(o.ct_residual));
+    s.setValue("solver/uniform_field", o.uniform_field);
+    s.setValue("solver/da_population", o.da.population);
+    s.setValue("solver/da_iterations", o.da.iterations);
+    s.setValue("solver/da_p_bound", o.da.p_bound);
+    s.setValue("solver/da_q_bound_nT", o.da.q_bound_nT);
+    s.setValue("solver/seed", qulonglong(o.da.seed));
+    s.setValue("solver/lm_iterations", o.lm.max_iterations);
+}
+
+}  // namespace tensorcal::ui

@@ -1,0 +1,454 @@
+#include "calibrate/calibration_panel.h"
+
+#include <QAction>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QMenu>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSettings>
+#include <QSplitter>
+#include <QStackedWidget>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <algorithm>
+
+#include "calibrate/calib_apply_view.h"
+#include "calibrate/calib_convergence_plot.h"
+#include "calibrate/calib_runner.h"
+#include "calibrate/calib_settings.h"
+#include "calibrate/compare_view.h"
+#include "calibrate/export_files.h"
+#include "calibrate/param_table.h"
+#include "calibrate/results_text.h"
+#include "calibrate/results_view.h"
+#include "positioning/positioning_panel.h"
+#include "positioning/positioning_text.h"
+#include "positioning/positioning_view.h"
+#include "report/report_writer.h"
+#include "session/session_store.h"
+#include "shell/language_menu.h"
+#include "shell/main_window.h"
+
+namespace tensorcal::ui {
+namespace {
+enum ExportKind { kJson, kCsv, kReport, kPlot };
+
+QWidget* emptyState(QWidget* parent) {
+    auto* w = new QWidget(parent);
+    w->setObjectName("emptyState");
+    auto* layout = new QVBoxLayout(w);
+    layout->addStretch(1);
+    auto* label = new QLabel(
+        QObject::tr("<h2>Nothing to calibrate yet</h2><p>Connect a device, open a log, or start "
+                    "the demo (File menu or the Acquire tab).</p><p>Then rotate the array "
+                    "through many attitudes and press <b>Calibrate</b> (Ctrl+K).</p>"),
+        w);
+    label->setAlignment(Qt::AlignCenter);
+    label->setWordWrap(true);
+    layout->addWidget(label);
+    layout->addStretch(2);
+    return w;
+}
+}  // namespace
+
+CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
+    : QWidget(parent), session_(session) {
+    setObjectName("CalibrationPanel");
+    runner_ = new CalibRunner(this);
+    auto* root = new QHBoxLayout(this);
+    auto* split = new QSplitter(Qt::Horizontal, this);
+    root->addWidget(split);
+
+    // Left column: data, settings, run controls, live convergence.
+    auto* left = new QWidget(split);
+    auto* left_layout = new QVBoxLayout(left);
+    left_layout->setContentsMargins(0, 0, 4, 0);
+    data_label_ = new QLabel(left);
+    data_label_->setObjectName("dataLabel");
+    data_label_->setWordWrap(true);
+    left_layout->addWidget(data_label_);
+    auto* scroll = new QScrollArea(left);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    settings_ = new CalibSettingsWidget(scroll);
+    scroll->setWidget(settings_);
+    // The whole form when the screen allows (no scroll bar hiding "Restore defaults"); the
+    // convergence plot takes the rest.
+    scroll->setMinimumHeight(std::min(settings_->sizeHint().height(), 520));
+    left_layout->addWidget(scroll, 0);
+    auto* buttons = new QHBoxLayout;
+    calibrate_ = new QPushButton(tr("Calibrate"), left);
+    calibrate_->setObjectName("calibrateButton");
+    calibrate_->setToolTip(tr("Calibrate the session's samples with these settings (Ctrl+K)."));
+    calibrate_->setDefault(true);
+    cancel_ = new QPushButton(tr("Cancel"), left);
+    cancel_->setObjectName("cancelButton");
+    cancel_->setToolTip(tr("Stop the running calibration (Esc); the previous result is kept."));
+    buttons->addWidget(calibrate_, 2);
+    buttons->addWidget(cancel_, 1);
+    left_layout->addLayout(buttons);
+    progress_ = new QProgressBar(left);
+    progress_->setObjectName("progressBar");
+    progress_->setRange(0, 1000);
+    progress_->setTextVisible(false);
+    left_layout->addWidget(progress_);
+    stage_ = new QLabel(tr("Idle."), left);
+    stage_->setObjectName("stageLabel");
+    stage_->setWordWrap(true);
+    left_layout->addWidget(stage_);
+    message_ = new QLabel(left);
+    message_->setObjectName("messageLabel");
+    message_->setWordWrap(true);
+    message_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    left_layout->addWidget(message_);
+    convergence_ = new ConvergencePlot(left);
+    left_layout->addWidget(convergence_, 1);
+    split->addWidget(left);
+
+    // Right: the empty state, or the result tabs.
+    stack_ = new QStackedWidget(split);
+    stack_->addWidget(emptyState(stack_));
+    tabs_ = new QTabWidget(stack_);
+    tabs_->setObjectName("resultTabs");
+    results_ = new ResultsView(tabs_);
+    params_ = new ParamTable(tabs_);
+    compare_ = new CompareView(tabs_);
+    apply_ = new CalibApplyView(session_, tabs_);
+    tabs_->addTab(results_, tr("Results"));
+    tabs_->addTab(params_, tr("Parameters"));
+    tabs_->addTab(compare_, tr("Compare pipelines"));
+    tabs_->addTab(apply_, tr("Apply to stream"));
+    stack_->addWidget(tabs_);
+    split->addWidget(stack_);
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 3);
+    left->setMinimumWidth(settings_->sizeHint().width() + 24);
+    split->setSizes({400, 1000});
+
+    compare_->setSources([this] { return calibrationData(session_->snapshot()); },
+                         [this] { return settings_->options(); });
+
+    connect(calibrate_, &QPushButton::clicked, this, [this] { startCalibration(); });
+    connect(cancel_, &QPushButton::clicked, this, &CalibrationPanel::cancelCalibration);
+    connect(runner_, &CalibRunner::finished, this, &CalibrationPanel::onFinished);
+    connect(session_, &SessionStore::calibrationChanged, this,
+            &CalibrationPanel::onCalibrationChanged);
+    connect(session_, &SessionStore::datasetReplaced, this, &CalibrationPanel::updateDataState);
+    timer_ = new QTimer(this);
+    timer_->setInterval(40);  // ~25 Hz: progress and convergence redraws, never queued
+    connect(timer_, &QTimer::timeout, this, &CalibrationPanel::poll);
+    timer_->start();
+
+    QSettings s;
+    settings_->load(s);
+    setBusy(false);
+    updateDataState();
+    onCalibrationChanged();
+}
+
+CalibrationPanel::~CalibrationPanel() {
+    shutdown();
+}
+
+void CalibrationPanel::shutdown() {
+    if (shut_down_) return;
+    shut_down_ = true;
+    runner_->cancel();
+    compare_->cancel();
+    runner_->wait();
+    QSettings s;
+    settings_->save(s);
+}
+
+void CalibrationPanel::installActions(MainWindow* window) {
+    window_ = window;
+    QMenu* tools = window->toolsMenu();
+    calibrate_action_ = tools->addAction(tr("&Calibrate"), this, [this] { startCalibration(); });
+    calibrate_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
+    cancel_action_ =
+        tools->addAction(tr("Cancel calibration"), this, &CalibrationPanel::cancelCalibration);
+    cancel_action_->setShortcut(QKeySequence(Qt::Key_Escape));
+    QAction* compare = tools->addAction(tr("Compare &pipelines"), this, [this, window] {
+        window->showPanel(this);
+        tabs_->setCurrentWidget(compare_);
+        compare_->start();
+    });
+    compare->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K));
+
+    QMenu* file = window->fileMenu();
+    // Before Quit, wherever the other panels put their actions.
+    QAction* first = nullptr;
+    for (QAction* a : file->actions())
+        if (a->shortcut() == QKeySequence(QKeySequence::Quit)) first = a;
+    auto add = [&](const QString& text, QKeySequence key, auto slot) {
+        auto* a = new QAction(text, file);
+        a->setShortcut(key);
+        connect(a, &QAction::triggered, this, slot);
+        file->insertAction(first, a);
+        return a;
+    };
+    add(tr("Load &calibration file..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O),
+        [this, window] {
+            window->showPanel(this);
+            loadCalibrationWithDialog();
+        });
+    add(tr("&Export calibration (JSON)..."), QKeySequence(Qt::CTRL | Qt::Key_E),
+        [this] { exportWithDialog(kJson); });
+    add(tr("Export corrected &log (CSV)..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
+        [this] { exportWithDialog(kCsv); });
+    add(tr("Export &report (PDF)..."), QKeySequence(Qt::CTRL | Qt::Key_R),
+        [this] { exportWithDialog(kReport); });
+    add(tr("Export &plot (PNG, SVG, PDF)..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P),
+        [this] { exportWithDialog(kPlot); });
+    if (first) file->insertSeparator(first);
+    installLanguageMenu(window->viewMenu(), window);
+}
+
+bool CalibrationPanel::isRunning() const {
+    return runner_->running();
+}
+double CalibrationPanel::lastCancelLatencyMs() const {
+    return runner_->lastCancelLatencyMs();
+}
+
+bool CalibrationPanel::startCalibration() {
+    if (runner_->running()) return false;
+    const Dataset log = session_->snapshot();
+    CalibrationData data = calibrationData(log);
+    if (data.measured_nT.empty()) {
+        showMessage(log.samples.empty()
+                        ? tr("No samples: connect a device, open a log, or start the demo.")
+                        : tr("None of the %1 samples has every sensor measured: nothing to "
+                             "calibrate.")
+                              .arg(log.samples.size()),
+                    true);
+        return false;
+    }
+    const CalibrationOptions options = settings_->options();
+    std::string why;
+    if (!options.isValid(&why)) {
+        showMessage(tr("Invalid settings: %1").arg(QString::fromStdString(why)), true);
+        return false;
+    }
+    convergence_->reset();
+    progress_->setValue(0);
+    stage_->setText(tr("Starting on %1 samples ...").arg(data.measured_nT.size()));
+    run_revision_ = session_->revision();
+    run_samples_ = log.samples.size();
+    stage_shows_run_ = true;
+    showMessage(QString(), false);
+    runner_->start(std::move(data), options);
+    setBusy(true);
+    QSettings s;
+    settings_->save(s);
+    return true;
+}
+
+void CalibrationPanel::cancelCalibration() {
+    if (!runner_->running()) return;
+    runner_->cancel();
+    stage_->setText(tr("Cancelling ..."));
+}
+
+void CalibrationPanel::setBusy(bool busy) {
+    calibrate_->setEnabled(!busy);
+    cancel_->setEnabled(busy);
+    settings_->setEnabled(!busy);
+    if (calibrate_action_) calibrate_action_->setEnabled(!busy);
+    if (cancel_action_) cancel_action_->setEnabled(busy);
+    progress_->setTextVisible(busy);
+}
+
+void CalibrationPanel::poll() {
+    if (session_->revision() != seen_revision_) updateDataState();
+    if (!runner_->running()) return;
+    const std::vector<ProgressPoint> points = runner_->takeProgress();
+    if (points.empty()) return;
+    convergence_->addPoints(points);
+    convergence_->replot();
+    const ProgressPoint& p = points.back();
+    progress_->setValue(int(std::clamp(p.fraction, 0.0, 1.0) * 1000));
+    progress_->setFormat(QString("%1 %p%").arg(stageName(p.stage)));
+    QString text = tr("%1: iteration %2").arg(stageName(p.stage)).arg(p.iteration);
+    if (p.iterations > 0) text += tr(" of %1").arg(p.iterations);
+    text += tr(", best cost %1").arg(QString::number(p.best_cost, 'g', 4));
+    stage_->setText(text);
+}
+
+void CalibrationPanel::onFinished(std::shared_ptr<const CalibrationResult> result) {
+    // The last points (all of them for a fast run) arrive after the worker returned.
+    convergence_->addPoints(runner_->takeProgress());
+    // Each stage's initial and final cost: a closed form reports a single step otherwise.
+    convergence_->showStages(result->stages);
+    convergence_->replot();
+    last_result_ = result;
+    setBusy(false);
+    progress_->setValue(result->status.code == StatusCode::Cancelled ? 0 : 1000);
+    switch (result->status.code) {
+        case StatusCode::Cancelled:
+            stage_->setText(tr("Cancelled after %1 ms; the previous result is kept.")
+                                .arg(QString::number(runner_->lastCancelLatencyMs(), 'f', 0)));
+            break;
+        case StatusCode::BadInput:
+        case StatusCode::IoError:
+            stage_->setText(tr("Failed."));
+            showMessage(
+                tr("Calibration failed: %1").arg(QString::fromStdString(result->status.message)),
+                true);
+            break;
+        default:
+            stage_->setText(tr("Finished in %1 s: %2")
+                                .arg(QString::number(result->wall_seconds, 'f', 2),
+                                     outcomeTitle(outcomeOf(*result))));
+            session_->setCalibration(result);
+            tabs_->setCurrentWidget(results_);
+            break;
+    }
+    emit calibrationFinished();
+}
+
+void CalibrationPanel::onCalibrationChanged() {
+    auto result = session_->calibration();
+    results_->setResult(result);
+    params_->setResult(result.get());
+    if (result && result->status.code != StatusCode::BadInput &&
+        result->status.code != StatusCode::Cancelled && !apply_->fromFile())
+        apply_->useCorrection(result->correction, tr("the latest calibration"));
+    updateDataState();
+}
+
+void CalibrationPanel::updateDataState() {
+    seen_revision_ = session_->revision();
+    const std::size_t n = session_->size();
+    // "Finished ... Calibrated" must not outlive the data it is about.
+    if (stage_shows_run_ && !runner_->running() && seen_revision_ != run_revision_) {
+        stage_shows_run_ = false;
+        progress_->setValue(0);
+        if (!session_->calibration()) {
+            stage_->setText(tr("Idle."));
+            convergence_->reset();
+        } else {
+            const std::size_t added = n > run_samples_ ? n - run_samples_ : 0;
+            stage_->setText(tr("New data since the last calibration (%1 more samples): press "
+                               "Calibrate to include them.")
+                                .arg(added));
+        }
+    }
+    const QString source = session_->source();
+    data_label_->setText(n == 0 ? tr("<b>No data.</b>")
+                                : tr("<b>%1 samples</b> from %2")
+                                      .arg(n)
+                                      .arg(source.isEmpty() ? tr("the live session")
+                                                            : QFileInfo(source).fileName()));
+    // Results stay visible while a new acquisition starts; the empty state only without both.
+    stack_->setCurrentIndex(n == 0 && !session_->calibration() ? 0 : 1);
+}
+
+void CalibrationPanel::showMessage(const QString& text, bool error) {
+    message_->setText(text);
+    message_->setStyleSheet(error ? "QLabel { color: #b3261e; font-weight: bold; }" : "");
+}
+
+std::shared_ptr<const CalibrationResult> CalibrationPanel::exportableResult(QString* why) const {
+    auto result = session_->calibration();
+    if (!result) *why = tr("There is no calibration yet: press Calibrate first.");
+    return result;
+}
+
+Status CalibrationPanel::exportCalibration(const QString& path) {
+    QString why;
+    auto result = exportableResult(&why);
+    if (!result) return Status::error(StatusCode::BadInput, why.toStdString());
+    return exportCalibrationJson(path, *result, session_->snapshot(), session_->source());
+}
+
+Status CalibrationPanel::exportCorrectedLog(const QString& path) {
+    QString why;
+    auto result = exportableResult(&why);
+    const ArrayCorrection* applied = apply_->correction();
+    if (!applied && !result) return Status::error(StatusCode::BadInput, why.toStdString());
+    // The correction on the Apply tab when one is loaded, else the latest calibration.
+    return exportCorrectedCsv(path, session_->snapshot(), applied ? *applied : result->correction);
+}
+
+Status CalibrationPanel::exportReport(const QString& path) {
+    QString why;
+    auto result = exportableResult(&why);
+    if (!result) return Status::error(StatusCode::BadInput, why.toStdString());
+    ReportInput in;
+    in.log = session_->snapshot();
+    in.log_name = session_->source().isEmpty() ? tr("live session") : session_->source();
+    in.log_sha256 = logFingerprint(in.log, session_->source());
+    in.result = *result;
+    // The positioning check, when the Positioning tab has one.
+    PositioningView* view =
+        window_ && window_->positioning() ? window_->positioning()->view() : nullptr;
+    if (view && view->hasSummary()) {
+        in.positioning = [view](QPainter& p, const QRectF& r) { view->renderTo(p, r); };
+        const PositioningSummary& summary = *view->summary();
+        for (const SummaryRow& row : summaryRows(summary))
+            in.positioning_lines << tr("%1: %2").arg(positioningRowLabel(row),
+                                                     positioningRowValue(row, summary));
+    }
+    return writeReportPdf(path, in);
+}
+
+Status CalibrationPanel::exportPlot(const QString& path) {
+    return ui::exportPlot(results_->invariantPlot(), path);
+}
+
+void CalibrationPanel::exportWithDialog(int kind) {
+    QSettings s;
+    const QString dir = s.value("folders/export", QDir::homePath()).toString();
+    static const char* names[] = {"calibration.json", "corrected.csv", "calibration-report.pdf",
+                                  "ct-before-after.png"};
+    const QString filters[] = {tr("Calibration (*.json)"), tr("Log (*.csv)"),
+                               tr("PDF report (*.pdf)"),
+                               tr("Image (*.png);;Vector image (*.svg);;PDF (*.pdf)")};
+    const QString path = QFileDialog::getSaveFileName(
+        this, tr("Export"), QDir(dir).filePath(names[kind]), filters[kind]);
+    if (path.isEmpty()) return;
+    s.setValue("folders/export", QFileInfo(path).absolutePath());
+    Status st;
+    switch (kind) {
+        case kJson:
+            st = exportCalibration(path);
+            break;
+        case kCsv:
+            st = exportCorrectedLog(path);
+            break;
+        case kReport:
+            st = exportReport(path);
+            break;
+        default:
+            st = exportPlot(path);
+            break;
+    }
+    if (st.ok())
+        showMessage(tr("Wrote %1").arg(QDir::toNativeSeparators(path)), false);
+    else
+        showMessage(tr("Export failed: %1").arg(QString::fromStdString(st.message)), true);
+}
+
+void CalibrationPanel::loadCalibrationWithDialog() {
+    QSettings s;
+    const QString dir = s.value("folders/calibration", QDir::homePath()).toString();
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Load calibration"), dir, tr("Calibration (*.json)"));
+    if (path.isEmpty()) return;
+    s.setValue("folders/calibration", QFileInfo(path).absolutePath());
+    stack_->setCurrentIndex(1);
+    tabs_->setCurrentWidget(apply_);
+    const Status st = apply_->loadFile(path);
+    if (!st.ok()) showMessage(QString::fromStdString(st.message), true);
+}
+
+}  // namespace tensorcal::ui

@@ -1,0 +1,76 @@
+#include "calibrate/export_files.h"
+
+#include <qwt_plot.h>
+#include <qwt_plot_renderer.h>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <cstdio>
+
+#include "tensorcal/calibration_file.h"
+#include "tensorcal/log_io.h"
+#include "tensorcal/tensor.h"
+
+namespace tensorcal::ui {
+
+std::string logFingerprint(const Dataset& log, const QString& source) {
+    if (!source.isEmpty() && QFileInfo(source).isFile()) {
+        const std::string sha = sha256File(source.toStdString());
+        if (!sha.empty()) return sha;
+    }
+    std::string text = logHeaderText(log);
+    for (std::size_t i = 0; i < log.samples.size(); ++i) text += logRowText(log, log.samples[i], i);
+    return sha256(text);
+}
+
+Status exportCalibrationJson(const QString& path, const CalibrationResult& result,
+                             const Dataset& log, const QString& source) {
+    if (result.status.code == StatusCode::Cancelled || result.status.code == StatusCode::BadInput)
+        return Status::error(StatusCode::BadInput,
+                             "there is no calibration to export: " + result.status.message);
+    CalibrationProvenance info;
+    if (QFileInfo(source).isFile()) info.log_path = source.toStdString();
+    info.log_sha256 = logFingerprint(log, source);
+    info.geometry = log.geometry;
+    return writeCalibrationFile(path.toStdString(), result, info);
+}
+
+Dataset correctedDataset(const Dataset& log, const ArrayCorrection& correction) {
+    Dataset out = log;
+    for (Sample& s : out.samples) {
+        Readings corrected = applyCorrection(correction, s.b_nT);
+        // Unmeasured readings stay empty cells.
+        for (int k = 0; k < log.geometry.sensorCount() && k < kMaxSensors; ++k)
+            if (s.measured(k)) s.b_nT[std::size_t(k)] = corrected[std::size_t(k)];
+    }
+    out.setMeta("corrected", "true");
+    return out;
+}
+
+Status exportCorrectedCsv(const QString& path, const Dataset& log,
+                          const ArrayCorrection& correction) {
+    if (log.samples.empty()) return Status::error(StatusCode::BadInput, "the log has no samples");
+    return writeLog(path.toStdString(), correctedDataset(log, correction));
+}
+
+Status exportPlot(QwtPlot* plot, const QString& path, QSizeF size_mm) {
+    const QFileInfo info(path);
+    const QString format = info.suffix().toLower();
+    if (format != "png" && format != "svg" && format != "pdf")
+        return Status::error(StatusCode::BadInput, "unknown plot format '" + format.toStdString() +
+                                                       "' (use .png, .svg or .pdf)");
+    // Render beside the target, then rename over it: never half a file.
+    const QString temp = info.dir().filePath("." + info.completeBaseName() + ".part." + format);
+    QwtPlotRenderer renderer;
+    renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
+    renderer.renderDocument(plot, temp, format, size_mm, 150);
+    if (!QFileInfo(temp).isFile() || QFileInfo(temp).size() == 0)
+        return Status::error(StatusCode::IoError, "could not write " + path.toStdString());
+    if (std::rename(temp.toLocal8Bit().constData(), path.toLocal8Bit().constData()) != 0) {
+        QFile::remove(temp);
+        return Status::error(StatusCode::IoError, "could not write " + path.toStdString());
+    }
+    return Status::success();
+}
+
+}  // namespace tensorcal::ui

@@ -1,0 +1,215 @@
+#include "calibrate/results_text.h"
+
+#include <QCoreApplication>
+#include <cmath>
+
+#include "calibrate/verdict_text.h"
+#include "text/warning_text.h"
+
+namespace tensorcal::ui {
+namespace {
+QString num(double v) {
+    return QString::number(v, 'g', 4);
+}
+}  // namespace
+
+Outcome outcomeOf(const CalibrationResult& r) {
+    switch (r.status.code) {
+        case StatusCode::Cancelled:
+            return Outcome::Cancelled;
+        case StatusCode::BadInput:
+        case StatusCode::IoError:
+            return Outcome::Failed;
+        case StatusCode::NotIdentifiable:
+            return Outcome::NotIdentifiable;
+        case StatusCode::NotConverged:
+            return Outcome::NotConverged;
+        case StatusCode::Ok:
+            break;
+    }
+    return r.identifiable ? Outcome::Success : Outcome::NotIdentifiable;
+}
+
+QString outcomeTitle(Outcome o) {
+    switch (o) {
+        case Outcome::Success:
+            return QCoreApplication::translate("Results", "Calibrated");
+        case Outcome::NotIdentifiable:
+            return QCoreApplication::translate("Results",
+                                               "Not identifiable: do not use this calibration");
+        case Outcome::NotConverged:
+            return QCoreApplication::translate("Results",
+                                               "Not converged: do not use this calibration");
+        case Outcome::Cancelled:
+            return QCoreApplication::translate("Results", "Cancelled");
+        case Outcome::Failed:
+            return QCoreApplication::translate("Results", "Calibration failed");
+    }
+    return {};
+}
+
+QString outcomeColour(Outcome o) {
+    switch (o) {
+        case Outcome::Success:
+            return QStringLiteral("#1e7b34");
+        case Outcome::Cancelled:
+            return QStringLiteral("#6b6b6b");
+        default:
+            return QStringLiteral("#b3261e");
+    }
+}
+
+QString verdictText(const CalibrationResult& r) {
+    QString text = calibrationVerdictText(r);
+    // A not-identifiable status only repeats the verdict ("not identifiable: " + verdict).
+    const bool repeats = r.status.code == StatusCode::NotIdentifiable && !text.isEmpty();
+    if (!r.status.ok() && !repeats && !r.status.message.empty() && r.status.message != r.verdict) {
+        if (!text.isEmpty()) text += ' ';
+        text += statusMessageText(r);
+    }
+    if (text.isEmpty()) text = outcomeTitle(outcomeOf(r));
+    return text;
+}
+
+QStringList warningLines(const CalibrationResult& r) {
+    QStringList out;
+    for (const std::string& w : r.warnings) out << warningText(w);
+    return out;
+}
+
+QString statsLine(const ResidualStats& s, const QString& unit) {
+    return QCoreApplication::translate("Results", "max %1, RMS %2, median %3, p95 %4 %5")
+        .arg(num(s.max), num(s.rms), num(s.p50), num(s.p95), unit);
+}
+
+ResidualStats statsOf(const std::vector<double>& values) {
+    std::vector<double> a;
+    a.reserve(values.size());
+    for (double v : values) a.push_back(std::abs(v));
+    return residualStats(a);
+}
+
+QString modelName(ModelKind k) {
+    switch (k) {
+        case ModelKind::Paper:
+            return QCoreApplication::translate("Results", "paper (sensors 3, 4 relative to 1, 2)");
+        case ModelKind::Full:
+            return QCoreApplication::translate("Results", "full (one orthogonal frame)");
+        case ModelKind::Scalar:
+            return QCoreApplication::translate("Results", "scalar (one sensor)");
+    }
+    return {};
+}
+
+QString pipelineName(Pipeline p) {
+    switch (p) {
+        case Pipeline::Default:
+            return QCoreApplication::translate("Results", "default");
+        case Pipeline::Linear:
+            return QCoreApplication::translate("Results", "linear");
+        case Pipeline::LM:
+            return QCoreApplication::translate("Results", "Levenberg-Marquardt");
+        case Pipeline::DALM:
+            return QCoreApplication::translate("Results", "DA-LM");
+    }
+    return {};
+}
+
+QString objectiveName(Objective o) {
+    switch (o) {
+        case Objective::Components:
+            return QCoreApplication::translate("Results", "tensor components");
+        case Objective::CT:
+            return QCoreApplication::translate("Results", "C_T - c");
+        case Objective::I1:
+            return QCoreApplication::translate("Results", "I1 - c");
+        case Objective::Scalar:
+            return QCoreApplication::translate("Results", "total field |B| - F");
+    }
+    return {};
+}
+
+QString objectiveName(const CalibrationResult& r) {
+    if (r.invariant_constant) return objectiveName(r.objective);
+    switch (r.objective) {  // c = 0: the invariant itself is the residual
+        case Objective::CT:
+            return QCoreApplication::translate("Results", "C_T");
+        case Objective::I1:
+            return QCoreApplication::translate("Results", "I1");
+        default:
+            return objectiveName(r.objective);
+    }
+}
+
+QString stageName(const std::string& stage) {
+    if (stage == "linear") return QCoreApplication::translate("Results", "linear");
+    if (stage == "dragonfly") return QCoreApplication::translate("Results", "Dragonfly");
+    if (stage == "levenberg-marquardt")
+        return QCoreApplication::translate("Results", "Levenberg-Marquardt");
+    if (stage == "covariance") return QCoreApplication::translate("Results", "covariance");
+    return QString::fromStdString(stage);
+}
+
+QString ctResidualName(CtResidual r) {
+    switch (r) {
+        case CtResidual::Entries:
+            return QCoreApplication::translate("Results", "tensor entries");
+        case CtResidual::PerSample:
+            return QCoreApplication::translate("Results", "per-sample C_T, the paper's");
+    }
+    return {};
+}
+
+QString objectiveWithResidual(const CalibrationResult& r) {
+    if (r.objective != Objective::CT || !r.ct_residual) return objectiveName(r);
+    return QCoreApplication::translate("Results", "%1 (residual: %2)")
+        .arg(objectiveName(r), ctResidualName(*r.ct_residual));
+}
+
+QString fitDescription(const CalibrationResult& r) {
+    return QCoreApplication::translate("Results", "Model: %1; objective: %2; pipeline: %3")
+        .arg(modelName(r.model), objectiveWithResidual(r), pipelineName(r.pipeline_used));
+}
+
+QStringList solverSummaryLines(const CalibrationResult& r) {
+    QStringList out;
+    QString pipeline = pipelineName(r.pipeline_used);
+    if (r.pipeline_requested != r.pipeline_used)
+        pipeline += QCoreApplication::translate("Results", " (requested: %1)")
+                        .arg(pipelineName(r.pipeline_requested));
+    out << QCoreApplication::translate("Results", "Pipeline: %1").arg(pipeline);
+    if (!r.pipeline_reason.empty())
+        out << QCoreApplication::translate("Results", "Why: %1").arg(pipelineReasonText(r));
+    out << QCoreApplication::translate("Results", "Model: %1; objective: %2")
+               .arg(modelName(r.model), objectiveWithResidual(r));
+    if (r.wall_seconds > 0.0)
+        out << QCoreApplication::translate("Results", "Samples: %1; seed: %2; wall time: %3 s")
+                   .arg(r.samples)
+                   .arg(qulonglong(r.seed))
+                   .arg(QString::number(r.wall_seconds, 'f', 2));
+    else
+        out << QCoreApplication::translate("Results", "Samples: %1; seed: %2")
+                   .arg(r.samples)
+                   .arg(qulonglong(r.seed));
+    for (const StageSummary& s : r.stages) {
+        QString line =
+            QCoreApplication::translate(
+                "Results", "Stage %1: %2 iterations, %3 evaluations, cost %4 -> %5, %6 s")
+                .arg(stageName(s.stage))
+                .arg(s.iterations)
+                .arg(s.evaluations)
+                .arg(num(s.initial_cost), num(s.final_cost), QString::number(s.seconds, 'f', 2));
+        if (!s.message.empty()) line += " (" + QString::fromStdString(s.message) + ")";
+        out << line;
+    }
+    out << QCoreApplication::translate(
+               "Results", "Final cost %1; Jacobian condition number %2; noise sigma %3 %4")
+               .arg(num(r.final_cost), num(r.condition_number), num(r.noise_sigma),
+                    QString::fromUtf8(noiseSigmaUnit(r)));
+    if (r.invariant_constant)
+        out << QCoreApplication::translate("Results", "Estimated invariant constant c = %1")
+                   .arg(num(*r.invariant_constant));
+    return out;
+}
+
+}  // namespace tensorcal::ui

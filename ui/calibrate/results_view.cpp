@@ -1,0 +1,145 @@
+#include "calibrate/results_view.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QSplitter>
+#include <QVBoxLayout>
+
+#include "calibrate/results_text.h"
+#include "widgets/histogram_plot.h"
+
+namespace tensorcal::ui {
+
+ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
+    setObjectName("ResultsView");
+    auto* layout = new QVBoxLayout(this);
+    banner_ = new QLabel(this);
+    banner_->setObjectName("verdictBanner");
+    banner_->setWordWrap(true);
+    banner_->setTextFormat(Qt::RichText);
+    layout->addWidget(banner_);
+
+    auto* split = new QSplitter(Qt::Horizontal, this);
+    auto* plots = new QWidget(split);
+    auto* plots_layout = new QVBoxLayout(plots);
+    plots_layout->setContentsMargins(0, 0, 0, 0);
+    auto* kind_row = new QHBoxLayout;
+    kind_row->addWidget(new QLabel(tr("Invariant:"), plots));
+    kind_ = new QComboBox(plots);
+    kind_->setObjectName("invariantKind");
+    kind_->addItem(tr("C_T (tensor norm)"), int(InvariantKind::CT));
+    kind_->addItem(tr("|I1| (second invariant)"), int(InvariantKind::I1));
+    kind_->addItem(tr("|I2| (determinant)"), int(InvariantKind::I2));
+    kind_->setToolTip(
+        tr("Which rotation invariant to plot. In a uniform field all are 0 for a "
+           "perfectly calibrated array."));
+    kind_row->addWidget(kind_);
+    kind_row->addStretch(1);
+    plots_layout->addLayout(kind_row);
+    invariant_plot_ = new InvariantPlot(plots);
+    plots_layout->addWidget(invariant_plot_, 3);
+    histogram_ = new HistogramPlot(plots);
+    plots_layout->addWidget(histogram_, 2);
+    split->addWidget(plots);
+
+    auto* side = new QWidget(split);
+    auto* side_layout = new QVBoxLayout(side);
+    side_layout->setContentsMargins(0, 0, 0, 0);
+    stats_ = new QLabel(side);
+    stats_->setObjectName("statsLabel");
+    stats_->setTextFormat(Qt::RichText);
+    stats_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    stats_->setWordWrap(true);
+    side_layout->addWidget(stats_);
+    warnings_ = new QLabel(side);
+    warnings_->setObjectName("warningsLabel");
+    warnings_->setWordWrap(true);
+    warnings_->setTextFormat(Qt::RichText);
+    side_layout->addWidget(warnings_);
+    side_layout->addWidget(new QLabel(tr("<b>Solver summary</b>"), side));
+    summary_ = new QPlainTextEdit(side);
+    summary_->setObjectName("solverSummary");
+    summary_->setReadOnly(true);
+    summary_->setLineWrapMode(QPlainTextEdit::WidgetWidth);
+    side_layout->addWidget(summary_, 1);
+    split->addWidget(side);
+    split->setStretchFactor(0, 3);
+    split->setStretchFactor(1, 2);
+    layout->addWidget(split, 1);
+
+    connect(kind_, &QComboBox::currentIndexChanged, this, &ResultsView::refresh);
+    refresh();
+}
+
+void ResultsView::setInvariant(InvariantKind kind) {
+    kind_->setCurrentIndex(kind_->findData(int(kind)));
+}
+
+void ResultsView::setResult(std::shared_ptr<const CalibrationResult> result) {
+    result_ = std::move(result);
+    refresh();
+}
+
+void ResultsView::refresh() {
+    if (!result_) {
+        banner_->setText(
+            tr("<b>No calibration yet.</b> Acquire or open a log, then press "
+               "Calibrate (Ctrl+K)."));
+        banner_->setStyleSheet("QLabel { padding: 8px; background: #eef1f5; }");
+        invariant_plot_->clearSeries();
+        histogram_->setValues({}, {}, QStringLiteral("C_T (nT/m)"));
+        stats_->clear();
+        warnings_->clear();
+        summary_->clear();
+        return;
+    }
+    const CalibrationResult& r = *result_;
+    const Outcome outcome = outcomeOf(r);
+    banner_->setText(
+        QString("<b>%1</b><br>%2")
+            .arg(outcomeTitle(outcome).toHtmlEscaped(), verdictText(r).toHtmlEscaped()));
+    banner_->setStyleSheet(QString("QLabel { padding: 8px; color: white; background: %1; }")
+                               .arg(outcomeColour(outcome)));
+
+    const auto kind = static_cast<InvariantKind>(kind_->currentData().toInt());
+    const std::vector<double> before = invariantColumn(r.before, kind);
+    const std::vector<double> after = invariantColumn(r.after, kind);
+    invariant_plot_->setSeries(r.before, r.after, kind);
+    const QString quantity = QString("%1 (%2)").arg(invariantName(kind), invariantUnit(kind));
+    histogram_->setValues(before, after, quantity);
+
+    const ResidualStats sb = statsOf(before), sa = statsOf(after);
+    auto row = [](const QString& name, double b, double a) {
+        return QString("<tr><td>%1</td><td align='right'>%2</td><td align='right'>%3</td></tr>")
+            .arg(name, QString::number(b, 'g', 4), QString::number(a, 'g', 4));
+    };
+    QString html = QString(
+                       "<b>%1</b> (%2), %3<table cellspacing='6'>"
+                       "<tr><th></th><th>%4</th><th>%5</th></tr>")
+                       .arg(invariantName(kind), invariantUnit(kind))
+                       .arg(tr("%n sample(s)", nullptr, int(before.size())))
+                       .arg(tr("before"), tr("after"));
+    html += row(tr("max"), sb.max, sa.max) + row(tr("RMS"), sb.rms, sa.rms) +
+            row(tr("median"), sb.p50, sa.p50) + row(tr("95th percentile"), sb.p95, sa.p95) +
+            "</table>";
+    if (sa.rms > 0.0 && sb.rms > 0.0)
+        html += tr("RMS reduced by a factor of %1.").arg(QString::number(sb.rms / sa.rms, 'g', 3));
+    if (r.field_before.max > 0.0 || r.field_after.max > 0.0)
+        html += "<br>" + tr("Total field error | |B| - F |: before %1, after %2")
+                             .arg(statsLine(r.field_before, "nT"), statsLine(r.field_after, "nT"));
+    stats_->setText(html);
+
+    const QStringList warnings = warningLines(r);
+    if (warnings.isEmpty()) {
+        warnings_->setText(tr("No warnings."));
+    } else {
+        QString w = "<b>" + tr("Warnings") + "</b><ul>";
+        for (const QString& line : warnings) w += "<li>" + line.toHtmlEscaped() + "</li>";
+        warnings_->setText(w + "</ul>");
+    }
+    summary_->setPlainText(solverSummaryLines(r).join('\n'));
+}
+
+}  // namespace tensorcal::ui

@@ -1,0 +1,44 @@
+#pragma once
+// The results of one calibration: verdict banner, invariants before/after per sample with
+// their histogram, the numbers beside them, warnings and the solver summary.
+#include <QWidget>
+#include <memory>
+
+#include "calibrate/results_plots.h"
+#include "tensorcal/calibration.h"
+
+class QComboBox;
+class QLabel;
+class QPlainTextEdit;
+
+namespace tensorcal::ui {
+
+class HistogramPlot;
+
+class ResultsView : public QWidget {
+    Q_OBJECT
+  public:
+    explicit ResultsView(QWidget* parent = nullptr);
+    void setResult(std::shared_ptr<const CalibrationResult> result);
+
+    InvariantPlot* invariantPlot() const { return invariant_plot_; }
+    HistogramPlot* histogramPlot() const { return histogram_; }
+    QLabel* banner() const { return banner_; }
+    QPlainTextEdit* summary() const { return summary_; }
+    QLabel* statsLabel() const { return stats_; }
+    void setInvariant(InvariantKind kind);
+
+  private:
+    void refresh();
+
+    std::shared_ptr<const CalibrationResult> result_;
+    QLabel* banner_ = nullptr;
+    QComboBox* kind_ = nullptr;
+    InvariantPlot* invariant_plot_ = nullptr;
+    HistogramPlot* histogram_ = nullptr;
+    QLabel* stats_ = nullptr;
+    QLabel* warnings_ = nullptr;
+    QPlainTextEdit* summary_ = nullptr;
+};
+
+}  // namespace tensorcal::ui

@@ -1,0 +1,323 @@
+#include "report/report_writer.h"
+
+#include <qwt_plot_renderer.h>
+#include <QCoreApplication>
+#include <QDateTime>
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QPageLayout>
+#include <QPageSize>
+#include <QPdfWriter>
+#include <cmath>
+#include <cstdio>
+
+#include "calibrate/param_rows.h"
+#include "calibrate/results_plots.h"
+#include "calibrate/results_text.h"
+#include "calibrate/verdict_text.h"
+#include "report/report_pdf.h"
+#include "tensorcal/version.h"
+#include "widgets/histogram_plot.h"
+
+namespace tensorcal::ui {
+namespace {
+QString metaOr(const Dataset& log, const char* key, const QString& fallback) {
+    const std::string* v = log.meta(key);
+    return v && !v->empty() ? QString::fromStdString(*v) : fallback;
+}
+
+QString serials(const Dataset& log) {
+    QStringList out;
+    for (const auto& [key, value] : log.metadata)
+        if (QString::fromStdString(key).contains("serial", Qt::CaseInsensitive))
+            out << QString::fromStdString(key + ": " + value);
+    return out.isEmpty() ? QCoreApplication::translate("Report", "not recorded in the log")
+                         : out.join(", ");
+}
+
+void renderPlot(QwtPlot* plot, QPainter& p, const QRectF& r) {
+    QFont f = plot->font();
+    f.setStyleStrategy(QFont::PreferNoShaping);
+    plot->setFont(f);
+    plot->resize(900, int(900 * r.height() / r.width()));
+    plot->replot();
+    QwtPlotRenderer renderer;
+    renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
+    renderer.render(plot, &p, r);
+}
+
+void invariantFigures(ReportLayout& L, const CalibrationResult& r, InvariantKind kind) {
+    const std::vector<double> b = invariantColumn(r.before, kind),
+                              a = invariantColumn(r.after, kind);
+    const ResidualStats sb = statsOf(b), sa = statsOf(a);
+    const QString unit = invariantUnit(kind);
+    L.table(
+        {QCoreApplication::translate("Report", "%1 (%2)").arg(invariantName(kind), unit),
+         QCoreApplication::translate("Report", "samples"),
+         QCoreApplication::translate("Report", "max"), QCoreApplication::translate("Report", "RMS"),
+         QCoreApplication::translate("Report", "median"),
+         QCoreApplication::translate("Report", "95th percentile")},
+        {{QCoreApplication::translate("Report", "before correction"), QString::number(b.size()),
+          QString::number(sb.max, 'g', 5), QString::number(sb.rms, 'g', 5),
+          QString::number(sb.p50, 'g', 5), QString::number(sb.p95, 'g', 5)},
+         {QCoreApplication::translate("Report", "after correction"), QString::number(a.size()),
+          QString::number(sa.max, 'g', 5), QString::number(sa.rms, 'g', 5),
+          QString::number(sa.p50, 'g', 5), QString::number(sa.p95, 'g', 5)}},
+        {0.25, 0.11, 0.16, 0.16, 0.16, 0.16});
+    InvariantPlot plot;
+    plot.setSeries(r.before, r.after, kind);
+    L.figure(0.46, [&](QPainter& p, const QRectF& rect) { renderPlot(&plot, p, rect); });
+}
+
+std::vector<QStringList> tableRows(const std::vector<ParamRow>& rows) {
+    std::vector<QStringList> out;
+    int last = -1;
+    for (const ParamRow& r : rows) {
+        out.push_back({r.sensor != last ? sensorName(r.sensor) : QString(), r.term, r.cells[0],
+                       r.cells[1], r.cells[2]});
+        last = r.sensor;
+    }
+    return out;
+}
+}  // namespace
+
+Status writeReportPdf(const QString& path, const ReportInput& in) {
+    const CalibrationResult& r = in.result;
+    if (r.before.empty())
+        return Status::error(StatusCode::BadInput, "the report needs samples: the log is empty");
+    const QFileInfo info(path);
+    const QString temp = info.dir().filePath("." + info.fileName() + ".part");
+    const QString created = in.created_utc.isEmpty()
+                                ? QDateTime::currentDateTimeUtc().toString(Qt::ISODate)
+                                : in.created_utc;
+    {
+        QPdfWriter writer(temp);
+        writer.setPageSize(QPageSize(QPageSize::A4));
+        writer.setPageMargins(QMarginsF(18, 14, 18, 12), QPageLayout::Millimeter);
+        writer.setResolution(300);
+        writer.setTitle(QCoreApplication::translate("Report", "TensorCal calibration report"));
+        writer.setCreator(QString("TensorCal %1").arg(versionString()));
+        QPainter painter;
+        if (!painter.begin(&writer))
+            return Status::error(StatusCode::IoError, "could not write " + path.toStdString());
+        ReportLayout L(&writer, &painter,
+                       QCoreApplication::translate(
+                           "Report", "TensorCal %1 calibration report, %2, log SHA-256 %3")
+                           .arg(versionString(), created,
+                                QString::fromStdString(in.log_sha256).left(16) + "…"));
+
+        // Page 1: provenance, outcome, procedure, C_T.
+        L.title(
+            QCoreApplication::translate("Report", "Calibration report"),
+            QCoreApplication::translate(
+                "Report", "Cross-shaped magnetic gradient tensor array, %1 sensors, baseline %2 m")
+                .arg(in.log.geometry.sensorCount())
+                .arg(in.log.geometry.baseline_m));
+        std::vector<std::pair<QString, QString>> header = {
+            {QCoreApplication::translate("Report", "Date (UTC)"), created},
+            {QCoreApplication::translate("Report", "Operator"),
+             metaOr(in.log, "operator", QCoreApplication::translate("Report", "not recorded"))},
+            {QCoreApplication::translate("Report", "Site"),
+             metaOr(in.log, "site", QCoreApplication::translate("Report", "not recorded"))},
+            {QCoreApplication::translate("Report", "Instrument"),
+             metaOr(in.log, "instrument", QCoreApplication::translate("Report", "not recorded"))},
+            {QCoreApplication::translate("Report", "Array serials"), serials(in.log)},
+            {QCoreApplication::translate("Report", "Report written by"),
+             QString("TensorCal %1").arg(versionString())},
+            {QCoreApplication::translate("Report", "Log"), in.log_name},
+            {QCoreApplication::translate("Report", "Log SHA-256"),
+             QString::fromStdString(in.log_sha256)},
+        };
+        if (!in.calibration_name.isEmpty())
+            header.push_back(
+                {QCoreApplication::translate("Report", "Calibration file"), in.calibration_name});
+        if (!in.calibration_software.isEmpty() || !in.calibration_created_utc.isEmpty())
+            header.push_back(
+                {QCoreApplication::translate("Report", "Calibrated by"),
+                 QCoreApplication::translate("Report", "TensorCal %1 on %2")
+                     .arg(in.calibration_software.isEmpty()
+                              ? QCoreApplication::translate("Report", "(version not recorded)")
+                              : in.calibration_software,
+                          in.calibration_created_utc.isEmpty()
+                              ? QCoreApplication::translate("Report", "(date not recorded)")
+                              : in.calibration_created_utc)});
+        if (!in.calibration_log_sha256.empty() && in.calibration_log_sha256 != in.log_sha256)
+            header.push_back({QCoreApplication::translate("Report", "Calibrated from log"),
+                              QString::fromStdString(in.calibration_log_sha256)});
+        // What ran, in one line a reviewer can check against the procedure.
+        header.push_back({QCoreApplication::translate("Report", "Fit"), fitDescription(r)});
+        L.keyValues(header);
+        const Outcome outcome = outcomeOf(r);
+        L.banner(outcomeTitle(outcome), verdictText(r), QColor(outcomeColour(outcome)));
+
+        L.heading(QCoreApplication::translate("Report", "Procedure"));
+        L.paragraph(
+            QCoreApplication::translate(
+                "Report",
+                "The log holds %1 samples, %2 of them complete (every sensor measured) and used. "
+                "The "
+                "%3 model was fitted with the %4 objective by the %5 pipeline%6. In a uniform "
+                "field every rotation invariant of the gradient tensor is zero at every "
+                "attitude, so the invariants after correction measure what is left of the "
+                "differential sensor errors.")
+                .arg(in.log.samples.size())
+                .arg(r.samples > 0 ? r.samples : int(r.before.size()))
+                .arg(modelName(r.model), objectiveWithResidual(r), pipelineName(r.pipeline_used),
+                     r.pipeline_reason.empty() ? QString() : " (" + pipelineReasonText(r) + ")"));
+
+        L.heading(
+            QCoreApplication::translate("Report", "Tensor norm C_T before and after correction"));
+        invariantFigures(L, r, InvariantKind::CT);
+
+        // Page 2: distribution and the other invariants.
+        L.newPage();
+        L.heading(QCoreApplication::translate("Report", "Distribution of C_T"));
+        {
+            HistogramPlot hist;
+            hist.setValues(invariantColumn(r.before, InvariantKind::CT),
+                           invariantColumn(r.after, InvariantKind::CT), "C_T (nT/m)");
+            L.figure(0.38, [&](QPainter& p, const QRectF& rect) { renderPlot(&hist, p, rect); });
+        }
+        if (r.field_before.max > 0.0 || r.field_after.max > 0.0) {
+            // Scalar and full models: the reference sensor against the total field.
+            L.heading(QCoreApplication::translate("Report", "Total field error | |B| - F |"));
+            auto row = [](const QString& name, const ResidualStats& st) {
+                return QStringList{name, QString::number(st.max, 'g', 5),
+                                   QString::number(st.rms, 'g', 5), QString::number(st.p50, 'g', 5),
+                                   QString::number(st.p95, 'g', 5)};
+            };
+            L.table(
+                {QCoreApplication::translate("Report", "| |B| - F | (nT)"),
+                 QCoreApplication::translate("Report", "max"),
+                 QCoreApplication::translate("Report", "RMS"),
+                 QCoreApplication::translate("Report", "median"),
+                 QCoreApplication::translate("Report", "95th percentile")},
+                {row(QCoreApplication::translate("Report", "before correction"), r.field_before),
+                 row(QCoreApplication::translate("Report", "after correction"), r.field_after)},
+                {0.28, 0.18, 0.18, 0.18, 0.18});
+        }
+        L.heading(QCoreApplication::translate("Report", "Invariant I1"));
+        invariantFigures(L, r, InvariantKind::I1);
+
+        // Page 3: parameters.
+        L.newPage();
+        L.heading(QCoreApplication::translate("Report",
+                                              "Estimated parameters (value ± standard deviation)"));
+        if (outcome != Outcome::Success)
+            L.paragraph(QCoreApplication::translate(
+                            "Report",
+                            "%1: the values below are what the solver reached, not a usable "
+                            "calibration.")
+                            .arg(outcomeTitle(outcome)),
+                        true, QColor(outcomeColour(outcome)));
+        L.paragraph(QCoreApplication::translate(
+            "Report",
+            "Correction B = P B_m + Q per sensor; sensors not listed are references "
+            "(identity)."));
+        const std::vector<double> widths = {0.10, 0.18, 0.24, 0.24, 0.24};
+        L.table({QCoreApplication::translate("Report", "Sensor"),
+                 QCoreApplication::translate("Report", "Term"),
+                 QCoreApplication::translate("Report", "column 1 / x"),
+                 QCoreApplication::translate("Report", "column 2 / y"),
+                 QCoreApplication::translate("Report", "column 3 / z")},
+                tableRows(correctionRows(r)), widths);
+        L.heading(QCoreApplication::translate("Report", "Physical errors"));
+        L.paragraph(QCoreApplication::translate(
+            "Report",
+            "From P = (T L A)^-1, Q = -P B0: scale factors from L, non-orthogonality "
+            "from A, misalignment from the rotation T (degrees), offsets B0 = -(T L A) Q "
+            "(nT)."));
+        L.paragraph(QCoreApplication::translate(
+            "Report",
+            "Their standard deviations are propagated to first order from those of P and Q, "
+            "taking the entries as independent (correlations are not kept), so they are "
+            "indicative."));
+        L.table({QCoreApplication::translate("Report", "Sensor"),
+                 QCoreApplication::translate("Report", "Quantity"), "1", "2", "3"},
+                tableRows(physicalRows(r)), {0.10, 0.33, 0.19, 0.19, 0.19});
+
+        // Then identifiability, warnings and the solver, flowing on.
+        L.heading(QCoreApplication::translate("Report", "Identifiability"));
+        L.paragraph(r.identifiable
+                        ? QCoreApplication::translate(
+                              "Report", "The data determine every estimated parameter.")
+                        : QCoreApplication::translate(
+                              "Report", "The data do NOT determine every estimated parameter."),
+                    true, QColor(outcomeColour(outcome)));
+        L.paragraph(verdictText(r));
+        L.heading(QCoreApplication::translate("Report", "Warnings"));
+        const QStringList warnings = warningLines(r);
+        if (warnings.isEmpty()) L.paragraph(QCoreApplication::translate("Report", "None."));
+        for (const QString& w : warnings) L.paragraph(QString::fromUtf8("• ") + w);
+        L.heading(QCoreApplication::translate("Report", "Solver summary"));
+        for (const QString& line : solverSummaryLines(r)) L.paragraph(line);
+        if (in.positioning || !in.positioning_lines.isEmpty()) {
+            L.heading(QCoreApplication::translate("Report", "Positioning check"));
+            for (const QString& line : in.positioning_lines) L.paragraph(line);
+            if (in.positioning) L.figure(0.47, in.positioning);
+        }
+        L.finish();
+        painter.end();
+    }
+    if (!QFileInfo(temp).isFile() || QFileInfo(temp).size() == 0)
+        return Status::error(StatusCode::IoError, "could not write " + path.toStdString());
+    if (std::rename(temp.toLocal8Bit().constData(), path.toLocal8Bit().constData()) != 0) {
+        QFile::remove(temp);
+        return Status::error(StatusCode::IoError, "could not write " + path.toStdString());
+    }
+    return Status::success();
+}
+
+CalibrationResult resultFromFile(const CalibrationFile& file, const Dataset& log) {
+    CalibrationResult r;
+    r.model = file.model;
+    r.objective = file.objective;
+    r.pipeline_requested = r.pipeline_used = file.pipeline;
+    r.pipeline_reason = file.pipeline_reason;
+    r.correction = file.correction;
+    r.correction_sd = file.correction_sd;
+    r.invariant_constant = file.invariant_constant;
+    r.identifiable = file.identifiable;
+    r.verdict = file.verdict;
+    r.warnings = file.warnings;
+    r.stages = file.stages;
+    r.ct_residual = file.ct_residual;
+    r.final_cost = file.final_cost;
+    r.noise_sigma = file.noise_sigma;
+    r.condition_number = file.condition_number;
+    r.seed = file.seed;
+    if (!file.identifiable) r.status = Status::error(StatusCode::NotIdentifiable, file.verdict);
+    // Parameters: every sensor whose correction is not the identity (or has uncertainties).
+    for (int s = 0; s < int(file.correction.sensors.size()); ++s) {
+        const SensorCorrection& c = file.correction.sensors[std::size_t(s)];
+        const bool identity = c.P.isApprox(Eigen::Matrix3d::Identity(), 0.0) && c.Q_nT.isZero(0.0);
+        if (identity) continue;
+        for (int k = 0; k < 3; ++k)
+            r.parameters.push_back({QString("Q%1[%2]").arg(s + 1).arg(k).toStdString(), s,
+                                    c.Q_nT(k), std::nan(""), true});
+    }
+    const CalibrationData data = calibrationData(log);
+    const ArrayCorrection identity = ArrayCorrection::identity(data.geometry.sensorCount());
+    r.before = invariantSeries(data.geometry, identity, data.measured_nT);
+    r.after = invariantSeries(data.geometry, file.correction, data.measured_nT);
+    r.samples = int(data.measured_nT.size());
+    std::vector<double> ct_b, ct_a;
+    for (const Invariants& v : r.before) ct_b.push_back(v.CT_nT_m);
+    for (const Invariants& v : r.after) ct_a.push_back(v.CT_nT_m);
+    r.ct_before = residualStats(ct_b);
+    r.ct_after = residualStats(ct_a);
+    r.field_before = file.field_before;
+    r.field_after = file.field_after;
+    r.ct_residual = file.ct_residual;
+    return r;
+}
+
+void setFileProvenance(ReportInput& in, const CalibrationFile& file, const QString& name) {
+    in.calibration_name = name;
+    in.calibration_software = QString::fromStdString(file.software_version);
+    in.calibration_created_utc = QString::fromStdString(file.created_utc);
+    in.calibration_log_sha256 = file.log_sha256;
+}
+
+}  // namespace tensorcal::ui

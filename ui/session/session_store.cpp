@@ -1,0 +1,84 @@
+#include "session/session_store.h"
+
+namespace tensorcal::ui {
+
+SessionStore::SessionStore(QObject* parent) : QObject(parent) {}
+
+void SessionStore::append(std::span<const Sample> samples) {
+    if (samples.empty()) return;
+    {
+        std::lock_guard lock(mutex_);
+        samples_.insert(samples_.end(), samples.begin(), samples.end());
+    }
+    revision_.fetch_add(1, std::memory_order_release);
+}
+
+void SessionStore::replace(Dataset dataset, const QString& source) {
+    {
+        std::lock_guard lock(mutex_);
+        samples_.assign(std::make_move_iterator(dataset.samples.begin()),
+                        std::make_move_iterator(dataset.samples.end()));
+        dataset.samples = {};
+        dataset_ = std::move(dataset);
+        source_ = source;
+        calibration_.reset();
+    }
+    revision_.fetch_add(1, std::memory_order_release);
+    emit datasetReplaced();
+    emit calibrationChanged();
+}
+
+void SessionStore::clear(const ArrayGeometry& geometry) {
+    Dataset empty;
+    empty.geometry = geometry;
+    replace(std::move(empty), QString());
+}
+
+std::size_t SessionStore::size() const {
+    std::lock_guard lock(mutex_);
+    return samples_.size();
+}
+
+QString SessionStore::source() const {
+    std::lock_guard lock(mutex_);
+    return source_;
+}
+
+Dataset SessionStore::snapshot() const {
+    std::lock_guard lock(mutex_);
+    Dataset copy = dataset_;
+    copy.samples.assign(samples_.begin(), samples_.end());
+    copy.padExtraColumns();  // appended samples have empty cells in a loaded log's extras
+    return copy;
+}
+
+std::size_t SessionStore::copySamples(std::size_t from, std::size_t count,
+                                      std::vector<Sample>& out) const {
+    std::lock_guard lock(mutex_);
+    const auto& s = samples_;
+    if (from >= s.size()) return 0;
+    const std::size_t n = std::min(count, s.size() - from);
+    out.insert(out.end(), s.begin() + static_cast<std::ptrdiff_t>(from),
+               s.begin() + static_cast<std::ptrdiff_t>(from + n));
+    return n;
+}
+
+ArrayGeometry SessionStore::geometry() const {
+    std::lock_guard lock(mutex_);
+    return dataset_.geometry;
+}
+
+void SessionStore::setCalibration(std::shared_ptr<const CalibrationResult> result) {
+    {
+        std::lock_guard lock(mutex_);
+        calibration_ = std::move(result);
+    }
+    emit calibrationChanged();
+}
+
+std::shared_ptr<const CalibrationResult> SessionStore::calibration() const {
+    std::lock_guard lock(mutex_);
+    return calibration_;
+}
+
+}  // namespace tensorcal::ui

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Thin mains. Command implementations live in app/cli/cmd_*.cpp and register themselves.
 file(GLOB TENSORCAL_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(tensorcal-cli ${TENSORCAL_CLI_SOURCES})

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # tensorcal_core: the headless library. Eigen and Ceres only; never Qt.
 # One folder per concern under src/ (model, io, calibration, positioning, acquisition, simulation).
 file(GLOB_RECURSE TENSORCAL_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Install rules and CPack packages (DEB, TGZ). Included from the top-level CMakeLists.txt, so
 # paths are relative to CMAKE_CURRENT_LIST_DIR (this folder), not CMAKE_CURRENT_SOURCE_DIR.
 set(TENSORCAL_PACKAGING_DIR ${CMAKE_CURRENT_LIST_DIR})

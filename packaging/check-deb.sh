@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the .deb and .tar.gz with CPack from an existing build directory, unpacks both into a
 # temporary folder and runs the programs from there (the bundled Qwt must be found through the
 # RPATH, nothing from the build tree). With --install it also installs the .deb with dpkg -i,

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # One entry point for developers and CI.
 #   packaging/dev.sh demo      install what is missing, build, start the GUI on its demo
 #   packaging/dev.sh test      install what is missing, build, run the whole test suite

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Every tests/core/**/test_*.cpp is one GoogleTest executable, every tests/ui/**/test_*.cpp one
 # QtTest. The folders mirror core/src and ui.
 find_package(GTest REQUIRED)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # tensorcal_ui: Qt widgets and view models over tensorcal_core. No numerics here.
 # One folder per panel (acquire, calibrate, positioning, report), plus sources, session, widgets,
 # shell and text. Includes are written from ui/: "session/session_store.h".

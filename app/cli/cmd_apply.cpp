@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `tensorcal-cli apply CAL.json LOG -o OUT.csv`: the log with every reading corrected.
 #include <iostream>
 #include <memory>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `tensorcal-cli calibrate LOG -o CAL.json`: runs calibrate() on a log, writes the calibration.
 #include <cmath>
 #include <cstdio>

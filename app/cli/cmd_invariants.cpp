@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `tensorcal-cli invariants LOG [--cal CAL.json] [--json]`: C_T, I1, I2 of every sample.
 #include <algorithm>
 #include <charconv>

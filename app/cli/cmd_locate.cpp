@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `tensorcal-cli locate TARGET.csv [--background BG.csv] [--cal CAL.json]`: where the magnet is.
 #include <cmath>
 #include <cstdio>

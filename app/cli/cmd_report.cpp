@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `tensorcal-cli report LOG CAL.json -o report.pdf`: runs tensorcal-report, the GUI's report
 // writer, which lives in a program of its own so that tensorcal-cli never loads Qt.
 #include <unistd.h>

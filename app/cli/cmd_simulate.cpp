@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `tensorcal-cli simulate`: a log (and optionally its true calibration) from the simulator.
 #include <charconv>
 #include <iostream>

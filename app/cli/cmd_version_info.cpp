@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `tensorcal-cli info`: what this build contains (version, libraries).
 #include <Eigen/Core>
 #include <iostream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Subcommands register themselves: each cmd_*.cpp defines one static CommandRegistration.
 #include <CLI/CLI.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // tensorcal-cli: everything the GUI computes, headless.
 #include <unistd.h>
 #include <algorithm>

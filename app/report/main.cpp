@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // tensorcal-report LOG CAL.json -o report.pdf: the GUI's calibration report, headless.
 // A program of its own so that tensorcal-cli never loads Qt: `tensorcal-cli report` execs this,
 // and every other command starts in a few milliseconds.

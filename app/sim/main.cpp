@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // tensorcal-sim: a simulated $TCS instrument on a pseudo-terminal. The first stdout line is
 // the slave path; the stream starts when a reader opens it. See README "Simulated instrument".
 #include <CLI/CLI.hpp>

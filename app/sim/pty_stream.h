@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Plays a DeviceEmulator's stream into a pseudo-terminal, paced by the wall clock.
 #include <csignal>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // tensorcal-sim's data: a core simulation scenario or a replayed log, as one Dataset.
 #include <optional>

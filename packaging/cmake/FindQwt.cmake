@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Finds Qwt >= 6.2 built for Qt6 and defines the imported target Qwt::Qwt.
 # Looks in QWT_ROOT (the prefix packaging/deps/build-qwt.sh installs into), then system paths
 # (Fedora, Arch, MSYS2, vcpkg and newer Debian ship libqwt-qt6).

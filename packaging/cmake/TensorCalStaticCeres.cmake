@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Links Ceres' own dependencies (glog, gflags, SuiteSparse, LAPACK/ATLAS, gfortran) from their
 # static archives. Mapping and relocating those ~20 shared libraries was 1.1 ms of every
 # tensorcal-cli start (a fifth of a 360-sample calibrate); static libstdc++ on the CLI saves

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Project-wide warning and sanitizer flags, applied per target with tensorcal_target_defaults().
 function(tensorcal_target_defaults target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)

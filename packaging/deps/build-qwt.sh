@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Build Qwt 6.3.0 for Qt6 into a cached prefix (outside the source tree), once.
 # Usage: build-qwt.sh PREFIX
 set -euo pipefail

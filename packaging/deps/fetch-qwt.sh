@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Fetch Qwt 6.3.0's upstream tarball from Debian's own source package (the suite that
 # carries libqwt-qt6-dev), with the mirror read from this machine's apt sources.
 # Usage: fetch-qwt.sh DEST_DIR    -> DEST_DIR/qwt_6.3.0.orig.tar.bz2 (sha256 verified)

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Renders resources/icons/tensorcal.svg to the PNG sizes installed under share/icons/hicolor.
 # Needs rsvg-convert (Debian: librsvg2-bin). The PNGs are committed; rerun after editing the SVG.
 set -euo pipefail

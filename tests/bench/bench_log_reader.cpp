@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Log reader throughput: 1 000 000 rows x 13 columns (t + 12 field components), in memory
 // and from a file, in one thread and in two (second argument; 0 = the reader's default).
 // Target: <= 1.5 s per million rows (see README "Performance"). Wall time is what the target

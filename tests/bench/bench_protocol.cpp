@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Serial parser throughput on $TCS lines (simulated, full precision) fed in 4 KiB chunks as a
 // serial port delivers them. Target: >= 50 MB/s.
 #include <benchmark/benchmark.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Calibration pipelines on the paper scenario and on 100 000 samples; DA evaluations per second.
 // Run: build/bin/bench_solvers (Release). Targets (issue 3, 2 cores): default <= 50 ms on the
 // paper scenario, DA-LM <= 1 s, 100 000 samples <= 2 s.

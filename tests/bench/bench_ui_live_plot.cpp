@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Live plot under load: the simulator at 1 kHz for 4 sensors into the pipeline (store, ring)
 // and the live plot, offscreen. Reports frame time, ingest cost per sample and, in the
 // real-time case, frames drawn, samples lost, input-to-plot latency and CPU use.

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """Time `tensorcal-cli invariants BIG.csv` against numpy.loadtxt reading the same file.
 
 BIG.csv: ROWS rows x 13 columns (t, b1x..b4z) of full-precision simulated readings, made with

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: GPL-3.0-or-later
 """SciPy least_squares (MINPACK LM) versus `tensorcal-cli calibrate` on the same data and objective.
 
 Usage: tests/bench/compare_scipy.py BUILD_BIN_DIR [--samples N] [--noise NT] [--repeat K]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The random-draw scenario the calibration tests share: the paper's field, random attitudes,
 // random sensor errors (issue 3's ranges: scale +-2 %, angles +-1 deg, offsets +-500 nT) and

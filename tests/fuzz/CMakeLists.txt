@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # libFuzzer targets (clang only): preset `fuzz`, run by `packaging/dev.sh fuzz SECONDS` on the
 # seed corpora in tests/fuzz/corpus/<name>/. Binaries land in build-fuzz/bin.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz the calibration-file reader; what it accepts must write and read back.
 #include <cstdint>
 #include <string_view>

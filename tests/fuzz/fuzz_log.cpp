@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz the log reader; what it accepts must survive write + read with the same samples.
 #include <cmath>
 #include <cstdint>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Fuzz the serial parser in both modes with chunk sizes taken from the input.
 #include <cstdint>
 #include <string_view>

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # A tool, not a test: records the README's screenshots of the whole flow (simulated device on
 # a pty -> live acquisition and guided procedure -> calibration) under Xvfb, by running the
 # end-to-end test test_e2e_sim with TENSORCAL_RECORD_DIR set. Frames are PNGs under 300 KB.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Screenshots of the Acquire tab for the README, under Xvfb (a tool, not a test).
 #   tests/scripts/screenshots_acquisition.sh BIN_DIR [OUT_DIR]
 # 1. acquire-demo.png      the demo 25 s in: live plots scrolling, the guide mid-procedure

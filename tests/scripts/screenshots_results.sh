@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Screenshots of the results views and page 1 of the report, for the README (a tool, not a test).
 # Usage: tests/scripts/screenshots_results.sh BIN_DIR [OUT_DIR]
 #   BIN_DIR  the build's bin/ (holding test_calib_flow)

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # tensorcal-cli calibrate end to end: exit codes 0 / 2 / 3 and the calibration file's verdict.
 set -u
 BIN="$1"

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # End-to-end: simulate -> invariants -> apply, exit codes and messages for bad input.
 # Args: BIN_DIR TESTS_DIR
 set -u

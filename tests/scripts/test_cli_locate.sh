@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # tensorcal-cli locate end to end on the simulated Table 2 log (tests/data/positioning).
 set -u
 BIN="$1"; TESTS="$2"

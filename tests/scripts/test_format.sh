@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Every C++ source is formatted by the repository's .clang-format (clang-format 14, Debian 12).
 # Args: BIN_DIR TESTS_DIR. Fix with: clang-format -i $(git ls-files '*.cpp' '*.h')
 set -u

@@ -1,4 +1,5 @@
 #!/bin/bash
+# SPDX-License-Identifier: GPL-3.0-or-later
 # tensorcal-sim as a black box: read its pty with stty + cat, check every line's checksum and
 # count independently (python3), compare with the counters the simulator reports, and replay
 # a hand-written log. Args: BIN_DIR TESTS_DIR.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What the calibration-side UI tests share: settings kept apart from a user's, and the text
 // a command-line tool (pdftotext, pdfinfo) prints for a file.

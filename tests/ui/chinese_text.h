@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What the tests of translated core sentences share: a check that a text is Chinese and the
 // zh_CN translation installed for a scope.

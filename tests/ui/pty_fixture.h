@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A pseudo-terminal for the serial tests: the test writes the device side (master), the
 // serial source opens the slave path like a real port.

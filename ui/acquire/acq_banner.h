@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // One line of what needs the operator's attention, with up to two actions
 // (Reconnect, Recover / Discard, Dismiss). Errors are a banner, never a modal dialog.

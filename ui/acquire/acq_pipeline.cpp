@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "acquire/acq_pipeline.h"
 
 #include "session/session_store.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Where acquired samples go, from any thread: the session store (everything), the live ring
 // (bounded, for the plots) and the session journal (on disk, flushed by its own thread).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The operator's acquisition tab: a source bar (demo, serial device, log file), a banner for
 // what needs attention (unplug, recovery, load errors), the live plots and the rotation

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The attitude coverage: field directions in the array frame on an equal-area map
 // (azimuth across, sin(elevation) up, so every cell is the same solid angle).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The guided rotation procedure: what to do next, steps recorded, per-axis counts, the
 // coverage map and the "enough data" signal, all computed by core (procedure.h) from the

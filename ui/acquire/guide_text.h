@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The guided procedure's sentences in the interface language, composed from core's structured
 // state (procedure.h). In English they read as core's own strings, which the CLI prints.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Apply a calibration (a file, or the latest result) to the live stream or the loaded log and
 // watch C_T raw and corrected. Polls the session store on a timer and copies only the tail.

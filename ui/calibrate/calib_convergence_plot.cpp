@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "calibrate/calib_convergence_plot.h"
 
 #include <qwt_plot_curve.h>

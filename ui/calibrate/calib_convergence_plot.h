@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Live convergence: best cost against solver step on a log axis, one curve per stage, so the
 // Dragonfly plateau and the LM descent are told apart at a glance. When the run ends, every

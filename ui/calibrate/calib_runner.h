@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Runs calibrate() on a worker thread. The solver's progress callback only appends to a
 // locked buffer; the GUI drains it on its own timer, so the solver never waits for painting.

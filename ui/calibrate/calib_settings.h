@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The solver settings form: every field of CalibrationOptions an operator may change, with
 // defaults that work on a hand-rotated cross and tooltips that say what each does.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Calibrate, inspect, export: solver settings, the worker with progress and cancel, the results
 // (invariants, histograms, parameters, verdict), pipelines compared, a calibration applied

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Pipelines side by side on the same data: the paper's DA-LM (per-sample C_T, and I1), DA-LM on
 // our C_T entries residual, and the default, run one after another on a worker; a table of

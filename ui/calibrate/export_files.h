@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What leaves the application as files: calibration JSON (core writer), the corrected log
 // (core writeLog after applyCorrection) and plots (QwtPlotRenderer). All written atomically.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The parameter table as text rows, shared by the on-screen table and the PDF report so both
 // print exactly the same numbers.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Parameter tables per sensor: P and Q with standard deviations, and the physical errors.
 #include <QWidget>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Plots of the results: invariants per sample (before and after) on a log scale, and the
 // pipelines' after-curves overlaid. Plain QwtPlots, so QwtPlotRenderer exports them as they are.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Plain words for a result: the outcome (a fit that is not identifiable is never a success),
 // statistics and the solver summary. Shared by the window and the PDF report.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The results of one calibration: verdict banner, invariants before/after per sample with
 // their histogram, the numbers beside them, warnings and the solver summary.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A calibration's verdict and the reason for its pipeline in the interface language, composed
 // from the result's structured fields. Each sentence is also built from the English sources and

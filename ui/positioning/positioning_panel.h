@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Positioning: locate a dipole target in the session's data (or the paper's simulated Table 2
 // case) before and after the session's calibration, in a worker thread, and show where it is.

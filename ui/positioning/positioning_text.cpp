@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "positioning/positioning_text.h"
 
 #include <QCoreApplication>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The positioning summary's rows (core's summaryRows) in the interface language. Rows are
 // named by core's stable id; an id this table does not know (a newer core) keeps core's English

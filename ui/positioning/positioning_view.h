@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Plan (x-y) and elevation (x-z) of a positioning result, drawn to scale with QPainter: the
 // array, the estimates before and after correction with their 95 % ellipses, and the true

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A small flowing layout over QPainter for the PDF report: headings, paragraphs, key-value
 // blocks and tables drawn as text (so pdftotext finds every number), with page breaks.

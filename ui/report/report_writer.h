@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The calibration report PDF (QPdfWriter + QwtPlotRenderer): header with provenance, procedure,
 // before/after invariant plots with statistics, the parameter table with uncertainties,

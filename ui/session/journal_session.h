@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Where session journals live and what happens to them: one journal per acquisition, named
 // session-<time>.journal.csv; a clean end renames it to session-<time>.csv (kept as the

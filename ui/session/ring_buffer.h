@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A bounded ring of the values the live plots show, derived once per sample as it arrives:
 // 12 components, 4 totals, C_T, I1, I2. Producers push from any thread under a short lock;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The session store: the one place acquired or loaded samples live. Sources append from any
 // thread under a short lock; views poll revision() on their own timers and copy what they show.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // View > Language: stores the choice in QSettings ("ui/language"); the GUI main loads the
 // translation at start-up, so the change takes effect on restart (the menu says so).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The main window composes panels, each owning one concern; it holds no logic of its own.
 #include <QMainWindow>

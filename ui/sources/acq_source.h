@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A source of samples (demo simulator, serial device) behind one small interface, so the
 // panel, the tests and the benchmark treat them alike. Samples go to an AcqPipeline.

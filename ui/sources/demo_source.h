@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The demo: the core simulator (paper Table 1 errors, the paper's field) with an operator
 // following the turntable plan, streamed in real time (or faster) from a worker thread.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Loads a log on a worker thread (core readLog) with progress and cancel; the result comes
 // back on the GUI thread by queued call. Errors carry the file:line from the reader.

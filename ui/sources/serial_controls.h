@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Serial port settings: the port list (refreshed on plug and unplug), a typed path for
 // pseudo-terminals, baud, parity, flow control and the line protocol.

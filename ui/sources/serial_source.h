@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A serial device ($TCS or CSV lines) read on a worker thread: the port lives there, bytes
 // are parsed by core's StreamParser in bounded chunks and pushed to the pipeline. On an

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A warning from core (calibration, LM, positioning) in the interface language. Each known
 // English format is matched whole, its numbers and names captured and put into the translated

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/histogram_plot.h"
 
 #include <qwt_legend.h>

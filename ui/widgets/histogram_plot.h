@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Histogram of before/after values with log-spaced bins on a log x axis: before (~1e3) and
 // after (~1e-6) sit decades apart, and linear bins would put each in one bar.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Live Qwt plots of the acquisition: components of one sensor, total field per sensor, and
 // C_T (with I1 or I2 on the right axis) against time. A QTimer replots at <= 30 Hz when the

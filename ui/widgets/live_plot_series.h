@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The series a live curve draws: the visible, decimated points copied from the LiveRing at
 // the last frame (so painting never touches the ring or its lock).

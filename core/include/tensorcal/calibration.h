@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Calibration engine: objectives, pipelines (linear, LM, DA-LM) and the result value.
 // Units: fields in nT, tensors in nT/m. No exceptions cross this API: see Result::status.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Calibration file, JSON v1: {"format": "tensorcal-calibration", "version": 1, ...}.
 // Written from a CalibrationResult plus provenance; read back into a CalibrationFile whose

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The in-memory form of a log: samples with per-sensor readings, in arrival order.
 // A reading that was not measured (an empty log cell) is NaN in all three components.

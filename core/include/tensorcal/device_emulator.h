@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The streaming logic of tensorcal-sim, pure code (no I/O, no clock): turns a Dataset into the
 // byte stream a $TCS instrument would send, with timing and injected faults. The program

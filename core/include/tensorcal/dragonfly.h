@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Dragonfly Algorithm (Mirjalili 2016), a faithful port of the reference DA.m (method notes
 // section 5). Deterministic for a seed: every random draw is made on the calling thread from

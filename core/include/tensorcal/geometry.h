@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Array geometry as a value: sensor positions and which sensor pairs give which tensor column.
 // Array frame: origin at the array centre, x from sensor 3 to sensor 1, y from 4 to 2, z up.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Session journal: every acquired sample is appended to an on-disk file in the log format as
 // it arrives; a writer thread flushes it at least every flush_interval_s (and fsyncs), so a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // tensorcal log v1: UTF-8 CSV with `# key=value` metadata, a header row, one row per sample.
 // See README "Log format". Errors name file:line:column and what was expected.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Sensor error model (paper eq. 1-2): B_m = T L A B_i + B_0, corrected by B_i = P B_m + Q.
 #include <Eigen/Core>

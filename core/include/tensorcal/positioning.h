@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Locating a magnetic dipole target with a static array: closed-form Euler localisation,
 // a Ceres dipole fit to every sensor component, and invariant-based ranges (NSS, STAR).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The guided rotation procedure, pure code: the turntable plan an operator follows, a real-time
 // simulation of an operator following it, static and moving segments detected in the data,

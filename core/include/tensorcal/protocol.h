@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Serial line protocol, pure code: `$TCS,<seq>,<t_s>,<b1x>,...,<b4z>*XX\r\n` (XX = XOR of the
 // bytes between '$' and '*', two upper-case hex digits), optional `$TCF,<seq>,<t_s>,<f_nT>*XX`,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Simulated arrays with known truth: used by the tests, the CLI, the demo and tensorcal-sim.
 #include <Eigen/Core>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Result status shared by every core API: no exceptions cross the core boundary.
 #include <string>

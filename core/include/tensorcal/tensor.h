@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Gradient tensor from an array's corrected readings (paper eq. 3-6) and its invariants (eq. 5).
 #include <Eigen/Core>

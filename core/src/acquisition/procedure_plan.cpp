@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The turntable plan, its instructions, and the real-time simulation of an operator.
 #include <Eigen/LU>
 #include <algorithm>

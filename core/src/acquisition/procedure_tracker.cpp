@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Static/moving segments, orientation counts, coverage and the "enough data" verdict.
 #include <algorithm>
 #include <cmath>

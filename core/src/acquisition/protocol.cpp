@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Serial line protocol parser: byte chunks in, samples out. Lines are parsed in place when
 // they lie inside one chunk; only lines split across chunks are copied (into a buffer whose
 // capacity is kept), so a sample costs no allocation beyond the output vector's growth.

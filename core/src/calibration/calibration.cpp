@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // calibrate(): validation, dispatch to the model, and the before/after statistics.
 #include "tensorcal/calibration.h"
 

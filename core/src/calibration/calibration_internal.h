@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Pieces shared by the calibration pipelines (not part of the public API).
 #include <ceres/ceres.h>

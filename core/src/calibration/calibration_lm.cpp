@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Ceres plumbing shared by every model: problem construction, LM, evaluation.
 #include <chrono>
 

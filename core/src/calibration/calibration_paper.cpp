@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The paper model: P3, Q3, P4, Q4 relative to sensors 1 and 2 (plus c for a non-uniform field).
 #include <chrono>
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The scalar model (one sensor, |P B + Q| = F) and the full model (sensor 1 scalar-calibrated,
 // sensors 2-4 aligned to it by linear least squares in a uniform field).
 #include <Eigen/Cholesky>

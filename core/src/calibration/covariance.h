@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Parameter covariance and identifiability from the final Jacobian, in scaled units.
 // Rows are streamed into an R factor (QR), so a 600 000 x 24 Jacobian never sits in memory

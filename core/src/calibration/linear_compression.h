@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // A least-squares problem whose residuals are linear in the parameters, r(x) = r0 + J (x - x0),
 // has, up to a constant, the same cost, gradient and Gauss-Newton matrix as the p residuals

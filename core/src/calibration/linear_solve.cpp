@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Closed form of the components objective: in a uniform field every measured tensor column is
 // zero, so P3 B3m + Q3 = B1m and P4 B4m + Q4 = B2m. Each row of [P | Q] is an independent
 // 4-unknown linear least-squares problem sharing one design matrix per sensor.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Residuals of the paper model, templated on the scalar so Ceres can differentiate them.
 // Parameter layout per estimated sensor (12, scaled units, every entry acts in nT):

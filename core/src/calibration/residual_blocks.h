@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The residual blocks of a Ceres problem, evaluated by calling their cost functions directly
 // into dense rows: Problem::Evaluate builds an evaluator and a sparse Jacobian on every call,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Levenberg-Marquardt with an exact trust-region subproblem (More 1978; the method of MINPACK
 // and of SciPy's least_squares): the step solves min |J p + r| subject to |D p| <= Delta, with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Atomic file writes: temporary file in the same folder (so rename() stays on one file
 // system), fsync, rename, fsync of the folder. A crash leaves the old file or the new one.
 #include <fcntl.h>

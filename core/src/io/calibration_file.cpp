@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Calibration file JSON v1 (nlohmann-json). Exceptions from the JSON library are caught here
 // and become a Status: none crosses the core API.
 #include "tensorcal/calibration_file.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Session journal writer and crash recovery.
 #include "tensorcal/journal.h"
 

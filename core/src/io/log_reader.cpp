@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // tensorcal log v1 reader: one pass over the bytes (mmap for files); the header and metadata here,
 // the rows in io/log_rows. Errors name FILE:LINE:COL and what was expected.
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Row parsing of a tensorcal log v1: std::from_chars per cell, no per-cell allocation.
 // Errors name FILE:LINE:COL and what was expected.
 #include "io/log_rows.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Row parsing of a tensorcal log v1: the column layout the header produced, and the rows of
 // one byte range parsed with no state shared with other ranges (so ranges run in parallel).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // tensorcal log v1 writer: shortest round-trip numbers (std::to_chars), atomic output.
 #include <charconv>
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Decimal text to double for the log reader's hot path: fast_float (Debian's libfast-float-dev,
 // the algorithm libstdc++'s from_chars uses) finds the number and where it stops, so each cell

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // SHA-256 through nettle (Debian nettle-dev): small, and free of OpenSSL's start-up cost, which
 // was a fifth of a short `tensorcal-cli calibrate` run. nettle picks SHA-NI at run time.
 #include <nettle/sha2.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Closed-form localisation, invariant ranges, uncertainty geometry and input assembly.
 // The least-squares dipole fit is in positioning_fit.cpp, locate() in positioning_locate.cpp.
 #include "tensorcal/positioning.h"

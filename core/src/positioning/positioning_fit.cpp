@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Least-squares dipole fit to the twelve sensor components (Ceres, Levenberg-Marquardt).
 #include <ceres/ceres.h>
 

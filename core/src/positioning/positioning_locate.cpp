@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // locate(): averages and corrects the readings, then runs the closed form, the fit or the
 // invariant range, and turns the noise into a position covariance.
 #include <Eigen/SVD>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Links only if Ceres and every dependency named by TensorCalStaticCeres.cmake resolve.
 #include <ceres/ceres.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // DeviceEmulator: the byte stream tensorcal-sim writes, checked by core's own StreamParser
 // against the simulator's samples and the emulator's fault counters.
 #include <gtest/gtest.h>

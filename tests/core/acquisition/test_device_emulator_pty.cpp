@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // tensorcal-sim end to end without the GUI: start the program, open the pty it prints, read
 // with core's StreamParser, and compare with the core simulator and the program's counters.
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The guided procedure: plan, real-time simulation, segment detection, counts, coverage,
 // the quick calibration's verdict and the guide's step logic, against simulator truth.
 #include <gtest/gtest.h>

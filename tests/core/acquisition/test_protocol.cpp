@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Serial protocol: encoder and incremental parser, fed in every way a serial port can.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // DA-LM on the paper scenario (must-show 2), thread independence (must-show 5), non-uniform
 // field with the invariant constant estimated.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Full model: the standard deviations of sensors 2-4 include the uncertainty of the reference
 // sensor 1 (scalar-calibrated first, the others aligned to it), checked against the simulator.
 #include <gtest/gtest.h>

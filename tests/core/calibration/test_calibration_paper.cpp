@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Paper model on the paper's simulation (must-show 1 and 4) and the API's error handling.
 #include <gtest/gtest.h>
 

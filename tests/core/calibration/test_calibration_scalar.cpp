@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Scalar and full models: simulated truth, and real single-sensor data (must-show 6).
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Dragonfly Algorithm: the reference constants, determinism, thread independence, convergence.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The QR-compressed form of a linear least-squares problem: LM on it reaches the same solution
 // and, with the constant added back, the same cost as LM on every row, and both equal the
 // closed-form least-squares solution computed independently.

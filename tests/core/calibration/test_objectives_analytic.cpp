@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Hand-derived forms of the paper objectives against the generic machinery: the analytic
 // per-sample C_T cost against Ceres' automatic differentiation of InvariantChunkCost (with and
 // without c), and the structured Gram matrix of the linear residuals against the generic

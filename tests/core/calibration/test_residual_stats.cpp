@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // residualStats selects order statistics instead of sorting: its percentiles must equal the
 // textbook definition (linear interpolation between sorted |values|) for every size.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The hostile-input corpus (tests/data/bad): every file gives exactly its expected message
 // (or is accepted with the expected number of samples), never a crash.
 #include <gtest/gtest.h>

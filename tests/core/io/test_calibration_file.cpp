@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Calibration file v1: what is written reads back exactly; bad files are refused clearly.
 #include <gtest/gtest.h>
 

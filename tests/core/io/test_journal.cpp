@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The session journal: rows on disk as they arrive, flushed within a second, and recovery
 // after a crash (a child process killed with SIGKILL, a truncated final row).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Log v1 reader and writer: round trip, accepted variants, precise error messages.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The log reader's number cells (core/src/number_cell.h, fast_float) against std::from_chars:
 // the same bits for every cell it accepts, and it accepts only what from_chars reads whole.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The log reader's multi-thread path: the text split at line starts and parsed in chunks must
 // give the one-thread result bit for bit, and name the right line for a bad row in any chunk.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Error model: physical errors -> correction -> decompose() round trip, and closed forms.
 #include <gtest/gtest.h>
 

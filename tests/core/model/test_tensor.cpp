@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Tensor and invariants against closed forms (paper eq. 3-6, Pedersen & Rasmussen 1990).
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Positioning against simulator truth and closed forms: the paper's Table 2 geometry
 // (2 A m^2 at (1.25, 1.285, -0.75) m, moment +z) with the paper's Table 1 array errors.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Simulator against closed forms (method notes sections 1, 7, 8).
 #include <gtest/gtest.h>
 

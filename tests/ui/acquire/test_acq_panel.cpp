@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The acquisition panel end to end, offscreen: the demo streaming into store, ring, plots
 // and journal; log loading (good and bad); journal recovery after a simulated crash; the
 // guide's step logic on simulated data fed through the session store.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // A real pseudo-terminal: the test writes $TCS lines on the master side, the serial source
 // reads the slave through QSerialPort into the pipeline and the session store.
 #include <fcntl.h>

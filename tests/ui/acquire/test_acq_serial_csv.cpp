@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // CSV serial mode through a real pseudo-terminal: the test writes the log's own lines (header
 // block, header row, rows) on the master side; the serial source reads the slave in CSV mode
 // into the pipeline and the session store. Broken rows are counted and shown, never silent.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The live ring's decimation (block min/max pyramid) against a brute-force scan of what was
 // pushed: the same points, in the same order, for windows that wrap the ring, with NaN
 // gaps, ties and spikes; and the work stays bounded by the columns, not the window.

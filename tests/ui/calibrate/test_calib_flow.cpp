@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The whole results-side flow on a simulated log: calibrate, cancel once (latency measured,
 // UI back to idle), calibrate again, export JSON, CSV, plots and the report PDF, and check
 // each file against the core result and the simulator's truth.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The results side's pieces, against worked-out values: log histogram bins, parameter rows
 // from known sensor errors, verdicts (never a success when not identifiable), solver settings
 // persisted through QSettings (the C_T residual too), the comparison's cases, and the report of

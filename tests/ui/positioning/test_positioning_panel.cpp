@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The positioning panel offscreen: the simulated Table 2 case runs in the worker, and the
 // numbers shown are the core's numbers for the same input.
 #include <QComboBox>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // The Positioning tab's results table in the interface language: core's summary rows from a
 // real positioning on the simulated Table 2 case, labelled by id. In English the table is
 // exactly core's text; under zh_CN every row label is Chinese and the values keep core's

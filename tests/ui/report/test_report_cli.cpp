@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // `tensorcal-cli report LOG CAL.json -o report.pdf`: the PDF is written headless, has the
 // report's pages and the calibration's numbers as text; bad input exits 2 naming the file.
 #include <QFile>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // End to end through the real serial path: tensorcal-sim on a pseudo-terminal, the
 // application's serial source reading it (offscreen), the guided procedure walked, the
 // calibration run and exported; the exported file is checked against the simulator's truth

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Sentences that core builds in English (guide steps and instruction, the procedure's and the
 // calibration's verdicts, the pipeline's reason), as the GUI words them: in English exactly
 // core's text, under the zh_CN translation Chinese with no English sentence left.

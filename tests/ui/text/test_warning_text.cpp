@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
 // Core's warnings (calibration, LM, positioning) as the GUI words them: produced by core for
 // real, in English exactly core's text, under zh_CN Chinese that keeps core's numbers and
 // names; a warning of another wording stays as core (or a file) wrote it.

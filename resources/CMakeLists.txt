@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: GPL-3.0-or-later
 # Icons, translations and other resources compiled into the programs.
 add_library(tensorcal_resources STATIC tensorcal.qrc)
 target_link_libraries(tensorcal_resources PUBLIC Qt6::Core)

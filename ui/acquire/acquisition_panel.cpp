@@ -282,7 +282,10 @@ bool AcquisitionPanel::startSerial(const SerialSettings& settings, bool continue
         Dataset header;
         header.geometry = session_->geometry();
         header.metadata = {{"instrument", "serial " + settings.port.toStdString()}};
-        header.has_f_ref = true;  // $TCF lines may come
+        header.has_f_ref = true;        // $TCF lines may come
+        header.has_attitude = true;     // and $TCA
+        header.has_temp = true;         // and $TCT with one temperature
+        header.has_sensor_temp = true;  // or one per sensor
         beginSession(header, serial->name());
     } else {
         pipeline_->setJournal(journal_->writer());

@@ -3,6 +3,7 @@
 // The in-memory form of a log: samples with per-sensor readings, in arrival order.
 // A reading that was not measured (an empty log cell) is NaN in all three components.
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <span>
@@ -31,9 +32,25 @@ struct Sample {
     int step = -1;                          // orientation index, -1 when absent
     char pass = 0;                          // 'A', 'B' or 0
     int segment = -1;                       // index into Dataset::segment_names, -1 when absent
+    // Attitude (qw, qx, qy, qz): unit quaternion, Hamilton convention, rotating array-frame
+    // vectors into the lab frame (B_lab = R(q) B_array). NaN when not logged.
+    std::array<double, 4> q = {kNotMeasured, kNotMeasured, kNotMeasured, kNotMeasured};
+    double temp_C = kNotMeasured;  // the array's temperature (column temp_C)
+    // Per-sensor temperatures (columns temp1_C..temp4_C); NaN when not logged.
+    std::array<double, kMaxSensors> sensor_temp_C = {kNotMeasured, kNotMeasured, kNotMeasured,
+                                                     kNotMeasured};
 
     bool measured(int sensor) const { return !std::isnan(b_nT[sensor].x()); }
+    bool hasAttitude() const { return !std::isnan(q[0]); }
+    // Sensor `sensor`'s temperature: its own column, else the array's, else NaN.
+    double temperature(int sensor) const {
+        const double own = sensor_temp_C[static_cast<std::size_t>(sensor)];
+        return std::isnan(own) ? temp_C : own;
+    }
 };
+
+// A quaternion is accepted as a unit one when | |q| - 1 | is at most this.
+inline constexpr double kUnitQuaternionTolerance = 1e-3;
 
 struct Dataset {
     std::vector<std::pair<std::string, std::string>> metadata;  // in file order, unknown keys kept
@@ -41,6 +58,9 @@ struct Dataset {
     std::vector<Sample> samples;
     std::vector<std::string> segment_names;
     bool has_f_ref = false, has_step = false, has_pass = false;
+    bool has_attitude = false;     // columns qw,qx,qy,qz
+    bool has_temp = false;         // column temp_C
+    bool has_sensor_temp = false;  // columns temp1_C..temp<n>_C for every sensor of the layout
     // Extra named columns, kept verbatim: extra_values[column][row], one cell per sample once
     // padExtraColumns() or append() has run (a log reader's result always is).
     std::vector<std::string> extra_names;

@@ -19,6 +19,9 @@ namespace tensorcal {
 // names, missing required columns (t and b<i>x,y,z for every sensor of the layout), an
 // unknown version, UTF-16, and (unless allow_empty) a log with no data rows.
 inline constexpr double kMaxLogValue = 1e9;  // nT; beyond any fluxgate's range
+// Temperature cells (temp_C, temp<i>_C) outside this range are rejected.
+inline constexpr double kMinLogTemp_C = -273.15, kMaxLogTemp_C = 1000.0;
+// Attitude cells qw,qx,qy,qz: all four or none; a unit quaternion to kUnitQuaternionTolerance.
 
 struct LogReadOptions {
     bool skip_bad_rows = false;  // report and skip unparsable rows instead of failing

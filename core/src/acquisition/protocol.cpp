@@ -65,7 +65,26 @@ bool readings(const std::string_view* f, int sensors, Sample& s) {
     return true;
 }
 
-enum CsvField { kT = 0, kB = 1, kFRef = 13, kStep = 14, kPass = 15, kIgnore = 16 };
+enum CsvField {
+    kT = 0,
+    kB = 1,
+    kFRef = 13,
+    kStep = 14,
+    kPass = 15,
+    kQ = 16,  // qw, qx, qy, qz: 16..19
+    kTemp = 20,
+    kSensorTemp = 21,  // temp1_C..temp4_C: 21..24
+    kIgnore = 25
+};
+
+bool unitQuaternion(const std::array<double, 4>& q) {
+    const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    return std::fabs(norm - 1.0) <= kUnitQuaternionTolerance;
+}
+
+bool temperature(std::string_view f, double* v) {
+    return finite(f, v) && *v >= kMinLogTemp_C && *v <= kMaxLogTemp_C;
+}
 
 }  // namespace
 
@@ -106,6 +125,24 @@ std::string encodeTCF(std::uint64_t seq, double t_s, double f_nT) {
                     formatNumber(f_nT));
 }
 
+std::string encodeTCA(std::uint64_t seq, double t_s, const std::array<double, 4>& q) {
+    std::string body = "TCA," + std::to_string(seq) + "," + formatNumber(t_s);
+    for (double v : q) {
+        body += ',';
+        body += formatNumber(v);
+    }
+    return sentence(std::move(body));
+}
+
+std::string encodeTCT(std::uint64_t seq, double t_s, std::span<const double> temps_C) {
+    std::string body = "TCT," + std::to_string(seq) + "," + formatNumber(t_s);
+    for (double v : temps_C) {
+        body += ',';
+        body += formatNumber(v);
+    }
+    return sentence(std::move(body));
+}
+
 StreamParser::StreamParser(LineMode mode, int sensors, std::size_t max_line)
     : mode_(mode),
       sensors_(sensors < 1 ? 1 : (sensors > kMaxSensors ? kMaxSensors : sensors)),
@@ -120,6 +157,11 @@ void StreamParser::reset() {
     last_seq_ = 0;
     pending_f_ref_ = kNotMeasured;
     pending_f_ref_t_s_ = 0.0;
+    pending_q_ = {kNotMeasured, kNotMeasured, kNotMeasured, kNotMeasured};
+    pending_q_t_s_ = 0.0;
+    pending_temp_C_ = kNotMeasured;
+    pending_sensor_temp_C_ = {kNotMeasured, kNotMeasured, kNotMeasured, kNotMeasured};
+    pending_temp_t_s_ = 0.0;
     csv_columns_.clear();
     counters_ = {};
     last_error_.clear();
@@ -175,10 +217,58 @@ void StreamParser::sequence(std::uint64_t seq) {
     last_seq_ = seq;
 }
 
+namespace {
+bool fresh(double sample_t_s, double sent_t_s) {
+    return sample_t_s >= sent_t_s - 1e-9 && sample_t_s - sent_t_s <= kFRefMaxAge_s;
+}
+}  // namespace
+
+// Attaches the pending $TCF, $TCA and $TCT values to a sample that does not carry its own.
 void StreamParser::attachFRef(Sample& s) const {
-    if (!std::isnan(pending_f_ref_) && s.t_s >= pending_f_ref_t_s_ - 1e-9 &&
-        s.t_s - pending_f_ref_t_s_ <= kFRefMaxAge_s)
+    if (std::isnan(s.f_ref_nT) && !std::isnan(pending_f_ref_) && fresh(s.t_s, pending_f_ref_t_s_))
         s.f_ref_nT = pending_f_ref_;
+    if (!s.hasAttitude() && !std::isnan(pending_q_[0]) && fresh(s.t_s, pending_q_t_s_))
+        s.q = pending_q_;
+    if (fresh(s.t_s, pending_temp_t_s_)) {
+        if (std::isnan(s.temp_C)) s.temp_C = pending_temp_C_;
+        for (std::size_t i = 0; i < s.sensor_temp_C.size(); ++i)
+            if (std::isnan(s.sensor_temp_C[i])) s.sensor_temp_C[i] = pending_sensor_temp_C_[i];
+    }
+}
+
+void StreamParser::parseTCA(const std::string_view* f, int n, std::string_view line) {
+    std::uint64_t seq = 0;
+    double t = 0.0;
+    std::array<double, 4> q{};
+    if (n != 7 || !unsignedInt(f[1], &seq) || !finite(f[2], &t) || !finite(f[3], &q[0]) ||
+        !finite(f[4], &q[1]) || !finite(f[5], &q[2]) || !finite(f[6], &q[3]))
+        return malformed("expected $TCA,<seq>,<t_s>,<qw>,<qx>,<qy>,<qz>", line);
+    if (!unitQuaternion(q))
+        return malformed("$TCA attitude is not a unit quaternion (to within 1e-3)", line);
+    pending_q_ = q;
+    pending_q_t_s_ = t;
+    ++counters_.attitude;
+}
+
+void StreamParser::parseTCT(const std::string_view* f, int n, std::string_view line) {
+    std::uint64_t seq = 0;
+    double t = 0.0;
+    const int values = n - 3;
+    if ((values != 1 && values != sensors_) || !unsignedInt(f[1], &seq) || !finite(f[2], &t))
+        return malformed("expected $TCT,<seq>,<t_s>,<T1>[,<T2>,<T3>,<T4>]", line);
+    double temps[kMaxSensors] = {};
+    for (int k = 0; k < values; ++k)
+        if (!temperature(f[3 + k], &temps[k]))
+            return malformed("$TCT temperature is not a number in -273.15..1000 degC", line);
+    pending_temp_C_ = kNotMeasured;
+    pending_sensor_temp_C_ = {kNotMeasured, kNotMeasured, kNotMeasured, kNotMeasured};
+    if (values == 1 && sensors_ > 1)
+        pending_temp_C_ = temps[0];
+    else
+        for (int k = 0; k < values; ++k)
+            pending_sensor_temp_C_[static_cast<std::size_t>(k)] = temps[k];
+    pending_temp_t_s_ = t;
+    ++counters_.temperature;
 }
 
 void StreamParser::parseLine(std::string_view line, std::vector<Sample>& out) {
@@ -221,7 +311,9 @@ void StreamParser::parseTCS(std::string_view line, std::vector<Sample>& out) {
         ++counters_.scalar;
         return;
     }
-    if (f[0] != "TCS") return malformed("unknown sentence (expected TCS or TCF)", line);
+    if (f[0] == "TCA") return parseTCA(f, n, line);
+    if (f[0] == "TCT") return parseTCT(f, n, line);
+    if (f[0] != "TCS") return malformed("unknown sentence (expected TCS, TCF, TCA or TCT)", line);
     if (n != 3 + 3 * sensors_)
         return malformed(sensors_ == 4 ? "expected $TCS,<seq>,<t_s> and 12 field values"
                                        : "wrong number of fields for the sensor count",
@@ -260,6 +352,13 @@ void StreamParser::parseCSV(std::string_view line, std::vector<Sample>& out) {
                 code = kStep;
             else if (name == "pass")
                 code = kPass;
+            else if (name == "qw" || name == "qx" || name == "qy" || name == "qz")
+                code = kQ + (name[1] == 'w' ? 0 : name[1] - 'x' + 1);
+            else if (name == "temp_C")
+                code = kTemp;
+            else if (name.size() == 7 && name.substr(0, 4) == "temp" && name[4] >= '1' &&
+                     name[4] < '1' + sensors_ && name.substr(5) == "_C")
+                code = kSensorTemp + (name[4] - '1');
             else if (name.size() == 3 && name[0] == 'b' && name[1] >= '1' &&
                      name[1] < '1' + sensors_ && name[2] >= 'x' && name[2] <= 'z')
                 code = kB + 3 * (name[1] - '1') + (name[2] - 'x');
@@ -279,6 +378,7 @@ void StreamParser::parseCSV(std::string_view line, std::vector<Sample>& out) {
     Sample s;
     for (auto& b : s.b_nT) b.setConstant(kNotMeasured);
     std::string_view b[3 * kMaxSensors];
+    int q_filled = 0;
     for (int k = 0; k < n; ++k) {
         const int code = csv_columns_[static_cast<std::size_t>(k)];
         const std::string_view cell = logtext::trim(f[k]);
@@ -296,10 +396,22 @@ void StreamParser::parseCSV(std::string_view line, std::vector<Sample>& out) {
         } else if (code == kPass && !cell.empty()) {
             if (cell != "A" && cell != "B") return malformed("pass is not A or B", line);
             s.pass = cell[0];
+        } else if (code >= kQ && code < kTemp && !cell.empty()) {
+            if (!finite(cell, &s.q[static_cast<std::size_t>(code - kQ)]))
+                return malformed("q is not a number", line);
+            ++q_filled;
+        } else if (code == kTemp && !cell.empty()) {
+            if (!temperature(cell, &s.temp_C))
+                return malformed("temp_C is not a temperature", line);
+        } else if (code >= kSensorTemp && code < kIgnore && !cell.empty()) {
+            if (!temperature(cell, &s.sensor_temp_C[static_cast<std::size_t>(code - kSensorTemp)]))
+                return malformed("a sensor temperature is not a temperature", line);
         }
     }
     if (!readings(b, sensors_, s)) return malformed("a field value is not a number", line);
-    if (std::isnan(s.f_ref_nT)) attachFRef(s);
+    if (q_filled != 0 && (q_filled != 4 || !unitQuaternion(s.q)))
+        return malformed("the attitude qw,qx,qy,qz is partial or not a unit quaternion", line);
+    attachFRef(s);
     out.push_back(s);
     ++counters_.samples;
 }

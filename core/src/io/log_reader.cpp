@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "io/log_rows.h"
 #include "io/log_text.h"
 #include "io/number_cell.h"
 #include "tensorcal/log_io.h"
@@ -157,6 +158,8 @@ Status Parser::header(std::string_view line) {
     layout_.sensors = log.geometry.sensorCount();
 
     bool seen_b[kMaxSensors][3] = {};
+    bool seen_q[4] = {};
+    bool seen_temp[kMaxSensors] = {};
     bool seen_t = false;
     std::size_t col = 1;
     std::size_t start = 0;
@@ -190,6 +193,20 @@ Status Parser::header(std::string_view line) {
             log.has_pass = true;
         } else if (name == "segment") {
             c.kind = Kind::Segment;
+        } else if (name == "qw" || name == "qx" || name == "qy" || name == "qz") {
+            c.kind = Kind::Quat;
+            c.axis = name[1] == 'w' ? 0 : name[1] - 'x' + 1;
+            seen_q[c.axis] = true;
+            log.has_attitude = true;
+        } else if (name == "temp_C") {
+            c.kind = Kind::Temp;
+            log.has_temp = true;
+        } else if (name.size() == 7 && name.compare(0, 4, "temp") == 0 && name[4] >= '1' &&
+                   name[4] < '1' + layout_.sensors && name.compare(5, 2, "_C") == 0) {
+            c.kind = Kind::SensorTemp;
+            c.sensor = name[4] - '1';
+            seen_temp[c.sensor] = true;
+            log.has_sensor_temp = true;
         } else if (name.size() == 3 && name[0] == 'b' && name[1] >= '1' &&
                    name[1] < '1' + layout_.sensors && name[2] >= 'x' && name[2] <= 'z') {
             c.kind = Kind::B;
@@ -215,6 +232,19 @@ Status Parser::header(std::string_view line) {
                            " (layout " + toString(layout) + " needs b1" +
                            (layout_.sensors > 1 ? "..b" + std::to_string(layout_.sensors) : "") +
                            " x,y,z)");
+    // Attitude and per-sensor temperatures are all-or-none in the header, so a row either
+    // can carry the whole of them or none.
+    if (log.has_attitude)
+        for (int a = 0; a < 4; ++a)
+            if (!seen_q[a])
+                return bad(0, std::string("the header has attitude columns but no q") + "wxyz"[a] +
+                                  " (an attitude needs qw,qx,qy,qz)");
+    if (log.has_sensor_temp)
+        for (int i = 0; i < layout_.sensors; ++i)
+            if (!seen_temp[i])
+                return bad(0, "the header has per-sensor temperatures but no temp" +
+                                  std::to_string(i + 1) + "_C (give temp1_C..temp" +
+                                  std::to_string(layout_.sensors) + "_C, or temp_C)");
     layout_.extras = log.extra_names.size();
     return Status::success();
 }

@@ -102,12 +102,18 @@ bool RowParser::number(std::string_view cell, const Column& c, std::size_t col, 
     if ((c.kind == Kind::B || c.kind == Kind::FRef) && std::fabs(*value) > kMaxLogValue)
         return fail(
             col, "value " + logtext::quote(cell) + " in column " + c.name + " is beyond +-1e9 nT");
+    if ((c.kind == Kind::Temp || c.kind == Kind::SensorTemp) &&
+        !(*value >= kMinLogTemp_C && *value <= kMaxLogTemp_C))
+        return fail(col, "temperature " + logtext::quote(cell) + " in column " + c.name +
+                             " is outside -273.15..1000 degC");
     return true;
 }
 
 bool RowParser::row(std::string_view line, bool last_unterminated, Sample& s) {
     int filled[kMaxSensors] = {0, 0, 0, 0};
     std::size_t empty_col[kMaxSensors] = {0, 0, 0, 0};
+    int q_filled = 0;
+    std::size_t q_col = 0, q_empty_col = 0;
     std::size_t start = 0;
     const std::vector<Column>& columns = layout_.columns;
     const std::size_t n = columns.size();
@@ -194,6 +200,23 @@ bool RowParser::row(std::string_view line, bool last_unterminated, Sample& s) {
             case Kind::Segment:
                 if (!cell.empty()) s.segment = segmentIndex(cell);
                 break;
+            case Kind::Quat:
+                if (!q_col) q_col = col;
+                if (cell.empty()) {
+                    if (!q_empty_col) q_empty_col = col;
+                    break;
+                }
+                if (!number(cell, c, col, &s.q[static_cast<std::size_t>(c.axis)])) return false;
+                ++q_filled;
+                break;
+            case Kind::Temp:
+                if (!cell.empty() && !number(cell, c, col, &s.temp_C)) return false;
+                break;
+            case Kind::SensorTemp:
+                if (!cell.empty() &&
+                    !number(cell, c, col, &s.sensor_temp_C[static_cast<std::size_t>(c.sensor)]))
+                    return false;
+                break;
             case Kind::Extra:
                 extra_cells_[static_cast<std::size_t>(c.extra)] = cell;
                 break;
@@ -204,6 +227,20 @@ bool RowParser::row(std::string_view line, bool last_unterminated, Sample& s) {
             return fail(empty_col[i],
                         "sensor " + std::to_string(i + 1) + " is only partly measured (fill b" +
                             std::to_string(i + 1) + "x,y,z or leave all three empty)");
+    if (q_filled != 0 && q_filled != 4)
+        return fail(q_empty_col,
+                    "the attitude is only partly given (fill qw,qx,qy,qz or leave "
+                    "all four empty)");
+    if (q_filled == 4) {
+        const double norm =
+            std::sqrt(s.q[0] * s.q[0] + s.q[1] * s.q[1] + s.q[2] * s.q[2] + s.q[3] * s.q[3]);
+        if (!(std::fabs(norm - 1.0) <= kUnitQuaternionTolerance)) {
+            char buffer[32];
+            const auto r = std::to_chars(buffer, buffer + sizeof buffer, norm);
+            return fail(q_col, "the attitude qw,qx,qy,qz is not a unit quaternion (norm " +
+                                   std::string(buffer, r.ptr) + ", expected 1 to within 1e-3)");
+        }
+    }
     return true;
 }
 

@@ -11,11 +11,11 @@
 
 namespace tensorcal::logrows {
 
-enum class Kind { Time, B, FRef, Step, Pass, Segment, Extra };
+enum class Kind { Time, B, FRef, Step, Pass, Segment, Quat, Temp, SensorTemp, Extra };
 
 struct Column {
     Kind kind = Kind::Extra;
-    int sensor = 0, axis = 0;  // Kind::B
+    int sensor = 0, axis = 0;  // Kind::B, SensorTemp (sensor); Quat (axis 0..3 = w,x,y,z)
     int extra = -1;            // Kind::Extra: index into extra_names
     std::string name;
 };

@@ -47,6 +47,20 @@ void appendRow(std::string& out, const Dataset& log, const Sample& s, std::size_
         if (s.segment >= 0 && s.segment < static_cast<int>(log.segment_names.size()))
             out += log.segment_names[s.segment];
     }
+    if (log.has_attitude)
+        for (double v : s.q) {
+            out += ',';
+            appendNumber(out, v);
+        }
+    if (log.has_temp) {
+        out += ',';
+        appendNumber(out, s.temp_C);
+    }
+    if (log.has_sensor_temp)
+        for (int i = 0; i < log.geometry.sensorCount(); ++i) {
+            out += ',';
+            appendNumber(out, s.sensor_temp_C[static_cast<std::size_t>(i)]);
+        }
     for (std::size_t k = 0; k < log.extra_names.size(); ++k) {
         out += ',';
         if (k < log.extra_values.size() && row < log.extra_values[k].size())
@@ -88,6 +102,11 @@ std::string logHeaderText(const Dataset& log) {
     if (log.has_step) out += ",step";
     if (log.has_pass) out += ",pass";
     if (!log.segment_names.empty()) out += ",segment";
+    if (log.has_attitude) out += ",qw,qx,qy,qz";
+    if (log.has_temp) out += ",temp_C";
+    if (log.has_sensor_temp)
+        for (int i = 0; i < log.geometry.sensorCount(); ++i)
+            out += ",temp" + std::to_string(i + 1) + "_C";
     for (const std::string& name : log.extra_names) out += "," + name;
     out += '\n';
     return out;

@@ -50,6 +50,9 @@ Dataset pairTwoPass(const Dataset& log, int* unpaired_steps) {
         int count[kMaxSensors] = {0, 0, 0, 0};
         double t_s = 0.0, f_sum = 0.0;
         int f_count = 0;
+        std::array<double, 4> q = {kNotMeasured, kNotMeasured, kNotMeasured, kNotMeasured};
+        double temp_sum = 0.0, sensor_temp_sum[kMaxSensors] = {0, 0, 0, 0};
+        int temp_count = 0, sensor_temp_count[kMaxSensors] = {0, 0, 0, 0};
         bool seen = false;
     };
     std::map<int, Acc> steps;
@@ -70,12 +73,25 @@ Dataset pairTwoPass(const Dataset& log, int* unpaired_steps) {
             a.f_sum += s.f_ref_nT;
             ++a.f_count;
         }
+        if (std::isnan(a.q[0]) && s.hasAttitude()) a.q = s.q;  // one attitude per step
+        if (!std::isnan(s.temp_C)) {
+            a.temp_sum += s.temp_C;
+            ++a.temp_count;
+        }
+        for (int i = 0; i < kMaxSensors; ++i)
+            if (!std::isnan(s.sensor_temp_C[static_cast<std::size_t>(i)])) {
+                a.sensor_temp_sum[i] += s.sensor_temp_C[static_cast<std::size_t>(i)];
+                ++a.sensor_temp_count[i];
+            }
     }
     Dataset out;
     out.metadata = log.metadata;
     out.geometry = log.geometry;
     out.has_step = true;
     out.has_f_ref = log.has_f_ref;
+    out.has_attitude = log.has_attitude;
+    out.has_temp = log.has_temp;
+    out.has_sensor_temp = log.has_sensor_temp;
     int unpaired = 0;
     for (const auto& [step, a] : steps) {
         Sample s;
@@ -96,6 +112,12 @@ Dataset pairTwoPass(const Dataset& log, int* unpaired_steps) {
         for (int i = log.geometry.sensorCount(); i < kMaxSensors; ++i)
             s.b_nT[i].setConstant(kNotMeasured);
         if (a.f_count > 0) s.f_ref_nT = a.f_sum / a.f_count;
+        s.q = a.q;
+        if (a.temp_count > 0) s.temp_C = a.temp_sum / a.temp_count;
+        for (int i = 0; i < kMaxSensors; ++i)
+            if (a.sensor_temp_count[i] > 0)
+                s.sensor_temp_C[static_cast<std::size_t>(i)] =
+                    a.sensor_temp_sum[i] / a.sensor_temp_count[i];
         out.samples.push_back(s);
     }
     if (unpaired_steps) *unpaired_steps = unpaired;

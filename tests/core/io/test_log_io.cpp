@@ -56,7 +56,7 @@ TEST(LogIo, RoundTripIsBitIdentical) {
     SimulationResult sim = simulate(o);
     Dataset& log = sim.log;
     log.setMeta("operator", "A. Tester");
-    log.extra_names = {"temp_C"};
+    log.extra_names = {"humidity_pct"};
     log.extra_values = {{}};
     for (std::size_t i = 0; i < log.samples.size(); ++i) {
         log.samples[i].segment = log.segmentIndex(i % 2 ? "target" : "background");
@@ -144,7 +144,7 @@ TEST(LogIo, ReadsValuesGeometryAndMetadata) {
 
 TEST(LogIo, AppendedSamplesKeepTheirExtraCells) {
     const std::string text = std::string("# tensorcal-log v1\n") +
-                             "t,b1x,b1y,b1z,b2x,b2y,b2z,b3x,b3y,b3z,b4x,b4y,b4z,temp_C,note\n"
+                             "t,b1x,b1y,b1z,b2x,b2y,b2z,b3x,b3y,b3z,b4x,b4y,b4z,humidity_pct,note\n"
                              "0,1,2,3,4,5,6,7,8,9,10,11,12,20.5,first\n"
                              "1,1,2,3,4,5,6,7,8,9,10,11,12,21.0,second\n";
     LogReadResult r = parseLog(text, "x.csv");
@@ -172,7 +172,7 @@ TEST(LogIo, AppendedSamplesKeepTheirExtraCells) {
 
     // A header with extra names but no cells yet (a live session's): columns are made.
     Dataset live;
-    live.extra_names = {"temp_C"};
+    live.extra_names = {"humidity_pct"};
     live.append(more);
     live.append(more);
     ASSERT_EQ(live.extra_values.size(), 1u);

@@ -56,7 +56,7 @@ constexpr int kHeaderLines = 4;  // version, layout, site, header row
 std::string bigLog(int rows) {
     std::string text =
         "# tensorcal-log v1\n# layout=cross\n# site=lab\n"
-        "t,b1x,b1y,b1z,b2x,b2y,b2z,b3x,b3y,b3z,b4x,b4y,b4z,f_ref,step,pass,segment,temp_C\n";
+        "t,b1x,b1y,b1z,b2x,b2y,b2z,b3x,b3y,b3z,b4x,b4y,b4z,f_ref,step,pass,segment,tag\n";
     std::mt19937_64 rng(11);
     std::normal_distribution<double> n(0.0, 3000.0);
     const char* segments[] = {"background", "target", "zeta", "alpha"};

@@ -17,6 +17,7 @@
 #include <thread>
 #include <vector>
 
+#include "io/log_rows.h"
 #include "io/log_text.h"
 #include "io/number_cell.h"
 #include "tensorcal/log_io.h"

@@ -37,7 +37,7 @@ void printSummary(const CalibrationResult& r) {
     std::cout << ", pipeline " << toString(r.pipeline_used) << " (requested "
               << toString(r.pipeline_requested) << "), " << r.samples << " samples, "
               << std::setprecision(3) << r.wall_seconds * 1e3 << " ms\n";
-    if (!r.pipeline_reason.empty()) std::cout << "  why: " << r.pipeline_reason << "\n";
+    if (r.pipeline_reason) std::cout << "  why: " << englishPipelineReason(r) << "\n";
     for (const StageSummary& s : r.stages)
         std::cout << "  stage " << s.stage << ": " << s.iterations << " iterations, cost "
                   << std::setprecision(6) << s.initial_cost << " -> " << s.final_cost << ", "
@@ -59,8 +59,9 @@ void printSummary(const CalibrationResult& r) {
         std::cout << "  invariant constant c = " << *r.invariant_constant << "\n";
     std::cout << "  noise sigma " << std::setprecision(4) << r.noise_sigma << ' '
               << noiseSigmaUnit(r) << ", condition number " << r.condition_number << "\n";
-    std::cout << (r.identifiable ? "identifiable: " : "NOT identifiable: ") << r.verdict << "\n";
-    for (const std::string& w : r.warnings) std::cout << "warning: " << w << "\n";
+    std::cout << (r.identifiable ? "identifiable: " : "NOT identifiable: ") << englishVerdict(r)
+              << "\n";
+    for (const std::string& w : englishWarnings(r)) std::cout << "warning: " << w << "\n";
 }
 
 int run(const CalibrateArgs& a) {

@@ -62,7 +62,7 @@ nlohmann::json toJson(const LocateResult& r) {
     j["residual_rms_nT"] = r.residual_rms_nT;
     j["target_samples"] = r.target_samples;
     j["background_samples"] = r.background_samples;
-    j["warnings"] = r.warnings;
+    j["warnings"] = renderEnglish(r.warnings);
     return j;
 }
 
@@ -85,7 +85,7 @@ void printText(const LocateResult& r, const std::string& cal) {
                   << r.range_bracket_m->second << " m\n";
     std::cout << "samples: " << r.target_samples << " target, " << r.background_samples
               << " background; noise " << r.noise_nT << " nT per component\n";
-    for (const std::string& w : r.warnings) std::cout << "warning: " << w << "\n";
+    for (const Message& w : r.warnings) std::cout << "warning: " << renderEnglish(w) << "\n";
 }
 
 int runLocate(const LocateArgs& a) {

@@ -55,9 +55,9 @@ int runReport(const ReportArgs& a) {
         return kBadInput;
     }
     if (!cal.file.log_sha256.empty() && cal.file.log_sha256 != in.log_sha256)
-        in.result.warnings.push_back("The calibration was computed from another log (SHA-256 " +
-                                     cal.file.log_sha256.substr(0, 16) +
-                                     "...): the statistics are those of this log.");
+        in.result.warnings.push_back(
+            makeMessage(MessageCode::CalOtherLog,
+                        {MessageArg::str("sha256", cal.file.log_sha256.substr(0, 16))}));
     const Status st = ui::writeReportPdf(QString::fromStdString(a.out), in);
     if (!st.ok()) {
         std::cerr << "error: " << st.message << "\n";

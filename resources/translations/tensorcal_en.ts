@@ -2,77 +2,6 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="en_US">
 <context>
-    <name>Guide</name>
-    <message>
-        <source>The plan has no steps.</source>
-        <translation>The plan has no steps.</translation>
-    </message>
-    <message>
-        <source>tilt the vertical axis to %1 about %2, turn the table to %3, hold %4 s.</source>
-        <translation>tilt the vertical axis to %1 about %2, turn the table to %3, hold %4 s.</translation>
-    </message>
-    <message>
-        <source>turn the table to %1, hold %2 s.</source>
-        <translation>turn the table to %1, hold %2 s.</translation>
-    </message>
-    <message>
-        <source>Pass A (sensors at 1 &amp; 3), step %1 of %2: %3</source>
-        <translation>Pass A (sensors at 1 &amp; 3), step %1 of %2: %3</translation>
-    </message>
-    <message>
-        <source>Pass B (sensors at 2 &amp; 4), step %1 of %2: %3</source>
-        <translation>Pass B (sensors at 2 &amp; 4), step %1 of %2: %3</translation>
-    </message>
-    <message>
-        <source>Step %1 of %2: %3</source>
-        <translation>Step %1 of %2: %3</translation>
-    </message>
-    <message>
-        <source>All %1 steps recorded: open the Calibrate tab.</source>
-        <translation>All %1 steps recorded: open the Calibrate tab.</translation>
-    </message>
-    <message>
-        <source>Next: %1</source>
-        <translation>Next: %1</translation>
-    </message>
-    <message>
-        <source>Pass A done. Move the sensors to positions 2 &amp; 4, then repeat the steps. %1</source>
-        <translation>Pass A done. Move the sensors to positions 2 &amp; 4, then repeat the steps. %1</translation>
-    </message>
-    <message>
-        <source>Hold still: %1 of %2 s. %3</source>
-        <translation>Hold still: %1 of %2 s. %3</translation>
-    </message>
-    <message>
-        <source>Enough data: %1 orientations, coverage %2, quick calibration identifiable (max C_T %3 -&gt; %4 nT/m).</source>
-        <translation>Enough data: %1 orientations, coverage %2, quick calibration identifiable (max C_T %3 -&gt; %4 nT/m).</translation>
-    </message>
-    <message>
-        <source>the quick calibration needs at least %1 orientations</source>
-        <translation>the quick calibration needs at least %1 orientations</translation>
-    </message>
-    <message>
-        <source>the quick calibration is not identifiable yet (turn about another axis)</source>
-        <translation>the quick calibration is not identifiable yet (turn about another axis)</translation>
-    </message>
-    <message>
-        <source>%1 orientations needed, %2 recorded</source>
-        <translation>%1 orientations needed, %2 recorded</translation>
-    </message>
-    <message>
-        <source>coverage %1 of the %2 needed</source>
-        <translation>coverage %1 of the %2 needed</translation>
-    </message>
-    <message>
-        <source>Not enough data yet: %1.</source>
-        <translation>Not enough data yet: %1.</translation>
-    </message>
-    <message>
-        <source>; </source>
-        <translation>; </translation>
-    </message>
-</context>
-<context>
     <name>Ids</name>
     <message>
         <source>components</source>
@@ -93,6 +22,301 @@
     <message>
         <source>da-lm</source>
         <translation>da-lm</translation>
+    </message>
+</context>
+<context>
+    <name>Messages</name>
+    <message>
+        <source>{n} complete samples for {p} parameters: at least {min} needed</source>
+        <translation>{n} complete samples for {p} parameters: at least {min} needed</translation>
+    </message>
+    <message>
+        <source>{n} samples for {p} parameters: at least {min} needed</source>
+        <translation>{n} samples for {p} parameters: at least {min} needed</translation>
+    </message>
+    <message>
+        <source>objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the tensor is not 0; LM often stalls in these spurious minima (ct converges)</source>
+        <translation>objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the tensor is not 0; LM often stalls in these spurious minima (ct converges)</translation>
+    </message>
+    <message>
+        <source>dragonfly result at the bound of {parameter} (box [{lower}, {upper}] in scaled units): consider wider DA bounds</source>
+        <translation>dragonfly result at the bound of {parameter} (box [{lower}, {upper}] in scaled units): consider wider DA bounds</translation>
+    </message>
+    <message>
+        <source>standard deviations from the components residual (the invariant residual is not differentiable where the tensor is 0)</source>
+        <translation>standard deviations from the components residual (the invariant residual is not differentiable where the tensor is 0)</translation>
+    </message>
+    <message>
+        <source>no total field given (--field) and no f_ref column: F = median |B| = {F} nT, so the absolute scale of the sensor is not determined</source>
+        <translation>no total field given (--field) and no f_ref column: F = median |B| = {F} nT, so the absolute scale of the sensor is not determined</translation>
+    </message>
+    <message>
+        <source>ellipsoid fit failed (readings do not span an ellipsoid): LM starts from a sphere</source>
+        <translation>ellipsoid fit failed (readings do not span an ellipsoid): LM starts from a sphere</translation>
+    </message>
+    <message>
+        <source>pipeline &apos;{pipeline}&apos; does not apply to the scalar model: LM from the ellipsoid fit</source>
+        <translation>pipeline &apos;{pipeline}&apos; does not apply to the scalar model: LM from the ellipsoid fit</translation>
+    </message>
+    <message>
+        <source>LM stopped at the iteration limit ({max})</source>
+        <translation>LM stopped at the iteration limit ({max})</translation>
+    </message>
+    <message>
+        <source>Jacobian not finite during LM</source>
+        <translation>Jacobian not finite during LM</translation>
+    </message>
+    <message>
+        <source>residual not finite at the start</source>
+        <translation>residual not finite at the start</translation>
+    </message>
+    <message>
+        <source>LM failed: {reason}</source>
+        <translation>LM failed: {reason}</translation>
+    </message>
+    <message>
+        <source>calibration cancelled</source>
+        <translation>calibration cancelled</translation>
+    </message>
+    <message>
+        <source>dragonfly cancelled</source>
+        <translation>dragonfly cancelled</translation>
+    </message>
+    <message>
+        <source>all {p} parameters determined (rank {rank} of {p}, condition number {condition})</source>
+        <translation>all {p} parameters determined (rank {rank} of {p}, condition number {condition})</translation>
+    </message>
+    <message>
+        <source> (rank {rank} of {p})</source>
+        <translation> (rank {rank} of {p})</translation>
+    </message>
+    <message>
+        <source>the {axis} column of P{sensor} cannot be separated from Q{sensor} (the field&apos;s {axis} component hardly varies: rotations about {axis} only?)</source>
+        <translation>the {axis} column of P{sensor} cannot be separated from Q{sensor} (the field&apos;s {axis} component hardly varies: rotations about {axis} only?)</translation>
+    </message>
+    <message>
+        <source>{names} not determined</source>
+        <translation>{names} not determined</translation>
+    </message>
+    <message>
+        <source>sensor {sensor}: {names} not determined</source>
+        <translation>sensor {sensor}: {names} not determined</translation>
+    </message>
+    <message>
+        <source>sensor {sensor}: offset, scale and non-orthogonality determined (condition number {condition})</source>
+        <translation>sensor {sensor}: offset, scale and non-orthogonality determined (condition number {condition})</translation>
+    </message>
+    <message>
+        <source>its rotation is not observable from |B| (P reported upper triangular, in the sensor&apos;s own x axis and x-y plane)</source>
+        <translation>its rotation is not observable from |B| (P reported upper triangular, in the sensor&apos;s own x axis and x-y plane)</translation>
+    </message>
+    <message>
+        <source>sensors 2-4 aligned to sensor 1 (the array frame is sensor 1&apos;s frame)</source>
+        <translation>sensors 2-4 aligned to sensor 1 (the array frame is sensor 1&apos;s frame)</translation>
+    </message>
+    <message>
+        <source>not identifiable: {verdict}</source>
+        <translation>not identifiable: {verdict}</translation>
+    </message>
+    <message>
+        <source>uniform field: closed-form linear least squares on the tensor components (the global optimum of sum C_T^2), then an LM polish on the {objective} residual</source>
+        <translation>uniform field: closed-form linear least squares on the tensor components (the global optimum of sum C_T^2), then an LM polish on the {objective} residual</translation>
+    </message>
+    <message>
+        <source>non-uniform field: the tensor is not 0, only its invariants are constant, so DA global search then LM on the {objective} residual with the constant c estimated (C_T is the invariant that converges; I1 of the measured tensor has spurious minima)</source>
+        <translation>non-uniform field: the tensor is not 0, only its invariants are constant, so DA global search then LM on the {objective} residual with the constant c estimated (C_T is the invariant that converges; I1 of the measured tensor has spurious minima)</translation>
+    </message>
+    <message>
+        <source>requested: closed-form linear least squares</source>
+        <translation>requested: closed-form linear least squares</translation>
+    </message>
+    <message>
+        <source>requested: {pipeline}</source>
+        <translation>requested: {pipeline}</translation>
+    </message>
+    <message>
+        <source>scalar model: LM on |P B + Q| - F from an algebraic ellipsoid fit</source>
+        <translation>scalar model: LM on |P B + Q| - F from an algebraic ellipsoid fit</translation>
+    </message>
+    <message>
+        <source>full model: sensor 1 by LM on |P B + Q| - F (ellipsoid-fit start), then sensors 2-4 aligned to corrected sensor 1 by closed-form linear least squares (uniform field)</source>
+        <translation>full model: sensor 1 by LM on |P B + Q| - F (ellipsoid-fit start), then sensors 2-4 aligned to corrected sensor 1 by closed-form linear least squares (uniform field)</translation>
+    </message>
+    <message>
+        <source>simulation truth: the corrections that undo the simulated sensor errors</source>
+        <translation>simulation truth: the corrections that undo the simulated sensor errors</translation>
+    </message>
+    <message>
+        <source>The calibration was computed from another log (SHA-256 {sha256}...): the statistics are those of this log.</source>
+        <translation>The calibration was computed from another log (SHA-256 {sha256}...): the statistics are those of this log.</translation>
+    </message>
+    <message>
+        <source>gradient signal over one baseline ({signal} nT) is under 20 times the noise ({noise} nT): the target is too far for the baseline</source>
+        <translation>gradient signal over one baseline ({signal} nT) is under 20 times the noise ({noise} nT): the target is too far for the baseline</translation>
+    </message>
+    <message>
+        <source>no calibration and no background log: uncorrected sensor errors enter the gradient directly</source>
+        <translation>no calibration and no background log: uncorrected sensor errors enter the gradient directly</translation>
+    </message>
+    <message>
+        <source>tensor ill-conditioned (condition {condition}): the moment is nearly perpendicular to the line of sight (dead zone)</source>
+        <translation>tensor ill-conditioned (condition {condition}): the moment is nearly perpendicular to the line of sight (dead zone)</translation>
+    </message>
+    <message>
+        <source>target within {baselines} baselines: closed-form finite-difference error ~{error} m</source>
+        <translation>target within {baselines} baselines: closed-form finite-difference error ~{error} m</translation>
+    </message>
+    <message>
+        <source>STAR (4 C_T / |grad C_T|) needs the tensor at several points and this log has one array position: range bracketed from NSS and |B| (within a factor of 2), no position</source>
+        <translation>STAR (4 C_T / |grad C_T|) needs the tensor at several points and this log has one array position: range bracketed from NSS and |B| (within a factor of 2), no position</translation>
+    </message>
+    <message>
+        <source>closed-form truncation error expected ~{error} m (2.3 (L/r)^2 r)</source>
+        <translation>closed-form truncation error expected ~{error} m (2.3 (L/r)^2 r)</translation>
+    </message>
+    <message>
+        <source>one sample: noise estimated from the fit residual</source>
+        <translation>one sample: noise estimated from the fit residual</translation>
+    </message>
+    <message>
+        <source>the data do not determine the position (singular fit Jacobian)</source>
+        <translation>the data do not determine the position (singular fit Jacobian)</translation>
+    </message>
+    <message>
+        <source>position poorly determined: sd {sd} m at {distance} m</source>
+        <translation>position poorly determined: sd {sd} m at {distance} m</translation>
+    </message>
+    <message>
+        <source>z sign ambiguous: the mirror position (z = {z} m) fits within 3 sigma of the noise (the array is planar; a background log resolves it)</source>
+        <translation>z sign ambiguous: the mirror position (z = {z} m) fits within 3 sigma of the noise (the array is planar; a background log resolves it)</translation>
+    </message>
+    <message>
+        <source>fit residual {residual} nT is {ratio} times the noise: the data do not fit one dipole (sensor errors, a second source, or motion)</source>
+        <translation>fit residual {residual} nT is {ratio} times the noise: the data do not fit one dipole (sensor errors, a second source, or motion)</translation>
+    </message>
+    <message>
+        <source>a two-pass log cannot be split by segment for positioning: log target and background as separate files</source>
+        <translation>a two-pass log cannot be split by segment for positioning: log target and background as separate files</translation>
+    </message>
+    <message>
+        <source>the log has a segment column with &quot;background&quot; but no segment named &quot;target&quot;</source>
+        <translation>the log has a segment column with &quot;background&quot; but no segment named &quot;target&quot;</translation>
+    </message>
+    <message>
+        <source>the background log&apos;s layout differs from the target log&apos;s</source>
+        <translation>the background log&apos;s layout differs from the target log&apos;s</translation>
+    </message>
+    <message>
+        <source>the background log has no sample with every sensor measured</source>
+        <translation>the background log has no sample with every sensor measured</translation>
+    </message>
+    <message>
+        <source>no target sample with every sensor measured (segment &quot;target&quot;)</source>
+        <translation>no target sample with every sensor measured (segment &quot;target&quot;)</translation>
+    </message>
+    <message>
+        <source>positioning needs a four-sensor tensor array (layout=cross)</source>
+        <translation>positioning needs a four-sensor tensor array (layout=cross)</translation>
+    </message>
+    <message>
+        <source>no target samples</source>
+        <translation>no target samples</translation>
+    </message>
+    <message>
+        <source>the correction has fewer than 4 sensors</source>
+        <translation>the correction has fewer than 4 sensors</translation>
+    </message>
+    <message>
+        <source>target readings are not finite</source>
+        <translation>target readings are not finite</translation>
+    </message>
+    <message>
+        <source>range from invariants needs the anomaly: give a background log (or a &quot;background&quot; segment)</source>
+        <translation>range from invariants needs the anomaly: give a background log (or a &quot;background&quot; segment)</translation>
+    </message>
+    <message>
+        <source>the closed form needs the anomaly B: give a background log (or a &quot;background&quot; segment), or use the fit</source>
+        <translation>the closed form needs the anomaly B: give a background log (or a &quot;background&quot; segment), or use the fit</translation>
+    </message>
+    <message>
+        <source>the tensor is singular: no closed-form position</source>
+        <translation>the tensor is singular: no closed-form position</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>cancelled</translation>
+    </message>
+    <message>
+        <source>the dipole fit found no solution</source>
+        <translation>the dipole fit found no solution</translation>
+    </message>
+    <message>
+        <source>The plan has no steps.</source>
+        <translation>The plan has no steps.</translation>
+    </message>
+    <message>
+        <source>Step {number} of {of}: {action}</source>
+        <translation>Step {number} of {of}: {action}</translation>
+    </message>
+    <message>
+        <source>Pass A (sensors at 1 &amp; 3), step {number} of {of}: {action}</source>
+        <translation>Pass A (sensors at 1 &amp; 3), step {number} of {of}: {action}</translation>
+    </message>
+    <message>
+        <source>Pass B (sensors at 2 &amp; 4), step {number} of {of}: {action}</source>
+        <translation>Pass B (sensors at 2 &amp; 4), step {number} of {of}: {action}</translation>
+    </message>
+    <message>
+        <source>turn the table to {heading}°, hold {hold} s.</source>
+        <translation>turn the table to {heading}°, hold {hold} s.</translation>
+    </message>
+    <message>
+        <source>tilt the vertical axis to {tilt}° about {axis}, turn the table to {heading}°, hold {hold} s.</source>
+        <translation>tilt the vertical axis to {tilt}° about {axis}, turn the table to {heading}°, hold {hold} s.</translation>
+    </message>
+    <message>
+        <source>Next: {step}</source>
+        <translation>Next: {step}</translation>
+    </message>
+    <message>
+        <source>Pass A done. Move the sensors to positions 2 &amp; 4, then repeat the steps. {next}</source>
+        <translation>Pass A done. Move the sensors to positions 2 &amp; 4, then repeat the steps. {next}</translation>
+    </message>
+    <message>
+        <source>Hold still: {held} of {hold} s. {next}</source>
+        <translation>Hold still: {held} of {hold} s. {next}</translation>
+    </message>
+    <message>
+        <source>All {n} steps recorded: open the Calibrate tab.</source>
+        <translation>All {n} steps recorded: open the Calibrate tab.</translation>
+    </message>
+    <message>
+        <source>Enough data: {n} orientations, coverage {coverage} %, quick calibration identifiable (max C_T {ct_before} -&gt; {ct_after} nT/m).</source>
+        <translation>Enough data: {n} orientations, coverage {coverage} %, quick calibration identifiable (max C_T {ct_before} -&gt; {ct_after} nT/m).</translation>
+    </message>
+    <message>
+        <source>Not enough data yet: {missing}.</source>
+        <translation>Not enough data yet: {missing}.</translation>
+    </message>
+    <message>
+        <source>the quick calibration needs at least {n} orientations</source>
+        <translation>the quick calibration needs at least {n} orientations</translation>
+    </message>
+    <message>
+        <source>the quick calibration is not identifiable yet (turn about another axis)</source>
+        <translation>the quick calibration is not identifiable yet (turn about another axis)</translation>
+    </message>
+    <message>
+        <source>{min} orientations needed, {n} recorded</source>
+        <translation>{min} orientations needed, {n} recorded</translation>
+    </message>
+    <message>
+        <source>coverage {coverage} % of the {min} % needed</source>
+        <translation>coverage {coverage} % of the {min} % needed</translation>
+    </message>
+    <message>
+        <source>; </source>
+        <translation>; </translation>
     </message>
 </context>
 <context>
@@ -647,225 +871,6 @@
     <message>
         <source>covariance</source>
         <translation>covariance</translation>
-    </message>
-    <message>
-        <source>the %1 column of P%2 cannot be separated from Q%2 (the field&apos;s %1 component hardly varies: rotations about %1 only?)</source>
-        <translation>the %1 column of P%2 cannot be separated from Q%2 (the field&apos;s %1 component hardly varies: rotations about %1 only?)</translation>
-    </message>
-    <message>
-        <source>%1 not determined</source>
-        <translation>%1 not determined</translation>
-    </message>
-    <message>
-        <source>sensor %1: %2 not determined</source>
-        <translation>sensor %1: %2 not determined</translation>
-    </message>
-    <message>
-        <source>; </source>
-        <translation>; </translation>
-    </message>
-    <message>
-        <source>%1; %2</source>
-        <translation>%1; %2</translation>
-    </message>
-    <message>
-        <source>sensor %1: offset, scale and non-orthogonality determined (condition number %2)</source>
-        <translation>sensor %1: offset, scale and non-orthogonality determined (condition number %2)</translation>
-    </message>
-    <message>
-        <source>its rotation is not observable from |B| (P reported upper triangular, in the sensor&apos;s own x axis and x-y plane)</source>
-        <translation>its rotation is not observable from |B| (P reported upper triangular, in the sensor&apos;s own x axis and x-y plane)</translation>
-    </message>
-    <message>
-        <source>%1 complete samples for %2 parameters: at least %3 needed</source>
-        <translation>%1 complete samples for %2 parameters: at least %3 needed</translation>
-    </message>
-    <message>
-        <source>%1 samples for %2 parameters: at least %3 needed</source>
-        <translation>%1 samples for %2 parameters: at least %3 needed</translation>
-    </message>
-    <message>
-        <source>all %1 parameters determined (rank %2 of %1, condition number %3)</source>
-        <translation>all %1 parameters determined (rank %2 of %1, condition number %3)</translation>
-    </message>
-    <message>
-        <source>%1 (rank %2 of %3)</source>
-        <translation>%1 (rank %2 of %3)</translation>
-    </message>
-    <message>
-        <source>sensors 2-4 aligned to sensor 1 (the array frame is sensor 1&apos;s frame)</source>
-        <translation>sensors 2-4 aligned to sensor 1 (the array frame is sensor 1&apos;s frame)</translation>
-    </message>
-    <message>
-        <source>scalar model: LM on |P B + Q| - F from an algebraic ellipsoid fit</source>
-        <translation>scalar model: LM on |P B + Q| - F from an algebraic ellipsoid fit</translation>
-    </message>
-    <message>
-        <source>full model: sensor 1 by LM on |P B + Q| - F (ellipsoid-fit start), then sensors 2-4 aligned to corrected sensor 1 by closed-form linear least squares (uniform field)</source>
-        <translation>full model: sensor 1 by LM on |P B + Q| - F (ellipsoid-fit start), then sensors 2-4 aligned to corrected sensor 1 by closed-form linear least squares (uniform field)</translation>
-    </message>
-    <message>
-        <source>uniform field: closed-form linear least squares on the tensor components (the global optimum of sum C_T^2), then an LM polish on the %1 residual</source>
-        <translation>uniform field: closed-form linear least squares on the tensor components (the global optimum of sum C_T^2), then an LM polish on the %1 residual</translation>
-    </message>
-    <message>
-        <source>non-uniform field: the tensor is not 0, only its invariants are constant, so DA global search then LM on the %1 residual with the constant c estimated (C_T is the invariant that converges; I1 of the measured tensor has spurious minima)</source>
-        <translation>non-uniform field: the tensor is not 0, only its invariants are constant, so DA global search then LM on the %1 residual with the constant c estimated (C_T is the invariant that converges; I1 of the measured tensor has spurious minima)</translation>
-    </message>
-    <message>
-        <source>requested: closed-form linear least squares</source>
-        <translation>requested: closed-form linear least squares</translation>
-    </message>
-    <message>
-        <source>requested: %1</source>
-        <translation>requested: %1</translation>
-    </message>
-    <message>
-        <source>not identifiable: %1</source>
-        <translation>not identifiable: %1</translation>
-    </message>
-    <message>
-        <source>, </source>
-        <translation>, </translation>
-    </message>
-</context>
-<context>
-    <name>Warnings</name>
-    <message>
-        <source>objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the tensor is not 0; LM often stalls in these spurious minima (ct converges)</source>
-        <translation>objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the tensor is not 0; LM often stalls in these spurious minima (ct converges)</translation>
-    </message>
-    <message>
-        <source>dragonfly result at the bound of %1 (box [%2, %3] in scaled units): consider wider DA bounds</source>
-        <translation>dragonfly result at the bound of %1 (box [%2, %3] in scaled units): consider wider DA bounds</translation>
-    </message>
-    <message>
-        <source>standard deviations from the components residual (the invariant residual is not differentiable where the tensor is 0)</source>
-        <translation>standard deviations from the components residual (the invariant residual is not differentiable where the tensor is 0)</translation>
-    </message>
-    <message>
-        <source>no total field given (--field) and no f_ref column: F = median |B| = %1 nT, so the absolute scale of the sensor is not determined</source>
-        <translation>no total field given (--field) and no f_ref column: F = median |B| = %1 nT, so the absolute scale of the sensor is not determined</translation>
-    </message>
-    <message>
-        <source>ellipsoid fit failed (readings do not span an ellipsoid): LM starts from a sphere</source>
-        <translation>ellipsoid fit failed (readings do not span an ellipsoid): LM starts from a sphere</translation>
-    </message>
-    <message>
-        <source>pipeline &apos;%1&apos; does not apply to the scalar model: LM from the ellipsoid fit</source>
-        <translation>pipeline &apos;%1&apos; does not apply to the scalar model: LM from the ellipsoid fit</translation>
-    </message>
-    <message>
-        <source>LM stopped at the iteration limit (%1)</source>
-        <translation>LM stopped at the iteration limit (%1)</translation>
-    </message>
-    <message>
-        <source>Jacobian not finite during LM</source>
-        <translation>Jacobian not finite during LM</translation>
-    </message>
-    <message>
-        <source>LM failed: %1</source>
-        <translation>LM failed: %1</translation>
-    </message>
-    <message>
-        <source>gradient signal over one baseline (%1 nT) is under 20 times the noise (%2 nT): the target is too far for the baseline</source>
-        <translation>gradient signal over one baseline (%1 nT) is under 20 times the noise (%2 nT): the target is too far for the baseline</translation>
-    </message>
-    <message>
-        <source>no calibration and no background log: uncorrected sensor errors enter the gradient directly</source>
-        <translation>no calibration and no background log: uncorrected sensor errors enter the gradient directly</translation>
-    </message>
-    <message>
-        <source>tensor ill-conditioned (condition %1): the moment is nearly perpendicular to the line of sight (dead zone)</source>
-        <translation>tensor ill-conditioned (condition %1): the moment is nearly perpendicular to the line of sight (dead zone)</translation>
-    </message>
-    <message>
-        <source>target within %1 baselines: closed-form finite-difference error ~%2 m</source>
-        <translation>target within %1 baselines: closed-form finite-difference error ~%2 m</translation>
-    </message>
-    <message>
-        <source>STAR (4 C_T / |grad C_T|) needs the tensor at several points and this log has one array position: range bracketed from NSS and |B| (within a factor of 2), no position</source>
-        <translation>STAR (4 C_T / |grad C_T|) needs the tensor at several points and this log has one array position: range bracketed from NSS and |B| (within a factor of 2), no position</translation>
-    </message>
-    <message>
-        <source>closed-form truncation error expected ~%1 m (2.3 (L/r)^2 r)</source>
-        <translation>closed-form truncation error expected ~%1 m (2.3 (L/r)^2 r)</translation>
-    </message>
-    <message>
-        <source>one sample: noise estimated from the fit residual</source>
-        <translation>one sample: noise estimated from the fit residual</translation>
-    </message>
-    <message>
-        <source>the data do not determine the position (singular fit Jacobian)</source>
-        <translation>the data do not determine the position (singular fit Jacobian)</translation>
-    </message>
-    <message>
-        <source>position poorly determined: sd %1 m at %2 m</source>
-        <translation>position poorly determined: sd %1 m at %2 m</translation>
-    </message>
-    <message>
-        <source>z sign ambiguous: the mirror position (z = %1 m) fits within 3 sigma of the noise (the array is planar; a background log resolves it)</source>
-        <translation>z sign ambiguous: the mirror position (z = %1 m) fits within 3 sigma of the noise (the array is planar; a background log resolves it)</translation>
-    </message>
-    <message>
-        <source>fit residual %1 nT is %2 times the noise: the data do not fit one dipole (sensor errors, a second source, or motion)</source>
-        <translation>fit residual %1 nT is %2 times the noise: the data do not fit one dipole (sensor errors, a second source, or motion)</translation>
-    </message>
-    <message>
-        <source>positioning needs a four-sensor tensor array (layout=cross)</source>
-        <translation>positioning needs a four-sensor tensor array (layout=cross)</translation>
-    </message>
-    <message>
-        <source>no target samples</source>
-        <translation>no target samples</translation>
-    </message>
-    <message>
-        <source>the correction has fewer than 4 sensors</source>
-        <translation>the correction has fewer than 4 sensors</translation>
-    </message>
-    <message>
-        <source>target readings are not finite</source>
-        <translation>target readings are not finite</translation>
-    </message>
-    <message>
-        <source>range from invariants needs the anomaly: give a background log (or a &quot;background&quot; segment)</source>
-        <translation>range from invariants needs the anomaly: give a background log (or a &quot;background&quot; segment)</translation>
-    </message>
-    <message>
-        <source>the closed form needs the anomaly B: give a background log (or a &quot;background&quot; segment), or use the fit</source>
-        <translation>the closed form needs the anomaly B: give a background log (or a &quot;background&quot; segment), or use the fit</translation>
-    </message>
-    <message>
-        <source>the tensor is singular: no closed-form position</source>
-        <translation>the tensor is singular: no closed-form position</translation>
-    </message>
-    <message>
-        <source>cancelled</source>
-        <translation>cancelled</translation>
-    </message>
-    <message>
-        <source>the dipole fit found no solution</source>
-        <translation>the dipole fit found no solution</translation>
-    </message>
-    <message>
-        <source>a two-pass log cannot be split by segment for positioning: log target and background as separate files</source>
-        <translation>a two-pass log cannot be split by segment for positioning: log target and background as separate files</translation>
-    </message>
-    <message>
-        <source>the log has a segment column with &quot;background&quot; but no segment named &quot;target&quot;</source>
-        <translation>the log has a segment column with &quot;background&quot; but no segment named &quot;target&quot;</translation>
-    </message>
-    <message>
-        <source>the background log&apos;s layout differs from the target log&apos;s</source>
-        <translation>the background log&apos;s layout differs from the target log&apos;s</translation>
-    </message>
-    <message>
-        <source>the background log has no sample with every sensor measured</source>
-        <translation>the background log has no sample with every sensor measured</translation>
-    </message>
-    <message>
-        <source>no target sample with every sensor measured (segment &quot;target&quot;)</source>
-        <translation>no target sample with every sensor measured (segment &quot;target&quot;)</translation>
     </message>
 </context>
 <context>

@@ -2,77 +2,6 @@
 <!DOCTYPE TS>
 <TS version="2.1" language="zh_CN">
 <context>
-    <name>Guide</name>
-    <message>
-        <source>The plan has no steps.</source>
-        <translation>计划中没有步骤。</translation>
-    </message>
-    <message>
-        <source>tilt the vertical axis to %1 about %2, turn the table to %3, hold %4 s.</source>
-        <translation>将竖轴绕 %2 轴倾斜至 %1，转台转至 %3，保持 %4 秒。</translation>
-    </message>
-    <message>
-        <source>turn the table to %1, hold %2 s.</source>
-        <translation>转台转至 %1，保持 %2 秒。</translation>
-    </message>
-    <message>
-        <source>Pass A (sensors at 1 &amp; 3), step %1 of %2: %3</source>
-        <translation>A 次（传感器装在 1、3 号位），第 %1 步（共 %2 步）：%3</translation>
-    </message>
-    <message>
-        <source>Pass B (sensors at 2 &amp; 4), step %1 of %2: %3</source>
-        <translation>B 次（传感器装在 2、4 号位），第 %1 步（共 %2 步）：%3</translation>
-    </message>
-    <message>
-        <source>Step %1 of %2: %3</source>
-        <translation>第 %1 步（共 %2 步）：%3</translation>
-    </message>
-    <message>
-        <source>All %1 steps recorded: open the Calibrate tab.</source>
-        <translation>%1 步已全部记录，请打开“校正”页。</translation>
-    </message>
-    <message>
-        <source>Next: %1</source>
-        <translation>下一步：%1</translation>
-    </message>
-    <message>
-        <source>Pass A done. Move the sensors to positions 2 &amp; 4, then repeat the steps. %1</source>
-        <translation>A 次完成。请将传感器移至 2、4 号位，再重复各步。%1</translation>
-    </message>
-    <message>
-        <source>Hold still: %1 of %2 s. %3</source>
-        <translation>保持静止：%1 / %2 秒。%3</translation>
-    </message>
-    <message>
-        <source>Enough data: %1 orientations, coverage %2, quick calibration identifiable (max C_T %3 -&gt; %4 nT/m).</source>
-        <translation>数据已足够：%1 个姿态，覆盖率 %2，快速校正可辨识（C_T 最大值 %3 → %4 nT/m）。</translation>
-    </message>
-    <message>
-        <source>the quick calibration needs at least %1 orientations</source>
-        <translation>快速校正至少需要 %1 个姿态</translation>
-    </message>
-    <message>
-        <source>the quick calibration is not identifiable yet (turn about another axis)</source>
-        <translation>快速校正尚不可辨识（请绕另一轴转动）</translation>
-    </message>
-    <message>
-        <source>%1 orientations needed, %2 recorded</source>
-        <translation>需要 %1 个姿态，已记录 %2 个</translation>
-    </message>
-    <message>
-        <source>coverage %1 of the %2 needed</source>
-        <translation>覆盖率 %1，需要 %2</translation>
-    </message>
-    <message>
-        <source>Not enough data yet: %1.</source>
-        <translation>数据尚不足：%1。</translation>
-    </message>
-    <message>
-        <source>; </source>
-        <translation>；</translation>
-    </message>
-</context>
-<context>
     <name>Ids</name>
     <message>
         <source>components</source>
@@ -93,6 +22,301 @@
     <message>
         <source>da-lm</source>
         <translation>DA-LM</translation>
+    </message>
+</context>
+<context>
+    <name>Messages</name>
+    <message>
+        <source>{n} complete samples for {p} parameters: at least {min} needed</source>
+        <translation>完整样本 {n} 个，待估参数 {p} 个：至少需要 {min} 个样本</translation>
+    </message>
+    <message>
+        <source>{n} samples for {p} parameters: at least {min} needed</source>
+        <translation>样本 {n} 个，待估参数 {p} 个：至少需要 {min} 个样本</translation>
+    </message>
+    <message>
+        <source>objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the tensor is not 0; LM often stalls in these spurious minima (ct converges)</source>
+        <translation>目标函数 I1：实测张量不对称，其 I1 在张量不为 0 的大片区域上为 0；LM 常停滞于这些伪极小值（C_T 可收敛）</translation>
+    </message>
+    <message>
+        <source>dragonfly result at the bound of {parameter} (box [{lower}, {upper}] in scaled units): consider wider DA bounds</source>
+        <translation>蜻蜓算法结果位于 {parameter} 的搜索边界上（缩放单位下的范围 [{lower}, {upper}]）：请考虑放宽 DA 搜索范围</translation>
+    </message>
+    <message>
+        <source>standard deviations from the components residual (the invariant residual is not differentiable where the tensor is 0)</source>
+        <translation>标准差由张量分量残差求得（不变量残差在张量为 0 处不可微）</translation>
+    </message>
+    <message>
+        <source>no total field given (--field) and no f_ref column: F = median |B| = {F} nT, so the absolute scale of the sensor is not determined</source>
+        <translation>未给出总场（--field），也无 f_ref 列：取 F = |B| 的中位数 = {F} nT，因此传感器的绝对标度未确定</translation>
+    </message>
+    <message>
+        <source>ellipsoid fit failed (readings do not span an ellipsoid): LM starts from a sphere</source>
+        <translation>椭球拟合失败（读数不构成椭球）：LM 以球面为初值</translation>
+    </message>
+    <message>
+        <source>pipeline &apos;{pipeline}&apos; does not apply to the scalar model: LM from the ellipsoid fit</source>
+        <translation>流程“{pipeline}”不适用于标量模型：以椭球拟合为初值用 LM 求解</translation>
+    </message>
+    <message>
+        <source>LM stopped at the iteration limit ({max})</source>
+        <translation>LM 达到迭代次数上限（{max}）而停止</translation>
+    </message>
+    <message>
+        <source>Jacobian not finite during LM</source>
+        <translation>LM 迭代中雅可比矩阵出现非有限值</translation>
+    </message>
+    <message>
+        <source>residual not finite at the start</source>
+        <translation>LM 起点处残差不是有限值</translation>
+    </message>
+    <message>
+        <source>LM failed: {reason}</source>
+        <translation>LM 失败：{reason}</translation>
+    </message>
+    <message>
+        <source>calibration cancelled</source>
+        <translation>校正已取消</translation>
+    </message>
+    <message>
+        <source>dragonfly cancelled</source>
+        <translation>蜻蜓算法搜索已取消</translation>
+    </message>
+    <message>
+        <source>all {p} parameters determined (rank {rank} of {p}, condition number {condition})</source>
+        <translation>全部 {p} 个参数均已确定（秩 {rank}/{p}，条件数 {condition}）</translation>
+    </message>
+    <message>
+        <source> (rank {rank} of {p})</source>
+        <translation>（秩 {rank}/{p}）</translation>
+    </message>
+    <message>
+        <source>the {axis} column of P{sensor} cannot be separated from Q{sensor} (the field&apos;s {axis} component hardly varies: rotations about {axis} only?)</source>
+        <translation>P{sensor} 的 {axis} 列无法与 Q{sensor} 分离（磁场 {axis} 分量几乎不变：是否只绕 {axis} 轴转动？）</translation>
+    </message>
+    <message>
+        <source>{names} not determined</source>
+        <translation>{names} 未确定</translation>
+    </message>
+    <message>
+        <source>sensor {sensor}: {names} not determined</source>
+        <translation>传感器 {sensor}：{names} 未确定</translation>
+    </message>
+    <message>
+        <source>sensor {sensor}: offset, scale and non-orthogonality determined (condition number {condition})</source>
+        <translation>传感器 {sensor}：零偏、标度因数和非正交角均已确定（条件数 {condition}）</translation>
+    </message>
+    <message>
+        <source>its rotation is not observable from |B| (P reported upper triangular, in the sensor&apos;s own x axis and x-y plane)</source>
+        <translation>其旋转无法由 |B| 观测（P 按上三角形式给出，以该传感器自身的 x 轴和 x-y 平面为基准）</translation>
+    </message>
+    <message>
+        <source>sensors 2-4 aligned to sensor 1 (the array frame is sensor 1&apos;s frame)</source>
+        <translation>传感器 2–4 已对准传感器 1（阵列坐标系即传感器 1 的坐标系）</translation>
+    </message>
+    <message>
+        <source>not identifiable: {verdict}</source>
+        <translation>不可辨识：{verdict}</translation>
+    </message>
+    <message>
+        <source>uniform field: closed-form linear least squares on the tensor components (the global optimum of sum C_T^2), then an LM polish on the {objective} residual</source>
+        <translation>均匀场：先对张量分量做闭式线性最小二乘（即 sum C_T^2 的全局最优），再以“{objective}”残差做 LM 精修</translation>
+    </message>
+    <message>
+        <source>non-uniform field: the tensor is not 0, only its invariants are constant, so DA global search then LM on the {objective} residual with the constant c estimated (C_T is the invariant that converges; I1 of the measured tensor has spurious minima)</source>
+        <translation>非均匀场：张量不为 0，只有其不变量为常数，因此先做 DA 全局搜索，再以“{objective}”残差做 LM，并估计常数 c（C_T 这一不变量能收敛；实测张量的 I1 有伪极小值）</translation>
+    </message>
+    <message>
+        <source>requested: closed-form linear least squares</source>
+        <translation>按指定：闭式线性最小二乘</translation>
+    </message>
+    <message>
+        <source>requested: {pipeline}</source>
+        <translation>按指定：{pipeline}</translation>
+    </message>
+    <message>
+        <source>scalar model: LM on |P B + Q| - F from an algebraic ellipsoid fit</source>
+        <translation>标量模型：以代数椭球拟合为初值，用 LM 求解 |P B + Q| - F</translation>
+    </message>
+    <message>
+        <source>full model: sensor 1 by LM on |P B + Q| - F (ellipsoid-fit start), then sensors 2-4 aligned to corrected sensor 1 by closed-form linear least squares (uniform field)</source>
+        <translation>完整模型：传感器 1 以椭球拟合为初值，用 LM 求解 |P B + Q| - F；再用闭式线性最小二乘将传感器 2–4 对准校正后的传感器 1（均匀场）</translation>
+    </message>
+    <message>
+        <source>simulation truth: the corrections that undo the simulated sensor errors</source>
+        <translation>仿真真值：抵消仿真传感器误差的校正量</translation>
+    </message>
+    <message>
+        <source>The calibration was computed from another log (SHA-256 {sha256}...): the statistics are those of this log.</source>
+        <translation>此校正由另一份日志计算得出（SHA-256 {sha256}...）：统计量取自本日志。</translation>
+    </message>
+    <message>
+        <source>gradient signal over one baseline ({signal} nT) is under 20 times the noise ({noise} nT): the target is too far for the baseline</source>
+        <translation>一个基线上的梯度信号（{signal} nT）不到噪声（{noise} nT）的 20 倍：对此基线而言目标过远</translation>
+    </message>
+    <message>
+        <source>no calibration and no background log: uncorrected sensor errors enter the gradient directly</source>
+        <translation>既无校正也无背景日志：未校正的传感器误差直接进入梯度</translation>
+    </message>
+    <message>
+        <source>tensor ill-conditioned (condition {condition}): the moment is nearly perpendicular to the line of sight (dead zone)</source>
+        <translation>张量病态（条件数 {condition}）：磁矩几乎垂直于视线方向（盲区）</translation>
+    </message>
+    <message>
+        <source>target within {baselines} baselines: closed-form finite-difference error ~{error} m</source>
+        <translation>目标距离在 {baselines} 个基线以内：闭式解的有限差分误差约 {error} m</translation>
+    </message>
+    <message>
+        <source>STAR (4 C_T / |grad C_T|) needs the tensor at several points and this log has one array position: range bracketed from NSS and |B| (within a factor of 2), no position</source>
+        <translation>STAR（4 C_T / |grad C_T|）需要多个位置上的张量，而本日志只有一个阵列位置：仅由 NSS 和 |B| 给出距离范围（误差在 2 倍以内），不给出位置</translation>
+    </message>
+    <message>
+        <source>closed-form truncation error expected ~{error} m (2.3 (L/r)^2 r)</source>
+        <translation>闭式解的截断误差预计约 {error} m（2.3 (L/r)^2 r）</translation>
+    </message>
+    <message>
+        <source>one sample: noise estimated from the fit residual</source>
+        <translation>只有一个样本：噪声由拟合残差估计</translation>
+    </message>
+    <message>
+        <source>the data do not determine the position (singular fit Jacobian)</source>
+        <translation>数据不能确定位置（拟合的雅可比矩阵奇异）</translation>
+    </message>
+    <message>
+        <source>position poorly determined: sd {sd} m at {distance} m</source>
+        <translation>位置确定精度差：距离 {distance} m 处标准差 {sd} m</translation>
+    </message>
+    <message>
+        <source>z sign ambiguous: the mirror position (z = {z} m) fits within 3 sigma of the noise (the array is planar; a background log resolves it)</source>
+        <translation>z 的符号不确定：镜像位置（z = {z} m）的拟合差异在噪声的 3 倍标准差以内（阵列为平面；提供背景日志可消除）</translation>
+    </message>
+    <message>
+        <source>fit residual {residual} nT is {ratio} times the noise: the data do not fit one dipole (sensor errors, a second source, or motion)</source>
+        <translation>拟合残差 {residual} nT，为噪声的 {ratio} 倍：数据不符合单个偶极子（传感器误差、另有磁源或运动）</translation>
+    </message>
+    <message>
+        <source>a two-pass log cannot be split by segment for positioning: log target and background as separate files</source>
+        <translation>两次测量的日志不能按 segment 拆分用于定位：请将目标和背景分别记录为单独的文件</translation>
+    </message>
+    <message>
+        <source>the log has a segment column with &quot;background&quot; but no segment named &quot;target&quot;</source>
+        <translation>日志的 segment 列中有 &quot;background&quot;，但没有名为 &quot;target&quot; 的段</translation>
+    </message>
+    <message>
+        <source>the background log&apos;s layout differs from the target log&apos;s</source>
+        <translation>背景日志的阵列布局与目标日志不同</translation>
+    </message>
+    <message>
+        <source>the background log has no sample with every sensor measured</source>
+        <translation>背景日志中没有所有传感器均有测量的样本</translation>
+    </message>
+    <message>
+        <source>no target sample with every sensor measured (segment &quot;target&quot;)</source>
+        <translation>没有所有传感器均有测量的目标样本（segment 为 &quot;target&quot;）</translation>
+    </message>
+    <message>
+        <source>positioning needs a four-sensor tensor array (layout=cross)</source>
+        <translation>定位需要四传感器张量阵列（layout=cross）</translation>
+    </message>
+    <message>
+        <source>no target samples</source>
+        <translation>没有目标样本</translation>
+    </message>
+    <message>
+        <source>the correction has fewer than 4 sensors</source>
+        <translation>校正中的传感器少于 4 个</translation>
+    </message>
+    <message>
+        <source>target readings are not finite</source>
+        <translation>目标读数不是有限值</translation>
+    </message>
+    <message>
+        <source>range from invariants needs the anomaly: give a background log (or a &quot;background&quot; segment)</source>
+        <translation>由不变量求距离需要异常场：请提供背景日志（或 segment 为 &quot;background&quot; 的行）</translation>
+    </message>
+    <message>
+        <source>the closed form needs the anomaly B: give a background log (or a &quot;background&quot; segment), or use the fit</source>
+        <translation>闭式解需要异常场 B：请提供背景日志（或 segment 为 &quot;background&quot; 的行），或改用偶极子拟合</translation>
+    </message>
+    <message>
+        <source>the tensor is singular: no closed-form position</source>
+        <translation>张量奇异：无法给出闭式解位置</translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation>已取消</translation>
+    </message>
+    <message>
+        <source>the dipole fit found no solution</source>
+        <translation>偶极子拟合未找到解</translation>
+    </message>
+    <message>
+        <source>The plan has no steps.</source>
+        <translation>计划中没有步骤。</translation>
+    </message>
+    <message>
+        <source>Step {number} of {of}: {action}</source>
+        <translation>第 {number} 步（共 {of} 步）：{action}</translation>
+    </message>
+    <message>
+        <source>Pass A (sensors at 1 &amp; 3), step {number} of {of}: {action}</source>
+        <translation>A 次（传感器装在 1、3 号位），第 {number} 步（共 {of} 步）：{action}</translation>
+    </message>
+    <message>
+        <source>Pass B (sensors at 2 &amp; 4), step {number} of {of}: {action}</source>
+        <translation>B 次（传感器装在 2、4 号位），第 {number} 步（共 {of} 步）：{action}</translation>
+    </message>
+    <message>
+        <source>turn the table to {heading}°, hold {hold} s.</source>
+        <translation>转台转至 {heading}°，保持 {hold} 秒。</translation>
+    </message>
+    <message>
+        <source>tilt the vertical axis to {tilt}° about {axis}, turn the table to {heading}°, hold {hold} s.</source>
+        <translation>将竖轴绕 {axis} 轴倾斜至 {tilt}°，转台转至 {heading}°，保持 {hold} 秒。</translation>
+    </message>
+    <message>
+        <source>Next: {step}</source>
+        <translation>下一步：{step}</translation>
+    </message>
+    <message>
+        <source>Pass A done. Move the sensors to positions 2 &amp; 4, then repeat the steps. {next}</source>
+        <translation>A 次完成。请将传感器移至 2、4 号位，再重复各步。{next}</translation>
+    </message>
+    <message>
+        <source>Hold still: {held} of {hold} s. {next}</source>
+        <translation>保持静止：{held} / {hold} 秒。{next}</translation>
+    </message>
+    <message>
+        <source>All {n} steps recorded: open the Calibrate tab.</source>
+        <translation>{n} 步已全部记录，请打开“校正”页。</translation>
+    </message>
+    <message>
+        <source>Enough data: {n} orientations, coverage {coverage} %, quick calibration identifiable (max C_T {ct_before} -&gt; {ct_after} nT/m).</source>
+        <translation>数据已足够：{n} 个姿态，覆盖率 {coverage} %，快速校正可辨识（C_T 最大值 {ct_before} → {ct_after} nT/m）。</translation>
+    </message>
+    <message>
+        <source>Not enough data yet: {missing}.</source>
+        <translation>数据尚不足：{missing}。</translation>
+    </message>
+    <message>
+        <source>the quick calibration needs at least {n} orientations</source>
+        <translation>快速校正至少需要 {n} 个姿态</translation>
+    </message>
+    <message>
+        <source>the quick calibration is not identifiable yet (turn about another axis)</source>
+        <translation>快速校正尚不可辨识（请绕另一轴转动）</translation>
+    </message>
+    <message>
+        <source>{min} orientations needed, {n} recorded</source>
+        <translation>需要 {min} 个姿态，已记录 {n} 个</translation>
+    </message>
+    <message>
+        <source>coverage {coverage} % of the {min} % needed</source>
+        <translation>覆盖率 {coverage} %，需要 {min} %</translation>
+    </message>
+    <message>
+        <source>; </source>
+        <translation>；</translation>
     </message>
 </context>
 <context>
@@ -647,225 +871,6 @@
     <message>
         <source>covariance</source>
         <translation>协方差</translation>
-    </message>
-    <message>
-        <source>the %1 column of P%2 cannot be separated from Q%2 (the field&apos;s %1 component hardly varies: rotations about %1 only?)</source>
-        <translation>P%2 的 %1 列无法与 Q%2 分离（磁场 %1 分量几乎不变：是否只绕 %1 轴转动？）</translation>
-    </message>
-    <message>
-        <source>%1 not determined</source>
-        <translation>%1 未确定</translation>
-    </message>
-    <message>
-        <source>sensor %1: %2 not determined</source>
-        <translation>传感器 %1：%2 未确定</translation>
-    </message>
-    <message>
-        <source>; </source>
-        <translation>；</translation>
-    </message>
-    <message>
-        <source>%1; %2</source>
-        <translation>%1；%2</translation>
-    </message>
-    <message>
-        <source>sensor %1: offset, scale and non-orthogonality determined (condition number %2)</source>
-        <translation>传感器 %1：零偏、标度因数和非正交角均已确定（条件数 %2）</translation>
-    </message>
-    <message>
-        <source>its rotation is not observable from |B| (P reported upper triangular, in the sensor&apos;s own x axis and x-y plane)</source>
-        <translation>其旋转无法由 |B| 观测（P 按上三角形式给出，以该传感器自身的 x 轴和 x-y 平面为基准）</translation>
-    </message>
-    <message>
-        <source>%1 complete samples for %2 parameters: at least %3 needed</source>
-        <translation>完整样本 %1 个，待估参数 %2 个：至少需要 %3 个样本</translation>
-    </message>
-    <message>
-        <source>%1 samples for %2 parameters: at least %3 needed</source>
-        <translation>样本 %1 个，待估参数 %2 个：至少需要 %3 个样本</translation>
-    </message>
-    <message>
-        <source>all %1 parameters determined (rank %2 of %1, condition number %3)</source>
-        <translation>全部 %1 个参数均已确定（秩 %2/%1，条件数 %3）</translation>
-    </message>
-    <message>
-        <source>%1 (rank %2 of %3)</source>
-        <translation>%1（秩 %2/%3）</translation>
-    </message>
-    <message>
-        <source>sensors 2-4 aligned to sensor 1 (the array frame is sensor 1&apos;s frame)</source>
-        <translation>传感器 2–4 已对准传感器 1（阵列坐标系即传感器 1 的坐标系）</translation>
-    </message>
-    <message>
-        <source>scalar model: LM on |P B + Q| - F from an algebraic ellipsoid fit</source>
-        <translation>标量模型：以代数椭球拟合为初值，用 LM 求解 |P B + Q| - F</translation>
-    </message>
-    <message>
-        <source>full model: sensor 1 by LM on |P B + Q| - F (ellipsoid-fit start), then sensors 2-4 aligned to corrected sensor 1 by closed-form linear least squares (uniform field)</source>
-        <translation>完整模型：传感器 1 以椭球拟合为初值，用 LM 求解 |P B + Q| - F；再用闭式线性最小二乘将传感器 2–4 对准校正后的传感器 1（均匀场）</translation>
-    </message>
-    <message>
-        <source>uniform field: closed-form linear least squares on the tensor components (the global optimum of sum C_T^2), then an LM polish on the %1 residual</source>
-        <translation>均匀场：先对张量分量做闭式线性最小二乘（即 sum C_T^2 的全局最优），再以“%1”残差做 LM 精修</translation>
-    </message>
-    <message>
-        <source>non-uniform field: the tensor is not 0, only its invariants are constant, so DA global search then LM on the %1 residual with the constant c estimated (C_T is the invariant that converges; I1 of the measured tensor has spurious minima)</source>
-        <translation>非均匀场：张量不为 0，只有其不变量为常数，因此先做 DA 全局搜索，再以“%1”残差做 LM，并估计常数 c（C_T 这一不变量能收敛；实测张量的 I1 有伪极小值）</translation>
-    </message>
-    <message>
-        <source>requested: closed-form linear least squares</source>
-        <translation>按指定：闭式线性最小二乘</translation>
-    </message>
-    <message>
-        <source>requested: %1</source>
-        <translation>按指定：%1</translation>
-    </message>
-    <message>
-        <source>not identifiable: %1</source>
-        <translation>不可辨识：%1</translation>
-    </message>
-    <message>
-        <source>, </source>
-        <translation>、</translation>
-    </message>
-</context>
-<context>
-    <name>Warnings</name>
-    <message>
-        <source>objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the tensor is not 0; LM often stalls in these spurious minima (ct converges)</source>
-        <translation>目标函数 I1：实测张量不对称，其 I1 在张量不为 0 的大片区域上为 0；LM 常停滞于这些伪极小值（C_T 可收敛）</translation>
-    </message>
-    <message>
-        <source>dragonfly result at the bound of %1 (box [%2, %3] in scaled units): consider wider DA bounds</source>
-        <translation>蜻蜓算法结果位于 %1 的搜索边界上（缩放单位下的范围 [%2, %3]）：请考虑放宽 DA 搜索范围</translation>
-    </message>
-    <message>
-        <source>standard deviations from the components residual (the invariant residual is not differentiable where the tensor is 0)</source>
-        <translation>标准差由张量分量残差求得（不变量残差在张量为 0 处不可微）</translation>
-    </message>
-    <message>
-        <source>no total field given (--field) and no f_ref column: F = median |B| = %1 nT, so the absolute scale of the sensor is not determined</source>
-        <translation>未给出总场（--field），也无 f_ref 列：取 F = |B| 的中位数 = %1 nT，因此传感器的绝对标度未确定</translation>
-    </message>
-    <message>
-        <source>ellipsoid fit failed (readings do not span an ellipsoid): LM starts from a sphere</source>
-        <translation>椭球拟合失败（读数不构成椭球）：LM 以球面为初值</translation>
-    </message>
-    <message>
-        <source>pipeline &apos;%1&apos; does not apply to the scalar model: LM from the ellipsoid fit</source>
-        <translation>流程“%1”不适用于标量模型：以椭球拟合为初值用 LM 求解</translation>
-    </message>
-    <message>
-        <source>LM stopped at the iteration limit (%1)</source>
-        <translation>LM 达到迭代次数上限（%1）而停止</translation>
-    </message>
-    <message>
-        <source>Jacobian not finite during LM</source>
-        <translation>LM 迭代中雅可比矩阵出现非有限值</translation>
-    </message>
-    <message>
-        <source>LM failed: %1</source>
-        <translation>LM 失败：%1</translation>
-    </message>
-    <message>
-        <source>gradient signal over one baseline (%1 nT) is under 20 times the noise (%2 nT): the target is too far for the baseline</source>
-        <translation>一个基线上的梯度信号（%1 nT）不到噪声（%2 nT）的 20 倍：对此基线而言目标过远</translation>
-    </message>
-    <message>
-        <source>no calibration and no background log: uncorrected sensor errors enter the gradient directly</source>
-        <translation>既无校正也无背景日志：未校正的传感器误差直接进入梯度</translation>
-    </message>
-    <message>
-        <source>tensor ill-conditioned (condition %1): the moment is nearly perpendicular to the line of sight (dead zone)</source>
-        <translation>张量病态（条件数 %1）：磁矩几乎垂直于视线方向（盲区）</translation>
-    </message>
-    <message>
-        <source>target within %1 baselines: closed-form finite-difference error ~%2 m</source>
-        <translation>目标距离在 %1 个基线以内：闭式解的有限差分误差约 %2 m</translation>
-    </message>
-    <message>
-        <source>STAR (4 C_T / |grad C_T|) needs the tensor at several points and this log has one array position: range bracketed from NSS and |B| (within a factor of 2), no position</source>
-        <translation>STAR（4 C_T / |grad C_T|）需要多个位置上的张量，而本日志只有一个阵列位置：仅由 NSS 和 |B| 给出距离范围（误差在 2 倍以内），不给出位置</translation>
-    </message>
-    <message>
-        <source>closed-form truncation error expected ~%1 m (2.3 (L/r)^2 r)</source>
-        <translation>闭式解的截断误差预计约 %1 m（2.3 (L/r)^2 r）</translation>
-    </message>
-    <message>
-        <source>one sample: noise estimated from the fit residual</source>
-        <translation>只有一个样本：噪声由拟合残差估计</translation>
-    </message>
-    <message>
-        <source>the data do not determine the position (singular fit Jacobian)</source>
-        <translation>数据不能确定位置（拟合的雅可比矩阵奇异）</translation>
-    </message>
-    <message>
-        <source>position poorly determined: sd %1 m at %2 m</source>
-        <translation>位置确定精度差：距离 %2 m 处标准差 %1 m</translation>
-    </message>
-    <message>
-        <source>z sign ambiguous: the mirror position (z = %1 m) fits within 3 sigma of the noise (the array is planar; a background log resolves it)</source>
-        <translation>z 的符号不确定：镜像位置（z = %1 m）的拟合差异在噪声的 3 倍标准差以内（阵列为平面；提供背景日志可消除）</translation>
-    </message>
-    <message>
-        <source>fit residual %1 nT is %2 times the noise: the data do not fit one dipole (sensor errors, a second source, or motion)</source>
-        <translation>拟合残差 %1 nT，为噪声的 %2 倍：数据不符合单个偶极子（传感器误差、另有磁源或运动）</translation>
-    </message>
-    <message>
-        <source>positioning needs a four-sensor tensor array (layout=cross)</source>
-        <translation>定位需要四传感器张量阵列（layout=cross）</translation>
-    </message>
-    <message>
-        <source>no target samples</source>
-        <translation>没有目标样本</translation>
-    </message>
-    <message>
-        <source>the correction has fewer than 4 sensors</source>
-        <translation>校正中的传感器少于 4 个</translation>
-    </message>
-    <message>
-        <source>target readings are not finite</source>
-        <translation>目标读数不是有限值</translation>
-    </message>
-    <message>
-        <source>range from invariants needs the anomaly: give a background log (or a &quot;background&quot; segment)</source>
-        <translation>由不变量求距离需要异常场：请提供背景日志（或 segment 为 &quot;background&quot; 的行）</translation>
-    </message>
-    <message>
-        <source>the closed form needs the anomaly B: give a background log (or a &quot;background&quot; segment), or use the fit</source>
-        <translation>闭式解需要异常场 B：请提供背景日志（或 segment 为 &quot;background&quot; 的行），或改用偶极子拟合</translation>
-    </message>
-    <message>
-        <source>the tensor is singular: no closed-form position</source>
-        <translation>张量奇异：无法给出闭式解位置</translation>
-    </message>
-    <message>
-        <source>cancelled</source>
-        <translation>已取消</translation>
-    </message>
-    <message>
-        <source>the dipole fit found no solution</source>
-        <translation>偶极子拟合未找到解</translation>
-    </message>
-    <message>
-        <source>a two-pass log cannot be split by segment for positioning: log target and background as separate files</source>
-        <translation>两次测量的日志不能按 segment 拆分用于定位：请将目标和背景分别记录为单独的文件</translation>
-    </message>
-    <message>
-        <source>the log has a segment column with &quot;background&quot; but no segment named &quot;target&quot;</source>
-        <translation>日志的 segment 列中有 &quot;background&quot;，但没有名为 &quot;target&quot; 的段</translation>
-    </message>
-    <message>
-        <source>the background log&apos;s layout differs from the target log&apos;s</source>
-        <translation>背景日志的阵列布局与目标日志不同</translation>
-    </message>
-    <message>
-        <source>the background log has no sample with every sensor measured</source>
-        <translation>背景日志中没有所有传感器均有测量的样本</translation>
-    </message>
-    <message>
-        <source>no target sample with every sensor measured (segment &quot;target&quot;)</source>
-        <translation>没有所有传感器均有测量的目标样本（segment 为 &quot;target&quot;）</translation>
     </message>
 </context>
 <context>

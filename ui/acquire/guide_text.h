@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// The guided procedure's sentences in the interface language, composed from core's structured
-// state (procedure.h). In English they read as core's own strings, which the CLI prints.
+// The guided procedure's sentences in the interface language: core's messages (procedure.h)
+// through text/message_text.h.
 #include <QString>
 
 #include "tensorcal/procedure.h"

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "calibrate/verdict_text.h"
-#include "text/warning_text.h"
+#include "text/message_text.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -64,7 +64,8 @@ QString verdictText(const CalibrationResult& r) {
     QString text = calibrationVerdictText(r);
     // A not-identifiable status only repeats the verdict ("not identifiable: " + verdict).
     const bool repeats = r.status.code == StatusCode::NotIdentifiable && !text.isEmpty();
-    if (!r.status.ok() && !repeats && !r.status.message.empty() && r.status.message != r.verdict) {
+    if (!r.status.ok() && !repeats && !r.status.message.empty() &&
+        r.status.message != englishVerdict(r)) {
         if (!text.isEmpty()) text += ' ';
         text += statusMessageText(r);
     }
@@ -74,7 +75,7 @@ QString verdictText(const CalibrationResult& r) {
 
 QStringList warningLines(const CalibrationResult& r) {
     QStringList out;
-    for (const std::string& w : r.warnings) out << warningText(w);
+    for (const Message& w : r.warnings) out << messageText(w);
     return out;
 }
 
@@ -179,7 +180,7 @@ QStringList solverSummaryLines(const CalibrationResult& r) {
         pipeline += QCoreApplication::translate("Results", " (requested: %1)")
                         .arg(pipelineName(r.pipeline_requested));
     out << QCoreApplication::translate("Results", "Pipeline: %1").arg(pipeline);
-    if (!r.pipeline_reason.empty())
+    if (r.pipeline_reason)
         out << QCoreApplication::translate("Results", "Why: %1").arg(pipelineReasonText(r));
     out << QCoreApplication::translate("Results", "Model: %1; objective: %2")
                .arg(modelName(r.model), objectiveWithResidual(r));

@@ -16,7 +16,7 @@
 #include "positioning/positioning_view.h"
 #include "session/session_store.h"
 #include "shell/main_window.h"
-#include "text/warning_text.h"
+#include "text/message_text.h"
 
 namespace tensorcal::ui {
 
@@ -125,7 +125,7 @@ bool PositioningPanel::simulateTable2(int samples, double noise_nT, std::uint64_
     LocateInput in;
     const Status st = makeLocateInput(sim.log, nullptr, &in);
     if (!st.ok()) {
-        showMessage(warningText(st.message), true);
+        showMessage(statusText(st), true);
         return false;
     }
     LocateOptions o = optionsFromControls();
@@ -142,7 +142,7 @@ bool PositioningPanel::locateSession() {
     LocateInput in;
     const Status st = makeLocateInput(ds, nullptr, &in);
     if (!st.ok()) {
-        showMessage(warningText(st.message), true);
+        showMessage(statusText(st), true);
         return false;
     }
     LocateOptions o = optionsFromControls();
@@ -183,7 +183,7 @@ void PositioningPanel::onFinished() {
     showSummary(s);
     const Status& st = s.corrected.status;
     if (!st.ok())
-        showMessage(warningText(st.message), true);
+        showMessage(statusText(st), true);
     else
         showMessage(tr("Located (%1): %2 target and %3 background samples.")
                         .arg(source_)
@@ -203,11 +203,9 @@ void PositioningPanel::showSummary(const PositioningSummary& s) {
         numbers_->setItem(k, 1, new QTableWidgetItem(positioningRowValue(row, s)));
     }
     QStringList w;
-    for (const std::string& text : s.uncorrected.warnings)
-        w << tr("before: %1").arg(warningText(text));
+    for (const Message& m : s.uncorrected.warnings) w << tr("before: %1").arg(messageText(m));
     if (s.has_correction)
-        for (const std::string& text : s.corrected.warnings)
-            w << tr("after: %1").arg(warningText(text));
+        for (const Message& m : s.corrected.warnings) w << tr("after: %1").arg(messageText(m));
     warnings_->setText(w.join("\n"));
 }
 

@@ -4,7 +4,7 @@
 #include <QCoreApplication>
 #include <cstring>
 
-#include "text/warning_text.h"
+#include "text/message_text.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -47,20 +47,19 @@ const char* find(const Name (&names)[N], const std::string& id) {
     return nullptr;
 }
 
-QString text(const char* source, bool translated) {
-    return translated ? QCoreApplication::translate(kContext, source) : QString::fromUtf8(source);
+QString text(const char* source) {
+    return QCoreApplication::translate(kContext, source);
 }
 
-// The label for an id, in English or translated; empty for an unknown id.
-QString labelFor(const std::string& id, bool translated) {
-    if (const char* row = find(kRows, id)) return text(row, translated);
+// The label for an id, translated; empty for an unknown id.
+QString labelFor(const std::string& id) {
+    if (const char* row = find(kRows, id)) return text(row);
     const std::size_t dot = id.find('.');
     if (dot == std::string::npos) return {};
     const char* stage = find(kStages, id.substr(0, dot));
     const char* quantity = find(kQuantities, id.substr(dot + 1));
     if (!stage || !quantity) return {};
-    return text(QT_TRANSLATE_NOOP("PositioningRows", "%1: %2"), translated)
-        .arg(text(stage, translated), text(quantity, translated));
+    return text(QT_TRANSLATE_NOOP("PositioningRows", "%1: %2")).arg(text(stage), text(quantity));
 }
 
 [[maybe_unused]] const char* const kMethods[] = {QT_TRANSLATE_NOOP("PositioningRows", "euler"),
@@ -68,30 +67,29 @@ QString labelFor(const std::string& id, bool translated) {
                                                  QT_TRANSLATE_NOOP("PositioningRows", "star")};
 
 // Core's describe(): the method's id, then what was done with the background.
-QString methodFor(const LocateResult& r, bool translated) {
-    QString m = text(toString(r.method), translated);
+QString methodFor(const LocateResult& r) {
+    QString m = text(toString(r.method));
     if (r.background_fitted)
-        m += text(QT_TRANSLATE_NOOP("PositioningRows", ", uniform background fitted"), translated);
+        m += text(QT_TRANSLATE_NOOP("PositioningRows", ", uniform background fitted"));
     if (r.background_subtracted)
-        m += text(QT_TRANSLATE_NOOP("PositioningRows", ", background log subtracted"), translated);
+        m += text(QT_TRANSLATE_NOOP("PositioningRows", ", background log subtracted"));
     return m;
 }
 
 }  // namespace
 
 QString positioningRowLabel(const SummaryRow& row) {
-    const QString core = QString::fromStdString(row.label);
-    // The English composition must be core's label, else the id no longer means these words.
-    if (labelFor(row.id, false) != core) return core;
-    return labelFor(row.id, true);
+    const QString label = labelFor(row.id);
+    return label.isEmpty() ? QString::fromStdString(row.label) : label;
 }
 
 QString positioningRowValue(const SummaryRow& row, const PositioningSummary& summary) {
-    const QString core = QString::fromStdString(row.value);
-    const std::string status = ".status";
-    if (row.id.size() > status.size() && row.id.ends_with(status)) return warningText(row.value);
-    if (row.id != "method" || methodFor(summary.corrected, false) != core) return core;
-    return methodFor(summary.corrected, true);
+    if (row.id == "method") return methodFor(summary.corrected);
+    // "<stage>.status": "after" is the corrected run, "before" and "uncorrected" the raw one.
+    if (row.id.ends_with(".status"))
+        return statusText(row.id.starts_with("after.") ? summary.corrected.status
+                                                       : summary.uncorrected.status);
+    return QString::fromStdString(row.value);
 }
 
 }  // namespace tensorcal::ui

@@ -2,9 +2,8 @@
 #pragma once
 // The positioning summary's rows (core's summaryRows) in the interface language. Rows are
 // named by core's stable id; an id this table does not know (a newer core) keeps core's English
-// label. The method row's value is composed from the result's fields and shown translated only
-// when its English composition is core's text; a status row's message goes through
-// warningText.
+// label. The method row's value is composed from the result's fields; a status row's value is
+// the stage's status message (text/message_text.h).
 #include <QString>
 
 #include "tensorcal/positioning.h"

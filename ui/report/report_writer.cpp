@@ -165,7 +165,7 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
                 .arg(in.log.samples.size())
                 .arg(r.samples > 0 ? r.samples : int(r.before.size()))
                 .arg(modelName(r.model), objectiveWithResidual(r), pipelineName(r.pipeline_used),
-                     r.pipeline_reason.empty() ? QString() : " (" + pipelineReasonText(r) + ")"));
+                     !r.pipeline_reason ? QString() : " (" + pipelineReasonText(r) + ")"));
 
         L.heading(
             QCoreApplication::translate("Report", "Tensor norm C_T before and after correction"));
@@ -288,7 +288,8 @@ CalibrationResult resultFromFile(const CalibrationFile& file, const Dataset& log
     r.noise_sigma = file.noise_sigma;
     r.condition_number = file.condition_number;
     r.seed = file.seed;
-    if (!file.identifiable) r.status = Status::error(StatusCode::NotIdentifiable, file.verdict);
+    if (!file.identifiable)
+        r.status = Status::error(StatusCode::NotIdentifiable, joinEnglish(file.verdict));
     // Parameters: every sensor whose correction is not the identity (or has uncertainties).
     for (int s = 0; s < int(file.correction.sensors.size()); ++s) {
         const SensorCorrection& c = file.correction.sensors[std::size_t(s)];

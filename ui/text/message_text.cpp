@@ -1,191 +1,321 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "text/warning_text.h"
+#include "text/message_text.h"
 
 #include <QCoreApplication>
-#include <QRegularExpression>
-#include <QStringList>
-#include <vector>
 
 namespace tensorcal::ui {
 namespace {
 
-// What a placeholder of a format matches: printf's %g / %f numbers, an integer, a parameter
-// of the DA box (boundName in calibration_paper.cpp), a pipeline id, or free text (a Ceres
-// message).
-const char* capturePattern(char kind) {
-    switch (kind) {
-        case 'n':
-            return R"(([-+]?(?:[0-9]+\.?[0-9]*(?:e[-+]?[0-9]+)?|inf|nan)))";
-        case 'i':
-            return "([0-9]+)";
-        case 'b':
-            return R"((c|[PQ][0-9](?:\[[0-9]\])+))";
-        case 'p':
-            return "(default|linear|lm|da-lm)";
+struct Entry {
+    MessageCode code;
+    const char* source;  // core's English template, word for word: the .ts files key on it
+};
+
+// One entry per code of core/include/tensorcal/message_codes.inc (test_message_text checks
+// that none is missing, that each source is core's English and each translation keeps its
+// placeholders).
+const Entry kTable[] = {
+    {MessageCode::CalTooFewSamples,
+     QT_TRANSLATE_NOOP("Messages",
+                       "{n} complete samples for {p} parameters: at least {min} needed")},
+    {MessageCode::CalTooFewScalarSamples,
+     QT_TRANSLATE_NOOP("Messages", "{n} samples for {p} parameters: at least {min} needed")},
+    {MessageCode::CalI1SpuriousMinima,
+     QT_TRANSLATE_NOOP("Messages",
+                       "objective i1: I1 of the measured, non-symmetric tensor is 0 on "
+                       "a large set where the tensor is not 0; LM often stalls in "
+                       "these spurious minima (ct converges)")},
+    {MessageCode::CalDaAtBound,
+     QT_TRANSLATE_NOOP("Messages",
+                       "dragonfly result at the bound of {parameter} (box [{lower}, "
+                       "{upper}] in scaled units): consider wider DA bounds")},
+    {MessageCode::CalSdFromComponents,
+     QT_TRANSLATE_NOOP("Messages",
+                       "standard deviations from the components residual (the "
+                       "invariant residual is not differentiable where the tensor is "
+                       "0)")},
+    {MessageCode::CalNoTotalField,
+     QT_TRANSLATE_NOOP("Messages",
+                       "no total field given (--field) and no f_ref column: F = median "
+                       "|B| = {F} nT, so the absolute scale of the sensor is not "
+                       "determined")},
+    {MessageCode::CalEllipsoidFitFailed,
+     QT_TRANSLATE_NOOP("Messages",
+                       "ellipsoid fit failed (readings do not span an ellipsoid): LM "
+                       "starts from a sphere")},
+    {MessageCode::CalPipelineNotScalar,
+     QT_TRANSLATE_NOOP("Messages",
+                       "pipeline '{pipeline}' does not apply to the scalar model: LM "
+                       "from the ellipsoid fit")},
+    {MessageCode::CalLmIterationLimit,
+     QT_TRANSLATE_NOOP("Messages", "LM stopped at the iteration limit ({max})")},
+    {MessageCode::CalLmJacobianNotFinite,
+     QT_TRANSLATE_NOOP("Messages", "Jacobian not finite during LM")},
+    {MessageCode::CalLmResidualNotFinite,
+     QT_TRANSLATE_NOOP("Messages", "residual not finite at the start")},
+    {MessageCode::CalLmFailed, QT_TRANSLATE_NOOP("Messages", "LM failed: {reason}")},
+    {MessageCode::CalCancelled, QT_TRANSLATE_NOOP("Messages", "calibration cancelled")},
+    {MessageCode::CalDaCancelled, QT_TRANSLATE_NOOP("Messages", "dragonfly cancelled")},
+    {MessageCode::CalAllDetermined,
+     QT_TRANSLATE_NOOP("Messages",
+                       "all {p} parameters determined (rank {rank} of {p}, condition "
+                       "number {condition})")},
+    {MessageCode::CalRank, QT_TRANSLATE_NOOP("Messages", "(rank {rank} of {p})")},
+    {MessageCode::CalColumnInseparable,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the {axis} column of P{sensor} cannot be separated from "
+                       "Q{sensor} (the field's {axis} component hardly varies: "
+                       "rotations about {axis} only?)")},
+    {MessageCode::CalNotDetermined, QT_TRANSLATE_NOOP("Messages", "{names} not determined")},
+    {MessageCode::CalSensorNotDetermined,
+     QT_TRANSLATE_NOOP("Messages", "sensor {sensor}: {names} not determined")},
+    {MessageCode::CalScalarDetermined,
+     QT_TRANSLATE_NOOP("Messages",
+                       "sensor {sensor}: offset, scale and non-orthogonality "
+                       "determined (condition number {condition})")},
+    {MessageCode::CalScalarRotation,
+     QT_TRANSLATE_NOOP("Messages",
+                       "its rotation is not observable from |B| (P reported upper "
+                       "triangular, in the sensor's own x axis and x-y plane)")},
+    {MessageCode::CalFullAligned,
+     QT_TRANSLATE_NOOP("Messages",
+                       "sensors 2-4 aligned to sensor 1 (the array frame is sensor 1's "
+                       "frame)")},
+    {MessageCode::CalNotIdentifiable, QT_TRANSLATE_NOOP("Messages", "not identifiable: {verdict}")},
+    {MessageCode::CalReasonUniform,
+     QT_TRANSLATE_NOOP("Messages",
+                       "uniform field: closed-form linear least squares on the tensor "
+                       "components (the global optimum of sum C_T^2), then an LM "
+                       "polish on the {objective} residual")},
+    {MessageCode::CalReasonNonUniform,
+     QT_TRANSLATE_NOOP("Messages",
+                       "non-uniform field: the tensor is not 0, only its invariants "
+                       "are constant, so DA global search then LM on the {objective} "
+                       "residual with the constant c estimated (C_T is the invariant "
+                       "that converges; I1 of the measured tensor has spurious minima)")},
+    {MessageCode::CalReasonLinear,
+     QT_TRANSLATE_NOOP("Messages", "requested: closed-form linear least squares")},
+    {MessageCode::CalReasonRequested, QT_TRANSLATE_NOOP("Messages", "requested: {pipeline}")},
+    {MessageCode::CalReasonScalar,
+     QT_TRANSLATE_NOOP("Messages",
+                       "scalar model: LM on |P B + Q| - F from an algebraic ellipsoid "
+                       "fit")},
+    {MessageCode::CalReasonFull,
+     QT_TRANSLATE_NOOP("Messages",
+                       "full model: sensor 1 by LM on |P B + Q| - F (ellipsoid-fit "
+                       "start), then sensors 2-4 aligned to corrected sensor 1 by "
+                       "closed-form linear least squares (uniform field)")},
+    {MessageCode::CalTruthVerdict,
+     QT_TRANSLATE_NOOP("Messages",
+                       "simulation truth: the corrections that undo the simulated "
+                       "sensor errors")},
+    {MessageCode::CalOtherLog,
+     QT_TRANSLATE_NOOP("Messages",
+                       "The calibration was computed from another log (SHA-256 "
+                       "{sha256}...): the statistics are those of this log.")},
+    {MessageCode::PosWeakSignal,
+     QT_TRANSLATE_NOOP("Messages",
+                       "gradient signal over one baseline ({signal} nT) is under 20 "
+                       "times the noise ({noise} nT): the target is too far for the "
+                       "baseline")},
+    {MessageCode::PosUncorrected,
+     QT_TRANSLATE_NOOP("Messages",
+                       "no calibration and no background log: uncorrected sensor "
+                       "errors enter the gradient directly")},
+    {MessageCode::PosDeadZone,
+     QT_TRANSLATE_NOOP("Messages",
+                       "tensor ill-conditioned (condition {condition}): the moment is "
+                       "nearly perpendicular to the line of sight (dead zone)")},
+    {MessageCode::PosNearTarget,
+     QT_TRANSLATE_NOOP("Messages",
+                       "target within {baselines} baselines: closed-form "
+                       "finite-difference error ~{error} m")},
+    {MessageCode::PosStarOnePosition,
+     QT_TRANSLATE_NOOP("Messages",
+                       "STAR (4 C_T / |grad C_T|) needs the tensor at several points "
+                       "and this log has one array position: range bracketed from NSS "
+                       "and |B| (within a factor of 2), no position")},
+    {MessageCode::PosTruncation,
+     QT_TRANSLATE_NOOP("Messages",
+                       "closed-form truncation error expected ~{error} m (2.3 (L/r)^2 "
+                       "r)")},
+    {MessageCode::PosOneSample,
+     QT_TRANSLATE_NOOP("Messages", "one sample: noise estimated from the fit residual")},
+    {MessageCode::PosSingularFit,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the data do not determine the position (singular fit Jacobian)")},
+    {MessageCode::PosPoorlyDetermined,
+     QT_TRANSLATE_NOOP("Messages", "position poorly determined: sd {sd} m at {distance} m")},
+    {MessageCode::PosZAmbiguous,
+     QT_TRANSLATE_NOOP("Messages",
+                       "z sign ambiguous: the mirror position (z = {z} m) fits within "
+                       "3 sigma of the noise (the array is planar; a background log "
+                       "resolves it)")},
+    {MessageCode::PosResidualLarge,
+     QT_TRANSLATE_NOOP("Messages",
+                       "fit residual {residual} nT is {ratio} times the noise: the "
+                       "data do not fit one dipole (sensor errors, a second source, or "
+                       "motion)")},
+    {MessageCode::PosTwoPassLog,
+     QT_TRANSLATE_NOOP("Messages",
+                       "a two-pass log cannot be split by segment for positioning: log "
+                       "target and background as separate files")},
+    {MessageCode::PosNoTargetSegment,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the log has a segment column with \"background\" but no "
+                       "segment named \"target\"")},
+    {MessageCode::PosBackgroundLayout,
+     QT_TRANSLATE_NOOP("Messages", "the background log's layout differs from the target log's")},
+    {MessageCode::PosBackgroundIncomplete,
+     QT_TRANSLATE_NOOP("Messages", "the background log has no sample with every sensor measured")},
+    {MessageCode::PosNoCompleteTarget,
+     QT_TRANSLATE_NOOP("Messages",
+                       "no target sample with every sensor measured (segment "
+                       "\"target\")")},
+    {MessageCode::PosNeedsCross,
+     QT_TRANSLATE_NOOP("Messages", "positioning needs a four-sensor tensor array (layout=cross)")},
+    {MessageCode::PosNoTargetSamples, QT_TRANSLATE_NOOP("Messages", "no target samples")},
+    {MessageCode::PosCorrectionTooSmall,
+     QT_TRANSLATE_NOOP("Messages", "the correction has fewer than 4 sensors")},
+    {MessageCode::PosTargetNotFinite,
+     QT_TRANSLATE_NOOP("Messages", "target readings are not finite")},
+    {MessageCode::PosRangeNeedsAnomaly,
+     QT_TRANSLATE_NOOP("Messages",
+                       "range from invariants needs the anomaly: give a background log "
+                       "(or a \"background\" segment)")},
+    {MessageCode::PosEulerNeedsAnomaly,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the closed form needs the anomaly B: give a background log (or "
+                       "a \"background\" segment), or use the fit")},
+    {MessageCode::PosTensorSingular,
+     QT_TRANSLATE_NOOP("Messages", "the tensor is singular: no closed-form position")},
+    {MessageCode::PosCancelled, QT_TRANSLATE_NOOP("Messages", "cancelled")},
+    {MessageCode::PosFitNoSolution,
+     QT_TRANSLATE_NOOP("Messages", "the dipole fit found no solution")},
+    {MessageCode::GuideNoSteps, QT_TRANSLATE_NOOP("Messages", "The plan has no steps.")},
+    {MessageCode::GuideStep, QT_TRANSLATE_NOOP("Messages", "Step {number} of {of}: {action}")},
+    {MessageCode::GuidePassAStep,
+     QT_TRANSLATE_NOOP("Messages", "Pass A (sensors at 1 & 3), step {number} of {of}: {action}")},
+    {MessageCode::GuidePassBStep,
+     QT_TRANSLATE_NOOP("Messages", "Pass B (sensors at 2 & 4), step {number} of {of}: {action}")},
+    {MessageCode::GuideTurn,
+     QT_TRANSLATE_NOOP("Messages", "turn the table to {heading}\u00b0, hold {hold} s.")},
+    {MessageCode::GuideTiltTurn,
+     QT_TRANSLATE_NOOP("Messages",
+                       "tilt the vertical axis to {tilt}\u00b0 about {axis}, turn the "
+                       "table to {heading}\u00b0, hold {hold} s.")},
+    {MessageCode::GuideNext, QT_TRANSLATE_NOOP("Messages", "Next: {step}")},
+    {MessageCode::GuideChangeSensors,
+     QT_TRANSLATE_NOOP("Messages",
+                       "Pass A done. Move the sensors to positions 2 & 4, then repeat "
+                       "the steps. {next}")},
+    {MessageCode::GuideHoldStill,
+     QT_TRANSLATE_NOOP("Messages", "Hold still: {held} of {hold} s. {next}")},
+    {MessageCode::GuideAllRecorded,
+     QT_TRANSLATE_NOOP("Messages", "All {n} steps recorded: open the Calibrate tab.")},
+    {MessageCode::GuideEnough,
+     QT_TRANSLATE_NOOP("Messages",
+                       "Enough data: {n} orientations, coverage {coverage} %, quick "
+                       "calibration identifiable (max C_T {ct_before} -> {ct_after} "
+                       "nT/m).")},
+    {MessageCode::GuideNotEnough, QT_TRANSLATE_NOOP("Messages", "Not enough data yet: {missing}.")},
+    {MessageCode::GuideQuickNeeds,
+     QT_TRANSLATE_NOOP("Messages", "the quick calibration needs at least {n} orientations")},
+    {MessageCode::GuideQuickNotIdentifiable,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the quick calibration is not identifiable yet (turn about "
+                       "another axis)")},
+    {MessageCode::GuideOrientationsNeeded,
+     QT_TRANSLATE_NOOP("Messages", "{min} orientations needed, {n} recorded")},
+    {MessageCode::GuideCoverageNeeded,
+     QT_TRANSLATE_NOOP("Messages", "coverage {coverage} % of the {min} % needed")},
+};
+
+// Text arguments that are ids of core's enums ("ct", "da-lm"): English keeps the id, a
+// translation names the thing.
+bool isId(const std::string& name) {
+    return name == "objective" || name == "pipeline";
+}
+
+QString argText(const MessageArg& a) {
+    switch (a.kind) {
+        case MessageArg::Kind::Messages:
+            return clausesText(a.parts);
+        case MessageArg::Kind::Text:
+            if (isId(a.name)) return QCoreApplication::translate("Ids", a.text.c_str());
+            return QString::fromStdString(a.text);
         default:
-            return "(.+)";
+            return QString::fromStdString(formatArg(a));
     }
 }
 
-struct Format {
-    const char* source;  // the English with %1, %2 where core puts its values
-    const char* kinds;   // one capturePattern kind per placeholder, in order
-};
-
-// Core's warning formats, word for word (calibration_paper.cpp, calibration_scalar.cpp,
-// calibration_lm.cpp, trust_region.cpp, positioning_locate.cpp).
-const Format kFormats[] = {
-    // Calibration.
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "objective i1: I1 of the measured, non-symmetric tensor is 0 on a large "
-                       "set where the tensor is not 0; LM often stalls in these spurious minima "
-                       "(ct converges)"),
-     ""},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "dragonfly result at the bound of %1 (box [%2, %3] in scaled units): "
-                       "consider wider DA bounds"),
-     "bnn"},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "standard deviations from the components residual (the invariant "
-                       "residual is not differentiable where the tensor is 0)"),
-     ""},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "no total field given (--field) and no f_ref column: F = median |B| = %1 "
-                       "nT, so the absolute scale of the sensor is not determined"),
-     "n"},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "ellipsoid fit failed (readings do not span an ellipsoid): LM starts from "
-                       "a sphere"),
-     ""},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "pipeline '%1' does not apply to the scalar model: LM from the ellipsoid "
-                       "fit"),
-     "p"},
-    // The LM's status when it did not converge.
-    {QT_TRANSLATE_NOOP("Warnings", "LM stopped at the iteration limit (%1)"), "i"},
-    {QT_TRANSLATE_NOOP("Warnings", "Jacobian not finite during LM"), ""},
-    {QT_TRANSLATE_NOOP("Warnings", "LM failed: %1"), "t"},
-    // Positioning.
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "gradient signal over one baseline (%1 nT) is under 20 times the noise "
-                       "(%2 nT): the target is too far for the baseline"),
-     "nn"},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "no calibration and no background log: uncorrected sensor errors enter "
-                       "the gradient directly"),
-     ""},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "tensor ill-conditioned (condition %1): the moment is nearly "
-                       "perpendicular to the line of sight (dead zone)"),
-     "n"},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "target within %1 baselines: closed-form finite-difference error ~%2 m"),
-     "nn"},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "STAR (4 C_T / |grad C_T|) needs the tensor at several points and this "
-                       "log has one array position: range bracketed from NSS and |B| (within a "
-                       "factor of 2), no position"),
-     ""},
-    {QT_TRANSLATE_NOOP("Warnings", "closed-form truncation error expected ~%1 m (2.3 (L/r)^2 r)"),
-     "n"},
-    {QT_TRANSLATE_NOOP("Warnings", "one sample: noise estimated from the fit residual"), ""},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "the data do not determine the position (singular fit Jacobian)"),
-     ""},
-    {QT_TRANSLATE_NOOP("Warnings", "position poorly determined: sd %1 m at %2 m"), "nn"},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "z sign ambiguous: the mirror position (z = %1 m) fits within 3 sigma of "
-                       "the noise (the array is planar; a background log resolves it)"),
-     "n"},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "fit residual %1 nT is %2 times the noise: the data do not fit one dipole "
-                       "(sensor errors, a second source, or motion)"),
-     "nn"},
-    // Positioning status messages (why the logs give no input, why locate gave no result).
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "a two-pass log cannot be split by segment for positioning: log target "
-                       "and background as separate files"),
-     ""},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "the log has a segment column with \"background\" but no segment named "
-                       "\"target\""),
-     ""},
-    {QT_TRANSLATE_NOOP("Warnings", "the background log's layout differs from the target log's"),
-     ""},
-    {QT_TRANSLATE_NOOP("Warnings", "the background log has no sample with every sensor measured"),
-     ""},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "no target sample with every sensor measured (segment \"target\")"),
-     ""},
-    {QT_TRANSLATE_NOOP("Warnings", "positioning needs a four-sensor tensor array (layout=cross)"),
-     ""},
-    {QT_TRANSLATE_NOOP("Warnings", "no target samples"), ""},
-    {QT_TRANSLATE_NOOP("Warnings", "the correction has fewer than 4 sensors"), ""},
-    {QT_TRANSLATE_NOOP("Warnings", "target readings are not finite"), ""},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "range from invariants needs the anomaly: give a background log (or a "
-                       "\"background\" segment)"),
-     ""},
-    {QT_TRANSLATE_NOOP("Warnings",
-                       "the closed form needs the anomaly B: give a background log (or a "
-                       "\"background\" segment), or use the fit"),
-     ""},
-    {QT_TRANSLATE_NOOP("Warnings", "the tensor is singular: no closed-form position"), ""},
-    {QT_TRANSLATE_NOOP("Warnings", "cancelled"), ""},
-    {QT_TRANSLATE_NOOP("Warnings", "the dipole fit found no solution"), ""},
-};
-
-// The anchored expression of a format: its text literal, each %k a capture of its kind.
-QRegularExpression expressionOf(const Format& f) {
-    QString pattern = QRegularExpression::escape(QString::fromUtf8(f.source));
-    for (int k = 0; f.kinds[k] != '\0'; ++k)
-        pattern.replace(QStringLiteral("\\%") + QString::number(k + 1),
-                        QString::fromLatin1(capturePattern(f.kinds[k])));
-    return QRegularExpression(QRegularExpression::anchoredPattern(pattern));
-}
-
-struct Compiled {
-    const Format* format;
-    QRegularExpression expression;
-};
-
-const std::vector<Compiled>& compiled() {
-    static const std::vector<Compiled> all = [] {
-        std::vector<Compiled> out;
-        for (const Format& f : kFormats) out.push_back({&f, expressionOf(f)});
-        return out;
-    }();
-    return all;
-}
-
-// All placeholders at once, so a captured value that holds a '%' is not substituted again.
-QString filled(const QString& text, const QStringList& v) {
-    switch (v.size()) {
-        case 0:
-            return text;
-        case 1:
-            return text.arg(v[0]);
-        case 2:
-            return text.arg(v[0], v[1]);
-        default:
-            return text.arg(v[0], v[1], v[2]);
+// renderTemplate() of core, on the translated template and with translated inner messages.
+QString fill(const QString& text, const Message& m) {
+    QString out;
+    int i = 0;
+    while (i < text.size()) {
+        const int open = text.indexOf(QLatin1Char('{'), i);
+        const int close = open < 0 ? -1 : text.indexOf(QLatin1Char('}'), open);
+        if (close < 0) {
+            out += text.mid(i);
+            break;
+        }
+        out += text.mid(i, open - i);
+        const QString field = text.mid(open + 1, close - open - 1);
+        const QStringList forms = field.split(QLatin1Char('|'));
+        const MessageArg* a = m.arg(forms[0].toStdString());
+        if (!a) {
+            out += text.mid(open, close - open + 1);  // a missing argument stays visible
+        } else if (forms.size() == 1) {
+            out += argText(*a);
+        } else {  // {n|singular|plural}
+            const bool one =
+                a->kind == MessageArg::Kind::Integer ? a->integer == 1 : a->number == 1;
+            out += one || forms.size() < 3 ? forms[1] : forms[2];
+        }
+        i = close + 1;
     }
+    return out;
 }
 
 }  // namespace
 
-QString warningText(const std::string& core_text) {
-    const QString core = QString::fromStdString(core_text);
-    for (const Compiled& c : compiled()) {
-        const QRegularExpressionMatch m = c.expression.match(core);
-        if (!m.hasMatch()) continue;
-        QStringList values = m.capturedTexts();
-        values.removeFirst();
-        // Shown translated only when the English put back together is core's text.
-        if (filled(QString::fromUtf8(c.format->source), values) != core) return core;
-        return filled(QCoreApplication::translate("Warnings", c.format->source), values);
+const char* messageSource(MessageCode code) {
+    for (const Entry& e : kTable)
+        if (e.code == code) return e.source;
+    return nullptr;
+}
+
+std::vector<MessageCode> translatedCodes() {
+    std::vector<MessageCode> out;
+    for (const Entry& e : kTable) out.push_back(e.code);
+    return out;
+}
+
+QString messageText(const Message& m) {
+    const char* source = messageSource(m.code);
+    if (!source) return QString::fromStdString(renderEnglish(m));  // Generic, or a newer code
+    return fill(QCoreApplication::translate("Messages", source), m);
+}
+
+QString clausesText(const std::vector<Message>& clauses) {
+    QString out;
+    for (std::size_t k = 0; k < clauses.size(); ++k) {
+        if (k > 0 && !isContinuation(clauses[k].code))
+            out += QCoreApplication::translate("Messages", "; ");
+        out += messageText(clauses[k]);
     }
-    return core;
+    return out;
+}
+
+QStringList messageLines(const std::vector<Message>& messages) {
+    QStringList out;
+    for (const Message& m : messages) out << messageText(m);
+    return out;
+}
+
+QString statusText(const Status& status) {
+    return status.detail ? messageText(*status.detail) : QString::fromStdString(status.message);
 }
 
 }  // namespace tensorcal::ui

@@ -155,7 +155,7 @@ struct CalibrationResult {
     Objective objective = Objective::Components;
     Pipeline pipeline_requested = Pipeline::Default;
     Pipeline pipeline_used = Pipeline::Linear;
-    std::string pipeline_reason;  // why Default picked what it picked
+    std::optional<Message> pipeline_reason;  // why Default picked what it picked
 
     ArrayCorrection correction;     // every sensor, identity where not estimated
     ArrayCorrection correction_sd;  // standard deviations of P and Q entries
@@ -170,11 +170,11 @@ struct CalibrationResult {
     double noise_sigma = 0.0;  // residual noise estimate used to whiten the covariance
     double condition_number = 0.0;
     bool identifiable = true;
-    std::string verdict;  // plain words
-    // The verdict's numbers, for putting it in other words (the GUI's translations).
+    std::vector<Message> verdict;  // its clauses, joined by joinEnglish()
+    // The verdict's numbers, also as fields.
     int rank = 0;  // paper model: determined directions of the covariance, of parameters.size()
     std::optional<SampleShortfall> too_few_samples;
-    std::vector<std::string> warnings;
+    std::vector<Message> warnings;
     std::vector<StageSummary> stages;
     std::uint64_t seed = 0;
     int samples = 0;
@@ -186,5 +186,10 @@ struct CalibrationResult {
 const char* noiseSigmaUnit(const CalibrationResult& result);
 
 CalibrationResult calibrate(const CalibrationData& data, const CalibrationOptions& options);
+
+// The result's words in English, as the CLI prints them and the files store them.
+std::string englishVerdict(const CalibrationResult& result);
+std::string englishPipelineReason(const CalibrationResult& result);  // empty when none
+std::vector<std::string> englishWarnings(const CalibrationResult& result);
 
 }  // namespace tensorcal

@@ -40,11 +40,14 @@ struct CalibrationFile {
     ModelKind model = ModelKind::Paper;
     Objective objective = Objective::Components;
     Pipeline pipeline = Pipeline::Linear;
-    std::string pipeline_reason;
+    // Messages as data: the file stores each one's code, arguments and English text ("verdict",
+    // "warnings" and "pipeline_reason" keep the text alone for older readers); a file with text
+    // only reads as Generic messages.
+    std::optional<Message> pipeline_reason;
     std::uint64_t seed = 0;
     bool identifiable = true;
-    std::string verdict;
-    std::vector<std::string> warnings;
+    std::vector<Message> verdict;  // clauses, joinEnglish()
+    std::vector<Message> warnings;
     std::vector<StageSummary> stages;  // what ran, in order (the solver summary)
     std::optional<double> invariant_constant;
     std::optional<CtResidual> ct_residual;    // objective ct: the residual LM ran

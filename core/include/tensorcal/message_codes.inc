@@ -5,10 +5,184 @@
 
 // --- calibration ---------------------------------------------------------------------------
 TENSORCAL_MESSAGE(CalTooFewSamples, "cal_too_few_samples", Severity::Error,
-                  "{n} {n|sample|samples}: at least {min} needed")
+                  "{n} complete samples for {p} parameters: at least {min} needed")
+TENSORCAL_MESSAGE(CalTooFewScalarSamples, "cal_too_few_scalar_samples", Severity::Error,
+                  "{n} samples for {p} parameters: at least {min} needed")
+TENSORCAL_MESSAGE(CalI1SpuriousMinima, "cal_i1_spurious_minima", Severity::Warning,
+                  "objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set "
+                  "where the tensor is not 0; LM often stalls in these spurious minima (ct "
+                  "converges)")
+TENSORCAL_MESSAGE(CalDaAtBound, "cal_da_at_bound", Severity::Warning,
+                  "dragonfly result at the bound of {parameter} (box [{lower}, {upper}] in scaled "
+                  "units): consider wider DA bounds")
+TENSORCAL_MESSAGE(CalSdFromComponents, "cal_sd_from_components", Severity::Warning,
+                  "standard deviations from the components residual (the invariant residual is "
+                  "not differentiable where the tensor is 0)")
+TENSORCAL_MESSAGE(CalNoTotalField, "cal_no_total_field", Severity::Warning,
+                  "no total field given (--field) and no f_ref column: F = median |B| = {F} nT, "
+                  "so the absolute scale of the sensor is not determined")
+TENSORCAL_MESSAGE(CalEllipsoidFitFailed, "cal_ellipsoid_fit_failed", Severity::Warning,
+                  "ellipsoid fit failed (readings do not span an ellipsoid): LM starts from a "
+                  "sphere")
+TENSORCAL_MESSAGE(CalPipelineNotScalar, "cal_pipeline_not_scalar", Severity::Warning,
+                  "pipeline '{pipeline}' does not apply to the scalar model: LM from the ellipsoid "
+                  "fit")
+// The LM's status when it did not converge ({reason}: the solver library's own words).
+TENSORCAL_MESSAGE(CalLmIterationLimit, "cal_lm_iteration_limit", Severity::Warning,
+                  "LM stopped at the iteration limit ({max})")
+TENSORCAL_MESSAGE(CalLmJacobianNotFinite, "cal_lm_jacobian_not_finite", Severity::Warning,
+                  "Jacobian not finite during LM")
+TENSORCAL_MESSAGE(CalLmResidualNotFinite, "cal_lm_residual_not_finite", Severity::Warning,
+                  "residual not finite at the start")
+TENSORCAL_MESSAGE(CalLmFailed, "cal_lm_failed", Severity::Warning, "LM failed: {reason}")
+TENSORCAL_MESSAGE(CalCancelled, "cal_cancelled", Severity::Info, "calibration cancelled")
+TENSORCAL_MESSAGE(CalDaCancelled, "cal_da_cancelled", Severity::Info, "dragonfly cancelled")
+// Verdict clauses, joined by joinEnglish(). {names}: parameter names ("P3[0][1], Q3[2]").
+TENSORCAL_MESSAGE(CalAllDetermined, "cal_all_determined", Severity::Info,
+                  "all {p} parameters determined (rank {rank} of {p}, condition number "
+                  "{condition})")
+TENSORCAL_MESSAGE(CalRank, "cal_rank", Severity::Info, " (rank {rank} of {p})")
+TENSORCAL_MESSAGE(CalColumnInseparable, "cal_column_inseparable", Severity::Error,
+                  "the {axis} column of P{sensor} cannot be separated from Q{sensor} (the "
+                  "field's {axis} component hardly varies: rotations about {axis} only?)")
+TENSORCAL_MESSAGE(CalNotDetermined, "cal_not_determined", Severity::Error,
+                  "{names} not determined")
+TENSORCAL_MESSAGE(CalSensorNotDetermined, "cal_sensor_not_determined", Severity::Error,
+                  "sensor {sensor}: {names} not determined")
+TENSORCAL_MESSAGE(CalScalarDetermined, "cal_scalar_determined", Severity::Info,
+                  "sensor {sensor}: offset, scale and non-orthogonality determined (condition "
+                  "number {condition})")
+TENSORCAL_MESSAGE(CalScalarRotation, "cal_scalar_rotation", Severity::Info,
+                  "its rotation is not observable from |B| (P reported upper triangular, in the "
+                  "sensor's own x axis and x-y plane)")
+TENSORCAL_MESSAGE(CalFullAligned, "cal_full_aligned", Severity::Info,
+                  "sensors 2-4 aligned to sensor 1 (the array frame is sensor 1's frame)")
+// The status of a result that is not identifiable: {verdict} holds the verdict's clauses.
+TENSORCAL_MESSAGE(CalNotIdentifiable, "cal_not_identifiable", Severity::Error,
+                  "not identifiable: {verdict}")
+// Why the pipeline ran. {objective} and {pipeline} are ids ("ct", "da-lm").
+TENSORCAL_MESSAGE(CalReasonUniform, "cal_reason_uniform", Severity::Info,
+                  "uniform field: closed-form linear least squares on the tensor components (the "
+                  "global optimum of sum C_T^2), then an LM polish on the {objective} residual")
+TENSORCAL_MESSAGE(CalReasonNonUniform, "cal_reason_non_uniform", Severity::Info,
+                  "non-uniform field: the tensor is not 0, only its invariants are constant, so "
+                  "DA global search then LM on the {objective} residual with the constant c "
+                  "estimated (C_T is the invariant that converges; I1 of the measured tensor has "
+                  "spurious minima)")
+TENSORCAL_MESSAGE(CalReasonLinear, "cal_reason_linear", Severity::Info,
+                  "requested: closed-form linear least squares")
+TENSORCAL_MESSAGE(CalReasonRequested, "cal_reason_requested", Severity::Info,
+                  "requested: {pipeline}")
+TENSORCAL_MESSAGE(CalReasonScalar, "cal_reason_scalar", Severity::Info,
+                  "scalar model: LM on |P B + Q| - F from an algebraic ellipsoid fit")
+TENSORCAL_MESSAGE(CalReasonFull, "cal_reason_full", Severity::Info,
+                  "full model: sensor 1 by LM on |P B + Q| - F (ellipsoid-fit start), then "
+                  "sensors 2-4 aligned to corrected sensor 1 by closed-form linear least squares "
+                  "(uniform field)")
+TENSORCAL_MESSAGE(CalTruthVerdict, "cal_truth_verdict", Severity::Info,
+                  "simulation truth: the corrections that undo the simulated sensor errors")
+TENSORCAL_MESSAGE(CalOtherLog, "cal_other_log", Severity::Warning,
+                  "The calibration was computed from another log (SHA-256 {sha256}...): the "
+                  "statistics are those of this log.")
 
 // --- positioning ---------------------------------------------------------------------------
+TENSORCAL_MESSAGE(PosWeakSignal, "pos_weak_signal", Severity::Warning,
+                  "gradient signal over one baseline ({signal} nT) is under 20 times the noise "
+                  "({noise} nT): the target is too far for the baseline")
+TENSORCAL_MESSAGE(PosUncorrected, "pos_uncorrected", Severity::Warning,
+                  "no calibration and no background log: uncorrected sensor errors enter the "
+                  "gradient directly")
+TENSORCAL_MESSAGE(PosDeadZone, "pos_dead_zone", Severity::Warning,
+                  "tensor ill-conditioned (condition {condition}): the moment is nearly "
+                  "perpendicular to the line of sight (dead zone)")
+TENSORCAL_MESSAGE(PosNearTarget, "pos_near_target", Severity::Warning,
+                  "target within {baselines} baselines: closed-form finite-difference error "
+                  "~{error} m")
+TENSORCAL_MESSAGE(PosStarOnePosition, "pos_star_one_position", Severity::Warning,
+                  "STAR (4 C_T / |grad C_T|) needs the tensor at several points and this log has "
+                  "one array position: range bracketed from NSS and |B| (within a factor of 2), "
+                  "no position")
+TENSORCAL_MESSAGE(PosTruncation, "pos_truncation", Severity::Warning,
+                  "closed-form truncation error expected ~{error} m (2.3 (L/r)^2 r)")
+TENSORCAL_MESSAGE(PosOneSample, "pos_one_sample", Severity::Warning,
+                  "one sample: noise estimated from the fit residual")
+TENSORCAL_MESSAGE(PosSingularFit, "pos_singular_fit", Severity::Warning,
+                  "the data do not determine the position (singular fit Jacobian)")
+TENSORCAL_MESSAGE(PosPoorlyDetermined, "pos_poorly_determined", Severity::Warning,
+                  "position poorly determined: sd {sd} m at {distance} m")
+TENSORCAL_MESSAGE(PosZAmbiguous, "pos_z_ambiguous", Severity::Warning,
+                  "z sign ambiguous: the mirror position (z = {z} m) fits within 3 sigma of the "
+                  "noise (the array is planar; a background log resolves it)")
+TENSORCAL_MESSAGE(PosResidualLarge, "pos_residual_large", Severity::Warning,
+                  "fit residual {residual} nT is {ratio} times the noise: the data do not fit one "
+                  "dipole (sensor errors, a second source, or motion)")
+// Statuses: why the logs give no input, why locate gave no result.
+TENSORCAL_MESSAGE(PosTwoPassLog, "pos_two_pass_log", Severity::Error,
+                  "a two-pass log cannot be split by segment for positioning: log target and "
+                  "background as separate files")
+TENSORCAL_MESSAGE(PosNoTargetSegment, "pos_no_target_segment", Severity::Error,
+                  "the log has a segment column with \"background\" but no segment named "
+                  "\"target\"")
+TENSORCAL_MESSAGE(PosBackgroundLayout, "pos_background_layout", Severity::Error,
+                  "the background log's layout differs from the target log's")
+TENSORCAL_MESSAGE(PosBackgroundIncomplete, "pos_background_incomplete", Severity::Error,
+                  "the background log has no sample with every sensor measured")
+TENSORCAL_MESSAGE(PosNoCompleteTarget, "pos_no_complete_target", Severity::Error,
+                  "no target sample with every sensor measured (segment \"target\")")
+TENSORCAL_MESSAGE(PosNeedsCross, "pos_needs_cross", Severity::Error,
+                  "positioning needs a four-sensor tensor array (layout=cross)")
+TENSORCAL_MESSAGE(PosNoTargetSamples, "pos_no_target_samples", Severity::Error,
+                  "no target samples")
+TENSORCAL_MESSAGE(PosCorrectionTooSmall, "pos_correction_too_small", Severity::Error,
+                  "the correction has fewer than 4 sensors")
+TENSORCAL_MESSAGE(PosTargetNotFinite, "pos_target_not_finite", Severity::Error,
+                  "target readings are not finite")
+TENSORCAL_MESSAGE(PosRangeNeedsAnomaly, "pos_range_needs_anomaly", Severity::Error,
+                  "range from invariants needs the anomaly: give a background log (or a "
+                  "\"background\" segment)")
+TENSORCAL_MESSAGE(PosEulerNeedsAnomaly, "pos_euler_needs_anomaly", Severity::Error,
+                  "the closed form needs the anomaly B: give a background log (or a "
+                  "\"background\" segment), or use the fit")
+TENSORCAL_MESSAGE(PosTensorSingular, "pos_tensor_singular", Severity::Error,
+                  "the tensor is singular: no closed-form position")
+TENSORCAL_MESSAGE(PosCancelled, "pos_cancelled", Severity::Info, "cancelled")
+TENSORCAL_MESSAGE(PosFitNoSolution, "pos_fit_no_solution", Severity::Error,
+                  "the dipole fit found no solution")
 
 // --- acquisition and the guided procedure --------------------------------------------------
+// A step: the header holds its {action}. Angles in degrees (%g), hold in seconds.
+TENSORCAL_MESSAGE(GuideNoSteps, "guide_no_steps", Severity::Info, "The plan has no steps.")
+TENSORCAL_MESSAGE(GuideStep, "guide_step", Severity::Info, "Step {number} of {of}: {action}")
+TENSORCAL_MESSAGE(GuidePassAStep, "guide_pass_a_step", Severity::Info,
+                  "Pass A (sensors at 1 & 3), step {number} of {of}: {action}")
+TENSORCAL_MESSAGE(GuidePassBStep, "guide_pass_b_step", Severity::Info,
+                  "Pass B (sensors at 2 & 4), step {number} of {of}: {action}")
+TENSORCAL_MESSAGE(GuideTurn, "guide_turn", Severity::Info,
+                  "turn the table to {heading}\u00b0, hold {hold} s.")
+TENSORCAL_MESSAGE(GuideTiltTurn, "guide_tilt_turn", Severity::Info,
+                  "tilt the vertical axis to {tilt}\u00b0 about {axis}, turn the table to "
+                  "{heading}\u00b0, hold {hold} s.")
+// The instruction: {next} and {step} hold the rest of it.
+TENSORCAL_MESSAGE(GuideNext, "guide_next", Severity::Info, "Next: {step}")
+TENSORCAL_MESSAGE(GuideChangeSensors, "guide_change_sensors", Severity::Info,
+                  "Pass A done. Move the sensors to positions 2 & 4, then repeat the steps. {next}")
+TENSORCAL_MESSAGE(GuideHoldStill, "guide_hold_still", Severity::Info,
+                  "Hold still: {held} of {hold} s. {next}")
+TENSORCAL_MESSAGE(GuideAllRecorded, "guide_all_recorded", Severity::Info,
+                  "All {n} steps recorded: open the Calibrate tab.")
+// The "enough data" verdict; {missing} holds the clauses below. Coverage in percent.
+TENSORCAL_MESSAGE(GuideEnough, "guide_enough", Severity::Info,
+                  "Enough data: {n} orientations, coverage {coverage} %, quick calibration "
+                  "identifiable (max C_T {ct_before} -> {ct_after} nT/m).")
+TENSORCAL_MESSAGE(GuideNotEnough, "guide_not_enough", Severity::Warning,
+                  "Not enough data yet: {missing}.")
+TENSORCAL_MESSAGE(GuideQuickNeeds, "guide_quick_needs", Severity::Warning,
+                  "the quick calibration needs at least {n} orientations")
+TENSORCAL_MESSAGE(GuideQuickNotIdentifiable, "guide_quick_not_identifiable", Severity::Warning,
+                  "the quick calibration is not identifiable yet (turn about another axis)")
+TENSORCAL_MESSAGE(GuideOrientationsNeeded, "guide_orientations_needed", Severity::Warning,
+                  "{min} orientations needed, {n} recorded")
+TENSORCAL_MESSAGE(GuideCoverageNeeded, "guide_coverage_needed", Severity::Warning,
+                  "coverage {coverage} % of the {min} % needed")
 
 // --- files and input -----------------------------------------------------------------------

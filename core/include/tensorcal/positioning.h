@@ -129,7 +129,7 @@ struct LocateResult {
     double condition_number = 0.0;  // of the whitened fit Jacobian
     int target_samples = 0, background_samples = 0;
     int seeds_tried = 0;
-    std::vector<std::string> warnings;
+    std::vector<Message> warnings;  // renderEnglish() for the English lines
 };
 
 LocateResult locate(const LocateInput& input, const LocateOptions& options);

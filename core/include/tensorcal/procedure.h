@@ -67,8 +67,9 @@ struct StepDescription {
 // Step `index` (clamped to 0 .. totalSteps-1).
 StepDescription describeStep(const ProcedurePlan& plan, int index);
 
-// What the operator does for step `index` (0 .. totalSteps-1), in plain words.
-std::string stepInstruction(const ProcedurePlan& plan, int index);
+// What the operator does for step `index` (0 .. totalSteps-1), as a message and in English.
+Message stepMessage(const ProcedurePlan& plan, int index);
+std::string stepInstruction(const ProcedurePlan& plan, int index);  // renderEnglish(stepMessage)
 
 // An operator following the plan in real time: holds each step for hold_s, then moves to the
 // next in move_s (smooth interpolation). Readings come from the simulator's field and error
@@ -186,7 +187,7 @@ struct ProcedureAssessment {
     int min_orientations = 0;  // the options' minimums the verdict compares with
     double min_coverage = 0.0;
     bool enough = false;
-    std::string verdict;   // plain words: what is missing, or that the data are enough
+    Message verdict;       // what is missing, or that the data are enough
     CalibrationData data;  // one complete reading per orientation, for the quick calibration
 };
 
@@ -204,7 +205,7 @@ struct GuideState {
     bool hold_countdown = false;  // holding, held_s < hold_s: "hold still" leads the instruction
     bool change_sensors = false;  // two-pass: pass A done, B not begun: move the sensors
     bool finished = false;
-    std::string instruction;  // what to do next, in plain words
+    Message instruction;  // what to do next
 };
 
 GuideState guideState(const ProcedurePlan& plan, const ProcedureTracker& tracker);

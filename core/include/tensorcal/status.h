@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // Result status shared by every core API: no exceptions cross the core boundary.
+#include <optional>
 #include <string>
+
+#include "tensorcal/message.h"
 
 namespace tensorcal {
 
@@ -16,12 +19,20 @@ enum class StatusCode {
 
 struct Status {
     StatusCode code = StatusCode::Ok;
-    std::string message;
+    std::string message;            // English (renderEnglish of detail when there is one)
+    std::optional<Message> detail;  // the message as data, for other languages
 
     bool ok() const { return code == StatusCode::Ok; }
     static Status success() { return {}; }
-    static Status error(StatusCode c, std::string msg) { return {c, std::move(msg)}; }
+    static Status error(StatusCode c, std::string msg) { return {c, std::move(msg), {}}; }
+    static Status error(StatusCode c, Message m) {
+        std::string text = renderEnglish(m);
+        return {c, std::move(text), std::move(m)};
+    }
 };
+
+// The status's message as data: its detail, or its English words as a Generic message.
+Message messageOf(const Status& status);
 
 const char* toString(StatusCode code);
 

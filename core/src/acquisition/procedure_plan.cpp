@@ -11,15 +11,6 @@ namespace tensorcal {
 namespace {
 constexpr double kDeg = M_PI / 180.0;
 
-std::string number(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%g", v);
-    return buf;
-}
-std::string degrees(double v) {
-    return number(v) + "\u00b0";
-}
-
 Eigen::Matrix3d symmetricTraceless(const Eigen::Matrix3d& g) {
     Eigen::Matrix3d s = 0.5 * (g + g.transpose());
     s -= (s.trace() / 3.0) * Eigen::Matrix3d::Identity();
@@ -82,22 +73,28 @@ StepDescription describeStep(const ProcedurePlan& plan, int index) {
     return d;
 }
 
-std::string stepInstruction(const ProcedurePlan& plan, int index) {
+Message stepMessage(const ProcedurePlan& plan, int index) {
     const StepDescription d = describeStep(plan, index);
-    if (d.of == 0) return "The plan has no steps.";
-    std::string text;
-    if (d.pass)
-        text = std::string("Pass ") +
-               (d.pass == 'A' ? "A (sensors at 1 & 3)" : "B (sensors at 2 & 4)") + ", step " +
-               std::to_string(d.number) + " of " + std::to_string(d.of) + ": ";
-    else
-        text = "Step " + std::to_string(d.number) + " of " + std::to_string(d.of) + ": ";
-    if (d.new_tilt)
-        text += "tilt the vertical axis to " + degrees(d.step.tilt_deg) + " about " +
-                (d.step.tilt_axis == 1 ? "y" : "x") + ", ";
-    text +=
-        "turn the table to " + degrees(d.step.heading_deg) + ", hold " + number(d.hold_s) + " s.";
-    return text;
+    if (d.of == 0) return makeMessage(MessageCode::GuideNoSteps);
+    // Angles and the hold as %g: "turn the table to 22.5°, hold 3 s."
+    std::vector<MessageArg> action = {MessageArg::num("heading", d.step.heading_deg, "deg", 6),
+                                      MessageArg::num("hold", d.hold_s, "s", 6)};
+    if (d.new_tilt) {
+        action.push_back(MessageArg::num("tilt", d.step.tilt_deg, "deg", 6));
+        action.push_back(MessageArg::str("axis", d.step.tilt_axis == 1 ? "y" : "x"));
+    }
+    const MessageCode header = d.pass == 'A'   ? MessageCode::GuidePassAStep
+                               : d.pass == 'B' ? MessageCode::GuidePassBStep
+                                               : MessageCode::GuideStep;
+    return makeMessage(
+        header, {MessageArg::count("number", d.number), MessageArg::count("of", d.of),
+                 MessageArg::nested("action", {makeMessage(d.new_tilt ? MessageCode::GuideTiltTurn
+                                                                      : MessageCode::GuideTurn,
+                                                           std::move(action))})});
+}
+
+std::string stepInstruction(const ProcedurePlan& plan, int index) {
+    return renderEnglish(stepMessage(plan, index));
 }
 
 ProcedureSimulator::ProcedureSimulator(const SimulationOptions& simulation, ProcedurePlan plan)

@@ -16,10 +16,9 @@ int firstMeasured(const Sample& s) {
     return -1;
 }
 
-std::string percent(double fraction) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.0f %%", 100.0 * fraction);
-    return buf;
+// A fraction as a whole percentage ("%.0f"; the text puts the " %").
+MessageArg percent(const char* name, double fraction) {
+    return MessageArg::fixed(name, 100.0 * fraction, "%", 0);
 }
 }  // namespace
 
@@ -207,7 +206,7 @@ ProcedureAssessment assessProcedure(const std::vector<StaticSegment>& segments,
 
     a.min_orientations = options.min_orientations;
     a.min_coverage = options.min_coverage;
-    std::vector<std::string> missing;
+    std::vector<Message> missing;
     if (a.orientations >= kQuickCalibrationOrientations && options.geometry.hasTensor()) {
         CalibrationOptions co;
         co.model = ModelKind::Paper;
@@ -221,34 +220,29 @@ ProcedureAssessment assessProcedure(const std::vector<StaticSegment>& segments,
         a.condition_number = r.condition_number;
         a.ct_before_max = r.ct_before.max;
         a.ct_after_max = r.ct_after.max;
-        if (!a.identifiable)
-            missing.push_back(
-                "the quick calibration is not identifiable yet (turn about "
-                "another axis)");
+        if (!a.identifiable) missing.push_back(makeMessage(MessageCode::GuideQuickNotIdentifiable));
     } else {
-        missing.push_back("the quick calibration needs at least " +
-                          std::to_string(kQuickCalibrationOrientations) + " orientations");
+        missing.push_back(makeMessage(MessageCode::GuideQuickNeeds,
+                                      {MessageArg::count("n", kQuickCalibrationOrientations)}));
     }
     if (a.orientations < options.min_orientations)
-        missing.push_back(std::to_string(options.min_orientations) + " orientations needed, " +
-                          std::to_string(a.orientations) + " recorded");
+        missing.push_back(makeMessage(MessageCode::GuideOrientationsNeeded,
+                                      {MessageArg::count("min", options.min_orientations),
+                                       MessageArg::count("n", a.orientations)}));
     if (a.coverage.fraction() < options.min_coverage)
-        missing.push_back("coverage " + percent(a.coverage.fraction()) + " of the " +
-                          percent(options.min_coverage) + " needed");
+        missing.push_back(makeMessage(
+            MessageCode::GuideCoverageNeeded,
+            {percent("coverage", a.coverage.fraction()), percent("min", options.min_coverage)}));
     a.enough = missing.empty();
-    if (a.enough) {
-        char buf[200];
-        std::snprintf(buf, sizeof buf,
-                      "Enough data: %d orientations, coverage %s, quick calibration identifiable "
-                      "(max C_T %.0f -> %.2f nT/m).",
-                      a.orientations, percent(a.coverage.fraction()).c_str(), a.ct_before_max,
-                      a.ct_after_max);
-        a.verdict = buf;
-    } else {
-        a.verdict = "Not enough data yet: ";
-        for (std::size_t k = 0; k < missing.size(); ++k) a.verdict += (k ? "; " : "") + missing[k];
-        a.verdict += ".";
-    }
+    if (a.enough)
+        a.verdict = makeMessage(
+            MessageCode::GuideEnough,
+            {MessageArg::count("n", a.orientations), percent("coverage", a.coverage.fraction()),
+             MessageArg::fixed("ct_before", a.ct_before_max, "nT/m", 0),
+             MessageArg::fixed("ct_after", a.ct_after_max, "nT/m", 2)});
+    else
+        a.verdict = makeMessage(MessageCode::GuideNotEnough,
+                                {MessageArg::nested("missing", std::move(missing))});
     return a;
 }
 
@@ -272,24 +266,26 @@ GuideState guideState(const ProcedurePlan& plan, const ProcedureTracker& tracker
     g.change_sensors = plan.two_pass && count_a >= n && count_b == 0 && !g.holding;
     g.finished = g.step >= plan.totalSteps();
     if (n == 0) {
-        g.instruction = "The plan has no steps.";
+        g.instruction = makeMessage(MessageCode::GuideNoSteps);
         return g;
     }
-    char held[96];
-    std::snprintf(held, sizeof held, "Hold still: %.1f of %.0f s. ", g.held_s, plan.hold_s);
+    Message next;
     if (g.finished) {
-        g.instruction = g.hold_countdown ? held : "";
-        g.instruction +=
-            "All " + std::to_string(plan.totalSteps()) + " steps recorded: open the Calibrate tab.";
-        return g;
+        next =
+            makeMessage(MessageCode::GuideAllRecorded, {MessageArg::count("n", plan.totalSteps())});
+    } else {
+        next = makeMessage(MessageCode::GuideNext,
+                           {MessageArg::nested("step", {stepMessage(plan, g.step)})});
+        if (g.change_sensors)
+            next = makeMessage(MessageCode::GuideChangeSensors,
+                               {MessageArg::nested("next", {std::move(next)})});
     }
-    std::string next = "Next: " + stepInstruction(plan, g.step);
-    if (g.change_sensors)
-        next = "Pass A done. Move the sensors to positions 2 & 4, then repeat the steps. " + next;
-    if (g.hold_countdown)
-        g.instruction = held + next;
-    else
-        g.instruction = next;
+    if (g.hold_countdown)  // "Hold still: 1.2 of 3 s. " leads
+        next = makeMessage(MessageCode::GuideHoldStill,
+                           {MessageArg::fixed("held", g.held_s, "s", 1),
+                            MessageArg::fixed("hold", plan.hold_s, "s", 0),
+                            MessageArg::nested("next", {std::move(next)})});
+    g.instruction = std::move(next);
     return g;
 }
 

@@ -201,6 +201,18 @@ const char* noiseSigmaUnit(const CalibrationResult& r) {
     return r.invariant_constant && r.objective == Objective::I1 ? "(nT/m)^2" : "nT/m";
 }
 
+std::string englishVerdict(const CalibrationResult& r) {
+    return joinEnglish(r.verdict);
+}
+
+std::string englishPipelineReason(const CalibrationResult& r) {
+    return r.pipeline_reason ? renderEnglish(*r.pipeline_reason) : std::string();
+}
+
+std::vector<std::string> englishWarnings(const CalibrationResult& r) {
+    return renderEnglish(r.warnings);
+}
+
 CalibrationData calibrationData(const Dataset& log) {
     CalibrationData d;
     d.geometry = log.geometry;

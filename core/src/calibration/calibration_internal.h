@@ -91,4 +91,11 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
 // Parameter names for sensor s (0-based): "P3[0][1]" ... "Q3[2]".
 std::vector<std::string> sensorParamNames(int sensor);
 
+// The status of a result that is not identifiable: "not identifiable: " and the verdict.
+inline Status notIdentifiable(const std::vector<Message>& verdict) {
+    return Status::error(
+        StatusCode::NotIdentifiable,
+        makeMessage(MessageCode::CalNotIdentifiable, {MessageArg::nested("verdict", verdict)}));
+}
+
 }  // namespace tensorcal::detail

@@ -183,13 +183,15 @@ LmOutcome runLm(LsProblem& ls, const CalibrationOptions& o, ProgressSink& sink) 
                              std::to_string(rows) + " rows to " +
                              std::to_string(target->NumResiduals()) + ")";
     if (summary.termination_type == ceres::USER_FAILURE || sink.stopped())
-        out.status = Status::error(StatusCode::Cancelled, "calibration cancelled");
+        out.status = Status::error(StatusCode::Cancelled, makeMessage(MessageCode::CalCancelled));
     else if (summary.termination_type == ceres::FAILURE)
-        out.status = Status::error(StatusCode::NotConverged, "LM failed: " + summary.message);
+        out.status = Status::error(
+            StatusCode::NotConverged,
+            makeMessage(MessageCode::CalLmFailed, {MessageArg::str("reason", summary.message)}));
     else if (summary.termination_type == ceres::NO_CONVERGENCE)
-        out.status =
-            Status::error(StatusCode::NotConverged, "LM stopped at the iteration limit (" +
-                                                        std::to_string(o.lm.max_iterations) + ")");
+        out.status = Status::error(StatusCode::NotConverged,
+                                   makeMessage(MessageCode::CalLmIterationLimit,
+                                               {MessageArg::count("max", o.lm.max_iterations)}));
     return out;
 }
 

@@ -16,7 +16,7 @@ struct Plan {
     Objective objective = Objective::Components;
     Pipeline pipeline = Pipeline::Linear;
     bool polish = false;  // Default, uniform field: LM after the closed form
-    std::string reason;
+    std::optional<Message> reason;
 };
 
 Status makePlan(const CalibrationOptions& o, Plan* plan) {
@@ -35,18 +35,14 @@ Status makePlan(const CalibrationOptions& o, Plan* plan) {
                 plan->pipeline = Pipeline::Linear;
                 plan->polish = true;
                 plan->reason =
-                    "uniform field: closed-form linear least squares on the tensor components (the "
-                    "global optimum of sum C_T^2), then an LM polish on the " +
-                    std::string(toString(plan->objective)) + " residual";
+                    makeMessage(MessageCode::CalReasonUniform,
+                                {MessageArg::str("objective", toString(plan->objective))});
             } else {
                 plan->objective = o.objective.value_or(Objective::CT);
                 plan->pipeline = Pipeline::DALM;
                 plan->reason =
-                    "non-uniform field: the tensor is not 0, only its invariants are constant, so "
-                    "DA global search then LM on the " +
-                    std::string(toString(plan->objective)) +
-                    " residual with the constant c estimated (C_T is the invariant that converges; "
-                    "I1 of the measured tensor has spurious minima)";
+                    makeMessage(MessageCode::CalReasonNonUniform,
+                                {MessageArg::str("objective", toString(plan->objective))});
             }
             return Status::success();
         case Pipeline::Linear:
@@ -58,14 +54,15 @@ Status makePlan(const CalibrationOptions& o, Plan* plan) {
                                      "the linear pipeline solves the components objective only");
             plan->objective = Objective::Components;
             plan->pipeline = Pipeline::Linear;
-            plan->reason = "requested: closed-form linear least squares";
+            plan->reason = makeMessage(MessageCode::CalReasonLinear);
             return Status::success();
         case Pipeline::LM:
         case Pipeline::DALM:
             plan->objective = o.objective.value_or(
                 uniform && o.pipeline == Pipeline::LM ? Objective::Components : Objective::CT);
             plan->pipeline = o.pipeline;
-            plan->reason = std::string("requested: ") + toString(o.pipeline);
+            plan->reason = makeMessage(MessageCode::CalReasonRequested,
+                                       {MessageArg::str("pipeline", toString(o.pipeline))});
             return Status::success();
     }
     return Status::success();
@@ -175,10 +172,11 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
     if (n < p) {
         res.status =
             Status::error(StatusCode::NotIdentifiable,
-                          std::to_string(n) + " complete samples for " + std::to_string(p) +
-                              " parameters: at least " + std::to_string(p) + " needed");
+                          makeMessage(MessageCode::CalTooFewSamples,
+                                      {MessageArg::count("n", n), MessageArg::count("p", p),
+                                       MessageArg::count("min", p)}));
         res.identifiable = false;
-        res.verdict = res.status.message;
+        res.verdict = {*res.status.detail};
         res.too_few_samples = SampleShortfall{n, p, p};
         res.correction = ArrayCorrection::identity(4);
         res.correction_sd = ArrayCorrection::identity(4);
@@ -189,9 +187,7 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         return res;
     }
     if (plan.objective == Objective::I1)
-        res.warnings.push_back(
-            "objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the "
-            "tensor is not 0; LM often stalls in these spurious minima (ct converges)");
+        res.warnings.push_back(makeMessage(MessageCode::CalI1SpuriousMinima));
 
     // With c free the residual is C_T,i - c per sample whatever was asked; with c = 0 the
     // option picks the factorisation.
@@ -258,14 +254,14 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
             prob.x[k] = dr.best[k];
             const double margin = 1e-3 * (dp.upper[k] - dp.lower[k]);
             if (dr.best[k] <= dp.lower[k] + margin || dr.best[k] >= dp.upper[k] - margin)
-                res.warnings.push_back("dragonfly result at the bound of " + boundName(int(k)) +
-                                       " (box [" + std::to_string(dp.lower[k]) + ", " +
-                                       std::to_string(dp.upper[k]) +
-                                       "] in scaled units): consider wider DA bounds");
+                res.warnings.push_back(makeMessage(MessageCode::CalDaAtBound,
+                                                   {MessageArg::str("parameter", boundName(int(k))),
+                                                    MessageArg::fixed("lower", dp.lower[k]),
+                                                    MessageArg::fixed("upper", dp.upper[k])}));
         }
     }
     if (sink.stopped()) {
-        res.status = Status::error(StatusCode::Cancelled, "calibration cancelled");
+        res.status = Status::error(StatusCode::Cancelled, makeMessage(MessageCode::CalCancelled));
         return res;
     }
     if (run_lm) {
@@ -287,7 +283,7 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
             res.status = lm.status;
             return res;
         }
-        if (!lm.status.ok()) res.warnings.push_back(lm.status.message);
+        if (!lm.status.ok()) res.warnings.push_back(messageOf(lm.status));
     }
 
     // Covariance and identifiability at the solution.
@@ -308,9 +304,7 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         ev = evaluate(prob, &rf);
     }
     if (o.uniform_field && plan.objective != Objective::Components) {
-        res.warnings.push_back(
-            "standard deviations from the components residual (the invariant residual is not "
-            "differentiable where the tensor is 0)");
+        res.warnings.push_back(makeMessage(MessageCode::CalSdFromComponents));
     }
     const CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals);
     res.noise_sigma = cov.sigma;
@@ -350,17 +344,17 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         if (!par.determined) res.identifiable = false;
     }
     if (with_c) res.invariant_constant = prob.x[kPaperParams];
-    std::ostringstream verdict;
     if (res.identifiable) {
-        verdict << "all " << p << " parameters determined (rank " << cov.rank << " of " << p
-                << ", condition number " << cov.condition_number << ")";
+        res.verdict = {makeMessage(MessageCode::CalAllDetermined,
+                                   {MessageArg::count("p", p), MessageArg::count("rank", cov.rank),
+                                    MessageArg::num("condition", cov.condition_number, "", 6)})};
     } else {
-        verdict << describeUndetermined(names, cov.determined) << " (rank " << cov.rank << " of "
-                << p << ")";
-        res.status =
-            Status::error(StatusCode::NotIdentifiable, "not identifiable: " + verdict.str());
+        res.verdict = describeUndetermined(names, cov.determined);
+        res.verdict.push_back(
+            makeMessage(MessageCode::CalRank,
+                        {MessageArg::count("rank", cov.rank), MessageArg::count("p", p)}));
+        res.status = notIdentifiable(res.verdict);
     }
-    res.verdict = verdict.str();
     return res;
 }
 

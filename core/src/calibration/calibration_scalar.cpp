@@ -112,13 +112,13 @@ struct ScalarFit {
     Eigen::MatrixXd covariance;
     double scale = 1.0;
     bool identifiable = true;
-    std::string verdict;
+    std::vector<Message> verdict;
     std::optional<SampleShortfall> too_few_samples;
     StageSummary stage;
 };
 
 ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, int sensor,
-                    std::vector<std::string>* warnings, ProgressSink& sink) {
+                    std::vector<Message>* warnings, ProgressSink& sink) {
     ScalarFit fit;
     ScalarData d;
     const int n = static_cast<int>(data.measured_nT.size());
@@ -134,28 +134,27 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
     } else {
         d.F.assign(n, median);
         warnings->push_back(
-            "no total field given (--field) and no f_ref column: F = median |B| = " +
-            std::to_string(median) + " nT, so the absolute scale of the sensor is not determined");
+            makeMessage(MessageCode::CalNoTotalField, {MessageArg::fixed("F", median, "nT")}));
     }
     d.scale = median > 0 ? median : 50000.0;
     d.inv_scale = 1.0 / d.scale;
     double F_mean = 0.0;
     for (double f : d.F) F_mean += f / n;
     if (n < 2 * kScalarParams) {
-        fit.status = Status::error(StatusCode::NotIdentifiable,
-                                   std::to_string(n) + " samples for 9 parameters: at least " +
-                                       std::to_string(2 * kScalarParams) + " needed");
+        fit.status = Status::error(
+            StatusCode::NotIdentifiable,
+            makeMessage(MessageCode::CalTooFewScalarSamples,
+                        {MessageArg::count("n", n), MessageArg::count("p", kScalarParams),
+                         MessageArg::count("min", 2 * kScalarParams)}));
         fit.identifiable = false;
-        fit.verdict = fit.status.message;
+        fit.verdict = {*fit.status.detail};
         fit.too_few_samples = SampleShortfall{n, kScalarParams, 2 * kScalarParams};
         return fit;
     }
     if (!ellipsoidGuess(d, F_mean)) {
         d.P0.setIdentity();
         d.P0 *= F_mean / median;
-        warnings->push_back(
-            "ellipsoid fit failed (readings do not span an ellipsoid): LM starts "
-            "from a sphere");
+        warnings->push_back(makeMessage(MessageCode::CalEllipsoidFitFailed));
     }
     for (int i = 0; i < n; ++i) fit.field_before.push_back(d.b[i].norm() - d.F[i]);
     ScalarProblem prob(d);
@@ -166,7 +165,7 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
         fit.status = lm.status;
         return fit;
     }
-    if (!lm.status.ok()) warnings->push_back(lm.status.message);
+    if (!lm.status.ok()) warnings->push_back(messageOf(lm.status));
     RFactor rf(kScalarParams);
     const Evaluation ev = evaluate(prob, &rf);
     fit.final_cost = 0.5 * ev.ssr;
@@ -203,15 +202,13 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
     }
     for (int i = 0; i < n; ++i)
         fit.field_after.push_back(fit.correction.apply(d.b[i]).norm() - d.F[i]);
-    std::ostringstream v;
     if (fit.identifiable)
-        v << "sensor " << sensor + 1 << ": offset, scale and non-orthogonality determined ("
-          << "condition number " << cov.condition_number << ")";
+        fit.verdict = {makeMessage(MessageCode::CalScalarDetermined,
+                                   {MessageArg::count("sensor", sensor + 1),
+                                    MessageArg::num("condition", cov.condition_number, "", 6)})};
     else
-        v << describeUndetermined(names, cov.determined);
-    v << "; its rotation is not observable from |B| (P reported upper triangular, in the "
-         "sensor's own x axis and x-y plane)";
-    fit.verdict = v.str();
+        fit.verdict = describeUndetermined(names, cov.determined);
+    fit.verdict.push_back(makeMessage(MessageCode::CalScalarRotation));
     return fit;
 }
 
@@ -223,10 +220,10 @@ CalibrationResult calibrateScalar(const CalibrationData& data, const Calibration
     res.objective = Objective::Scalar;
     res.pipeline_requested = o.pipeline;
     res.pipeline_used = Pipeline::LM;
-    res.pipeline_reason = "scalar model: LM on |P B + Q| - F from an algebraic ellipsoid fit";
+    res.pipeline_reason = makeMessage(MessageCode::CalReasonScalar);
     if (o.pipeline == Pipeline::Linear || o.pipeline == Pipeline::DALM)
-        res.warnings.push_back(std::string("pipeline '") + toString(o.pipeline) +
-                               "' does not apply to the scalar model: LM from the ellipsoid fit");
+        res.warnings.push_back(makeMessage(MessageCode::CalPipelineNotScalar,
+                                           {MessageArg::str("pipeline", toString(o.pipeline))}));
     ProgressSink sink(o);
     ScalarFit fit = scalarFit(data, o, o.sensor, &res.warnings, sink);
     res.correction = ArrayCorrection::identity(data.geometry.sensorCount());
@@ -246,8 +243,7 @@ CalibrationResult calibrateScalar(const CalibrationData& data, const Calibration
     res.noise_sigma = fit.sigma;
     res.condition_number = fit.condition;
     res.final_cost = fit.final_cost;
-    if (!res.identifiable && res.status.ok())
-        res.status = Status::error(StatusCode::NotIdentifiable, "not identifiable: " + res.verdict);
+    if (!res.identifiable && res.status.ok()) res.status = notIdentifiable(res.verdict);
     return res;
 }
 
@@ -257,9 +253,7 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
     res.objective = Objective::Scalar;
     res.pipeline_requested = o.pipeline;
     res.pipeline_used = Pipeline::Linear;
-    res.pipeline_reason =
-        "full model: sensor 1 by LM on |P B + Q| - F (ellipsoid-fit start), then sensors 2-4 "
-        "aligned to corrected sensor 1 by closed-form linear least squares (uniform field)";
+    res.pipeline_reason = makeMessage(MessageCode::CalReasonFull);
     ProgressSink sink(o);
     sink.setSpan(0.0, 0.8);
     ScalarFit fit = scalarFit(data, o, 0, &res.warnings, sink);
@@ -286,8 +280,7 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
     std::vector<Eigen::Vector3d> ref(n);
     for (int i = 0; i < n; ++i) ref[i] = fit.correction.apply(data.measured_nT[i][0]);
     const double scale = fit.field_after.empty() ? 50000.0 : std::max(1.0, ref[0].norm());
-    std::ostringstream verdict;
-    verdict << fit.verdict;
+    std::vector<Message> verdict = fit.verdict;
     StageSummary st;
     st.stage = "linear";
     for (int s = 1; s < 4; ++s) {
@@ -344,7 +337,8 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
         }
         if (std::find(sensor_determined.begin(), sensor_determined.end(), false) !=
             sensor_determined.end())
-            verdict << "; " << describeUndetermined(sensor_names, sensor_determined);
+            for (Message& m : describeUndetermined(sensor_names, sensor_determined))
+                verdict.push_back(std::move(m));
     }
     st.iterations = 1;
     st.message =
@@ -352,10 +346,9 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
         "1's calibration uncertainty (first-order propagation)";
     st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     res.stages.push_back(st);
-    verdict << "; sensors 2-4 aligned to sensor 1 (the array frame is sensor 1's frame)";
-    res.verdict = verdict.str();
-    if (!res.identifiable && res.status.ok())
-        res.status = Status::error(StatusCode::NotIdentifiable, "not identifiable: " + res.verdict);
+    verdict.push_back(makeMessage(MessageCode::CalFullAligned));
+    res.verdict = std::move(verdict);
+    if (!res.identifiable && res.status.ok()) res.status = notIdentifiable(res.verdict);
     return res;
 }
 

@@ -100,26 +100,27 @@ Eigen::MatrixXd covarianceMatrix(const RFactor& rf, double sigma, const Covarian
     return C;
 }
 
-std::string describeUndetermined(const std::vector<std::string>& names,
-                                 const std::vector<bool>& determined) {
-    std::ostringstream out;
-    const char* axis_name = "xyz";
-    bool first = true;
+std::vector<Message> describeUndetermined(const std::vector<std::string>& names,
+                                          const std::vector<bool>& determined) {
+    std::vector<Message> out;
     for (const UndeterminedGroup& g : undeterminedGroups(names, determined)) {
-        if (!first) out << "; ";
-        first = false;
         if (g.column >= 0) {
-            const char a = axis_name[g.column];
-            out << "the " << a << " column of P" << g.sensor << " cannot be separated from Q"
-                << g.sensor << " (the field's " << a << " component hardly varies: rotations about "
-                << a << " only?)";
-        } else {
-            if (!g.sensor.empty()) out << "sensor " << g.sensor << ": ";
-            for (std::size_t k = 0; k < g.names.size(); ++k) out << (k ? ", " : "") << g.names[k];
-            out << " not determined";
+            out.push_back(makeMessage(MessageCode::CalColumnInseparable,
+                                      {MessageArg::str("axis", std::string(1, "xyz"[g.column])),
+                                       MessageArg::str("sensor", g.sensor)}));
+            continue;
         }
+        std::string list;
+        for (std::size_t k = 0; k < g.names.size(); ++k) list += (k ? ", " : "") + g.names[k];
+        if (g.sensor.empty())
+            out.push_back(
+                makeMessage(MessageCode::CalNotDetermined, {MessageArg::str("names", list)}));
+        else
+            out.push_back(
+                makeMessage(MessageCode::CalSensorNotDetermined,
+                            {MessageArg::str("sensor", g.sensor), MessageArg::str("names", list)}));
     }
-    return out.str();
+    return out;
 }
 
 }  // namespace tensorcal::detail

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "tensorcal/message.h"
+
 namespace tensorcal::detail {
 
 class RFactor {
@@ -51,8 +53,8 @@ CovarianceReport analyseCovariance(const RFactor& R, double ssr, long residual_c
 Eigen::MatrixXd covarianceMatrix(const RFactor& R, double sigma,
                                  const CovarianceLimits& limits = {});
 
-// Plain-words description of the undetermined parameters (names in the same order as sd).
-std::string describeUndetermined(const std::vector<std::string>& names,
-                                 const std::vector<bool>& determined);
+// The verdict's clauses for the undetermined parameters (names in the same order as sd).
+std::vector<Message> describeUndetermined(const std::vector<std::string>& names,
+                                          const std::vector<bool>& determined);
 
 }  // namespace tensorcal::detail

@@ -192,7 +192,8 @@ DragonflyResult dragonfly(const DragonflyProblem& p, const DragonflySettings& s)
         const bool stop =
             (s.cancel && s.cancel->load()) || (s.progress && !s.progress(t, T, food_fit));
         if (stop) {
-            res.status = Status::error(StatusCode::Cancelled, "dragonfly cancelled");
+            res.status =
+                Status::error(StatusCode::Cancelled, makeMessage(MessageCode::CalDaCancelled));
             break;
         }
     }

@@ -107,7 +107,8 @@ LmOutcome runTrustRegionLm(LsProblem& ls, const CalibrationOptions& o, ProgressS
     Point cur, trial;
     int evaluations = 1;
     if (!evaluateAt(ls, blocks, x, true, &cur)) {
-        out.status = Status::error(StatusCode::NotConverged, "residual not finite at the start");
+        out.status = Status::error(StatusCode::NotConverged,
+                                   makeMessage(MessageCode::CalLmResidualNotFinite));
         return out;
     }
     out.stage.initial_cost = cur.cost;
@@ -194,8 +195,8 @@ LmOutcome runTrustRegionLm(LsProblem& ls, const CalibrationOptions& o, ProgressS
             if (accepted) {
                 x = x_new;
                 if (!evaluateAt(ls, blocks, x, true, &cur)) {
-                    out.status =
-                        Status::error(StatusCode::NotConverged, "Jacobian not finite during LM");
+                    out.status = Status::error(StatusCode::NotConverged,
+                                               makeMessage(MessageCode::CalLmJacobianNotFinite));
                     return out;
                 }
                 scale_inv = scale_inv.cwiseMax(cur.J.colwise().norm().transpose());
@@ -232,11 +233,11 @@ LmOutcome runTrustRegionLm(LsProblem& ls, const CalibrationOptions& o, ProgressS
     out.stage.message = std::string(converged ? "CONVERGENCE" : "NO_CONVERGENCE") + ": " + why +
                         " (exact trust-region LM, More 1978)";
     if (sink.stopped())
-        out.status = Status::error(StatusCode::Cancelled, "calibration cancelled");
+        out.status = Status::error(StatusCode::Cancelled, makeMessage(MessageCode::CalCancelled));
     else if (!converged)
-        out.status =
-            Status::error(StatusCode::NotConverged, "LM stopped at the iteration limit (" +
-                                                        std::to_string(o.lm.max_iterations) + ")");
+        out.status = Status::error(StatusCode::NotConverged,
+                                   makeMessage(MessageCode::CalLmIterationLimit,
+                                               {MessageArg::count("max", o.lm.max_iterations)}));
     return out;
 }
 

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "io/message_json.h"
 #include "tensorcal/log_io.h"
 #include "tensorcal/version.h"
 
@@ -119,6 +120,28 @@ std::string getString(const json& j, const char* key, const std::string& fallbac
     return j.at(key).get<std::string>();
 }
 
+Message getMessage(const json& j, const std::string& path) {
+    Message m;
+    std::string why;
+    if (!detail::messageFromJson(j, path, &m, &why)) throw Bad(why);
+    return m;
+}
+std::vector<Message> getMessages(const json& j, const std::string& path) {
+    if (!j.is_array()) throw Bad(path + " must be an array");
+    std::vector<Message> out;
+    for (std::size_t k = 0; k < j.size(); ++k)
+        out.push_back(getMessage(j[k], path + "[" + std::to_string(k) + "]"));
+    return out;
+}
+// "messages" (newer files) replaces the text-only verdict, warnings and reason.
+void readMessages(const json& j, CalibrationFile& f) {
+    if (!j.is_object()) throw Bad("messages must be an object");
+    if (j.contains("pipeline_reason") && !j["pipeline_reason"].is_null())
+        f.pipeline_reason = getMessage(j["pipeline_reason"], "messages.pipeline_reason");
+    if (j.contains("verdict")) f.verdict = getMessages(j["verdict"], "messages.verdict");
+    if (j.contains("warnings")) f.warnings = getMessages(j["warnings"], "messages.warnings");
+}
+
 void fillProvenance(CalibrationFile& f, const CalibrationProvenance& info) {
     f.geometry = info.geometry;
     f.log_path = info.log_path;
@@ -186,7 +209,7 @@ CalibrationFile makeTruthCalibrationFile(const ArrayCorrection& truth,
     f.correction = truth;
     f.model = ModelKind::Full;
     f.seed = info.seed.value_or(0);
-    f.verdict = "simulation truth: the corrections that undo the simulated sensor errors";
+    f.verdict = {makeMessage(MessageCode::CalTruthVerdict)};
     fitToGeometry(f);
     for (auto& sd : f.correction_sd.sensors) {  // exact by construction
         sd.P.setZero();
@@ -223,6 +246,12 @@ std::string calibrationFileText(const CalibrationFile& f) {
                           {"final_cost", num(st.final_cost)},
                           {"seconds", num(st.seconds)},
                           {"message", st.message}});
+    json warnings = json::array(), warning_messages = json::array(), verdict = json::array();
+    for (const Message& m : f.warnings) {
+        warnings.push_back(renderEnglish(m));
+        warning_messages.push_back(detail::messageJson(m));
+    }
+    for (const Message& m : f.verdict) verdict.push_back(detail::messageJson(m));
     json j = {
         {"format", kFormat},
         {"version", kCalibrationFileVersion},
@@ -236,12 +265,17 @@ std::string calibrationFileText(const CalibrationFile& f) {
         {"model", toString(f.model)},
         {"objective", objectiveName(f.objective)},
         {"pipeline", pipelineName(f.pipeline)},
-        {"pipeline_reason", f.pipeline_reason},
+        {"pipeline_reason", f.pipeline_reason ? renderEnglish(*f.pipeline_reason) : ""},
         {"ct_residual", f.ct_residual ? json(toString(*f.ct_residual)) : json(nullptr)},
         {"seed", f.seed},
         {"identifiable", f.identifiable},
-        {"verdict", f.verdict},
-        {"warnings", f.warnings},
+        {"verdict", joinEnglish(f.verdict)},
+        {"warnings", warnings},
+        {"messages",
+         {{"pipeline_reason",
+           f.pipeline_reason ? detail::messageJson(*f.pipeline_reason) : json(nullptr)},
+          {"verdict", verdict},
+          {"warnings", warning_messages}}},
         {"stages", stages},
         {"invariant_constant", f.invariant_constant ? num(*f.invariant_constant) : json(nullptr)},
         {"residuals",
@@ -336,7 +370,8 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
         if (!byName(pipeline, &f.pipeline, pipelineName,
                     {Pipeline::Default, Pipeline::Linear, Pipeline::LM, Pipeline::DALM}))
             throw Bad("unknown pipeline '" + pipeline + "'");
-        f.pipeline_reason = getString(j, "pipeline_reason");
+        if (const std::string reason = getString(j, "pipeline_reason"); !reason.empty())
+            f.pipeline_reason = genericMessage(reason, Severity::Info);
         if (j.contains("ct_residual") && !j["ct_residual"].is_null()) {
             const std::string ctr = getString(j, "ct_residual");
             CtResidual parsed;
@@ -348,14 +383,16 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
         const json& ident = field(j, "identifiable", "");
         if (!ident.is_boolean()) throw Bad("identifiable must be true or false");
         f.identifiable = ident.get<bool>();
-        f.verdict = getString(j, "verdict");
+        if (const std::string verdict = getString(j, "verdict"); !verdict.empty())
+            f.verdict = {genericMessage(verdict, Severity::Info)};
         if (j.contains("warnings")) {
             if (!j["warnings"].is_array()) throw Bad("warnings must be an array of strings");
             for (const json& w : j["warnings"]) {
                 if (!w.is_string()) throw Bad("warnings must be an array of strings");
-                f.warnings.push_back(w.get<std::string>());
+                f.warnings.push_back(genericMessage(w.get<std::string>()));
             }
         }
+        if (j.contains("messages")) readMessages(j["messages"], f);
         if (j.contains("stages")) {  // optional: older files have no stage list
             if (!j["stages"].is_array()) throw Bad("stages must be an array");
             for (std::size_t k = 0; k < j["stages"].size(); ++k) {

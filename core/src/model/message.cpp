@@ -14,6 +14,8 @@ constexpr MessageSpec kCatalogue[] = {
 #undef TENSORCAL_MESSAGE
 };
 
+}  // namespace
+
 std::string formatArg(const MessageArg& a) {
     char buf[64];
     switch (a.kind) {
@@ -25,11 +27,14 @@ std::string formatArg(const MessageArg& a) {
             return buf;
         case MessageArg::Kind::Text:
             return a.text;
+        case MessageArg::Kind::Fixed:
+            std::snprintf(buf, sizeof buf, "%.*f", a.digits, a.number);
+            return buf;
+        case MessageArg::Kind::Messages:
+            return joinEnglish(a.parts);
     }
     return {};
 }
-
-}  // namespace
 
 MessageArg MessageArg::num(std::string name, double v, std::string unit, int digits) {
     MessageArg a;
@@ -54,6 +59,20 @@ MessageArg MessageArg::str(std::string name, std::string v) {
     a.name = std::move(name);
     a.kind = Kind::Text;
     a.text = std::move(v);
+    return a;
+}
+
+MessageArg MessageArg::fixed(std::string name, double v, std::string unit, int decimals) {
+    MessageArg a = num(std::move(name), v, std::move(unit), decimals);
+    a.kind = Kind::Fixed;
+    return a;
+}
+
+MessageArg MessageArg::nested(std::string name, std::vector<Message> parts) {
+    MessageArg a;
+    a.name = std::move(name);
+    a.kind = Kind::Messages;
+    a.parts = std::move(parts);
     return a;
 }
 
@@ -139,6 +158,27 @@ std::string renderTemplate(std::string_view text, const Message& m) {
 std::string renderEnglish(const Message& m) {
     const MessageSpec* s = findSpec(m.code);
     return renderTemplate(s ? s->english : "{text}", m);
+}
+
+std::vector<std::string> renderEnglish(const std::vector<Message>& messages) {
+    std::vector<std::string> out;
+    out.reserve(messages.size());
+    for (const Message& m : messages) out.push_back(renderEnglish(m));
+    return out;
+}
+
+bool isContinuation(MessageCode code) {
+    const MessageSpec* s = findSpec(code);
+    return s && s->english[0] == ' ';
+}
+
+std::string joinEnglish(const std::vector<Message>& clauses) {
+    std::string out;
+    for (std::size_t k = 0; k < clauses.size(); ++k) {
+        if (k > 0 && !isContinuation(clauses[k].code)) out += "; ";
+        out += renderEnglish(clauses[k]);
+    }
+    return out;
 }
 
 }  // namespace tensorcal

@@ -22,6 +22,11 @@ const char* toString(StatusCode code) {
     return "unknown";
 }
 
+Message messageOf(const Status& status) {
+    if (status.detail) return *status.detail;
+    return genericMessage(status.message, status.ok() ? Severity::Info : Severity::Warning);
+}
+
 const char* versionString() {
     return TENSORCAL_VERSION;
 }

@@ -99,8 +99,7 @@ Status makeLocateInput(const Dataset& target, const Dataset* background, LocateI
     *out = LocateInput{};
     out->geometry = target.geometry;
     if (target.geometry.sensorCount() != kMaxSensors || !target.geometry.hasTensor())
-        return Status::error(StatusCode::BadInput,
-                             "positioning needs a four-sensor tensor array (layout=cross)");
+        return Status::error(StatusCode::BadInput, makeMessage(MessageCode::PosNeedsCross));
     auto find = [&](const char* name) {
         const auto& n = target.segment_names;
         const auto it = std::find(n.begin(), n.end(), std::string(name));
@@ -108,9 +107,7 @@ Status makeLocateInput(const Dataset& target, const Dataset* background, LocateI
     };
     const int seg_target = find("target"), seg_background = find("background");
     if (target.has_pass && (seg_target >= 0 || seg_background >= 0))
-        return Status::error(StatusCode::BadInput,
-                             "a two-pass log cannot be split by segment for positioning: log "
-                             "target and background as separate files");
+        return Status::error(StatusCode::BadInput, makeMessage(MessageCode::PosTwoPassLog));
     // Two-pass rows are paired per step first (the segment is then not kept).
     const Dataset paired = target.has_pass ? pairTwoPass(target) : Dataset{};
     const Dataset& rows = target.has_pass ? paired : target;
@@ -124,21 +121,18 @@ Status makeLocateInput(const Dataset& target, const Dataset* background, LocateI
             out->background_nT.push_back(s.b_nT);
     }
     if (seg_target < 0 && seg_background >= 0)
-        return Status::error(StatusCode::BadInput,
-                             "the log has a segment column with \"background\" but no segment "
-                             "named \"target\"");
+        return Status::error(StatusCode::BadInput, makeMessage(MessageCode::PosNoTargetSegment));
     if (background) {
         if (background->geometry.sensorCount() != kMaxSensors)
             return Status::error(StatusCode::BadInput,
-                                 "the background log's layout differs from the target log's");
+                                 makeMessage(MessageCode::PosBackgroundLayout));
         for (const Readings& r : completeReadings(*background)) out->background_nT.push_back(r);
         if (out->background_nT.empty())
             return Status::error(StatusCode::BadInput,
-                                 "the background log has no sample with every sensor measured");
+                                 makeMessage(MessageCode::PosBackgroundIncomplete));
     }
     if (out->target_nT.empty())
-        return Status::error(StatusCode::BadInput,
-                             "no target sample with every sensor measured (segment \"target\")");
+        return Status::error(StatusCode::BadInput, makeMessage(MessageCode::PosNoCompleteTarget));
     return Status::success();
 }
 

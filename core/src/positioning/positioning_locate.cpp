@@ -12,12 +12,6 @@
 namespace tensorcal {
 namespace {
 
-std::string fmt(const char* format, double a, double b = 0.0) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, format, a, b);
-    return buf;
-}
-
 struct Averaged {
     Readings mean_nT{};
     double pooled_sd_nT = 0.0;  // per component and sample; 0 with one sample
@@ -119,25 +113,27 @@ LocateResult locate(const LocateInput& in, const LocateOptions& o) {
     }
     const ArrayGeometry& g = in.geometry;
     if (g.sensorCount() != kMaxSensors || !g.hasTensor() || !(g.baseline_m > 0.0)) {
-        r.status = Status::error(StatusCode::BadInput,
-                                 "positioning needs a four-sensor tensor array (layout=cross)");
+        r.status = Status::error(StatusCode::BadInput, makeMessage(MessageCode::PosNeedsCross));
         return r;
     }
     if (in.target_nT.empty()) {
-        r.status = Status::error(StatusCode::BadInput, "no target samples");
+        r.status =
+            Status::error(StatusCode::BadInput, makeMessage(MessageCode::PosNoTargetSamples));
         return r;
     }
     const ArrayCorrection correction =
         o.correction.sensors.empty() ? ArrayCorrection::identity(kMaxSensors) : o.correction;
     if (correction.sensors.size() < static_cast<std::size_t>(kMaxSensors)) {
-        r.status = Status::error(StatusCode::BadInput, "the correction has fewer than 4 sensors");
+        r.status =
+            Status::error(StatusCode::BadInput, makeMessage(MessageCode::PosCorrectionTooSmall));
         return r;
     }
     const Averaged tgt = average(in.target_nT, correction);
     const Averaged bg = average(in.background_nT, correction);
     for (const auto& v : tgt.mean_nT)
         if (!v.allFinite()) {
-            r.status = Status::error(StatusCode::BadInput, "target readings are not finite");
+            r.status =
+                Status::error(StatusCode::BadInput, makeMessage(MessageCode::PosTargetNotFinite));
             return r;
         }
     r.target_samples = tgt.n;
@@ -164,14 +160,11 @@ LocateResult locate(const LocateInput& in, const LocateOptions& o) {
     const Eigen::Matrix3d G = gradientTensor(g, data);
     const double ct = invariants(G).CT_nT_m;
     if (sigma > 0.0 && ct * g.baseline_m < 20.0 * std::sqrt(2.0) * sigma)
-        r.warnings.push_back(
-            fmt("gradient signal over one baseline (%.3g nT) is under 20 times "
-                "the noise (%.3g nT): the target is too far for the baseline",
-                ct * g.baseline_m, sigma));
+        r.warnings.push_back(makeMessage(MessageCode::PosWeakSignal,
+                                         {MessageArg::num("signal", ct * g.baseline_m, "nT"),
+                                          MessageArg::num("noise", sigma, "nT")}));
     if (!r.background_subtracted && identity)
-        r.warnings.push_back(
-            "no calibration and no background log: uncorrected sensor errors "
-            "enter the gradient directly");
+        r.warnings.push_back(makeMessage(MessageCode::PosUncorrected));
 
     if (r.background_subtracted) {
         EulerEstimate e = eulerFrom(g, data);
@@ -180,15 +173,13 @@ LocateResult locate(const LocateInput& in, const LocateOptions& o) {
         if (nss > 0.0) r.range_bracket_m = std::make_pair(1.5 * b / nss, 3.0 * b / nss);
         if (e.ok) {
             if (e.condition_number > 30.0)
-                r.warnings.push_back(
-                    fmt("tensor ill-conditioned (condition %.3g): the moment is "
-                        "nearly perpendicular to the line of sight (dead zone)",
-                        e.condition_number));
+                r.warnings.push_back(makeMessage(
+                    MessageCode::PosDeadZone, {MessageArg::num("condition", e.condition_number)}));
             if (g.baseline_m / e.distance_m > 0.3)
                 r.warnings.push_back(
-                    fmt("target within %.2g baselines: closed-form "
-                        "finite-difference error ~%.2g m",
-                        e.distance_m / g.baseline_m, e.fd_error_m));
+                    makeMessage(MessageCode::PosNearTarget,
+                                {MessageArg::num("baselines", e.distance_m / g.baseline_m, "", 2),
+                                 MessageArg::num("error", e.fd_error_m, "m", 2)}));
             r.euler = e;
         }
     }
@@ -196,36 +187,31 @@ LocateResult locate(const LocateInput& in, const LocateOptions& o) {
     if (o.method == LocateMethod::Star) {
         if (!r.range_bracket_m) {
             r.status = Status::error(StatusCode::NotIdentifiable,
-                                     "range from invariants needs the anomaly: give a background "
-                                     "log (or a \"background\" segment)");
+                                     makeMessage(MessageCode::PosRangeNeedsAnomaly));
             return r;
         }
         r.distance_m = std::sqrt(r.range_bracket_m->first * r.range_bracket_m->second);
-        r.warnings.push_back(
-            "STAR (4 C_T / |grad C_T|) needs the tensor at several points and "
-            "this log has one array position: range bracketed from NSS and |B| "
-            "(within a factor of 2), no position");
+        r.warnings.push_back(makeMessage(MessageCode::PosStarOnePosition));
         return r;
     }
 
     if (o.method == LocateMethod::Euler) {
         if (!r.background_subtracted) {
             r.status = Status::error(StatusCode::NotIdentifiable,
-                                     "the closed form needs the anomaly B: give a background log "
-                                     "(or a \"background\" segment), or use the fit");
+                                     makeMessage(MessageCode::PosEulerNeedsAnomaly));
             return r;
         }
         if (!r.euler) {
             r.status = Status::error(StatusCode::NotIdentifiable,
-                                     "the tensor is singular: no closed-form position");
+                                     makeMessage(MessageCode::PosTensorSingular));
             return r;
         }
         r.position_m = r.euler->position_m;
         r.moment_Am2 = r.euler->moment_Am2;
         r.distance_m = r.euler->distance_m;
         setPositionCovariance(&r, eulerCovariance(g, data, sigma));
-        r.warnings.push_back(fmt("closed-form truncation error expected ~%.2g m (2.3 (L/r)^2 r)",
-                                 r.euler->fd_error_m));
+        r.warnings.push_back(makeMessage(MessageCode::PosTruncation,
+                                         {MessageArg::num("error", r.euler->fd_error_m, "m", 2)}));
         return r;
     }
 
@@ -240,11 +226,12 @@ LocateResult locate(const LocateInput& in, const LocateOptions& o) {
     detail::FitSolution s =
         detail::fitDipole(p, extra, o.restarts, g.baseline_m, o.cancel, &r.seeds_tried, &mirror);
     if (o.cancel && o.cancel->load()) {
-        r.status = Status::error(StatusCode::Cancelled, "cancelled");
+        r.status = Status::error(StatusCode::Cancelled, makeMessage(MessageCode::PosCancelled));
         return r;
     }
     if (!s.ok) {
-        r.status = Status::error(StatusCode::NotConverged, "the dipole fit found no solution");
+        r.status =
+            Status::error(StatusCode::NotConverged, makeMessage(MessageCode::PosFitNoSolution));
         return r;
     }
     r.background_fitted = p.fit_background;
@@ -257,27 +244,24 @@ LocateResult locate(const LocateInput& in, const LocateOptions& o) {
     if (!noise_known && dof > 0) {
         sigma = std::sqrt(2.0 * s.cost / dof);
         r.noise_nT = sigma;
-        r.warnings.push_back("one sample: noise estimated from the fit residual");
+        r.warnings.push_back(makeMessage(MessageCode::PosOneSample));
     }
     const Eigen::MatrixXd C = covariance(s.jacobian, sigma, &r.condition_number);
     setPositionCovariance(&r, C.topLeftCorner<3, 3>());
     if (!r.position_cov_m2.allFinite())
-        r.warnings.push_back("the data do not determine the position (singular fit Jacobian)");
+        r.warnings.push_back(makeMessage(MessageCode::PosSingularFit));
     else if (r.position_sd_m.norm() > 0.25 * r.distance_m)
-        r.warnings.push_back(fmt("position poorly determined: sd %.3g m at %.3g m",
-                                 r.position_sd_m.norm(), r.distance_m));
+        r.warnings.push_back(makeMessage(MessageCode::PosPoorlyDetermined,
+                                         {MessageArg::num("sd", r.position_sd_m.norm(), "m"),
+                                          MessageArg::num("distance", r.distance_m, "m")}));
     const bool mirrored = mirror.ok && mirror.position_m.z() * s.position_m.z() < 0.0;
     if (mirrored && sigma > 0.0 && 2.0 * (mirror.cost - s.cost) < 9.0 * sigma * sigma)
-        r.warnings.push_back(
-            fmt("z sign ambiguous: the mirror position (z = %.3g m) fits within "
-                "3 sigma of the noise (the array is planar; a background log "
-                "resolves it)",
-                mirror.position_m.z()));
+        r.warnings.push_back(makeMessage(MessageCode::PosZAmbiguous,
+                                         {MessageArg::num("z", mirror.position_m.z(), "m")}));
     if (noise_known && sigma > 1e-9 && r.residual_rms_nT > 10.0 * sigma)
-        r.warnings.push_back(
-            fmt("fit residual %.3g nT is %.3g times the noise: the data do not "
-                "fit one dipole (sensor errors, a second source, or motion)",
-                r.residual_rms_nT, r.residual_rms_nT / sigma));
+        r.warnings.push_back(makeMessage(MessageCode::PosResidualLarge,
+                                         {MessageArg::num("residual", r.residual_rms_nT, "nT"),
+                                          MessageArg::num("ratio", r.residual_rms_nT / sigma)}));
     return r;
 }
 

@@ -39,6 +39,15 @@ TEST(ProcedurePlan, DefaultPlanHasSixTiltsOfTwelveHeadings) {
     EXPECT_NE(first.find("Step 1 of 72"), std::string::npos) << first;
     EXPECT_NE(first.find("tilt the vertical axis to 0\u00b0 about x"), std::string::npos) << first;
     EXPECT_NE(first.find("hold 2 s"), std::string::npos) << first;
+    // Word for word as before steps were messages.
+    EXPECT_EQ(first,
+              "Step 1 of 72: tilt the vertical axis to 0\u00b0 about x, turn the table to 0\u00b0, "
+              "hold 2 s.");
+    EXPECT_EQ(stepInstruction(plan, 1), "Step 2 of 72: turn the table to 30\u00b0, hold 2 s.");
+    const Message step = stepMessage(plan, 1);
+    EXPECT_EQ(step.code, MessageCode::GuideStep);
+    ASSERT_EQ(step.arg("action")->parts.size(), 1u);
+    EXPECT_EQ(step.arg("action")->parts[0].code, MessageCode::GuideTurn);
     // Within a tilt only the table turns: no tilt instruction.
     EXPECT_EQ(stepInstruction(plan, 1).find("tilt"), std::string::npos);
     PlanOptions two;
@@ -170,14 +179,21 @@ TEST(ProcedureAssessment, TableTurnsAloneAreNotEnoughTheFullPlanIs) {
     EXPECT_FALSE(z_only.identifiable);
     EXPECT_FALSE(z_only.enough);
     EXPECT_EQ(z_only.min_orientations, 12);
-    EXPECT_NE(z_only.verdict.find("not identifiable"), std::string::npos) << z_only.verdict;
+    EXPECT_NE(renderEnglish(z_only.verdict).find("not identifiable"), std::string::npos)
+        << renderEnglish(z_only.verdict);
+    EXPECT_EQ(z_only.verdict.code, MessageCode::GuideNotEnough);
+    EXPECT_EQ(renderEnglish(z_only.verdict)
+                  .rfind("Not enough data yet: the quick calibration is "
+                         "not identifiable yet (turn about another axis)",
+                         0),
+              0u);
 
     tracker.add(std::span(samples).subspan(static_cast<std::size_t>(12 * 3.0 * 50.0)));
     const ProcedureAssessment full = assessProcedure(tracker.segments(), options);
     EXPECT_EQ(full.orientations, 72);
-    EXPECT_TRUE(full.identifiable) << full.verdict;
-    EXPECT_TRUE(full.enough) << full.verdict;
-    EXPECT_NE(full.verdict.find("Enough data"), std::string::npos);
+    EXPECT_TRUE(full.identifiable) << renderEnglish(full.verdict);
+    EXPECT_TRUE(full.enough) << renderEnglish(full.verdict);
+    EXPECT_NE(renderEnglish(full.verdict).find("Enough data"), std::string::npos);
     // Paper Table 1 errors: C_T of order 1e3 nT/m raw (paper: 1000-2500), ~noise after.
     EXPECT_GT(full.ct_before_max, 1000.0);
     EXPECT_LT(full.ct_before_max, 5000.0);
@@ -201,24 +217,28 @@ TEST(GuideState, FollowsTheOperatorThroughTheSteps) {
     };
     GuideState g = until(0.5);  // still, but not long enough to count
     EXPECT_EQ(g.step, 0);
-    EXPECT_NE(g.instruction.find("Step 1 of 72"), std::string::npos) << g.instruction;
+    EXPECT_NE(renderEnglish(g.instruction).find("Step 1 of 72"), std::string::npos)
+        << renderEnglish(g.instruction);
     g = until(1.5);  // counted, still holding
     EXPECT_EQ(g.step, 1);
     EXPECT_TRUE(g.holding);
     EXPECT_TRUE(g.hold_countdown);
-    EXPECT_NE(g.instruction.find("Hold still"), std::string::npos) << g.instruction;
-    EXPECT_NE(g.instruction.find("Step 2 of 72"), std::string::npos) << g.instruction;
+    EXPECT_NE(renderEnglish(g.instruction).find("Hold still"), std::string::npos)
+        << renderEnglish(g.instruction);
+    EXPECT_NE(renderEnglish(g.instruction).find("Step 2 of 72"), std::string::npos)
+        << renderEnglish(g.instruction);
     g = until(2.5);  // moving to step 2
     EXPECT_EQ(g.step, 1);
     EXPECT_FALSE(g.holding);
     EXPECT_FALSE(g.hold_countdown);
-    EXPECT_EQ(g.instruction.find("Hold still"), std::string::npos) << g.instruction;
+    EXPECT_EQ(renderEnglish(g.instruction).find("Hold still"), std::string::npos)
+        << renderEnglish(g.instruction);
     g = until(3.0 * 36 + 1.5);  // holding step 37
     EXPECT_EQ(g.step, 37);
     g = until(sim.duration_s());
     EXPECT_EQ(g.step, 72);
     EXPECT_TRUE(g.finished);
-    EXPECT_NE(g.instruction.find("All 72 steps recorded"), std::string::npos);
+    EXPECT_NE(renderEnglish(g.instruction).find("All 72 steps recorded"), std::string::npos);
 }
 
 TEST(GuideState, TwoPassRigPairsMatchedSteps) {
@@ -236,8 +256,9 @@ TEST(GuideState, TwoPassRigPairsMatchedSteps) {
     GuideState g = guideState(plan, tracker);
     EXPECT_EQ(g.step, 72);
     EXPECT_TRUE(g.change_sensors);
-    EXPECT_NE(g.instruction.find("Move the sensors to positions 2 & 4"), std::string::npos)
-        << g.instruction;
+    EXPECT_NE(renderEnglish(g.instruction).find("Move the sensors to positions 2 & 4"),
+              std::string::npos)
+        << renderEnglish(g.instruction);
     ProcedureOptions options;
     options.two_pass = true;
     ProcedureAssessment a = assessProcedure(tracker.segments(), options);
@@ -250,6 +271,6 @@ TEST(GuideState, TwoPassRigPairsMatchedSteps) {
     a = assessProcedure(tracker.segments(), options);
     EXPECT_EQ(a.pass_b, 72);
     EXPECT_EQ(a.orientations, 72);
-    EXPECT_TRUE(a.enough) << a.verdict;
+    EXPECT_TRUE(a.enough) << renderEnglish(a.verdict);
     EXPECT_LT(a.ct_after_max, 2.0);  // noise-limited, as in the one-pass case
 }

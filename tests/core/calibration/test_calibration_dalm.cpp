@@ -77,7 +77,7 @@ TEST(CalibrationDaLm, NonUniformDefaultEstimatesTheConstant) {
     ASSERT_NE(r.status.code, StatusCode::BadInput) << r.status.message;
     EXPECT_EQ(r.pipeline_used, Pipeline::DALM);
     EXPECT_EQ(r.objective, Objective::CT);
-    EXPECT_NE(r.pipeline_reason.find("non-uniform"), std::string::npos);
+    EXPECT_NE(englishPipelineReason(r).find("non-uniform"), std::string::npos);
     ASSERT_TRUE(r.invariant_constant.has_value());
     ASSERT_EQ(r.parameters.size(), 25u);
     EXPECT_EQ(r.parameters.back().name, "c");
@@ -89,7 +89,7 @@ TEST(CalibrationDaLm, NonUniformDefaultEstimatesTheConstant) {
         << "c = " << *r.invariant_constant << ", true " << g.norm();
     // Either it found the truth or it must not claim a confident answer.
     if (std::abs(*r.invariant_constant - g.norm()) > 1.0) {
-        EXPECT_TRUE(!r.identifiable || r.parameters.back().sd > 0.3) << r.verdict;
+        EXPECT_TRUE(!r.identifiable || r.parameters.back().sd > 0.3) << englishVerdict(r);
     }
 }
 

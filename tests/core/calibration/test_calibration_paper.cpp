@@ -65,11 +65,18 @@ TEST(CalibrationPaper, DefaultPipelineReachesTable1) {
     expectTable1(r, 1e-8, 1e-4);
     EXPECT_EQ(r.objective, Objective::Components);
     EXPECT_EQ(r.pipeline_used, Pipeline::Linear);
-    EXPECT_NE(r.pipeline_reason.find("uniform"), std::string::npos);
+    ASSERT_TRUE(r.pipeline_reason);
+    EXPECT_EQ(r.pipeline_reason->code, MessageCode::CalReasonUniform);
+    EXPECT_NE(englishPipelineReason(r).find("uniform"), std::string::npos);
     ASSERT_EQ(r.stages.size(), 2u);
     EXPECT_EQ(r.stages[0].stage, "linear");
     EXPECT_EQ(r.stages[1].stage, "levenberg-marquardt");
-    EXPECT_TRUE(r.identifiable) << r.verdict;
+    EXPECT_TRUE(r.identifiable) << englishVerdict(r);
+    ASSERT_EQ(r.verdict.size(), 1u);
+    EXPECT_EQ(r.verdict[0].code, MessageCode::CalAllDetermined);
+    EXPECT_EQ(englishVerdict(r).rfind("all 24 parameters determined (rank 24 of 24, condition ", 0),
+              0u)
+        << englishVerdict(r);
     ASSERT_EQ(r.parameters.size(), 24u);
     EXPECT_EQ(r.parameters[1].name, "P3[0][1]");
     EXPECT_EQ(r.parameters[23].name, "Q4[2]");
@@ -125,7 +132,8 @@ TEST(CalibrationPaper, I1ObjectiveRunsAndWarnsAboutItsSpuriousMinima) {
     ASSERT_NE(r.status.code, StatusCode::BadInput) << r.status.message;
     EXPECT_EQ(r.objective, Objective::I1);
     ASSERT_FALSE(r.warnings.empty());
-    EXPECT_NE(r.warnings[0].find("spurious minima"), std::string::npos);
+    EXPECT_EQ(r.warnings[0].code, MessageCode::CalI1SpuriousMinima);
+    EXPECT_NE(renderEnglish(r.warnings[0]).find("spurious minima"), std::string::npos);
     EXPECT_LT(r.final_cost, r.stages.back().initial_cost);  // I1 itself does fall...
     EXPECT_GT(r.ct_after.max, 100.0);                       // ...but the tensor does not vanish
 }
@@ -140,8 +148,20 @@ TEST(CalibrationPaper, RotationAboutOneAxisIsNotIdentifiable) {
         calibrate(testing::calibrationData(simulate(so)), CalibrationOptions{});
     EXPECT_EQ(r.status.code, StatusCode::NotIdentifiable) << r.status.message;
     EXPECT_FALSE(r.identifiable);
-    EXPECT_NE(r.verdict.find("z column of P3"), std::string::npos) << r.verdict;
-    EXPECT_NE(r.verdict.find("z column of P4"), std::string::npos) << r.verdict;
+    const std::string verdict = englishVerdict(r);
+    EXPECT_NE(verdict.find("z column of P3"), std::string::npos) << verdict;
+    EXPECT_NE(verdict.find("z column of P4"), std::string::npos) << verdict;
+    // Clauses as data: one per sensor's z column, then the rank, which follows directly.
+    ASSERT_EQ(r.verdict.size(), 3u) << verdict;
+    EXPECT_EQ(r.verdict[0].code, MessageCode::CalColumnInseparable);
+    EXPECT_EQ(r.verdict[0].arg("axis")->text, "z");
+    EXPECT_EQ(r.verdict[0].arg("sensor")->text, "3");
+    EXPECT_EQ(r.verdict[2].code, MessageCode::CalRank);
+    EXPECT_NE(verdict.find("only?); the z column of P4"), std::string::npos) << verdict;
+    EXPECT_NE(verdict.find("only?) (rank "), std::string::npos) << verdict;
+    ASSERT_TRUE(r.status.detail);
+    EXPECT_EQ(r.status.detail->code, MessageCode::CalNotIdentifiable);
+    EXPECT_EQ(r.status.message, "not identifiable: " + verdict);
     int undetermined = 0;
     for (const Parameter& p : r.parameters) {
         if (p.determined) continue;

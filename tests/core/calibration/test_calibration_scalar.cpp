@@ -38,7 +38,8 @@ TEST(CalibrationScalar, SimulatedSensorMatchesTruthUpToRotation) {
     const CalibrationResult r = calibrate(d, o);
     ASSERT_TRUE(r.status.ok()) << r.status.message;
     EXPECT_EQ(r.parameters.size(), 9u);
-    EXPECT_NE(r.verdict.find("rotation is not observable"), std::string::npos) << r.verdict;
+    EXPECT_NE(englishVerdict(r).find("rotation is not observable"), std::string::npos)
+        << englishVerdict(r);
     const SensorCorrection& est = r.correction.sensors[0];
     const SensorCorrection& tru = sim.truth.sensors[0];
     EXPECT_EQ(est.P(1, 0), 0.0);  // upper triangular: the unobservable rotation is not invented
@@ -128,7 +129,8 @@ TEST(CalibrationScalar, RealSensorResidualIsTheSensorNoise) {
     const CalibrationResult r = calibrate(d, o);
     ASSERT_TRUE(r.status.ok()) << r.status.message;
     ASSERT_FALSE(r.warnings.empty());
-    EXPECT_NE(r.warnings[0].find("absolute scale"), std::string::npos);
+    EXPECT_EQ(r.warnings[0].code, MessageCode::CalNoTotalField);
+    EXPECT_NE(renderEnglish(r.warnings[0]).find("absolute scale"), std::string::npos);
     std::vector<double> before, after;
     for (const auto& v : b) {
         before.push_back(v.norm());

@@ -19,7 +19,13 @@ CalibrationResult paperResult() {
     r.model = ModelKind::Paper;
     r.objective = Objective::CT;
     r.pipeline_used = Pipeline::DALM;
-    r.pipeline_reason = "requested";
+    r.pipeline_reason =
+        makeMessage(MessageCode::CalReasonRequested, {MessageArg::str("pipeline", "da-lm")});
+    r.verdict = {
+        makeMessage(MessageCode::CalSensorNotDetermined,
+                    {MessageArg::str("sensor", "3"), MessageArg::str("names", "P3[1][2]")}),
+        makeMessage(MessageCode::CalRank,
+                    {MessageArg::count("rank", 23), MessageArg::count("p", 24)})};
     r.correction = paperTable1Correction();
     r.correction_sd = ArrayCorrection::identity(4);
     for (auto& s : r.correction_sd.sensors) {
@@ -29,7 +35,13 @@ CalibrationResult paperResult() {
     r.correction_sd.sensors[0].P(1, 2) = std::nan("");  // not determined
     r.seed = 42;
     r.identifiable = false;
-    r.warnings = {"gradient not uniform", "\"quoted\" and unicode \xC2\xB5T"};
+    r.warnings = {
+        genericMessage("gradient not uniform"), genericMessage("\"quoted\" and unicode \xC2\xB5T"),
+        makeMessage(MessageCode::CalNoTotalField, {MessageArg::fixed("F", 48123.25, "nT")}),
+        makeMessage(MessageCode::CalDaAtBound,
+                    {MessageArg::str("parameter", "c"), MessageArg::fixed("lower", -1.5),
+                     MessageArg::fixed("upper", 2.0)}),
+        makeMessage(MessageCode::PosDeadZone, {MessageArg::num("condition", std::nan(""))})};
     r.invariant_constant = 289.8;
     r.ct_before = {3295.0, 2500.5, 2400.25, 2450.0, 3100.0, 3200.0};
     r.ct_after = {0.15, 0.05, 0.04, 0.03, 0.1, 0.12};
@@ -83,7 +95,14 @@ TEST(CalibrationFile, RoundTripKeepsEveryValue) {
     EXPECT_EQ(f.pipeline, Pipeline::DALM);
     EXPECT_EQ(f.seed, 42u);
     EXPECT_FALSE(f.identifiable);
-    EXPECT_EQ(f.warnings, paperResult().warnings);
+    // Codes and arguments survive (NaN, which never equals itself, compared by its text).
+    const std::vector<Message> want = paperResult().warnings;
+    ASSERT_EQ(f.warnings.size(), want.size());
+    for (std::size_t k = 0; k + 1 < want.size(); ++k) EXPECT_EQ(f.warnings[k], want[k]) << k;
+    EXPECT_EQ(f.warnings.back().code, MessageCode::PosDeadZone);
+    EXPECT_EQ(renderEnglish(f.warnings.back()), renderEnglish(want.back()));
+    EXPECT_EQ(f.verdict, paperResult().verdict);
+    EXPECT_EQ(f.pipeline_reason, paperResult().pipeline_reason);
     ASSERT_EQ(f.stages.size(), 2u);
     for (std::size_t k = 0; k < 2; ++k) {
         const StageSummary &got = f.stages[k], want = paperResult().stages[k];
@@ -166,6 +185,15 @@ TEST(CalibrationFile, RefusesBadFilesClearly) {
                   "\"evaluations\": 2, \"initial_cost\": 1}]"),
          "c.json: missing field stages[0].final_cost"},
         {replaced("\"stages\": [],", ""), ""},  // files written before the stage list
+        {replaced("\"messages\": {", "\"messages\": 3, \"x\": {"),
+         "c.json: messages must be an object"},
+        {replaced("\"code\": \"cal_truth_verdict\"", "\"code\": 7"),
+         "c.json: messages.verdict[0]: code must be a string"},
+        {replaced("\"args\": []", "\"args\": [{\"name\": \"n\", \"kind\": \"integer\"}]"),
+         "c.json: messages.verdict[0].args[0]: value must be an integer"},
+        {replaced("\"args\": []", "\"args\": [{\"name\": \"n\", \"kind\": \"complex\"}]"),
+         "c.json: messages.verdict[0].args[0]: kind must be number, integer, text, fixed or "
+         "messages"},
     };
     for (const Case& c : cases) {
         CalibrationFileResult r = parseCalibrationFile(c.text, "c.json");
@@ -177,4 +205,52 @@ TEST(CalibrationFile, RefusesBadFilesClearly) {
         EXPECT_EQ(r.status.message.rfind(c.message, 0), 0u) << r.status.message;
     }
     EXPECT_EQ(readCalibrationFile("/nonexistent/cal.json").status.code, StatusCode::IoError);
+}
+
+// The file keeps each message's code and arguments beside the English text; the text-only keys
+// an older reader knows stay strings.
+TEST(CalibrationFile, MessagesKeepCodeArgumentsAndText) {
+    CalibrationProvenance info;
+    info.created_utc = "2026-12-14T03:42:07Z";
+    const std::string text = calibrationFileText(makeCalibrationFile(paperResult(), info));
+    EXPECT_NE(text.find("\"verdict\": \"sensor 3: P3[1][2] not determined (rank 23 of 24)\""),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("\"pipeline_reason\": \"requested: da-lm\""), std::string::npos);
+    EXPECT_NE(text.find("F = median |B| = 48123.250000 nT"), std::string::npos) << text;
+    EXPECT_NE(text.find("\"code\": \"cal_no_total_field\""), std::string::npos);
+    EXPECT_NE(
+        text.find("\"text\": \"dragonfly result at the bound of c (box [-1.500000, 2.000000]"),
+        std::string::npos)
+        << text;
+}
+
+TEST(CalibrationFile, OlderFilesWithTextOnlyAndNewerCodesStillRead) {
+    std::string text = calibrationFileText(
+        makeTruthCalibrationFile(ArrayCorrection::identity(4), CalibrationProvenance{}));
+    const auto at = text.find("  \"messages\"");
+    ASSERT_NE(at, std::string::npos);
+    const auto end = text.find("\n  \"stages\"", at);
+    std::string old = text;
+    old.erase(at, end + 1 - at);  // a file written before messages were data
+    old.replace(old.find("\"warnings\": []"), 14, "\"warnings\": [\"gradient not uniform\"]");
+    CalibrationFileResult r = parseCalibrationFile(old, "old.json");
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    ASSERT_EQ(r.file.verdict.size(), 1u);
+    EXPECT_EQ(r.file.verdict[0].code, MessageCode::Generic);
+    EXPECT_EQ(joinEnglish(r.file.verdict),
+              "simulation truth: the corrections that undo the simulated sensor errors");
+    ASSERT_EQ(r.file.warnings.size(), 1u);
+    EXPECT_EQ(renderEnglish(r.file.warnings[0]), "gradient not uniform");
+
+    // A code this version does not know shows its stored English words.
+    std::string newer = text;
+    newer.replace(newer.find("\"code\": \"cal_truth_verdict\""), 27,
+                  "\"code\": \"from_the_future\"");
+    r = parseCalibrationFile(newer, "newer.json");
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    ASSERT_EQ(r.file.verdict.size(), 1u);
+    EXPECT_EQ(r.file.verdict[0].code, MessageCode::Generic);
+    EXPECT_EQ(joinEnglish(r.file.verdict),
+              "simulation truth: the corrections that undo the simulated sensor errors");
 }

@@ -132,8 +132,7 @@ TEST(Positioning, NoBackgroundLogNeedsTheCalibration) {
     const Eigen::Vector3d earth = earthField_nT(55000.0, -5.0, 60.0);
     EXPECT_LT((*fixed.background_nT - earth).norm(), 0.01);
     bool warned = false;
-    for (const auto& w : raw.warnings)
-        warned = warned || w.find("uncorrected") != std::string::npos;
+    for (const Message& w : raw.warnings) warned = warned || w.code == MessageCode::PosUncorrected;
     EXPECT_TRUE(warned);
 }
 
@@ -284,7 +283,12 @@ TEST(Positioning, DeadZoneIsFlaggedAndTheFitStillLocates) {
     opt.method = LocateMethod::Euler;
     const LocateResult euler = locate(in, opt);
     bool dead_zone = false;
-    for (const auto& w : euler.warnings) dead_zone = dead_zone || w.find("dead zone") != w.npos;
+    for (const Message& w : euler.warnings) {
+        if (w.code != MessageCode::PosDeadZone) continue;
+        dead_zone = true;  // and its English keeps the old words and number
+        EXPECT_NE(renderEnglish(w).find("dead zone"), std::string::npos);
+        if (euler.euler) EXPECT_EQ(w.arg("condition")->number, euler.euler->condition_number);
+    }
     EXPECT_TRUE(dead_zone);
     opt.method = LocateMethod::Fit;
     const LocateResult fit = locate(in, opt);
@@ -303,7 +307,10 @@ TEST(Positioning, NoBackgroundWithNoiseWarnsOfTheMirrorAmbiguity) {
     const LocateResult r = locate(in, o);
     ASSERT_TRUE(r.status.ok()) << r.status.message;
     bool mirror = false;
-    for (const auto& w : r.warnings) mirror = mirror || w.find("z sign ambiguous") != w.npos;
+    for (const Message& w : r.warnings)
+        mirror =
+            mirror || (w.code == MessageCode::PosZAmbiguous &&
+                       renderEnglish(w).rfind("z sign ambiguous: the mirror position", 0) == 0);
     EXPECT_TRUE(mirror);
     // Either minimum is near the truth or its mirror image.
     Eigen::Vector3d image = paperTable2Target().position_m;

@@ -138,7 +138,7 @@ class TestCalibParts : public QObject {
         CalibrationResult r;
         QCOMPARE(outcomeOf(r), Outcome::Success);
         r.identifiable = false;
-        r.verdict = "Rotation about z only: P3 row 3 is not determined.";
+        r.verdict = {genericMessage("Rotation about z only: P3 row 3 is not determined.")};
         QCOMPARE(outcomeOf(r), Outcome::NotIdentifiable);
         r.identifiable = true;
         r.status = Status::error(StatusCode::NotConverged, "iteration limit");
@@ -149,7 +149,7 @@ class TestCalibParts : public QObject {
         ResultsView view;
         CalibrationResult bad;
         bad.identifiable = false;
-        bad.verdict = "Rotation about z only.";
+        bad.verdict = {genericMessage("Rotation about z only.")};
         bad.before.resize(5);
         bad.after.resize(5);
         view.setResult(std::make_shared<const CalibrationResult>(bad));
@@ -358,8 +358,8 @@ class TestCalibParts : public QObject {
     void reportOfNonIdentifiableFitSaysSo() {
         CalibrationResult r = reportable(20, 1200.0, 3.0);
         r.identifiable = false;
-        r.verdict = "Rotation about z only: the data do not determine P3 row 3.";
-        r.warnings = {"Condition number 3.2e+14."};
+        r.verdict = {genericMessage("Rotation about z only: the data do not determine P3 row 3.")};
+        r.warnings = {genericMessage("Condition number 3.2e+14.")};
         r.correction_sd = ArrayCorrection::identity(4);
         ReportInput in;
         in.result = r;

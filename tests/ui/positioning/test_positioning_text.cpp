@@ -12,7 +12,7 @@
 #include "positioning/positioning_text.h"
 #include "session/session_store.h"
 #include "tensorcal/positioning.h"
-#include "text/warning_text.h"
+#include "text/message_text.h"
 #include "ui/chinese_text.h"
 
 using namespace tensorcal;
@@ -120,20 +120,20 @@ class TestPositioningText : public QObject {
             LocateInput in;
             const Status st = makeLocateInput(*log, nullptr, &in);
             QVERIFY(!st.ok());
-            QCOMPARE(warningText(st.message).toStdString(), st.message);  // English: core's
+            QVERIFY(st.detail);
+            QCOMPARE(statusText(st).toStdString(), st.message);  // English: core's
             ZhTranslation zh;
-            CHECK_CHINESE(warningText(st.message));
+            CHECK_CHINESE(statusText(st));
         }
     }
 
-    // An id the GUI does not know, or a known id whose English is no longer core's, shows
-    // core's label.
+    // An id the GUI does not know shows core's label; a known id is translated by its id.
     void unknownRowsKeepCoreLabel() {
         ZhTranslation zh;
         QCOMPARE(positioningRowLabel({"after.new_quantity", "After correction: new", "1"}),
                  QString("After correction: new"));
-        QCOMPARE(positioningRowLabel({"true_position", "True position (km)", "1"}),
-                 QString("True position (km)"));
+        QCOMPARE(positioningRowLabel({"no_such_row", "Something new (m)", "1"}),
+                 QString("Something new (m)"));
         CHECK_CHINESE(positioningRowLabel({"true_position", "True position (m)", "1"}));
     }
 };

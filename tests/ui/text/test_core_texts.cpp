@@ -108,22 +108,22 @@ class TestCoreTexts : public QObject {
             for (double t = 0.4; t < run.sim.duration_s() + 1.0; t += 1.3) {
                 run.feed(t);
                 QCOMPARE(run.guide.instructionText(),
-                         QString::fromStdString(run.guide.state().instruction));
+                         QString::fromStdString(renderEnglish(run.guide.state().instruction)));
                 QCOMPARE(run.guide.verdictText(),
-                         QString::fromStdString(run.guide.assessment().verdict));
+                         QString::fromStdString(renderEnglish(run.guide.assessment().verdict)));
             }
             QVERIFY(run.guide.state().finished);
             QVERIFY(run.guide.assessment().enough);
         }
         ProcedureAssessment none = assessProcedure({}, ProcedureOptions{});
-        QCOMPARE(guideVerdictText(none), QString::fromStdString(none.verdict));
+        QCOMPARE(guideVerdictText(none), QString::fromStdString(renderEnglish(none.verdict)));
     }
 
     void englishVerdictsAreCoresText() {
         for (const CalibrationResult& r : all_) {
-            QCOMPARE(calibrationVerdictText(r), QString::fromStdString(r.verdict));
+            QCOMPARE(calibrationVerdictText(r), QString::fromStdString(englishVerdict(r)));
             QCOMPARE(statusMessageText(r), QString::fromStdString(r.status.message));
-            QCOMPARE(pipelineReasonText(r), QString::fromStdString(r.pipeline_reason));
+            QCOMPARE(pipelineReasonText(r), QString::fromStdString(englishPipelineReason(r)));
         }
     }
 
@@ -194,8 +194,8 @@ class TestCoreTexts : public QObject {
                  qPrintable(view.banner()->text()));
         // A verdict core did not word so (e.g. from a calibration file) stays as it is.
         CalibrationResult other = all_[0];
-        other.verdict = "all 24 parameters determined (as the file says)";
-        QCOMPARE(verdictText(other), QString::fromStdString(other.verdict));
+        other.verdict = {genericMessage("all 24 parameters determined (as the file says)")};
+        QCOMPARE(verdictText(other), QString::fromStdString(englishVerdict(other)));
     }
 
   private:

@@ -1,15 +1,17 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Core's warnings (calibration, LM, positioning) as the GUI words them: produced by core for
-// real, in English exactly core's text, under zh_CN Chinese that keeps core's numbers and
-// names; a warning of another wording stays as core (or a file) wrote it.
+// Core's messages as the GUI words them (text/message_text.h): every code of the catalogue has
+// its English and a zh_CN text with the same placeholders; messages produced by core for real
+// read in English exactly as core renders them, under zh_CN in Chinese with core's numbers
+// and names; free text stays as core (or a file) wrote it.
 #include <QLabel>
+#include <QTranslator>
 #include <QtTest>
 
 #include "calibrate/results_text.h"
 #include "calibrate/results_view.h"
 #include "tensorcal/positioning.h"
 #include "tensorcal/simulation.h"
-#include "text/warning_text.h"
+#include "text/message_text.h"
 #include "ui/calib_test_support.h"
 #include "ui/chinese_text.h"
 
@@ -114,6 +116,13 @@ std::vector<LocateResult> positionings() {
     return out;
 }
 
+// Every message a result carries: warnings, verdict clauses, reason, status (and their parts).
+void collect(const Message& m, std::vector<Message>* out) {
+    out->push_back(m);
+    for (const MessageArg& a : m.args)
+        for (const Message& inner : a.parts) collect(inner, out);
+}
+
 // The numbers in a text (core's printf output, parameter indices).
 QStringList numbersIn(const QString& text) {
     static const QRegularExpression number(
@@ -125,71 +134,100 @@ QStringList numbersIn(const QString& text) {
 
 }  // namespace
 
-class TestWarningText : public QObject {
+class TestMessageText : public QObject {
     Q_OBJECT
   private slots:
     void initTestCase() {
-        useTestSettings("test_warning_text");
+        useTestSettings("test_message_text");
         calibrations_ = calibrations();
-        for (const CalibrationResult& r : calibrations_)
-            for (const std::string& w : r.warnings) warnings_.push_back(w);
-        for (const LocateResult& r : positionings())
-            for (const std::string& w : r.warnings) warnings_.push_back(w);
+        for (const CalibrationResult& r : calibrations_) {
+            for (const Message& w : r.warnings) collect(w, &messages_);
+            for (const Message& v : r.verdict) collect(v, &messages_);
+            if (r.pipeline_reason) collect(*r.pipeline_reason, &messages_);
+            if (r.status.detail) collect(*r.status.detail, &messages_);
+        }
+        for (const LocateResult& r : positionings()) {
+            for (const Message& w : r.warnings) collect(w, &messages_);
+            if (r.status.detail) collect(*r.status.detail, &messages_);
+        }
+    }
+
+    // The table holds every code of core's catalogue, each with core's English word for word
+    // (so English shows core's text), and zh_CN translates each with the same placeholders.
+    void everyCodeHasEnglishAndChinese() {
+        QTranslator zh;
+        QVERIFY(zh.load(":/i18n/tensorcal_zh_CN.qm"));
+        QTranslator en;
+        QVERIFY(en.load(":/i18n/tensorcal_en.qm"));
+        const std::vector<MessageCode> table = translatedCodes();
+        int codes = 0;
+        for (const MessageSpec& spec : messageCatalogue()) {
+            if (spec.code == MessageCode::Generic) continue;
+            ++codes;
+            const char* source = messageSource(spec.code);
+            QVERIFY2(source, spec.id);
+            QCOMPARE(QString::fromUtf8(source), QString::fromUtf8(spec.english));
+            const QString english = en.translate("Messages", source);
+            QVERIFY2(english.isEmpty() || english == QString::fromUtf8(source), spec.id);
+            const QString chinese = zh.translate("Messages", source);
+            QVERIFY2(!chinese.isEmpty(), qPrintable(QString("no zh_CN text: ") + spec.id));
+            QVERIFY2(hasChinese(chinese), qPrintable(chinese));
+            QCOMPARE(placeholders(chinese), placeholders(QString::fromUtf8(source)));
+        }
+        QCOMPARE(int(table.size()), codes);  // and nothing else
+        QVERIFY(codes >= 70);
+        QCOMPARE(zh.translate("Messages", "; "), QString::fromUtf8("；"));
     }
 
     // Every warning core can be made to give here was given (so the checks below see them).
     void coreGaveEachWarning() {
-        const char* const expected[] = {
-            "objective i1: ",
-            "dragonfly result at the bound of P3[0][0] (box [",
-            "dragonfly result at the bound of Q4[2] (box [",
-            "standard deviations from the components residual",
-            "no total field given (--field)",
-            "pipeline 'linear' does not apply to the scalar model",
-            "LM stopped at the iteration limit (2)",
-            "LM stopped at the iteration limit (1)",
-            "gradient signal over one baseline (",
-            "no calibration and no background log",
-            "tensor ill-conditioned (condition ",
-            "target within ",
-            "STAR (4 C_T",
-            "closed-form truncation error expected ~",
-            "one sample: noise estimated",
-            "position poorly determined: sd ",
-            "z sign ambiguous: the mirror position (z = ",
-            "fit residual ",
+        const MessageCode expected[] = {
+            MessageCode::CalI1SpuriousMinima,  MessageCode::CalDaAtBound,
+            MessageCode::CalSdFromComponents,  MessageCode::CalNoTotalField,
+            MessageCode::CalPipelineNotScalar, MessageCode::CalLmIterationLimit,
+            MessageCode::PosWeakSignal,        MessageCode::PosUncorrected,
+            MessageCode::PosDeadZone,          MessageCode::PosNearTarget,
+            MessageCode::PosStarOnePosition,   MessageCode::PosTruncation,
+            MessageCode::PosOneSample,         MessageCode::PosPoorlyDetermined,
+            MessageCode::PosZAmbiguous,        MessageCode::PosResidualLarge,
+            MessageCode::CalAllDetermined,     MessageCode::CalScalarRotation,
+            MessageCode::CalReasonNonUniform,  MessageCode::CalReasonScalar,
         };
-        for (const char* start : expected) {
+        for (MessageCode code : expected) {
             bool found = false;
-            for (const std::string& w : warnings_) found = found || w.rfind(start, 0) == 0;
-            QVERIFY2(found, start);
+            for (const Message& m : messages_) found = found || m.code == code;
+            QVERIFY2(found, codeId(code));
         }
     }
 
     void englishIsCoresText() {
-        for (const std::string& w : warnings_) QCOMPARE(warningText(w), QString::fromStdString(w));
+        for (const Message& m : messages_)
+            QCOMPARE(messageText(m), QString::fromStdString(renderEnglish(m)));
         for (const CalibrationResult& r : calibrations_) {
             QStringList core;
-            for (const std::string& w : r.warnings) core << QString::fromStdString(w);
+            for (const std::string& w : englishWarnings(r)) core << QString::fromStdString(w);
             QCOMPARE(warningLines(r), core);
         }
     }
 
     void chineseKeepsTheNumbers() {
         ZhTranslation zh;
-        for (const std::string& w : warnings_) {
-            const QString core = QString::fromStdString(w);
-            const QString text = warningText(w);
+        for (const Message& m : messages_) {
+            if (m.code == MessageCode::Generic) continue;
+            const QString core = QString::fromStdString(renderEnglish(m));
+            const QString text = messageText(m);
             QVERIFY2(text != core, qPrintable("untranslated: " + core));
             CHECK_CHINESE(text);
             for (const QString& n : numbersIn(core))
                 QVERIFY2(text.contains(n), qPrintable(n + " missing in " + text));
         }
-        const QString bound = warningText(
-            "dragonfly result at the bound of Q4[2] (box [-0.500000, 0.500000] in scaled units): "
-            "consider wider DA bounds");
-        QVERIFY2(bound.contains("Q4[2]") && bound.contains("[-0.500000, 0.500000]"),
-                 qPrintable(bound));
+        const Message bound =
+            makeMessage(MessageCode::CalDaAtBound,
+                        {MessageArg::str("parameter", "Q4[2]"), MessageArg::fixed("lower", -0.5),
+                         MessageArg::fixed("upper", 0.5)});
+        const QString text = messageText(bound);
+        QVERIFY2(text.contains("Q4[2]") && text.contains("[-0.500000, 0.500000]"),
+                 qPrintable(text));
         // The results view shows them so.
         ResultsView view;
         view.setResult(std::make_shared<const CalibrationResult>(calibrations_[0]));
@@ -198,30 +236,59 @@ class TestWarningText : public QObject {
         QVERIFY2(!shown.contains("objective i1"), qPrintable(shown));
     }
 
+    // Messages inside messages (a verdict in a status) are translated too, and ids name things.
+    void innerMessagesAndIdsAreTranslated() {
+        ZhTranslation zh;
+        const Message status = makeMessage(
+            MessageCode::CalNotIdentifiable,
+            {MessageArg::nested(
+                "verdict",
+                {makeMessage(MessageCode::CalNotDetermined, {MessageArg::str("names", "c")}),
+                 makeMessage(MessageCode::CalRank,
+                             {MessageArg::count("rank", 24), MessageArg::count("p", 25)})})});
+        QCOMPARE(QString::fromStdString(renderEnglish(status)),
+                 QString("not identifiable: c not determined (rank 24 of 25)"));
+        QCOMPARE(messageText(status), QString::fromUtf8("不可辨识：c 未确定（秩 24/25）"));
+        const Message reason =
+            makeMessage(MessageCode::CalReasonRequested, {MessageArg::str("pipeline", "lm")});
+        QCOMPARE(messageText(reason), QString::fromUtf8("按指定：Levenberg-Marquardt"));
+    }
+
     // Ceres' own reason stays as Ceres wrote it; the sentence around it is translated.
     void lmFailureKeepsCeresReason() {
         ZhTranslation zh;
-        const std::string w = "LM failed: Residual and Jacobian evaluation failed.";
-        const QString text = warningText(w);
-        QVERIFY2(text.contains("Residual and Jacobian evaluation failed.") && hasChinese(text),
-                 qPrintable(text));
+        const QString text = messageText(
+            makeMessage(MessageCode::CalLmFailed,
+                        {MessageArg::str("reason", "Residual and Jacobian evaluation failed.")}));
+        QCOMPARE(text, QString::fromUtf8("LM 失败：Residual and Jacobian evaluation failed."));
     }
 
-    // Not core's wording (a calibration file, a newer core): shown as it is.
-    void otherWordingStaysAsIs() {
+    // Free text (an older calibration file, a code this GUI does not know): shown as it is.
+    void freeTextStaysAsIs() {
         ZhTranslation zh;
-        for (const char* w : {"LM stopped at the iteration limit (200) twice",
-                              "position poorly determined: sd 0.2 m at far",
-                              "dragonfly result at the bound of X9 (box [0, 1] in scaled units): "
-                              "consider wider DA bounds",
-                              "objective i1: something else", ""})
-            QCOMPARE(warningText(w), QString::fromUtf8(w));
+        for (const char* w : {"LM stopped at the iteration limit (200)", "objective i1: x", ""})
+            QCOMPARE(messageText(genericMessage(w)), QString::fromUtf8(w));
+        Message missing = makeMessage(MessageCode::PosPoorlyDetermined);  // no arguments
+        QCOMPARE(messageText(missing),
+                 QString::fromUtf8("位置确定精度差：距离 {distance} m 处标准差 {sd} m"));
     }
 
   private:
+    // The placeholder names of a template, sorted ("{n|sample|samples}" counts as "n").
+    static QStringList placeholders(const QString& text) {
+        QStringList out;
+        for (int i = text.indexOf('{'); i >= 0; i = text.indexOf('{', i + 1)) {
+            const int close = text.indexOf('}', i);
+            if (close < 0) break;
+            out << text.mid(i + 1, close - i - 1).section('|', 0, 0);
+        }
+        out.sort();
+        return out;
+    }
+
     std::vector<CalibrationResult> calibrations_;
-    std::vector<std::string> warnings_;
+    std::vector<Message> messages_;
 };
 
-QTEST_MAIN(TestWarningText)
-#include "test_warning_text.moc"
+QTEST_MAIN(TestMessageText)
+#include "test_message_text.moc"

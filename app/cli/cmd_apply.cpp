@@ -46,9 +46,21 @@ int run(const ApplyArgs& a) {
                   << " m differs from the log's " << log.geometry.baseline_m << " m\n";
     if (!cal.file.identifiable)
         std::cerr << "apply: warning: " << a.cal << " is marked not identifiable\n";
+    // Temperature terms: each sensor corrected at its own temperature (at temp_ref_C when a
+    // row has none).
+    const TemperatureTerms* terms = cal.file.temperature && cal.file.temperature->identifiable
+                                        ? &*cal.file.temperature
+                                        : nullptr;
+    if (terms && !log.has_temp && !log.has_sensor_temp)
+        std::cerr << "apply: warning: " << a.cal << " has temperature terms but " << a.log
+                  << " has no temperatures: corrected at temp_ref_C = " << terms->ref_C
+                  << " degC\n";
     for (Sample& s : log.samples)
         for (int i = 0; i < n; ++i)
-            if (s.measured(i)) s.b_nT[i] = cal.file.correction.sensors[i].apply(s.b_nT[i]);
+            if (s.measured(i))
+                s.b_nT[i] = (terms ? terms->at(cal.file.correction.sensors[i], i, s.temperature(i))
+                                   : cal.file.correction.sensors[i])
+                                .apply(s.b_nT[i]);
     log.setMeta("calibration", a.cal);
     log.setMeta("calibration_sha256", sha256File(a.cal));
     log.setMeta("corrected", "true");

@@ -11,6 +11,7 @@
 #include "tensorcal/calibration.h"
 #include "tensorcal/calibration_file.h"
 #include "tensorcal/log_io.h"
+#include "tensorcal/site_gradient.h"
 
 namespace tensorcal::cli {
 namespace {
@@ -23,7 +24,33 @@ struct CalibrateArgs {
     double c_bound = 0.0, field_nT = 0.0;
     int threads = 0, sensor = 1, lm_iterations = LmOptions{}.max_iterations;
     bool non_uniform = false, uniform = false, quiet = false;
+    bool site_gradient = false;
+    std::string attitude = "auto", temperature = "none";
+    double min_temp_span_C = SiteFitOptions{}.min_temp_span_C;
 };
+
+void printSiteTerms(const CalibrationResult& r) {
+    if (r.site_gradient) {
+        const SiteGradient& g = *r.site_gradient;
+        std::cout << "  site gradient G_lab (nT/m, lab frame), C_T " << std::setprecision(4)
+                  << g.ct_nT_m << " nT/m:\n";
+        for (int k = 0; k < 3; ++k) {
+            std::cout << "  ";
+            for (int j = 0; j < 3; ++j)
+                std::cout << std::setw(12) << std::setprecision(5) << g.G_lab_nT_m(k, j) << " +- "
+                          << std::left << std::setw(8) << std::setprecision(2) << g.sd_nT_m(k, j)
+                          << std::right;
+            std::cout << "\n";
+        }
+        std::cout << "  (C_T after is of the measured tensor minus this site gradient)\n";
+    }
+    if (r.temperature) {
+        const TemperatureTerms& t = *r.temperature;
+        std::cout << "  temperature terms (" << (t.scale ? "offset+scale" : "offset")
+                  << ") about temp_ref_C " << std::setprecision(5) << t.ref_C << " degC, span "
+                  << t.span_C << " degC" << (t.identifiable ? "" : ": NOT identifiable") << "\n";
+    }
+}
 
 void printStats(const char* label, const ResidualStats& s, const char* unit) {
     std::cout << "  " << std::left << std::setw(14) << label << std::right << std::setprecision(6)
@@ -112,7 +139,36 @@ int run(const CalibrateArgs& a) {
         std::cerr << "calibrate: " << lr.status.message << "\n";
         return kBadInput;
     }
-    const CalibrationData data = calibrationData(lr.log);
+    SiteFitOptions site;
+    site.site_gradient = a.site_gradient;
+    site.min_temp_span_C = a.min_temp_span_C;
+    if (!parseAttitudeSource(a.attitude, &site.attitude)) {
+        std::cerr << "calibrate: --attitude must be columns, plan or none, got '" << a.attitude
+                  << "'\n";
+        return kUsage;
+    }
+    if (!parseTemperatureModel(a.temperature, &site.temperature)) {
+        std::cerr << "calibrate: --temperature must be offset, offset+scale or none, got '"
+                  << a.temperature << "'\n";
+        return kUsage;
+    }
+    const bool site_fit = site.site_gradient || site.temperature != TemperatureModel::None;
+    if (site_fit && (a.non_uniform || o.model != ModelKind::Paper)) {
+        std::cerr << "calibrate: --site-gradient and --temperature go with the paper model in a "
+                     "field whose gradient they model (not --non-uniform, not --model "
+                  << a.model << ")\n";
+        return kUsage;
+    }
+    SiteData site_data;
+    if (site_fit) {
+        if (Status s = siteData(lr.log, a.log, site, &site_data); !s.ok()) {
+            std::cerr << "calibrate: " << s.message << "\n";
+            return kBadInput;
+        }
+    } else {
+        site_data.base = calibrationData(lr.log);
+    }
+    const CalibrationData& data = site_data.base;
     if (data.measured_nT.empty()) {
         std::cerr << "calibrate: " << a.log << ": no sample with every sensor measured\n";
         return kBadInput;
@@ -124,13 +180,14 @@ int run(const CalibrateArgs& a) {
                          100.0 * p.fraction, p.iteration, p.best_cost);
             return true;
         };
-    const CalibrationResult r = calibrate(data, o);
+    const CalibrationResult r = site_fit ? calibrateSite(site_data, o, site) : calibrate(data, o);
     if (progress) std::fprintf(stderr, "\n");
     if (r.status.code == StatusCode::BadInput || r.status.code == StatusCode::Cancelled) {
         std::cerr << "calibrate: " << a.log << ": " << r.status.message << "\n";
         return kBadInput;
     }
     printSummary(r);
+    printSiteTerms(r);
     CalibrationProvenance info;
     info.log_path = a.log;
     info.log_sha256 = log_sha256.get();
@@ -186,6 +243,19 @@ const CommandRegistration kCalibrate(20, [](CLI::App& root, int& exit_code) {
     cmd->add_flag("--non-uniform", args->non_uniform,
                   "static non-uniform field: estimate the invariant constant c")
         ->excludes(u);
+    cmd->add_flag("--site-gradient", args->site_gradient,
+                  "estimate the site's gradient G_lab with the sensors (needs attitudes)");
+    cmd->add_option("--attitude", args->attitude,
+                    "auto (the qw,qx,qy,qz columns when present) | columns | plan (the guided "
+                    "turntable plan's attitude of each step) | none")
+        ->capture_default_str();
+    cmd->add_option("--temperature", args->temperature,
+                    "none | offset | offset+scale: linear temperature terms about the log's "
+                    "mean temperature")
+        ->capture_default_str();
+    cmd->add_option("--min-temp-span", args->min_temp_span_C,
+                    "temperature terms need at least this span (degC)")
+        ->capture_default_str();
     cmd->add_flag("-q,--quiet", args->quiet, "no progress on stderr");
     cmd->callback([args, &exit_code] { exit_code = run(*args); });
 });

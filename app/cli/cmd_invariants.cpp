@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -134,6 +135,7 @@ int run(const InvariantsArgs& a) {
         return kBadInput;
     }
     ArrayCorrection correction = ArrayCorrection::identity(raw.geometry.sensorCount());
+    std::optional<TemperatureTerms> temperature;  // each sensor at its own temperature
     if (!a.cal.empty()) {
         const CalibrationFileResult cal = readCalibrationFile(a.cal);
         if (!cal.status.ok()) {
@@ -146,6 +148,8 @@ int run(const InvariantsArgs& a) {
             return kBadInput;
         }
         correction = cal.file.correction;
+        if (cal.file.temperature && cal.file.temperature->identifiable)
+            temperature = cal.file.temperature;
     }
     // Two-pass logs are paired by step first; otherwise only complete rows count.
     bool two_pass = false;
@@ -166,8 +170,9 @@ int run(const InvariantsArgs& a) {
         for (std::size_t k = begin; k < end; ++k) {
             const Sample& s = log.samples[k];
             if (!log.allMeasured(s)) continue;
-            const Invariants inv =
-                invariants(gradientTensor(log.geometry, applyCorrection(correction, s.b_nT)));
+            const Invariants inv = invariants(gradientTensor(
+                log.geometry,
+                applyCorrection(correction, temperature ? &*temperature : nullptr, s)));
             t[k] = s.t_s;
             ct[k] = inv.CT_nT_m;
             i1[k] = inv.I1;

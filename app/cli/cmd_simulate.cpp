@@ -2,6 +2,7 @@
 // `tensorcal-cli simulate`: a log (and optionally its true calibration) from the simulator.
 #include <charconv>
 #include <iostream>
+#include <random>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -15,12 +16,23 @@ namespace tensorcal::cli {
 namespace {
 
 struct SimulateArgs {
-    std::string scenario = "paper", out, truth, gradient, target;
+    std::string scenario = "paper", out, truth, gradient, target, temp_ramp, temp_drift;
     std::uint64_t seed = 1;
-    double noise_nT = 0.0;
+    double noise_nT = 0.0, attitude_error_deg = 0.0;
     int samples = 0, dwell = 1;
-    bool two_pass = false, f_ref = false;
+    bool two_pass = false, f_ref = false, attitude = false;
 };
+
+// Offset drifts of sensors 3 and 4 (the paper model's calibrated sensors): each component a
+// magnitude drawn uniformly in [lo, hi] nT/degC with a random sign, from the seed.
+std::vector<Eigen::Vector3d> drawDrifts(double lo, double hi, std::uint64_t seed) {
+    std::mt19937_64 rng(seed ^ 0x7e3b0dULL);
+    std::uniform_real_distribution<double> u(lo, hi);
+    std::vector<Eigen::Vector3d> d(4, Eigen::Vector3d::Zero());
+    for (int i = 2; i < 4; ++i)
+        for (int k = 0; k < 3; ++k) d[i](k) = (rng() & 1 ? 1.0 : -1.0) * u(rng);
+    return d;
+}
 
 bool numbers(const std::string& text, std::vector<double>* out) {
     out->clear();
@@ -77,6 +89,29 @@ int run(const SimulateArgs& a) {
         }
         o.target = DipoleTarget{{v[0], v[1], v[2]}, {v[3], v[4], v[5]}};
     }
+    o.log_attitude = a.attitude;
+    o.attitude_error_deg = a.attitude_error_deg;
+    if (!a.temp_ramp.empty()) {
+        if (!numbers(a.temp_ramp, &v) || v.size() != 2) {
+            std::cerr << "simulate: --temp-ramp takes START,END in degC, got '" << a.temp_ramp
+                      << "'\n";
+            return kUsage;
+        }
+        o.temp_start_C = v[0];
+        o.temp_end_C = v[1];
+    }
+    if (!a.temp_drift.empty()) {
+        if (!numbers(a.temp_drift, &v) || v.size() > 2 || v[0] < 0 || v.back() < v[0]) {
+            std::cerr << "simulate: --temp-drift takes K or LO,HI in nT/degC (>= 0), got '"
+                      << a.temp_drift << "'\n";
+            return kUsage;
+        }
+        if (a.temp_ramp.empty()) {
+            std::cerr << "simulate: --temp-drift needs --temp-ramp START,END\n";
+            return kUsage;
+        }
+        o.temp_drift_nT_per_C = drawDrifts(v[0], v.back(), a.seed);
+    }
     const SimulationResult sim = simulate(o);
     Dataset log = sim.log;
     log.setMeta("scenario", a.scenario);
@@ -91,8 +126,15 @@ int run(const SimulateArgs& a) {
         info.log_path = a.out;
         info.geometry = o.geometry;
         info.seed = a.seed;
-        if (Status s = writeCalibrationFile(a.truth, makeTruthCalibrationFile(sim.truth, info));
-            !s.ok()) {
+        CalibrationFile truth = makeTruthCalibrationFile(sim.truth, info);
+        if (!sim.site_gradient_nT_m.isZero()) {
+            SiteGradient g;
+            g.G_lab_nT_m = sim.site_gradient_nT_m;
+            g.ct_nT_m = g.G_lab_nT_m.norm();
+            truth.site_gradient = g;
+        }
+        truth.temperature = sim.temperature;
+        if (Status s = writeCalibrationFile(a.truth, truth); !s.ok()) {
             std::cerr << "simulate: " << s.message << "\n";
             return kBadInput;
         }
@@ -113,7 +155,10 @@ const CommandRegistration kSimulate(20, [](CLI::App& root, int& exit_code) {
         "  tensorcal-cli simulate --scenario paper -o paper.csv --truth paper-truth.json\n"
         "  tensorcal-cli simulate --scenario random --seed 7 --noise 0.5 -o r.csv\n"
         "  tensorcal-cli simulate --scenario paper --gradient 290 --two-pass -o g.csv\n"
-        "  tensorcal-cli simulate --scenario paper --target 1.25,1.285,-0.75,0,0,2 -o t.csv");
+        "  tensorcal-cli simulate --scenario paper --target 1.25,1.285,-0.75,0,0,2 -o t.csv\n"
+        "  tensorcal-cli simulate --gradient 100 --attitude --noise 0.1 -o site.csv --truth "
+        "t.json\n"
+        "  tensorcal-cli simulate --temp-ramp 15,35 --temp-drift 1,3 --noise 0.1 -o warm.csv");
     cmd->add_option("--scenario", args->scenario, "paper|random|turntable|zonly|table2")
         ->check(CLI::IsMember({"paper", "random", "turntable", "zonly", "table2"}))
         ->capture_default_str();
@@ -131,6 +176,16 @@ const CommandRegistration kSimulate(20, [](CLI::App& root, int& exit_code) {
     cmd->add_option("--dwell", args->dwell, "samples per orientation")->check(CLI::Range(1, 10000));
     cmd->add_flag("--two-pass", args->two_pass, "paper 3.2 rig: pass A (1 & 3), pass B (2 & 4)");
     cmd->add_flag("--f-ref", args->f_ref, "log the total field as f_ref");
+    cmd->add_flag("--attitude", args->attitude,
+                  "log the attitude as qw,qx,qy,qz (array -> lab, Hamilton)");
+    cmd->add_option("--attitude-error", args->attitude_error_deg,
+                    "RMS angle (deg) between the true and the logged attitude")
+        ->check(CLI::Range(0.0, 90.0));
+    cmd->add_option("--temp-ramp", args->temp_ramp,
+                    "temperature ramp START,END (degC) over the run, logged as temp_C");
+    cmd->add_option("--temp-drift", args->temp_drift,
+                    "offset drift of sensors 3 and 4, K or LO,HI nT/degC per component "
+                    "(random sign), about the ramp's mean");
     cmd->callback([args, &exit_code] { exit_code = run(*args); });
 });
 

@@ -14,6 +14,7 @@
 #include "tensorcal/dataset.h"
 #include "tensorcal/geometry.h"
 #include "tensorcal/model.h"
+#include "tensorcal/site_model.h"
 #include "tensorcal/status.h"
 #include "tensorcal/tensor.h"
 
@@ -176,6 +177,10 @@ struct CalibrationResult {
     std::optional<SampleShortfall> too_few_samples;
     std::vector<Message> warnings;
     std::vector<StageSummary> stages;
+    // Set by calibrateSite() (site_gradient.h). With a site gradient, after and ct_after are
+    // C_T of the measured tensor minus the modelled site gradient.
+    std::optional<SiteGradient> site_gradient;
+    std::optional<TemperatureTerms> temperature;
     std::uint64_t seed = 0;
     int samples = 0;
     double wall_seconds = 0.0;

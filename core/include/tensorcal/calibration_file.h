@@ -55,6 +55,10 @@ struct CalibrationFile {
     ResidualStats field_before, field_after;  // nT
     double final_cost = 0.0, noise_sigma = 0.0, condition_number = 0.0;
     int samples = 0;
+    // Site terms (site_model.h), when the calibration estimated them. With a site gradient,
+    // ct_after is C_T of the measured tensor minus the modelled site gradient.
+    std::optional<SiteGradient> site_gradient;
+    std::optional<TemperatureTerms> temperature;
     // Provenance.
     std::string log_path, log_sha256, software_version, created_utc;
 };

@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "tensorcal/dataset.h"
 #include "tensorcal/geometry.h"
 #include "tensorcal/model.h"
+#include "tensorcal/site_model.h"
 
 namespace tensorcal {
 
@@ -51,6 +53,18 @@ struct SimulationOptions {
     std::vector<SensorCorrection> truth;
     bool log_f_ref = false;  // write |B| at the array centre as f_ref
     bool two_pass = false;   // paper 3.2 rig: pass A (1 & 3), then pass B (2 & 4)
+    // Explicit array -> world attitudes, one per orientation; overrides `schedule`.
+    std::vector<Eigen::Quaterniond> attitudes;
+    bool log_attitude = false;  // write the attitude as qw,qx,qy,qz (the logged, nominal one)
+    // The true attitude differs from the logged one by a random rotation of this RMS angle
+    // per orientation (encoder, IMU or turntable placement error); its own random stream.
+    double attitude_error_deg = 0.0;
+    // Temperature ramp over the run (degC, linear in the sample index; NaN = none), written as
+    // temp_C. Sensor i's offsets drift by temp_drift_nT_per_C[i] (measurement frame) per degC
+    // about the ramp's mean: B_m = M B + B_0 + D_i (T - T_mean).
+    double temp_start_C = std::numeric_limits<double>::quiet_NaN();
+    double temp_end_C = std::numeric_limits<double>::quiet_NaN();
+    std::vector<Eigen::Vector3d> temp_drift_nT_per_C;
 };
 
 struct RandomErrorRanges {
@@ -75,6 +89,9 @@ struct SimulationResult {
     std::vector<Eigen::Quaterniond> attitude;  // per sample: world -> array rotation
     std::vector<Readings> true_nT;             // per sample, error-free and noise-free
     ArrayCorrection truth;                     // per-sensor correction that undoes the errors
+    Eigen::Matrix3d site_gradient_nT_m = Eigen::Matrix3d::Zero();  // world frame, as simulated
+    // Correction-frame temperature terms that undo the drift (Q_temp = -P D), about the mean.
+    std::optional<TemperatureTerms> temperature;
 };
 
 SimulationResult simulate(const SimulationOptions& options);

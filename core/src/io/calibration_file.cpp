@@ -198,6 +198,8 @@ CalibrationFile makeCalibrationFile(const CalibrationResult& r, const Calibratio
     f.noise_sigma = r.noise_sigma;
     f.condition_number = r.condition_number;
     f.samples = r.samples;
+    f.site_gradient = r.site_gradient;
+    f.temperature = r.temperature;
     fitToGeometry(f);
     return f;
 }
@@ -234,6 +236,19 @@ std::string calibrationFileText(const CalibrationFile& f) {
                            {"nonorthogonality_deg", vec(e.nonorthogonality_deg)},
                            {"misalignment_deg", vec(e.misalignment_deg)},
                            {"offset_nT", vec(e.offset_nT)}});
+        const TemperatureTerms* t = f.temperature ? &*f.temperature : nullptr;
+        if (t && i < t->estimated.size() && i < t->Q_temp_nT_per_C.size()) {
+            const bool est = t->estimated[i];
+            const Eigen::Vector3d nan3 = Eigen::Vector3d::Constant(NAN);
+            const Eigen::Matrix3d nan33 = Eigen::Matrix3d::Constant(NAN);
+            json& o = sensors.back();
+            o["Q_temp_nT_per_C"] = est ? vec(t->Q_temp_nT_per_C[i]) : json(nullptr);
+            o["Q_temp_sd_nT_per_C"] = est ? vec(t->Q_temp_sd_nT_per_C[i]) : vec(nan3);
+            if (t->scale) {
+                o["P_temp_per_C"] = est ? mat(t->P_temp_per_C[i]) : json(nullptr);
+                o["P_temp_sd_per_C"] = est ? mat(t->P_temp_sd_per_C[i]) : mat(nan33);
+            }
+        }
     }
     json positions = json::array();
     for (const auto& p : f.geometry.positions_m) positions.push_back(vec(p));
@@ -290,6 +305,19 @@ std::string calibrationFileText(const CalibrationFile& f) {
           {"samples", f.samples}}},
         {"sensors", sensors},
     };
+    if (f.site_gradient) {
+        j["site_gradient_nT_m"] = mat(f.site_gradient->G_lab_nT_m);
+        j["site_gradient_sd_nT_m"] = mat(f.site_gradient->sd_nT_m);
+        j["site_gradient_ct_nT_m"] = num(f.site_gradient->ct_nT_m);
+        j["residuals"]["ct_after_is"] =
+            "C_T of the measured tensor minus the modelled site gradient";
+    }
+    if (f.temperature) {
+        j["temperature_model"] = f.temperature->scale ? "offset+scale" : "offset";
+        j["temp_ref_C"] = num(f.temperature->ref_C);
+        j["temp_span_C"] = num(f.temperature->span_C);
+        j["temperature_identifiable"] = f.temperature->identifiable;
+    }
     return j.dump(2) + "\n";
 }
 
@@ -466,6 +494,49 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
                                       : Eigen::Matrix3d::Constant(std::nan(""));
             sd.Q_nT = s.contains("Q_sd") ? getVec(s["Q_sd"], p + "Q_sd", true)
                                          : Eigen::Vector3d::Constant(std::nan(""));
+        }
+        if (j.contains("site_gradient_nT_m") && !j["site_gradient_nT_m"].is_null()) {
+            SiteGradient g;
+            g.G_lab_nT_m = getMat(j["site_gradient_nT_m"], "site_gradient_nT_m", false);
+            if (j.contains("site_gradient_sd_nT_m"))
+                g.sd_nT_m = getMat(j["site_gradient_sd_nT_m"], "site_gradient_sd_nT_m", true);
+            g.ct_nT_m = g.G_lab_nT_m.norm();
+            f.site_gradient = g;
+        }
+        if (j.contains("temp_ref_C") && !j["temp_ref_C"].is_null()) {
+            TemperatureTerms t;
+            const std::string model = getString(j, "temperature_model", "offset");
+            if (model != "offset" && model != "offset+scale")
+                throw Bad("temperature_model '" + model + "' is not offset or offset+scale");
+            t.scale = model == "offset+scale";
+            t.ref_C = getNum(j["temp_ref_C"], "temp_ref_C", false);
+            if (j.contains("temp_span_C")) t.span_C = getNum(j["temp_span_C"], "temp_span_C", true);
+            if (j.contains("temperature_identifiable") &&
+                j["temperature_identifiable"].is_boolean())
+                t.identifiable = j["temperature_identifiable"].get<bool>();
+            t.estimated.assign(n, false);
+            t.Q_temp_nT_per_C.assign(n, Eigen::Vector3d::Zero());
+            t.Q_temp_sd_nT_per_C.assign(n, Eigen::Vector3d::Constant(NAN));
+            t.P_temp_per_C.assign(n, Eigen::Matrix3d::Zero());
+            t.P_temp_sd_per_C.assign(n, Eigen::Matrix3d::Constant(NAN));
+            for (std::size_t k = 0; k < sensors.size(); ++k) {
+                const json& s = sensors[k];
+                const std::string p = "sensors[" + std::to_string(k) + "].";
+                const auto i = static_cast<std::size_t>(s["id"].get<int>() - 1);
+                if (!s.contains("Q_temp_nT_per_C") || s["Q_temp_nT_per_C"].is_null()) continue;
+                t.estimated[i] = true;
+                t.Q_temp_nT_per_C[i] = getVec(s["Q_temp_nT_per_C"], p + "Q_temp_nT_per_C", false);
+                if (s.contains("Q_temp_sd_nT_per_C"))
+                    t.Q_temp_sd_nT_per_C[i] =
+                        getVec(s["Q_temp_sd_nT_per_C"], p + "Q_temp_sd_nT_per_C", true);
+                if (t.scale && s.contains("P_temp_per_C") && !s["P_temp_per_C"].is_null()) {
+                    t.P_temp_per_C[i] = getMat(s["P_temp_per_C"], p + "P_temp_per_C", false);
+                    if (s.contains("P_temp_sd_per_C"))
+                        t.P_temp_sd_per_C[i] =
+                            getMat(s["P_temp_sd_per_C"], p + "P_temp_sd_per_C", true);
+                }
+            }
+            f.temperature = t;
         }
         // Physical errors are derived data: recomputed, so they always match P and Q.
         for (const SensorCorrection& c : f.correction.sensors) f.physical.push_back(decompose(c));

@@ -145,7 +145,29 @@ SimulationResult simulate(const SimulationOptions& o) {
 
     const Eigen::Vector3d B0 = earthField_nT(o.F_nT, o.inclination_deg, o.declination_deg);
     const Eigen::Matrix3d G = symmetricTraceless(o.gradient_nT_m);
-    const std::vector<Eigen::Quaterniond> att = schedule(o, rng);
+    const std::vector<Eigen::Quaterniond> att =
+        o.attitudes.empty() ? schedule(o, rng) : o.attitudes;
+    res.site_gradient_nT_m = G;
+    // Attitude errors come from their own stream, so the noise is the same with and without.
+    std::mt19937_64 att_rng(o.seed ^ 0xa77171deULL);
+    const bool ramp = std::isfinite(o.temp_start_C) && std::isfinite(o.temp_end_C);
+    const double temp_mean_C = ramp ? 0.5 * (o.temp_start_C + o.temp_end_C) : 0.0;
+    if (ramp) {
+        TemperatureTerms t;
+        t.ref_C = temp_mean_C;
+        t.span_C = std::fabs(o.temp_end_C - o.temp_start_C);
+        t.estimated.assign(static_cast<std::size_t>(ns), false);
+        t.Q_temp_nT_per_C.assign(static_cast<std::size_t>(ns), Eigen::Vector3d::Zero());
+        t.Q_temp_sd_nT_per_C.assign(static_cast<std::size_t>(ns), Eigen::Vector3d::Zero());
+        t.P_temp_per_C.assign(static_cast<std::size_t>(ns), Eigen::Matrix3d::Zero());
+        t.P_temp_sd_per_C.assign(static_cast<std::size_t>(ns), Eigen::Matrix3d::Zero());
+        for (int i = 0; i < ns && i < static_cast<int>(o.temp_drift_nT_per_C.size()); ++i) {
+            const auto u = static_cast<std::size_t>(i);
+            t.estimated[u] = true;
+            t.Q_temp_nT_per_C[u] = -res.truth.sensors[u].P * o.temp_drift_nT_per_C[u];
+        }
+        res.temperature = t;
+    }
     std::normal_distribution<double> noise(0.0, 1.0);
 
     Dataset& log = res.log;
@@ -159,17 +181,38 @@ SimulationResult simulate(const SimulationOptions& o) {
     log.has_step = true;
     log.has_f_ref = o.log_f_ref;
     log.has_pass = o.two_pass;
+    log.has_attitude = o.log_attitude;
+    log.has_temp = ramp;
+    const std::size_t total =
+        att.size() *
+        static_cast<std::size_t>((o.two_pass ? 2 : 1) * std::max(1, o.samples_per_orientation));
     const int passes = o.two_pass ? 2 : 1;
     const int dwell = std::max(1, o.samples_per_orientation);
     std::size_t index = 0;
     for (int pass = 0; pass < passes; ++pass) {
         for (std::size_t k = 0; k < att.size(); ++k) {
-            const Eigen::Matrix3d R = att[k].toRotationMatrix();  // array -> world
+            Eigen::Quaterniond actual = att[k];
+            if (o.attitude_error_deg > 0.0) {
+                const double sigma = o.attitude_error_deg * kDeg / std::sqrt(3.0);
+                const Eigen::Vector3d w(sigma * noise(att_rng), sigma * noise(att_rng),
+                                        sigma * noise(att_rng));
+                if (w.norm() > 0.0)
+                    actual =
+                        att[k] * Eigen::Quaterniond(Eigen::AngleAxisd(w.norm(), w.normalized()));
+            }
+            const Eigen::Matrix3d R = actual.toRotationMatrix();  // array -> world
             for (int d = 0; d < dwell; ++d, ++index) {
                 Sample s;
                 s.t_s = static_cast<double>(index) / o.sample_rate_Hz;
                 s.step = static_cast<int>(k);
                 s.pass = o.two_pass ? (pass == 0 ? 'A' : 'B') : 0;
+                if (o.log_attitude) s.q = {att[k].w(), att[k].x(), att[k].y(), att[k].z()};
+                const double T_C =
+                    !ramp ? 0.0
+                          : o.temp_start_C +
+                                (o.temp_end_C - o.temp_start_C) *
+                                    (total > 1 ? double(index) / double(total - 1) : 0.0);
+                if (ramp) s.temp_C = T_C;
                 Readings truth_nT{};
                 for (auto& v : s.b_nT) v.setConstant(kNotMeasured);
                 for (int i = 0; i < ns; ++i) {
@@ -178,6 +221,9 @@ SimulationResult simulate(const SimulationOptions& o) {
                     if (o.target) b_world += dipoleField_nT(*o.target, x_world);
                     truth_nT[i] = R.transpose() * b_world;
                     Eigen::Vector3d m = Minv[i] * (truth_nT[i] - res.truth.sensors[i].Q_nT);
+                    if (ramp && i < static_cast<int>(o.temp_drift_nT_per_C.size()))
+                        m += o.temp_drift_nT_per_C[static_cast<std::size_t>(i)] *
+                             (T_C - temp_mean_C);
                     if (o.noise_nT > 0.0)
                         for (int c = 0; c < 3; ++c) m(c) += o.noise_nT * noise(rng);
                     const bool in_pass = !o.two_pass || ((i % 2 == 0) == (pass == 0));
@@ -189,7 +235,7 @@ SimulationResult simulate(const SimulationOptions& o) {
                     s.f_ref_nT = c.norm();
                 }
                 log.samples.push_back(s);
-                res.attitude.push_back(att[k].conjugate());
+                res.attitude.push_back(actual.conjugate());
                 res.true_nT.push_back(truth_nT);
             }
         }

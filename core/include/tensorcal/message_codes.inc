@@ -186,3 +186,13 @@ TENSORCAL_MESSAGE(GuideCoverageNeeded, "guide_coverage_needed", Severity::Warnin
                   "coverage {coverage} % of the {min} % needed")
 
 // --- files and input -----------------------------------------------------------------------
+
+// --- site gradient and temperature ---------------------------------------------------------
+TENSORCAL_MESSAGE(SiteNeedsAttitude, "site_needs_attitude", Severity::Error,
+                  "the site gradient needs the array's attitude: the log has no qw,qx,qy,qz "
+                  "columns (log them from the turntable encoder or an IMU, or use --attitude "
+                  "plan for a guided turntable log with a step column)")
+TENSORCAL_MESSAGE(SiteTempSpanTooSmall, "site_temp_span_too_small", Severity::Error,
+                  "temperature coefficients not identifiable: the samples span {span_C} degC, "
+                  "less than {min_C} degC (log a warm-up, or a second rotation at another "
+                  "temperature)")

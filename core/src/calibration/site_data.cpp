@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "tensorcal/message.h"
 #include "tensorcal/procedure.h"
 #include "tensorcal/site_gradient.h"
 
@@ -106,10 +107,7 @@ Status siteData(const Dataset& log, const std::string& name, const SiteFitOption
     if (source == AttitudeSource::Auto)
         source = log.has_attitude ? AttitudeSource::Columns : AttitudeSource::None;
     if (o.site_gradient && source == AttitudeSource::None)
-        return bad(
-            "the site gradient needs the array's attitude: the log has no qw,qx,qy,qz columns "
-            "(log them from the turntable encoder or an IMU, or use --attitude plan for a "
-            "guided turntable log with a step column)");
+        return bad(renderEnglish(makeMessage(MessageCode::SiteNeedsAttitude)));
     if (source == AttitudeSource::Columns && !log.has_attitude)
         return bad("--attitude columns: the log has no qw,qx,qy,qz columns");
     const ProcedurePlan plan = turntablePlan();

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "calibration/calibration_internal.h"
+#include "tensorcal/message.h"
 #include "tensorcal/site_gradient.h"
 
 namespace tensorcal {
@@ -467,9 +468,10 @@ CalibrationResult calibrateSite(const SiteData& data, const CalibrationOptions& 
     if (terms && !terms->identifiable) {
         res.identifiable = false;
         if (!verdict.str().empty()) verdict << "; ";
-        verdict << "temperature coefficients not identifiable: the samples span " << terms->span_C
-                << " degC, less than " << site.min_temp_span_C
-                << " degC (log a warm-up, or a second rotation at another temperature)";
+        verdict << renderEnglish(
+            makeMessage(MessageCode::SiteTempSpanTooSmall,
+                        {MessageArg::num("span_C", terms->span_C, "degC"),
+                         MessageArg::num("min_C", site.min_temp_span_C, "degC")}));
     }
     res.verdict = verdict.str();
     if (!res.identifiable)

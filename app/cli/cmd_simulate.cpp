@@ -30,7 +30,10 @@ std::vector<Eigen::Vector3d> drawDrifts(double lo, double hi, std::uint64_t seed
     std::uniform_real_distribution<double> u(lo, hi);
     std::vector<Eigen::Vector3d> d(4, Eigen::Vector3d::Zero());
     for (int i = 2; i < 4; ++i)
-        for (int k = 0; k < 3; ++k) d[i](k) = (rng() & 1 ? 1.0 : -1.0) * u(rng);
+        for (int k = 0; k < 3; ++k) {
+            const double sign = rng() & 1 ? 1.0 : -1.0;  // drawn first: a fixed order
+            d[i](k) = sign * u(rng);
+        }
     return d;
 }
 

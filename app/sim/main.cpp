@@ -85,6 +85,11 @@ int main(int argc, char** argv) {
                    "background gradient: g (nT/m) or gxx,gxy,gxz,gyy,gyz");
     app.add_option("--target", sc.target, "dipole target: paper | x,y,z,mx,my,mz (m, A m^2)");
     app.add_flag("--f-ref", sc.f_ref, "also send $TCF total-field lines");
+    app.add_flag("--attitude", sc.attitude, "also send each sample's attitude as $TCA");
+    app.add_option("--temp-ramp", sc.temp_ramp,
+                   "temperature ramp START,END degC, sent as $TCT (paper, random)");
+    app.add_option("--temp-drift", sc.temp_drift,
+                   "offset drift of sensors 3 and 4 with temperature: K or LO,HI nT/degC");
     app.add_option("--speed", eo.speed,
                    "time factor: 1 real time, 10 faster, 0 as fast as "
                    "the reader reads")

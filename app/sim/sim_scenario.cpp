@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <random>
 #include <vector>
 
 #include "tensorcal/log_io.h"
@@ -70,6 +71,10 @@ Status guidedTurntable(const ScenarioConfig& c, const SimulationOptions& o, Scen
         const double t = static_cast<double>(i) / c.rate_Hz;
         Sample s = operatorSim.sampleAt(t);
         s.t_s = t;
+        if (c.attitude) {
+            const Eigen::Quaterniond q = operatorSim.attitudeAt(t);
+            s.q = {q.w(), q.x(), q.y(), q.z()};
+        }
         log.samples.push_back(s);
     }
     out->truth = operatorSim.truth();
@@ -156,6 +161,34 @@ ScenarioData buildScenario(const ScenarioConfig& c) {
             out.status = bad("--target takes 'paper' or x,y,z,mx,my,mz in m and A m^2 (got '" +
                              c.target + "')");
             return out;
+        }
+    }
+    o.log_attitude = c.attitude;
+    if (!c.temp_ramp.empty()) {
+        if (!parseNumbers(c.temp_ramp, &v) || v.size() != 2 || c.scenario == "turntable") {
+            out.status =
+                bad("--temp-ramp takes START,END in degC (paper and random scenarios), got '" +
+                    c.temp_ramp + "'");
+            return out;
+        }
+        o.temp_start_C = v[0];
+        o.temp_end_C = v[1];
+        if (!c.temp_drift.empty()) {
+            if (!parseNumbers(c.temp_drift, &v) || v.size() > 2 || v[0] < 0.0 || v.back() < v[0]) {
+                out.status =
+                    bad("--temp-drift takes K or LO,HI in nT/degC, got '" + c.temp_drift + "'");
+                return out;
+            }
+            // Each offset component of sensors 3 and 4 (the paper model's calibrated ones):
+            // a magnitude in [lo, hi] with a random sign, from the seed.
+            std::mt19937_64 rng(c.seed ^ 0x7e3b0dULL);
+            std::uniform_real_distribution<double> u(v[0], v.back());
+            o.temp_drift_nT_per_C.assign(4, Eigen::Vector3d::Zero());
+            for (int i = 2; i < 4; ++i)
+                for (int k = 0; k < 3; ++k) {
+                    const double sign = rng() & 1 ? 1.0 : -1.0;  // drawn first: a fixed order
+                    o.temp_drift_nT_per_C[i](k) = sign * u(rng);
+                }
         }
     }
     if (c.scenario == "turntable") {

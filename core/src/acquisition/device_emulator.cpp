@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "tensorcal/device_emulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -158,6 +159,18 @@ bool DeviceEmulator::next(Emission* out) {
         return true;  // nothing but the time passes; the reader sees a seq gap later
     }
     if (o_.send_f_ref && !std::isnan(s.f_ref_nT)) out->bytes += encodeTCF(seq, t, s.f_ref_nT);
+    // Attitude and temperatures go out as $TCA / $TCT just before the sample they belong to.
+    if (s.hasAttitude()) out->bytes += encodeTCA(seq, t, s.q);
+    const int n_temp = std::min(o_.sensors, kMaxSensors);
+    bool per_sensor = n_temp > 0;
+    for (int i = 0; i < n_temp; ++i)
+        per_sensor = per_sensor && !std::isnan(s.sensor_temp_C[static_cast<std::size_t>(i)]);
+    if (per_sensor)
+        out->bytes += encodeTCT(
+            seq, t,
+            std::span<const double>(s.sensor_temp_C.data(), static_cast<std::size_t>(n_temp)));
+    else if (!std::isnan(s.temp_C))
+        out->bytes += encodeTCT(seq, t, std::span<const double>(&s.temp_C, 1));
     std::string line = encodeTCS(seq, s, o_.sensors);
     if (fault && o_.fault == FaultKind::Checksum) {
         corruptChecksum(line);

@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include "tensorcal/device_emulator.h"
 #include "tensorcal/protocol.h"
+#include "tensorcal/simulation.h"
 
 using namespace tensorcal;
 
@@ -101,4 +103,31 @@ TEST(ProtocolAttitude, CsvLinesCarryTheColumns) {
     EXPECT_EQ(out[0].q, (std::array<double, 4>{0, 1, 0, 0}));
     EXPECT_EQ(out[0].temperature(0), 25.5);
     EXPECT_EQ(out[0].temperature(1), 26.0);
+}
+
+TEST(ProtocolAttitude, EmulatorStreamKeepsAttitudeAndTemperature) {
+    // tensorcal-sim's path: a simulated log with attitudes and a ramp, emitted as
+    // $TCA/$TCT/$TCS and parsed back: every sample keeps its attitude and temperature.
+    SimulationOptions o = paperScenario();
+    o.orientations = 30;
+    o.log_attitude = true;
+    o.temp_start_C = 15.0;
+    o.temp_end_C = 35.0;
+    const Dataset log = simulate(o).log;
+    EmulatorOptions eo;
+    eo.speed = 0.0;
+    DeviceEmulator emulator(log, eo);
+    std::string bytes;
+    Emission e;
+    while (emulator.next(&e)) bytes += e.bytes;
+    StreamParser p;
+    std::vector<Sample> out;
+    p.feed(bytes, out);
+    ASSERT_EQ(out.size(), log.samples.size());
+    EXPECT_EQ(p.counters().attitude, log.samples.size());
+    EXPECT_EQ(p.counters().temperature, log.samples.size());
+    for (std::size_t i = 0; i < out.size(); ++i) {
+        EXPECT_EQ(out[i].q, log.samples[i].q) << i;
+        EXPECT_EQ(out[i].temp_C, log.samples[i].temp_C) << i;
+    }
 }

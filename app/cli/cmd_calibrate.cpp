@@ -11,6 +11,7 @@
 #include "tensorcal/calibration.h"
 #include "tensorcal/calibration_file.h"
 #include "tensorcal/log_io.h"
+#include "tensorcal/message.h"
 #include "tensorcal/site_gradient.h"
 
 namespace tensorcal::cli {
@@ -180,7 +181,10 @@ int run(const CalibrateArgs& a) {
                          100.0 * p.fraction, p.iteration, p.best_cost);
             return true;
         };
-    const CalibrationResult r = site_fit ? calibrateSite(site_data, o, site) : calibrate(data, o);
+    CalibrationResult r = site_fit ? calibrateSite(site_data, o, site) : calibrate(data, o);
+    // The invariant constant cannot stand in for a site gradient; attitudes can.
+    if (a.non_uniform && r.status.code == StatusCode::NotIdentifiable)
+        r.verdict += "; " + renderEnglish(makeMessage(MessageCode::SiteAttitudesWouldHelp));
     if (progress) std::fprintf(stderr, "\n");
     if (r.status.code == StatusCode::BadInput || r.status.code == StatusCode::Cancelled) {
         std::cerr << "calibrate: " << a.log << ": " << r.status.message << "\n";

@@ -196,3 +196,7 @@ TENSORCAL_MESSAGE(SiteTempSpanTooSmall, "site_temp_span_too_small", Severity::Er
                   "temperature coefficients not identifiable: the samples span {span_C} degC, "
                   "less than {min_C} degC (log a warm-up, or a second rotation at another "
                   "temperature)")
+TENSORCAL_MESSAGE(SiteAttitudesWouldHelp, "site_attitudes_would_help", Severity::Info,
+                  "logging the array's attitude (qw,qx,qy,qz, or a guided log's step with "
+                  "--attitude plan) makes the site gradient identifiable: calibrate with "
+                  "--site-gradient")

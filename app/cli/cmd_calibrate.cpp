@@ -184,7 +184,7 @@ int run(const CalibrateArgs& a) {
     CalibrationResult r = site_fit ? calibrateSite(site_data, o, site) : calibrate(data, o);
     // The invariant constant cannot stand in for a site gradient; attitudes can.
     if (a.non_uniform && r.status.code == StatusCode::NotIdentifiable)
-        r.verdict += "; " + renderEnglish(makeMessage(MessageCode::SiteAttitudesWouldHelp));
+        r.verdict.push_back(makeMessage(MessageCode::SiteAttitudesWouldHelp));
     if (progress) std::fprintf(stderr, "\n");
     if (r.status.code == StatusCode::BadInput || r.status.code == StatusCode::Cancelled) {
         std::cerr << "calibrate: " << a.log << ": " << r.status.message << "\n";

@@ -276,11 +276,11 @@ CalibrationResult calibrateSite(const SiteData& data, const CalibrationOptions& 
     const int n = U.count(), m = U.m();
     const long rows = 6L * n_samples;
     if (rows < n + 1) {
-        res.status = Status::error(StatusCode::NotIdentifiable,
-                                   std::to_string(n_samples) + " samples for " + std::to_string(n) +
-                                       " parameters: too few");
         res.identifiable = false;
-        res.verdict = res.status.message;
+        res.verdict = {makeMessage(MessageCode::CalTooFewSamples,
+                                   {MessageArg::count("n", n_samples), MessageArg::count("p", n),
+                                    MessageArg::count("min", (n + 1 + 5) / 6)})};
+        res.status = detail::notIdentifiable(res.verdict);
         return res;
     }
 
@@ -456,26 +456,25 @@ CalibrationResult calibrateSite(const SiteData& data, const CalibrationOptions& 
     if (U.gradient) why << " the site gradient (attitudes: " << toString(data.attitude_used) << ")";
     if (U.gradient && want_temp) why << " and";
     if (want_temp) why << " temperature terms (" << toString(site.temperature) << ")";
-    res.pipeline_reason = why.str();
-    std::ostringstream verdict;
+    res.pipeline_reason = genericMessage(why.str(), Severity::Info);
     if (res.identifiable) {
-        verdict << "all " << n << " parameters determined (rank " << cov.rank << " of " << n
-                << ", condition number " << cov.condition_number << ")";
+        res.verdict = {makeMessage(MessageCode::CalAllDetermined,
+                                   {MessageArg::count("p", n), MessageArg::count("rank", cov.rank),
+                                    MessageArg::num("condition", cov.condition_number, "", 6)})};
     } else {
-        verdict << detail::describeUndetermined(names, cov.determined) << " (rank " << cov.rank
-                << " of " << n << ")";
+        res.verdict = detail::describeUndetermined(names, cov.determined);
+        res.verdict.push_back(
+            makeMessage(MessageCode::CalRank,
+                        {MessageArg::count("rank", cov.rank), MessageArg::count("p", n)}));
     }
     if (terms && !terms->identifiable) {
         res.identifiable = false;
-        if (!verdict.str().empty()) verdict << "; ";
-        verdict << renderEnglish(
+        res.verdict.push_back(
             makeMessage(MessageCode::SiteTempSpanTooSmall,
                         {MessageArg::num("span_C", terms->span_C, "degC"),
                          MessageArg::num("min_C", site.min_temp_span_C, "degC")}));
     }
-    res.verdict = verdict.str();
-    if (!res.identifiable)
-        res.status = Status::error(StatusCode::NotIdentifiable, "not identifiable: " + res.verdict);
+    if (!res.identifiable) res.status = detail::notIdentifiable(res.verdict);
     res.wall_seconds = seconds(t0);
     return res;
 }

@@ -231,6 +231,7 @@ TEST(SiteTemperature, HalfADegreeSpanIsNotIdentifiable) {
     EXPECT_FALSE(r.temperature->identifiable);
     EXPECT_NEAR(r.temperature->span_C, 0.5, 1e-9);
     EXPECT_TRUE(std::isnan(r.temperature->Q_temp_nT_per_C[2](0)));
-    EXPECT_NE(r.verdict.find("temperature coefficients not identifiable"), std::string::npos)
-        << r.verdict;
+    EXPECT_NE(englishVerdict(r).find("temperature coefficients not identifiable"),
+              std::string::npos)
+        << englishVerdict(r);
 }

@@ -12,24 +12,56 @@
 #include "shell/main_window.h"
 #include "tensorcal/version.h"
 
+namespace {
+struct Options {
+    QCommandLineOption demo{"demo",
+                            QCoreApplication::translate("main", "Stream a simulated array.")};
+    QCommandLineOption lang{
+        "lang", QCoreApplication::translate("main", "Interface language (en, zh_CN)."), "code"};
+};
+
+void describe(QCommandLineParser& parser, const Options& o) {
+    parser.setApplicationDescription(
+        QCoreApplication::translate("main", "Calibration of magnetic gradient tensor arrays."));
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addOption(o.demo);
+    parser.addOption(o.lang);
+    parser.addPositionalArgument("log", QCoreApplication::translate("main", "A log file to open."));
+}
+
+// --help and --version print and exit before a display is needed (over ssh, in scripts).
+bool onlyInformation(int argc, char** argv) {
+    for (int k = 1; k < argc; ++k) {
+        const QByteArray a(argv[k]);
+        if (a == "-h" || a == "--help" || a == "--help-all" || a == "-v" || a == "--version" ||
+            a == "-?")
+            return true;
+    }
+    return false;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
     QApplication::setApplicationName("TensorCal");
     QApplication::setOrganizationName("TensorCal");
     QApplication::setApplicationVersion(QString::fromUtf8(tensorcal::versionString()));
+    if (onlyInformation(argc, argv)) {
+        QCoreApplication core(argc, argv);
+        QCommandLineParser parser;
+        Options o;
+        describe(parser, o);
+        parser.process(core);  // prints and exits
+        return 0;
+    }
     QApplication app(argc, argv);
 
     QCommandLineParser parser;
-    parser.setApplicationDescription(
-        QApplication::translate("main", "Calibration of magnetic gradient tensor arrays."));
-    parser.addHelpOption();
-    parser.addVersionOption();
-    QCommandLineOption demo("demo", QApplication::translate("main", "Stream a simulated array."));
-    QCommandLineOption lang(
-        "lang", QApplication::translate("main", "Interface language (en, zh_CN)."), "code");
-    parser.addOption(demo);
-    parser.addOption(lang);
-    parser.addPositionalArgument("log", QApplication::translate("main", "A log file to open."));
+    Options options;
+    describe(parser, options);
     parser.process(app);
+    const QCommandLineOption& demo = options.demo;
+    const QCommandLineOption& lang = options.lang;
 
     const QString code =
         parser.isSet(lang) ? parser.value(lang)

@@ -126,7 +126,12 @@ class Streamer {
         ::close(fd);
     }
 
-    void start() { start_ = Clock::now(); }
+    // Stream time starts now: waiting for the first reader is not owed to the stream, so a
+    // late open gets its first line at once rather than after as long as it waited.
+    void start() {
+        start_ = Clock::now();
+        pause_s_ = 0.0;
+    }
     double streamTime() const { return secondsSince(start_) - pause_s_; }
 
   private:

@@ -12,8 +12,34 @@ void AcqPipeline::setGeometry(const ArrayGeometry& geometry) {
     geometry_ = geometry;
 }
 
+ArrayCorrection AcqPipeline::liveCorrection() const {
+    if (!corrected_.load()) return {};
+    const auto calibration = store_->calibration();
+    return calibration ? calibration->correction : ArrayCorrection{};
+}
+
+void AcqPipeline::setCorrected(bool corrected) {
+    if (corrected_.exchange(corrected) != corrected) rederive();
+}
+
+void AcqPipeline::rederive() {
+    if (!ring_) return;
+    std::lock_guard push_lock(push_mutex_);
+    ArrayGeometry geometry;
+    {
+        std::lock_guard lock(mutex_);
+        geometry = geometry_;
+    }
+    const std::size_t n = store_->size(), keep = std::min(n, ring_->capacity());
+    std::vector<Sample> tail;
+    store_->copySamples(n - keep, keep, tail);
+    ring_->clear();
+    ring_->push(tail, geometry, liveCorrection());
+}
+
 void AcqPipeline::push(std::span<const Sample> samples) {
     if (samples.empty()) return;
+    std::lock_guard push_lock(push_mutex_);
     // The journal first: what reaches the store is already on its way to the disk.
     if (JournalWriter* j = journal_.load()) j->append(samples);
     store_->append(samples);
@@ -22,10 +48,8 @@ void AcqPipeline::push(std::span<const Sample> samples) {
         std::lock_guard lock(mutex_);
         geometry = geometry_;
     }
-    // The live C_T uses the current calibration when there is one (else raw readings).
-    const auto calibration = store_->calibration();
-    const ArrayCorrection correction = calibration ? calibration->correction : ArrayCorrection{};
-    if (ring_) ring_->push(samples, geometry, correction);
+    // Raw unless the operator chose corrected values (and a calibration exists).
+    if (ring_) ring_->push(samples, geometry, liveCorrection());
     pushed_.fetch_add(samples.size(), std::memory_order_release);
     last_push_ns_.store(std::chrono::steady_clock::now().time_since_epoch().count());
 }

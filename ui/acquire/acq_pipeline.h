@@ -26,6 +26,11 @@ class AcqPipeline {
     void setJournal(JournalWriter* journal) { journal_.store(journal); }
     JournalWriter* journal() const { return journal_.load(); }
     void setGeometry(const ArrayGeometry& geometry);
+    // GUI thread. The live plots' values: raw readings, or corrected with the session's
+    // calibration. Re-derives what the ring holds from the store, so no plot mixes the two.
+    void setCorrected(bool corrected);
+    bool corrected() const { return corrected_.load(); }
+    void rederive();  // after a new calibration, with corrected values shown
 
     std::uint64_t pushed() const { return pushed_.load(std::memory_order_acquire); }
     // Steady-clock time of the last push (for input-to-plot latency).
@@ -37,6 +42,9 @@ class AcqPipeline {
     SessionStore* store_;
     LiveRing* ring_;
     std::atomic<JournalWriter*> journal_{nullptr};
+    ArrayCorrection liveCorrection() const;
+    std::mutex push_mutex_;  // one push or re-derivation at a time: the ring stays in order
+    std::atomic<bool> corrected_{false};
     mutable std::mutex mutex_;
     ArrayGeometry geometry_ = crossGeometry();
     std::atomic<std::uint64_t> pushed_{0};

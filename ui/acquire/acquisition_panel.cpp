@@ -12,6 +12,7 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSettings>
 #include <QSplitter>
 #include <QStackedWidget>
 #include <QStatusBar>
@@ -87,7 +88,8 @@ AcquisitionPanel::AcquisitionPanel(SessionStore* session, QWidget* parent)
                 pipeline_->setGeometry(log->geometry);
                 plot_->setTensorAvailable(log->geometry.hasTensor());
                 guide_->setTwoPass(log->has_pass);
-                session_->replace(std::move(*log), path);
+                session_->replace(std::move(*log), path, path);  // the file holds them
+                device_session_ = false;
                 source_name_ = tr("Log %1").arg(QFileInfo(path).fileName());
                 plot_->setWindowSeconds(0.0);
                 if (!note.isEmpty()) banner_->post(AcqBanner::Kind::Warning, note);
@@ -100,6 +102,14 @@ AcquisitionPanel::AcquisitionPanel(SessionStore* session, QWidget* parent)
         banner_->post(AcqBanner::Kind::Error, tr("Could not open the log: %1").arg(message),
                       tr("Open another log..."), [this] { chooseLog(); });
         updateStatus();
+    });
+
+    // One raw/corrected choice for the three live plots; a new calibration re-derives them.
+    connect(plot_, &LivePlot::showCorrectedChanged, this,
+            [this](bool corrected) { pipeline_->setCorrected(corrected); });
+    connect(session_, &SessionStore::calibrationChanged, this, [this] {
+        plot_->setCorrectionAvailable(session_->calibration() != nullptr);
+        if (pipeline_->corrected()) pipeline_->rederive();
     });
 
     status_timer_ = new QTimer(this);
@@ -219,6 +229,26 @@ void AcquisitionPanel::installActions(MainWindow* window) {
     window->viewMenu()->addAction(pause);
 }
 
+void AcquisitionPanel::setReplaceGuard(std::function<bool(const QString&)> guard) {
+    replace_guard_ = std::move(guard);
+}
+
+bool AcquisitionPanel::allowReplace(const QString& what) const {
+    return !replace_guard_ || replace_guard_(what);
+}
+
+void AcquisitionPanel::setSessionMetadata(std::vector<std::pair<std::string, std::string>> meta) {
+    session_meta_ = std::move(meta);
+    // A device session in progress takes them at once; a loaded log keeps its own.
+    if (device_session_) session_->setMetadata(session_meta_);
+}
+
+bool AcquisitionPanel::endSession() {
+    if (!allowReplace(tr("ending the session"))) return false;
+    stopSource();
+    return true;
+}
+
 void AcquisitionPanel::setJournalDirectory(const QString& directory) {
     journal_ = std::make_unique<JournalSession>(directory);
 }
@@ -253,6 +283,7 @@ void AcquisitionPanel::attachSource(std::unique_ptr<AcqSource> source) {
 }
 
 void AcquisitionPanel::startDemo() {
+    if (!allowReplace(tr("starting the demo"))) return;
     stopSource();
     source_kind_->setCurrentIndex(kDemo);
     DemoOptions o;
@@ -267,6 +298,7 @@ void AcquisitionPanel::startDemo() {
     header.has_pass = o.two_pass;
     guide_->setPlan(demo->plan());
     beginSession(header, demo->name());
+    device_session_ = false;
     QString error;
     DemoSource* raw = demo.get();
     attachSource(std::move(demo));
@@ -274,23 +306,38 @@ void AcquisitionPanel::startDemo() {
 }
 
 bool AcquisitionPanel::startSerial(const SerialSettings& settings, bool continue_session) {
-    stopSource();
+    if (!continue_session && !allowReplace(tr("connecting"))) return false;
+    // A reconnect keeps the journal open: the samples after it go to the same file.
+    if (continue_session)
+        stopStream();
+    else
+        stopSource();
     source_kind_->setCurrentIndex(kSerial);
     serial_->setPort(settings.port);
     auto serial = std::make_unique<SerialSource>(settings);
-    if (!continue_session) {
+    if (!continue_session || !journal_->writer()) {
         Dataset header;
         header.geometry = session_->geometry();
-        header.metadata = {{"instrument", "serial " + settings.port.toStdString()}};
+        header.metadata = {{"instrument", "serial " + settings.port.toStdString()},
+                           {"port", settings.port.toStdString()}};
+        for (const auto& [key, value] : session_meta_) header.setMeta(key, value);
         header.has_f_ref = true;        // $TCF lines may come
         header.has_attitude = true;     // and $TCA
         header.has_temp = true;         // and $TCT with one temperature
         header.has_sensor_temp = true;  // or one per sensor
-        beginSession(header, serial->name());
-    } else {
-        pipeline_->setJournal(journal_->writer());
-        source_name_ = serial->name();
+        if (!continue_session) {
+            beginSession(header, serial->name());
+        } else {  // the journal was ended: a new one holds what comes now
+            QString error;
+            if (!journal_->begin(header, &error))
+                banner_->post(
+                    AcqBanner::Kind::Warning,
+                    tr("No session journal (%1): samples are kept in memory only.").arg(error));
+        }
+        device_session_ = true;
     }
+    pipeline_->setJournal(journal_->writer());
+    source_name_ = serial->name();
     QString error;
     if (!serial->start(pipeline_.get(), &error)) {
         banner_->post(
@@ -300,21 +347,27 @@ bool AcquisitionPanel::startSerial(const SerialSettings& settings, bool continue
         return false;
     }
     last_serial_ = settings;
+    serial_->remember(settings);
     attachSource(std::move(serial));
     updateStatus();
     return true;
 }
 
-void AcquisitionPanel::stopSource() {
+void AcquisitionPanel::stopStream() {
     if (source_) {
         source_->disconnect(this);
         source_->stop();
         source_.reset();
     }
     pipeline_->setJournal(nullptr);
-    journal_->end();
+    if (JournalWriter* j = journal_->writer()) j->flush();
     if (start_) start_->setEnabled(true);
     if (stop_) stop_->setEnabled(false);
+}
+
+void AcquisitionPanel::stopSource() {
+    stopStream();
+    journal_->end();
     updateStatus();
 }
 
@@ -331,10 +384,7 @@ void AcquisitionPanel::onSourceFinished(const QString& reason, bool error) {
         // Unplugged: the journal stays open so a reconnect continues the same session.
         pipeline_->setJournal(nullptr);
         if (JournalWriter* j = journal_->writer()) j->flush();
-        banner_->post(
-            AcqBanner::Kind::Warning, reason, tr("Reconnect"),
-            [this] { startSerial(last_serial_, true); }, tr("End session"),
-            [this] { journal_->end(); });
+        postUnplugged(reason);
     } else {
         pipeline_->setJournal(nullptr);
         journal_->end();
@@ -344,7 +394,17 @@ void AcquisitionPanel::onSourceFinished(const QString& reason, bool error) {
     emit sourceFinished(reason);
 }
 
+void AcquisitionPanel::postUnplugged(const QString& reason) {
+    banner_->post(
+        AcqBanner::Kind::Warning, reason, tr("Reconnect"),
+        [this] { startSerial(last_serial_, true); }, tr("End session"),
+        [this, reason] {
+            if (!endSession()) postUnplugged(reason);
+        });
+}
+
 void AcquisitionPanel::openLog(const QString& path) {
+    if (!allowReplace(tr("opening %1").arg(QFileInfo(path).fileName()))) return;
     stopSource();
     banner_->dismiss();
     source_kind_->setCurrentIndex(kLog);
@@ -360,9 +420,14 @@ bool AcquisitionPanel::loading() const {
 }
 
 void AcquisitionPanel::chooseLog() {
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Open log"), QString(), tr("tensorcal logs (*.csv *.log *.txt);;All files (*)"));
-    if (!path.isEmpty()) openLog(path);
+    // The folder of the last log opened or saved: sessions of a week sit side by side.
+    QSettings settings;
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open log"), settings.value("folders/log").toString(),
+                                     tr("tensorcal logs (*.csv *.log *.txt);;All files (*)"));
+    if (path.isEmpty()) return;
+    settings.setValue("folders/log", QFileInfo(path).absolutePath());
+    openLog(path);
 }
 
 void AcquisitionPanel::dragEnterEvent(QDragEnterEvent* event) {
@@ -394,6 +459,7 @@ void AcquisitionPanel::checkForRecovery() {
 }
 
 void AcquisitionPanel::recover(const QString& path) {
+    if (!allowReplace(tr("recovering the journal"))) return;
     stopSource();
     JournalRecovery r = JournalSession::recover(path);
     if (!r.status.ok()) {
@@ -405,7 +471,8 @@ void AcquisitionPanel::recover(const QString& path) {
     ring_->push(r.log.samples, r.log.geometry, ArrayCorrection{});
     pipeline_->setGeometry(r.log.geometry);
     guide_->setTwoPass(r.log.has_pass);
-    session_->replace(std::move(r.log), path);
+    session_->replace(std::move(r.log), path);  // not saved yet: the journal is retired
+    device_session_ = false;
     source_name_ = tr("Recovered %1").arg(QFileInfo(path).fileName());
     plot_->setWindowSeconds(0.0);
     JournalSession::retire(path, ".recovered.csv");
@@ -437,8 +504,18 @@ void AcquisitionPanel::updateStatus() {
                      .arg(last_status_.seq_missing);
     // CSV mode has no checksum or sequence: a broken row shows here or nowhere.
     if (last_status_.malformed) parts << tr("%1 unreadable lines").arg(last_status_.malformed);
-    if (JournalWriter* j = journal_->writer())
-        parts << tr("journal: %L1 rows on disk").arg(j->written());
+    // Where the journal is, so the operator can find it (the folder is in the tooltip).
+    if (JournalWriter* j = journal_->writer()) {
+        parts << tr("journal %1: %L2 rows on disk")
+                     .arg(QFileInfo(journal_->currentPath()).fileName())
+                     .arg(j->written());
+        status_->setToolTip(tr("Session journal: %1").arg(journal_->currentPath()));
+    } else {
+        status_->setToolTip(QString());
+    }
+    if (const std::size_t unsaved = session_->unsavedSamples())
+        parts << (unsaved == 1 ? tr("1 sample not saved")
+                               : tr("%L1 samples not saved").arg(unsaved));
     status_->setText(parts.join(QStringLiteral("  \u00b7  ")));
 }
 

@@ -4,7 +4,11 @@
 // what needs attention (unplug, recovery, load errors), the live plots and the rotation
 // guide. It composes sub-widgets and owns the pipeline: store + live ring + journal.
 #include <QWidget>
+#include <functional>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "sources/acq_source.h"
 #include "sources/serial_source.h"
@@ -43,12 +47,20 @@ class AcquisitionPanel : public QWidget {
     // Connects a serial device; continue_session keeps the samples (reconnect after unplug).
     bool startSerial(const SerialSettings& settings, bool continue_session = false);
     void stopSource();
+    // Asked before unsaved samples are replaced or the session ended (`what` says by what,
+    // "opening the log"); false cancels. Unset: nothing is asked (the panel alone, in tests).
+    void setReplaceGuard(std::function<bool(const QString& what)> guard);
+    // The session details (operator, site, ...) every new device session is tagged with.
+    void setSessionMetadata(std::vector<std::pair<std::string, std::string>> metadata);
+    // Ends the session: stops the source, closes the journal. False when the guard cancels.
+    bool endSession();
 
     // For tests and the benchmark.
     AcqPipeline* pipeline() const { return pipeline_.get(); }
     LiveRing* ring() const { return ring_.get(); }
     LivePlot* livePlot() const { return plot_; }
     GuidePanel* guide() const { return guide_; }
+    AcqBanner* banner() const { return banner_; }
     AcqSource* source() const { return source_.get(); }
     JournalSession* journal() const { return journal_.get(); }
     void setJournalDirectory(const QString& directory);
@@ -73,6 +85,9 @@ class AcquisitionPanel : public QWidget {
     void updateStatus();
     void chooseLog();
     void recover(const QString& path);
+    bool allowReplace(const QString& what) const;
+    void stopStream();  // stops the source, leaves the journal open (a reconnect follows)
+    void postUnplugged(const QString& reason);
 
     SessionStore* session_;
     std::unique_ptr<LiveRing> ring_;
@@ -98,6 +113,9 @@ class AcquisitionPanel : public QWidget {
     QString source_name_;
     SerialSettings last_serial_;
     bool recovery_checked_ = false;
+    bool device_session_ = false;  // the samples come from a serial device (details apply)
+    std::function<bool(const QString&)> replace_guard_;
+    std::vector<std::pair<std::string, std::string>> session_meta_;
     MainWindow* window_ = nullptr;
 };
 

@@ -245,6 +245,7 @@ bool CalibrationPanel::startCalibration() {
     run_revision_ = session_->revision();
     run_samples_ = log.samples.size();
     stage_shows_run_ = true;
+    stage_shows_new_data_ = false;
     showMessage(QString(), false);
     runner_->start(std::move(data), options);
     setBusy(true);
@@ -330,17 +331,22 @@ void CalibrationPanel::updateDataState() {
     seen_revision_ = session_->revision();
     const std::size_t n = session_->size();
     // "Finished ... Calibrated" must not outlive the data it is about.
-    if (stage_shows_run_ && !runner_->running() && seen_revision_ != run_revision_) {
+    if ((stage_shows_run_ || stage_shows_new_data_) && !runner_->running() &&
+        seen_revision_ != run_revision_) {
         stage_shows_run_ = false;
+        stage_shows_new_data_ = false;
         progress_->setValue(0);
         if (!session_->calibration()) {
             stage_->setText(tr("Idle."));
             convergence_->reset();
         } else {
             const std::size_t added = n > run_samples_ ? n - run_samples_ : 0;
-            stage_->setText(tr("New data since the last calibration (%1 more samples): press "
-                               "Calibrate to include them.")
-                                .arg(added));
+            stage_shows_new_data_ = true;  // counts on as samples keep arriving
+            stage_->setText(added == 1 ? tr("New data since the last calibration (1 more "
+                                            "sample): press Calibrate to include it.")
+                                       : tr("New data since the last calibration (%L1 more "
+                                            "samples): press Calibrate to include them.")
+                                             .arg(added));
         }
     }
     const QString source = session_->source();

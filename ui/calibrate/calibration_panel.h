@@ -102,6 +102,7 @@ class CalibrationPanel : public QWidget {
     std::uint64_t run_revision_ = 0;
     std::size_t run_samples_ = 0;
     bool stage_shows_run_ = false;
+    bool stage_shows_new_data_ = false;  // "New data since ...": kept up to date as data comes
     bool shut_down_ = false;
 };
 

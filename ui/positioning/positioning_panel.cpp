@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "positioning/positioning_panel.h"
 
+#include <cmath>
+
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -175,10 +177,39 @@ bool PositioningPanel::start(LocateInput input, LocateOptions options,
     return true;
 }
 
+namespace {
+// A fit whose 1-sigma position uncertainty exceeds the distance it reports located nothing:
+// the data hold no anomaly above the noise (a rotation run without a target, say).
+bool targetFound(const LocateResult& r, double* distance_m, double* sd_m) {
+    *distance_m = r.distance_m;
+    *sd_m = r.position_sd_m.maxCoeff();
+    if (!std::isfinite(*distance_m) || !std::isfinite(*sd_m)) return false;
+    if (!r.moment_Am2.allFinite() || r.moment_Am2.norm() <= 0.0) return false;
+    return *sd_m < *distance_m;
+}
+}  // namespace
+
 void PositioningPanel::onFinished() {
     simulate_->setEnabled(true);
     locate_->setEnabled(true);
     const PositioningSummary s = watcher_->result();
+    const LocateResult& best = s.has_correction ? s.corrected : s.uncorrected;
+    double distance_m = 0.0, sd_m = 0.0;
+    if (best.status.ok() && !targetFound(best, &distance_m, &sd_m)) {
+        summary_.reset();
+        view_->clear();
+        numbers_->setRowCount(0);
+        warnings_->clear();
+        showMessage(tr("No target found in %1: the data hold no magnetic anomaly above the "
+                       "noise (the fit puts it %2 m away, give or take %3 m). Record with the "
+                       "target near the array, or mark target and background segments.")
+                        .arg(source_)
+                        .arg(distance_m, 0, 'f', 3)
+                        .arg(sd_m, 0, 'g', 2),
+                    true);
+        emit locateFinished();
+        return;
+    }
     summary_ = s;
     showSummary(s);
     const Status& st = s.corrected.status;

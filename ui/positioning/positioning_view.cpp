@@ -100,6 +100,15 @@ void PositioningView::renderTo(QPainter& p, const QRectF& rect) const {
     p.restore();
 }
 
+namespace {
+// A tick value with a real minus sign (U+2212: as wide as a digit, never lost as a hyphen).
+QString tickLabel(double v) {
+    QString t = QString::number(std::abs(v) < 1e-12 ? 0.0 : v, 'g', 3);
+    if (t.startsWith('-')) t.replace(0, 1, QChar(0x2212));
+    return t;
+}
+}  // namespace
+
 void PositioningView::renderProjection(QPainter& p, const QRectF& rect, int ah, int av) const {
     const PositioningSummary& s = *summary_;
     const QFontMetricsF fm(p.font());
@@ -109,7 +118,14 @@ void PositioningView::renderProjection(QPainter& p, const QRectF& rect, int ah, 
                                              : tr("Elevation (x-z), seen from -y");
     p.setPen(Qt::black);
     p.drawText(QRectF(rect.left(), rect.top(), rect.width(), line * 1.4), Qt::AlignCenter, title);
-    const QRectF plot = rect.adjusted(line * 3.2, line * 1.6, -line * 0.8, -line * 2.6);
+    // Room on the left for the widest tick label the extent can give, minus sign included.
+    double far_m = std::max(geometry_.baseline_m, 1.0);
+    for (double d : {s.corrected.distance_m, s.uncorrected.distance_m})
+        if (std::isfinite(d)) far_m = std::max(far_m, d);
+    const double label_w = std::max(fm.horizontalAdvance(tickLabel(-0.125)),
+                                    fm.horizontalAdvance(tickLabel(-4.0 * far_m)));
+    const double left = std::max(line * 3.2, label_w + line * 0.8);
+    const QRectF plot = rect.adjusted(left, line * 1.6, -line * 0.8, -line * 2.6);
     p.setPen(QPen(QColor(180, 180, 180), 1));
     p.drawRect(plot);
 
@@ -158,14 +174,12 @@ void PositioningView::renderProjection(QPainter& p, const QRectF& rect, int ah, 
     p.setPen(Qt::black);
     for (double h = std::ceil(hl / step) * step; h <= hr; h += step) {
         const QPointF q = m(h, vb);
-        p.drawText(QRectF(q.x() - 40, plot.bottom() + 2, 80, line), Qt::AlignHCenter,
-                   QString::number(std::abs(h) < 1e-12 ? 0.0 : h, 'g', 3));
+        p.drawText(QRectF(q.x() - 40, plot.bottom() + 2, 80, line), Qt::AlignHCenter, tickLabel(h));
     }
     for (double v = std::ceil(vb / step) * step; v <= vt; v += step) {
         const QPointF q = m(hl, v);
-        p.drawText(QRectF(rect.left(), q.y() - line / 2, line * 3.0, line),
-                   Qt::AlignRight | Qt::AlignVCenter,
-                   QString::number(std::abs(v) < 1e-12 ? 0.0 : v, 'g', 3));
+        p.drawText(QRectF(rect.left(), q.y() - line / 2, left - line * 0.3, line),
+                   Qt::AlignRight | Qt::AlignVCenter, tickLabel(v));
     }
     p.drawText(QRectF(plot.left(), plot.bottom() + line, plot.width(), line), Qt::AlignCenter,
                tr("%1 (m)").arg(QChar(names[ah])));

@@ -48,17 +48,18 @@ void LiveRing::push(std::span<const Sample> samples, const ArrayGeometry& geomet
         const Sample& s = samples[k];
         float* row = rows.data() + k * channel::kCount;
         bool complete = geometry.hasTensor();
+        // Components, totals and invariants alike: all raw or all corrected.
+        const Readings r = corrected ? applyCorrection(correction, s.b_nT) : s.b_nT;
         for (int i = 0; i < kMaxSensors; ++i) {
             if (!s.measured(i)) {
                 complete = complete && i >= sensors;
                 continue;
             }
-            const Eigen::Vector3d& b = s.b_nT[static_cast<std::size_t>(i)];
+            const Eigen::Vector3d& b = r[static_cast<std::size_t>(i)];
             for (int a = 0; a < 3; ++a) row[channel::component(i, a)] = static_cast<float>(b(a));
             row[channel::total(i)] = static_cast<float>(b.norm());
         }
         if (!complete) continue;
-        const Readings r = corrected ? applyCorrection(correction, s.b_nT) : s.b_nT;
         const Invariants inv = invariants(gradientTensor(geometry, r));
         row[channel::kCT] = static_cast<float>(inv.CT_nT_m);
         row[channel::kI1] = static_cast<float>(inv.I1);

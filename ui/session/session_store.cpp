@@ -14,9 +14,11 @@ void SessionStore::append(std::span<const Sample> samples) {
     revision_.fetch_add(1, std::memory_order_release);
 }
 
-void SessionStore::replace(Dataset dataset, const QString& source) {
+void SessionStore::replace(Dataset dataset, const QString& source, const QString& saved_path) {
     {
         std::lock_guard lock(mutex_);
+        saved_path_ = saved_path;
+        saved_samples_ = saved_path.isEmpty() ? 0 : dataset.samples.size();
         samples_.assign(std::make_move_iterator(dataset.samples.begin()),
                         std::make_move_iterator(dataset.samples.end()));
         dataset.samples = {};
@@ -42,7 +44,35 @@ std::size_t SessionStore::size() const {
 
 QString SessionStore::source() const {
     std::lock_guard lock(mutex_);
+    if (!saved_path_.isEmpty() && saved_samples_ == samples_.size()) return saved_path_;
     return source_;
+}
+
+QString SessionStore::liveSource() const {
+    std::lock_guard lock(mutex_);
+    return source_;
+}
+
+void SessionStore::markSaved(const QString& path, std::size_t samples) {
+    std::lock_guard lock(mutex_);
+    saved_path_ = path;
+    saved_samples_ = samples;
+}
+
+QString SessionStore::savedPath() const {
+    std::lock_guard lock(mutex_);
+    return saved_path_;
+}
+
+std::size_t SessionStore::unsavedSamples() const {
+    std::lock_guard lock(mutex_);
+    return samples_.size() > saved_samples_ ? samples_.size() - saved_samples_ : 0;
+}
+
+void SessionStore::setMetadata(const std::vector<std::pair<std::string, std::string>>& entries) {
+    // No revision bump: metadata changes no view of the samples.
+    std::lock_guard lock(mutex_);
+    for (const auto& [key, value] : entries) dataset_.setMeta(key, value);
 }
 
 Dataset SessionStore::snapshot() const {

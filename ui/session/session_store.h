@@ -22,12 +22,23 @@ class SessionStore : public QObject {
     // Any thread. Appends samples to the current dataset.
     void append(std::span<const Sample> samples);
     // GUI thread. Replaces the whole dataset (a loaded log or a recovered journal).
-    void replace(Dataset dataset, const QString& source);
+    // saved_path: the file that holds exactly these samples (a loaded log), else empty.
+    void replace(Dataset dataset, const QString& source, const QString& saved_path = QString());
     void clear(const ArrayGeometry& geometry = crossGeometry());
 
     std::size_t size() const;
     std::uint64_t revision() const { return revision_.load(std::memory_order_acquire); }
+    // Where the data is: the saved log when it holds every sample, else the live source's
+    // name (calibration files and reports name and fingerprint this).
     QString source() const;
+    QString liveSource() const;
+
+    // The session's log file: set when the samples were saved (or loaded) there.
+    void markSaved(const QString& path, std::size_t samples);
+    QString savedPath() const;
+    std::size_t unsavedSamples() const;  // samples not in the saved log
+    // Adds or replaces metadata keys (operator, site, ...) of the current dataset.
+    void setMetadata(const std::vector<std::pair<std::string, std::string>>& entries);
     Dataset snapshot() const;  // a copy of everything
     // Copies samples [from, from + count) (clamped) into out; returns how many.
     std::size_t copySamples(std::size_t from, std::size_t count, std::vector<Sample>& out) const;
@@ -48,6 +59,8 @@ class SessionStore : public QObject {
     // has no reallocation stalls (copying 10 minutes at 1 kHz holds the lock for ~40 ms).
     std::deque<Sample> samples_;
     QString source_;
+    QString saved_path_;
+    std::size_t saved_samples_ = 0;
     std::shared_ptr<const CalibrationResult> calibration_;
     std::atomic<std::uint64_t> revision_{0};
 };

@@ -5,6 +5,7 @@
 #include <QCloseEvent>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -13,6 +14,7 @@
 #include "calibrate/calibration_panel.h"
 #include "positioning/positioning_panel.h"
 #include "session/session_store.h"
+#include "shell/session_actions.h"
 #include "tensorcal/version.h"
 
 namespace tensorcal::ui {
@@ -32,7 +34,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     tabs_->addTab(positioning_, tr("3  Positioning"));
     setCentralWidget(tabs_);
     buildMenus();
+    session_actions_ = new SessionActions(session_, acquisition_, this);
+    acquisition_->setReplaceGuard(
+        [this](const QString& what) { return session_actions_->confirmDiscard(what); });
     acquisition_->installActions(this);
+    session_actions_->installActions(file_menu_, quit_);
+    statusBar()->addPermanentWidget(session_actions_->statusButton());
+    // The tabs are numbered: Ctrl+1..3 go to them.
+    for (int k = 0; k < tabs_->count(); ++k) {
+        auto* go = new QAction(this);
+        go->setShortcut(QKeySequence(Qt::CTRL | Qt::Key(Qt::Key_1 + k)));
+        connect(go, &QAction::triggered, this, [this, k] { tabs_->setCurrentIndex(k); });
+        addAction(go);
+    }
     calibration_->installActions(this);
     positioning_->installActions(this);
     statusBar()->showMessage(tr("Connect a device, open a log, or start the demo."));
@@ -60,8 +74,8 @@ void MainWindow::buildMenus() {
     view_menu_ = menuBar()->addMenu(tr("&View"));
     QMenu* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&About TensorCal"), this, &MainWindow::showAbout);
-    QAction* quit = file_menu_->addAction(tr("&Quit"), this, &QWidget::close);
-    quit->setShortcut(QKeySequence::Quit);
+    quit_ = file_menu_->addAction(tr("&Quit"), this, &QWidget::close);
+    quit_->setShortcut(QKeySequence::Quit);
 }
 
 void MainWindow::openLog(const QString& path) {
@@ -86,6 +100,10 @@ void MainWindow::showAbout() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
+    if (!session_actions_->confirmDiscard(tr("quitting"))) {
+        event->ignore();
+        return;
+    }
     QSettings settings;
     settings.setValue("window/geometry", saveGeometry());
     settings.setValue("window/state", saveState());

@@ -12,6 +12,7 @@ class SessionStore;
 class AcquisitionPanel;
 class CalibrationPanel;
 class PositioningPanel;
+class SessionActions;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -24,6 +25,7 @@ class MainWindow : public QMainWindow {
     CalibrationPanel* calibration() const { return calibration_; }
     PositioningPanel* positioning() const { return positioning_; }
     QTabWidget* tabs() const { return tabs_; }
+    SessionActions* sessionActions() const { return session_actions_; }
 
     QMenu* fileMenu() const { return file_menu_; }
     QMenu* toolsMenu() const { return tools_menu_; }
@@ -46,6 +48,8 @@ class MainWindow : public QMainWindow {
     AcquisitionPanel* acquisition_ = nullptr;
     CalibrationPanel* calibration_ = nullptr;
     PositioningPanel* positioning_ = nullptr;
+    SessionActions* session_actions_ = nullptr;
+    QAction* quit_ = nullptr;
     QMenu* file_menu_ = nullptr;
     QMenu* tools_menu_ = nullptr;
     QMenu* view_menu_ = nullptr;

@@ -6,6 +6,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QSerialPortInfo>
+#include <QSettings>
 #include <QTimer>
 
 namespace tensorcal::ui {
@@ -51,6 +52,20 @@ SerialControls::SerialControls(QWidget* parent) : QWidget(parent) {
     connect(timer, &QTimer::timeout, this, &SerialControls::refreshPorts);
     timer->start(1000);
     refreshPorts();
+    const QSettings remembered;
+    const QString port = remembered.value("serial/port").toString();
+    if (!port.isEmpty()) setPort(port);
+    const QString baud = remembered.value("serial/baud").toString();
+    if (!baud.isEmpty()) baud_->setCurrentText(baud);
+    const int mode = mode_->findData(remembered.value("serial/mode", -1).toInt());
+    if (mode >= 0) mode_->setCurrentIndex(mode);
+}
+
+void SerialControls::remember(const SerialSettings& settings) {
+    QSettings s;
+    s.setValue("serial/port", settings.port);
+    s.setValue("serial/baud", QString::number(settings.baud));
+    s.setValue("serial/mode", static_cast<int>(settings.mode));
 }
 
 void SerialControls::refreshPorts() {

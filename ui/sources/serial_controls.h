@@ -19,6 +19,8 @@ class SerialControls : public QWidget {
     SerialSettings settings() const;
     void setPort(const QString& port);
     void refreshPorts();  // what the timer calls
+    // After a connection: the port (typed paths too), baud and protocol come back next time.
+    void remember(const SerialSettings& settings);
 
   signals:
     void portsChanged(const QStringList& ports);

@@ -82,6 +82,14 @@ LivePlot::LivePlot(LiveRing* ring, QWidget* parent) : QWidget(parent), ring_(rin
     right_box_->addItem(tr("C_T only"), 0);
     right_box_->addItem(tr("C_T and I1"), 1);
     right_box_->addItem(tr("C_T and I2"), 2);
+    values_box_ = new QComboBox(this);
+    values_box_->setObjectName("plotValues");
+    values_box_->addItem(tr("Raw values"), false);
+    values_box_->addItem(tr("Corrected values"), true);
+    values_box_->setToolTip(
+        tr("Raw readings, or readings corrected with the latest calibration: all three plots "
+           "show the same."));
+    values_box_->setEnabled(false);
     pause_ = new QToolButton(this);
     pause_->setObjectName("plotPause");
     pause_->setText(tr("Pause"));
@@ -100,6 +108,7 @@ LivePlot::LivePlot(LiveRing* ring, QWidget* parent) : QWidget(parent), ring_(rin
     bar->addWidget(new QLabel(tr("Components of:"), this));
     bar->addWidget(sensor_box_);
     bar->addWidget(right_box_);
+    bar->addWidget(values_box_);
     bar->addWidget(pause_);
     bar->addWidget(scale);
     bar->addStretch(1);
@@ -132,15 +141,51 @@ LivePlot::LivePlot(LiveRing* ring, QWidget* parent) : QWidget(parent), ring_(rin
             [this] { setSensor(sensor_box_->currentData().toInt()); });
     connect(right_box_, &QComboBox::currentIndexChanged, this,
             [this] { setRightInvariant(right_box_->currentData().toInt()); });
+    connect(values_box_, &QComboBox::currentIndexChanged, this,
+            [this] { setShowCorrected(values_box_->currentData().toBool()); });
     connect(pause_, &QToolButton::toggled, this, [this](bool on) { setPaused(on); });
     connect(scale, &QToolButton::clicked, this, &LivePlot::autoscale);
 
     setSensor(0);
+    updateValueTitles();
     timer_ = new QTimer(this);
     timer_->setTimerType(Qt::PreciseTimer);
     connect(timer_, &QTimer::timeout, this, [this] { refreshNow(false); });
     timer_->start(kFrameMs);
     label_clock_.start();
+}
+
+QString LivePlot::valuesWord() const {
+    return corrected_ ? tr("corrected") : tr("raw");
+}
+
+void LivePlot::setCorrectionAvailable(bool available) {
+    values_box_->setEnabled(available);
+    if (!available) setShowCorrected(false);
+}
+
+void LivePlot::setShowCorrected(bool corrected) {
+    corrected = corrected && values_box_->isEnabled();
+    {
+        const QSignalBlocker block(values_box_);
+        values_box_->setCurrentIndex(corrected ? 1 : 0);
+    }
+    if (corrected == corrected_) return;
+    corrected_ = corrected;
+    updateValueTitles();
+    emit showCorrectedChanged(corrected_);
+}
+
+// Every plot says which values it shows: a corrected C_T of ~1 nT/m under the raw one's
+// name reads as a sensor fault.
+void LivePlot::updateValueTitles() {
+    const QString word = valuesWord();
+    plots_[0]->setAxisTitle(QwtPlot::yLeft, tr("B (nT), %1").arg(word));
+    plots_[1]->setAxisTitle(QwtPlot::yLeft, tr("|B| (nT), %1").arg(word));
+    plots_[2]->setAxisTitle(QwtPlot::yLeft, tr("C_T (nT/m), %1").arg(word));
+    for (const Curve& c : curves_)
+        if (c.channel == channel::kCT) c.curve->setTitle(tr("C_T %1").arg(word));
+    for (QwtPlot* p : plots_) p->replot();
 }
 
 QwtPlot* LivePlot::makePlot(const QString& y_title, bool x_title) {

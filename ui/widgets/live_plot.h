@@ -33,6 +33,12 @@ class LivePlot : public QWidget {
     void setRightInvariant(int which);  // 0 none, 1 I1, 2 I2
     void autoscale();
     void setTensorAvailable(bool available);  // false: single sensor, no C_T plot
+    // Raw or corrected values, one choice for all three plots, said on each plot's axis.
+    // Corrected can be chosen once a calibration exists; without one the plots show raw.
+    void setCorrectionAvailable(bool available);
+    void setShowCorrected(bool corrected);
+    bool showsCorrected() const { return corrected_; }
+    QString valuesWord() const;  // "raw" or "corrected", as the axes say it
 
     // Redraws now if the ring changed (or `force`); what the timer calls.
     void refreshNow(bool force = false);
@@ -42,7 +48,11 @@ class LivePlot : public QWidget {
     QwtPlot* plot(int index) const { return plots_[static_cast<std::size_t>(index)]; }
     int curvePoints(int plot, int curve) const;  // points copied at the last frame
 
+  signals:
+    void showCorrectedChanged(bool corrected);
+
   private:
+    void updateValueTitles();
     struct Curve {
         QwtPlotCurve* curve = nullptr;
         LivePlotSeries* series = nullptr;
@@ -60,6 +70,8 @@ class LivePlot : public QWidget {
     QComboBox* window_box_ = nullptr;
     QComboBox* sensor_box_ = nullptr;
     QComboBox* right_box_ = nullptr;
+    QComboBox* values_box_ = nullptr;
+    bool corrected_ = false;
     QToolButton* pause_ = nullptr;
     QLabel* frame_label_ = nullptr;
     double window_s_ = 30.0;

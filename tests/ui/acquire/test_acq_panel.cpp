@@ -6,6 +6,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <qwt_plot.h>
+#include <qwt_text.h>
+#include <QComboBox>
 #include <QDir>
 #include <QFile>
 #include <QPushButton>
@@ -14,6 +17,7 @@
 #include <QtTest>
 #include <thread>
 
+#include "acquire/acq_pipeline.h"
 #include "acquire/acquisition_panel.h"
 #include "acquire/guide_panel.h"
 #include "session/journal_session.h"
@@ -29,6 +33,76 @@ using namespace tensorcal::ui;
 class TestAcqPanel : public QObject {
     Q_OBJECT
   private slots:
+    // One raw/corrected choice for the three live plots, said on each: a calibration
+    // changes nothing until the operator chooses corrected values, then every plot (B, |B|,
+    // C_T) shows them, the samples already plotted included.
+    void rawOrCorrectedIsOneChoiceSaidOnEveryPlot() {
+        QTemporaryDir dir;
+        SessionStore store;
+        AcquisitionPanel panel(&store);
+        panel.setJournalDirectory(dir.path());
+        store.replace(Dataset{}, "test");
+        // A gradient: each sensor reads a little more along x than the one before.
+        auto batch = [](int n, double t0_s) {
+            std::vector<Sample> out;
+            for (int k = 0; k < n; ++k) {
+                Sample s;
+                s.t_s = t0_s + 0.01 * k;
+                for (int i = 0; i < 4; ++i)
+                    s.b_nT[std::size_t(i)] =
+                        Eigen::Vector3d(20000.0 + 150.0 * i, 3000.0 - 40.0 * i, 45000.0 + 7.0 * k);
+                out.push_back(s);
+            }
+            return out;
+        };
+        panel.pipeline()->push(batch(50, 0.0));
+        auto last = [&](int channel) {
+            QVector<QPointF> points;
+            panel.ring()->visible(channel, -1.0, 100.0, 1000, points);
+            return points.isEmpty() ? 0.0 : points.back().y();
+        };
+        LivePlot* plot = panel.livePlot();
+        auto titles = [&] {
+            QStringList out;
+            for (int p = 0; p < 3; ++p) out << plot->plot(p)->axisTitle(QwtPlot::yLeft).text();
+            return out;
+        };
+        auto* values = plot->findChild<QComboBox*>("plotValues");
+        QVERIFY(values && !values->isEnabled());
+        for (const QString& t : titles()) QVERIFY2(t.endsWith(", raw"), qPrintable(t));
+        const double ct = last(channel::kCT), bx = last(channel::component(0, 0)),
+                     b2 = last(channel::total(1));
+        QVERIFY(ct > 100.0);  // 150 nT over the 0.2 m baseline: a real gradient
+
+        // Every reading doubled (P = 2 I, Q = 0): B, |B| and C_T double.
+        auto result = std::make_shared<CalibrationResult>();
+        SensorCorrection twice;
+        twice.P = 2.0 * Eigen::Matrix3d::Identity();
+        result->correction.sensors.assign(4, twice);
+        store.setCalibration(result);
+        QVERIFY(values->isEnabled());
+        QCOMPARE(last(channel::kCT), ct);  // nothing changes by itself
+        for (const QString& t : titles()) QVERIFY2(t.endsWith(", raw"), qPrintable(t));
+
+        values->setCurrentIndex(1);
+        QVERIFY(plot->showsCorrected());
+        for (const QString& t : titles()) QVERIFY2(t.endsWith(", corrected"), qPrintable(t));
+        QCOMPARE(panel.ring()->size(), store.size());  // the plotted samples re-derived
+        QVERIFY(std::abs(last(channel::kCT) - 2.0 * ct) < 1e-4 * ct);
+        QVERIFY(std::abs(last(channel::component(0, 0)) - 2.0 * bx) < 1e-4 * bx);
+        QVERIFY(std::abs(last(channel::total(1)) - 2.0 * b2) < 1e-4 * b2);
+        // New samples arrive corrected too.
+        panel.pipeline()->push(batch(1, 1.0));
+        QVERIFY(std::abs(last(channel::component(0, 0)) - 2.0 * bx) < 1e-4 * bx);
+        QCOMPARE(panel.ring()->size(), std::size_t(51));
+
+        // A new data set has no calibration: raw again, and said so.
+        store.replace(Dataset{}, "other");
+        QVERIFY(!plot->showsCorrected());
+        QVERIFY(!values->isEnabled());
+        for (const QString& t : titles()) QVERIFY2(t.endsWith(", raw"), qPrintable(t));
+    }
+
     void demoStreamsIntoStoreRingPlotsAndJournal() {
         QTemporaryDir dir;
         SessionStore store;

@@ -1,0 +1,208 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The main window's layout at 1024x700, 1920x1080 and at 200 % scale (QT_SCALE_FACTOR=2,
+// run as a child process of this test): on every tab, with data and a calibration shown,
+// no two visible widgets overlap and no label, button or combo box text is cut. Screenshots
+// go to $TENSORCAL_LAYOUT_DIR (default /tmp/tensorcal-layout) to be looked at.
+#include <qwt_plot.h>
+#include <QAbstractButton>
+#include <QAbstractItemView>
+#include <QAbstractSpinBox>
+#include <QComboBox>
+#include <QDir>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenuBar>
+#include <QProcess>
+#include <QProgressBar>
+#include <QSignalSpy>
+#include <QStyleOptionComboBox>
+#include <QTabBar>
+#include <QTabWidget>
+#include <QtTest>
+
+#include "calibrate/calibration_panel.h"
+#include "session/session_store.h"
+#include "shell/main_window.h"
+#include "tensorcal/simulation.h"
+
+using namespace tensorcal;
+using namespace tensorcal::ui;
+
+namespace {
+
+QString shotDir() {
+    return qEnvironmentVariable("TENSORCAL_LAYOUT_DIR", "/tmp/tensorcal-layout");
+}
+
+// The widgets an operator reads or clicks; their insides (a combo's line edit, a plot's
+// canvas and scales) are theirs to arrange.
+bool isLeaf(const QWidget* w) {
+    return qobject_cast<const QLabel*>(w) || qobject_cast<const QAbstractButton*>(w) ||
+           qobject_cast<const QComboBox*>(w) || qobject_cast<const QLineEdit*>(w) ||
+           qobject_cast<const QAbstractSpinBox*>(w) || qobject_cast<const QProgressBar*>(w) ||
+           qobject_cast<const QAbstractItemView*>(w) || qobject_cast<const QwtPlot*>(w) ||
+           qobject_cast<const QTabBar*>(w) || qobject_cast<const QMenuBar*>(w);
+}
+
+bool insideLeaf(const QWidget* w, const QWidget* top) {
+    for (const QWidget* p = w->parentWidget(); p && p != top; p = p->parentWidget())
+        if (isLeaf(p)) return true;
+    return false;
+}
+
+// The part of w on screen: its rectangle clipped by every ancestor (scroll areas, splitters).
+QRect shownRect(const QWidget* w, const QWidget* top) {
+    QRect r(w->mapTo(top, QPoint(0, 0)), w->size());
+    for (const QWidget* p = w->parentWidget(); p && p != top; p = p->parentWidget())
+        r &= QRect(p->mapTo(top, QPoint(0, 0)), p->size());
+    return r;
+}
+
+QString describe(const QWidget* w) {
+    QString text;
+    if (auto* l = qobject_cast<const QLabel*>(w)) text = l->text();
+    if (auto* b = qobject_cast<const QAbstractButton*>(w)) text = b->text();
+    if (auto* c = qobject_cast<const QComboBox*>(w)) text = c->currentText();
+    return QString("%1 '%2' \"%3\"")
+        .arg(w->metaObject()->className(), w->objectName(), text.left(40));
+}
+
+// Text wider (or, wrapped, taller) than the widget shows it: cut.
+bool textCut(const QWidget* w, QString* why) {
+    if (auto* l = qobject_cast<const QLabel*>(w)) {
+        if (l->text().isEmpty() || !l->pixmap().isNull()) return false;
+        if (l->wordWrap()) {
+            const int need = l->heightForWidth(l->width());
+            if (need > l->height() + 1) {
+                *why = QString("needs %1 px height, has %2").arg(need).arg(l->height());
+                return true;
+            }
+            return false;
+        }
+        if (l->sizeHint().width() > l->width() + 1) {
+            *why = QString("needs %1 px, has %2").arg(l->sizeHint().width()).arg(l->width());
+            return true;
+        }
+        return false;
+    }
+    if (auto* b = qobject_cast<const QAbstractButton*>(w)) {
+        if (b->text().isEmpty() || qobject_cast<const QTabBar*>(b->parentWidget())) return false;
+        if (b->sizeHint().width() > b->width() + 1) {
+            *why = QString("needs %1 px, has %2").arg(b->sizeHint().width()).arg(b->width());
+            return true;
+        }
+        return false;
+    }
+    if (auto* c = qobject_cast<const QComboBox*>(w)) {
+        if (c->currentText().isEmpty()) return false;
+        QStyleOptionComboBox opt;
+        opt.initFrom(c);
+        opt.editable = c->isEditable();
+        opt.currentText = c->currentText();
+        const QRect field =
+            c->style()->subControlRect(QStyle::CC_ComboBox, &opt, QStyle::SC_ComboBoxEditField, c);
+        const int need = c->fontMetrics().horizontalAdvance(c->currentText());
+        if (need > field.width()) {
+            *why = QString("text needs %1 px, field has %2").arg(need).arg(field.width());
+            return true;
+        }
+    }
+    return false;
+}
+
+QStringList layoutProblems(QWidget* top) {
+    QList<QWidget*> shown;
+    for (QWidget* w : top->findChildren<QWidget*>()) {
+        if (!w->isVisibleTo(top) || w->isWindow() || !isLeaf(w) || insideLeaf(w, top)) continue;
+        if (shownRect(w, top).isEmpty()) continue;
+        shown << w;
+    }
+    QStringList problems;
+    for (int i = 0; i < shown.size(); ++i) {
+        QString why;
+        if (textCut(shown[i], &why)) problems << "cut: " + describe(shown[i]) + ": " + why;
+        const QRect a = shownRect(shown[i], top);
+        for (int j = i + 1; j < shown.size(); ++j) {
+            if (shown[i]->isAncestorOf(shown[j]) || shown[j]->isAncestorOf(shown[i])) continue;
+            const QRect b = shownRect(shown[j], top);
+            const QRect both = a & b;
+            if (both.width() > 1 && both.height() > 1)
+                problems << QString("overlap: %1 and %2 (%3x%4 px)")
+                                .arg(describe(shown[i]), describe(shown[j]))
+                                .arg(both.width())
+                                .arg(both.height());
+        }
+    }
+    return problems;
+}
+
+// The window at `size` with the paper's log and its calibration: every tab checked and shot.
+QStringList checkAt(const QSize& size, const QString& name) {
+    MainWindow window;
+    window.resize(size);
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window)) return {"window not exposed"};
+    SimulationOptions o = paperScenario();
+    o.noise_nT = 0.2;
+    window.session()->replace(simulate(o).log, "paper-scenario.csv");
+    QSignalSpy done(window.calibration(), &CalibrationPanel::calibrationFinished);
+    if (!window.calibration()->startCalibration()) return {"calibration did not start"};
+    if (!done.wait(60000)) return {"calibration did not finish"};
+    QStringList problems;
+    if (window.width() > size.width())
+        problems << QString("the window grew to %1 px wide").arg(window.width());
+    QDir().mkpath(shotDir());
+    for (int k = 0; k < window.tabs()->count(); ++k) {
+        window.tabs()->setCurrentIndex(k);
+        QTest::qWait(150);
+        window.grab().save(QString("%1/%2-tab%3.png").arg(shotDir(), name).arg(k + 1));
+        for (const QString& p : layoutProblems(&window))
+            problems << QString("%1 tab %2: %3").arg(name).arg(k + 1).arg(p);
+    }
+    return problems;
+}
+
+}  // namespace
+
+class TestLayout : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("TensorCalTest");
+        QCoreApplication::setApplicationName("test_layout");
+    }
+
+    void smallScreen() {
+        const QStringList p = checkAt(QSize(1024, 700), "1024x700");
+        QVERIFY2(p.isEmpty(), qPrintable(p.join('\n')));
+    }
+
+    void fullHd() {
+        const QStringList p = checkAt(QSize(1920, 1080), "1920x1080");
+        QVERIFY2(p.isEmpty(), qPrintable(p.join('\n')));
+    }
+
+    // 200 %: this test again in a child process with QT_SCALE_FACTOR=2 (it must be set
+    // before the application starts), a 2560x1600 screen seen as 1280x800.
+    void doubleScale() {
+        if (qEnvironmentVariableIsSet("TENSORCAL_LAYOUT_CHILD")) {
+            QCOMPARE(qApp->devicePixelRatio(), 2.0);
+            const QStringList p = checkAt(QSize(1280, 800), "200pc-1280x800");
+            QVERIFY2(p.isEmpty(), qPrintable(p.join('\n')));
+            return;
+        }
+        QProcess child;
+        QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+        env.insert("QT_SCALE_FACTOR", "2");
+        env.insert("TENSORCAL_LAYOUT_CHILD", "1");
+        child.setProcessEnvironment(env);
+        child.setProcessChannelMode(QProcess::MergedChannels);
+        child.start(QCoreApplication::applicationFilePath(), {"doubleScale"});
+        QVERIFY(child.waitForFinished(300000));
+        const QString out = QString::fromUtf8(child.readAll());
+        QVERIFY2(child.exitCode() == 0, qPrintable(out));
+    }
+};
+
+QTEST_MAIN(TestLayout)
+#include "test_layout.moc"

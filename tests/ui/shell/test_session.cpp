@@ -1,0 +1,204 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The operator's session as a document, with real widgets: details remembered per
+// instrument and written as log metadata; unsaved samples are never replaced or dropped
+// without the save / discard / cancel question; Ctrl+1..3 switch tabs.
+#include <QApplication>
+#include <QComboBox>
+#include <QLineEdit>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QtTest>
+#include <functional>
+
+#include "acquire/acquisition_panel.h"
+#include "session/session_store.h"
+#include "shell/main_window.h"
+#include "shell/session_actions.h"
+#include "shell/session_dialog.h"
+#include "tensorcal/log_io.h"
+
+using namespace tensorcal;
+using namespace tensorcal::ui;
+
+namespace {
+
+// Runs `act` on the next modal dialog once it is shown (exec() blocks the test).
+void onNextModal(std::function<void(QWidget*)> act) {
+    auto* timer = new QTimer;
+    QObject::connect(timer, &QTimer::timeout, [timer, act] {
+        if (QWidget* w = QApplication::activeModalWidget()) {
+            timer->stop();
+            timer->deleteLater();
+            act(w);
+        }
+    });
+    timer->start(20);
+}
+
+// Answers the unsaved-samples question with `button`; *asked says it was asked.
+void answer(QMessageBox::StandardButton button, bool* asked) {
+    *asked = false;
+    onNextModal([button, asked](QWidget* w) {
+        auto* box = qobject_cast<QMessageBox*>(w);
+        if (!box) return;
+        *asked = box->objectName() == "unsavedSamplesBox";
+        box->button(button)->click();
+    });
+}
+
+// n samples at 10 Hz of a uniform field (every sensor reads the same).
+Dataset fieldLog(int n, double t0_s = 0.0) {
+    Dataset d;
+    for (int k = 0; k < n; ++k) {
+        Sample s;
+        s.t_s = t0_s + 0.1 * k;
+        for (int i = 0; i < 4; ++i)
+            s.b_nT[std::size_t(i)] = Eigen::Vector3d(20000.0, 1000.0 * k, 40000.0);
+        d.samples.push_back(s);
+    }
+    return d;
+}
+
+bool loadLog(MainWindow& window, const QString& path) {
+    QSignalSpy loaded(window.acquisition(), &AcquisitionPanel::logLoaded);
+    window.acquisition()->openLog(path);
+    return loaded.wait(10000);
+}
+
+}  // namespace
+
+class TestSession : public QObject {
+    Q_OBJECT
+    QTemporaryDir settings_dir_;
+
+  private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("TensorCalTest");
+        QCoreApplication::setApplicationName("test_session");
+        QSettings::setDefaultFormat(QSettings::IniFormat);
+        QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings_dir_.path());
+    }
+
+    // Choosing an instrument used before fills in what was entered with it; the details
+    // tag the session and reach the saved log as metadata.
+    void detailsAreRememberedPerInstrumentAndSaved() {
+        QTemporaryDir dir;
+        MainWindow window;
+        window.acquisition()->setJournalDirectory(dir.filePath("journal"));
+        SessionActions* actions = window.sessionActions();
+        SessionDetails a{"Ada Lovelace", "Hut 3", "TC-7", "S1 1042", "calm day"};
+        SessionDetails b{"Charles Babbage", "Roof", "TC-9", "S1 2001", ""};
+        actions->setDetails(a);
+        actions->setDetails(b);
+        QCOMPARE(rememberedInstruments().mid(0, 2), QStringList({"TC-9", "TC-7"}));
+
+        SessionDetails shown;
+        onNextModal([&](QWidget* w) {
+            auto* d = qobject_cast<SessionDialog*>(w);
+            if (!d) return;
+            auto* instrument = d->findChild<QComboBox*>("sessionInstrument");
+            const int k = instrument->findText("TC-7");
+            instrument->setCurrentIndex(k);
+            emit instrument->activated(k);  // what a click in the list sends
+            shown = d->details();
+            d->accept();
+        });
+        QVERIFY(actions->editDetails());
+        QCOMPARE(shown.operator_name, QString("Ada Lovelace"));
+        QCOMPARE(shown.site, QString("Hut 3"));
+        QCOMPARE(shown.array_serials, QString("S1 1042"));
+        QCOMPARE(actions->details().instrument, QString("TC-7"));
+        QVERIFY(actions->statusButton()->text().contains("Ada Lovelace"));
+
+        // A new window starts from the last details (the next session of the week).
+        MainWindow next;
+        QCOMPARE(next.sessionActions()->details().operator_name, QString("Ada Lovelace"));
+
+        window.session()->replace(fieldLog(12), "Serial /dev/pts/9");
+        window.session()->setMetadata(actions->details().metadata());
+        const QString path = dir.filePath("saved.csv");
+        QVERIFY(actions->saveTo(path).ok());
+        const LogReadResult r = readLog(path.toStdString());
+        QVERIFY2(r.status.ok(), r.status.message.c_str());
+        QCOMPARE(r.log.samples.size(), std::size_t(12));
+        QCOMPARE(*r.log.meta("operator"), std::string("Ada Lovelace"));
+        QCOMPARE(*r.log.meta("site"), std::string("Hut 3"));
+        QCOMPARE(*r.log.meta("array_serials"), std::string("S1 1042"));
+        QCOMPARE(window.session()->source(), path);
+    }
+
+    // Opening a log over unsaved samples asks: Cancel keeps them, Save writes them to the
+    // session's log first, Discard drops them; quitting asks the same.
+    void unsavedSamplesAreNeverReplacedSilently() {
+        QTemporaryDir dir;
+        const QString other = dir.filePath("other.csv"), own = dir.filePath("own.csv");
+        QVERIFY(writeLog(other.toStdString(), fieldLog(10)).ok());
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.acquisition()->setJournalDirectory(dir.filePath("journal"));
+        SessionStore* store = window.session();
+        store->replace(fieldLog(5), "Serial /dev/pts/9");
+        QCOMPARE(store->unsavedSamples(), std::size_t(5));
+
+        bool asked = false;
+        answer(QMessageBox::Cancel, &asked);
+        window.acquisition()->openLog(other);
+        QVERIFY(asked);
+        QVERIFY(!window.acquisition()->loading());
+        QCOMPARE(store->size(), std::size_t(5));
+
+        // Saved once, then 3 more samples: Save writes all 8 to the same log, then loads.
+        QVERIFY(window.sessionActions()->saveTo(own).ok());
+        const Dataset more = fieldLog(3, 1.0);
+        store->append(more.samples);
+        QCOMPARE(store->unsavedSamples(), std::size_t(3));
+        QVERIFY(store->source() != own);  // the saved log no longer holds every sample
+        answer(QMessageBox::Save, &asked);
+        QVERIFY(loadLog(window, other));
+        QVERIFY(asked);
+        QCOMPARE(readLog(own.toStdString()).log.samples.size(), std::size_t(8));
+        QCOMPARE(store->size(), std::size_t(10));
+        QCOMPARE(store->unsavedSamples(), std::size_t(0));  // a loaded log is its own file
+        QCOMPARE(store->source(), other);
+
+        // Nothing unsaved: no question.
+        asked = false;
+        QVERIFY(loadLog(window, other));
+
+        store->replace(fieldLog(4), "Serial /dev/pts/9");
+        answer(QMessageBox::Discard, &asked);
+        QVERIFY(loadLog(window, other));
+        QVERIFY(asked);
+        QCOMPARE(store->size(), std::size_t(10));
+
+        store->replace(fieldLog(4), "Serial /dev/pts/9");
+        answer(QMessageBox::Cancel, &asked);
+        QVERIFY(!window.close());
+        QVERIFY(asked);
+        QVERIFY(window.isVisible());
+        answer(QMessageBox::Discard, &asked);
+        QVERIFY(window.close());
+        QVERIFY(asked);
+    }
+
+    void ctrlDigitSwitchesTabs() {
+        MainWindow window;
+        window.show();
+        QVERIFY(QTest::qWaitForWindowActive(&window));
+        QTest::keyClick(&window, Qt::Key_2, Qt::ControlModifier);
+        QCOMPARE(window.tabs()->currentIndex(), 1);
+        QTest::keyClick(&window, Qt::Key_3, Qt::ControlModifier);
+        QCOMPARE(window.tabs()->currentIndex(), 2);
+        QTest::keyClick(&window, Qt::Key_1, Qt::ControlModifier);
+        QCOMPARE(window.tabs()->currentIndex(), 0);
+    }
+};
+
+QTEST_MAIN(TestSession)
+#include "test_session.moc"

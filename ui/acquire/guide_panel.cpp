@@ -31,11 +31,13 @@ GuidePanel::GuidePanel(SessionStore* store, QWidget* parent) : QWidget(parent), 
     big.setBold(true);
     instruction_->setFont(big);
     motion_ = new QLabel(this);
+    motion_->setWordWrap(true);
     steps_bar_ = new QProgressBar(this);
     steps_bar_->setFormat(tr("%v of %m steps"));
     counts_ = new QLabel(this);
     counts_->setWordWrap(true);
     coverage_label_ = new QLabel(this);
+    coverage_label_->setWordWrap(true);
     map_ = new CoverageMapView(this);
     verdict_ = new QLabel(this);
     verdict_->setObjectName("guideVerdict");
@@ -54,8 +56,9 @@ GuidePanel::GuidePanel(SessionStore* store, QWidget* parent) : QWidget(parent), 
     layout->addWidget(motion_);
     layout->addWidget(steps_bar_);
     layout->addWidget(counts_);
-    auto* cov = new QGroupBox(
-        tr("Attitude coverage: field direction in the array frame (azimuth, elevation)"), this);
+    // A short title: a long one sets the whole guide's minimum width (and the window's).
+    auto* cov = new QGroupBox(tr("Attitude coverage"), this);
+    cov->setToolTip(tr("The field direction in the array frame (azimuth, elevation)."));
     auto* cov_layout = new QVBoxLayout(cov);
     cov_layout->setContentsMargins(4, 4, 4, 4);
     cov_layout->addWidget(map_, 1);

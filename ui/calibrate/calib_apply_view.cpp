@@ -33,6 +33,7 @@ CalibApplyView::CalibApplyView(SessionStore* session, QWidget* parent)
     row->addWidget(window_);
     live_ = new QLabel(this);
     live_->setObjectName("liveLabel");
+    live_->setWordWrap(true);  // unwrapped, its numbers set the window's minimum width
     row->addWidget(live_, 1);
     layout->addLayout(row);
     plot_ = new InvariantPlot(this);

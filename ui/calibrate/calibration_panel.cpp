@@ -82,8 +82,9 @@ CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
     settings_ = new CalibSettingsWidget(scroll);
     scroll->setWidget(settings_);
     // The whole form when the screen allows (no scroll bar hiding "Restore defaults"); the
-    // convergence plot takes the rest.
-    scroll->setMinimumHeight(std::min(settings_->sizeHint().height(), 520));
+    // convergence plot takes the rest. On a short screen (700 px) the form scrolls instead of
+    // pushing the window past the screen.
+    scroll->setMinimumHeight(std::min(settings_->sizeHint().height(), 160));
     left_layout->addWidget(scroll, 0);
     auto* buttons = new QHBoxLayout;
     calibrate_ = new QPushButton(tr("Calibrate"), left);

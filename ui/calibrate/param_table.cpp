@@ -55,17 +55,21 @@ ParamTable::ParamTable(QWidget* parent) : QWidget(parent) {
     note_ = new QLabel(tr("No calibration yet."), this);
     note_->setWordWrap(true);
     layout->addWidget(note_);
-    layout->addWidget(
-        new QLabel(tr("<b>Correction B = P B_m + Q</b> (value ± standard deviation)"), this));
+    // Headings wrap: unwrapped, they set the window's minimum width.
+    auto heading = [this](const QString& text) {
+        auto* label = new QLabel(text, this);
+        label->setWordWrap(true);
+        return label;
+    };
+    layout->addWidget(heading(tr("<b>Correction B = P B_m + Q</b> (value ± standard deviation)")));
     correction_ = makeTable(
         this,
         {tr("Sensor"), tr("Term"), tr("x / column 1"), tr("y / column 2"), tr("z / column 3")},
         "correctionTable");
     layout->addWidget(correction_, 1);
     layout->addWidget(
-        new QLabel(tr("<b>Physical errors</b> (from P = (T L A)<sup>-1</sup>, "
-                      "Q = -P B<sub>0</sub>; ± first-order sd, entries taken as independent)"),
-                   this));
+        heading(tr("<b>Physical errors</b> (from P = (T L A)<sup>-1</sup>, "
+                   "Q = -P B<sub>0</sub>; ± first-order sd, entries taken as independent)")));
     physical_ =
         makeTable(this, {tr("Sensor"), tr("Quantity"), tr("1"), tr("2"), tr("3")}, "physicalTable");
     layout->addWidget(physical_, 1);

@@ -113,15 +113,19 @@ void ResultsView::refresh() {
 
     const ResidualStats sb = statsOf(before), sa = statsOf(after);
     auto row = [](const QString& name, double b, double a) {
-        return QString("<tr><td>%1</td><td align='right'>%2</td><td align='right'>%3</td></tr>")
+        // nowrap: a narrow column must not break a number in two ("9." over "303").
+        return QString(
+                   "<tr><td>%1</td><td align='right' nowrap>%2</td>"
+                   "<td align='right' nowrap>%3</td></tr>")
             .arg(name, QString::number(b, 'g', 4), QString::number(a, 'g', 4));
     };
-    QString html = QString(
-                       "<b>%1</b> (%2), %3<table cellspacing='6'>"
-                       "<tr><th></th><th>%4</th><th>%5</th></tr>")
-                       .arg(invariantName(kind), invariantUnit(kind))
-                       .arg(tr("%n sample(s)", nullptr, int(before.size())))
-                       .arg(tr("before"), tr("after"));
+    QString html =
+        QString(
+            "<b>%1</b> (%2), %3<table cellspacing='6'>"
+            "<tr><th></th><th>%4</th><th>%5</th></tr>")
+            .arg(invariantName(kind), invariantUnit(kind))
+            .arg(before.size() == 1 ? tr("1 sample") : tr("%L1 samples").arg(before.size()))
+            .arg(tr("before"), tr("after"));
     html += row(tr("max"), sb.max, sa.max) + row(tr("RMS"), sb.rms, sa.rms) +
             row(tr("median"), sb.p50, sa.p50) + row(tr("95th percentile"), sb.p95, sa.p95) +
             "</table>";

@@ -84,8 +84,8 @@ LivePlot::LivePlot(LiveRing* ring, QWidget* parent) : QWidget(parent), ring_(rin
     right_box_->addItem(tr("C_T and I2"), 2);
     values_box_ = new QComboBox(this);
     values_box_->setObjectName("plotValues");
-    values_box_->addItem(tr("Raw values"), false);
-    values_box_->addItem(tr("Corrected values"), true);
+    values_box_->addItem(tr("Raw"), false);
+    values_box_->addItem(tr("Corrected"), true);
     values_box_->setToolTip(
         tr("Raw readings, or readings corrected with the latest calibration: all three plots "
            "show the same."));
@@ -105,7 +105,7 @@ LivePlot::LivePlot(LiveRing* ring, QWidget* parent) : QWidget(parent), ring_(rin
     frame_label_->setStyleSheet("color: #666;");
     bar->addWidget(new QLabel(tr("Window:"), this));
     bar->addWidget(window_box_);
-    bar->addWidget(new QLabel(tr("Components of:"), this));
+    sensor_box_->setToolTip(tr("Whose components the top plot shows."));
     bar->addWidget(sensor_box_);
     bar->addWidget(right_box_);
     bar->addWidget(values_box_);

@@ -18,11 +18,14 @@
 #include <QStyleOptionComboBox>
 #include <QTabBar>
 #include <QTabWidget>
+#include <QTemporaryDir>
 #include <QtTest>
 
+#include "acquire/acquisition_panel.h"
 #include "calibrate/calibration_panel.h"
 #include "session/session_store.h"
 #include "shell/main_window.h"
+#include "tensorcal/log_io.h"
 #include "tensorcal/simulation.h"
 
 using namespace tensorcal;
@@ -136,21 +139,47 @@ QStringList layoutProblems(QWidget* top) {
     return problems;
 }
 
+// The widgets whose minimum size is most of the window's, deepest first: where to look.
+QStringList whatHoldsIt(QWidget* top, const QSize& size) {
+    QStringList out;
+    for (QWidget* w : top->findChildren<QWidget*>()) {
+        // Hidden pages of a stack count too: a stack's minimum is its largest page's.
+        if (w->isWindow() || insideLeaf(w, top)) continue;
+        const QSize m = w->minimumSizeHint().expandedTo(w->minimumSize());
+        if (m.width() > size.width() / 3 || m.height() > size.height() / 2)
+            out << QString("  %1 min %2x%3").arg(describe(w)).arg(m.width()).arg(m.height());
+    }
+    return out;
+}
+
 // The window at `size` with the paper's log and its calibration: every tab checked and shot.
 QStringList checkAt(const QSize& size, const QString& name) {
     MainWindow window;
     window.resize(size);
+    // The screen's limit: squeezed below its minimum, a layout overlaps, which is checked.
+    window.setMaximumSize(size);
     window.show();
     if (!QTest::qWaitForWindowExposed(&window)) return {"window not exposed"};
+    // The paper's log through the Acquire tab, so the live plots show it too.
     SimulationOptions o = paperScenario();
     o.noise_nT = 0.2;
-    window.session()->replace(simulate(o).log, "paper-scenario.csv");
+    QTemporaryDir dir;
+    const QString log = dir.filePath("paper-scenario.csv");
+    if (!writeLog(log.toStdString(), simulate(o).log).ok()) return {"cannot write the log"};
+    QSignalSpy loaded(window.acquisition(), &AcquisitionPanel::logLoaded);
+    window.acquisition()->openLog(log);
+    if (!loaded.wait(10000)) return {"the log did not load"};
     QSignalSpy done(window.calibration(), &CalibrationPanel::calibrationFinished);
     if (!window.calibration()->startCalibration()) return {"calibration did not start"};
     if (!done.wait(60000)) return {"calibration did not finish"};
     QStringList problems;
-    if (window.width() > size.width())
-        problems << QString("the window grew to %1 px wide").arg(window.width());
+    const QSize need = window.minimumSizeHint();
+    if (need.width() > size.width() || need.height() > size.height()) {
+        problems << QString("the window needs %1x%2 px; what holds it:")
+                        .arg(need.width())
+                        .arg(need.height());
+        problems << whatHoldsIt(&window, size);
+    }
     QDir().mkpath(shotDir());
     for (int k = 0; k < window.tabs()->count(); ++k) {
         window.tabs()->setCurrentIndex(k);
@@ -158,6 +187,14 @@ QStringList checkAt(const QSize& size, const QString& name) {
         window.grab().save(QString("%1/%2-tab%3.png").arg(shotDir(), name).arg(k + 1));
         for (const QString& p : layoutProblems(&window))
             problems << QString("%1 tab %2: %3").arg(name).arg(k + 1).arg(p);
+        const QSize page = window.tabs()->currentWidget()->minimumSizeHint();
+        if (page.width() > size.width() || page.height() > size.height() - 60)
+            problems << QString("%1 tab %2 needs %3x%4 px:")
+                            .arg(name)
+                            .arg(k + 1)
+                            .arg(page.width())
+                            .arg(page.height())
+                     << whatHoldsIt(window.tabs()->currentWidget(), size);
     }
     return problems;
 }
@@ -174,6 +211,15 @@ class TestLayout : public QObject {
 
     void smallScreen() {
         const QStringList p = checkAt(QSize(1024, 700), "1024x700");
+        QVERIFY2(p.isEmpty(), qPrintable(p.join('\n')));
+    }
+
+    // TENSORCAL_LAYOUT_SIZE=WxH: one more size, e.g. to see what a smaller screen breaks.
+    void extraSize() {
+        const QStringList wh = qEnvironmentVariable("TENSORCAL_LAYOUT_SIZE").split('x');
+        if (wh.size() != 2) QSKIP("TENSORCAL_LAYOUT_SIZE not set");
+        const QSize size(wh[0].toInt(), wh[1].toInt());
+        const QStringList p = checkAt(size, QString("%1x%2").arg(size.width()).arg(size.height()));
         QVERIFY2(p.isEmpty(), qPrintable(p.join('\n')));
     }
 

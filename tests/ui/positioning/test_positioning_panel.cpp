@@ -5,6 +5,7 @@
 #include <QImage>
 #include <QLabel>
 #include <QPainter>
+#include <QSignalSpy>
 #include <QTableWidget>
 #include <QtTest>
 
@@ -51,6 +52,26 @@ class TestPositioningPanel : public QObject {
     }
 
   private slots:
+    // A rotation run with no target near the array: the fit "locates" a zero moment with
+    // ellipses far larger than its distance. The panel refuses it, says what is missing and
+    // shows no numbers.
+    void rotationRunWithoutTargetIsRefused() {
+        ui::SessionStore store;
+        PositioningPanel panel(&store);
+        SimulationOptions o = paperScenario();
+        o.noise_nT = 0.2;
+        store.replace(simulate(o).log, "rotation.csv");
+        QSignalSpy done(&panel, &PositioningPanel::locateFinished);
+        QVERIFY(panel.locateSession());
+        QVERIFY(done.wait(60000));
+        const QString message = panel.messageLabel()->text();
+        QVERIFY2(message.contains("No target found"), qPrintable(message));
+        QVERIFY(message.contains("no magnetic anomaly above the noise"));
+        QVERIFY(!panel.lastSummary().has_value());
+        QCOMPARE(panel.numbers()->rowCount(), 0);
+        QVERIFY(!panel.view()->hasSummary());
+    }
+
     void simulatedTable2ShowsTheCoreResult() {
         ui::SessionStore store;
         PositioningPanel panel(&store);

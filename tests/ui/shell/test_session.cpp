@@ -4,6 +4,7 @@
 // without the save / discard / cancel question; Ctrl+1..3 switch tabs.
 #include <QApplication>
 #include <QComboBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
@@ -16,11 +17,13 @@
 #include <functional>
 
 #include "acquire/acquisition_panel.h"
+#include "calibrate/calibration_panel.h"
 #include "session/session_store.h"
 #include "shell/main_window.h"
 #include "shell/session_actions.h"
 #include "shell/session_dialog.h"
 #include "tensorcal/log_io.h"
+#include "tensorcal/simulation.h"
 
 using namespace tensorcal;
 using namespace tensorcal::ui;
@@ -185,6 +188,28 @@ class TestSession : public QObject {
         answer(QMessageBox::Discard, &asked);
         QVERIFY(window.close());
         QVERIFY(asked);
+    }
+
+    // After a calibration, "New data since ..." counts every sample that arrives, not only
+    // those of the first update.
+    void newDataSinceTheCalibrationKeepsCounting() {
+        MainWindow window;
+        SimulationOptions o = paperScenario();
+        o.noise_nT = 0.2;
+        const Dataset log = simulate(o).log;
+        window.session()->replace(log, "paper.csv");
+        CalibrationPanel* cal = window.calibration();
+        QSignalSpy done(cal, &CalibrationPanel::calibrationFinished);
+        QVERIFY(cal->startCalibration());
+        QVERIFY(done.wait(60000));
+        auto* stage = cal->findChild<QLabel*>("stageLabel");
+        QVERIFY(stage);
+        window.session()->append(std::span(log.samples).first(3));
+        QTRY_VERIFY_WITH_TIMEOUT(stage->text().contains("(3 more samples)"), 5000);
+        window.session()->append(std::span(log.samples).first(1));
+        QTRY_VERIFY_WITH_TIMEOUT(stage->text().contains("(4 more samples)"), 5000);
+        window.session()->append(log.samples);
+        QTRY_VERIFY_WITH_TIMEOUT(stage->text().contains("(364 more samples)"), 5000);
     }
 
     void ctrlDigitSwitchesTabs() {

@@ -14,6 +14,7 @@
 #include "calibrate/calibration_panel.h"
 #include "positioning/positioning_panel.h"
 #include "session/session_store.h"
+#include "shell/manual_dialog.h"
 #include "shell/session_actions.h"
 #include "tensorcal/version.h"
 
@@ -73,6 +74,9 @@ void MainWindow::buildMenus() {
     tools_menu_ = menuBar()->addMenu(tr("&Tools"));
     view_menu_ = menuBar()->addMenu(tr("&View"));
     QMenu* help = menuBar()->addMenu(tr("&Help"));
+    QAction* manual = help->addAction(tr("&Manual"), this, [this] { showManual(this, menuBar()); });
+    manual->setObjectName("manualAction");
+    manual->setShortcut(QKeySequence::HelpContents);
     help->addAction(tr("&About TensorCal"), this, &MainWindow::showAbout);
     quit_ = file_menu_->addAction(tr("&Quit"), this, &QWidget::close);
     quit_->setShortcut(QKeySequence::Quit);

@@ -26,6 +26,9 @@ QString describeSerialError(QSerialPort::SerialPortError error, const QString& p
             return QObject::tr("%1: already open.").arg(port);
         case QSerialPort::ResourceError:
             return QObject::tr("%1: the device disappeared (unplugged or hung up).").arg(port);
+        case QSerialPort::ReadError:  // the system's words ("Inappropriate ioctl") say nothing
+            return QObject::tr("%1: the device stopped answering (unplugged or hung up).")
+                .arg(port);
         case QSerialPort::UnsupportedOperationError:
             return QObject::tr("%1: the device refused the settings (%2).").arg(port, detail);
         case QSerialPort::TimeoutError:
@@ -137,10 +140,11 @@ void SerialSource::portError(QSerialPort::SerialPortError error) {
     closePort();
     running_ = false;
     emitStatus();
-    emit finished(tr("%1 The port was closed; all %2 samples acquired are kept.")
-                      .arg(why)
-                      .arg(parser_.counters().samples),
-                  true);
+    const quint64 n = parser_.counters().samples;
+    emit finished(
+        n == 1 ? tr("%1 The port was closed; the 1 sample acquired is kept.").arg(why)
+               : tr("%1 The port was closed; all %2 samples acquired are kept.").arg(why).arg(n),
+        true);
 }
 
 void SerialSource::closePort() {

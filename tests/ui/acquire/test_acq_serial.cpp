@@ -50,6 +50,19 @@ bool writeLines(const Pty& pty, const std::vector<Sample>& samples, std::size_t 
 class TestAcqSerial : public QObject {
     Q_OBJECT
   private slots:
+    // What the system says on a hang-up ("Inappropriate ioctl for device") is not for the
+    // operator: every way a port can go away is said in plain words, naming the port.
+    void unplugIsSaidInPlainWords() {
+        for (auto e : {QSerialPort::ReadError, QSerialPort::ResourceError,
+                       QSerialPort::DeviceNotFoundError}) {
+            const QString text =
+                describeSerialError(e, "/dev/pts/3", "Inappropriate ioctl for device");
+            QVERIFY2(text.startsWith("/dev/pts/3: "), qPrintable(text));
+            QVERIFY2(!text.contains("ioctl"), qPrintable(text));
+            QVERIFY2(text.contains("unplugged"), qPrintable(text));
+        }
+    }
+
     void ptyLinesReachTheStoreExactly() {
         Pty pty;
         QVERIFY2(pty.master >= 0, "openpty failed");

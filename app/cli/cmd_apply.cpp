@@ -17,6 +17,10 @@ struct ApplyArgs {
 };
 
 int run(const ApplyArgs& a) {
+    if (Status s = checkOutputPaths({a.out}, {a.cal, a.log}); !s.ok()) {
+        std::cerr << "apply: " << s.message << "\n";
+        return kUsage;
+    }
     const CalibrationFileResult cal = readCalibrationFile(a.cal);
     if (!cal.status.ok()) {
         std::cerr << "apply: " << cal.status.message << "\n";
@@ -50,7 +54,7 @@ int run(const ApplyArgs& a) {
         for (int i = 0; i < n; ++i)
             if (s.measured(i)) s.b_nT[i] = cal.file.correction.sensors[i].apply(s.b_nT[i]);
     log.setMeta("calibration", a.cal);
-    log.setMeta("calibration_sha256", sha256File(a.cal));
+    log.setMeta("calibration_sha256", cal.sha256);  // of the bytes read: no second open
     log.setMeta("corrected", "true");
     if (Status s = writeLog(a.out, log); !s.ok()) {
         std::cerr << "apply: " << s.message << "\n";

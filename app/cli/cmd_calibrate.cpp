@@ -2,7 +2,6 @@
 // `tensorcal-cli calibrate LOG -o CAL.json`: runs calibrate() on a log, writes the calibration.
 #include <cmath>
 #include <cstdio>
-#include <future>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -22,7 +21,7 @@ struct CalibrateArgs {
     double p_bound = DragonflyOptions{}.p_bound, q_bound = DragonflyOptions{}.q_bound_nT;
     double c_bound = 0.0, field_nT = 0.0;
     int threads = 0, sensor = 1, lm_iterations = LmOptions{}.max_iterations;
-    bool non_uniform = false, uniform = false, quiet = false;
+    bool non_uniform = false, uniform = false, quiet = false, field_given = false;
 };
 
 void printStats(const char* label, const ResidualStats& s, const char* unit) {
@@ -99,15 +98,29 @@ int run(const CalibrateArgs& a) {
     o.lm.max_iterations = a.lm_iterations;
     o.threads = a.threads;
     o.sensor = a.sensor - 1;
-    if (a.field_nT > 0.0) o.field_nT = a.field_nT;
+    if (a.field_given) {
+        if (!(a.field_nT > 0.0 && a.field_nT <= kMaxLogValue)) {
+            std::cerr << "calibrate: --field must be the total field in nT, > 0 and at most 1e9, "
+                         "got "
+                      << a.field_nT << "\n";
+            return kUsage;
+        }
+        o.field_nT = a.field_nT;
+    }
     std::string why;
     if (!o.isValid(&why)) {
         std::cerr << "calibrate: " << why << "\n";
         return kUsage;
     }
-    // The provenance hash needs only the file: it runs on the second core meanwhile.
-    std::future<std::string> log_sha256 = std::async(std::launch::async, sha256File, a.log);
-    const LogReadResult lr = readLog(a.log);
+    if (Status s = checkOutputPaths({a.out}, {a.log}); !s.ok()) {
+        std::cerr << "calibrate: " << s.message << "\n";
+        return kUsage;
+    }
+    // One reading of the log; the provenance hash is of those very bytes (a FIFO has no
+    // second reading), computed on the second core while they are parsed.
+    LogReadOptions read_options;
+    read_options.sha256 = true;
+    const LogReadResult lr = readLog(a.log, read_options);
     if (!lr.status.ok()) {
         std::cerr << "calibrate: " << lr.status.message << "\n";
         return kBadInput;
@@ -133,7 +146,7 @@ int run(const CalibrateArgs& a) {
     printSummary(r);
     CalibrationProvenance info;
     info.log_path = a.log;
-    info.log_sha256 = log_sha256.get();
+    info.log_sha256 = lr.sha256;
     info.geometry = data.geometry;
     const Status ws = writeCalibrationFile(a.out, r, info);
     if (!ws.ok()) {
@@ -187,7 +200,10 @@ const CommandRegistration kCalibrate(20, [](CLI::App& root, int& exit_code) {
                   "static non-uniform field: estimate the invariant constant c")
         ->excludes(u);
     cmd->add_flag("-q,--quiet", args->quiet, "no progress on stderr");
-    cmd->callback([args, &exit_code] { exit_code = run(*args); });
+    cmd->callback([args, cmd, &exit_code] {
+        args->field_given = cmd->count("--field") > 0;
+        exit_code = run(*args);
+    });
 });
 
 }  // namespace

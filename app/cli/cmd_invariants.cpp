@@ -188,6 +188,14 @@ int run(const InvariantsArgs& a) {
                   << (two_pass ? " (no step appears in both passes)" : "") << "\n";
         return kBadInput;
     }
+    // Never print inf or NaN as a statistic: say where the invariants overflowed instead.
+    for (std::size_t k = 0; k < ct.size(); ++k)
+        if (!std::isfinite(ct[k]) || !std::isfinite(i1[k]) || !std::isfinite(i2[k])) {
+            std::cerr << "invariants: " << a.log << ": the invariants of sample " << k + 1
+                      << " (t = " << t[k] << " s) are not finite"
+                      << (a.cal.empty() ? "" : " with " + a.cal) << "\n";
+            return kBadInput;
+        }
     // Text output needs the values only for the statistics: reorder them in place. JSON
     // prints them per sample afterwards, in order: statistics on copies then.
     Stats sct, si1, si2;

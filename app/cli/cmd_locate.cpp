@@ -135,6 +135,16 @@ int runLocate(const LocateArgs& a) {
         std::cerr << "error: " << r.status.message << "\n";
         return r.status.code == StatusCode::BadInput ? kBadInput : kNotIdentifiable;
     }
+    // No anomaly (or one too weak) gives no position: a NaN or sd-0 answer is not a result.
+    const bool positioned = r.method == LocateMethod::Star ||
+                            (r.position_m.allFinite() && r.position_sd_m.allFinite() &&
+                             r.ellipsoid.semi_axes_m.allFinite());
+    if (!positioned) {
+        std::cerr << "error: " << a.target
+                  << ": the target is not located: no measurable anomaly (position or its "
+                     "uncertainty is not finite)\n";
+        return kNotIdentifiable;
+    }
     if (a.json)
         std::cout << toJson(r).dump(2) << "\n";
     else

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `tensorcal-cli simulate`: a log (and optionally its true calibration) from the simulator.
+#include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <iostream>
 #include <sstream>
 #include <string>
@@ -35,7 +37,17 @@ bool numbers(const std::string& text, std::vector<double>* out) {
     return !out->empty();
 }
 
+// Rows a simulation may write: its log must stay under the reader's kMaxLogBytes (~230 bytes
+// a row), and its memory well under a few GB.
+constexpr long long kMaxSimulatedRows = 5'000'000;
+// |G| entries beyond this are no Earth-surface gradient (and soon exceed the reader's 1e9 nT).
+constexpr double kMaxGradient_nT_m = 1e6;
+
 int run(const SimulateArgs& a) {
+    if (Status s = checkOutputPaths({a.out, a.truth}, {}); !s.ok()) {
+        std::cerr << "simulate: " << s.message << "\n";
+        return kUsage;
+    }
     SimulationOptions o = paperScenario();
     if (a.scenario == "random" || a.scenario == "turntable" || a.scenario == "zonly") {
         o.truth.clear();
@@ -53,10 +65,22 @@ int run(const SimulateArgs& a) {
     o.log_f_ref = a.f_ref;
     if (a.samples > 0) o.orientations = a.samples;
     if (a.dwell > 1) o.samples_per_orientation = a.dwell;
+    const long long rows = static_cast<long long>(o.orientations) *
+                           std::max(1, o.samples_per_orientation) * (o.two_pass ? 2 : 1);
+    if (rows > kMaxSimulatedRows) {
+        std::cerr << "simulate: " << o.orientations << " orientations x "
+                  << o.samples_per_orientation << " samples each"
+                  << (o.two_pass ? " x 2 passes" : "") << " = " << rows << " rows; at most "
+                  << kMaxSimulatedRows << "\n";
+        return kUsage;
+    }
     std::vector<double> v;
     if (!a.gradient.empty()) {
-        if (!numbers(a.gradient, &v) || (v.size() != 1 && v.size() != 5)) {
-            std::cerr << "simulate: --gradient takes G or Gxx,Gxy,Gxz,Gyy,Gyz in nT/m, got '"
+        if (!numbers(a.gradient, &v) || (v.size() != 1 && v.size() != 5) ||
+            std::any_of(v.begin(), v.end(),
+                        [](double g) { return !(std::fabs(g) <= kMaxGradient_nT_m); })) {
+            std::cerr << "simulate: --gradient takes G or Gxx,Gxy,Gxz,Gyy,Gyz in nT/m (each at "
+                         "most 1e6), got '"
                       << a.gradient << "'\n";
             return kUsage;
         }

@@ -1,11 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // tensorcal-cli: everything the GUI computes, headless.
 #include <unistd.h>
+
 #include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <iostream>
+#include <new>
 
 #include "command.h"
+#include "tensorcal/log_io.h"
 #include "tensorcal/version.h"
 
 namespace tensorcal::cli {
@@ -18,7 +22,9 @@ bool stderrIsTerminal() {
 }
 }  // namespace tensorcal::cli
 
-int main(int argc, char** argv) {
+namespace {
+
+int runCli(int argc, char** argv) {
     using namespace tensorcal::cli;
     CLI::App app{
         "TensorCal: calibration of cross-shaped magnetic gradient tensor arrays.\n"
@@ -41,4 +47,22 @@ int main(int argc, char** argv) {
         return kUsage;
     }
     return exit_code;
+}
+
+}  // namespace
+
+// The last resort: no exception leaves main (it would abort without a word, and a SIGINT
+// would leave temporary files). Every known failure has its own message and exit code.
+int main(int argc, char** argv) {
+    tensorcal::installTemporaryCleanupOnSignals();
+    try {
+        return runCli(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::cerr << "tensorcal-cli: out of memory (the input is too large for this machine)\n";
+    } catch (const std::exception& e) {
+        std::cerr << "tensorcal-cli: internal error: " << e.what() << "\n";
+    } catch (...) {
+        std::cerr << "tensorcal-cli: internal error (unknown exception)\n";
+    }
+    return tensorcal::cli::kUsage;
 }

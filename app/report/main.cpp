@@ -4,7 +4,9 @@
 // and every other command starts in a few milliseconds.
 #include <CLI/CLI.hpp>
 #include <QApplication>
+#include <exception>
 #include <iostream>
+#include <new>
 #include <string>
 
 #include "report/report_writer.h"
@@ -26,9 +28,15 @@ int runReport(const ReportArgs& a) {
     static int argc = 1;
     static char name[] = "tensorcal-report";
     static char* argv[] = {name, nullptr};
+    if (Status s = checkOutputPaths({a.out}, {a.log, a.cal}); !s.ok()) {
+        std::cerr << "error: " << s.message << "\n";
+        return kUsage;
+    }
     QApplication app(argc, argv);
 
-    const LogReadResult log = readLog(a.log);
+    LogReadOptions read_options;
+    read_options.sha256 = true;  // of the bytes read: no second open
+    const LogReadResult log = readLog(a.log, read_options);
     if (!log.status.ok()) {
         std::cerr << "error: " << log.status.message << "\n";
         return kBadInput;
@@ -46,7 +54,7 @@ int runReport(const ReportArgs& a) {
     ui::ReportInput in;
     in.log = log.log;
     in.log_name = QString::fromStdString(a.log);
-    in.log_sha256 = sha256File(a.log);
+    in.log_sha256 = log.sha256;
     in.result = ui::resultFromFile(cal.file, log.log);
     ui::setFileProvenance(in, cal.file, QString::fromStdString(a.cal));
     in.created_utc = QString::fromStdString(a.created);
@@ -69,7 +77,7 @@ int runReport(const ReportArgs& a) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+static int runMain(int argc, char** argv) {
     ReportArgs args;
     CLI::App app{"Write the calibration report (PDF) of a calibration file applied to a log.",
                  "tensorcal-report"};
@@ -90,4 +98,19 @@ int main(int argc, char** argv) {
         return code == 0 ? kOk : kUsage;
     }
     return runReport(args);
+}
+
+// The last resort: no exception leaves main; signals remove the temporary file.
+int main(int argc, char** argv) {
+    installTemporaryCleanupOnSignals();
+    try {
+        return runMain(argc, argv);
+    } catch (const std::bad_alloc&) {
+        std::cerr << "tensorcal-report: out of memory\n";
+    } catch (const std::exception& e) {
+        std::cerr << "tensorcal-report: internal error: " << e.what() << "\n";
+    } catch (...) {
+        std::cerr << "tensorcal-report: internal error (unknown exception)\n";
+    }
+    return kUsage;
 }

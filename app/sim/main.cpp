@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // tensorcal-sim: a simulated $TCS instrument on a pseudo-terminal. The first stdout line is
 // the slave path; the stream starts when a reader opens it. See README "Simulated instrument".
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <csignal>
 #include <cstdio>
+#include <exception>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -45,9 +49,28 @@ std::string statsJson(const tensorcal::EmulatorCounters& c, const tensorcal::sim
                         {"stopped", r.message}};
     return j.dump(2) + "\n";
 }
-}  // namespace
 
-int main(int argc, char** argv) {
+// --link replaces its path and removes it at exit: only a path that is free, or a symlink to a
+// pseudo-terminal (this program's own link from an earlier run), may be taken.
+bool linkPathIsFree(const std::string& path, std::string* why) {
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) != 0) return true;
+    if (!S_ISLNK(st.st_mode)) {
+        *why = path + " exists and is not a link this program made; refusing to replace it";
+        return false;
+    }
+    char target[4096];
+    const ssize_t n = ::readlink(path.c_str(), target, sizeof target - 1);
+    const std::string to = n > 0 ? std::string(target, static_cast<std::size_t>(n)) : "";
+    if (to.rfind("/dev/pts/", 0) != 0) {
+        *why = path + " is a link to " + (to.empty() ? "?" : to) +
+               ", not to a pseudo-terminal; refusing to replace it";
+        return false;
+    }
+    return true;
+}
+
+int runSim(int argc, char** argv) {
     using namespace tensorcal;
     CLI::App app{
         "tensorcal-sim: a simulated four-sensor array streaming the $TCS protocol on a "
@@ -112,6 +135,14 @@ int main(int argc, char** argv) {
         return code == 0 ? 0 : 1;
     }
     po.wait_for_reader = !no_wait;
+    if (std::string why; !po.link_path.empty() && !linkPathIsFree(po.link_path, &why)) {
+        std::cerr << "tensorcal-sim: --link: " << why << "\n";
+        return 1;
+    }
+    if (Status s = checkOutputPaths({truth_path, stats_path}, {sc.replay_path}); !s.ok()) {
+        std::cerr << "tensorcal-sim: " << s.message << "\n";
+        return 1;
+    }
     if (!parseFaultKind(fault, &eo.fault)) {
         std::cerr << "tensorcal-sim: --fault must be none, garbage, drop, checksum, stall or "
                      "hangup (got '"
@@ -166,4 +197,18 @@ int main(int argc, char** argv) {
         if (!st.ok()) std::cerr << "tensorcal-sim: " << stats_path << ": " << st.message << "\n";
     }
     return report.exit_code;
+}
+
+}  // namespace
+
+// The last resort: no exception leaves main.
+int main(int argc, char** argv) {
+    try {
+        return runSim(argc, argv);
+    } catch (const std::exception& e) {
+        std::cerr << "tensorcal-sim: internal error: " << e.what() << "\n";
+    } catch (...) {
+        std::cerr << "tensorcal-sim: internal error (unknown exception)\n";
+    }
+    return 1;
 }

@@ -18,6 +18,15 @@ namespace tensorcal {
 
 inline constexpr int kCalibrationFileVersion = 1;
 
+// Limits of what a calibration file may hold (README "Limits"). A real file is a few kB, with
+// a handful of warnings and stages; P is near the identity and Q at most the Earth's field.
+inline constexpr std::size_t kMaxCalibrationFileBytes = std::size_t(16) << 20;
+inline constexpr std::size_t kMaxCalibrationWarnings = 1000;
+inline constexpr std::size_t kMaxCalibrationStages = 1000;
+inline constexpr double kMinCorrectionDet = 0.5, kMaxCorrectionDet = 2.0;  // det P
+inline constexpr double kMaxCorrectionCondition = 10.0;                    // of P (2-norm)
+inline constexpr double kMaxCorrectionOffset_nT = 1e6;                     // |Q|
+
 // Where a calibration came from. Empty strings are filled in by the writer:
 // log_sha256 from log_path (when the file exists), software_version from versionString(),
 // created_utc with the current time (ISO 8601, "2026-12-14T03:42:07Z").
@@ -62,7 +71,14 @@ struct CalibrationFile {
 struct CalibrationFileResult {
     Status status;
     CalibrationFile file;
+    std::string sha256;  // readCalibrationFile: of the bytes read (hex)
 };
+
+// Physical sanity of a correction, whoever made it: P finite, det P in [kMinCorrectionDet,
+// kMaxCorrectionDet], cond P <= kMaxCorrectionCondition, |Q| <= kMaxCorrectionOffset_nT. So
+// a file that passes turns any reading the log reader accepts into a finite one of like size.
+// BadInput naming the sensor ("sensors[2].P: ...").
+Status validateCorrection(const ArrayCorrection& correction);
 
 // The file's content for a result (fills provenance defaults, decomposes each sensor).
 CalibrationFile makeCalibrationFile(const CalibrationResult& result,
@@ -73,13 +89,18 @@ CalibrationFile makeTruthCalibrationFile(const ArrayCorrection& truth,
 
 std::string calibrationFileText(const CalibrationFile& file);  // pretty JSON, '\n' at end
 
-// Both write atomically (writeFileAtomically in log_io.h).
+// Both write atomically (writeFileAtomically in log_io.h), and refuse (BadInput, nothing
+// written) a correction validateCorrection() refuses: the reader would not take it back. A
+// log path that is not UTF-8 is kept losslessly: "path" shows it with U+FFFD for the bad
+// bytes, "path_bytes" holds its bytes in hex (read back into log_path).
 Status writeCalibrationFile(const std::string& path, const CalibrationResult& result,
                             const CalibrationProvenance& info);
 Status writeCalibrationFile(const std::string& path, const CalibrationFile& file);
 
-// Rejects other formats and unknown major versions with a clear message (BadInput);
-// IoError when the file cannot be read.
+// Rejects other formats and unknown major versions, files over kMaxCalibrationFileBytes,
+// more than kMaxCalibrationWarnings warnings or kMaxCalibrationStages stages, and
+// corrections validateCorrection() refuses, with a clear message (BadInput); IoError when
+// the file cannot be read. Regular files and pipes only (a pipe is read once).
 CalibrationFileResult readCalibrationFile(const std::string& path);
 CalibrationFileResult parseCalibrationFile(std::string_view text, const std::string& name);
 

@@ -6,6 +6,7 @@
 #include <functional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "tensorcal/dataset.h"
 #include "tensorcal/status.h"
@@ -23,6 +24,14 @@ inline constexpr double kMaxLogValue = 1e9;  // nT; beyond any fluxgate's range
 inline constexpr double kMinLogTemp_C = -273.15, kMaxLogTemp_C = 1000.0;
 // Attitude cells qw,qx,qy,qz: all four or none; a unit quaternion to kUnitQuaternionTolerance.
 
+// Limits that keep hostile input from hanging the reader or exhausting memory; each is
+// refused with a FILE[:LINE] message (README "Limits").
+inline constexpr std::size_t kMaxLogBytes = std::size_t(2) << 30;   // whole file or stream
+inline constexpr std::size_t kMaxLineBytes = std::size_t(1) << 20;  // any one line
+inline constexpr std::size_t kMaxMetadataBytes = 64 * 1024;  // the `#` lines before the header
+inline constexpr std::size_t kMaxColumns = 4096;             // header columns
+inline constexpr double kMinBaseline_m = 1e-3, kMaxBaseline_m = 1e3;  // metadata baseline_m
+
 struct LogReadOptions {
     bool skip_bad_rows = false;  // report and skip unparsable rows instead of failing
     bool allow_empty = false;    // a header without rows is ok (journals just started)
@@ -32,6 +41,9 @@ struct LogReadOptions {
     int threads = 0;
     // Called every ~64k rows with bytes read and total bytes; return false to cancel.
     std::function<bool(std::uint64_t done, std::uint64_t total)> progress;
+    // readLog: also the SHA-256 of exactly the bytes read (LogReadResult::sha256), so a
+    // provenance hash never needs a second open (a FIFO can be read only once).
+    bool sha256 = false;
 };
 
 struct LogReadResult {
@@ -39,6 +51,7 @@ struct LogReadResult {
     Dataset log;
     std::int64_t skipped_rows = 0;
     std::string first_skipped;  // message of the first skipped row
+    std::string sha256;         // with LogReadOptions::sha256: lowercase hex of the bytes read
 };
 
 LogReadResult readLog(const std::string& path, const LogReadOptions& options = {});
@@ -52,11 +65,16 @@ std::string formatNumber(double value);
 std::string logHeaderText(const Dataset& log);
 std::string logRowText(const Dataset& log, const Sample& sample, std::size_t row);
 
-// Writes the whole log atomically (temporary file + rename).
+// Writes the whole log atomically (temporary file + rename). Refuses (BadInput, nothing
+// written) a value the reader would refuse: NaN or infinite time, |b| or |f_ref| > kMaxLogValue.
 Status writeLog(const std::string& path, const Dataset& log);
 
 // Incremental atomic writer: data goes to a temporary file in the target's folder; commit()
 // fsyncs and renames it over `path`. Destroyed without commit(), it removes the temporary.
+// The temporary is unnamed where the file system allows (O_TMPFILE: nothing is left behind
+// even by kill -9), else `PATH.tmp-XXXXXX` created exclusively and locked while in use;
+// unlocked leftovers of that pattern (from a killed run) are removed on the next write. An
+// existing target that is not a regular file (device, FIFO, folder) is refused.
 class AtomicFileWriter {
   public:
     explicit AtomicFileWriter(std::string path);
@@ -68,13 +86,27 @@ class AtomicFileWriter {
     Status commit();
 
   private:
-    std::string path_, temp_;
+    std::string path_, temp_;  // temp_ empty while the temporary is unnamed
     int fd_ = -1;
+    int slot_ = -1;  // in the signal-cleanup registry while temp_ is named
     Status status_;
 };
 
 // Writes `contents` to `path` atomically: temporary file in the same folder, fsync, rename.
 Status writeFileAtomically(const std::string& path, std::string_view contents);
+
+// Refuses, before anything is computed, outputs that would destroy an input or each other:
+// an output that is the same file as an input (same device and inode, whatever the names),
+// two outputs naming one file, or an existing output that is not a regular file. BadInput
+// with a message naming both paths.
+Status checkOutputPaths(const std::vector<std::string>& outputs,
+                        const std::vector<std::string>& inputs);
+
+// Removes the named temporaries of writers still open (async-signal-safe): for SIGINT and
+// SIGTERM handlers. installTemporaryCleanupOnSignals() installs such handlers, which then
+// re-raise the signal with its default action.
+void removeOpenTemporaryFiles();
+void installTemporaryCleanupOnSignals();
 
 // Lowercase hex SHA-256 of a file's bytes (for calibration-file provenance).
 std::string sha256File(const std::string& path);

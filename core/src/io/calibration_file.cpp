@@ -3,10 +3,16 @@
 // and become a Status: none crosses the core API.
 #include "tensorcal/calibration_file.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <Eigen/LU>
+#include <Eigen/SVD>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <ctime>
-#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -72,6 +78,37 @@ json mat(const Eigen::Matrix3d& m) {
 json stats(const ResidualStats& s) {
     return {{"max", num(s.max)}, {"rms", num(s.rms)}, {"mean", num(s.mean)},
             {"p50", num(s.p50)}, {"p95", num(s.p95)}, {"p99", num(s.p99)}};
+}
+
+bool isUtf8(const std::string& s) {
+    try {
+        (void)json(s).dump();
+        return true;
+    } catch (const json::type_error&) {
+        return false;
+    }
+}
+std::string hexBytes(const std::string& s) {
+    static const char* kHex = "0123456789abcdef";
+    std::string out;
+    for (unsigned char c : s) {
+        out += kHex[c >> 4];
+        out += kHex[c & 15];
+    }
+    return out;
+}
+bool fromHex(const std::string& hex, std::string* out) {
+    auto digit = [](char c) {
+        return c >= '0' && c <= '9' ? c - '0' : c >= 'a' && c <= 'f' ? c - 'a' + 10 : -1;
+    };
+    if (hex.size() % 2) return false;
+    out->clear();
+    for (std::size_t k = 0; k < hex.size(); k += 2) {
+        const int hi = digit(hex[k]), lo = digit(hex[k + 1]);
+        if (hi < 0 || lo < 0) return false;
+        out->push_back(static_cast<char>(hi * 16 + lo));
+    }
+    return true;
 }
 
 // Reading: each helper throws std::runtime_error with the JSON path; caught in parse.
@@ -140,6 +177,20 @@ void readMessages(const json& j, CalibrationFile& f) {
         f.pipeline_reason = getMessage(j["pipeline_reason"], "messages.pipeline_reason");
     if (j.contains("verdict")) f.verdict = getMessages(j["verdict"], "messages.verdict");
     if (j.contains("warnings")) f.warnings = getMessages(j["warnings"], "messages.warnings");
+    if (f.warnings.size() > kMaxCalibrationWarnings)
+        throw Bad(std::to_string(f.warnings.size()) + " warnings; at most " +
+                  std::to_string(kMaxCalibrationWarnings) + " are read");
+}
+
+// A path is bytes: one that is not UTF-8 goes in hex beside its readable form.
+json logJson(const CalibrationFile& f) {
+    json log = {{"path", f.log_path}, {"sha256", f.log_sha256}};
+    if (!isUtf8(f.log_path)) {
+        log["path"] = json(f.log_path).dump(-1, ' ', false, json::error_handler_t::replace);
+        log["path"] = json::parse(log["path"].get<std::string>());  // the U+FFFD form
+        log["path_bytes"] = hexBytes(f.log_path);
+    }
+    return log;
 }
 
 void fillProvenance(CalibrationFile& f, const CalibrationProvenance& info) {
@@ -218,6 +269,40 @@ CalibrationFile makeTruthCalibrationFile(const ArrayCorrection& truth,
     return f;
 }
 
+Status validateCorrection(const ArrayCorrection& correction) {
+    for (std::size_t k = 0; k < correction.sensors.size(); ++k) {
+        const SensorCorrection& c = correction.sensors[k];
+        const std::string p = "sensors[" + std::to_string(k) + "].";
+        auto bad = [&](const std::string& what) {
+            return Status::error(StatusCode::BadInput, p + what);
+        };
+        if (!c.P.allFinite()) return bad("P must be finite");
+        if (!c.Q_nT.allFinite()) return bad("Q must be finite");
+        const double det = c.P.determinant();
+        if (!(det >= kMinCorrectionDet && det <= kMaxCorrectionDet)) {
+            std::ostringstream m;
+            m << "P has determinant " << det << ", outside [" << kMinCorrectionDet << ", "
+              << kMaxCorrectionDet << "]: not a sensor correction";
+            return bad(m.str());
+        }
+        const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(c.P).singularValues();
+        const double cond = sv(2) > 0 ? sv(0) / sv(2) : std::numeric_limits<double>::infinity();
+        if (!(cond <= kMaxCorrectionCondition)) {
+            std::ostringstream m;
+            m << "P has condition number " << cond << ", over " << kMaxCorrectionCondition
+              << ": not a sensor correction";
+            return bad(m.str());
+        }
+        if (!(c.Q_nT.norm() <= kMaxCorrectionOffset_nT)) {
+            std::ostringstream m;
+            m << "Q has norm " << c.Q_nT.norm() << " nT, over " << kMaxCorrectionOffset_nT
+              << " nT: not a sensor offset";
+            return bad(m.str());
+        }
+    }
+    return Status::success();
+}
+
 std::string calibrationFileText(const CalibrationFile& f) {
     json sensors = json::array();
     for (std::size_t i = 0; i < f.correction.sensors.size(); ++i) {
@@ -257,7 +342,7 @@ std::string calibrationFileText(const CalibrationFile& f) {
         {"version", kCalibrationFileVersion},
         {"software_version", f.software_version},
         {"created_utc", f.created_utc},
-        {"log", {{"path", f.log_path}, {"sha256", f.log_sha256}}},
+        {"log", logJson(f)},
         {"geometry",
          {{"layout", toString(f.geometry.layout)},
           {"baseline_m", f.geometry.baseline_m},
@@ -290,10 +375,16 @@ std::string calibrationFileText(const CalibrationFile& f) {
           {"samples", f.samples}}},
         {"sensors", sensors},
     };
-    return j.dump(2) + "\n";
+    // Any other text that is not UTF-8 (a warning quoting a column name, say) is shown with
+    // U+FFFD rather than thrown on: the file is written either way.
+    return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
 Status writeCalibrationFile(const std::string& path, const CalibrationFile& file) {
+    if (Status s = validateCorrection(file.correction); !s.ok()) {
+        s.message = path + ": not written: " + s.message;
+        return s;
+    }
     return writeFileAtomically(path, calibrationFileText(file));
 }
 
@@ -346,6 +437,8 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
         if (j.contains("log") && j["log"].is_object()) {
             f.log_path = getString(j["log"], "path");
             f.log_sha256 = getString(j["log"], "sha256");
+            if (const std::string hex = getString(j["log"], "path_bytes"); !hex.empty())
+                if (!fromHex(hex, &f.log_path)) throw Bad("log.path_bytes must be hex digits");
         }
         const json& g = field(j, "geometry", "");
         Layout layout = Layout::Cross;
@@ -356,6 +449,8 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
             const double b =
                 getNum(field(g, "baseline_m", "geometry."), "geometry.baseline_m", false);
             if (b <= 0.0) throw Bad("geometry.baseline_m must be positive");
+            if (b < kMinBaseline_m || b > kMaxBaseline_m)
+                throw Bad("geometry.baseline_m must be within 0.001..1000 m");
             f.geometry = crossGeometry(b);
         } else {
             f.geometry = singleGeometry();
@@ -387,6 +482,9 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
             f.verdict = {genericMessage(verdict, Severity::Info)};
         if (j.contains("warnings")) {
             if (!j["warnings"].is_array()) throw Bad("warnings must be an array of strings");
+            if (j["warnings"].size() > kMaxCalibrationWarnings)
+                throw Bad(std::to_string(j["warnings"].size()) + " warnings; at most " +
+                          std::to_string(kMaxCalibrationWarnings) + " are read");
             for (const json& w : j["warnings"]) {
                 if (!w.is_string()) throw Bad("warnings must be an array of strings");
                 f.warnings.push_back(genericMessage(w.get<std::string>()));
@@ -395,6 +493,9 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
         if (j.contains("messages")) readMessages(j["messages"], f);
         if (j.contains("stages")) {  // optional: older files have no stage list
             if (!j["stages"].is_array()) throw Bad("stages must be an array");
+            if (j["stages"].size() > kMaxCalibrationStages)
+                throw Bad(std::to_string(j["stages"].size()) + " stages; at most " +
+                          std::to_string(kMaxCalibrationStages) + " are read");
             for (std::size_t k = 0; k < j["stages"].size(); ++k) {
                 const json& e = j["stages"][k];
                 const std::string path = "stages[" + std::to_string(k) + "]";
@@ -467,6 +568,7 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
             sd.Q_nT = s.contains("Q_sd") ? getVec(s["Q_sd"], p + "Q_sd", true)
                                          : Eigen::Vector3d::Constant(std::nan(""));
         }
+        if (Status v = validateCorrection(f.correction); !v.ok()) throw Bad(v.message);
         // Physical errors are derived data: recomputed, so they always match P and Q.
         for (const SensorCorrection& c : f.correction.sensors) f.physical.push_back(decompose(c));
     } catch (const Bad& e) {
@@ -479,15 +581,55 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
 }
 
 CalibrationFileResult readCalibrationFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        CalibrationFileResult out;
+    CalibrationFileResult out;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0) {
         out.status = Status::error(StatusCode::IoError, path + ": cannot open");
         return out;
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseCalibrationFile(text.str(), path);
+    struct stat st {};
+    const std::string limit = std::to_string(kMaxCalibrationFileBytes >> 20) + " MiB";
+    if (::fstat(fd, &st) != 0 || !(S_ISREG(st.st_mode) || S_ISFIFO(st.st_mode))) {
+        ::close(fd);
+        out.status = Status::error(StatusCode::BadInput,
+                                   path +
+                                       ": not a regular file or a pipe (a calibration file "
+                                       "is JSON text)");
+        return out;
+    }
+    if (S_ISREG(st.st_mode) && static_cast<std::uint64_t>(st.st_size) > kMaxCalibrationFileBytes) {
+        ::close(fd);
+        out.status = Status::error(StatusCode::BadInput,
+                                   path + ": " + std::to_string(st.st_size) +
+                                       " bytes; a calibration file is at most " + limit);
+        return out;
+    }
+    // Bounded: a pipe that never ends stops one byte past the limit.
+    std::string text;
+    char buffer[1 << 16];
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            out.status =
+                Status::error(StatusCode::IoError, path + ": read failed: " + std::strerror(errno));
+            ::close(fd);
+            return out;
+        }
+        if (n == 0) break;
+        text.append(buffer, static_cast<std::size_t>(n));
+        if (text.size() > kMaxCalibrationFileBytes) {
+            ::close(fd);
+            out.status =
+                Status::error(StatusCode::BadInput, path + ": more than " + limit +
+                                                        "; a calibration file is at most " + limit);
+            return out;
+        }
+    }
+    ::close(fd);
+    out = parseCalibrationFile(text, path);
+    out.sha256 = sha256(text);
+    return out;
 }
 
 }  // namespace tensorcal

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// tensorcal log v1 reader: one pass over the bytes (mmap for files); the header and metadata here,
-// the rows in io/log_rows. Errors name FILE:LINE:COL and what was expected.
+// tensorcal log v1 reader: the file read once into memory (read(2), not a mapping: a file that
+// shrinks under a mapping kills the reader with SIGBUS), the header and metadata here, the rows
+// in io/log_rows. Errors name FILE:LINE:COL and what was expected. Header and metadata parse in
+// linear time (hashed duplicate checks) within the limits of log_io.h.
 #include <fcntl.h>
-#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -12,14 +13,16 @@
 #include <cmath>
 #include <cstring>
 #include <exception>
+#include <future>
+#include <memory>
 #include <optional>
 #include <system_error>
 #include <thread>
+#include <unordered_map>
 #include <vector>
 
 #include "io/log_rows.h"
 #include "io/log_text.h"
-#include "io/number_cell.h"
 #include "tensorcal/log_io.h"
 
 namespace tensorcal {
@@ -56,8 +59,13 @@ class Parser {
     Status bad(std::size_t col, const std::string& message) const {
         return Status::error(StatusCode::BadInput, where(col) + ": " + message);
     }
-    // Next line without its terminator; false at the end of the text.
+    // Next line without its terminator; false at the end of the text. A line longer than
+    // kMaxLineBytes sets line_too_long_ (the line is then cut at the limit).
     bool nextLine(std::string_view* line, bool* unterminated);
+    Status tooLong() const {
+        return bad(0, "line longer than " + std::to_string(kMaxLineBytes) +
+                          " bytes (a log line is at most 1 MiB)");
+    }
 
     std::string_view text_;
     const std::string& name_;
@@ -65,6 +73,7 @@ class Parser {
     LogReadResult& out_;
     std::size_t pos_ = 0;
     std::int64_t line_no_ = 0;
+    bool line_too_long_ = false;
     ColumnLayout layout_;
 };
 
@@ -72,15 +81,20 @@ bool Parser::nextLine(std::string_view* line, bool* unterminated) {
     if (pos_ >= text_.size()) return false;
     const char* begin = text_.data() + pos_;
     const std::size_t left = text_.size() - pos_;
-    const void* nl = std::memchr(begin, '\n', left);
-    std::size_t length = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - begin) : left;
+    // Bounded search: a file of one endless line costs at most the limit.
+    const std::size_t scan = std::min(left, kMaxLineBytes + 2);  // + CR LF
+    const void* nl = std::memchr(begin, '\n', scan);
+    line_too_long_ = nl == nullptr && left > kMaxLineBytes;
+    std::size_t length = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - begin) : scan;
     *unterminated = nl == nullptr;
     pos_ += length + (nl ? 1 : 0);
     if (length > 0 && begin[length - 1] == '\r') --length;  // CRLF
+    line_too_long_ = line_too_long_ || length > kMaxLineBytes;
     *line = std::string_view(begin, length);
     ++line_no_;
     return true;
 }
+
 Status Parser::run() {
     if (text_.size() >= 2 &&
         ((text_[0] == '\xFF' && text_[1] == '\xFE') || (text_[0] == '\xFE' && text_[1] == '\xFF')))
@@ -99,6 +113,7 @@ Status Parser::metadata() {
     std::string_view line;
     bool unterminated = false;
     nextLine(&line, &unterminated);
+    if (line_too_long_) return tooLong();
     const std::string_view first = logtext::trim(line);
     if (first.substr(0, 1) != "#" ||
         logtext::trim(first.substr(1)).substr(0, 13) != "tensorcal-log")
@@ -108,10 +123,16 @@ Status Parser::metadata() {
     if (version != "v1")
         return bad(
             1, "unknown log version '" + logtext::quote(version) + "' (this TensorCal reads v1)");
-    out_.log.metadata.clear();
-    out_.log.metadata.emplace_back("tensorcal-log", "v1");
-    std::optional<std::int64_t> layout_line, baseline_line;
+    auto& metadata = out_.log.metadata;
+    metadata.clear();
+    metadata.emplace_back("tensorcal-log", "v1");
+    // Key -> index in metadata: a repeated key overwrites in place (as setMeta does), in
+    // constant time per line.
+    std::unordered_map<std::string_view, std::size_t> index;
+    index.emplace("tensorcal-log", 0);
+    const std::size_t metadata_begin = pos_;
     while (nextLine(&line, &unterminated)) {
+        if (line_too_long_) return tooLong();
         const std::string_view t = logtext::trim(line);
         if (t.empty()) continue;
         if (t[0] != '#') {
@@ -119,15 +140,20 @@ Status Parser::metadata() {
             if (!s.ok()) return s;
             break;
         }
+        if (pos_ - metadata_begin > kMaxMetadataBytes)
+            return bad(0, "more than " + std::to_string(kMaxMetadataBytes / 1024) +
+                              " KiB of metadata before the header row (the limit)");
         const std::string_view body = logtext::trim(t.substr(1));
         const auto eq = body.find('=');
         if (eq == std::string_view::npos) continue;  // a comment
-        const std::string key(logtext::trim(body.substr(0, eq)));
-        const std::string value(logtext::trim(body.substr(eq + 1)));
+        const std::string_view key = logtext::trim(body.substr(0, eq));
+        const std::string_view value = logtext::trim(body.substr(eq + 1));
         if (key.empty()) continue;
-        out_.log.setMeta(key, value);
-        if (key == "layout") layout_line = line_no_;
-        if (key == "baseline_m") baseline_line = line_no_;
+        const auto [it, added] = index.emplace(key, metadata.size());
+        if (added)
+            metadata.emplace_back(std::string(key), std::string(value));
+        else
+            metadata[it->second].second = std::string(value);
     }
     if (layout_.columns.empty())
         return Status::error(StatusCode::BadInput,
@@ -153,10 +179,23 @@ Status Parser::header(std::string_view line) {
             return Status::error(StatusCode::BadInput, name_ + ": metadata baseline_m='" +
                                                            logtext::quote(*b) +
                                                            "' is not a positive number of metres");
+        // A denormal or astronomic baseline passes as a number but wrecks every gradient.
+        if (baseline_m < kMinBaseline_m || baseline_m > kMaxBaseline_m)
+            return Status::error(StatusCode::BadInput, name_ + ": metadata baseline_m='" +
+                                                           logtext::quote(*b) +
+                                                           "' is outside 0.001..1000 m");
     }
     log.geometry = layout == Layout::Cross ? crossGeometry(baseline_m) : singleGeometry();
     layout_.sensors = log.geometry.sensorCount();
 
+    const std::size_t columns =
+        1 + static_cast<std::size_t>(std::count(line.begin(), line.end(), ','));
+    if (columns > kMaxColumns)
+        return bad(0, std::to_string(columns) + " columns in the header; at most " +
+                          std::to_string(kMaxColumns) + " are read");
+    layout_.columns.reserve(columns);
+    std::unordered_map<std::string_view, std::size_t> seen;  // name -> column index (0-based)
+    seen.reserve(columns);
     bool seen_b[kMaxSensors][3] = {};
     bool seen_q[4] = {};
     bool seen_temp[kMaxSensors] = {};
@@ -167,16 +206,16 @@ Status Parser::header(std::string_view line) {
         const auto comma = line.find(',', start);
         const std::string_view raw = line.substr(
             start, comma == std::string_view::npos ? line.size() - start : comma - start);
-        const std::string name(logtext::trim(raw));
+        const std::string_view name_view = logtext::trim(raw);
+        const std::string name(name_view);
         const std::size_t cell_col = start + 1;
         if (name.empty())
             return bad(cell_col,
                        "empty column name in the header (column " + std::to_string(col) + ")");
-        for (std::size_t k = 0; k < layout_.columns.size(); ++k)
-            if (layout_.columns[k].name == name)
-                return bad(cell_col, "duplicate column '" + logtext::quote(name) + "' (columns " +
-                                         std::to_string(k + 1) + " and " + std::to_string(col) +
-                                         ")");
+        if (const auto [it, added] = seen.emplace(name_view, col - 1); !added)
+            return bad(cell_col, "duplicate column '" + logtext::quote(name) + "' (columns " +
+                                     std::to_string(it->second + 1) + " and " +
+                                     std::to_string(col) + ")");
         Column c;
         c.name = name;
         if (name == "t") {
@@ -342,6 +381,10 @@ Status Parser::rows() {
     log.samples = std::move(first.samples);
     log.extra_values = std::move(first.extra_values);
     log.segment_names = std::move(first.segment_names);
+    // Segment name -> global index, so merging stays linear in the number of names.
+    std::unordered_map<std::string, int> segment_index;
+    for (std::size_t i = 0; i < log.segment_names.size(); ++i)
+        segment_index.emplace(log.segment_names[i], static_cast<int>(i));
     std::size_t total = log.samples.size();
     for (std::size_t k = 1; k < chunks.size(); ++k) total += chunks[k].samples.size();
     log.samples.reserve(total);
@@ -353,8 +396,12 @@ Status Parser::rows() {
             // Names new to this chunk come after the earlier chunks' names, in the order they
             // first appear: the one-thread order.
             std::vector<int> global(c.segment_names.size());
-            for (std::size_t i = 0; i < c.segment_names.size(); ++i)
-                global[i] = log.segmentIndex(c.segment_names[i]);
+            for (std::size_t i = 0; i < c.segment_names.size(); ++i) {
+                const auto [it, added] = segment_index.emplace(
+                    c.segment_names[i], static_cast<int>(log.segment_names.size()));
+                if (added) log.segment_names.push_back(c.segment_names[i]);
+                global[i] = it->second;
+            }
             for (std::size_t i = from; i < log.samples.size(); ++i)
                 if (log.samples[i].segment >= 0)
                     log.samples[i].segment =
@@ -387,6 +434,104 @@ LogReadResult parseLog(std::string_view text, const std::string& name,
     return result;
 }
 
+namespace {
+
+// The bytes of a log in memory; `data` is not zero-filled first (a 2 GB log would pay for it).
+struct LogBytes {
+    std::unique_ptr<char[]> owned;
+    std::string stream;  // pipes: grown as read
+    std::string_view text;
+};
+
+Status readError(const std::string& path, const char* what) {
+    return Status::error(StatusCode::IoError, path + ": " + what + ": " + std::strerror(errno));
+}
+
+std::string tooBig(const std::string& path, std::uint64_t bytes) {
+    return path + ": " + std::to_string(bytes) + " bytes or more; a log is at most " +
+           std::to_string(kMaxLogBytes >> 30) + " GiB";
+}
+
+Status readRegular(int fd, const std::string& path, std::size_t size, LogBytes* out) {
+    out->owned.reset(new char[size ? size : 1]);
+    std::size_t got = 0;
+    while (got < size) {
+        const ssize_t n =
+            ::read(fd, out->owned.get() + got, std::min<std::size_t>(size - got, 1 << 24));
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) return readError(path, "read failed");
+        if (n == 0) break;
+        got += static_cast<std::size_t>(n);
+    }
+    struct stat after {};
+    if (got < size || (::fstat(fd, &after) == 0 && static_cast<std::size_t>(after.st_size) < size))
+        return Status::error(StatusCode::IoError, path + ": the file changed while it was read (" +
+                                                      std::to_string(size) +
+                                                      " bytes when opened, " + std::to_string(got) +
+                                                      " read): read it again when it is complete");
+    out->text = std::string_view(out->owned.get(), size);
+    return Status::success();
+}
+
+// Whether a stream that starts with `text` can still become a log: once its first line is
+// complete (or over the line limit) it must look like '# tensorcal-log', and no line may
+// exceed kMaxLineBytes. A stream that cannot is read no further (/dev/zero, random bytes):
+// the parser names the problem from what was read.
+class StreamCheck {
+  public:
+    bool hopeless(std::string_view text) {
+        for (;;) {
+            const std::size_t left = text.size() - line_start_;
+            const void* nl = std::memchr(text.data() + line_start_, '\n', left);
+            if (!nl)
+                return left > kMaxLineBytes + 1 || (first_ && left > 64 && !looksLikeLog(text));
+            if (first_ && !looksLikeLog(text)) return true;
+            const std::string_view line = logtext::trim(std::string_view(
+                text.data() + line_start_,
+                static_cast<std::size_t>(static_cast<const char*>(nl) - text.data()) -
+                    line_start_));
+            if (!first_ && !line.empty() && line[0] != '#') in_metadata_ = false;
+            first_ = false;
+            line_start_ = static_cast<std::size_t>(static_cast<const char*>(nl) - text.data()) + 1;
+            // Endless '#' lines: past the first line and the metadata limit, read no more.
+            if (in_metadata_ && line_start_ > kMaxLineBytes + kMaxMetadataBytes + 2) return true;
+        }
+    }
+
+  private:
+    static bool looksLikeLog(std::string_view text) {
+        if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
+        const std::string_view t = logtext::trim(text.substr(0, 64));
+        if (t.empty()) return true;
+        if (t[0] != '#') return false;
+        const std::string_view rest = logtext::trim(t.substr(1));
+        const std::string_view sig = "tensorcal-log";
+        return rest.substr(0, sig.size()) == sig.substr(0, rest.size());
+    }
+    std::size_t line_start_ = 0;
+    bool first_ = true, in_metadata_ = true;
+};
+
+Status readStream(int fd, const std::string& path, LogBytes* out) {
+    std::string& text = out->stream;
+    StreamCheck check;
+    char buffer[1 << 16];
+    for (;;) {
+        const ssize_t n = ::read(fd, buffer, sizeof buffer);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) return readError(path, "read failed");
+        if (n == 0) break;
+        if (text.size() + static_cast<std::size_t>(n) > kMaxLogBytes)
+            return Status::error(StatusCode::BadInput, tooBig(path, kMaxLogBytes));
+        text.append(buffer, static_cast<std::size_t>(n));
+        if (check.hopeless(text)) break;
+    }
+    out->text = text;
+    return Status::success();
+}
+
+}  // namespace
+
 LogReadResult readLog(const std::string& path, const LogReadOptions& options) {
     LogReadResult result;
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
@@ -396,43 +541,40 @@ LogReadResult readLog(const std::string& path, const LogReadOptions& options) {
         return result;
     }
     struct stat st {};
-    if (::fstat(fd, &st) != 0 || S_ISDIR(st.st_mode)) {
-        ::close(fd);
-        result.status = Status::error(StatusCode::IoError, path + ": not a readable file");
-        return result;
-    }
-    if (S_ISREG(st.st_mode) && st.st_size > 0) {
-        const auto size = static_cast<std::size_t>(st.st_size);
-        // MAP_POPULATE maps the whole (cached) file at once instead of fault by fault.
-        void* map = ::mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
-        ::close(fd);
-        if (map == MAP_FAILED) {
-            result.status =
-                Status::error(StatusCode::IoError, path + ": cannot map: " + std::strerror(errno));
-            return result;
-        }
-        ::madvise(map, size, MADV_SEQUENTIAL);
-        result = parseLog(std::string_view(static_cast<const char*>(map), size), path, options);
-        ::munmap(map, size);
-        return result;
-    }
-    // Pipes and other streams: read everything, then parse.
-    std::string text;
-    char buffer[1 << 16];
-    for (;;) {
-        const ssize_t n = ::read(fd, buffer, sizeof buffer);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            ::close(fd);
-            result.status =
-                Status::error(StatusCode::IoError, path + ": read failed: " + std::strerror(errno));
-            return result;
-        }
-        if (n == 0) break;
-        text.append(buffer, static_cast<std::size_t>(n));
+    LogBytes bytes;
+    Status s;
+    if (::fstat(fd, &st) != 0) {
+        s = readError(path, "cannot stat");
+    } else if (S_ISREG(st.st_mode)) {
+        const auto size = static_cast<std::uint64_t>(st.st_size);
+        if (size > kMaxLogBytes)
+            s = Status::error(StatusCode::BadInput, tooBig(path, size));
+        else
+            s = readRegular(fd, path, static_cast<std::size_t>(size), &bytes);
+    } else if (S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode)) {
+        s = readStream(fd, path, &bytes);  // read once: a pipe has no second reading
+    } else {
+        s = Status::error(StatusCode::BadInput,
+                          path +
+                              ": not a regular file or a pipe (a folder or a device such as "
+                              "/dev/zero is not a log)");
     }
     ::close(fd);
-    return parseLog(text, path, options);
+    if (!s.ok()) {
+        result.status = s;
+        return result;
+    }
+    // The provenance hash of exactly these bytes, on another core while they are parsed.
+    std::future<std::string> hash;
+    if (options.sha256) {
+        try {
+            hash = std::async(std::launch::async, [t = bytes.text] { return sha256(t); });
+        } catch (const std::system_error&) {
+        }
+    }
+    result = parseLog(bytes.text, path, options);
+    if (options.sha256) result.sha256 = hash.valid() ? hash.get() : sha256(bytes.text);
+    return result;
 }
 
 }  // namespace tensorcal

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <unordered_map>
 
 #include "io/log_text.h"
 #include "io/number_cell.h"
@@ -47,6 +48,8 @@ class RowParser {
     RowChunk& out_;
     std::size_t pos_, end_;
     std::vector<std::string_view> extra_cells_;
+    std::unordered_map<std::string_view, int> segments_;  // name (in the text) -> index
+    bool line_too_long_ = false;
     std::string error_;
 };
 
@@ -54,11 +57,15 @@ bool RowParser::nextLine(std::string_view* line, bool* unterminated) {
     if (pos_ >= end_) return false;
     const char* begin = text_.data() + pos_;
     const std::size_t left = end_ - pos_;
-    const void* nl = std::memchr(begin, '\n', left);
-    std::size_t length = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - begin) : left;
+    // Bounded search, so one endless line costs at most the limit (kMaxLineBytes).
+    const std::size_t scan = std::min(left, kMaxLineBytes + 2);  // + CR LF
+    const void* nl = std::memchr(begin, '\n', scan);
+    line_too_long_ = nl == nullptr && left > kMaxLineBytes;
+    std::size_t length = nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - begin) : scan;
     *unterminated = nl == nullptr;
     pos_ += length + (nl ? 1 : 0);
     if (length > 0 && begin[length - 1] == '\r') --length;  // CRLF
+    line_too_long_ = line_too_long_ || length > kMaxLineBytes;
     *line = std::string_view(begin, length);
     ++out_.lines;
     return true;
@@ -77,12 +84,12 @@ bool RowParser::fail(std::size_t col, std::string message) {
     return false;
 }
 
+// Hashed: a log whose every row names a new segment stays linear.
 int RowParser::segmentIndex(std::string_view name) {
     auto& names = out_.segment_names;
-    for (std::size_t i = 0; i < names.size(); ++i)
-        if (names[i] == name) return static_cast<int>(i);
-    names.emplace_back(name);
-    return static_cast<int>(names.size() - 1);
+    const auto [it, added] = segments_.emplace(name, static_cast<int>(names.size()));
+    if (added) names.emplace_back(name);
+    return it->second;
 }
 
 bool RowParser::number(std::string_view cell, const Column& c, std::size_t col, double* value) {
@@ -252,6 +259,12 @@ void RowParser::run() {
     std::uint64_t counter = 0;
     std::vector<Sample>& samples = out_.samples;
     while (nextLine(&line, &unterminated)) {
+        if (line_too_long_) {
+            fail(0, "line longer than " + std::to_string(kMaxLineBytes) +
+                        " bytes (a log line is at most 1 MiB)");
+            out_.status = Status::error(StatusCode::BadInput, error_);
+            return;
+        }
         if (line.empty() || line[0] == '#') continue;
         if (logtext::trim(line).empty()) continue;
         if (options_.progress && (++counter & 0xFFFF) == 0 &&

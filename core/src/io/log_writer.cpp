@@ -69,6 +69,49 @@ void appendRow(std::string& out, const Dataset& log, const Sample& s, std::size_
     out += '\n';
 }
 
+// The reader's rules for a row, checked before anything is written: a file TensorCal writes
+// must read back (apply with an extreme P, simulate with an extreme gradient).
+Status rowError(std::size_t row, const Sample& s, std::string_view what) {
+    std::string m = "row ";
+    m += std::to_string(row + 1);
+    m += " (t = ";
+    m += formatNumber(s.t_s);
+    m += " s): ";
+    m += what;
+    return Status::error(StatusCode::BadInput, std::move(m));
+}
+
+Status checkRow(const Dataset& log, const Sample& s, std::size_t row) {
+    if (!std::isfinite(s.t_s)) return rowError(row, s, "the time is not finite");
+    static const char* kAxis = "xyz";
+    for (int i = 0; i < log.geometry.sensorCount(); ++i) {
+        const bool measured = !std::isnan(s.b_nT[i](0));
+        for (int a = 0; a < 3; ++a) {
+            const double v = s.b_nT[i](a);
+            std::string col = "b";
+            col += static_cast<char>('1' + i);
+            col += kAxis[a];
+            if (std::isnan(v) == measured) {
+                col += ": the sensor is only partly measured";
+                return rowError(row, s, col);
+            }
+            if (measured && !(std::fabs(v) <= kMaxLogValue)) {
+                col += " = ";
+                col += formatNumber(v);
+                col += " nT is beyond +-1e9 nT, which no log may hold";
+                return rowError(row, s, col);
+            }
+        }
+    }
+    if (log.has_f_ref && !std::isnan(s.f_ref_nT) && !(std::fabs(s.f_ref_nT) <= kMaxLogValue)) {
+        std::string m = "f_ref = ";
+        m += formatNumber(s.f_ref_nT);
+        m += " nT is beyond +-1e9 nT, which no log may hold";
+        return rowError(row, s, m);
+    }
+    return Status::success();
+}
+
 }  // namespace
 
 std::string formatNumber(double value) {
@@ -119,6 +162,14 @@ std::string logRowText(const Dataset& log, const Sample& sample, std::size_t row
 }
 
 Status writeLog(const std::string& path, const Dataset& log) {
+    for (std::size_t row = 0; row < log.samples.size(); ++row)
+        if (Status s = checkRow(log, log.samples[row], row); !s.ok()) {
+            std::string m = path;
+            m += ": not written: ";
+            m += s.message;
+            s.message = std::move(m);
+            return s;
+        }
     AtomicFileWriter writer(path);
     std::string chunk = logHeaderText(log);
     chunk.reserve(1 << 20);

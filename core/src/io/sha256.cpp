@@ -2,6 +2,7 @@
 // SHA-256 through nettle (Debian nettle-dev): small, and free of OpenSSL's start-up cost, which
 // was a fifth of a short `tensorcal-cli calibrate` run. nettle picks SHA-NI at run time.
 #include <nettle/sha2.h>
+#include <sys/stat.h>
 
 #include <cstdio>
 #include <memory>
@@ -33,8 +34,11 @@ std::string sha256(std::string_view bytes) {
     return finish(ctx);
 }
 
-// Empty string when the file cannot be read.
+// Empty string when the file cannot be read. Regular files only: a FIFO would block here, or
+// give the hash of bytes the reader never saw (hash what was read: LogReadOptions::sha256).
 std::string sha256File(const std::string& path) {
+    struct stat st {};
+    if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) return {};
     std::unique_ptr<FILE, decltype(&std::fclose)> file(std::fopen(path.c_str(), "rb"),
                                                        &std::fclose);
     if (!file) return {};

@@ -2,6 +2,7 @@
 #include "report/report_writer.h"
 
 #include <qwt_plot_renderer.h>
+#include <QBuffer>
 #include <QCoreApplication>
 #include <QDateTime>
 #include <QDir>
@@ -18,6 +19,7 @@
 #include "calibrate/results_text.h"
 #include "calibrate/verdict_text.h"
 #include "report/report_pdf.h"
+#include "tensorcal/log_io.h"
 #include "tensorcal/version.h"
 #include "widgets/histogram_plot.h"
 
@@ -87,13 +89,16 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
     const CalibrationResult& r = in.result;
     if (r.before.empty())
         return Status::error(StatusCode::BadInput, "the report needs samples: the log is empty");
-    const QFileInfo info(path);
-    const QString temp = info.dir().filePath("." + info.fileName() + ".part");
+    // Drawn into memory, then written like every other output (log_io.h: an exclusive unique
+    // temporary, fsync, rename): a fixed temporary name let concurrent reports mix and a
+    // planted symlink redirect the write.
+    QBuffer pdf;
+    pdf.open(QIODevice::WriteOnly);
     const QString created = in.created_utc.isEmpty()
                                 ? QDateTime::currentDateTimeUtc().toString(Qt::ISODate)
                                 : in.created_utc;
     {
-        QPdfWriter writer(temp);
+        QPdfWriter writer(&pdf);
         writer.setPageSize(QPageSize(QPageSize::A4));
         writer.setPageMargins(QMarginsF(18, 14, 18, 12), QPageLayout::Millimeter);
         writer.setResolution(300);
@@ -261,13 +266,12 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
         L.finish();
         painter.end();
     }
-    if (!QFileInfo(temp).isFile() || QFileInfo(temp).size() == 0)
+    if (pdf.data().isEmpty())
         return Status::error(StatusCode::IoError, "could not write " + path.toStdString());
-    if (std::rename(temp.toLocal8Bit().constData(), path.toLocal8Bit().constData()) != 0) {
-        QFile::remove(temp);
-        return Status::error(StatusCode::IoError, "could not write " + path.toStdString());
-    }
-    return Status::success();
+    const QByteArray name = QFile::encodeName(path);
+    return writeFileAtomically(
+        std::string(name.constData(), static_cast<std::size_t>(name.size())),
+        std::string_view(pdf.data().constData(), static_cast<std::size_t>(pdf.data().size())));
 }
 
 CalibrationResult resultFromFile(const CalibrationFile& file, const Dataset& log) {

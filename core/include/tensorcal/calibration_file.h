@@ -19,13 +19,15 @@ namespace tensorcal {
 inline constexpr int kCalibrationFileVersion = 1;
 
 // Limits of what a calibration file may hold (README "Limits"). A real file is a few kB, with
-// a handful of warnings and stages; P is near the identity and Q at most the Earth's field.
+// a handful of warnings and stages; P is near the identity, Q well under 1e6 nT (the
+// Earth's field is ~5e4 nT).
 inline constexpr std::size_t kMaxCalibrationFileBytes = std::size_t(16) << 20;
 inline constexpr std::size_t kMaxCalibrationWarnings = 1000;
 inline constexpr std::size_t kMaxCalibrationStages = 1000;
 inline constexpr double kMinCorrectionDet = 0.5, kMaxCorrectionDet = 2.0;  // det P
 inline constexpr double kMaxCorrectionCondition = 10.0;                    // of P (2-norm)
 inline constexpr double kMaxCorrectionOffset_nT = 1e6;                     // |Q|
+inline constexpr double kMaxCorrectionEntry = 100.0;                       // |P_ij|
 
 // Where a calibration came from. Empty strings are filled in by the writer:
 // log_sha256 from log_path (when the file exists), software_version from versionString(),
@@ -74,11 +76,14 @@ struct CalibrationFileResult {
     std::string sha256;  // readCalibrationFile: of the bytes read (hex)
 };
 
-// Physical sanity of a correction, whoever made it: P finite, det P in [kMinCorrectionDet,
-// kMaxCorrectionDet], cond P <= kMaxCorrectionCondition, |Q| <= kMaxCorrectionOffset_nT. So
-// a file that passes turns any reading the log reader accepts into a finite one of like size.
-// BadInput naming the sensor ("sensors[2].P: ...").
-Status validateCorrection(const ArrayCorrection& correction);
+// Physical sanity of a correction, whoever made it: P and Q finite, |P entries| <=
+// kMaxCorrectionEntry, |Q| <= kMaxCorrectionOffset_nT, so that any reading the log reader
+// accepts stays finite through it; and for an identifiable correction also det P in
+// [kMinCorrectionDet, kMaxCorrectionDet] and cond P <= kMaxCorrectionCondition. (A fit the
+// data cannot determine is still written, marked "identifiable": false, and its undetermined
+// directions may be anything: only the first rule holds for it.) BadInput naming the sensor
+// ("sensors[2].P: ...").
+Status validateCorrection(const ArrayCorrection& correction, bool identifiable = true);
 
 // The file's content for a result (fills provenance defaults, decomposes each sensor).
 CalibrationFile makeCalibrationFile(const CalibrationResult& result,

@@ -269,7 +269,7 @@ CalibrationFile makeTruthCalibrationFile(const ArrayCorrection& truth,
     return f;
 }
 
-Status validateCorrection(const ArrayCorrection& correction) {
+Status validateCorrection(const ArrayCorrection& correction, bool identifiable) {
     for (std::size_t k = 0; k < correction.sensors.size(); ++k) {
         const SensorCorrection& c = correction.sensors[k];
         const std::string p = "sensors[" + std::to_string(k) + "].";
@@ -278,6 +278,19 @@ Status validateCorrection(const ArrayCorrection& correction) {
         };
         if (!c.P.allFinite()) return bad("P must be finite");
         if (!c.Q_nT.allFinite()) return bad("Q must be finite");
+        if (const double big = c.P.cwiseAbs().maxCoeff(); !(big <= kMaxCorrectionEntry)) {
+            std::ostringstream m;
+            m << "P has an entry of magnitude " << big << ", over " << kMaxCorrectionEntry
+              << ": not a sensor correction";
+            return bad(m.str());
+        }
+        if (!(c.Q_nT.norm() <= kMaxCorrectionOffset_nT)) {
+            std::ostringstream m;
+            m << "Q has norm " << c.Q_nT.norm() << " nT, over " << kMaxCorrectionOffset_nT
+              << " nT: not a sensor offset";
+            return bad(m.str());
+        }
+        if (!identifiable) continue;
         const double det = c.P.determinant();
         if (!(det >= kMinCorrectionDet && det <= kMaxCorrectionDet)) {
             std::ostringstream m;
@@ -291,12 +304,6 @@ Status validateCorrection(const ArrayCorrection& correction) {
             std::ostringstream m;
             m << "P has condition number " << cond << ", over " << kMaxCorrectionCondition
               << ": not a sensor correction";
-            return bad(m.str());
-        }
-        if (!(c.Q_nT.norm() <= kMaxCorrectionOffset_nT)) {
-            std::ostringstream m;
-            m << "Q has norm " << c.Q_nT.norm() << " nT, over " << kMaxCorrectionOffset_nT
-              << " nT: not a sensor offset";
             return bad(m.str());
         }
     }
@@ -381,7 +388,7 @@ std::string calibrationFileText(const CalibrationFile& f) {
 }
 
 Status writeCalibrationFile(const std::string& path, const CalibrationFile& file) {
-    if (Status s = validateCorrection(file.correction); !s.ok()) {
+    if (Status s = validateCorrection(file.correction, file.identifiable); !s.ok()) {
         s.message = path + ": not written: " + s.message;
         return s;
     }
@@ -568,7 +575,8 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
             sd.Q_nT = s.contains("Q_sd") ? getVec(s["Q_sd"], p + "Q_sd", true)
                                          : Eigen::Vector3d::Constant(std::nan(""));
         }
-        if (Status v = validateCorrection(f.correction); !v.ok()) throw Bad(v.message);
+        if (Status v = validateCorrection(f.correction, f.identifiable); !v.ok())
+            throw Bad(v.message);
         // Physical errors are derived data: recomputed, so they always match P and Q.
         for (const SensorCorrection& c : f.correction.sensors) f.physical.push_back(decompose(c));
     } catch (const Bad& e) {

@@ -273,6 +273,25 @@ TEST(CalibrationLimits, RealisticCorrectionsPassAndAbsurdOnesAreRefused) {
     EXPECT_FALSE(one(Eigen::Matrix3d::Identity(), Eigen::Vector3d(6e5, 8e5, 1)).ok());
 }
 
+TEST(CalibrationLimits, ANotIdentifiableFitNeedsOnlyBoundedEntries) {
+    // A rank-deficient fit (turns about z only) leaves P's undetermined directions anywhere,
+    // det P negative included; the file is written marked not identifiable, and read back.
+    ArrayCorrection c;
+    c.sensors.resize(4);
+    c.sensors[2].P << 1, 0.3, 0, 0, -0.07, 0, 0, 2, 1;
+    EXPECT_FALSE(validateCorrection(c, true).ok());
+    EXPECT_TRUE(validateCorrection(c, false).ok());
+    CalibrationFile f = makeTruthCalibrationFile(c, CalibrationProvenance{});
+    f.identifiable = false;
+    const CalibrationFileResult back = parseCalibrationFile(calibrationFileText(f), "mem");
+    EXPECT_TRUE(back.status.ok()) << back.status.message;
+    // Entries beyond 100 are refused either way: 1e9 nT readings must stay finite.
+    c.sensors[2].P(1, 1) = -101;
+    EXPECT_NE(
+        validateCorrection(c, false).message.find("sensors[2].P has an entry of magnitude 101"),
+        std::string::npos);
+}
+
 TEST_F(OutputSafety, ANonUtf8LogPathIsKeptByteForByte) {
     CalibrationProvenance info;
     info.log_path = "run-\xff\xfe-\xc3.csv";  // invalid UTF-8 (a lone lead byte at the end too)
@@ -301,7 +320,8 @@ TEST_F(OutputSafety, ACalibrationTheReaderWouldRefuseIsNotWritten) {
     const Status s = writeCalibrationFile(path("c.json"),
                                           makeTruthCalibrationFile(bad, CalibrationProvenance{}));
     EXPECT_EQ(s.code, StatusCode::BadInput);
-    EXPECT_NE(s.message.find("not written: sensors[2].P has determinant 1e+15"), std::string::npos)
+    EXPECT_NE(s.message.find("not written: sensors[2].P has an entry of magnitude 100000"),
+              std::string::npos)
         << s.message;
     EXPECT_FALSE(fs::exists(path("c.json")));
 }

@@ -103,6 +103,21 @@ Status checkRow(const Dataset& log, const Sample& s, std::size_t row) {
             }
         }
     }
+    auto temperature = [&](double v) {
+        return std::isnan(v) || (v >= kMinLogTemp_C && v <= kMaxLogTemp_C);
+    };
+    if (log.has_temp && !temperature(s.temp_C))
+        return rowError(row, s, "temp_C is outside -273.15..1000 degC");
+    if (log.has_sensor_temp)
+        for (double v : s.sensor_temp_C)
+            if (!temperature(v))
+                return rowError(row, s, "a sensor temperature is outside -273.15..1000 degC");
+    if (log.has_attitude && !std::isnan(s.q[0])) {
+        const double norm =
+            std::sqrt(s.q[0] * s.q[0] + s.q[1] * s.q[1] + s.q[2] * s.q[2] + s.q[3] * s.q[3]);
+        if (!(std::fabs(norm - 1.0) <= kUnitQuaternionTolerance))
+            return rowError(row, s, "the attitude qw,qx,qy,qz is not a unit quaternion");
+    }
     if (log.has_f_ref && !std::isnan(s.f_ref_nT) && !(std::fabs(s.f_ref_nT) <= kMaxLogValue)) {
         std::string m = "f_ref = ";
         m += formatNumber(s.f_ref_nT);

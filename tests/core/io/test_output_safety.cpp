@@ -299,7 +299,8 @@ TEST_F(OutputSafety, ANonUtf8LogPathIsKeptByteForByte) {
     ArrayCorrection truth;
     truth.sensors.resize(4);
     CalibrationFile f = makeTruthCalibrationFile(truth, info);
-    f.warnings.push_back("column \xff has text");  // any other text: written, never thrown
+    f.warnings.push_back(
+        genericMessage("column \xff has text"));  // any other text: written, never thrown
     std::string text;
     ASSERT_NO_THROW(text = calibrationFileText(f));
     EXPECT_NE(text.find("\"path_bytes\": \"72756e2dfffe2dc32e637376\""), std::string::npos);
@@ -330,9 +331,9 @@ TEST(CalibrationLimits, WarningsUpToTheLimitAreRead) {
     ArrayCorrection truth;
     truth.sensors.resize(4);
     CalibrationFile f = makeTruthCalibrationFile(truth, CalibrationProvenance{});
-    f.warnings.assign(kMaxCalibrationWarnings, "w");
+    f.warnings.assign(kMaxCalibrationWarnings, genericMessage("w"));
     EXPECT_TRUE(parseCalibrationFile(calibrationFileText(f), "mem").status.ok());
-    f.warnings.push_back("one more");
+    f.warnings.push_back(genericMessage("one more"));
     EXPECT_EQ(parseCalibrationFile(calibrationFileText(f), "mem").status.message,
               "mem: 1001 warnings; at most 1000 are read");
 }

@@ -69,6 +69,64 @@ void appendRow(std::string& out, const Dataset& log, const Sample& s, std::size_
     out += '\n';
 }
 
+// The reader's rules for a row, checked before anything is written: a file TensorCal writes
+// must read back (apply with an extreme P, simulate with an extreme gradient).
+Status rowError(std::size_t row, const Sample& s, std::string_view what) {
+    std::string m = "row ";
+    m += std::to_string(row + 1);
+    m += " (t = ";
+    m += formatNumber(s.t_s);
+    m += " s): ";
+    m += what;
+    return Status::error(StatusCode::BadInput, std::move(m));
+}
+
+Status checkRow(const Dataset& log, const Sample& s, std::size_t row) {
+    if (!std::isfinite(s.t_s)) return rowError(row, s, "the time is not finite");
+    static const char* kAxis = "xyz";
+    for (int i = 0; i < log.geometry.sensorCount(); ++i) {
+        const bool measured = !std::isnan(s.b_nT[i](0));
+        for (int a = 0; a < 3; ++a) {
+            const double v = s.b_nT[i](a);
+            std::string col = "b";
+            col += static_cast<char>('1' + i);
+            col += kAxis[a];
+            if (std::isnan(v) == measured) {
+                col += ": the sensor is only partly measured";
+                return rowError(row, s, col);
+            }
+            if (measured && !(std::fabs(v) <= kMaxLogValue)) {
+                col += " = ";
+                col += formatNumber(v);
+                col += " nT is beyond +-1e9 nT, which no log may hold";
+                return rowError(row, s, col);
+            }
+        }
+    }
+    auto temperature = [&](double v) {
+        return std::isnan(v) || (v >= kMinLogTemp_C && v <= kMaxLogTemp_C);
+    };
+    if (log.has_temp && !temperature(s.temp_C))
+        return rowError(row, s, "temp_C is outside -273.15..1000 degC");
+    if (log.has_sensor_temp)
+        for (double v : s.sensor_temp_C)
+            if (!temperature(v))
+                return rowError(row, s, "a sensor temperature is outside -273.15..1000 degC");
+    if (log.has_attitude && !std::isnan(s.q[0])) {
+        const double norm =
+            std::sqrt(s.q[0] * s.q[0] + s.q[1] * s.q[1] + s.q[2] * s.q[2] + s.q[3] * s.q[3]);
+        if (!(std::fabs(norm - 1.0) <= kUnitQuaternionTolerance))
+            return rowError(row, s, "the attitude qw,qx,qy,qz is not a unit quaternion");
+    }
+    if (log.has_f_ref && !std::isnan(s.f_ref_nT) && !(std::fabs(s.f_ref_nT) <= kMaxLogValue)) {
+        std::string m = "f_ref = ";
+        m += formatNumber(s.f_ref_nT);
+        m += " nT is beyond +-1e9 nT, which no log may hold";
+        return rowError(row, s, m);
+    }
+    return Status::success();
+}
+
 }  // namespace
 
 std::string formatNumber(double value) {
@@ -119,6 +177,14 @@ std::string logRowText(const Dataset& log, const Sample& sample, std::size_t row
 }
 
 Status writeLog(const std::string& path, const Dataset& log) {
+    for (std::size_t row = 0; row < log.samples.size(); ++row)
+        if (Status s = checkRow(log, log.samples[row], row); !s.ok()) {
+            std::string m = path;
+            m += ": not written: ";
+            m += s.message;
+            s.message = std::move(m);
+            return s;
+        }
     AtomicFileWriter writer(path);
     std::string chunk = logHeaderText(log);
     chunk.reserve(1 << 20);

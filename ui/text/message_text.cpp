@@ -60,7 +60,7 @@ const Entry kTable[] = {
      QT_TRANSLATE_NOOP("Messages",
                        "all {p} parameters determined (rank {rank} of {p}, condition "
                        "number {condition})")},
-    {MessageCode::CalRank, QT_TRANSLATE_NOOP("Messages", "(rank {rank} of {p})")},
+    {MessageCode::CalRank, QT_TRANSLATE_NOOP("Messages", " (rank {rank} of {p})")},
     {MessageCode::CalColumnInseparable,
      QT_TRANSLATE_NOOP("Messages",
                        "the {axis} column of P{sensor} cannot be separated from "

@@ -287,7 +287,9 @@ TEST(Positioning, DeadZoneIsFlaggedAndTheFitStillLocates) {
         if (w.code != MessageCode::PosDeadZone) continue;
         dead_zone = true;  // and its English keeps the old words and number
         EXPECT_NE(renderEnglish(w).find("dead zone"), std::string::npos);
-        if (euler.euler) EXPECT_EQ(w.arg("condition")->number, euler.euler->condition_number);
+        if (euler.euler) {
+            EXPECT_EQ(w.arg("condition")->number, euler.euler->condition_number);
+        }
     }
     EXPECT_TRUE(dead_zone);
     opt.method = LocateMethod::Fit;

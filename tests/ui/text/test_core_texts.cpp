@@ -162,9 +162,14 @@ class TestCoreTexts : public QObject {
         const ProcedurePlan p2 = turntablePlan(two);
         CHECK_CHINESE(guideStepText(p2, 0));
         CHECK_CHINESE(guideStepText(p2, 72));
-        GuideState change;
+        GuideState change;  // what guideState() says between the passes
         change.step = 72;
         change.change_sensors = true;
+        change.instruction = makeMessage(
+            MessageCode::GuideChangeSensors,
+            {MessageArg::nested(
+                "next", {makeMessage(MessageCode::GuideNext,
+                                     {MessageArg::nested("step", {stepMessage(p2, 72)})})})});
         CHECK_CHINESE(guideInstructionText(p2, change));
         CHECK_CHINESE(guideVerdictText(assessProcedure({}, ProcedureOptions{})));
     }

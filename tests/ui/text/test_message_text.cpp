@@ -191,7 +191,7 @@ class TestMessageText : public QObject {
             MessageCode::PosOneSample,         MessageCode::PosPoorlyDetermined,
             MessageCode::PosZAmbiguous,        MessageCode::PosResidualLarge,
             MessageCode::CalAllDetermined,     MessageCode::CalScalarRotation,
-            MessageCode::CalReasonNonUniform,  MessageCode::CalReasonScalar,
+            MessageCode::CalReasonRequested,   MessageCode::CalReasonScalar,
         };
         for (MessageCode code : expected) {
             bool found = false;

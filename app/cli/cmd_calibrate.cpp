@@ -17,6 +17,8 @@ namespace {
 
 struct CalibrateArgs {
     std::string log, out, model = "paper", objective, pipeline = "default", ct_residual = "entries";
+    std::string loss = toString(CalibrationOptions{}.loss);
+    int folds = CalibrationOptions{}.validation_folds;
     std::uint64_t seed = 1;
     int population = DragonflyOptions{}.population, iterations = DragonflyOptions{}.iterations;
     double p_bound = DragonflyOptions{}.p_bound, q_bound = DragonflyOptions{}.q_bound_nT;
@@ -59,9 +61,22 @@ void printSummary(const CalibrationResult& r) {
         std::cout << "  invariant constant c = " << *r.invariant_constant << "\n";
     std::cout << "  noise sigma " << std::setprecision(4) << r.noise_sigma << ' '
               << noiseSigmaUnit(r) << ", condition number " << r.condition_number << "\n";
+    if (r.loss != RobustLoss::None)
+        std::cout << "  robust: " << toString(r.loss) << " loss, MAD scale " << r.robust_scale
+                  << ' ' << (r.model == ModelKind::Paper ? "nT/m" : "nT") << ", "
+                  << r.outliers.size() << " outliers\n";
+    if (r.validation) {
+        const ValidationSummary& v = *r.validation;
+        std::cout << "  validation: " << v.method << ", " << v.folds << " folds: in-sample RMS "
+                  << v.in_sample_rms << ' ' << v.unit << ", held-out " << v.held_out_rms << ' '
+                  << v.unit << " (ratio " << std::setprecision(3)
+                  << (v.in_sample_rms > 0 ? v.held_out_rms / v.in_sample_rms : 0.0) << ")\n";
+        std::cout << "  " << renderEnglish(noiseFloorMessage(v)) << "\n";
+    }
     std::cout << (r.identifiable ? "identifiable: " : "NOT identifiable: ") << englishVerdict(r)
               << "\n";
     for (const std::string& w : englishWarnings(r)) std::cout << "warning: " << w << "\n";
+    std::cout << "outcome: " << toString(r.outcome) << "\n";
 }
 
 int run(const CalibrateArgs& a) {
@@ -89,6 +104,11 @@ int run(const CalibrateArgs& a) {
                   << a.ct_residual << "'\n";
         return kUsage;
     }
+    if (!parseRobustLoss(a.loss, &o.loss)) {
+        std::cerr << "calibrate: --loss must be none, huber or cauchy, got '" << a.loss << "'\n";
+        return kUsage;
+    }
+    o.validation_folds = a.folds;
     o.uniform_field = !a.non_uniform;
     o.da.seed = a.seed;
     o.da.population = a.population;
@@ -141,8 +161,8 @@ int run(const CalibrateArgs& a) {
         return kBadInput;
     }
     std::cout << "wrote " << a.out << "\n";
-    if (r.status.ok()) return kOk;
-    std::cerr << "calibrate: " << r.status.message << "\n";
+    if (r.outcome == CalibrationOutcome::Calibrated) return kOk;
+    std::cerr << "calibrate: " << toString(r.outcome) << ": " << r.status.message << "\n";
     return kNotIdentifiable;
 }
 
@@ -186,6 +206,12 @@ const CommandRegistration kCalibrate(20, [](CLI::App& root, int& exit_code) {
     cmd->add_flag("--non-uniform", args->non_uniform,
                   "static non-uniform field: estimate the invariant constant c")
         ->excludes(u);
+    cmd->add_option("--loss", args->loss,
+                    "robust loss of the final fit, scaled by the MAD noise: none | huber | cauchy")
+        ->capture_default_str();
+    cmd->add_option("--folds", args->folds,
+                    "held-out validation: K folds of attitude cells (0 = off)")
+        ->capture_default_str();
     cmd->add_flag("-q,--quiet", args->quiet, "no progress on stderr");
     cmd->callback([args, &exit_code] { exit_code = run(*args); });
 });

@@ -29,8 +29,13 @@ const CalibrationData& bigData() {
 }
 
 void runPipeline(benchmark::State& state, const CalibrationData& d, Pipeline p,
-                 std::optional<Objective> obj, CtResidual residual = CtResidual::Entries) {
+                 std::optional<Objective> obj, CtResidual residual = CtResidual::Entries,
+                 bool plain = false) {
     CalibrationOptions o;
+    if (plain) {  // the pipeline as it was before issue 13: least squares, no validation
+        o.loss = RobustLoss::None;
+        o.validation_folds = 0;
+    }
     o.pipeline = p;
     o.objective = obj;
     o.ct_residual = residual;
@@ -68,6 +73,10 @@ void BM_PaperDaLmCtPerSample(benchmark::State& s) {
 void BM_100kDefault(benchmark::State& s) {
     runPipeline(s, bigData(), Pipeline::Default, {});
 }
+// Issue 13's budget: robust loss plus 5-fold validation <= 3x the plain default, same run.
+void BM_100kDefaultPlain(benchmark::State& s) {
+    runPipeline(s, bigData(), Pipeline::Default, {}, CtResidual::Entries, true);
+}
 void BM_100kLinear(benchmark::State& s) {
     runPipeline(s, bigData(), Pipeline::Linear, {});
 }
@@ -103,6 +112,7 @@ BENCHMARK(BM_PaperLmCtPerSample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperDaLmCt)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperDaLmCtPerSample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_100kDefault)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_100kDefaultPlain)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_100kLinear)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_100kLmCt)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_100kLmCtPerSample)->Unit(benchmark::kMillisecond)->Iterations(1);

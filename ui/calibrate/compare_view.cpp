@@ -239,6 +239,10 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
         auto* item = new QTableWidgetItem(cells[k]);
         if (k >= kCtMax) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         if (k == kOutcome) item->setForeground(QColor(outcomeColour(outcomeOf(r))));
+        // A fit that is not a calibration is a red row, whatever its numbers look like.
+        const Outcome outcome = outcomeOf(r);
+        if (outcome != Outcome::Success && outcome != Outcome::Cancelled)
+            item->setBackground(QColor(249, 222, 220));
         // The final cost is in the objective's own units, so it is a tooltip, not a column.
         QString tip = tr("Final cost %1 (%2)").arg(num(r.final_cost), objectiveName(r));
         if (!r.status.ok() || !r.warnings.empty()) tip += '\n' + verdictText(r);

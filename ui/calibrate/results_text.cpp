@@ -15,6 +15,21 @@ QString num(double v) {
 }  // namespace
 
 Outcome outcomeOf(const CalibrationResult& r) {
+    switch (r.outcome) {
+        case CalibrationOutcome::Calibrated:
+            break;
+        case CalibrationOutcome::NotIdentifiable:
+            return Outcome::NotIdentifiable;
+        case CalibrationOutcome::NotConverged:
+            return Outcome::NotConverged;
+        case CalibrationOutcome::MadeWorse:
+            return Outcome::MadeWorse;
+        case CalibrationOutcome::Cancelled:
+            return Outcome::Cancelled;
+        case CalibrationOutcome::Failed:
+            return Outcome::Failed;
+    }
+    // A result core did not finish (e.g. cancelled before any stage) still says what it is.
     switch (r.status.code) {
         case StatusCode::Cancelled:
             return Outcome::Cancelled;
@@ -41,6 +56,9 @@ QString outcomeTitle(Outcome o) {
         case Outcome::NotConverged:
             return QCoreApplication::translate("Results",
                                                "Not converged: do not use this calibration");
+        case Outcome::MadeWorse:
+            return QCoreApplication::translate("Results",
+                                               "Made worse: do not use this calibration");
         case Outcome::Cancelled:
             return QCoreApplication::translate("Results", "Cancelled");
         case Outcome::Failed:
@@ -70,6 +88,12 @@ QString verdictText(const CalibrationResult& r) {
         text += statusMessageText(r);
     }
     if (text.isEmpty()) text = outcomeTitle(outcomeOf(r));
+    // The lab manager's pass/fail: held-out residual against the floor the noise allows.
+    if (r.validation && r.validation->folds >= 2)
+        text +=
+            ' ' + QCoreApplication::translate("Results", "Validation (%1 folds): %2.")
+                      .arg(r.validation->folds)
+                      .arg(QString::fromStdString(renderEnglish(noiseFloorMessage(*r.validation))));
     return text;
 }
 

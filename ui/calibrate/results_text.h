@@ -9,7 +9,8 @@
 
 namespace tensorcal::ui {
 
-enum class Outcome { Success, NotIdentifiable, NotConverged, Cancelled, Failed };
+// Core's CalibrationOutcome for display (Success = calibrated).
+enum class Outcome { Success, NotIdentifiable, NotConverged, MadeWorse, Cancelled, Failed };
 
 Outcome outcomeOf(const CalibrationResult& result);
 QString outcomeTitle(Outcome outcome);                 // "Calibrated", "Not identifiable", ...

@@ -288,8 +288,15 @@ CalibrationResult resultFromFile(const CalibrationFile& file, const Dataset& log
     r.noise_sigma = file.noise_sigma;
     r.condition_number = file.condition_number;
     r.seed = file.seed;
+    r.outcome = file.outcome;
+    r.loss = file.loss;
+    r.robust_scale = file.robust_scale;
+    r.validation = file.validation;
     if (!file.identifiable)
         r.status = Status::error(StatusCode::NotIdentifiable, joinEnglish(file.verdict));
+    if (file.outcome == CalibrationOutcome::NotConverged ||
+        file.outcome == CalibrationOutcome::MadeWorse)
+        r.status = Status::error(StatusCode::NotConverged, toString(file.outcome));
     // Parameters: every sensor whose correction is not the identity (or has uncertainties).
     for (int s = 0; s < int(file.correction.sensors.size()); ++s) {
         const SensorCorrection& c = file.correction.sensors[std::size_t(s)];

@@ -13,6 +13,7 @@
 
 #include "tensorcal/dataset.h"
 #include "tensorcal/geometry.h"
+#include "tensorcal/message.h"
 #include "tensorcal/model.h"
 #include "tensorcal/status.h"
 #include "tensorcal/tensor.h"
@@ -40,6 +41,25 @@ enum class Pipeline {
     DALM,     // Dragonfly Algorithm global search, then LM (the paper)
 };
 
+// What a calibration is worth, in one word (rules in decideOutcome below). Exit codes of the
+// CLI: calibrated 0; not_identifiable, not_converged and made_worse 3.
+enum class CalibrationOutcome {
+    Calibrated,       // converged, structurally identifiable, residual no larger than before
+    NotIdentifiable,  // a null direction of the scaled problem (or too few samples)
+    NotConverged,     // the last solver stage stopped without meeting its tolerances
+    MadeWorse,        // the residual after is larger than before
+    Cancelled,
+    Failed,  // no fit ran: bad input or options
+};
+
+// Robust loss of the final fit (Ceres' HuberLoss / CauchyLoss, the same rho in the reweighted
+// closed form), scaled by a MAD noise estimate: see robust.h.
+enum class RobustLoss { None, Huber, Cauchy };
+
+const char* toString(CalibrationOutcome o);  // "calibrated", "not_identifiable", ...
+bool parseOutcome(const std::string& text, CalibrationOutcome* out);
+const char* toString(RobustLoss l);  // "none", "huber", "cauchy"
+bool parseRobustLoss(const std::string& text, RobustLoss* out);
 const char* toString(Objective o);
 const char* toString(Pipeline p);
 const char* toString(CtResidual r);  // "entries", "per-sample"
@@ -92,6 +112,9 @@ struct CalibrationOptions {
     LmOptions lm;
     int threads = 0;  // 0 = hardware concurrency; results do not depend on it
     int sensor = 0;   // scalar model: the sensor to calibrate (0-based)
+    RobustLoss loss = RobustLoss::Huber;
+    // Held-out validation: K folds of attitude cells (validation.h); 0 = off, else >= 2.
+    int validation_folds = 5;
     ProgressCallback progress;
     const std::atomic<bool>* cancel = nullptr;
 
@@ -102,7 +125,8 @@ struct CalibrationOptions {
 struct CalibrationData {
     ArrayGeometry geometry = crossGeometry();
     std::vector<Readings> measured_nT;
-    std::vector<double> f_ref_nT;  // empty, or one per sample
+    std::vector<double> f_ref_nT;    // empty, or one per sample
+    std::vector<std::int64_t> line;  // empty, or the log line of each sample (for messages)
 };
 
 // Calibration data from a log: complete samples (pairs two-pass logs first), with f_ref when
@@ -129,6 +153,26 @@ struct StageSummary {
     double initial_cost = 0.0, final_cost = 0.0;
     double seconds = 0.0;
     std::string message;  // e.g. Ceres' termination reason
+    // False when the stage stopped at its iteration limit or failed without meeting its
+    // tolerances (an LM stage); closed forms and searches always count as converged.
+    bool converged = true;
+};
+
+// K-fold validation by attitude cell: each fold's samples are predicted by a fit that did not
+// see them. RMS over the samples that are not outliers, in the fit residual's unit.
+struct ValidationSummary {
+    std::string method;  // e.g. "k-fold by attitude cell (30 cells), closed form"
+    int folds = 0;
+    int cells = 0;
+    double in_sample_rms = 0.0;  // the full fit's residual
+    double held_out_rms = 0.0;   // each sample's residual from the fit without its fold
+    std::string unit;            // "nT/m" (tensor components) or "nT" (|B| - F)
+    // The user's quantity: held-out C_T (paper model) or | |B| - F | (scalar), RMS, and the
+    // floor that the estimated sensor noise allows for it (same unit).
+    std::string quantity;  // "C_T" or "|B| - F"
+    double held_out_quantity_rms = 0.0;
+    double noise_floor = 0.0;
+    std::string quantity_unit;
 };
 
 // Too few (complete) samples for the parameters: the fit did not run.
@@ -151,6 +195,7 @@ std::vector<UndeterminedGroup> undeterminedGroups(const std::vector<std::string>
 
 struct CalibrationResult {
     Status status;
+    CalibrationOutcome outcome = CalibrationOutcome::Calibrated;
     ModelKind model = ModelKind::Paper;
     Objective objective = Objective::Components;
     Pipeline pipeline_requested = Pipeline::Default;
@@ -175,6 +220,12 @@ struct CalibrationResult {
     int rank = 0;  // paper model: determined directions of the covariance, of parameters.size()
     std::optional<SampleShortfall> too_few_samples;
     std::vector<Message> warnings;
+    // Robust fit: the loss used, its MAD scale (fit residual unit), the samples whose residual
+    // exceeds the outlier threshold (0-based indices into the data) and the final weights.
+    RobustLoss loss = RobustLoss::None;
+    double robust_scale = 0.0;
+    std::vector<int> outliers;
+    std::optional<ValidationSummary> validation;
     std::vector<StageSummary> stages;
     std::uint64_t seed = 0;
     int samples = 0;
@@ -191,5 +242,16 @@ CalibrationResult calibrate(const CalibrationData& data, const CalibrationOption
 std::string englishVerdict(const CalibrationResult& result);
 std::string englishPipelineReason(const CalibrationResult& result);  // empty when none
 std::vector<std::string> englishWarnings(const CalibrationResult& result);
+
+// The verdict's pass/fail line: "held-out C_T RMS x nT/m: at the noise floor (...)" when the
+// held-out quantity is within 1.5 times the floor, else "... 3.1 times the noise floor (...):
+// model error remains".
+Message noiseFloorMessage(const ValidationSummary& v);
+
+// The outcome of a finished result, in this order: cancelled, failed (bad input), not
+// identifiable, made worse (RMS and median of the residual after both above before: C_T for
+// the paper model, | |B| - F | for the scalar and full models), not converged (a stage with
+// converged == false), else calibrated.
+CalibrationOutcome decideOutcome(const CalibrationResult& result);
 
 }  // namespace tensorcal

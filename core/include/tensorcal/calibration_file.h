@@ -48,6 +48,8 @@ struct CalibrationFile {
     bool identifiable = true;
     std::vector<Message> verdict;  // clauses, joinEnglish()
     std::vector<Message> warnings;
+    // Optional on read: a file without it is calibrated when identifiable, else not identifiable.
+    CalibrationOutcome outcome = CalibrationOutcome::Calibrated;
     std::vector<StageSummary> stages;  // what ran, in order (the solver summary)
     std::optional<double> invariant_constant;
     std::optional<CtResidual> ct_residual;    // objective ct: the residual LM ran
@@ -55,6 +57,11 @@ struct CalibrationFile {
     ResidualStats field_before, field_after;  // nT
     double final_cost = 0.0, noise_sigma = 0.0, condition_number = 0.0;
     int samples = 0;
+    // "fit": the robust loss, its MAD scale (fit residual unit) and the outlier count.
+    RobustLoss loss = RobustLoss::None;
+    double robust_scale = 0.0;
+    int outliers = 0;
+    std::optional<ValidationSummary> validation;
     // Provenance.
     std::string log_path, log_sha256, software_version, created_utc;
 };

@@ -84,6 +84,34 @@ TENSORCAL_MESSAGE(CalTruthVerdict, "cal_truth_verdict", Severity::Info,
 TENSORCAL_MESSAGE(CalOtherLog, "cal_other_log", Severity::Warning,
                   "The calibration was computed from another log (SHA-256 {sha256}...): the "
                   "statistics are those of this log.")
+TENSORCAL_MESSAGE(CalImprecise, "cal_imprecise", Severity::Warning,
+                  "{n} {n|parameter is|parameters are} determined but imprecise (noise-limited, "
+                  "not a missing rotation): {list}")
+TENSORCAL_MESSAGE(CalNotConverged, "cal_not_converged", Severity::Error,
+                  "the {stage} stage stopped without meeting its tolerances: {reason}")
+TENSORCAL_MESSAGE(CalMadeWorse, "cal_made_worse", Severity::Error,
+                  "the correction makes the data worse: {quantity} RMS {after} {unit} after, "
+                  "{before} {unit} before")
+TENSORCAL_MESSAGE(CalOutliers, "cal_outliers", Severity::Warning,
+                  "{n} {n|sample|samples} with a residual beyond the outlier threshold "
+                  "(chi-square 0.9999 of the MAD noise {sigma} {unit}) down-weighted by the "
+                  "{loss} loss; {where}: {list}")
+TENSORCAL_MESSAGE(CalRobustNotApplied, "cal_robust_not_applied", Severity::Warning,
+                  "robust loss not applied to the {objective} objective: the fit is least "
+                  "squares, so outliers weigh fully")
+TENSORCAL_MESSAGE(CalOverfitting, "cal_overfitting", Severity::Warning,
+                  "overfitting: the held-out residual ({held_out} {unit} RMS) is {ratio} times the "
+                  "in-sample one ({in_sample} {unit}); more attitudes would fix it")
+TENSORCAL_MESSAGE(CalNoiseFloor, "cal_noise_floor", Severity::Info,
+                  "held-out {quantity} RMS {held_out} {unit}: at the noise floor ({floor} {unit} "
+                  "from the estimated sensor noise)")
+TENSORCAL_MESSAGE(CalAboveNoiseFloor, "cal_above_noise_floor", Severity::Warning,
+                  "held-out {quantity} RMS {held_out} {unit}: {ratio} times the noise floor "
+                  "({floor} {unit} from the estimated sensor noise): model error remains")
+TENSORCAL_MESSAGE(CalFieldFromEllipsoid, "cal_field_from_ellipsoid", Severity::Warning,
+                  "no total field given (--field) and no f_ref column: F = {field} nT, the "
+                  "geometric-mean radius of the fitted ellipsoid (det P = 1: the sensor keeps "
+                  "its own mean gain), so the absolute scale of the sensor is not determined")
 
 // --- positioning ---------------------------------------------------------------------------
 TENSORCAL_MESSAGE(PosWeakSignal, "pos_weak_signal", Severity::Warning,

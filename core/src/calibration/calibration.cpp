@@ -155,6 +155,8 @@ bool CalibrationOptions::isValid(std::string* why) const {
     if (model != ModelKind::Paper && objective && *objective != Objective::Scalar)
         return fail(std::string("model '") + toString(model) +
                     "' fits |P B + Q| = F: only objective 'scalar' applies");
+    if (validation_folds < 0 || validation_folds == 1 || validation_folds > 100)
+        return fail("validation folds must be 0 (off) or in [2, 100]");
     if (model == ModelKind::Full && !uniform_field)
         return fail("the full model aligns sensors in a uniform field (--uniform)");
     return true;
@@ -228,13 +230,17 @@ CalibrationData calibrationData(const Dataset& log) {
     bool all_f = paired->has_f_ref;
     d.measured_nT.reserve(paired->samples.size());
     d.f_ref_nT.reserve(paired->samples.size());
+    bool all_lines = paired == &log;  // a paired sample has no one line
     for (const Sample& s : paired->samples) {
         if (!paired->allMeasured(s)) continue;
         d.measured_nT.push_back(s.b_nT);
+        d.line.push_back(s.line);
+        all_lines = all_lines && s.line > 0;
         d.f_ref_nT.push_back(s.f_ref_nT);
         all_f = all_f && std::isfinite(s.f_ref_nT) && s.f_ref_nT > 0.0;
     }
     if (!all_f) d.f_ref_nT.clear();
+    if (!all_lines) d.line.clear();
     return d;
 }
 
@@ -250,6 +256,7 @@ CalibrationResult calibrate(const CalibrationData& data, const CalibrationOption
             st = validateData(data, options);
         if (!st.ok()) {
             res.status = st;
+            res.outcome = CalibrationOutcome::Failed;
             res.model = options.model;
             res.pipeline_requested = options.pipeline;
             return res;
@@ -267,9 +274,11 @@ CalibrationResult calibrate(const CalibrationData& data, const CalibrationOption
         }
         res.samples = static_cast<int>(data.measured_nT.size());
         if (options.model != ModelKind::Scalar) fillInvariantStats(data, res);
+        detail::finishOutcome(res);
     } catch (const std::exception& e) {  // e.g. bad_alloc: never let it cross the API
         res.status =
             Status::error(StatusCode::BadInput, std::string("calibration failed: ") + e.what());
+        res.outcome = CalibrationOutcome::Failed;
     }
     res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return res;

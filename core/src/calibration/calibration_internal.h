@@ -11,6 +11,7 @@
 #include "calibration/covariance.h"
 #include "calibration/linear_compression.h"
 #include "calibration/objectives.h"
+#include "calibration/robust.h"
 #include "tensorcal/calibration.h"
 
 namespace tensorcal::detail {
@@ -32,6 +33,8 @@ class ProgressSink {
 
 // A least-squares problem whose parameter blocks live inside it (stable addresses).
 struct LsProblem {
+    LsProblem() = default;
+    explicit LsProblem(const ceres::Problem::Options& options) : problem(options) {}
     ceres::Problem problem;
     std::vector<double*> blocks;  // in parameter-vector order
     std::vector<int> sizes;
@@ -79,7 +82,8 @@ Evaluation evaluate(LsProblem& ls, RFactor* jacobian);
 bool solveComponentsLinear(const PaperData& data, double x[kPaperParams]);
 
 // R factor of the components objective's Jacobian (block diagonal, built from 4-column blocks).
-void componentsRFactor(const PaperData& data, RFactor* rf);
+// With weights, the rows of each pair scaled by sqrt(w) (the robust fit's covariance).
+void componentsRFactor(const PaperData& data, RFactor* rf, const PairWeights* w = nullptr);
 
 PaperData makePaperData(const CalibrationData& data);
 
@@ -87,6 +91,23 @@ PaperData makePaperData(const CalibrationData& data);
 CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationOptions& options);
 CalibrationResult calibrateScalar(const CalibrationData& data, const CalibrationOptions& options);
 CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOptions& options);
+
+// Outcome and its messages (outcome.cpp). addWarning keeps the Message and its English.
+void addWarning(CalibrationResult& r, Message m);
+// One warning naming the imprecise parameters with their values and sds.
+void warnImprecise(CalibrationResult& r, const std::vector<Parameter>& params,
+                   const std::vector<bool>& imprecise);
+// Sets r.outcome (decideOutcome) and, for made_worse and not_converged, the status and a
+// warning that says so.
+void finishOutcome(CalibrationResult& r);
+// The outliers' warning: the first 20 as log lines (data.line) or sample numbers.
+void warnOutliers(CalibrationResult& r, const CalibrationData& data, double sigma,
+                  const char* unit);
+
+// Uniform field: the fraction of 0.5 sum C_T^2 that one Gauss-Newton step from x would remove
+// (C_T^2 is linear least squares in the 7 tensor entries). Near 0 at a minimum of the C_T cost;
+// near 1 where an invariant objective stalled in a spurious minimum (I1 = 0, C_T large).
+double ctGaussNewtonReduction(const PaperData& d, const double* x);
 
 // Parameter names for sensor s (0-based): "P3[0][1]" ... "Q3[2]".
 std::vector<std::string> sensorParamNames(int sensor);

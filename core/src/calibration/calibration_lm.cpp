@@ -182,6 +182,8 @@ LmOutcome runLm(LsProblem& ls, const CalibrationOptions& o, ProgressSink& sink) 
         out.stage.message += " (linear residual: LM on its compressed form (" + method + "), " +
                              std::to_string(rows) + " rows to " +
                              std::to_string(target->NumResiduals()) + ")";
+    out.stage.converged = summary.termination_type == ceres::CONVERGENCE ||
+                          summary.termination_type == ceres::USER_SUCCESS;
     if (summary.termination_type == ceres::USER_FAILURE || sink.stopped())
         out.status = Status::error(StatusCode::Cancelled, makeMessage(MessageCode::CalCancelled));
     else if (summary.termination_type == ceres::FAILURE)

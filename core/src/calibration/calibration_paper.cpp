@@ -6,11 +6,17 @@
 #include <thread>
 
 #include "calibration/calibration_internal.h"
+#include "calibration/robust.h"
 #include "calibration/trust_region.h"
+#include "calibration/validation.h"
 #include "tensorcal/dragonfly.h"
 
 namespace tensorcal::detail {
 namespace {
+
+// Fraction of sum C_T^2 a Gauss-Newton step may still remove at a converged invariant fit: with
+// noise the I1 and C_T minima differ by ~p / N (a few %); a stall leaves nearly all of it.
+constexpr double kStalledReduction = 0.5;
 
 struct Plan {
     Objective objective = Objective::Components;
@@ -284,6 +290,38 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
             return res;
         }
         if (!lm.status.ok()) res.warnings.push_back(messageOf(lm.status));
+        // An invariant objective can converge in its own terms where C_T, the quantity the
+        // user sees, is far from its minimum (I1 = 0 on a large set): that is not converged.
+        if (o.uniform_field && !with_c && plan.objective != Objective::Components) {
+            const double reduction = ctGaussNewtonReduction(d, prob.x);
+            const double zero[kPaperParams] = {};
+            const double raw = paperCost(d, Objective::CT, zero, false);
+            const double now = paperCost(d, Objective::CT, prob.x, false);
+            // Relative to the raw cost too: at the rounding floor any fraction is noise.
+            if (reduction > kStalledReduction && reduction * now > 1e-6 * raw) {
+                StageSummary& st = res.stages.back();
+                st.converged = false;
+                std::ostringstream why;
+                why << "C_T is not at a minimum: one Gauss-Newton step on sum C_T^2 would remove "
+                    << 100.0 * reduction << " % of it";
+                st.message += "; " + why.str();
+            }
+        }
+    }
+
+    // Robust refit: the components residual is linear, so the robust M-estimate is the
+    // reweighted closed form (the same rho as Ceres' losses). Invariant objectives keep LS.
+    RobustRefit robust;
+    const bool robust_fit = o.loss != RobustLoss::None && plan.objective == Objective::Components;
+    if (robust_fit) {
+        robust = robustComponentsRefit(d, o.loss, prob.x);
+        res.stages.push_back(robust.stage);
+        res.loss = o.loss;
+        res.robust_scale = robust.sigma;
+        res.outliers = robust.outliers;
+    } else if (o.loss != RobustLoss::None) {
+        addWarning(res, makeMessage(MessageCode::CalRobustNotApplied,
+                                    {MessageArg::str("objective", toString(plan.objective))}));
     }
 
     // Covariance and identifiability at the solution.
@@ -297,8 +335,13 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         // residuals have no useful Jacobian (a norm's kink, I1's quadratic zero); in a uniform
         // field every component is 0 there, so the components residual carries the same
         // information smoothly.
-        componentsRFactor(d, &rf);
-        ev.ssr = 2.0 * paperCost(d, Objective::Components, prob.x, false);
+        componentsRFactor(d, &rf, robust_fit ? &robust.weights : nullptr);
+        ev.ssr = 0.0;
+        for (int pair = 0; pair < 2; ++pair) {
+            const std::vector<double> e2 = componentsResidual2(d, prob.x, pair);
+            for (std::size_t i = 0; i < e2.size(); ++i)
+                ev.ssr += (robust_fit ? robust.weights.w[pair][i] : 1.0) * e2[i];
+        }
         ev.residuals = 6L * static_cast<long>(d.samples.size());
     } else {
         ev = evaluate(prob, &rf);
@@ -306,7 +349,9 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
     if (o.uniform_field && plan.objective != Objective::Components) {
         res.warnings.push_back(makeMessage(MessageCode::CalSdFromComponents));
     }
-    const CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals);
+    CovarianceLimits limits;
+    limits.field_scale_nT = d.field_scale_nT;
+    const CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals, limits);
     res.noise_sigma = cov.sigma;
     res.condition_number = cov.condition_number;
     res.rank = cov.rank;
@@ -354,6 +399,14 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
             makeMessage(MessageCode::CalRank,
                         {MessageArg::count("rank", cov.rank), MessageArg::count("p", p)}));
         res.status = notIdentifiable(res.verdict);
+    }
+    warnImprecise(res, res.parameters, cov.imprecise);
+    warnOutliers(res, data, robust.sigma, "nT/m");
+    if (o.validation_folds >= 2 && plan.objective == Objective::Components && res.identifiable) {
+        ValidationSummary v = validatePaperComponents(data, d, robust.weights, prob.x, res.outliers,
+                                                      o.validation_folds);
+        if (v.folds >= 2) res.validation = std::move(v);
+        warnValidation(res);
     }
     return res;
 }

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "calibration/calibration_internal.h"
+#include "calibration/validation.h"
 
 namespace tensorcal::detail {
 namespace {
@@ -52,20 +53,40 @@ struct ScalarChunkCost {
 
 class ScalarProblem : public LsProblem {
   public:
-    explicit ScalarProblem(const ScalarData& d) {
+    // With a loss, one block per sample (Ceres applies a loss per block), each block's rows in
+    // sample order either way; samples with train[i] == 0 are left out.
+    explicit ScalarProblem(const ScalarData& d, ceres::LossFunction* loss = nullptr,
+                           const std::vector<char>* train = nullptr)
+        : LsProblem(lossOptions()) {
         blocks = {x};
         sizes = {kScalarParams};
         const int n = static_cast<int>(d.b.size());
-        for (int b = 0; b < n; b += 256) {
-            const int e = std::min(n, b + 256);
+        const int chunk = loss || train ? 1 : 256;
+        for (int b = 0; b < n; b += chunk) {
+            if (train && !(*train)[std::size_t(b)]) continue;
+            const int e = std::min(n, b + chunk);
             problem.AddResidualBlock(
                 new ceres::AutoDiffCostFunction<ScalarChunkCost, ceres::DYNAMIC, kScalarParams>(
                     new ScalarChunkCost{&d, b, e}, e - b),
-                nullptr, x);
+                loss, x);
         }
     }
     double x[kScalarParams] = {};
+
+  private:
+    static ceres::Problem::Options lossOptions() {
+        ceres::Problem::Options po;
+        po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // one loss, shared
+        return po;
+    }
 };
+
+// |P B + Q| - F per sample at the problem's x.
+std::vector<double> scalarResiduals(const ScalarData& d, const double* x) {
+    std::vector<double> r(d.b.size());
+    ScalarChunkCost{&d, 0, int(d.b.size())}(x, r.data());
+    return r;
+}
 
 // Algebraic ellipsoid fit in units of Fs: u^T M u + 2 n^T u + d = 0 with u = b / Fs, then
 // P0 with P0^T P0 = F^2 M / k (k = c^T M c - d, c the centre). Keeps P0 = I, Q0 = -centre
@@ -115,7 +136,46 @@ struct ScalarFit {
     std::vector<Message> verdict;
     std::optional<SampleShortfall> too_few_samples;
     StageSummary stage;
+    std::optional<StageSummary> robust_stage;
+    std::vector<Message> messages;
+    std::vector<bool> imprecise;
+    double robust_scale = 0.0;
+    std::vector<int> outliers;
+    std::optional<ValidationSummary> validation;
 };
+
+// K-fold by attitude: each fold refit by LM (the same loss) from the full solution.
+std::optional<ValidationSummary> validateScalar(const CalibrationData& data, const ScalarData& d,
+                                                int sensor, const double* x,
+                                                ceres::LossFunction* loss,
+                                                const std::vector<double>& in_e2,
+                                                const std::vector<int>& outliers,
+                                                const CalibrationOptions& o) {
+    const FoldPlan plan = attitudeFolds(data, sensor, o.validation_folds);
+    if (plan.folds < 2) return std::nullopt;
+    CalibrationOptions quiet = o;
+    quiet.progress = nullptr;
+    const FoldFit fit = [&](const std::vector<char>& train, std::vector<double>& e2) {
+        ScalarProblem fold(d, loss, &train);
+        std::copy(x, x + kScalarParams, fold.x);
+        ProgressSink sink(quiet);
+        if (runLm(fold, quiet, sink).status.code == StatusCode::Cancelled) return false;
+        const std::vector<double> r = scalarResiduals(d, fold.x);
+        for (std::size_t i = 0; i < r.size(); ++i)
+            if (!train[i]) e2[i] = r[i] * r[i];
+        return true;
+    };
+    ValidationSummary v = kFold(plan, in_e2, 1, outliers, fit);
+    if (v.folds < 2) return std::nullopt;
+    v.method = "k-fold by attitude cell (" + std::to_string(plan.cells) + " cells of sensor " +
+               std::to_string(sensor + 1) + "'s field direction), LM per fold";
+    v.unit = v.quantity_unit = "nT";
+    v.quantity = "|B| - F";
+    v.held_out_quantity_rms = v.held_out_rms;
+    const double noise = readingNoise(data, sensor);
+    v.noise_floor = std::isfinite(noise) ? std::min(noise, v.in_sample_rms) : v.in_sample_rms;
+    return v;
+}
 
 ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, int sensor,
                     std::vector<Message>* warnings, ProgressSink& sink) {
@@ -132,9 +192,7 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
     } else if (!data.f_ref_nT.empty()) {
         d.F = data.f_ref_nT;
     } else {
-        d.F.assign(n, median);
-        warnings->push_back(
-            makeMessage(MessageCode::CalNoTotalField, {MessageArg::fixed("F", median, "nT")}));
+        d.F.assign(n, median);  // rescaled to the ellipsoid's radius after the fit
     }
     d.scale = median > 0 ? median : 50000.0;
     d.inv_scale = 1.0 / d.scale;
@@ -156,9 +214,8 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
         d.P0 *= F_mean / median;
         warnings->push_back(makeMessage(MessageCode::CalEllipsoidFitFailed));
     }
-    for (int i = 0; i < n; ++i) fit.field_before.push_back(d.b[i].norm() - d.F[i]);
-    ScalarProblem prob(d);
-    const LmOutcome lm = runLm(prob, o, sink);
+    ScalarProblem first(d);
+    const LmOutcome lm = runLm(first, o, sink);
     fit.stage = lm.stage;
     fit.stage.message = "from the algebraic ellipsoid fit; " + fit.stage.message;
     if (lm.status.code == StatusCode::Cancelled || lm.status.code == StatusCode::BadInput) {
@@ -166,27 +223,113 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
         return fit;
     }
     if (!lm.status.ok()) warnings->push_back(messageOf(lm.status));
+    // Robust refit from the least-squares solution: Ceres' loss per sample, its scale from the
+    // MAD of the least-squares residuals (robust.h).
+    std::unique_ptr<ceres::LossFunction> loss;
+    double a = 0.0;
+    ScalarProblem* prob = &first;
+    std::unique_ptr<ScalarProblem> robust_prob;
+    if (o.loss != RobustLoss::None) {
+        // The least-squares fit is pulled by the outliers, so its MAD overstates the noise:
+        // refit, re-estimate the scale from the robust residuals, until it settles (<= 5 runs).
+        const double* from = first.x;
+        for (int run = 0; run < 5; ++run) {
+            std::vector<double> r2 = scalarResiduals(d, from);
+            for (double& v : r2) v *= v;
+            const double next = lossScale(o.loss, madScale(r2, 1), 1);
+            if (run > 0 && std::abs(next - a) <= 0.05 * a) break;
+            a = next;
+            loss = makeLoss(o.loss, a);
+            if (!loss) break;
+            auto refit = std::make_unique<ScalarProblem>(d, loss.get());
+            std::copy(from, from + kScalarParams, refit->x);
+            const LmOutcome rl = runLm(*refit, o, sink);
+            if (rl.status.code == StatusCode::Cancelled) {
+                fit.status = rl.status;
+                return fit;
+            }
+            fit.robust_stage = rl.stage;
+            fit.robust_stage->stage = "robust-refit";
+            fit.robust_stage->message = std::string(toString(o.loss)) + " loss, scale " +
+                                        std::to_string(a) + " nT (MAD, run " +
+                                        std::to_string(run + 1) + "); " + rl.stage.message;
+            robust_prob = std::move(refit);
+            prob = robust_prob.get();
+            from = prob->x;
+        }
+    }
+    // No field known: F becomes the geometric-mean radius of the fitted ellipsoid, so det P = 1
+    // and the sensor keeps its own mean gain (|P B + Q| = F is unchanged by scaling all three).
+    const bool own_field = !o.field_nT && data.f_ref_nT.empty();
+    double* x = prob->x;
+    if (own_field) {
+        Eigen::Matrix3d P = d.P0;
+        for (int u = 0; u < 6; ++u) P(kUpper[u][0], kUpper[u][1]) += x[u] * d.inv_scale;
+        const double det = P.determinant();
+        if (det > 0.0 && std::isfinite(det)) {
+            const double k = std::cbrt(det);
+            d.P0 /= k;
+            d.Q0 /= k;
+            for (int j = 0; j < kScalarParams; ++j) x[j] /= k;
+            for (double& f : d.F) f /= k;
+            a /= k;
+            if (loss) loss = makeLoss(o.loss, a);
+        }
+        fit.messages.push_back(makeMessage(MessageCode::CalFieldFromEllipsoid,
+                                           {MessageArg::num("field", d.F[0], "nT", 6)}));
+    }
+    for (int i = 0; i < n; ++i) fit.field_before.push_back(d.b[i].norm() - d.F[i]);
+    const std::vector<double> r = scalarResiduals(d, x);
+    std::vector<double> r2(r.size()), w(r.size(), 1.0);
+    for (std::size_t i = 0; i < r.size(); ++i) {
+        r2[i] = r[i] * r[i];
+        if (loss) w[i] = robustWeight(o.loss, r2[i], a);
+    }
+    if (loss) {
+        fit.robust_scale = madScale(r2, 1);
+        fit.outliers = outlierSamples(r2, fit.robust_scale, 1);
+    }
+    // Covariance from the weighted Jacobian (rows in sample order, see ScalarProblem).
     RFactor rf(kScalarParams);
-    const Evaluation ev = evaluate(prob, &rf);
+    Evaluation ev;
+    {
+        ScalarProblem jac(d);
+        std::copy(x, x + kScalarParams, jac.x);
+        ceres::Problem::EvaluateOptions eo;
+        eo.num_threads = 1;
+        ceres::CRSMatrix J;
+        jac.problem.Evaluate(eo, nullptr, nullptr, nullptr, &J);
+        for (int i = 0; i < J.num_rows; ++i)
+            for (int k = J.rows[i]; k < J.rows[i + 1]; ++k) J.values[k] *= std::sqrt(w[i]);
+        rf.addCrs(J);
+    }
+    ev.ssr = 0.0;
+    for (std::size_t i = 0; i < r.size(); ++i) ev.ssr += w[i] * r2[i];
+    ev.residuals = long(r.size());
     fit.final_cost = 0.5 * ev.ssr;
-    const CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals);
+    CovarianceLimits limits;
+    limits.field_scale_nT = d.scale;
+    const CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals, limits);
+    fit.imprecise = cov.imprecise;
     fit.sigma = cov.sigma;
     fit.condition = cov.condition_number;
-    fit.covariance = covarianceMatrix(rf, cov.sigma);
+    fit.covariance = covarianceMatrix(rf, cov.sigma, ev.residuals, limits);
     fit.scale = d.scale;
     fit.correction.P = d.P0;
     fit.correction.Q_nT = d.Q0;
+    if (o.validation_folds >= 2)
+        fit.validation = validateScalar(data, d, sensor, x, loss.get(), r2, fit.outliers, o);
     fit.sd.P.setZero();
     const std::vector<std::string> all = sensorParamNames(sensor);
     std::vector<std::string> names;
     for (int u = 0; u < 6; ++u) {
         const int k = kUpper[u][0], j = kUpper[u][1];
-        fit.correction.P(k, j) += prob.x[u] * d.inv_scale;
+        fit.correction.P(k, j) += x[u] * d.inv_scale;
         fit.sd.P(k, j) = cov.sd[u] * d.inv_scale;
         names.push_back(all[3 * k + j]);
     }
     for (int k = 0; k < 3; ++k) {
-        fit.correction.Q_nT(k) += prob.x[6 + k];
+        fit.correction.Q_nT(k) += x[6 + k];
         fit.sd.Q_nT(k) = cov.sd[6 + k];
         names.push_back(all[9 + k]);
     }
@@ -210,6 +353,25 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
         fit.verdict = describeUndetermined(names, cov.determined);
     fit.verdict.push_back(makeMessage(MessageCode::CalScalarRotation));
     return fit;
+}
+
+// What the scalar fit adds to a result beyond the parameters: the robust stage, its outliers,
+// the warnings and the validation.
+void addScalarExtras(CalibrationResult& res, ScalarFit& fit, const CalibrationData& data,
+                     const CalibrationOptions& o) {
+    if (fit.robust_stage) res.stages.push_back(*fit.robust_stage);
+    for (Message& m : fit.messages) addWarning(res, std::move(m));
+    warnImprecise(res, fit.parameters, fit.imprecise);
+    if (fit.robust_stage) {
+        res.loss = o.loss;
+        res.robust_scale = fit.robust_scale;
+        res.outliers = fit.outliers;
+        warnOutliers(res, data, fit.robust_scale, "nT");
+    }
+    if (fit.identifiable && fit.validation) {
+        res.validation = fit.validation;
+        warnValidation(res);
+    }
 }
 
 }  // namespace
@@ -238,6 +400,7 @@ CalibrationResult calibrateScalar(const CalibrationData& data, const Calibration
     res.correction_sd.sensors[o.sensor] = fit.sd;
     res.parameters = fit.parameters;
     res.stages.push_back(fit.stage);
+    addScalarExtras(res, fit, data, o);
     res.field_before = residualStats(fit.field_before);
     res.field_after = residualStats(fit.field_after);
     res.noise_sigma = fit.sigma;
@@ -267,6 +430,7 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
         return res;
     }
     res.stages.push_back(fit.stage);
+    addScalarExtras(res, fit, data, o);
     res.correction.sensors[0] = fit.correction;
     res.correction_sd.sensors[0] = fit.sd;
     res.parameters = fit.parameters;
@@ -301,7 +465,9 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
             const double ssr = (A * x - rhs).squaredNorm();
             st.final_cost += 0.5 * ssr;
             st.initial_cost += 0.5 * rhs.squaredNorm();
-            const CovarianceReport cov = analyseCovariance(rf, ssr, n);
+            CovarianceLimits limits;
+            limits.field_scale_nT = scale;
+            const CovarianceReport cov = analyseCovariance(rf, ssr, n, limits);
             // Sensor 1's own uncertainty, to first order: x depends on its 9 parameters
             // through the target ref(k) = sum_b P1(k, b) b1(b) + Q1(k), so
             // cov(x) += (A^+ G) C1 (A^+ G)^T with G = d ref(k) / d theta1.

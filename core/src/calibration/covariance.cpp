@@ -14,7 +14,17 @@
 namespace tensorcal::detail {
 namespace {
 constexpr int kChunkRows = 2048;
+
+// The singular value below which the data's spread along a direction is within the noise.
+double nullThreshold(const CovarianceLimits& l, double sigma, long rows) {
+    if (!(l.field_scale_nT > 0.0) || !std::isfinite(sigma) || rows <= 0) return 0.0;
+    return l.null_noise_factor * sigma * std::sqrt(double(rows)) / l.field_scale_nT;
 }
+
+bool isNull(double s, double smax, double noise_null, const CovarianceLimits& l) {
+    return smax == 0.0 || !(s > smax * l.relative_null) || !(s > noise_null);
+}
+}  // namespace
 
 RFactor::RFactor(int params)
     : p_(params), R_(Eigen::MatrixXd::Zero(params, params)), pending_(kChunkRows, params) {}
@@ -61,41 +71,38 @@ CovarianceReport analyseCovariance(const RFactor& rf, double ssr, long n,
     rep.sigma = n > p ? std::sqrt(std::max(0.0, ssr) / double(n - p)) : nan;
     const double smax = s(0);
     rep.condition_number = s(p - 1) > 0 ? smax / s(p - 1) : std::numeric_limits<double>::infinity();
-    // Null directions: numerically zero singular values. Weak directions: determined in
-    // principle, but with a standard deviation beyond any useful value (noise-limited).
-    Eigen::VectorXd null_share = Eigen::VectorXd::Zero(p), var = Eigen::VectorXd::Zero(p),
-                    weak_var = Eigen::VectorXd::Zero(p);
+    rep.imprecise.assign(p, false);
+    const double noise_null = nullThreshold(limits, rep.sigma, n);
+    Eigen::VectorXd null_share = Eigen::VectorXd::Zero(p), var = Eigen::VectorXd::Zero(p);
     for (int k = 0; k < p; ++k) {
-        const bool null = !(s(k) > smax * limits.relative_null) || smax == 0.0;
         const Eigen::VectorXd v2 = V.col(k).array().square();
-        if (null) {
+        if (isNull(s(k), smax, noise_null, limits)) {
             null_share += v2;
             continue;
         }
-        const double dir_sd = rep.sigma / s(k);
         var += v2 / (s(k) * s(k));
-        if (!(std::isfinite(dir_sd) && dir_sd <= limits.max_sd))
-            weak_var += v2 / (s(k) * s(k));
-        else
-            ++rep.rank;
+        ++rep.rank;
     }
     for (int j = 0; j < p; ++j) {
-        const double weak_sd = rep.sigma * std::sqrt(weak_var(j));
-        rep.determined[j] = null_share(j) < 1e-4 && !(weak_sd > limits.max_sd);
-        if (rep.determined[j]) rep.sd[j] = rep.sigma * std::sqrt(var(j));
+        rep.determined[j] = null_share(j) < 1e-4;
+        if (!rep.determined[j]) continue;
+        rep.sd[j] = rep.sigma * std::sqrt(var(j));
+        rep.imprecise[j] = !(rep.sd[j] <= limits.imprecise_sd);
     }
     return rep;
 }
 
-Eigen::MatrixXd covarianceMatrix(const RFactor& rf, double sigma, const CovarianceLimits& limits) {
+Eigen::MatrixXd covarianceMatrix(const RFactor& rf, double sigma, long rows,
+                                 const CovarianceLimits& limits) {
     const int p = rf.params();
     Eigen::MatrixXd C = Eigen::MatrixXd::Zero(p, p);
     if (p == 0 || !std::isfinite(sigma)) return C;
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(rf.R(), Eigen::ComputeFullV);
     const Eigen::VectorXd s = svd.singularValues();
     const Eigen::MatrixXd& V = svd.matrixV();
+    const double noise_null = nullThreshold(limits, sigma, rows);
     for (int k = 0; k < p; ++k)
-        if (s(k) > s(0) * limits.relative_null && s(0) > 0.0)
+        if (!isNull(s(k), s(0), noise_null, limits))
             C += (sigma * sigma / (s(k) * s(k))) * V.col(k) * V.col(k).transpose();
     return C;
 }

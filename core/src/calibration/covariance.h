@@ -28,21 +28,32 @@ class RFactor {
     int pending_rows_ = 0;
 };
 
+// Null directions, relative to the data's precision. A unit step of a scaled parameter is 1 nT
+// at the field scale Fs, so a step of the field's own size along direction k changes the
+// residuals by s_k Fs (2-norm), an RMS of s_k Fs / sqrt(rows) per residual. The direction is
+// structurally null when that RMS is below null_noise_factor times the residual noise sigma:
+// the data spread along it no more than their noise does. A rotation about z only leaves the
+// z component varying by its noise alone: RMS ~0.3 sigma for the paper model, ~0.5 sigma for
+// the scalar one; a real but weakly covered direction (a hand-rotated sensor, condition 39)
+// sits at ~2 sigma and is determined, with its (large) sd reported. Noise-free data fall back
+// to relative_null (rounding). A determined parameter beyond imprecise_sd gets a warning that
+// names it with its sd, never "not determined".
 struct CovarianceLimits {
-    // Singular values below this fraction of the largest are null directions.
-    double relative_null = 1e-10;
-    // A parameter whose standard deviation from noise-limited directions exceeds this (scaled
-    // units: nT, so 100 nT = 0.18 % of P at 55000 nT) is not determined: an offset known to
-    // 100 nT is a 500 nT/m tensor error on a 0.2 m baseline.
-    double max_sd = 100.0;
+    double relative_null = 1e-10;  // s_k / s_max below this: null whatever the noise
+    double null_noise_factor = 1.0;
+    double field_scale_nT = 0.0;  // Fs of the scaled parameters; 0 = no noise-relative test
+    // A determined parameter with an sd beyond this (scaled units: nT, so 100 nT = 0.18 % of P
+    // at 55000 nT) is imprecise: an offset known to 100 nT is a 500 nT/m error on 0.2 m.
+    double imprecise_sd = 100.0;
 };
 
 struct CovarianceReport {
     std::vector<double> sd;  // per parameter, scaled units; NaN when not determined
     std::vector<bool> determined;
+    std::vector<bool> imprecise;    // determined, but sd > imprecise_sd
     double sigma = 0.0;             // sqrt(SSR / (N - p)): residual noise used for whitening
     double condition_number = 0.0;  // s_max / s_min (inf when singular)
-    int rank = 0;                   // directions that count as determined
+    int rank = 0;                   // directions that are not null
 };
 
 CovarianceReport analyseCovariance(const RFactor& R, double ssr, long residual_count,
@@ -50,7 +61,7 @@ CovarianceReport analyseCovariance(const RFactor& R, double ssr, long residual_c
 
 // Full covariance sigma^2 (R^T R)^+ over the directions that are not null (scaled units), for
 // propagating one fit's uncertainty into another (e.g. the full model's reference sensor).
-Eigen::MatrixXd covarianceMatrix(const RFactor& R, double sigma,
+Eigen::MatrixXd covarianceMatrix(const RFactor& R, double sigma, long residual_count,
                                  const CovarianceLimits& limits = {});
 
 // The verdict's clauses for the undetermined parameters (names in the same order as sd).

@@ -33,7 +33,7 @@ PaperData makePaperData(const CalibrationData& data) {
     return d;
 }
 
-void componentsRFactor(const PaperData& d, RFactor* rf) {
+void componentsRFactor(const PaperData& d, RFactor* rf, const PairWeights* w) {
     // The components Jacobian is block diagonal: for sensor s and row k, the 4 parameters
     // (dP row k, Q k) see the design -[B / Fs, 1] / L. Stacking each block's R factor gives
     // the R factor of the whole Jacobian without forming its 6N x 24 rows.
@@ -44,7 +44,8 @@ void componentsRFactor(const PaperData& d, RFactor* rf) {
         const double inv_L = pair == 0 ? d.inv_Lx : d.inv_Ly;
         for (Eigen::Index i = 0; i < n; ++i) {
             const Eigen::Vector3d& b = pair == 0 ? d.samples[i].b3 : d.samples[i].b4;
-            A.row(i) << -b.transpose() * d.inv_scale * inv_L, -inv_L;
+            const double r = w && !w->empty() ? std::sqrt(w->w[pair][std::size_t(i)]) : 1.0;
+            A.row(i) << -r * b.transpose() * d.inv_scale * inv_L, -r * inv_L;
         }
         block.addRows(A);
         for (int k = 0; k < 3; ++k) {

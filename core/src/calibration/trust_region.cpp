@@ -228,6 +228,7 @@ LmOutcome runTrustRegionLm(LsProblem& ls, const CalibrationOptions& o, ProgressS
     out.stage.iterations = it;
     out.stage.evaluations = evaluations;
     out.stage.final_cost = cur.cost;
+    out.stage.converged = converged;
     out.stage.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     out.stage.message = std::string(converged ? "CONVERGENCE" : "NO_CONVERGENCE") + ": " + why +

@@ -4,6 +4,7 @@
 #include "tensorcal/calibration_file.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <fstream>
@@ -185,8 +186,13 @@ CalibrationFile makeCalibrationFile(const CalibrationResult& r, const Calibratio
     f.pipeline_reason = r.pipeline_reason;
     f.seed = info.seed.value_or(r.seed);
     f.identifiable = r.identifiable;
+    f.outcome = r.outcome;
     f.verdict = r.verdict;
     f.warnings = r.warnings;
+    f.loss = r.loss;
+    f.robust_scale = r.robust_scale;
+    f.outliers = int(r.outliers.size());
+    f.validation = r.validation;
     f.stages = r.stages;
     f.invariant_constant = r.invariant_constant;
     f.ct_residual = r.ct_residual;
@@ -245,6 +251,7 @@ std::string calibrationFileText(const CalibrationFile& f) {
                           {"initial_cost", num(st.initial_cost)},
                           {"final_cost", num(st.final_cost)},
                           {"seconds", num(st.seconds)},
+                          {"converged", st.converged},
                           {"message", st.message}});
     json warnings = json::array(), warning_messages = json::array(), verdict = json::array();
     for (const Message& m : f.warnings) {
@@ -252,6 +259,18 @@ std::string calibrationFileText(const CalibrationFile& f) {
         warning_messages.push_back(detail::messageJson(m));
     }
     for (const Message& m : f.verdict) verdict.push_back(detail::messageJson(m));
+    json validation = nullptr;
+    if (f.validation)
+        validation = {{"method", f.validation->method},
+                      {"folds", f.validation->folds},
+                      {"cells", f.validation->cells},
+                      {"unit", f.validation->unit},
+                      {"in_sample_rms", num(f.validation->in_sample_rms)},
+                      {"held_out_rms", num(f.validation->held_out_rms)},
+                      {"quantity", f.validation->quantity},
+                      {"quantity_unit", f.validation->quantity_unit},
+                      {"held_out_quantity_rms", num(f.validation->held_out_quantity_rms)},
+                      {"noise_floor", num(f.validation->noise_floor)}};
     json j = {
         {"format", kFormat},
         {"version", kCalibrationFileVersion},
@@ -269,6 +288,7 @@ std::string calibrationFileText(const CalibrationFile& f) {
         {"ct_residual", f.ct_residual ? json(toString(*f.ct_residual)) : json(nullptr)},
         {"seed", f.seed},
         {"identifiable", f.identifiable},
+        {"outcome", toString(f.outcome)},
         {"verdict", joinEnglish(f.verdict)},
         {"warnings", warnings},
         {"messages",
@@ -287,7 +307,11 @@ std::string calibrationFileText(const CalibrationFile& f) {
          {{"final_cost", num(f.final_cost)},
           {"noise_sigma", num(f.noise_sigma)},
           {"condition_number", num(f.condition_number)},
-          {"samples", f.samples}}},
+          {"samples", f.samples},
+          {"loss", toString(f.loss)},
+          {"robust_scale", num(f.robust_scale)},
+          {"outliers", f.outliers}}},
+        {"validation", validation},
         {"sensors", sensors},
     };
     return j.dump(2) + "\n";
@@ -385,6 +409,12 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
         f.identifiable = ident.get<bool>();
         if (const std::string verdict = getString(j, "verdict"); !verdict.empty())
             f.verdict = {genericMessage(verdict, Severity::Info)};
+        f.outcome =
+            f.identifiable ? CalibrationOutcome::Calibrated : CalibrationOutcome::NotIdentifiable;
+        if (j.contains("outcome")) {
+            const std::string outcome = getString(j, "outcome");
+            if (!parseOutcome(outcome, &f.outcome)) throw Bad("unknown outcome '" + outcome + "'");
+        }
         if (j.contains("warnings")) {
             if (!j["warnings"].is_array()) throw Bad("warnings must be an array of strings");
             for (const json& w : j["warnings"]) {
@@ -416,6 +446,11 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
                     getNum(field(e, "final_cost", path + "."), path + ".final_cost", true);
                 st.seconds = getNum(field(e, "seconds", path + "."), path + ".seconds", true);
                 st.message = getString(e, "message");
+                if (e.contains("converged")) {
+                    if (!e["converged"].is_boolean())
+                        throw Bad(path + ".converged must be true or false");
+                    st.converged = e["converged"].get<bool>();
+                }
                 f.stages.push_back(st);
             }
         }
@@ -439,6 +474,43 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
             f.condition_number = opt("condition_number");
             if (fit.contains("samples") && fit["samples"].is_number_integer())
                 f.samples = fit["samples"].get<int>();
+            f.robust_scale = opt("robust_scale");
+            if (fit.contains("outliers")) {
+                const json& o = fit["outliers"];
+                if (!o.is_number_integer() || o.get<long long>() < 0 ||
+                    o.get<long long>() > std::numeric_limits<int>::max())
+                    throw Bad("fit.outliers must be a count");
+                f.outliers = int(o.get<long long>());
+            }
+            if (fit.contains("loss")) {
+                const std::string loss = getString(fit, "loss");
+                if (!parseRobustLoss(loss, &f.loss)) throw Bad("unknown fit.loss '" + loss + "'");
+            }
+        }
+        if (j.contains("validation") && !j["validation"].is_null()) {
+            const json& v = j["validation"];
+            if (!v.is_object()) throw Bad("validation must be an object or null");
+            ValidationSummary vs;
+            auto vnum = [&](const char* key) {
+                return getNum(field(v, key, "validation."), std::string("validation.") + key, true);
+            };
+            vs.method = getString(v, "method");
+            const json& folds = field(v, "folds", "validation.");
+            if (!folds.is_number_integer() || folds.get<long long>() < 0 ||
+                folds.get<long long>() > 1000)
+                throw Bad("validation.folds must be a count");
+            vs.folds = int(folds.get<long long>());
+            if (v.contains("cells") && v["cells"].is_number_integer())
+                vs.cells = int(std::clamp<long long>(v["cells"].get<long long>(), 0, 1 << 30));
+            vs.unit = getString(v, "unit");
+            vs.in_sample_rms = vnum("in_sample_rms");
+            vs.held_out_rms = vnum("held_out_rms");
+            vs.quantity = getString(v, "quantity");
+            vs.quantity_unit = getString(v, "quantity_unit");
+            if (v.contains("held_out_quantity_rms"))
+                vs.held_out_quantity_rms = vnum("held_out_quantity_rms");
+            if (v.contains("noise_floor")) vs.noise_floor = vnum("noise_floor");
+            f.validation = vs;
         }
         const json& sensors = field(j, "sensors", "");
         const int n = f.geometry.sensorCount();

@@ -318,8 +318,10 @@ Status Parser::rows() {
     }
 
     std::int64_t line_base = chunks[0].line_base;
+    std::vector<std::int64_t> true_base(chunks.size(), 0);
     for (std::size_t k = 0; k < chunks.size(); ++k) {
         RowChunk& c = chunks[k];
+        true_base[k] = line_base;
         const bool need_message = !c.status.ok() || (c.skipped > 0 && out_.skipped_rows == 0);
         if (k > 0 && need_message && c.status.code != StatusCode::Cancelled) {
             RowChunk again;
@@ -349,6 +351,10 @@ Status Parser::rows() {
         RowChunk& c = chunks[k];
         const std::size_t from = log.samples.size();
         log.samples.insert(log.samples.end(), c.samples.begin(), c.samples.end());
+        // Chunks parsed blind counted lines from 0: shift their samples to the file's lines.
+        const std::int64_t shift = true_base[k] - c.line_base;
+        if (shift != 0)
+            for (std::size_t i = from; i < log.samples.size(); ++i) log.samples[i].line += shift;
         if (!c.segment_names.empty()) {
             // Names new to this chunk come after the earlier chunks' names, in the order they
             // first appear: the one-thread order.

@@ -259,7 +259,8 @@ void RowParser::run() {
             out_.status = Status::error(StatusCode::Cancelled, name_ + ": reading cancelled");
             return;
         }
-        Sample& s = samples.emplace_back();  // every sensor not measured until its cells say so
+        Sample& s = samples.emplace_back();    // every sensor not measured until its cells say so
+        s.line = out_.line_base + out_.lines;  // chunk-local when parsed blind: see readRows
         if (!row(line, unterminated, s)) {
             samples.pop_back();
             if (!skip_bad_rows_) {

@@ -68,9 +68,10 @@ TEST(CalibrationPaper, DefaultPipelineReachesTable1) {
     ASSERT_TRUE(r.pipeline_reason);
     EXPECT_EQ(r.pipeline_reason->code, MessageCode::CalReasonUniform);
     EXPECT_NE(englishPipelineReason(r).find("uniform"), std::string::npos);
-    ASSERT_EQ(r.stages.size(), 2u);
+    ASSERT_EQ(r.stages.size(), 3u);
     EXPECT_EQ(r.stages[0].stage, "linear");
     EXPECT_EQ(r.stages[1].stage, "levenberg-marquardt");
+    EXPECT_EQ(r.stages[2].stage, "robust-refit");  // the Huber loss by default (issue 13)
     EXPECT_TRUE(r.identifiable) << englishVerdict(r);
     ASSERT_EQ(r.verdict.size(), 1u);
     EXPECT_EQ(r.verdict[0].code, MessageCode::CalAllDetermined);
@@ -95,7 +96,7 @@ TEST(CalibrationPaper, LinearAloneAndLmFromIdentityAgree) {
     o.pipeline = Pipeline::Linear;
     const CalibrationResult lin = calibrate(d, o);
     ASSERT_TRUE(lin.status.ok()) << lin.status.message;
-    ASSERT_EQ(lin.stages.size(), 1u);
+    ASSERT_EQ(lin.stages.size(), 2u);  // closed form, then its robust refit
     expectTable1(lin, 1e-8, 1e-4);
     o.pipeline = Pipeline::LM;
     o.lm.analytic = true;

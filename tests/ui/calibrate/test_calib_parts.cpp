@@ -9,6 +9,8 @@
 #include <QComboBox>
 #include <QLabel>
 #include <QSettings>
+#include <QSignalSpy>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTranslator>
 #include <QtTest>
@@ -21,6 +23,7 @@
 #include "calibrate/results_text.h"
 #include "calibrate/results_view.h"
 #include "report/report_writer.h"
+#include "tensorcal/simulation.h"
 #include "ui/calib_test_support.h"
 #include "widgets/histogram_plot.h"
 
@@ -239,6 +242,35 @@ class TestCalibParts : public QObject {
         QCOMPARE(cases[3].options.pipeline, Pipeline::Default);
         QVERIFY(!cases[3].options.objective);
         QCOMPARE(cases[3].options.ct_residual, CtResidual::Entries);
+    }
+
+    // Issue 13: the paper's I1 DA-LM stalls; its Compare row is red and never "Calibrated",
+    // while the default on the same data is.
+    void compareRowIsRedUnlessCalibrated() {
+        const SimulationResult sim = simulate(paperScenario());
+        CalibrationData d;
+        d.geometry = sim.log.geometry;
+        d.measured_nT = completeReadings(sim.log);
+        CompareView view;
+        view.setSources([d] { return d; },
+                        [] {
+                            CalibrationOptions o;
+                            o.da.population = 12;
+                            o.da.iterations = 60;
+                            return o;
+                        });
+        QSignalSpy done(&view, &CompareView::allFinished);
+        QVERIFY(view.start());
+        QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
+        QCOMPARE(view.table()->rowCount(), 4);
+        const int outcome_column = 4;
+        const QColor red_row(249, 222, 220);
+        QTableWidgetItem* i1 = view.table()->item(1, outcome_column);
+        QVERIFY2(!i1->text().contains("Calibrated"), qPrintable(i1->text()));
+        QCOMPARE(view.table()->item(1, 0)->background().color(), red_row);
+        QTableWidgetItem* ours = view.table()->item(3, outcome_column);
+        QCOMPARE(ours->text(), QString("Calibrated"));
+        QVERIFY(view.table()->item(3, 0)->background().color() != red_row);
     }
 
     void summaryNamesTheResidual() {

@@ -1,0 +1,222 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include "calibration/robust.h"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/QR>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace tensorcal::detail {
+namespace {
+
+// Weighted [A | rhs] Gram of one pair: A = (b / Fs, 1), rhs = B_ref - B_est (nT).
+Eigen::Matrix<double, 7, 7> pairGram(const PaperData& d, const std::vector<double>* w, int pair) {
+    Eigen::Matrix<double, 7, 7> G = Eigen::Matrix<double, 7, 7>::Zero();
+    Eigen::Matrix<double, 7, 1> row;
+    for (std::size_t i = 0; i < d.samples.size(); ++i) {
+        const double wi = w ? (*w)[i] : 1.0;
+        if (wi == 0.0) continue;
+        const PaperSample& s = d.samples[i];
+        const Eigen::Vector3d& b = pair == 0 ? s.b3 : s.b4;
+        row << b * d.inv_scale, 1.0, pair == 0 ? s.d13 : s.d24;
+        G.selfadjointView<Eigen::Lower>().rankUpdate(row, wi);
+    }
+    return G.selfadjointView<Eigen::Lower>();
+}
+
+}  // namespace
+
+double chi2Median(int p) {
+    switch (p) {
+        case 1:
+            return 0.454936;
+        case 2:
+            return 1.386294;
+        case 3:
+            return 2.365974;
+        case 6:
+            return 5.348121;
+        default:
+            return p * std::pow(1.0 - 2.0 / (9.0 * p), 3.0);  // Wilson-Hilferty
+    }
+}
+
+double chi2Quantile9999(int p) {
+    switch (p) {
+        case 1:
+            return 15.136705;
+        case 2:
+            return 18.420681;
+        case 3:
+            return 21.107549;
+        case 6:
+            return 27.856198;
+        default: {
+            const double z = 3.719016, h = 2.0 / (9.0 * p);  // Wilson-Hilferty
+            return p * std::pow(1.0 - h + z * std::sqrt(h), 3.0);
+        }
+    }
+}
+
+double madScale(std::span<const double> e2, int p) {
+    if (e2.empty()) return 0.0;
+    std::vector<double> v(e2.begin(), e2.end());
+    const auto mid = v.begin() + long(v.size() / 2);
+    std::nth_element(v.begin(), mid, v.end());
+    return std::sqrt(std::max(0.0, *mid) / chi2Median(p));
+}
+
+double lossScale(RobustLoss loss, double sigma, int p) {
+    const double root_p = std::sqrt(double(p));
+    return (loss == RobustLoss::Cauchy ? 2.385 : 1.345) * sigma * root_p;
+}
+
+double robustWeight(RobustLoss loss, double s, double a) {
+    if (loss == RobustLoss::None || !(a > 0.0)) return 1.0;
+    if (loss == RobustLoss::Huber) return s <= a * a ? 1.0 : a / std::sqrt(s);
+    return 1.0 / (1.0 + s / (a * a));
+}
+
+std::unique_ptr<ceres::LossFunction> makeLoss(RobustLoss loss, double a) {
+    if (loss == RobustLoss::Huber) return std::make_unique<ceres::HuberLoss>(a);
+    if (loss == RobustLoss::Cauchy) return std::make_unique<ceres::CauchyLoss>(a);
+    return nullptr;
+}
+
+std::vector<int> outlierSamples(std::span<const double> e2, double sigma, int p) {
+    std::vector<int> out;
+    const double limit = sigma * sigma * chi2Quantile9999(p);
+    if (!(sigma > 0.0)) return out;
+    for (std::size_t i = 0; i < e2.size(); ++i)
+        if (e2[i] > limit) out.push_back(int(i));
+    return out;
+}
+
+std::vector<double> componentsResidual2(const PaperData& d, const double* x, int pair) {
+    std::vector<double> e2(d.samples.size());
+    const double* xs = x + pair * kSensorParams;
+    for (std::size_t i = 0; i < d.samples.size(); ++i) {
+        const PaperSample& s = d.samples[i];
+        double g[3];
+        if (pair == 0)
+            tensorColumn(xs, s.d13, s.b3, d.inv_scale, d.inv_Lx, g);
+        else
+            tensorColumn(xs, s.d24, s.b4, d.inv_scale, d.inv_Ly, g);
+        e2[i] = g[0] * g[0] + g[1] * g[1] + g[2] * g[2];
+    }
+    return e2;
+}
+
+bool solveComponentsWeighted(const PaperData& d, const PairWeights& w, double x[kPaperParams]) {
+    bool full_rank = true;
+    for (int pair = 0; pair < 2; ++pair) {
+        const std::vector<double>* wp = w.empty() ? nullptr : &w.w[pair];
+        const Eigen::Matrix<double, 7, 7> G = pairGram(d, wp, pair);
+        const Eigen::Matrix4d N = G.topLeftCorner<4, 4>();
+        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(N, Eigen::EigenvaluesOnly);
+        const double lo = es.eigenvalues()(0), hi = es.eigenvalues()(3);
+        Eigen::Matrix<double, 4, 3> sol;
+        // The normal equations square the condition number: fine up to cond(A) ~ 1e4 (the
+        // rotations of a calibration), else the weighted QR.
+        if (lo > hi * 1e-8) {
+            sol = N.ldlt().solve(G.topRightCorner<4, 3>());
+        } else {
+            const Eigen::Index n = Eigen::Index(d.samples.size());
+            Eigen::MatrixXd A(n, 4), rhs(n, 3);
+            for (Eigen::Index i = 0; i < n; ++i) {
+                const PaperSample& s = d.samples[std::size_t(i)];
+                const double r = std::sqrt(wp ? (*wp)[std::size_t(i)] : 1.0);
+                const Eigen::Vector3d& b = pair == 0 ? s.b3 : s.b4;
+                A.row(i) << r * b.transpose() * d.inv_scale, r;
+                rhs.row(i) = r * (pair == 0 ? s.d13 : s.d24).transpose();
+            }
+            Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
+            cod.setThreshold(1e-12);
+            if (cod.rank() < 4) full_rank = false;
+            sol = cod.solve(rhs);
+        }
+        double* xs = x + pair * kSensorParams;
+        for (int k = 0; k < 3; ++k) {
+            for (int j = 0; j < 3; ++j) xs[3 * k + j] = sol(j, k);
+            xs[9 + k] = sol(3, k);
+        }
+    }
+    return full_rank;
+}
+
+RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[kPaperParams]) {
+    const auto t0 = std::chrono::steady_clock::now();
+    RobustRefit out;
+    out.stage.stage = "robust-refit";
+    const std::size_t n = d.samples.size();
+    std::vector<double> e2[2];
+    auto measure = [&] {
+        for (int pair = 0; pair < 2; ++pair) {
+            e2[pair] = componentsResidual2(d, x, pair);
+            out.sigma_pair[pair] = madScale(e2[pair], 3);
+        }
+    };
+    auto cost = [&] {  // the robust cost at the current weights' scale
+        double c = 0.0;
+        for (int pair = 0; pair < 2; ++pair) {
+            const double a = lossScale(loss, out.sigma_pair[pair], 3);
+            const auto rho = makeLoss(loss, a);
+            for (double s : e2[pair]) {
+                double r[3] = {s, 1.0, 0.0};
+                if (rho) rho->Evaluate(s, r);
+                c += 0.5 * r[0];
+            }
+        }
+        return c;
+    };
+    measure();
+    out.stage.initial_cost = cost();
+    double step = 0.0;
+    int it = 0;
+    const int max_iterations = 100;
+    for (; it < max_iterations; ++it) {
+        for (int pair = 0; pair < 2; ++pair) {
+            const double a = lossScale(loss, out.sigma_pair[pair], 3);
+            out.weights.w[pair].resize(n);
+            for (std::size_t i = 0; i < n; ++i)
+                out.weights.w[pair][i] = robustWeight(loss, e2[pair][i], a);
+        }
+        double next[kPaperParams];
+        std::copy(x, x + kPaperParams, next);
+        solveComponentsWeighted(d, out.weights, next);
+        step = 0.0;
+        for (int k = 0; k < kPaperParams; ++k) step = std::max(step, std::abs(next[k] - x[k]));
+        std::copy(next, next + kPaperParams, x);
+        measure();
+        if (step < 1e-6) break;
+    }
+    out.stage.iterations = std::min(it + 1, max_iterations);
+    out.stage.evaluations = out.stage.iterations;
+    out.stage.converged = step < 1e-6;
+    out.stage.final_cost = cost();
+    for (int pair = 0; pair < 2; ++pair) {  // the weights at the solution
+        const double a = lossScale(loss, out.sigma_pair[pair], 3);
+        for (std::size_t i = 0; i < n; ++i)
+            out.weights.w[pair][i] = robustWeight(loss, e2[pair][i], a);
+    }
+    out.sigma = std::sqrt(
+        0.5 * (out.sigma_pair[0] * out.sigma_pair[0] + out.sigma_pair[1] * out.sigma_pair[1]));
+    std::vector<char> flagged(n, 0);
+    for (int pair = 0; pair < 2; ++pair)
+        for (int i : outlierSamples(e2[pair], out.sigma_pair[pair], 3)) flagged[std::size_t(i)] = 1;
+    for (std::size_t i = 0; i < n; ++i)
+        if (flagged[i]) out.outliers.push_back(int(i));
+    std::ostringstream msg;
+    msg << toString(loss) << " loss scaled by the MAD noise (" << out.sigma_pair[0] << ", "
+        << out.sigma_pair[1] << " nT/m per component), reweighted closed form; last step " << step
+        << " (scaled nT)" << (out.stage.converged ? "" : ": iteration limit");
+    out.stage.message = msg.str();
+    out.stage.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+}
+
+}  // namespace tensorcal::detail

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// Robust fitting: a MAD noise scale, Huber and Cauchy weights (the same rho as Ceres'
+// HuberLoss / CauchyLoss), outliers, and the reweighted closed form of the components
+// objective (iteratively reweighted least squares).
+//
+// A sample's residual is a p-vector (p = 3 per sensor pair of the paper model, 1 for |B| - F).
+// With Gaussian noise of sd sigma per component its squared norm e^2 is sigma^2 chi^2_p, so
+//   sigma = sqrt(median(e^2) / median(chi^2_p))       (for p = 1: 1.4826 median |r|, the MAD
+//                                                       about zero of a zero-mean residual)
+// Loss scale a (Ceres' parameter): Huber 1.345 sigma sqrt(p), Cauchy 2.385 sigma sqrt(p), the
+// usual 95 %-efficiency constants. Weight of e^2 = s: Huber min(1, a / sqrt(s)), Cauchy
+// 1 / (1 + s / a^2). Outlier: e^2 > sigma^2 chi^2_p(0.9999), which a Gaussian sample exceeds
+// with probability 1e-4 (3.9 sigma for p = 1, 4.6 sigma for p = 3).
+#include <ceres/loss_function.h>
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "calibration/objectives.h"
+#include "tensorcal/calibration.h"
+
+namespace tensorcal::detail {
+
+double chi2Median(int p);
+double chi2Quantile9999(int p);
+
+// sigma from per-sample squared residual norms of p components (0 when empty).
+double madScale(std::span<const double> e2, int p);
+double lossScale(RobustLoss loss, double sigma, int p);
+double robustWeight(RobustLoss loss, double s, double a);
+// Ceres' loss of the same rho, or nullptr for None. Owned by the caller.
+std::unique_ptr<ceres::LossFunction> makeLoss(RobustLoss loss, double a);
+// Samples whose e^2 exceeds the outlier threshold for sigma (indices in order).
+std::vector<int> outlierSamples(std::span<const double> e2, double sigma, int p);
+
+// Per-sample weights of the paper model's two sensor pairs (empty = all 1).
+struct PairWeights {
+    std::vector<double> w[2];
+    bool empty() const { return w[0].empty(); }
+};
+
+// Squared norm of pair `pair`'s tensor column residual (nT/m)^2 per sample at x.
+std::vector<double> componentsResidual2(const PaperData& d, const double* x, int pair);
+
+// Weighted closed form of the components objective (solveComponentsLinear with weights).
+// Returns false when a weighted design is rank deficient.
+bool solveComponentsWeighted(const PaperData& d, const PairWeights& w, double x[kPaperParams]);
+
+struct RobustRefit {
+    PairWeights weights;
+    double sigma = 0.0;  // MAD scale of the tensor components, nT/m (pairs pooled)
+    double sigma_pair[2] = {0.0, 0.0};
+    std::vector<int> outliers;  // samples an outlier in either pair
+    StageSummary stage;
+};
+
+// IRLS from x: reweight, re-solve, until the parameters move less than 1e-6 (scaled nT) or
+// 100 iterations (then stage.converged is false). x is updated.
+RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[kPaperParams]);
+
+}  // namespace tensorcal::detail

@@ -77,14 +77,21 @@ CovarianceReport analyseCovariance(const RFactor& rf, double ssr, long n,
     for (int k = 0; k < p; ++k) {
         const Eigen::VectorXd v2 = V.col(k).array().square();
         if (isNull(s(k), smax, noise_null, limits)) {
-            null_share += v2;
+            // The parameters a null direction moves: those within 5 % of its largest entry
+            // (in scaled units an offset moves ~Bz / Fs as much as the column of P it trades
+            // with, and it is still undetermined).
+            const double top = V.col(k).cwiseAbs().maxCoeff();
+            for (int j = 0; j < p; ++j)
+                if (std::abs(V(j, k)) >= 0.05 * top) null_share(j) = 1.0;
             continue;
         }
         var += v2 / (s(k) * s(k));
         ++rep.rank;
     }
     for (int j = 0; j < p; ++j) {
-        rep.determined[j] = null_share(j) < 1e-4;
+        // A null direction that the noise only nearly annihilates is itself noisy and leaks
+        // ~1 % into other parameters: those below 5 % of its largest entry stay determined.
+        rep.determined[j] = null_share(j) == 0.0;
         if (!rep.determined[j]) continue;
         rep.sd[j] = rep.sigma * std::sqrt(var(j));
         rep.imprecise[j] = !(rep.sd[j] <= limits.imprecise_sd);

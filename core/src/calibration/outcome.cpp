@@ -128,7 +128,7 @@ void finishOutcome(CalibrationResult& r) {
                         {MessageArg::str("quantity", tensor ? "C_T" : "| |B| - F |"),
                          MessageArg::num("after", a.rms, unit),
                          MessageArg::num("before", b.rms, unit), MessageArg::str("unit", unit)});
-        if (r.status.ok()) r.status = Status::error(StatusCode::NotConverged, renderEnglish(m));
+        if (r.status.ok()) r.status = Status::error(StatusCode::NotConverged, m);
         addWarning(r, m);
     } else if (r.outcome == CalibrationOutcome::NotConverged) {
         for (const StageSummary& s : r.stages) {
@@ -136,7 +136,7 @@ void finishOutcome(CalibrationResult& r) {
             const Message m = makeMessage(
                 MessageCode::CalNotConverged,
                 {MessageArg::str("stage", s.stage), MessageArg::str("reason", s.message)});
-            if (r.status.ok()) r.status = Status::error(StatusCode::NotConverged, renderEnglish(m));
+            if (r.status.ok()) r.status = Status::error(StatusCode::NotConverged, m);
             addWarning(r, m);
             break;
         }

@@ -105,7 +105,8 @@ TEST(CalibrationOutcome, ImpreciseParametersAreAWarningNotAVerdict) {
     o.model = ModelKind::Scalar;
     o.field_nT = 55000.0;
     const CalibrationResult r = calibrate(d, o);
-    EXPECT_EQ(r.outcome, CalibrationOutcome::Calibrated) << r.verdict << " / " << r.status.message;
+    EXPECT_EQ(r.outcome, CalibrationOutcome::Calibrated)
+        << englishVerdict(r) << " / " << r.status.message;
     EXPECT_TRUE(r.identifiable);
     for (const Parameter& p : r.parameters) EXPECT_TRUE(std::isfinite(p.sd)) << p.name;
     EXPECT_TRUE(hasMessage(r, MessageCode::CalImprecise));

@@ -125,11 +125,11 @@ TEST(CalibrationScalar, RealSensorResidualIsTheSensorNoise) {
         d.measured_nT.push_back(r);
     }
     CalibrationOptions o;
-    o.model = ModelKind::Scalar;  // no site field known: F = median |B|, scale undetermined
+    o.model = ModelKind::Scalar;  // no site field: F = the ellipsoid radius, scale undetermined
     const CalibrationResult r = calibrate(d, o);
     ASSERT_TRUE(r.status.ok()) << r.status.message;
     ASSERT_FALSE(r.warnings.empty());
-    EXPECT_EQ(r.warnings[0].code, MessageCode::CalNoTotalField);
+    EXPECT_EQ(r.warnings[0].code, MessageCode::CalFieldFromEllipsoid);
     EXPECT_NE(renderEnglish(r.warnings[0]).find("absolute scale"), std::string::npos);
     std::vector<double> before, after;
     for (const auto& v : b) {

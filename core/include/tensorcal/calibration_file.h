@@ -59,6 +59,8 @@ struct CalibrationFile {
     bool identifiable = true;
     std::vector<Message> verdict;  // clauses, joinEnglish()
     std::vector<Message> warnings;
+    // Optional on read: a file without it is calibrated when identifiable, else not identifiable.
+    CalibrationOutcome outcome = CalibrationOutcome::Calibrated;
     std::vector<StageSummary> stages;  // what ran, in order (the solver summary)
     std::optional<double> invariant_constant;
     std::optional<CtResidual> ct_residual;    // objective ct: the residual LM ran
@@ -70,6 +72,11 @@ struct CalibrationFile {
     // ct_after is C_T of the measured tensor minus the modelled site gradient.
     std::optional<SiteGradient> site_gradient;
     std::optional<TemperatureTerms> temperature;
+    // "fit": the robust loss, its MAD scale (fit residual unit) and the outlier count.
+    RobustLoss loss = RobustLoss::None;
+    double robust_scale = 0.0;
+    int outliers = 0;
+    std::optional<ValidationSummary> validation;
     // Provenance.
     std::string log_path, log_sha256, software_version, created_utc;
 };

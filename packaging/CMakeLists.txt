@@ -42,7 +42,11 @@ if(TENSORCAL_BUILD_UI)
           DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps COMPONENT runtime)
 endif()
 
-install(FILES ${TENSORCAL_REPO_DIR}/README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
+install(FILES ${TENSORCAL_REPO_DIR}/README.md ${TENSORCAL_REPO_DIR}/LICENSE
+        DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
+# Debian's place for the licence statement (machine-readable copyright format).
+install(FILES ${TENSORCAL_PACKAGING_DIR}/linux/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR}
+        COMPONENT runtime)
 
 # ---- CPack -------------------------------------------------------------------------------
 set(CPACK_PACKAGE_NAME tensorcal)
@@ -51,6 +55,11 @@ set(CPACK_PACKAGE_CONTACT "The TensorCal team <tensorcal@localhost>")
 set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "${PROJECT_DESCRIPTION}")
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
 set(CPACK_PACKAGE_INSTALL_DIRECTORY tensorcal)
+# The licence (tests/scripts/test_licence.sh checks the configured CPackConfig.cmake).
+set(TENSORCAL_LICENSE_SPDX GPL-3.0-or-later)
+set(CPACK_RESOURCE_FILE_LICENSE ${TENSORCAL_REPO_DIR}/LICENSE)
+set(CPACK_RPM_PACKAGE_LICENSE ${TENSORCAL_LICENSE_SPDX})
+set(CPACK_PACKAGE_LICENSE ${TENSORCAL_LICENSE_SPDX})
 set(CPACK_PACKAGE_FILE_NAME "tensorcal-${PROJECT_VERSION}-${CMAKE_SYSTEM_PROCESSOR}")
 set(CPACK_GENERATOR "DEB;TGZ")
 set(CPACK_STRIP_FILES ON)

@@ -68,7 +68,7 @@ root="$stage/deb/usr"
 for f in bin/tensorcal bin/tensorcal-cli bin/tensorcal-sim bin/tensorcal-report lib/tensorcal/libqwt.so.6 \
          share/applications/tensorcal.desktop share/metainfo/io.tensorcal.TensorCal.metainfo.xml \
          share/icons/hicolor/48x48/apps/tensorcal.png share/icons/hicolor/256x256/apps/tensorcal.png \
-         share/icons/hicolor/scalable/apps/tensorcal.svg; do
+         share/icons/hicolor/scalable/apps/tensorcal.svg share/doc/tensorcal/copyright share/doc/tensorcal/LICENSE; do
     [ -e "$root/$f" ] || fail "the .deb lacks /usr/$f"
 done
 if command -v desktop-file-validate >/dev/null; then

@@ -2,6 +2,7 @@
 <component type="desktop-application">
   <id>io.tensorcal.TensorCal</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>GPL-3.0-or-later</project_license>
   <name>TensorCal</name>
   <summary>Calibrate cross-shaped magnetic gradient tensor arrays</summary>
   <description>

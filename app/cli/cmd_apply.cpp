@@ -7,16 +7,21 @@
 #include "command.h"
 #include "tensorcal/calibration_file.h"
 #include "tensorcal/log_io.h"
+#include "xyz_output.h"
 
 namespace tensorcal::cli {
 namespace {
 
 struct ApplyArgs {
-    std::string cal, log, out;
+    std::string cal, log, out, format = "csv";
     bool skip_bad_rows = false;
 };
 
 int run(const ApplyArgs& a) {
+    if (a.format != "csv" && a.format != "xyz") {
+        std::cerr << "apply: unknown --format '" << a.format << "' (csv or xyz)\n";
+        return kUsage;
+    }
     const CalibrationFileResult cal = readCalibrationFile(a.cal);
     if (!cal.status.ok()) {
         std::cerr << "apply: " << cal.status.message << "\n";
@@ -52,6 +57,7 @@ int run(const ApplyArgs& a) {
     log.setMeta("calibration", a.cal);
     log.setMeta("calibration_sha256", sha256File(a.cal));
     log.setMeta("corrected", "true");
+    if (a.format == "xyz") return writeXyzOutput(a.out, log, cal.file, a.log);
     if (Status s = writeLog(a.out, log); !s.ok()) {
         std::cerr << "apply: " << s.message << "\n";
         return kBadInput;
@@ -66,13 +72,18 @@ const CommandRegistration kApply(40, [](CLI::App& root, int& exit_code) {
         "apply", "Apply a calibration file to a log: B = P B_measured + Q for every sensor.");
     cmd->footer(
         "The output is a tensorcal log v1 with the corrected readings and the metadata\n"
-        "calibration, calibration_sha256 and corrected=true added.\n"
+        "calibration, calibration_sha256 and corrected=true added. --format xyz writes\n"
+        "Geosoft XYZ instead: '/' comment lines with the provenance and the column names,\n"
+        "then per sample t, the corrected field of each sensor, the completed tensor and\n"
+        "C_T ('*' where a value does not exist).\n"
         "Examples:\n"
         "  tensorcal-cli apply cal.json survey.csv -o survey-corrected.csv\n"
-        "  tensorcal-cli apply cal.json noisy.csv -o out.csv --skip-bad-rows");
+        "  tensorcal-cli apply cal.json noisy.csv -o out.csv --skip-bad-rows\n"
+        "  tensorcal-cli apply cal.json survey.csv --format xyz -o survey.xyz");
     cmd->add_option("CAL", args->cal, "calibration file (JSON)")->required();
     cmd->add_option("LOG", args->log, "log to correct")->required();
     cmd->add_option("-o,--output", args->out, "corrected log to write")->required();
+    cmd->add_option("--format", args->format, "csv (tensorcal log, default) or xyz (Geosoft)");
     cmd->add_flag("--skip-bad-rows", args->skip_bad_rows, "skip unparsable rows and count them");
     cmd->callback([args, &exit_code] { exit_code = run(*args); });
 });

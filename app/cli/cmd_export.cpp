@@ -1,0 +1,99 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// `tensorcal-cli export CAL.json --format c-header|csv|json -o FILE`: the calibration for
+// other programs (firmware, spreadsheets, scripts), with its provenance.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "command.h"
+#include "tensorcal/calibration_export.h"
+#include "tensorcal/calibration_file.h"
+#include "tensorcal/log_io.h"
+#include "tensorcal/message.h"
+
+namespace tensorcal::cli {
+namespace {
+
+struct ExportArgs {
+    std::string cal, format = "c-header", out;
+};
+
+bool sameFile(const std::string& a, const std::string& b) {
+    std::error_code ec;
+    return std::filesystem::equivalent(a, b, ec) && !ec;
+}
+
+void warn(const Message& m) {
+    std::cerr << "export: warning: " << renderEnglish(m) << "\n";
+}
+
+int run(const ExportArgs& a) {
+    CalibrationExportFormat format{};
+    if (!parseCalibrationExportFormat(a.format, &format)) {
+        std::cerr << "export: unknown --format '" << a.format << "' (c-header, csv or json)\n";
+        return kUsage;
+    }
+    if (sameFile(a.cal, a.out)) {
+        std::cerr << "export: " << a.out << " is the calibration file itself: choose another -o\n";
+        return kUsage;
+    }
+    const CalibrationFileResult cal = readCalibrationFile(a.cal);
+    if (!cal.status.ok()) {
+        std::cerr << "export: " << cal.status.message << "\n";
+        return kBadInput;
+    }
+    CalibrationExportSource source;
+    source.calibration_path = a.cal;
+    source.calibration_sha256 = sha256File(a.cal);
+    const CalibrationExportText text = exportCalibration(cal.file, format, source);
+    if (!text.status.ok()) {
+        std::cerr << "export: " << a.cal << ": " << text.status.message << "\n";
+        return kBadInput;
+    }
+    if (Status s = writeFileAtomically(a.out, text.text); !s.ok()) {
+        std::cerr << "export: " << s.message << "\n";
+        return kBadInput;
+    }
+    std::cerr << "export: wrote " << a.out << " (" << toString(format) << ", "
+              << cal.file.correction.sensors.size() << " sensors)\n";
+    // Written, but not a success: the file says so, and so does the exit code.
+    const CalibrationFile& f = cal.file;
+    if (!f.identifiable) {
+        warn(makeMessage(MessageCode::ExportNotIdentifiable, {MessageArg::str("file", a.cal)}));
+        return kNotIdentifiable;
+    }
+    if (f.samples > 0 && f.ct_after.rms > f.ct_before.rms) {
+        warn(makeMessage(MessageCode::ExportMadeWorse, {MessageArg::str("file", a.cal),
+                                                        MessageArg::num("before", f.ct_before.rms),
+                                                        MessageArg::num("after", f.ct_after.rms)}));
+        return kNotIdentifiable;
+    }
+    return kOk;
+}
+
+const CommandRegistration kExport(45, [](CLI::App& root, int& exit_code) {
+    auto args = std::make_shared<ExportArgs>();
+    CLI::App* cmd = root.add_subcommand(
+        "export", "Export a calibration file as a C header, a CSV or a compact JSON.");
+    cmd->footer(
+        "c-header: C99 arrays tensorcal_P[N][3][3] and tensorcal_Q[N][3] (nT), float twins\n"
+        "  tensorcal_P_f, tensorcal_Q_f, tensorcal_sensor_count and tensorcal_identifiable,\n"
+        "  for firmware applying corrected = P * measured + Q on the device; the comment at\n"
+        "  the top gives the source log's SHA-256, dates, software version and outcome.\n"
+        "csv: one row per sensor (P, Q, their standard deviations, the physical errors).\n"
+        "json: {\"format\": \"tensorcal-correction\", provenance, sensors with P and Q_nT}.\n"
+        "Exit code 3: the file is written but the calibration is marked not identifiable or\n"
+        "made C_T worse.\n"
+        "Examples:\n"
+        "  tensorcal-cli export cal.json --format c-header -o tensorcal_cal.h\n"
+        "  tensorcal-cli export cal.json --format csv -o sensors.csv");
+    cmd->add_option("CAL", args->cal, "calibration file (JSON)")->required();
+    cmd->add_option("--format", args->format, "c-header (default), csv or json")
+        ->capture_default_str();
+    cmd->add_option("-o,--output", args->out, "file to write")->required();
+    cmd->callback([args, &exit_code] { exit_code = run(*args); });
+});
+
+}  // namespace
+}  // namespace tensorcal::cli

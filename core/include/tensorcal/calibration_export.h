@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+#pragma once
+// A calibration file exported for other programs: a C header for firmware that applies the
+// correction on the device, a CSV with one row per sensor, and a compact JSON of the
+// corrections. Each carries the calibration's provenance. See README "Exports".
+#include <string>
+
+#include "tensorcal/calibration_file.h"
+#include "tensorcal/status.h"
+
+namespace tensorcal {
+
+enum class CalibrationExportFormat { CHeader, Csv, Json };
+
+// Names as the CLI takes them: "c-header", "csv", "json".
+const char* toString(CalibrationExportFormat format);
+bool parseCalibrationExportFormat(const std::string& text, CalibrationExportFormat* out);
+
+// Where the exported calibration comes from (the file itself, not the log it was fitted to).
+struct CalibrationExportSource {
+    std::string calibration_path;
+    std::string calibration_sha256;
+    std::string exported_utc;  // empty: now
+};
+
+struct CalibrationExportText {
+    Status status;
+    std::string text;
+};
+
+// One line on the fit's outcome, e.g. "identifiable; C_T RMS 2.1e+03 -> 1.4e-10 nT/m", or
+// "NOT identifiable: ..." / "made C_T worse: ..." so no consumer mistakes it for a success.
+std::string calibrationOutcome(const CalibrationFile& file);
+
+// C99 header: tensorcal_sensor_count, tensorcal_identifiable, tensorcal_P[N][3][3],
+// tensorcal_Q[N][3] (nT; corrected = P * measured + Q) in sensor id order, and float twins
+// tensorcal_P_f, tensorcal_Q_f. Doubles are written so that they read back bit-identical.
+CalibrationExportText calibrationCHeader(const CalibrationFile& file,
+                                         const CalibrationExportSource& source);
+// One row per sensor: id, P (row-major), Q, their standard deviations (empty = unknown), and
+// the physical errors.
+CalibrationExportText calibrationCsv(const CalibrationFile& file);
+// {"format": "tensorcal-correction", "version": 1, "provenance": {...}, "sensors": [...]}
+CalibrationExportText calibrationCorrectionJson(const CalibrationFile& file,
+                                                const CalibrationExportSource& source);
+
+CalibrationExportText exportCalibration(const CalibrationFile& file, CalibrationExportFormat format,
+                                        const CalibrationExportSource& source);
+
+}  // namespace tensorcal

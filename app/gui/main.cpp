@@ -9,6 +9,7 @@
 #include <QTranslator>
 #include <cstdio>
 
+#include "shell/app_resources.h"
 #include "shell/main_window.h"
 #include "tensorcal/version.h"
 
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
     QApplication::setOrganizationName("TensorCal");
     QApplication::setApplicationVersion(QString::fromUtf8(tensorcal::versionString()));
     QApplication app(argc, argv);
+    QApplication::setWindowIcon(tensorcal::ui::appIcon());  // dialogs too
 
     QCommandLineParser parser;
     parser.setApplicationDescription(

@@ -1370,8 +1370,8 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <translation>&amp;Export calibration (JSON)...</translation>
     </message>
     <message>
-        <source>Export corrected &amp;log (CSV)...</source>
-        <translation>Export corrected &amp;log (CSV)...</translation>
+        <source>Export corrected &amp;log (CSV, XYZ)...</source>
+        <translation>Export corrected &amp;log (CSV, XYZ)...</translation>
     </message>
     <message>
         <source>Export &amp;report (PDF)...</source>
@@ -1460,6 +1460,10 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
     <message>
         <source>Log (*.csv)</source>
         <translation>Log (*.csv)</translation>
+    </message>
+    <message>
+        <source>Geosoft XYZ (*.xyz)</source>
+        <translation>Geosoft XYZ (*.xyz)</translation>
     </message>
     <message>
         <source>PDF report (*.pdf)</source>

@@ -1370,8 +1370,8 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <translation>导出校正 (JSON)(&amp;E)...</translation>
     </message>
     <message>
-        <source>Export corrected &amp;log (CSV)...</source>
-        <translation>导出校正后日志 (CSV)(&amp;L)...</translation>
+        <source>Export corrected &amp;log (CSV, XYZ)...</source>
+        <translation>导出校正后日志 (CSV, XYZ)(&amp;L)...</translation>
     </message>
     <message>
         <source>Export &amp;report (PDF)...</source>
@@ -1460,6 +1460,10 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
     <message>
         <source>Log (*.csv)</source>
         <translation>日志 (*.csv)</translation>
+    </message>
+    <message>
+        <source>Geosoft XYZ (*.xyz)</source>
+        <translation>Geosoft XYZ (*.xyz)</translation>
     </message>
     <message>
         <source>PDF report (*.pdf)</source>

@@ -203,7 +203,7 @@ void CalibrationPanel::installActions(MainWindow* window) {
         });
     add(tr("&Export calibration (JSON)..."), QKeySequence(Qt::CTRL | Qt::Key_E),
         [this] { exportWithDialog(kJson); });
-    add(tr("Export corrected &log (CSV)..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
+    add(tr("Export corrected &log (CSV, XYZ)..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
         [this] { exportWithDialog(kCsv); });
     add(tr("Export &report (PDF)..."), QKeySequence(Qt::CTRL | Qt::Key_R),
         [this] { exportWithDialog(kReport); });
@@ -377,7 +377,10 @@ Status CalibrationPanel::exportCorrectedLog(const QString& path) {
     const ArrayCorrection* applied = apply_->correction();
     if (!applied && !result) return Status::error(StatusCode::BadInput, why.toStdString());
     // The correction on the Apply tab when one is loaded, else the latest calibration.
-    return exportCorrectedCsv(path, session_->snapshot(), applied ? *applied : result->correction);
+    const ArrayCorrection& correction = applied ? *applied : result->correction;
+    if (QFileInfo(path).suffix().toLower() == "xyz")
+        return exportCorrectedXyz(path, session_->snapshot(), correction, session_->source());
+    return exportCorrectedCsv(path, session_->snapshot(), correction);
 }
 
 Status CalibrationPanel::exportReport(const QString& path) {
@@ -411,9 +414,9 @@ void CalibrationPanel::exportWithDialog(int kind) {
     const QString dir = s.value("folders/export", QDir::homePath()).toString();
     static const char* names[] = {"calibration.json", "corrected.csv", "calibration-report.pdf",
                                   "ct-before-after.png"};
-    const QString filters[] = {tr("Calibration (*.json)"), tr("Log (*.csv)"),
-                               tr("PDF report (*.pdf)"),
-                               tr("Image (*.png);;Vector image (*.svg);;PDF (*.pdf)")};
+    const QString filters[] = {
+        tr("Calibration (*.json)"), tr("Log (*.csv)") + ";;" + tr("Geosoft XYZ (*.xyz)"),
+        tr("PDF report (*.pdf)"), tr("Image (*.png);;Vector image (*.svg);;PDF (*.pdf)")};
     const QString path = QFileDialog::getSaveFileName(
         this, tr("Export"), QDir(dir).filePath(names[kind]), filters[kind]);
     if (path.isEmpty()) return;

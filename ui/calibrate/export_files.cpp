@@ -11,6 +11,7 @@
 #include "tensorcal/calibration_file.h"
 #include "tensorcal/log_io.h"
 #include "tensorcal/tensor.h"
+#include "tensorcal/xyz_export.h"
 
 namespace tensorcal::ui {
 
@@ -52,6 +53,18 @@ Status exportCorrectedCsv(const QString& path, const Dataset& log,
                           const ArrayCorrection& correction) {
     if (log.samples.empty()) return Status::error(StatusCode::BadInput, "the log has no samples");
     return writeLog(path.toStdString(), correctedDataset(log, correction));
+}
+
+Status exportCorrectedXyz(const QString& path, const Dataset& log,
+                          const ArrayCorrection& correction, const QString& source) {
+    if (log.samples.empty()) return Status::error(StatusCode::BadInput, "the log has no samples");
+    const std::vector<std::string> provenance = {
+        "source_log=" + (source.isEmpty() ? std::string("live session") : source.toStdString()),
+        "source_log_sha256=" + logFingerprint(log, source),
+        "correction=B = P B_measured + Q per sensor (nT); tensor completed by curl and "
+        "divergence"};
+    return writeGeosoftXyz(path.toStdString(), correctedDataset(log, correction), provenance)
+        .status;
 }
 
 Status exportPlot(QwtPlot* plot, const QString& path, QSizeF size_mm) {

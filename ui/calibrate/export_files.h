@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // What leaves the application as files: calibration JSON (core writer), the corrected log
-// (core writeLog after applyCorrection) and plots (QwtPlotRenderer). All written atomically.
+// (core writeLog or writeGeosoftXyz after applyCorrection) and plots (QwtPlotRenderer). All written
+// atomically.
 #include <QSizeF>
 #include <QString>
 
@@ -23,6 +24,10 @@ Status exportCalibrationJson(const QString& path, const CalibrationResult& resul
 Dataset correctedDataset(const Dataset& log, const ArrayCorrection& correction);
 Status exportCorrectedCsv(const QString& path, const Dataset& log,
                           const ArrayCorrection& correction);
+// The same as Geosoft XYZ (core writeGeosoftXyz): time, corrected fields, tensor, C_T.
+// `source` names the log (its SHA-256 goes into the provenance lines).
+Status exportCorrectedXyz(const QString& path, const Dataset& log,
+                          const ArrayCorrection& correction, const QString& source);
 
 // Format from the suffix: png, svg or pdf. size_mm is the document size.
 Status exportPlot(QwtPlot* plot, const QString& path, QSizeF size_mm = QSizeF(240, 150));

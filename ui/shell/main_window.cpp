@@ -13,6 +13,7 @@
 #include "calibrate/calibration_panel.h"
 #include "positioning/positioning_panel.h"
 #include "session/session_store.h"
+#include "shell/app_resources.h"
 #include "tensorcal/version.h"
 
 namespace tensorcal::ui {
@@ -20,7 +21,7 @@ namespace tensorcal::ui {
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setObjectName("MainWindow");
     setWindowTitle(tr("TensorCal"));
-    setWindowIcon(QIcon(":/icons/tensorcal.svg"));
+    setWindowIcon(appIcon());
     session_ = new SessionStore(this);
     tabs_ = new QTabWidget(this);
     tabs_->setDocumentMode(true);

@@ -1,12 +1,16 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Log reader throughput: 1 000 000 rows x 13 columns (t + 12 field components), in memory
-// and from a file, in one thread and in two (second argument; 0 = the reader's default).
-// Target: <= 1.5 s per million rows (see README "Performance"). Wall time is what the target
-// means: with two threads the process CPU time is about twice the wall time.
+// and from a file, in one thread and in two (threads; 0 = the reader's default), for two kinds
+// of file side by side: full-precision numbers as the simulator writes them (digits 0) and
+// short numbers as devices send them (digits 4: "47450.1234").
+// Targets (README "Performance"): <= 1.5 s per million rows; >= 600 MB/s per core on the
+// short-number file (bytes_per_second of the one-thread runs). Wall time is what the targets
+// mean: with two threads the process CPU time is about twice the wall time.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <map>
 #include <random>
 
 #include "tensorcal/log_io.h"
@@ -15,11 +19,20 @@ using namespace tensorcal;
 
 namespace {
 
-// Full-precision field values as the simulator writes them (17 significant digits).
-const std::string& bigLog(int rows) {
-    static std::string text;
-    static int made = 0;
-    if (made == rows) return text;
+// A number with `digits` decimals ("%.*f"), or full precision (shortest round trip) for 0.
+std::string cellText(double v, int digits) {
+    if (digits <= 0) return formatNumber(v);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+    return buf;
+}
+
+// Field values as the simulator writes them (digits 0: up to 17 significant digits) or as a
+// device sends them (digits > 0 decimals). Both kinds stay in memory for the whole run.
+const std::string& bigLog(int rows, int digits = 0) {
+    static std::map<std::pair<int, int>, std::string> made;
+    std::string& text = made[{rows, digits}];
+    if (!text.empty()) return text;
     std::mt19937_64 rng(1);
     std::normal_distribution<double> n(0.0, 1.0);
     text =
@@ -28,20 +41,20 @@ const std::string& bigLog(int rows) {
     text.reserve(static_cast<std::size_t>(rows) * 240);
     const double base[3] = {47450.1, 27395.4, 4793.6};
     for (int r = 0; r < rows; ++r) {
-        text += formatNumber(r * 0.1);
+        text += cellText(r * 0.1, digits > 0 ? 1 : 0);
         for (int s = 0; s < 4; ++s)
             for (int c = 0; c < 3; ++c) {
                 text += ',';
-                text += formatNumber(base[c] + 3000.0 * n(rng));
+                text += cellText(base[c] + 3000.0 * n(rng), digits);
             }
         text += '\n';
     }
-    made = rows;
     return text;
 }
 
 void BM_ParseLog(benchmark::State& state) {
-    const std::string& text = bigLog(static_cast<int>(state.range(0)));
+    const std::string& text =
+        bigLog(static_cast<int>(state.range(0)), static_cast<int>(state.range(2)));
     LogReadOptions options;
     options.threads = static_cast<int>(state.range(1));
     for (auto _ : state) {
@@ -53,14 +66,15 @@ void BM_ParseLog(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_ParseLog)
-    ->ArgsProduct({{1000000}, {1, 2}})
-    ->ArgNames({"rows", "threads"})
+    ->ArgsProduct({{1000000}, {1, 2}, {0, 4}})
+    ->ArgNames({"rows", "threads", "digits"})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
 void BM_ReadLogFile(benchmark::State& state) {
-    const std::string& text = bigLog(static_cast<int>(state.range(0)));
+    const std::string& text =
+        bigLog(static_cast<int>(state.range(0)), static_cast<int>(state.range(2)));
     const std::string path =
         (std::filesystem::temp_directory_path() / "tensorcal-bench-log.csv").string();
     if (!writeFileAtomically(path, text).ok()) state.SkipWithError("cannot write");
@@ -75,8 +89,8 @@ void BM_ReadLogFile(benchmark::State& state) {
     std::remove(path.c_str());
 }
 BENCHMARK(BM_ReadLogFile)
-    ->ArgsProduct({{1000000}, {1, 2, 0}})
-    ->ArgNames({"rows", "threads"})
+    ->ArgsProduct({{1000000}, {1, 2, 0}, {0, 4}})
+    ->ArgNames({"rows", "threads", "digits"})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

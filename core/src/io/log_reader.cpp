@@ -285,9 +285,10 @@ Status Parser::rows() {
     chunks.back().end = size;
     chunks[0].line_base = line_no_;
     // The first chunk holds everything in the end: reserve for all rows at once.
-    chunks[0].samples.reserve(logrows::estimateRows(text_, begin, size));
+    logrows::reserveRows(chunks[0].samples, logrows::estimateRows(text_, begin, size));
     for (std::size_t k = 1; k < chunks.size(); ++k)
-        chunks[k].samples.reserve(logrows::estimateRows(text_, chunks[k].begin, chunks[k].end));
+        logrows::reserveRows(chunks[k].samples,
+                             logrows::estimateRows(text_, chunks[k].begin, chunks[k].end));
 
     const bool skip = options_.skip_bad_rows;
     {

@@ -3,9 +3,12 @@
 // Errors name FILE:LINE:COL and what was expected.
 #include "io/log_rows.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "io/log_text.h"
@@ -283,6 +286,17 @@ std::size_t estimateRows(std::string_view text, std::size_t begin, std::size_t e
         nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - (text.data() + begin)) + 1
            : end - begin;
     return (end - begin) / std::max<std::size_t>(first, 8) + 16;
+}
+
+void reserveRows(std::vector<Sample>& samples, std::size_t rows) {
+    samples.reserve(rows);
+#ifdef MADV_HUGEPAGE
+    constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+    const auto first = reinterpret_cast<std::uintptr_t>(samples.data());
+    const std::uintptr_t begin = (first + kHuge - 1) & ~(kHuge - 1);
+    const std::uintptr_t end = (first + samples.capacity() * sizeof(Sample)) & ~(kHuge - 1);
+    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#endif
 }
 
 void parseChunk(std::string_view text, const std::string& name, const ColumnLayout& layout,

@@ -44,6 +44,10 @@ struct RowChunk {
 // Rows from the first row's length: memory stays proportional to the samples.
 std::size_t estimateRows(std::string_view text, std::size_t begin, std::size_t end);
 
+// Reserves room for `rows` samples. Filling fresh memory costs a page fault per 4 KiB, most of
+// the reader's time on short rows: the buffer asks for transparent huge pages (Linux).
+void reserveRows(std::vector<Sample>& samples, std::size_t rows);
+
 // Parses the rows of [chunk.begin, chunk.end) into chunk.
 void parseChunk(std::string_view text, const std::string& name, const ColumnLayout& layout,
                 const LogReadOptions& options, bool skip_bad_rows, RowChunk& chunk);

@@ -200,6 +200,29 @@ class TestCalibFlow : public QObject {
             QVERIFY(std::abs(ct - result->after[i].CT_nT_m) <= 1e-6 * (1.0 + ct));
         }
 
+        // The same as Geosoft XYZ (by suffix): its C_T column is the result's "after" series.
+        const QString xyz_path = dir.filePath("corrected.xyz");
+        QVERIFY(panel.exportCorrectedLog(xyz_path).ok());
+        QFile xyz(xyz_path);
+        QVERIFY(xyz.open(QIODevice::ReadOnly | QIODevice::Text));
+        QStringList names;
+        std::size_t xyz_rows = 0;
+        while (!xyz.atEnd()) {
+            const QString line = QString::fromUtf8(xyz.readLine()).trimmed();
+            if (line.startsWith('/')) {
+                names = line.mid(1).split(' ', Qt::SkipEmptyParts);  // the last names columns
+                continue;
+            }
+            const QStringList cells = line.split(' ', Qt::SkipEmptyParts);
+            QCOMPARE(cells.size(), names.size());
+            if (xyz_rows % 37 == 0) {
+                const double ct = cells[names.indexOf("CT_nT_m")].toDouble();
+                QVERIFY(std::abs(ct - result->after[xyz_rows].CT_nT_m) <= 1e-6 * (1.0 + ct));
+            }
+            ++xyz_rows;
+        }
+        QCOMPARE(xyz_rows, sim.log.samples.size());
+
         // Plots in three formats.
         for (const char* suffix : {"png", "svg", "pdf"}) {
             const QString path = dir.filePath(QString("ct.%1").arg(suffix));

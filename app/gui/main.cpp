@@ -9,6 +9,7 @@
 #include <QTranslator>
 #include <cstdio>
 
+#include "shell/app_resources.h"
 #include "shell/main_window.h"
 #include "tensorcal/version.h"
 
@@ -55,6 +56,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     QApplication app(argc, argv);
+    QApplication::setWindowIcon(tensorcal::ui::appIcon());  // dialogs too
 
     QCommandLineParser parser;
     Options options;

@@ -318,6 +318,66 @@
         <source>; </source>
         <translation>; </translation>
     </message>
+    <message>
+        <source>{n} {n|parameter is|parameters are} determined but imprecise (noise-limited, not a missing rotation): {list}</source>
+        <translation>{n} {n|parameter is|parameters are} determined but imprecise (noise-limited, not a missing rotation): {list}</translation>
+    </message>
+    <message>
+        <source>the {stage} stage stopped without meeting its tolerances: {reason}</source>
+        <translation>the {stage} stage stopped without meeting its tolerances: {reason}</translation>
+    </message>
+    <message>
+        <source>the correction makes the data worse: {quantity} RMS {after} {unit} after, {before} {unit} before</source>
+        <translation>the correction makes the data worse: {quantity} RMS {after} {unit} after, {before} {unit} before</translation>
+    </message>
+    <message>
+        <source>{n} {n|sample|samples} with a residual beyond the outlier threshold (chi-square 0.9999 of the MAD noise {sigma} {unit}) down-weighted by the {loss} loss; {where}: {list}</source>
+        <translation>{n} {n|sample|samples} with a residual beyond the outlier threshold (chi-square 0.9999 of the MAD noise {sigma} {unit}) down-weighted by the {loss} loss; {where}: {list}</translation>
+    </message>
+    <message>
+        <source>robust loss not applied to the {objective} objective: the fit is least squares, so outliers weigh fully</source>
+        <translation>robust loss not applied to the {objective} objective: the fit is least squares, so outliers weigh fully</translation>
+    </message>
+    <message>
+        <source>overfitting: the held-out residual ({held_out} {unit} RMS) is {ratio} times the in-sample one ({in_sample} {unit}); more attitudes would fix it</source>
+        <translation>overfitting: the held-out residual ({held_out} {unit} RMS) is {ratio} times the in-sample one ({in_sample} {unit}); more attitudes would fix it</translation>
+    </message>
+    <message>
+        <source>held-out {quantity} RMS {held_out} {unit}: at the noise floor ({floor} {unit} from the estimated sensor noise)</source>
+        <translation>held-out {quantity} RMS {held_out} {unit}: at the noise floor ({floor} {unit} from the estimated sensor noise)</translation>
+    </message>
+    <message>
+        <source>held-out {quantity} RMS {held_out} {unit}: {ratio} times the noise floor ({floor} {unit} from the estimated sensor noise): model error remains</source>
+        <translation>held-out {quantity} RMS {held_out} {unit}: {ratio} times the noise floor ({floor} {unit} from the estimated sensor noise): model error remains</translation>
+    </message>
+    <message>
+        <source>no total field given (--field) and no f_ref column: F = {field} nT, the geometric-mean radius of the fitted ellipsoid (det P = 1: the sensor keeps its own mean gain), so the absolute scale of the sensor is not determined</source>
+        <translation>no total field given (--field) and no f_ref column: F = {field} nT, the geometric-mean radius of the fitted ellipsoid (det P = 1: the sensor keeps its own mean gain), so the absolute scale of the sensor is not determined</translation>
+    </message>
+    <message>
+        <source>the site gradient needs the array's attitude: the log has no qw,qx,qy,qz columns (log them from the turntable encoder or an IMU, or use --attitude plan for a guided turntable log with a step column)</source>
+        <translation>the site gradient needs the array's attitude: the log has no qw,qx,qy,qz columns (log them from the turntable encoder or an IMU, or use --attitude plan for a guided turntable log with a step column)</translation>
+    </message>
+    <message>
+        <source>temperature coefficients not identifiable: the samples span {span_C} degC, less than {min_C} degC (log a warm-up, or a second rotation at another temperature)</source>
+        <translation>temperature coefficients not identifiable: the samples span {span_C} degC, less than {min_C} degC (log a warm-up, or a second rotation at another temperature)</translation>
+    </message>
+    <message>
+        <source>logging the array's attitude (qw,qx,qy,qz, or a guided log's step with --attitude plan) makes the site gradient identifiable: calibrate with --site-gradient</source>
+        <translation>logging the array's attitude (qw,qx,qy,qz, or a guided log's step with --attitude plan) makes the site gradient identifiable: calibrate with --site-gradient</translation>
+    </message>
+    <message>
+        <source>{file} is marked not identifiable: the data did not determine this calibration; the export says so</source>
+        <translation>{file} is marked not identifiable: the data did not determine this calibration; the export says so</translation>
+    </message>
+    <message>
+        <source>{file}: this calibration made C_T worse (RMS {before} -&gt; {after} nT/m)</source>
+        <translation>{file}: this calibration made C_T worse (RMS {before} -&gt; {after} nT/m)</translation>
+    </message>
+    <message>
+        <source>no row of {file} has every sensor measured: the tensor and C_T columns are all dummies (*)</source>
+        <translation>no row of {file} has every sensor measured: the tensor and C_T columns are all dummies (*)</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>

@@ -318,6 +318,66 @@
         <source>; </source>
         <translation>；</translation>
     </message>
+    <message>
+        <source>{n} {n|parameter is|parameters are} determined but imprecise (noise-limited, not a missing rotation): {list}</source>
+        <translation>{n} 个参数{n||}已确定但不精确（受噪声限制，并非缺少旋转）：{list}</translation>
+    </message>
+    <message>
+        <source>the {stage} stage stopped without meeting its tolerances: {reason}</source>
+        <translation>{stage} 阶段停止时未达到其容差：{reason}</translation>
+    </message>
+    <message>
+        <source>the correction makes the data worse: {quantity} RMS {after} {unit} after, {before} {unit} before</source>
+        <translation>校正使数据变差：{quantity} 均方根校正后 {after} {unit}，校正前 {before} {unit}</translation>
+    </message>
+    <message>
+        <source>{n} {n|sample|samples} with a residual beyond the outlier threshold (chi-square 0.9999 of the MAD noise {sigma} {unit}) down-weighted by the {loss} loss; {where}: {list}</source>
+        <translation>{n} 个样本{n||}的残差超过离群阈值（MAD 噪声 {sigma} {unit} 的卡方 0.9999 分位），已由 {loss} 损失降权；{where}：{list}</translation>
+    </message>
+    <message>
+        <source>robust loss not applied to the {objective} objective: the fit is least squares, so outliers weigh fully</source>
+        <translation>稳健损失未用于 {objective} 目标：该拟合为最小二乘，离群点全权重参与</translation>
+    </message>
+    <message>
+        <source>overfitting: the held-out residual ({held_out} {unit} RMS) is {ratio} times the in-sample one ({in_sample} {unit}); more attitudes would fix it</source>
+        <translation>过拟合：留出残差（均方根 {held_out} {unit}）是样本内残差（{in_sample} {unit}）的 {ratio} 倍；增加姿态可解决</translation>
+    </message>
+    <message>
+        <source>held-out {quantity} RMS {held_out} {unit}: at the noise floor ({floor} {unit} from the estimated sensor noise)</source>
+        <translation>留出 {quantity} 均方根 {held_out} {unit}：已达噪声底（由估计的传感器噪声得 {floor} {unit}）</translation>
+    </message>
+    <message>
+        <source>held-out {quantity} RMS {held_out} {unit}: {ratio} times the noise floor ({floor} {unit} from the estimated sensor noise): model error remains</source>
+        <translation>留出 {quantity} 均方根 {held_out} {unit}：为噪声底（由估计的传感器噪声得 {floor} {unit}）的 {ratio} 倍：仍有模型误差</translation>
+    </message>
+    <message>
+        <source>no total field given (--field) and no f_ref column: F = {field} nT, the geometric-mean radius of the fitted ellipsoid (det P = 1: the sensor keeps its own mean gain), so the absolute scale of the sensor is not determined</source>
+        <translation>未给出总场（--field）且无 f_ref 列：F = {field} nT，取拟合椭球的几何平均半径（det P = 1：传感器保持其自身平均增益），因此传感器的绝对标度未确定</translation>
+    </message>
+    <message>
+        <source>the site gradient needs the array's attitude: the log has no qw,qx,qy,qz columns (log them from the turntable encoder or an IMU, or use --attitude plan for a guided turntable log with a step column)</source>
+        <translation>场地梯度需要阵列的姿态：日志中没有 qw,qx,qy,qz 列（请从转台编码器或 IMU 记录姿态，或对带 step 列的引导转台日志使用 --attitude plan）</translation>
+    </message>
+    <message>
+        <source>temperature coefficients not identifiable: the samples span {span_C} degC, less than {min_C} degC (log a warm-up, or a second rotation at another temperature)</source>
+        <translation>温度系数不可辨识：样本温度跨度为 {span_C} °C，小于 {min_C} °C（请记录预热过程，或在另一温度下再做一次旋转）</translation>
+    </message>
+    <message>
+        <source>logging the array's attitude (qw,qx,qy,qz, or a guided log's step with --attitude plan) makes the site gradient identifiable: calibrate with --site-gradient</source>
+        <translation>记录阵列姿态（qw,qx,qy,qz，或引导日志的 step 配合 --attitude plan）可使场地梯度可辨识：请使用 --site-gradient 校准</translation>
+    </message>
+    <message>
+        <source>{file} is marked not identifiable: the data did not determine this calibration; the export says so</source>
+        <translation>{file} 被标记为不可辨识：数据未能确定此校准；导出文件中已注明</translation>
+    </message>
+    <message>
+        <source>{file}: this calibration made C_T worse (RMS {before} -&gt; {after} nT/m)</source>
+        <translation>{file}：此校准使 C_T 变差（均方根 {before} -&gt; {after} nT/m）</translation>
+    </message>
+    <message>
+        <source>no row of {file} has every sensor measured: the tensor and C_T columns are all dummies (*)</source>
+        <translation>{file} 中没有任何一行测到全部传感器：张量和 C_T 列全部为空值（*）</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>

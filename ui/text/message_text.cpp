@@ -229,6 +229,71 @@ const Entry kTable[] = {
      QT_TRANSLATE_NOOP("Messages", "{min} orientations needed, {n} recorded")},
     {MessageCode::GuideCoverageNeeded,
      QT_TRANSLATE_NOOP("Messages", "coverage {coverage} % of the {min} % needed")},
+    {MessageCode::CalImprecise,
+     QT_TRANSLATE_NOOP("Messages",
+                       "{n} {n|parameter is|parameters are} determined but imprecise "
+                       "(noise-limited, not a missing rotation): {list}")},
+    {MessageCode::CalNotConverged,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the {stage} stage stopped without meeting its tolerances: {reason}")},
+    {MessageCode::CalMadeWorse,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the correction makes the data worse: {quantity} RMS {after} {unit} after, "
+                       "{before} {unit} before")},
+    {MessageCode::CalOutliers,
+     QT_TRANSLATE_NOOP(
+         "Messages",
+         "{n} {n|sample|samples} with a residual beyond the outlier threshold (chi-square 0.9999 "
+         "of the MAD noise {sigma} {unit}) down-weighted by the {loss} loss; {where}: {list}")},
+    {MessageCode::CalRobustNotApplied,
+     QT_TRANSLATE_NOOP("Messages",
+                       "robust loss not applied to the {objective} objective: the fit is least "
+                       "squares, so outliers weigh fully")},
+    {MessageCode::CalOverfitting,
+     QT_TRANSLATE_NOOP(
+         "Messages",
+         "overfitting: the held-out residual ({held_out} {unit} RMS) is {ratio} times the "
+         "in-sample one ({in_sample} {unit}); more attitudes would fix it")},
+    {MessageCode::CalNoiseFloor,
+     QT_TRANSLATE_NOOP("Messages",
+                       "held-out {quantity} RMS {held_out} {unit}: at the noise floor ({floor} "
+                       "{unit} from the estimated sensor noise)")},
+    {MessageCode::CalAboveNoiseFloor,
+     QT_TRANSLATE_NOOP("Messages",
+                       "held-out {quantity} RMS {held_out} {unit}: {ratio} times the noise floor "
+                       "({floor} {unit} from the estimated sensor noise): model error remains")},
+    {MessageCode::CalFieldFromEllipsoid,
+     QT_TRANSLATE_NOOP(
+         "Messages",
+         "no total field given (--field) and no f_ref column: F = {field} nT, the geometric-mean "
+         "radius of the fitted ellipsoid (det P = 1: the sensor keeps its own mean gain), so the "
+         "absolute scale of the sensor is not determined")},
+    {MessageCode::SiteNeedsAttitude,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the site gradient needs the array's attitude: the log has no qw,qx,qy,qz "
+                       "columns (log them from the turntable encoder or an IMU, or use --attitude "
+                       "plan for a guided turntable log with a step column)")},
+    {MessageCode::SiteTempSpanTooSmall,
+     QT_TRANSLATE_NOOP(
+         "Messages",
+         "temperature coefficients not identifiable: the samples span {span_C} degC, less than "
+         "{min_C} degC (log a warm-up, or a second rotation at another temperature)")},
+    {MessageCode::SiteAttitudesWouldHelp,
+     QT_TRANSLATE_NOOP(
+         "Messages",
+         "logging the array's attitude (qw,qx,qy,qz, or a guided log's step with --attitude plan) "
+         "makes the site gradient identifiable: calibrate with --site-gradient")},
+    {MessageCode::ExportNotIdentifiable,
+     QT_TRANSLATE_NOOP("Messages",
+                       "{file} is marked not identifiable: the data did not determine this "
+                       "calibration; the export says so")},
+    {MessageCode::ExportMadeWorse,
+     QT_TRANSLATE_NOOP("Messages",
+                       "{file}: this calibration made C_T worse (RMS {before} -> {after} nT/m)")},
+    {MessageCode::XyzNoTensorRows,
+     QT_TRANSLATE_NOOP("Messages",
+                       "no row of {file} has every sensor measured: the tensor and C_T columns are "
+                       "all dummies (*)")},
 };
 
 // Text arguments that are ids of core's enums ("ct", "da-lm"): English keeps the id, a

@@ -392,7 +392,7 @@ CalibrationResult calibrateSite(const SiteData& data, const CalibrationOptions& 
                                          "G_lab[yz]"};
         SiteGradient sg;
         // Covariance of the 5 unknowns, for the sds of all 9 entries (zz = -xx - yy).
-        const Eigen::MatrixXd full = detail::covarianceMatrix(rf, cov.sigma);
+        const Eigen::MatrixXd full = detail::covarianceMatrix(rf, cov.sigma, rows);
         const Eigen::MatrixXd Cg = full.block(U.gBase(), U.gBase(), kGradient, kGradient);
         for (int j = 0; j < kGradient; ++j) {
             const auto uj = static_cast<std::size_t>(U.gBase() + j);

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "tensorcal/log_io.h"
+#include "tensorcal/message.h"
 #include "tensorcal/version.h"
 
 namespace tensorcal {
@@ -136,7 +137,8 @@ std::string calibrationOutcome(const CalibrationFile& f) {
                            " nT/m";
     if (!f.identifiable) return "NOT identifiable (the data do not determine the fit); " + ct;
     if (f.samples > 0 && f.ct_after.rms > f.ct_before.rms) return "made C_T worse; " + ct;
-    if (f.samples == 0) return "identifiable (no fit statistics: " + commentSafe(f.verdict) + ")";
+    if (f.samples == 0)
+        return "identifiable (no fit statistics: " + commentSafe(joinEnglish(f.verdict)) + ")";
     return "identifiable; " + ct;
 }
 
@@ -171,10 +173,15 @@ CalibrationExportText calibrationCHeader(const CalibrationFile& f,
          ", pipeline " + toString(f.pipeline) + ", seed " + std::to_string(f.seed) + ", " +
          std::to_string(f.samples) + " samples\n";
     h += " * Outcome: " + calibrationOutcome(f) + "\n";
-    if (!f.verdict.empty()) h += " * Verdict: " + commentSafe(f.verdict) + "\n";
-    for (const std::string& w : f.warnings) h += " * Warning: " + commentSafe(w) + "\n";
-    // The calibration file format has no temperature model yet: say so rather than omit it.
-    h += " * Temperature terms: none (this calibration has no temperature model)\n";
+    if (!f.verdict.empty()) h += " * Verdict: " + commentSafe(joinEnglish(f.verdict)) + "\n";
+    for (const Message& w : f.warnings) h += " * Warning: " + commentSafe(renderEnglish(w)) + "\n";
+    if (f.temperature)
+        h += " * Temperature terms (" +
+             std::string(f.temperature->scale ? "offset+scale" : "offset") + ") about " +
+             shortNumber(f.temperature->ref_C) +
+             " degC: not applied by this header (it holds P and Q at that temperature)\n";
+    else
+        h += " * Temperature terms: none (this calibration has no temperature model)\n";
     h += " */\n"
          "#ifndef TENSORCAL_CALIBRATION_H\n"
          "#define TENSORCAL_CALIBRATION_H\n\n";

@@ -40,7 +40,7 @@ struct Sample {
     // Per-sensor temperatures (columns temp1_C..temp4_C); NaN when not logged.
     std::array<double, kMaxSensors> sensor_temp_C = {kNotMeasured, kNotMeasured, kNotMeasured,
                                                      kNotMeasured};
-    std::int64_t line = 0;                  // 1-based line in the log file, 0 when not from one
+    std::int64_t line = 0;  // 1-based line in the log file, 0 when not from one
 
     bool measured(int sensor) const { return !std::isnan(b_nT[sensor].x()); }
     bool hasAttitude() const { return !std::isnan(q[0]); }

@@ -9,8 +9,8 @@
 
 #include <Eigen/LU>
 #include <Eigen/SVD>
-#include <cerrno>
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <ctime>

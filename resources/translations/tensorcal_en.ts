@@ -932,6 +932,10 @@
         <source>covariance</source>
         <translation>covariance</translation>
     </message>
+    <message>
+        <source>Validation (%1 folds): %2.</source>
+        <translation>Validation (%1 folds): %2.</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

@@ -932,6 +932,10 @@
         <source>covariance</source>
         <translation>协方差</translation>
     </message>
+    <message>
+        <source>Validation (%1 folds): %2.</source>
+        <translation>验证（%1 折）：%2。</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

@@ -90,10 +90,9 @@ QString verdictText(const CalibrationResult& r) {
     if (text.isEmpty()) text = outcomeTitle(outcomeOf(r));
     // The lab manager's pass/fail: held-out residual against the floor the noise allows.
     if (r.validation && r.validation->folds >= 2)
-        text +=
-            ' ' + QCoreApplication::translate("Results", "Validation (%1 folds): %2.")
-                      .arg(r.validation->folds)
-                      .arg(QString::fromStdString(renderEnglish(noiseFloorMessage(*r.validation))));
+        text += ' ' + QCoreApplication::translate("Results", "Validation (%1 folds): %2.")
+                          .arg(r.validation->folds)
+                          .arg(messageText(noiseFloorMessage(*r.validation)));
     return text;
 }
 

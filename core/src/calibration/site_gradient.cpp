@@ -475,6 +475,7 @@ CalibrationResult calibrateSite(const SiteData& data, const CalibrationOptions& 
                          MessageArg::num("min_C", site.min_temp_span_C, "degC")}));
     }
     if (!res.identifiable) res.status = detail::notIdentifiable(res.verdict);
+    detail::finishOutcome(res);  // the same outcome rules as every other pipeline
     res.wall_seconds = seconds(t0);
     return res;
 }

@@ -200,6 +200,7 @@ class TestCoreTexts : public QObject {
         // A verdict core did not word so (e.g. from a calibration file) stays as it is.
         CalibrationResult other = all_[0];
         other.verdict = {genericMessage("all 24 parameters determined (as the file says)")};
+        other.validation.reset();  // else the held-out line follows, in Chinese
         QCOMPARE(verdictText(other), QString::fromStdString(englishVerdict(other)));
     }
 

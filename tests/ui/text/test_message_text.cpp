@@ -183,7 +183,7 @@ class TestMessageText : public QObject {
     void coreGaveEachWarning() {
         const MessageCode expected[] = {
             MessageCode::CalI1SpuriousMinima,  MessageCode::CalDaAtBound,
-            MessageCode::CalSdFromComponents,  MessageCode::CalNoTotalField,
+            MessageCode::CalSdFromComponents,  MessageCode::CalFieldFromEllipsoid,
             MessageCode::CalPipelineNotScalar, MessageCode::CalLmIterationLimit,
             MessageCode::PosWeakSignal,        MessageCode::PosUncorrected,
             MessageCode::PosDeadZone,          MessageCode::PosNearTarget,
@@ -217,7 +217,10 @@ class TestMessageText : public QObject {
             const QString core = QString::fromStdString(renderEnglish(m));
             const QString text = messageText(m);
             QVERIFY2(text != core, qPrintable("untranslated: " + core));
-            CHECK_CHINESE(text);
+            if (m.code == MessageCode::CalNotConverged)  // its {reason} is the solver's own words
+                QVERIFY2(hasChinese(text), qPrintable("not Chinese: " + text));
+            else
+                CHECK_CHINESE(text);
             for (const QString& n : numbersIn(core))
                 QVERIFY2(text.contains(n), qPrintable(n + " missing in " + text));
         }

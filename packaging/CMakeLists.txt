@@ -42,10 +42,12 @@ if(TENSORCAL_BUILD_UI)
           DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps COMPONENT runtime)
 endif()
 
+# Debian keeps a package's docs under its package name (GNUInstallDirs' DOCDIR is the project's).
+set(TENSORCAL_DOC_DIR ${CMAKE_INSTALL_DATAROOTDIR}/doc/tensorcal)
 install(FILES ${TENSORCAL_REPO_DIR}/README.md ${TENSORCAL_REPO_DIR}/LICENSE
-        DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT runtime)
+        DESTINATION ${TENSORCAL_DOC_DIR} COMPONENT runtime)
 # Debian's place for the licence statement (machine-readable copyright format).
-install(FILES ${TENSORCAL_PACKAGING_DIR}/linux/copyright DESTINATION ${CMAKE_INSTALL_DOCDIR}
+install(FILES ${TENSORCAL_PACKAGING_DIR}/linux/copyright DESTINATION ${TENSORCAL_DOC_DIR}
         COMPONENT runtime)
 
 # ---- CPack -------------------------------------------------------------------------------

@@ -9,7 +9,6 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QRegularExpression>
 #include <QSettings>
 #include <QStatusBar>
 
@@ -74,7 +73,16 @@ void SessionActions::updateButton() {
 QString SessionActions::suggestedPath() const {
     const QString dir = QSettings().value("folders/log", QDir::homePath()).toString();
     QString stem = details_.instrument.isEmpty() ? QStringLiteral("session") : details_.instrument;
-    stem.replace(QRegularExpression("[^A-Za-z0-9_.-]+"), "-");
+    QString safe;  // a file name from any instrument name: runs of other characters become '-'
+    for (const QChar c : stem) {
+        const bool keep =
+            (c.isLetterOrNumber() && c.unicode() < 128) || c == '_' || c == '.' || c == '-';
+        if (keep)
+            safe += c;
+        else if (!safe.endsWith('-'))
+            safe += '-';
+    }
+    stem = safe;
     return QDir(dir).filePath(
         QString("%1-%2.csv").arg(stem, QDateTime::currentDateTime().toString("yyyyMMdd-HHmm")));
 }

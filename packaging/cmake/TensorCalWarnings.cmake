@@ -8,6 +8,9 @@ function(tensorcal_target_defaults target)
   if(TENSORCAL_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer
                                               -fno-sanitize-recover=undefined)
+    # GCC 12 reports false maybe-uninitialized in libstdc++ (std::regex, std::function) once
+    # the sanitizers instrument it; the default build keeps the warning.
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
   endif()
 endfunction()

@@ -4,10 +4,12 @@
 // success say so.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
-#include <regex>
+#include <cstring>
 #include <sstream>
+#include <utility>
 
 #include "tensorcal/calibration_export.h"
 #include "tensorcal/calibration_file.h"
@@ -99,12 +101,17 @@ std::vector<std::string> cNumbers(const std::string& header, const std::string& 
     const std::size_t at = header.find(name + "[");
     const std::size_t begin = header.find('{', at), end = header.find("};", at);
     std::string body = header.substr(begin, end - begin);
-    body = std::regex_replace(body, std::regex(R"(/\*[^*]*\*/)"), " ");  // comments
+    // Drop comments, then split on everything that cannot be part of a number literal.
+    for (std::size_t c = body.find("/*"); c != std::string::npos; c = body.find("/*", c))
+        body.replace(c, body.find("*/", c) + 2 - c, " ");
     std::vector<std::string> out;
-    const std::regex number(R"([-+0-9.eE]+f?)");
-    for (auto it = std::sregex_iterator(body.begin(), body.end(), number);
-         it != std::sregex_iterator(); ++it)
-        out.push_back(it->str());
+    std::string token;
+    for (const char ch : body + " ") {
+        if (std::isdigit(static_cast<unsigned char>(ch)) || std::strchr("+-.eEf", ch))
+            token += ch;
+        else if (!token.empty())
+            out.push_back(std::exchange(token, {}));
+    }
     return out;
 }
 

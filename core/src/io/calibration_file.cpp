@@ -18,14 +18,16 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "io/calibration_file_terms.h"
+#include "io/calibration_json.h"
 #include "io/message_json.h"
 #include "tensorcal/log_io.h"
 #include "tensorcal/version.h"
 
 namespace tensorcal {
+using namespace calfile;  // json, Bad and the get/put helpers
 namespace {
 
-using json = nlohmann::ordered_json;  // keeps "format" and "version" first
 constexpr const char* kFormat = "tensorcal-calibration";
 
 // Local names: the file format must not change when an enum's display name does.
@@ -65,22 +67,6 @@ bool byName(const std::string& text, E* out, const char* (*name)(E), std::initia
     return false;
 }
 
-// NaN (an undetermined standard deviation) is written as null.
-json num(double v) {
-    return std::isfinite(v) ? json(v) : json(nullptr);
-}
-json vec(const Eigen::Vector3d& v) {
-    return json::array({num(v(0)), num(v(1)), num(v(2))});
-}
-json mat(const Eigen::Matrix3d& m) {
-    return json::array(
-        {vec(m.row(0).transpose()), vec(m.row(1).transpose()), vec(m.row(2).transpose())});
-}
-json stats(const ResidualStats& s) {
-    return {{"max", num(s.max)}, {"rms", num(s.rms)}, {"mean", num(s.mean)},
-            {"p50", num(s.p50)}, {"p95", num(s.p95)}, {"p99", num(s.p99)}};
-}
-
 bool isUtf8(const std::string& s) {
     try {
         (void)json(s).dump();
@@ -110,52 +96,6 @@ bool fromHex(const std::string& hex, std::string* out) {
         out->push_back(static_cast<char>(hi * 16 + lo));
     }
     return true;
-}
-
-// Reading: each helper throws std::runtime_error with the JSON path; caught in parse.
-struct Bad : std::runtime_error {
-    using std::runtime_error::runtime_error;
-};
-
-const json& field(const json& j, const char* key, const std::string& path) {
-    if (!j.is_object() || !j.contains(key)) throw Bad("missing field " + path + key);
-    return j.at(key);
-}
-double getNum(const json& j, const std::string& path, bool nullable) {
-    if (nullable && j.is_null()) return std::numeric_limits<double>::quiet_NaN();
-    if (!j.is_number()) throw Bad(path + " must be a number");
-    const double v = j.get<double>();
-    if (!std::isfinite(v)) throw Bad(path + " must be finite");
-    return v;
-}
-Eigen::Vector3d getVec(const json& j, const std::string& path, bool nullable) {
-    if (!j.is_array() || j.size() != 3) throw Bad(path + " must be an array of 3 numbers");
-    Eigen::Vector3d v;
-    for (int k = 0; k < 3; ++k) v(k) = getNum(j[k], path + "[" + std::to_string(k) + "]", nullable);
-    return v;
-}
-Eigen::Matrix3d getMat(const json& j, const std::string& path, bool nullable) {
-    if (!j.is_array() || j.size() != 3) throw Bad(path + " must be a 3x3 array of arrays");
-    Eigen::Matrix3d m;
-    for (int r = 0; r < 3; ++r)
-        m.row(r) = getVec(j[r], path + "[" + std::to_string(r) + "]", nullable).transpose();
-    return m;
-}
-ResidualStats getStats(const json& j, const std::string& path) {
-    ResidualStats s;
-    if (j.is_null()) return s;
-    s.max = getNum(field(j, "max", path + "."), path + ".max", true);
-    s.rms = getNum(field(j, "rms", path + "."), path + ".rms", true);
-    s.mean = getNum(field(j, "mean", path + "."), path + ".mean", true);
-    s.p50 = getNum(field(j, "p50", path + "."), path + ".p50", true);
-    s.p95 = getNum(field(j, "p95", path + "."), path + ".p95", true);
-    s.p99 = getNum(field(j, "p99", path + "."), path + ".p99", true);
-    return s;
-}
-std::string getString(const json& j, const char* key, const std::string& fallback = {}) {
-    if (!j.contains(key) || j.at(key).is_null()) return fallback;
-    if (!j.at(key).is_string()) throw Bad(std::string(key) + " must be a string");
-    return j.at(key).get<std::string>();
 }
 
 Message getMessage(const json& j, const std::string& path) {
@@ -334,50 +274,16 @@ std::string calibrationFileText(const CalibrationFile& f) {
                            {"nonorthogonality_deg", vec(e.nonorthogonality_deg)},
                            {"misalignment_deg", vec(e.misalignment_deg)},
                            {"offset_nT", vec(e.offset_nT)}});
-        const TemperatureTerms* t = f.temperature ? &*f.temperature : nullptr;
-        if (t && i < t->estimated.size() && i < t->Q_temp_nT_per_C.size()) {
-            const bool est = t->estimated[i];
-            const Eigen::Vector3d nan3 = Eigen::Vector3d::Constant(NAN);
-            const Eigen::Matrix3d nan33 = Eigen::Matrix3d::Constant(NAN);
-            json& o = sensors.back();
-            o["Q_temp_nT_per_C"] = est ? vec(t->Q_temp_nT_per_C[i]) : json(nullptr);
-            o["Q_temp_sd_nT_per_C"] = est ? vec(t->Q_temp_sd_nT_per_C[i]) : vec(nan3);
-            if (t->scale) {
-                o["P_temp_per_C"] = est ? mat(t->P_temp_per_C[i]) : json(nullptr);
-                o["P_temp_sd_per_C"] = est ? mat(t->P_temp_sd_per_C[i]) : mat(nan33);
-            }
-        }
+        writeSensorTemperature(sensors.back(), f, i);
     }
     json positions = json::array();
     for (const auto& p : f.geometry.positions_m) positions.push_back(vec(p));
-    json stages = json::array();
-    for (const StageSummary& st : f.stages)
-        stages.push_back({{"stage", st.stage},
-                          {"iterations", st.iterations},
-                          {"evaluations", st.evaluations},
-                          {"initial_cost", num(st.initial_cost)},
-                          {"final_cost", num(st.final_cost)},
-                          {"seconds", num(st.seconds)},
-                          {"converged", st.converged},
-                          {"message", st.message}});
     json warnings = json::array(), warning_messages = json::array(), verdict = json::array();
     for (const Message& m : f.warnings) {
         warnings.push_back(renderEnglish(m));
         warning_messages.push_back(detail::messageJson(m));
     }
     for (const Message& m : f.verdict) verdict.push_back(detail::messageJson(m));
-    json validation = nullptr;
-    if (f.validation)
-        validation = {{"method", f.validation->method},
-                      {"folds", f.validation->folds},
-                      {"cells", f.validation->cells},
-                      {"unit", f.validation->unit},
-                      {"in_sample_rms", num(f.validation->in_sample_rms)},
-                      {"held_out_rms", num(f.validation->held_out_rms)},
-                      {"quantity", f.validation->quantity},
-                      {"quantity_unit", f.validation->quantity_unit},
-                      {"held_out_quantity_rms", num(f.validation->held_out_quantity_rms)},
-                      {"noise_floor", num(f.validation->noise_floor)}};
     json j = {
         {"format", kFormat},
         {"version", kCalibrationFileVersion},
@@ -403,7 +309,7 @@ std::string calibrationFileText(const CalibrationFile& f) {
            f.pipeline_reason ? detail::messageJson(*f.pipeline_reason) : json(nullptr)},
           {"verdict", verdict},
           {"warnings", warning_messages}}},
-        {"stages", stages},
+        {"stages", stagesJson(f.stages)},
         {"invariant_constant", f.invariant_constant ? num(*f.invariant_constant) : json(nullptr)},
         {"residuals",
          {{"ct_before_nT_m", stats(f.ct_before)},
@@ -418,22 +324,10 @@ std::string calibrationFileText(const CalibrationFile& f) {
           {"loss", toString(f.loss)},
           {"robust_scale", num(f.robust_scale)},
           {"outliers", f.outliers}}},
-        {"validation", validation},
+        {"validation", validationJson(f.validation)},
         {"sensors", sensors},
     };
-    if (f.site_gradient) {
-        j["site_gradient_nT_m"] = mat(f.site_gradient->G_lab_nT_m);
-        j["site_gradient_sd_nT_m"] = mat(f.site_gradient->sd_nT_m);
-        j["site_gradient_ct_nT_m"] = num(f.site_gradient->ct_nT_m);
-        j["residuals"]["ct_after_is"] =
-            "C_T of the measured tensor minus the modelled site gradient";
-    }
-    if (f.temperature) {
-        j["temperature_model"] = f.temperature->scale ? "offset+scale" : "offset";
-        j["temp_ref_C"] = num(f.temperature->ref_C);
-        j["temp_span_C"] = num(f.temperature->span_C);
-        j["temperature_identifiable"] = f.temperature->identifiable;
-    }
+    writeSiteAndTemperature(j, f);
     // Any other text that is not UTF-8 (a warning quoting a column name, say) is shown with
     // U+FFFD rather than thrown on: the file is written either way.
     return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
@@ -556,40 +450,7 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
             }
         }
         if (j.contains("messages")) readMessages(j["messages"], f);
-        if (j.contains("stages")) {  // optional: older files have no stage list
-            if (!j["stages"].is_array()) throw Bad("stages must be an array");
-            if (j["stages"].size() > kMaxCalibrationStages)
-                throw Bad(std::to_string(j["stages"].size()) + " stages; at most " +
-                          std::to_string(kMaxCalibrationStages) + " are read");
-            for (std::size_t k = 0; k < j["stages"].size(); ++k) {
-                const json& e = j["stages"][k];
-                const std::string path = "stages[" + std::to_string(k) + "]";
-                if (!e.is_object()) throw Bad(path + " must be an object");
-                StageSummary st;
-                st.stage = getString(e, "stage");
-                auto count = [&](const char* key) {
-                    const json& v = field(e, key, path + ".");
-                    if (!v.is_number_integer() || v.get<long long>() < 0 ||
-                        v.get<long long>() > std::numeric_limits<int>::max())
-                        throw Bad(path + "." + key + " must be a count");
-                    return static_cast<int>(v.get<long long>());
-                };
-                st.iterations = count("iterations");
-                st.evaluations = count("evaluations");
-                st.initial_cost =
-                    getNum(field(e, "initial_cost", path + "."), path + ".initial_cost", true);
-                st.final_cost =
-                    getNum(field(e, "final_cost", path + "."), path + ".final_cost", true);
-                st.seconds = getNum(field(e, "seconds", path + "."), path + ".seconds", true);
-                st.message = getString(e, "message");
-                if (e.contains("converged")) {
-                    if (!e["converged"].is_boolean())
-                        throw Bad(path + ".converged must be true or false");
-                    st.converged = e["converged"].get<bool>();
-                }
-                f.stages.push_back(st);
-            }
-        }
+        if (j.contains("stages")) f.stages = readStages(j["stages"]);
         if (j.contains("invariant_constant") && !j["invariant_constant"].is_null())
             f.invariant_constant = getNum(j["invariant_constant"], "invariant_constant", false);
         if (j.contains("residuals") && j["residuals"].is_object()) {
@@ -623,31 +484,8 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
                 if (!parseRobustLoss(loss, &f.loss)) throw Bad("unknown fit.loss '" + loss + "'");
             }
         }
-        if (j.contains("validation") && !j["validation"].is_null()) {
-            const json& v = j["validation"];
-            if (!v.is_object()) throw Bad("validation must be an object or null");
-            ValidationSummary vs;
-            auto vnum = [&](const char* key) {
-                return getNum(field(v, key, "validation."), std::string("validation.") + key, true);
-            };
-            vs.method = getString(v, "method");
-            const json& folds = field(v, "folds", "validation.");
-            if (!folds.is_number_integer() || folds.get<long long>() < 0 ||
-                folds.get<long long>() > 1000)
-                throw Bad("validation.folds must be a count");
-            vs.folds = int(folds.get<long long>());
-            if (v.contains("cells") && v["cells"].is_number_integer())
-                vs.cells = int(std::clamp<long long>(v["cells"].get<long long>(), 0, 1 << 30));
-            vs.unit = getString(v, "unit");
-            vs.in_sample_rms = vnum("in_sample_rms");
-            vs.held_out_rms = vnum("held_out_rms");
-            vs.quantity = getString(v, "quantity");
-            vs.quantity_unit = getString(v, "quantity_unit");
-            if (v.contains("held_out_quantity_rms"))
-                vs.held_out_quantity_rms = vnum("held_out_quantity_rms");
-            if (v.contains("noise_floor")) vs.noise_floor = vnum("noise_floor");
-            f.validation = vs;
-        }
+        if (j.contains("validation") && !j["validation"].is_null())
+            f.validation = readValidation(j["validation"]);
         const json& sensors = field(j, "sensors", "");
         const int n = f.geometry.sensorCount();
         if (!sensors.is_array() || static_cast<int>(sensors.size()) != n)
@@ -675,49 +513,7 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
             sd.Q_nT = s.contains("Q_sd") ? getVec(s["Q_sd"], p + "Q_sd", true)
                                          : Eigen::Vector3d::Constant(std::nan(""));
         }
-        if (j.contains("site_gradient_nT_m") && !j["site_gradient_nT_m"].is_null()) {
-            SiteGradient g;
-            g.G_lab_nT_m = getMat(j["site_gradient_nT_m"], "site_gradient_nT_m", false);
-            if (j.contains("site_gradient_sd_nT_m"))
-                g.sd_nT_m = getMat(j["site_gradient_sd_nT_m"], "site_gradient_sd_nT_m", true);
-            g.ct_nT_m = g.G_lab_nT_m.norm();
-            f.site_gradient = g;
-        }
-        if (j.contains("temp_ref_C") && !j["temp_ref_C"].is_null()) {
-            TemperatureTerms t;
-            const std::string model = getString(j, "temperature_model", "offset");
-            if (model != "offset" && model != "offset+scale")
-                throw Bad("temperature_model '" + model + "' is not offset or offset+scale");
-            t.scale = model == "offset+scale";
-            t.ref_C = getNum(j["temp_ref_C"], "temp_ref_C", false);
-            if (j.contains("temp_span_C")) t.span_C = getNum(j["temp_span_C"], "temp_span_C", true);
-            if (j.contains("temperature_identifiable") &&
-                j["temperature_identifiable"].is_boolean())
-                t.identifiable = j["temperature_identifiable"].get<bool>();
-            t.estimated.assign(n, false);
-            t.Q_temp_nT_per_C.assign(n, Eigen::Vector3d::Zero());
-            t.Q_temp_sd_nT_per_C.assign(n, Eigen::Vector3d::Constant(NAN));
-            t.P_temp_per_C.assign(n, Eigen::Matrix3d::Zero());
-            t.P_temp_sd_per_C.assign(n, Eigen::Matrix3d::Constant(NAN));
-            for (std::size_t k = 0; k < sensors.size(); ++k) {
-                const json& s = sensors[k];
-                const std::string p = "sensors[" + std::to_string(k) + "].";
-                const auto i = static_cast<std::size_t>(s["id"].get<int>() - 1);
-                if (!s.contains("Q_temp_nT_per_C") || s["Q_temp_nT_per_C"].is_null()) continue;
-                t.estimated[i] = true;
-                t.Q_temp_nT_per_C[i] = getVec(s["Q_temp_nT_per_C"], p + "Q_temp_nT_per_C", false);
-                if (s.contains("Q_temp_sd_nT_per_C"))
-                    t.Q_temp_sd_nT_per_C[i] =
-                        getVec(s["Q_temp_sd_nT_per_C"], p + "Q_temp_sd_nT_per_C", true);
-                if (t.scale && s.contains("P_temp_per_C") && !s["P_temp_per_C"].is_null()) {
-                    t.P_temp_per_C[i] = getMat(s["P_temp_per_C"], p + "P_temp_per_C", false);
-                    if (s.contains("P_temp_sd_per_C"))
-                        t.P_temp_sd_per_C[i] =
-                            getMat(s["P_temp_sd_per_C"], p + "P_temp_sd_per_C", true);
-                }
-            }
-            f.temperature = t;
-        }
+        readSiteAndTemperature(j, sensors, f);
         if (Status v = validateCorrection(f.correction, f.identifiable); !v.ok())
             throw Bad(v.message);
         // Physical errors are derived data: recomputed, so they always match P and Q.

@@ -12,22 +12,63 @@
 namespace tensorcal::detail {
 namespace {
 
-// Weighted [A | rhs] Gram of one pair: A = (b / Fs, 1), rhs = B_ref - B_est (nT).
-Eigen::Matrix<double, 7, 7> pairGram(const PaperData& d, const std::vector<double>* w, int pair) {
-    Eigen::Matrix<double, 7, 7> G = Eigen::Matrix<double, 7, 7>::Zero();
-    Eigen::Matrix<double, 7, 1> row;
-    for (std::size_t i = 0; i < d.samples.size(); ++i) {
-        const double wi = w ? (*w)[i] : 1.0;
-        if (wi == 0.0) continue;
-        const PaperSample& s = d.samples[i];
-        const Eigen::Vector3d& b = pair == 0 ? s.b3 : s.b4;
-        row << b * d.inv_scale, 1.0, pair == 0 ? s.d13 : s.d24;
-        G.selfadjointView<Eigen::Lower>().rankUpdate(row, wi);
+// The 7-entry row of one sample's pair design: [A | rhs], A = (b / Fs, 1), rhs = B_ref - B_est.
+inline void pairRow(const PaperData& d, const PaperSample& s, int pair, double row[7]) {
+    const Eigen::Vector3d& b = pair == 0 ? s.b3 : s.b4;
+    const Eigen::Vector3d& rhs = pair == 0 ? s.d13 : s.d24;
+    for (int k = 0; k < 3; ++k) row[k] = b(k) * d.inv_scale, row[4 + k] = rhs(k);
+    row[3] = 1.0;
+}
+
+// Lower triangle, row-major packed: 28 entries. Plain loops: Eigen's rankUpdate of a fixed
+// 7-vector is an out-of-line call per sample, several times slower on 1e5 samples.
+constexpr int kPacked = 28;
+inline void addOuter(double acc[kPacked], const double row[7], double w) {
+    int k = 0;
+    for (int r = 0; r < 7; ++r) {
+        const double wr = w * row[r];
+        for (int c = 0; c <= r; ++c) acc[k++] += wr * row[c];
     }
-    return G.selfadjointView<Eigen::Lower>();
+}
+Gram7 unpack(const double acc[kPacked]) {
+    Gram7 G;
+    int k = 0;
+    for (int r = 0; r < 7; ++r)
+        for (int c = 0; c <= r; ++c) G(r, c) = G(c, r) = acc[k++];
+    return G;
 }
 
 }  // namespace
+
+std::vector<Gram7> pairGrams(const PaperData& d, const std::vector<double>* w, int pair,
+                             const std::vector<int>* fold, int folds) {
+    std::vector<double> acc(std::size_t(std::max(folds, 1)) * kPacked, 0.0);
+    double row[7];
+    for (std::size_t i = 0; i < d.samples.size(); ++i) {
+        const double wi = w ? (*w)[i] : 1.0;
+        if (wi == 0.0) continue;
+        pairRow(d, d.samples[i], pair, row);
+        addOuter(acc.data() + (fold ? std::size_t((*fold)[i]) * kPacked : 0), row, wi);
+    }
+    std::vector<Gram7> out;
+    for (int f = 0; f < std::max(folds, 1); ++f) out.push_back(unpack(acc.data() + f * kPacked));
+    return out;
+}
+
+bool solveFromGram(const Gram7& G, double xs[kSensorParams]) {
+    const Eigen::Matrix4d N = G.topLeftCorner<4, 4>();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(N, Eigen::EigenvaluesOnly);
+    const double lo = es.eigenvalues()(0), hi = es.eigenvalues()(3);
+    // The normal equations square the condition number: fine up to cond(A) ~ 1e4 (the
+    // rotations of a calibration), else the caller takes the weighted QR.
+    if (!(lo > hi * 1e-8)) return false;
+    const Eigen::Matrix<double, 4, 3> sol = N.ldlt().solve(G.topRightCorner<4, 3>());
+    for (int k = 0; k < 3; ++k) {
+        for (int j = 0; j < 3; ++j) xs[3 * k + j] = sol(j, k);
+        xs[9 + k] = sol(3, k);
+    }
+    return true;
+}
 
 double chi2Median(int p) {
     switch (p) {
@@ -114,31 +155,21 @@ bool solveComponentsWeighted(const PaperData& d, const PairWeights& w, double x[
     bool full_rank = true;
     for (int pair = 0; pair < 2; ++pair) {
         const std::vector<double>* wp = w.empty() ? nullptr : &w.w[pair];
-        const Eigen::Matrix<double, 7, 7> G = pairGram(d, wp, pair);
-        const Eigen::Matrix4d N = G.topLeftCorner<4, 4>();
-        const Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> es(N, Eigen::EigenvaluesOnly);
-        const double lo = es.eigenvalues()(0), hi = es.eigenvalues()(3);
-        Eigen::Matrix<double, 4, 3> sol;
-        // The normal equations square the condition number: fine up to cond(A) ~ 1e4 (the
-        // rotations of a calibration), else the weighted QR.
-        if (lo > hi * 1e-8) {
-            sol = N.ldlt().solve(G.topRightCorner<4, 3>());
-        } else {
-            const Eigen::Index n = Eigen::Index(d.samples.size());
-            Eigen::MatrixXd A(n, 4), rhs(n, 3);
-            for (Eigen::Index i = 0; i < n; ++i) {
-                const PaperSample& s = d.samples[std::size_t(i)];
-                const double r = std::sqrt(wp ? (*wp)[std::size_t(i)] : 1.0);
-                const Eigen::Vector3d& b = pair == 0 ? s.b3 : s.b4;
-                A.row(i) << r * b.transpose() * d.inv_scale, r;
-                rhs.row(i) = r * (pair == 0 ? s.d13 : s.d24).transpose();
-            }
-            Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
-            cod.setThreshold(1e-12);
-            if (cod.rank() < 4) full_rank = false;
-            sol = cod.solve(rhs);
-        }
         double* xs = x + pair * kSensorParams;
+        if (solveFromGram(pairGrams(d, wp, pair).front(), xs)) continue;
+        const Eigen::Index n = Eigen::Index(d.samples.size());
+        Eigen::MatrixXd A(n, 4), rhs(n, 3);
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const PaperSample& s = d.samples[std::size_t(i)];
+            const double r = std::sqrt(wp ? (*wp)[std::size_t(i)] : 1.0);
+            const Eigen::Vector3d& b = pair == 0 ? s.b3 : s.b4;
+            A.row(i) << r * b.transpose() * d.inv_scale, r;
+            rhs.row(i) = r * (pair == 0 ? s.d13 : s.d24).transpose();
+        }
+        Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
+        cod.setThreshold(1e-12);
+        if (cod.rank() < 4) full_rank = false;
+        const Eigen::Matrix<double, 4, 3> sol = cod.solve(rhs);
         for (int k = 0; k < 3; ++k) {
             for (int j = 0; j < 3; ++j) xs[3 * k + j] = sol(j, k);
             xs[9 + k] = sol(3, k);

@@ -44,6 +44,15 @@ struct PairWeights {
 // Squared norm of pair `pair`'s tensor column residual (nT/m)^2 per sample at x.
 std::vector<double> componentsResidual2(const PaperData& d, const double* x, int pair);
 
+// Weighted Gram [A | rhs]^T W [A | rhs] (7x7) of one pair's design, A = (b / Fs, 1),
+// rhs = B_ref - B_est: one matrix per fold when `fold` (per sample, in [0, folds)) is given.
+using Gram7 = Eigen::Matrix<double, 7, 7>;
+std::vector<Gram7> pairGrams(const PaperData& d, const std::vector<double>* w, int pair,
+                             const std::vector<int>* fold = nullptr, int folds = 1);
+// One sensor's 12 parameters from its pair's Gram; false when the normal equations are too
+// ill-conditioned (then solve by QR, as solveComponentsWeighted does).
+bool solveFromGram(const Gram7& G, double xs[kSensorParams]);
+
 // Weighted closed form of the components objective (solveComponentsLinear with weights).
 // Returns false when a weighted design is rank deficient.
 bool solveComponentsWeighted(const PaperData& d, const PairWeights& w, double x[kPaperParams]);

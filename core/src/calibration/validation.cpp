@@ -49,11 +49,15 @@ FoldPlan attitudeFolds(const CalibrationData& data, int sensor, int K) {
 double readingNoise(const CalibrationData& data, int sensor) {
     const std::size_t n = data.measured_nT.size();
     if (n < 10) return std::numeric_limits<double>::quiet_NaN();
+    // At most ~20 000 evenly spaced differences: the median's relative error is then ~1 %,
+    // and the cost stays flat on long logs.
+    const std::size_t stride = std::max<std::size_t>(1, (n - 2) / 20000);
+    std::vector<double> d2;
+    d2.reserve((n - 2) / stride + 1);
     double var = 0.0;
     for (int k = 0; k < 3; ++k) {
-        std::vector<double> d2;
-        d2.reserve(n - 2);
-        for (std::size_t i = 1; i + 1 < n; ++i)
+        d2.clear();
+        for (std::size_t i = 1; i + 1 < n; i += stride)
             d2.push_back(std::abs(data.measured_nT[i - 1][sensor](k) -
                                   2.0 * data.measured_nT[i][sensor](k) +
                                   data.measured_nT[i + 1][sensor](k)));
@@ -102,16 +106,36 @@ ValidationSummary validatePaperComponents(const CalibrationData& data, const Pap
     const std::vector<double> e2y = componentsResidual2(d, x, 1);
     for (std::size_t i = 0; i < n; ++i) in_e2[i] += e2y[i];
     std::vector<double> held_ct(n, 0.0);
+    // One pass gathers each fold's Gram; a fold's training Gram is the sum of the others'.
+    const std::vector<double>* wp[2] = {w.empty() ? nullptr : &w.w[0],
+                                        w.empty() ? nullptr : &w.w[1]};
+    std::vector<Gram7> grams[2];
+    if (plan.folds >= 2)
+        for (int pair = 0; pair < 2; ++pair)
+            grams[pair] = pairGrams(d, wp[pair], pair, &plan.fold, plan.folds);
     const FoldFit fit = [&](const std::vector<char>& train, std::vector<double>& e2) {
-        PairWeights tw;
-        for (int pair = 0; pair < 2; ++pair) {
-            tw.w[pair].resize(n);
-            for (std::size_t i = 0; i < n; ++i)
-                tw.w[pair][i] = train[i] ? (w.empty() ? 1.0 : w.w[pair][i]) : 0.0;
-        }
+        const auto out = std::find(train.begin(), train.end(), 0);
+        if (out == train.end()) return true;
+        const int f = plan.fold[std::size_t(out - train.begin())];
         double xf[kPaperParams];
         std::copy(x, x + kPaperParams, xf);
-        if (!solveComponentsWeighted(d, tw, xf)) return false;
+        bool solved = true;
+        for (int pair = 0; pair < 2 && solved; ++pair) {
+            Gram7 G = Gram7::Zero();
+            for (int g = 0; g < plan.folds; ++g)
+                if (g != f) G += grams[pair][std::size_t(g)];
+            solved = solveFromGram(G, xf + pair * kSensorParams);
+        }
+        if (!solved) {  // ill-conditioned fold: the weighted QR on the training samples
+            PairWeights tw;
+            for (int pair = 0; pair < 2; ++pair) {
+                tw.w[pair].resize(n);
+                for (std::size_t i = 0; i < n; ++i)
+                    tw.w[pair][i] = train[i] ? (wp[pair] ? (*wp[pair])[i] : 1.0) : 0.0;
+            }
+            std::copy(x, x + kPaperParams, xf);
+            if (!solveComponentsWeighted(d, tw, xf)) return false;
+        }
         for (std::size_t i = 0; i < n; ++i) {
             if (train[i]) continue;
             const PaperSample& s = d.samples[i];

@@ -215,7 +215,13 @@ PtyReport runPty(DeviceEmulator& emulator, const PtyOptions& o,
     if (o.linger && !hung_up)
         while (!*stop) napMs(50);
     ::close(master);
-    if (!o.link_path.empty()) ::unlink(o.link_path.c_str());
+    // Only our own link goes: something put there meanwhile (another simulator's link, a file)
+    // is left alone.
+    if (!o.link_path.empty()) {
+        char target[256] = {0};
+        const ssize_t len = ::readlink(o.link_path.c_str(), target, sizeof target - 1);
+        if (len > 0 && std::string(target, std::size_t(len)) == name) ::unlink(o.link_path.c_str());
+    }
     if (report.message.empty())
         report.message = hung_up ? "hang-up (fault injected)"
                          : *stop ? "stopped by signal"

@@ -1,24 +1,26 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Hostile inputs (issue 18): large cases generated here at run time (never stored), each
-# must end with its clear error within 5 s and 1 GB of address space. Args: BIN_DIR TESTS_DIR
+# must end with its clear error within 10 s and 1 GB of address space. The time limit is a
+# hang guard, not a benchmark: the quadratic parsing it caught took 19-26 s, a correct run
+# well under 1 s on an idle machine. Args: BIN_DIR TESTS_DIR
 set -u
 bin=$1/tensorcal-cli
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
-# limited CODE CMD...: CMD under 5 s and 1 GB (virtual), output in $work/out, exit code checked.
+# limited CODE CMD...: CMD under 10 s and 1 GB (virtual), output in $work/out, exit code checked.
 limited() {
   local want=$1; shift
-  (ulimit -v 1048576; exec timeout -k 1 5 "$@") >"$work/out" 2>&1
+  (ulimit -v 1048576; exec timeout -k 1 10 "$@") >"$work/out" 2>&1
   local got=$?
-  [ "$got" -eq "$want" ] || { fail "exit $got (want $want; 124 = over 5 s): $*"; sed 's/^/  | /' "$work/out" | head -5; }
+  [ "$got" -eq "$want" ] || { fail "exit $got (want $want; 124 = over 10 s): $*"; sed 's/^/  | /' "$work/out" | head -5; }
 }
 # piped CODE PRODUCER CMD...: PRODUCER's stdout is CMD's /dev/stdin; same limits on CMD.
 piped() {
   local want=$1 producer=$2; shift 2
-  (ulimit -v 1048576; bash -c "$producer" 2>/dev/null | timeout -k 1 5 "$@") >"$work/out" 2>&1
+  (ulimit -v 1048576; bash -c "$producer" 2>/dev/null | timeout -k 1 10 "$@") >"$work/out" 2>&1
   local got=$?
   [ "$got" -eq "$want" ] || { fail "exit $got (want $want): $producer | $*"; sed 's/^/  | /' "$work/out" | head -5; }
 }

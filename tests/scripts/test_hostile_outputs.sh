@@ -72,6 +72,14 @@ unchanged keep.txt keep.copy
 ln -s /dev/pts/nonexistent old-link
 timeout 20 "$sim" --link old-link --reader-timeout 1 >/dev/null 2>&1
 [ -e old-link ] || [ -L old-link ] && fail "tensorcal-sim left its --link behind"
+# A file put at the link's path while the simulator runs is not its link: it stays at exit.
+"$sim" --link swapped --reader-timeout 3 >/dev/null 2>&1 &
+simpid=$!
+for _ in $(seq 50); do [ -L swapped ] && break; sleep 0.1; done
+rm -f swapped
+echo MINE >swapped
+wait "$simpid"
+[ "$(cat swapped 2>/dev/null)" = MINE ] || fail "tensorcal-sim removed a file it did not create at its --link path"
 
 # The report: one atomic writer, so four at once leave one whole PDF and a planted
 # temporary-name symlink redirects nothing.

@@ -68,7 +68,8 @@ void PositioningView::renderTo(QPainter& p, const QRectF& rect) const {
     p.fillRect(rect, Qt::white);
     if (!summary_) {
         p.setPen(Qt::darkGray);
-        p.drawText(rect, Qt::AlignCenter,
+        // Wrapped inside a margin: at 1024 px wide the sentence is wider than the view.
+        p.drawText(rect.adjusted(24, 0, -24, 0), Qt::AlignCenter | Qt::TextWordWrap,
                    tr("No positioning result yet: locate the target in the session's data, or "
                       "simulate the paper's Table 2 target."));
         p.restore();

@@ -9,6 +9,7 @@
 #include "command.h"
 #include "tensorcal/calibration.h"
 #include "tensorcal/calibration_file.h"
+#include "tensorcal/data_preparation.h"
 #include "tensorcal/log_io.h"
 #include "tensorcal/message.h"
 #include "tensorcal/site_gradient.h"
@@ -29,7 +30,75 @@ struct CalibrateArgs {
     bool site_gradient = false;
     std::string attitude = "auto", temperature = "none";
     double min_temp_span_C = SiteFitOptions{}.min_temp_span_C;
+    std::string window;
+    std::vector<std::string> exclude;
+    bool exclude_moving = false, skip_bad_rows = false;
 };
+
+// The window and exclusions: the log's own (a saved session's `window`, `exclusions`
+// metadata), then the command line's; moving segments last. False: message printed.
+// --window and --exclude; false (message printed) when a time range is malformed.
+bool parseRanges(const CalibrateArgs& a, DataPreparation* out) {
+    std::string why;
+    if (!a.window.empty()) {
+        TimeRange r;
+        if (!parseTimeRange(a.window, &r, &why)) {
+            std::cerr << "calibrate: --window " << why << "\n";
+            return false;
+        }
+        out->window = r;
+    }
+    for (const std::string& text : a.exclude) {
+        Exclusion e;
+        if (!parseTimeRange(text, &e.range, &why)) {
+            std::cerr << "calibrate: --exclude " << why << "\n";
+            return false;
+        }
+        out->exclusions.push_back(e);
+    }
+    return true;
+}
+
+bool prepare(const CalibrateArgs& a, const DataPreparation& options, const LogReadResult& lr,
+             PreparedLog* out) {
+    DataPreparation prep;
+    std::string why;
+    if (!preparationFromMetadata(lr.log, &prep, &why)) {
+        std::cerr << "calibrate: " << a.log << ": " << why << "\n";
+        return false;
+    }
+    if (options.window) prep.window = options.window;
+    prep.exclusions.insert(prep.exclusions.end(), options.exclusions.begin(),
+                           options.exclusions.end());
+    std::optional<double> threshold;
+    if (a.exclude_moving) {
+        const MovingDetection m = detectMoving(lr.log);
+        threshold = m.still_nT;
+        if (m.static_segments == 0)
+            std::cout << "warning: "
+                      << renderEnglish(makeMessage(MessageCode::PrepNoStaticSegment,
+                                                   {MessageArg::num("still", m.still_nT, "nT")}))
+                      << "\n";
+        prep.exclusions.insert(prep.exclusions.end(), m.moving.begin(), m.moving.end());
+    }
+    *out = prepareLog(lr.log, prep);
+    PreparationSummary& s = out->summary;
+    s.moving_threshold_nT = threshold;
+    s.skipped_rows = lr.skipped_rows;
+    s.skipped_lines = lr.skipped_lines;
+    for (const Message& m : preparationMessages(s))
+        std::cout << (m.severity == Severity::Info ? "prepare: " : "warning: ") << renderEnglish(m)
+                  << "\n";
+    if (lr.skipped_rows > 0) std::cout << "  first skipped: " << lr.first_skipped << "\n";
+    if (s.samples_kept == 0 && s.samples_total > 0) {
+        std::cerr << "calibrate: " << a.log << ": "
+                  << renderEnglish(makeMessage(MessageCode::PrepNothingKept,
+                                               {MessageArg::count("n", s.samples_total)}))
+                  << "\n";
+        return false;
+    }
+    return true;
+}
 
 void printSiteTerms(const CalibrationResult& r) {
     if (r.site_gradient) {
@@ -160,6 +229,8 @@ int run(const CalibrateArgs& a) {
         std::cerr << "calibrate: " << why << "\n";
         return kUsage;
     }
+    DataPreparation ranges;
+    if (!parseRanges(a, &ranges)) return kUsage;
     if (Status s = checkOutputPaths({a.out}, {a.log}); !s.ok()) {
         std::cerr << "calibrate: " << s.message << "\n";
         return kUsage;
@@ -168,11 +239,14 @@ int run(const CalibrateArgs& a) {
     // second reading), computed on the second core while they are parsed.
     LogReadOptions read_options;
     read_options.sha256 = true;
+    read_options.skip_bad_rows = a.skip_bad_rows;
     const LogReadResult lr = readLog(a.log, read_options);
     if (!lr.status.ok()) {
         std::cerr << "calibrate: " << lr.status.message << "\n";
         return kBadInput;
     }
+    PreparedLog prepared;
+    if (!prepare(a, ranges, lr, &prepared)) return kBadInput;
     SiteFitOptions site;
     site.site_gradient = a.site_gradient;
     site.min_temp_span_C = a.min_temp_span_C;
@@ -195,12 +269,12 @@ int run(const CalibrateArgs& a) {
     }
     SiteData site_data;
     if (site_fit) {
-        if (Status s = siteData(lr.log, a.log, site, &site_data); !s.ok()) {
+        if (Status s = siteData(prepared.log, a.log, site, &site_data); !s.ok()) {
             std::cerr << "calibrate: " << s.message << "\n";
             return kBadInput;
         }
     } else {
-        site_data.base = calibrationData(lr.log);
+        site_data.base = calibrationData(prepared.log);
     }
     const CalibrationData& data = site_data.base;
     if (data.measured_nT.empty()) {
@@ -229,6 +303,7 @@ int run(const CalibrateArgs& a) {
     info.log_path = a.log;
     info.log_sha256 = lr.sha256;
     info.geometry = data.geometry;
+    info.preparation = prepared.summary;
     const Status ws = writeCalibrationFile(a.out, r, info);
     if (!ws.ok()) {
         std::cerr << "calibrate: cannot write " << a.out << ": " << ws.message << "\n";
@@ -299,6 +374,18 @@ const CommandRegistration kCalibrate(20, [](CLI::App& root, int& exit_code) {
     cmd->add_option("--folds", args->folds,
                     "held-out validation: K folds of attitude cells (0 = off)")
         ->capture_default_str();
+    cmd->add_option("--window", args->window,
+                    "T0:T1: calibrate only the samples with T0 <= t <= T1 (seconds of the t "
+                    "column)");
+    cmd->add_option("--exclude", args->exclude,
+                    "T0:T1: leave out the samples with T0 <= t <= T1 (repeatable); a saved "
+                    "session's exclusions metadata is applied as well");
+    cmd->add_flag("--exclude-moving", args->exclude_moving,
+                  "leave out the moving segments (static-segment detector, threshold from the "
+                  "noise)");
+    cmd->add_flag("--skip-bad-rows", args->skip_bad_rows,
+                  "skip unreadable rows, count them and name their first lines (default: "
+                  "refuse the log)");
     cmd->add_flag("-q,--quiet", args->quiet, "no progress on stderr");
     cmd->callback([args, cmd, &exit_code] {
         args->field_given = cmd->count("--field") > 0;

@@ -378,6 +378,42 @@
         <source>no row of {file} has every sensor measured: the tensor and C_T columns are all dummies (*)</source>
         <translation>no row of {file} has every sensor measured: the tensor and C_T columns are all dummies (*)</translation>
     </message>
+    <message>
+        <source>calibrated on {kept} of {n} {n|sample|samples}</source>
+        <translation>calibrated on {kept} of {n} {n|sample|samples}</translation>
+    </message>
+    <message>
+        <source>time window {t0} s to {t1} s ({n} {n|sample|samples} outside it)</source>
+        <translation>time window {t0} s to {t1} s ({n} {n|sample|samples} outside it)</translation>
+    </message>
+    <message>
+        <source>excluded by the operator: {t0} s to {t1} s ({n} {n|sample|samples})</source>
+        <translation>excluded by the operator: {t0} s to {t1} s ({n} {n|sample|samples})</translation>
+    </message>
+    <message>
+        <source>excluded as moving: {t0} s to {t1} s ({n} {n|sample|samples})</source>
+        <translation>excluded as moving: {t0} s to {t1} s ({n} {n|sample|samples})</translation>
+    </message>
+    <message>
+        <source>excluded as outliers of an earlier fit: {n} {n|sample|samples}</source>
+        <translation>excluded as outliers of an earlier fit: {n} {n|sample|samples}</translation>
+    </message>
+    <message>
+        <source>moving segments detected with a stillness threshold of {still} nT (from the noise)</source>
+        <translation>moving segments detected with a stillness threshold of {still} nT (from the noise)</translation>
+    </message>
+    <message>
+        <source>no static segment found (stillness threshold {still} nT): no sample was excluded as moving</source>
+        <translation>no static segment found (stillness threshold {still} nT): no sample was excluded as moving</translation>
+    </message>
+    <message>
+        <source>{n} {n|unreadable row was|unreadable rows were} skipped (lines {lines})</source>
+        <translation>{n} {n|unreadable row was|unreadable rows were} skipped (lines {lines})</translation>
+    </message>
+    <message>
+        <source>the time window and exclusions leave no sample of {n} {n|sample|samples}</source>
+        <translation>the time window and exclusions leave no sample of {n} {n|sample|samples}</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>
@@ -792,6 +828,10 @@
     <message>
         <source>From P = (T L A)^-1, Q = -P B0: scale factors from L, non-orthogonality from A, misalignment from the rotation T (degrees), offsets B0 = -(T L A) Q (nT).</source>
         <translation>From P = (T L A)^-1, Q = -P B0: scale factors from L, non-orthogonality from A, misalignment from the rotation T (degrees), offsets B0 = -(T L A) Q (nT).</translation>
+    </message>
+    <message>
+        <source>Data preparation</source>
+        <translation>Data preparation</translation>
     </message>
 </context>
 <context>
@@ -1566,6 +1606,10 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
+    <message>
+        <source>Prepare data</source>
+        <translation>Prepare data</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CompareView</name>
@@ -1918,12 +1962,16 @@ used</translation>
 <context>
     <name>tensorcal::ui::LogLoader</name>
     <message>
-        <source>%1 unreadable rows skipped (first: %2).</source>
-        <translation>%1 unreadable rows skipped (first: %2).</translation>
-    </message>
-    <message>
         <source>Loading %1 was cancelled.</source>
         <translation>Loading %1 was cancelled.</translation>
+    </message>
+    <message>
+        <source>1 unreadable row skipped: %1 (%2).</source>
+        <translation>1 unreadable row skipped: %1 (%2).</translation>
+    </message>
+    <message>
+        <source>%1 unreadable rows skipped: %2 (first: %3).</source>
+        <translation>%1 unreadable rows skipped: %2 (first: %3).</translation>
     </message>
 </context>
 <context>
@@ -2347,6 +2395,164 @@ used</translation>
     <message>
         <source>%1 The port was closed; all %2 samples acquired are kept.</source>
         <translation>%1 The port was closed; all %2 samples acquired are kept.</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::PreparePanel</name>
+    <message>
+        <source>operator</source>
+        <translation>operator</translation>
+    </message>
+    <message>
+        <source>moving</source>
+        <translation>moving</translation>
+    </message>
+    <message>
+        <source>outlier</source>
+        <translation>outlier</translation>
+    </message>
+    <message>
+        <source>Drag on the plot to</source>
+        <translation>Drag on the plot to</translation>
+    </message>
+    <message>
+        <source>exclude a time range</source>
+        <translation>exclude a time range</translation>
+    </message>
+    <message>
+        <source>set the time window</source>
+        <translation>set the time window</translation>
+    </message>
+    <message>
+        <source>Use all times</source>
+        <translation>Use all times</translation>
+    </message>
+    <message>
+        <source>Remove the time window: every time is used again.</source>
+        <translation>Remove the time window: every time is used again.</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>time (s)</translation>
+    </message>
+    <message>
+        <source>|B| raw (nT)</source>
+        <translation>|B| raw (nT)</translation>
+    </message>
+    <message>
+        <source>|B|</source>
+        <translation>|B|</translation>
+    </message>
+    <message>
+        <source>outliers</source>
+        <translation>outliers</translation>
+    </message>
+    <message>
+        <source>Exclude moving segments</source>
+        <translation>Exclude moving segments</translation>
+    </message>
+    <message>
+        <source>Leave out the samples taken while the array was turning (found with a stillness threshold from the noise), refreshed before each calibration.</source>
+        <translation>Leave out the samples taken while the array was turning (found with a stillness threshold from the noise), refreshed before each calibration.</translation>
+    </message>
+    <message>
+        <source>Skip unreadable rows when opening a log</source>
+        <translation>Skip unreadable rows when opening a log</translation>
+    </message>
+    <message>
+        <source>A malformed row is skipped and counted (its file and line are named) instead of refusing the log.</source>
+        <translation>A malformed row is skipped and counted (its file and line are named) instead of refusing the log.</translation>
+    </message>
+    <message>
+        <source>Exclude outliers</source>
+        <translation>Exclude outliers</translation>
+    </message>
+    <message>
+        <source>Exclude the samples the last robust fit flagged, then calibrate again.</source>
+        <translation>Exclude the samples the last robust fit flagged, then calibrate again.</translation>
+    </message>
+    <message>
+        <source>Re-include outliers</source>
+        <translation>Re-include outliers</translation>
+    </message>
+    <message>
+        <source>From (s)</source>
+        <translation>From (s)</translation>
+    </message>
+    <message>
+        <source>To (s)</source>
+        <translation>To (s)</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>Why</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>Samples</translation>
+    </message>
+    <message>
+        <source>Remove selected</source>
+        <translation>Remove selected</translation>
+    </message>
+    <message>
+        <source>Remove all</source>
+        <translation>Remove all</translation>
+    </message>
+    <message>
+        <source>Time window %1 s to %2 s</source>
+        <translation>Time window %1 s to %2 s</translation>
+    </message>
+    <message>
+        <source>All times</source>
+        <translation>All times</translation>
+    </message>
+    <message>
+        <source>No outliers flagged (a robust fit marks them here).</source>
+        <translation>No outliers flagged (a robust fit marks them here).</translation>
+    </message>
+    <message>
+        <source>%1 outliers flagged by the last fit (red crosses); %2 excluded as outliers.</source>
+        <translation>%1 outliers flagged by the last fit (red crosses); %2 excluded as outliers.</translation>
+    </message>
+    <message>
+        <source>The calibration uses %1 of %2 samples.</source>
+        <translation>The calibration uses %1 of %2 samples.</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::SegmentMarks</name>
+    <message>
+        <source>Mark the samples from now on as background (no target near the array); press again to stop. Positioning subtracts the background.</source>
+        <translation>Mark the samples from now on as background (no target near the array); press again to stop. Positioning subtracts the background.</translation>
+    </message>
+    <message>
+        <source>Mark the samples from now on as target (the magnet near the array); press again to stop. Positioning locates it.</source>
+        <translation>Mark the samples from now on as target (the magnet near the array); press again to stop. Positioning locates it.</translation>
+    </message>
+    <message>
+        <source>Stop background</source>
+        <translation>Stop background</translation>
+    </message>
+    <message>
+        <source>Mark background</source>
+        <translation>Mark background</translation>
+    </message>
+    <message>
+        <source>Stop target</source>
+        <translation>Stop target</translation>
+    </message>
+    <message>
+        <source>Mark target</source>
+        <translation>Mark target</translation>
+    </message>
+    <message>
+        <source>Marking: background</source>
+        <translation>Marking: background</translation>
+    </message>
+    <message>
+        <source>Marking: target</source>
+        <translation>Marking: target</translation>
     </message>
 </context>
 </TS>

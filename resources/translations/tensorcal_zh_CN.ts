@@ -378,6 +378,42 @@
         <source>no row of {file} has every sensor measured: the tensor and C_T columns are all dummies (*)</source>
         <translation>{file} 中没有任何一行测到全部传感器：张量和 C_T 列全部为空值（*）</translation>
     </message>
+    <message>
+        <source>calibrated on {kept} of {n} {n|sample|samples}</source>
+        <translation>在 {n} 个样本{n||}中用 {kept} 个标定</translation>
+    </message>
+    <message>
+        <source>time window {t0} s to {t1} s ({n} {n|sample|samples} outside it)</source>
+        <translation>时间窗 {t0} s 至 {t1} s（窗外 {n} 个样本{n||}）</translation>
+    </message>
+    <message>
+        <source>excluded by the operator: {t0} s to {t1} s ({n} {n|sample|samples})</source>
+        <translation>操作员排除：{t0} s 至 {t1} s（{n} 个样本{n||}）</translation>
+    </message>
+    <message>
+        <source>excluded as moving: {t0} s to {t1} s ({n} {n|sample|samples})</source>
+        <translation>因运动排除：{t0} s 至 {t1} s（{n} 个样本{n||}）</translation>
+    </message>
+    <message>
+        <source>excluded as outliers of an earlier fit: {n} {n|sample|samples}</source>
+        <translation>作为先前拟合的离群点排除：{n} 个样本{n||}</translation>
+    </message>
+    <message>
+        <source>moving segments detected with a stillness threshold of {still} nT (from the noise)</source>
+        <translation>以静止阈值 {still} nT（由噪声求得）检测运动段</translation>
+    </message>
+    <message>
+        <source>no static segment found (stillness threshold {still} nT): no sample was excluded as moving</source>
+        <translation>未找到静止段（静止阈值 {still} nT）：没有样本因运动被排除</translation>
+    </message>
+    <message>
+        <source>{n} {n|unreadable row was|unreadable rows were} skipped (lines {lines})</source>
+        <translation>跳过了 {n} 个无法读取的行{n||}（第 {lines} 行）</translation>
+    </message>
+    <message>
+        <source>the time window and exclusions leave no sample of {n} {n|sample|samples}</source>
+        <translation>时间窗和排除范围去掉了全部 {n} 个样本{n||}</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>
@@ -792,6 +828,10 @@
     <message>
         <source>From P = (T L A)^-1, Q = -P B0: scale factors from L, non-orthogonality from A, misalignment from the rotation T (degrees), offsets B0 = -(T L A) Q (nT).</source>
         <translation>由 P = (T L A)^-1、Q = -P B0 得到：标度因数来自 L，非正交角来自 A，失准角来自旋转 T（度），零偏 B0 = -(T L A) Q（nT）。</translation>
+    </message>
+    <message>
+        <source>Data preparation</source>
+        <translation>数据准备</translation>
     </message>
 </context>
 <context>
@@ -1566,6 +1606,10 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
+    <message>
+        <source>Prepare data</source>
+        <translation>数据准备</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CompareView</name>
@@ -1918,12 +1962,16 @@ used</source>
 <context>
     <name>tensorcal::ui::LogLoader</name>
     <message>
-        <source>%1 unreadable rows skipped (first: %2).</source>
-        <translation>跳过 %1 个无法读取的行（第一个：%2）。</translation>
-    </message>
-    <message>
         <source>Loading %1 was cancelled.</source>
         <translation>已取消加载 %1。</translation>
+    </message>
+    <message>
+        <source>1 unreadable row skipped: %1 (%2).</source>
+        <translation>跳过了 1 个无法读取的行：%1（%2）。</translation>
+    </message>
+    <message>
+        <source>%1 unreadable rows skipped: %2 (first: %3).</source>
+        <translation>跳过了 %1 个无法读取的行：%2（第一个：%3）。</translation>
     </message>
 </context>
 <context>
@@ -2346,6 +2394,164 @@ used</source>
     <message>
         <source>%1 The port was closed; all %2 samples acquired are kept.</source>
         <translation>%1 端口已关闭；已采集的全部 %2 个样本均保留。</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::PreparePanel</name>
+    <message>
+        <source>operator</source>
+        <translation>操作员</translation>
+    </message>
+    <message>
+        <source>moving</source>
+        <translation>运动</translation>
+    </message>
+    <message>
+        <source>outlier</source>
+        <translation>离群点</translation>
+    </message>
+    <message>
+        <source>Drag on the plot to</source>
+        <translation>在图上拖动以</translation>
+    </message>
+    <message>
+        <source>exclude a time range</source>
+        <translation>排除一段时间</translation>
+    </message>
+    <message>
+        <source>set the time window</source>
+        <translation>设定时间窗</translation>
+    </message>
+    <message>
+        <source>Use all times</source>
+        <translation>使用全部时间</translation>
+    </message>
+    <message>
+        <source>Remove the time window: every time is used again.</source>
+        <translation>取消时间窗：重新使用全部时间。</translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation>时间 (s)</translation>
+    </message>
+    <message>
+        <source>|B| raw (nT)</source>
+        <translation>|B| 原始值 (nT)</translation>
+    </message>
+    <message>
+        <source>|B|</source>
+        <translation>|B|</translation>
+    </message>
+    <message>
+        <source>outliers</source>
+        <translation>离群点</translation>
+    </message>
+    <message>
+        <source>Exclude moving segments</source>
+        <translation>排除运动段</translation>
+    </message>
+    <message>
+        <source>Leave out the samples taken while the array was turning (found with a stillness threshold from the noise), refreshed before each calibration.</source>
+        <translation>去掉阵列转动时采集的样本（用由噪声求得的静止阈值识别），每次标定前重新检测。</translation>
+    </message>
+    <message>
+        <source>Skip unreadable rows when opening a log</source>
+        <translation>打开日志时跳过无法读取的行</translation>
+    </message>
+    <message>
+        <source>A malformed row is skipped and counted (its file and line are named) instead of refusing the log.</source>
+        <translation>格式错误的行被跳过并计数（给出文件和行号），而不是拒绝整个日志。</translation>
+    </message>
+    <message>
+        <source>Exclude outliers</source>
+        <translation>排除离群点</translation>
+    </message>
+    <message>
+        <source>Exclude the samples the last robust fit flagged, then calibrate again.</source>
+        <translation>排除上次稳健拟合标出的样本，然后重新标定。</translation>
+    </message>
+    <message>
+        <source>Re-include outliers</source>
+        <translation>恢复离群点</translation>
+    </message>
+    <message>
+        <source>From (s)</source>
+        <translation>起 (s)</translation>
+    </message>
+    <message>
+        <source>To (s)</source>
+        <translation>止 (s)</translation>
+    </message>
+    <message>
+        <source>Why</source>
+        <translation>原因</translation>
+    </message>
+    <message>
+        <source>Samples</source>
+        <translation>样本数</translation>
+    </message>
+    <message>
+        <source>Remove selected</source>
+        <translation>删除所选</translation>
+    </message>
+    <message>
+        <source>Remove all</source>
+        <translation>全部删除</translation>
+    </message>
+    <message>
+        <source>Time window %1 s to %2 s</source>
+        <translation>时间窗 %1 s 至 %2 s</translation>
+    </message>
+    <message>
+        <source>All times</source>
+        <translation>全部时间</translation>
+    </message>
+    <message>
+        <source>No outliers flagged (a robust fit marks them here).</source>
+        <translation>没有标出离群点（稳健拟合会在此标出）。</translation>
+    </message>
+    <message>
+        <source>%1 outliers flagged by the last fit (red crosses); %2 excluded as outliers.</source>
+        <translation>上次拟合标出 %1 个离群点（红叉）；%2 个已作为离群点排除。</translation>
+    </message>
+    <message>
+        <source>The calibration uses %1 of %2 samples.</source>
+        <translation>标定使用 %2 个样本中的 %1 个。</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::SegmentMarks</name>
+    <message>
+        <source>Mark the samples from now on as background (no target near the array); press again to stop. Positioning subtracts the background.</source>
+        <translation>把从现在起的样本标为背景（阵列附近没有目标）；再按一次停止。定位会减去背景。</translation>
+    </message>
+    <message>
+        <source>Mark the samples from now on as target (the magnet near the array); press again to stop. Positioning locates it.</source>
+        <translation>把从现在起的样本标为目标（磁体在阵列附近）；再按一次停止。定位会确定其位置。</translation>
+    </message>
+    <message>
+        <source>Stop background</source>
+        <translation>停止背景</translation>
+    </message>
+    <message>
+        <source>Mark background</source>
+        <translation>标记背景</translation>
+    </message>
+    <message>
+        <source>Stop target</source>
+        <translation>停止目标</translation>
+    </message>
+    <message>
+        <source>Mark target</source>
+        <translation>标记目标</translation>
+    </message>
+    <message>
+        <source>Marking: background</source>
+        <translation>正在标记：背景</translation>
+    </message>
+    <message>
+        <source>Marking: target</source>
+        <translation>正在标记：目标</translation>
     </message>
 </context>
 </TS>

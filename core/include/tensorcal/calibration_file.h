@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "tensorcal/calibration.h"
+#include "tensorcal/data_preparation.h"
 #include "tensorcal/geometry.h"
 #include "tensorcal/model.h"
 #include "tensorcal/status.h"
@@ -39,6 +40,8 @@ struct CalibrationProvenance {
     std::string created_utc;
     std::optional<std::uint64_t> seed;  // unset = CalibrationResult::seed
     ArrayGeometry geometry = crossGeometry();
+    // What was excluded before calibrating (data_preparation.h); unset or trivial = nothing.
+    std::optional<PreparationSummary> preparation;
 };
 
 // Everything a calibration file holds, as values.
@@ -77,6 +80,8 @@ struct CalibrationFile {
     double robust_scale = 0.0;
     int outliers = 0;
     std::optional<ValidationSummary> validation;
+    // "preparation": the time window, the excluded ranges and why, the skipped rows.
+    std::optional<PreparationSummary> preparation;
     // Provenance.
     std::string log_path, log_sha256, software_version, created_utc;
 };

@@ -32,6 +32,8 @@ inline constexpr std::size_t kMaxMetadataBytes = 64 * 1024;  // the `#` lines be
 inline constexpr std::size_t kMaxColumns = 4096;             // header columns
 inline constexpr double kMinBaseline_m = 1e-3, kMaxBaseline_m = 1e3;  // metadata baseline_m
 
+inline constexpr std::size_t kListedSkippedRows = 5;  // skipped rows whose lines are kept
+
 struct LogReadOptions {
     bool skip_bad_rows = false;  // report and skip unparsable rows instead of failing
     bool allow_empty = false;    // a header without rows is ok (journals just started)
@@ -50,8 +52,9 @@ struct LogReadResult {
     Status status;
     Dataset log;
     std::int64_t skipped_rows = 0;
-    std::string first_skipped;  // message of the first skipped row
-    std::string sha256;         // with LogReadOptions::sha256: lowercase hex of the bytes read
+    std::string first_skipped;                // message of the first skipped row
+    std::vector<std::int64_t> skipped_lines;  // lines of the first kListedSkippedRows skipped
+    std::string sha256;  // with LogReadOptions::sha256: lowercase hex of the bytes read
 };
 
 LogReadResult readLog(const std::string& path, const LogReadOptions& options = {});

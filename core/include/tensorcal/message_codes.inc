@@ -215,6 +215,29 @@ TENSORCAL_MESSAGE(GuideCoverageNeeded, "guide_coverage_needed", Severity::Warnin
 
 // --- files and input -----------------------------------------------------------------------
 
+// --- data preparation (time window, exclusions, skipped rows) ------------------------------
+// Times in seconds of the log's t; {n} counts samples (rows for PrepRowsSkipped).
+TENSORCAL_MESSAGE(PrepSamplesUsed, "prep_samples_used", Severity::Info,
+                  "calibrated on {kept} of {n} {n|sample|samples}")
+TENSORCAL_MESSAGE(PrepWindow, "prep_window", Severity::Info,
+                  "time window {t0} s to {t1} s ({n} {n|sample|samples} outside it)")
+TENSORCAL_MESSAGE(PrepExcludedOperator, "prep_excluded_operator", Severity::Info,
+                  "excluded by the operator: {t0} s to {t1} s ({n} {n|sample|samples})")
+TENSORCAL_MESSAGE(PrepExcludedMoving, "prep_excluded_moving", Severity::Info,
+                  "excluded as moving: {t0} s to {t1} s ({n} {n|sample|samples})")
+TENSORCAL_MESSAGE(PrepExcludedOutliers, "prep_excluded_outliers", Severity::Info,
+                  "excluded as outliers of an earlier fit: {n} {n|sample|samples}")
+TENSORCAL_MESSAGE(PrepMovingThreshold, "prep_moving_threshold", Severity::Info,
+                  "moving segments detected with a stillness threshold of {still} nT (from the "
+                  "noise)")
+TENSORCAL_MESSAGE(PrepNoStaticSegment, "prep_no_static_segment", Severity::Warning,
+                  "no static segment found (stillness threshold {still} nT): no sample was "
+                  "excluded as moving")
+TENSORCAL_MESSAGE(PrepRowsSkipped, "prep_rows_skipped", Severity::Warning,
+                  "{n} {n|unreadable row was|unreadable rows were} skipped (lines {lines})")
+TENSORCAL_MESSAGE(PrepNothingKept, "prep_nothing_kept", Severity::Error,
+                  "the time window and exclusions leave no sample of {n} {n|sample|samples}")
+
 // --- site gradient and temperature ---------------------------------------------------------
 TENSORCAL_MESSAGE(SiteNeedsAttitude, "site_needs_attitude", Severity::Error,
                   "the site gradient needs the array's attitude: the log has no qw,qx,qy,qz "

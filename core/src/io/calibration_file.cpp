@@ -21,6 +21,7 @@
 #include "io/calibration_file_terms.h"
 #include "io/calibration_json.h"
 #include "io/message_json.h"
+#include "io/preparation_json.h"
 #include "tensorcal/log_io.h"
 #include "tensorcal/version.h"
 
@@ -141,6 +142,7 @@ void fillProvenance(CalibrationFile& f, const CalibrationProvenance& info) {
     if (f.log_sha256.empty() && !info.log_path.empty()) f.log_sha256 = sha256File(info.log_path);
     f.software_version = info.software_version.empty() ? versionString() : info.software_version;
     f.created_utc = info.created_utc.empty() ? utcNowIso8601() : info.created_utc;
+    if (info.preparation && !info.preparation->trivial()) f.preparation = info.preparation;
 }
 
 void fitToGeometry(CalibrationFile& f) {
@@ -325,6 +327,7 @@ std::string calibrationFileText(const CalibrationFile& f) {
           {"robust_scale", num(f.robust_scale)},
           {"outliers", f.outliers}}},
         {"validation", validationJson(f.validation)},
+        {"preparation", f.preparation ? detail::preparationJson(*f.preparation) : json(nullptr)},
         {"sensors", sensors},
     };
     writeSiteAndTemperature(j, f);
@@ -483,6 +486,12 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
                 const std::string loss = getString(fit, "loss");
                 if (!parseRobustLoss(loss, &f.loss)) throw Bad("unknown fit.loss '" + loss + "'");
             }
+        }
+        if (j.contains("preparation") && !j["preparation"].is_null()) {
+            std::string why;
+            f.preparation.emplace();
+            if (!detail::preparationFromJson(j["preparation"], &*f.preparation, &why))
+                throw Bad(why);
         }
         if (j.contains("validation") && !j["validation"].is_null())
             f.validation = readValidation(j["validation"]);

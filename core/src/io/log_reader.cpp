@@ -377,6 +377,9 @@ Status Parser::rows() {
         if (!c.status.ok()) return c.status;
         if (c.skipped > 0 && out_.skipped_rows == 0) out_.first_skipped = c.first_skipped;
         out_.skipped_rows += c.skipped;
+        for (std::int64_t l : c.skipped_lines)
+            if (out_.skipped_lines.size() < kListedSkippedRows)
+                out_.skipped_lines.push_back(l + line_base - c.line_base);
         line_base += c.lines;
     }
 

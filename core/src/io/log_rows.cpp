@@ -284,6 +284,8 @@ void RowParser::run() {
                 return;
             }
             if (out_.skipped++ == 0) out_.first_skipped = error_;
+            if (out_.skipped_lines.size() < kListedSkippedRows)
+                out_.skipped_lines.push_back(out_.line_base + out_.lines);
             continue;
         }
         for (std::size_t k = 0; k < extra_cells_.size(); ++k)

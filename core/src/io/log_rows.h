@@ -38,6 +38,7 @@ struct RowChunk {
     std::vector<std::string> segment_names;
     std::int64_t skipped = 0;
     std::string first_skipped;
+    std::vector<std::int64_t> skipped_lines;  // chunk-local like Sample::line
     Status status;
 };
 

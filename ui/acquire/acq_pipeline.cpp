@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "acquire/acq_pipeline.h"
 
+#include <vector>
+
 #include "session/session_store.h"
 
 namespace tensorcal::ui {
@@ -37,9 +39,17 @@ void AcqPipeline::rederive() {
     ring_->push(tail, geometry, liveCorrection());
 }
 
-void AcqPipeline::push(std::span<const Sample> samples) {
-    if (samples.empty()) return;
+void AcqPipeline::push(std::span<const Sample> input) {
+    if (input.empty()) return;
     std::lock_guard push_lock(push_mutex_);
+    // A segment mark is stamped on a copy; unmarked samples pass through uncopied.
+    std::vector<Sample> marked;
+    if (const int mark = mark_.load(); mark >= 0) {
+        marked.assign(input.begin(), input.end());
+        for (Sample& s : marked) s.segment = mark;
+    }
+    const std::span<const Sample> samples =
+        marked.empty() ? input : std::span<const Sample>(marked);
     // The journal first: what reaches the store is already on its way to the disk.
     if (JournalWriter* j = journal_.load()) j->append(samples);
     store_->append(samples);

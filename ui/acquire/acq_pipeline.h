@@ -32,6 +32,11 @@ class AcqPipeline {
     bool corrected() const { return corrected_.load(); }
     void rederive();  // after a new calibration, with corrected values shown
 
+    // Any thread. Samples pushed from now on carry this segment (an index from
+    // SessionStore::segmentIndex: "background", "target"); -1 = none, as they came.
+    void setSegmentMark(int segment) { mark_.store(segment); }
+    int segmentMark() const { return mark_.load(); }
+
     std::uint64_t pushed() const { return pushed_.load(std::memory_order_acquire); }
     // Steady-clock time of the last push (for input-to-plot latency).
     std::chrono::steady_clock::time_point lastPush() const;
@@ -45,6 +50,7 @@ class AcqPipeline {
     ArrayCorrection liveCorrection() const;
     std::mutex push_mutex_;  // one push or re-derivation at a time: the ring stays in order
     std::atomic<bool> corrected_{false};
+    std::atomic<int> mark_{-1};
     mutable std::mutex mutex_;
     ArrayGeometry geometry_ = crossGeometry();
     std::atomic<std::uint64_t> pushed_{0};

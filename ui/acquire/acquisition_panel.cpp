@@ -22,6 +22,7 @@
 #include "acquire/acq_banner.h"
 #include "acquire/acq_pipeline.h"
 #include "acquire/guide_panel.h"
+#include "acquire/segment_marks.h"
 #include "session/journal_session.h"
 #include "session/ring_buffer.h"
 #include "session/session_store.h"
@@ -74,7 +75,11 @@ AcquisitionPanel::AcquisitionPanel(SessionStore* session, QWidget* parent)
     layout->addWidget(banner_);
     layout->addLayout(load_row);
     layout->addWidget(split, 1);
-    layout->addWidget(status_);
+    marks_ = new SegmentMarks(pipeline_.get(), this);
+    auto* status_row = new QHBoxLayout;
+    status_row->addWidget(status_, 1);
+    status_row->addWidget(marks_);
+    layout->addLayout(status_row);
 
     connect(cancel_load_, &QPushButton::clicked, loader_, &LogLoader::cancel);
     connect(loader_, &LogLoader::progress, progress_, &QProgressBar::setValue);
@@ -89,6 +94,7 @@ AcquisitionPanel::AcquisitionPanel(SessionStore* session, QWidget* parent)
                 plot_->setTensorAvailable(log->geometry.hasTensor());
                 guide_->setTwoPass(log->has_pass);
                 session_->replace(std::move(*log), path, path);  // the file holds them
+                session_->setSkippedRows(loader_->lastSkippedRows(), loader_->lastSkippedLines());
                 device_session_ = false;
                 source_name_ = tr("Log %1").arg(QFileInfo(path).fileName());
                 plot_->setWindowSeconds(0.0);

@@ -33,6 +33,7 @@ class LogLoader;
 class JournalSession;
 class SerialControls;
 class AcqBanner;
+class SegmentMarks;
 
 class AcquisitionPanel : public QWidget {
     Q_OBJECT
@@ -60,6 +61,7 @@ class AcquisitionPanel : public QWidget {
     LiveRing* ring() const { return ring_.get(); }
     LivePlot* livePlot() const { return plot_; }
     GuidePanel* guide() const { return guide_; }
+    SegmentMarks* segmentMarks() const { return marks_; }
     AcqBanner* banner() const { return banner_; }
     AcqSource* source() const { return source_.get(); }
     JournalSession* journal() const { return journal_.get(); }
@@ -108,6 +110,7 @@ class AcquisitionPanel : public QWidget {
     QProgressBar* progress_ = nullptr;
     QPushButton* cancel_load_ = nullptr;
     QLabel* status_ = nullptr;
+    SegmentMarks* marks_ = nullptr;
     QTimer* status_timer_ = nullptr;
     SourceStatus last_status_;
     QString source_name_;

@@ -32,10 +32,13 @@
 #include "positioning/positioning_panel.h"
 #include "positioning/positioning_text.h"
 #include "positioning/positioning_view.h"
+#include "prepare/prepare_model.h"
+#include "prepare/prepare_panel.h"
 #include "report/report_writer.h"
 #include "session/session_store.h"
 #include "shell/language_menu.h"
 #include "shell/main_window.h"
+#include "text/message_text.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -128,6 +131,9 @@ CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
     tabs_->addTab(params_, tr("Parameters"));
     tabs_->addTab(compare_, tr("Compare pipelines"));
     tabs_->addTab(apply_, tr("Apply to stream"));
+    prepare_model_ = new PrepareModel(session_, this);
+    prepare_ = new PreparePanel(session_, prepare_model_, tabs_);
+    tabs_->addTab(prepare_, tr("Prepare data"));
     stack_->addWidget(tabs_);
     split->addWidget(stack_);
     split->setStretchFactor(0, 1);
@@ -135,8 +141,9 @@ CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
     left->setMinimumWidth(settings_->sizeHint().width() + 24);
     split->setSizes({400, 1000});
 
-    compare_->setSources([this] { return calibrationData(session_->snapshot()); },
-                         [this] { return settings_->options(); });
+    compare_->setSources(
+        [this] { return calibrationData(prepare_model_->prepare(session_->snapshot()).log); },
+        [this] { return settings_->options(); });
 
     connect(calibrate_, &QPushButton::clicked, this, [this] { startCalibration(); });
     connect(cancel_, &QPushButton::clicked, this, &CalibrationPanel::cancelCalibration);
@@ -223,7 +230,16 @@ double CalibrationPanel::lastCancelLatencyMs() const {
 
 bool CalibrationPanel::startCalibration() {
     if (runner_->running()) return false;
-    const Dataset log = session_->snapshot();
+    // The window and exclusions of Prepare data apply; the outliers map back by time.
+    PreparedLog prepared = prepare_model_->prepare(session_->snapshot());
+    if (prepared.summary.samples_kept == 0 && prepared.summary.samples_total > 0) {
+        showMessage(
+            messageText(makeMessage(MessageCode::PrepNothingKept,
+                                    {MessageArg::count("n", prepared.summary.samples_total)})),
+            true);
+        return false;
+    }
+    const Dataset& log = prepared.log;
     CalibrationData data = calibrationData(log);
     if (data.measured_nT.empty()) {
         showMessage(log.samples.empty()
@@ -244,7 +260,9 @@ bool CalibrationPanel::startCalibration() {
     progress_->setValue(0);
     stage_->setText(tr("Starting on %1 samples ...").arg(data.measured_nT.size()));
     run_revision_ = session_->revision();
-    run_samples_ = log.samples.size();
+    run_samples_ = session_->size();
+    run_times_ = calibrationSampleTimes(log);
+    run_preparation_ = prepared.summary;
     stage_shows_run_ = true;
     stage_shows_new_data_ = false;
     showMessage(QString(), false);
@@ -311,6 +329,9 @@ void CalibrationPanel::onFinished(std::shared_ptr<const CalibrationResult> resul
             stage_->setText(tr("Finished in %1 s: %2")
                                 .arg(QString::number(result->wall_seconds, 'f', 2),
                                      outcomeTitle(outcomeOf(*result))));
+            prepared_result_ = result;
+            result_preparation_ = run_preparation_;
+            prepare_model_->setOutliers(run_times_, result->outliers);
             session_->setCalibration(result);
             tabs_->setCurrentWidget(results_);
             break;
@@ -375,7 +396,8 @@ Status CalibrationPanel::exportCalibration(const QString& path) {
     QString why;
     auto result = exportableResult(&why);
     if (!result) return Status::error(StatusCode::BadInput, why.toStdString());
-    return exportCalibrationJson(path, *result, session_->snapshot(), session_->source());
+    return exportCalibrationJson(path, *result, session_->snapshot(), session_->source(),
+                                 result == prepared_result_ ? &result_preparation_ : nullptr);
 }
 
 Status CalibrationPanel::exportCorrectedLog(const QString& path) {
@@ -399,6 +421,7 @@ Status CalibrationPanel::exportReport(const QString& path) {
     in.log_name = session_->source().isEmpty() ? tr("live session") : session_->source();
     in.log_sha256 = logFingerprint(in.log, session_->source());
     in.result = *result;
+    if (result == prepared_result_) in.preparation = preparationMessages(result_preparation_);
     // The positioning check, when the Positioning tab has one.
     PositioningView* view =
         window_ && window_->positioning() ? window_->positioning()->view() : nullptr;

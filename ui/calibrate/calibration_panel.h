@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "tensorcal/calibration.h"
+#include "tensorcal/data_preparation.h"
 #include "tensorcal/status.h"
 
 class QLabel;
@@ -28,6 +29,8 @@ class ResultsView;
 class ParamTable;
 class CompareView;
 class CalibApplyView;
+class PrepareModel;
+class PreparePanel;
 
 class CalibrationPanel : public QWidget {
     Q_OBJECT
@@ -54,6 +57,8 @@ class CalibrationPanel : public QWidget {
     ParamTable* parameters() const { return params_; }
     CompareView* compare() const { return compare_; }
     CalibApplyView* applyView() const { return apply_; }
+    PrepareModel* prepareModel() const { return prepare_model_; }
+    PreparePanel* preparePanel() const { return prepare_; }
     ConvergencePlot* convergence() const { return convergence_; }
     QTabWidget* resultTabs() const { return tabs_; }
     QPushButton* calibrateButton() const { return calibrate_; }
@@ -93,6 +98,14 @@ class CalibrationPanel : public QWidget {
     ParamTable* params_ = nullptr;
     CompareView* compare_ = nullptr;
     CalibApplyView* apply_ = nullptr;
+    PrepareModel* prepare_model_ = nullptr;
+    PreparePanel* prepare_ = nullptr;
+    // What the running (then the latest) calibration excluded, and the times of the samples
+    // it saw (its outlier indices point into them).
+    PreparationSummary run_preparation_;
+    std::vector<double> run_times_;
+    std::shared_ptr<const CalibrationResult> prepared_result_;
+    PreparationSummary result_preparation_;
     QTimer* timer_ = nullptr;
     QAction* calibrate_action_ = nullptr;
     QAction* cancel_action_ = nullptr;

@@ -26,7 +26,8 @@ std::string logFingerprint(const Dataset& log, const QString& source) {
 }
 
 Status exportCalibrationJson(const QString& path, const CalibrationResult& result,
-                             const Dataset& log, const QString& source) {
+                             const Dataset& log, const QString& source,
+                             const PreparationSummary* preparation) {
     if (result.status.code == StatusCode::Cancelled || result.status.code == StatusCode::BadInput)
         return Status::error(StatusCode::BadInput,
                              "there is no calibration to export: " + result.status.message);
@@ -34,6 +35,7 @@ Status exportCalibrationJson(const QString& path, const CalibrationResult& resul
     if (QFileInfo(source).isFile()) info.log_path = source.toStdString();
     info.log_sha256 = logFingerprint(log, source);
     info.geometry = log.geometry;
+    if (preparation) info.preparation = *preparation;
     return writeCalibrationFile(path.toStdString(), result, info);
 }
 

@@ -7,6 +7,7 @@
 #include <QString>
 
 #include "tensorcal/calibration.h"
+#include "tensorcal/data_preparation.h"
 #include "tensorcal/dataset.h"
 #include "tensorcal/status.h"
 
@@ -17,8 +18,10 @@ namespace tensorcal::ui {
 // SHA-256 of the log file when `source` names one, else of the dataset written as a log.
 std::string logFingerprint(const Dataset& log, const QString& source);
 
+// `preparation`: what the calibration excluded (window, ranges, skipped rows), when known.
 Status exportCalibrationJson(const QString& path, const CalibrationResult& result,
-                             const Dataset& log, const QString& source);
+                             const Dataset& log, const QString& source,
+                             const PreparationSummary* preparation = nullptr);
 
 // The log with every measured reading corrected; metadata records what was applied.
 Dataset correctedDataset(const Dataset& log, const ArrayCorrection& correction);

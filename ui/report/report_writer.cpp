@@ -21,6 +21,7 @@
 #include "report/report_pdf.h"
 #include "tensorcal/log_io.h"
 #include "tensorcal/version.h"
+#include "text/message_text.h"
 #include "widgets/histogram_plot.h"
 
 namespace tensorcal::ui {
@@ -256,6 +257,10 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
         const QStringList warnings = warningLines(r);
         if (warnings.isEmpty()) L.paragraph(QCoreApplication::translate("Report", "None."));
         for (const QString& w : warnings) L.paragraph(QString::fromUtf8("• ") + w);
+        if (!in.preparation.empty()) {
+            L.heading(QCoreApplication::translate("Report", "Data preparation"));
+            for (const QString& line : messageLines(in.preparation)) L.paragraph(line);
+        }
         L.heading(QCoreApplication::translate("Report", "Solver summary"));
         for (const QString& line : solverSummaryLines(r)) L.paragraph(line);
         if (in.positioning || !in.positioning_lines.isEmpty()) {
@@ -331,6 +336,7 @@ void setFileProvenance(ReportInput& in, const CalibrationFile& file, const QStri
     in.calibration_software = QString::fromStdString(file.software_version);
     in.calibration_created_utc = QString::fromStdString(file.created_utc);
     in.calibration_log_sha256 = file.log_sha256;
+    if (file.preparation) in.preparation = preparationMessages(*file.preparation);
 }
 
 }  // namespace tensorcal::ui

@@ -31,6 +31,8 @@ struct ReportInput {
     // Optional positioning check: a drawing and its summary lines.
     std::function<void(QPainter&, const QRectF&)> positioning;
     QStringList positioning_lines;
+    // What was excluded before calibrating (preparationMessages()); empty = nothing.
+    std::vector<Message> preparation;
 };
 
 Status writeReportPdf(const QString& path, const ReportInput& input);

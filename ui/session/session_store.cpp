@@ -25,6 +25,8 @@ void SessionStore::replace(Dataset dataset, const QString& source, const QString
         dataset_ = std::move(dataset);
         source_ = source;
         calibration_.reset();
+        skipped_rows_ = 0;
+        skipped_lines_.clear();
     }
     revision_.fetch_add(1, std::memory_order_release);
     emit datasetReplaced();
@@ -73,6 +75,27 @@ void SessionStore::setMetadata(const std::vector<std::pair<std::string, std::str
     // No revision bump: metadata changes no view of the samples.
     std::lock_guard lock(mutex_);
     for (const auto& [key, value] : entries) dataset_.setMeta(key, value);
+}
+
+void SessionStore::setSkippedRows(std::int64_t rows, std::vector<std::int64_t> lines) {
+    std::lock_guard lock(mutex_);
+    skipped_rows_ = rows;
+    skipped_lines_ = std::move(lines);
+}
+
+std::int64_t SessionStore::skippedRows() const {
+    std::lock_guard lock(mutex_);
+    return skipped_rows_;
+}
+
+std::vector<std::int64_t> SessionStore::skippedLines() const {
+    std::lock_guard lock(mutex_);
+    return skipped_lines_;
+}
+
+int SessionStore::segmentIndex(const std::string& name) {
+    std::lock_guard lock(mutex_);
+    return dataset_.segmentIndex(name);
 }
 
 Dataset SessionStore::snapshot() const {

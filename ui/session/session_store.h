@@ -8,6 +8,7 @@
 #include <memory>
 #include <mutex>
 #include <span>
+#include <vector>
 
 #include "tensorcal/calibration.h"
 #include "tensorcal/dataset.h"
@@ -39,6 +40,13 @@ class SessionStore : public QObject {
     std::size_t unsavedSamples() const;  // samples not in the saved log
     // Adds or replaces metadata keys (operator, site, ...) of the current dataset.
     void setMetadata(const std::vector<std::pair<std::string, std::string>>& entries);
+    // Rows the log reader skipped when this data set was loaded (--skip-bad-rows), with the
+    // first of their lines; reset by replace().
+    void setSkippedRows(std::int64_t rows, std::vector<std::int64_t> lines);
+    std::int64_t skippedRows() const;
+    std::vector<std::int64_t> skippedLines() const;
+    // The index of a segment name (`segment` column), added when new; for stamping samples.
+    int segmentIndex(const std::string& name);
     Dataset snapshot() const;  // a copy of everything
     // Copies samples [from, from + count) (clamped) into out; returns how many.
     std::size_t copySamples(std::size_t from, std::size_t count, std::vector<Sample>& out) const;
@@ -61,6 +69,8 @@ class SessionStore : public QObject {
     QString source_;
     QString saved_path_;
     std::size_t saved_samples_ = 0;
+    std::int64_t skipped_rows_ = 0;
+    std::vector<std::int64_t> skipped_lines_;
     std::shared_ptr<const CalibrationResult> calibration_;
     std::atomic<std::uint64_t> revision_{0};
 };

@@ -2,6 +2,8 @@
 #include "sources/log_loader.h"
 
 #include <QFileInfo>
+#include <QSettings>
+#include <QStringList>
 
 #include "tensorcal/log_io.h"
 
@@ -28,8 +30,10 @@ void LogLoader::load(const QString& path) {
     cancel_ = false;
     busy_ = true;
     emit progress(0);
-    thread_ = std::thread([this, path] {
+    const bool skip = QSettings().value(kSkipBadRowsKey, false).toBool();
+    thread_ = std::thread([this, path, skip] {
         LogReadOptions options;
+        options.skip_bad_rows = skip;
         int last_percent = -1;
         options.progress = [&](std::uint64_t done, std::uint64_t total) {
             const int percent = total ? static_cast<int>(100 * done / total) : 0;
@@ -45,14 +49,25 @@ void LogLoader::load(const QString& path) {
         auto log = std::make_shared<Dataset>(std::move(r.log));
         const Status status = r.status;
         QString note;
-        if (r.skipped_rows > 0)
-            note = tr("%1 unreadable rows skipped (first: %2).")
-                       .arg(r.skipped_rows)
-                       .arg(QString::fromStdString(r.first_skipped));
+        if (r.skipped_rows > 0) {
+            QStringList where;
+            const QString name = QFileInfo(path).fileName();
+            for (std::int64_t line : r.skipped_lines) where << QString("%1:%2").arg(name).arg(line);
+            if (static_cast<std::int64_t>(r.skipped_lines.size()) < r.skipped_rows) where << "...";
+            const QString first = QString::fromStdString(r.first_skipped);
+            note = r.skipped_rows == 1
+                       ? tr("1 unreadable row skipped: %1 (%2).").arg(where.join(", "), first)
+                       : tr("%1 unreadable rows skipped: %2 (first: %3).")
+                             .arg(QString::number(r.skipped_rows), where.join(", "), first);
+        }
+        const std::int64_t skipped = r.skipped_rows;
+        std::vector<std::int64_t> lines = r.skipped_lines;
         QMetaObject::invokeMethod(
             this,
-            [this, path, log, status, note, cancelled] {
+            [this, path, log, status, note, cancelled, skipped, lines] {
                 busy_ = false;
+                skipped_rows_ = skipped;
+                skipped_lines_ = lines;
                 if (cancelled)
                     emit failed(path, tr("Loading %1 was cancelled.").arg(path));
                 else if (!status.ok())

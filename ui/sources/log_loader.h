@@ -7,6 +7,7 @@
 #include <atomic>
 #include <memory>
 #include <thread>
+#include <vector>
 
 #include "tensorcal/dataset.h"
 
@@ -22,6 +23,12 @@ class LogLoader : public QObject {
     void load(const QString& path);
     void cancel();
     bool busy() const { return busy_.load(); }
+    // The QSettings key of the "skip unreadable rows" option (Calibrate > Prepare data); off,
+    // a bad row fails the load with its FILE:LINE:COL.
+    static constexpr const char* kSkipBadRowsKey = "prepare/skipBadRows";
+    // The last successful load's skipped rows and the first of their lines.
+    std::int64_t lastSkippedRows() const { return skipped_rows_; }
+    std::vector<std::int64_t> lastSkippedLines() const { return skipped_lines_; }
 
   signals:
     void progress(int percent);
@@ -32,6 +39,8 @@ class LogLoader : public QObject {
     void join();
     std::thread thread_;
     std::atomic<bool> cancel_{false}, busy_{false};
+    std::int64_t skipped_rows_ = 0;  // GUI thread
+    std::vector<std::int64_t> skipped_lines_;
 };
 
 }  // namespace tensorcal::ui

@@ -15,6 +15,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <random>
 
 #include "acquire/acq_pipeline.h"
 #include "acquire/segment_marks.h"
@@ -165,6 +166,17 @@ class TestPrepare : public QObject {
         QCOMPARE(file.file.preparation->exclusions[0].samples, std::int64_t(inside));
         QCOMPARE(file.file.preparation->samples_kept, std::int64_t(2000 - inside));
 
+        // And so does the report, in words.
+        QVERIFY(f.panel.exportReport(dir.filePath("report.pdf")).ok());
+        const QString pdf = toolOutput("pdftotext", {dir.filePath("report.pdf"), "-"});
+        if (pdf.isEmpty()) qWarning("pdftotext is not installed: the report's words not checked");
+        if (!pdf.isEmpty())
+            QVERIFY2(
+                pdf.contains("Data preparation") &&
+                    pdf.contains(QString("calibrated on %1 of 2000 samples").arg(2000 - inside)) &&
+                    pdf.contains("excluded by the operator"),
+                qPrintable(pdf.left(3000)));
+
         // Removed from the list: every sample counts again.
         prep->table()->selectRow(0);
         QTest::mouseClick(prep->removeButton(), Qt::LeftButton);
@@ -187,6 +199,44 @@ class TestPrepare : public QObject {
         f.panel.settings()->setOptions(leastSquares());
         QVERIFY(f.calibrate());
         QCOMPARE(f.panel.lastResult()->samples, inside);
+    }
+
+    void movingSegmentsAreExcludedOnRequest() {
+        // 8 holds of 3 s at 10 Hz with 0.3 nT noise; 6 samples of turning between (42 in all).
+        Dataset log;
+        std::mt19937_64 rng(9);
+        std::normal_distribution<double> noise(0.0, 0.3);
+        int moving = 0;
+        for (int h = 0; h < 8; ++h)
+            for (int k = 0; k < (h < 7 ? 36 : 30); ++k) {
+                const bool turning = k >= 30;
+                const double angle = 0.6 * (h + (turning ? (k - 29) / 7.0 : 0.0));
+                Sample s;
+                s.t_s = 0.1 * double(log.samples.size());
+                for (int i = 0; i < 4; ++i)
+                    s.b_nT[std::size_t(i)] =
+                        Eigen::Vector3d(48000 * std::cos(angle), 48000 * std::sin(angle), 9000) +
+                        Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
+                log.samples.push_back(s);
+                moving += turning ? 1 : 0;
+            }
+        QCOMPARE(moving, 42);
+        PanelOnLog f(log);
+        PreparePanel* prep = f.panel.preparePanel();
+        QCheckBox* box = prep->excludeMovingBox();
+        const QPoint indicator(8, box->height() / 2);  // the box spans the row: click its square
+        QTest::mouseClick(box, Qt::LeftButton, {}, indicator);
+        QVERIFY(f.panel.prepareModel()->excludeMoving());
+        QCOMPARE(prep->table()->rowCount(), 7);  // one per turn
+        int listed = 0;
+        for (int r = 0; r < 7; ++r) {
+            QCOMPARE(prep->table()->item(r, 2)->text(), QString("moving"));
+            listed += prep->table()->item(r, 3)->text().toInt();
+        }
+        QCOMPARE(listed, moving);
+        QVERIFY(prep->summaryLabel()->text().contains(QString::number(log.samples.size() - 42)));
+        QTest::mouseClick(box, Qt::LeftButton, {}, indicator);  // off: all back
+        QCOMPARE(prep->table()->rowCount(), 0);
     }
 
     void outliersAreMarkedAndCanBeExcludedAndReincluded() {
@@ -252,7 +302,8 @@ class TestPrepare : public QObject {
         QTRY_COMPARE_WITH_TIMEOUT(failed.count(), 1, 10000);
         QVERIFY(failed.at(0).at(1).toString().contains("crafted.csv:5:"));
         // The option (a real check box) makes it skip and count them.
-        QTest::mouseClick(panel.skipBadRowsBox(), Qt::LeftButton);
+        QTest::mouseClick(panel.skipBadRowsBox(), Qt::LeftButton, {},
+                          QPoint(8, panel.skipBadRowsBox()->height() / 2));
         QVERIFY(panel.skipBadRowsBox()->isChecked());
         loader.load(path);
         QTRY_VERIFY_WITH_TIMEOUT(log != nullptr, 10000);

@@ -2519,6 +2519,14 @@ used</translation>
         <source>The calibration uses %1 of %2 samples.</source>
         <translation>The calibration uses %1 of %2 samples.</translation>
     </message>
+    <message>
+        <source>C_T raw (nT/m)</source>
+        <translation>C_T raw (nT/m)</translation>
+    </message>
+    <message>
+        <source>C_T</source>
+        <translation>C_T</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::SegmentMarks</name>

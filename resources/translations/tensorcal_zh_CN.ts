@@ -2518,6 +2518,14 @@ used</source>
         <source>The calibration uses %1 of %2 samples.</source>
         <translation>标定使用 %2 个样本中的 %1 个。</translation>
     </message>
+    <message>
+        <source>C_T raw (nT/m)</source>
+        <translation>C_T 原始值 (nT/m)</translation>
+    </message>
+    <message>
+        <source>C_T</source>
+        <translation>C_T</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::SegmentMarks</name>

@@ -25,6 +25,7 @@
 #include "prepare/prepare_model.h"
 #include "session/session_store.h"
 #include "sources/log_loader.h"
+#include "tensorcal/tensor.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -53,8 +54,11 @@ QString reasonText(ExclusionReason r) {
     return {};
 }
 
-// |B| of the first sensor a sample measured (the plot's one curve), NaN when none.
-double fieldOf(const Sample& s) {
+// The plot's one curve: raw C_T where every sensor is measured (a fault of any sensor shows
+// in it), else |B| of the first sensor measured; NaN when none.
+double valueOf(const Dataset& log, const Sample& s) {
+    if (log.geometry.hasTensor() && log.allMeasured(s))
+        return invariants(gradientTensor(log.geometry, s.b_nT)).CT_nT_m;
     for (int i = 0; i < kMaxSensors; ++i)
         if (s.measured(i)) return s.b_nT[static_cast<std::size_t>(i)].norm();
     return std::nan("");
@@ -219,7 +223,7 @@ void PreparePanel::refresh() {
     QVector<QPointF> points;
     points.reserve(static_cast<int>(log.samples.size()));
     for (const Sample& s : log.samples)
-        if (const double f = fieldOf(s); std::isfinite(f)) points.append(QPointF(s.t_s, f));
+        if (const double v = valueOf(log, s); std::isfinite(v)) points.append(QPointF(s.t_s, v));
     curve_->setSamples(points);
     // Outliers at their samples' |B|: the times are those of samples of this data set.
     QVector<QPointF> marks;
@@ -228,9 +232,12 @@ void PreparePanel::refresh() {
     for (double t : times) {
         while (k < log.samples.size() && log.samples[k].t_s < t) ++k;
         if (k < log.samples.size() && log.samples[k].t_s == t)
-            marks.append(QPointF(t, fieldOf(log.samples[k])));
+            marks.append(QPointF(t, valueOf(log, log.samples[k])));
     }
     outliers_->setSamples(marks);
+    const bool tensor = log.geometry.hasTensor();
+    plot_->setAxisTitle(QwtPlot::yLeft, tensor ? tr("C_T raw (nT/m)") : tr("|B| raw (nT)"));
+    curve_->setTitle(tensor ? tr("C_T") : tr("|B|"));
 
     const PreparedLog p = prepareLog(log, model_->preparation());
     const auto& window = model_->preparation().window;

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// Calibrate > Prepare data: the session's |B| against time, where a drag excludes a time range
-// or sets the time window; the exclusions shaded on the plot and listed with their start, end,
-// reason and samples (removable); moving segments excluded on request; the last robust fit's
-// outliers marked, to exclude or re-include; and the "skip unreadable rows" load option.
+// Calibrate > Prepare data: the session's raw C_T (|B| for one sensor) against time, where a
+// drag excludes a time range or sets the time window; the exclusions shaded on the plot and
+// listed with their start, end, reason and samples (removable); moving segments excluded on
+// request; the last robust fit's outliers marked, to exclude or re-include; and the "skip
+// unreadable rows" load option.
 #include <QWidget>
 #include <cstdint>
 #include <vector>

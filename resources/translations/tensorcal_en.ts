@@ -23,6 +23,22 @@
         <source>da-lm</source>
         <translation>da-lm</translation>
     </message>
+    <message>
+        <source>columns</source>
+        <translation>columns</translation>
+    </message>
+    <message>
+        <source>plan</source>
+        <translation>plan</translation>
+    </message>
+    <message>
+        <source>offset</source>
+        <translation>offset</translation>
+    </message>
+    <message>
+        <source>offset+scale</source>
+        <translation>offset+scale</translation>
+    </message>
 </context>
 <context>
     <name>Messages</name>
@@ -365,6 +381,30 @@
     <message>
         <source>logging the array's attitude (qw,qx,qy,qz, or a guided log's step with --attitude plan) makes the site gradient identifiable: calibrate with --site-gradient</source>
         <translation>logging the array's attitude (qw,qx,qy,qz, or a guided log's step with --attitude plan) makes the site gradient identifiable: calibrate with --site-gradient</translation>
+    </message>
+    <message>
+        <source>site terms: closed-form linear least squares on the tensor components jointly with the site gradient G_lab (attitudes: {attitude}), then a Gauss-Newton polish</source>
+        <translation>site terms: closed-form linear least squares on the tensor components jointly with the site gradient G_lab (attitudes: {attitude}), then a Gauss-Newton polish</translation>
+    </message>
+    <message>
+        <source>site terms: closed-form linear least squares on the tensor components jointly with the temperature terms ({model}), then a Gauss-Newton polish</source>
+        <translation>site terms: closed-form linear least squares on the tensor components jointly with the temperature terms ({model}), then a Gauss-Newton polish</translation>
+    </message>
+    <message>
+        <source>site terms: closed-form linear least squares on the tensor components jointly with the site gradient G_lab (attitudes: {attitude}) and the temperature terms ({model}), then a Gauss-Newton polish</source>
+        <translation>site terms: closed-form linear least squares on the tensor components jointly with the site gradient G_lab (attitudes: {attitude}) and the temperature terms ({model}), then a Gauss-Newton polish</translation>
+    </message>
+    <message>
+        <source>the site gradient and temperature terms need the paper model on the cross layout (the full and scalar models: not yet)</source>
+        <translation>the site gradient and temperature terms need the paper model on the cross layout (the full and scalar models: not yet)</translation>
+    </message>
+    <message>
+        <source>the site gradient and temperature terms are fitted on the tensor components; objective {objective} would not see them (leave the objective automatic)</source>
+        <translation>the site gradient and temperature terms are fitted on the tensor components; objective {objective} would not see them (leave the objective automatic)</translation>
+    </message>
+    <message>
+        <source>the calibration has a site gradient but this log has no attitudes: C_T after includes the site&apos;s own gradient</source>
+        <translation>the calibration has a site gradient but this log has no attitudes: C_T after includes the site&apos;s own gradient</translation>
     </message>
     <message>
         <source>{file} is marked not identifiable: the data did not determine this calibration; the export says so</source>

@@ -23,6 +23,22 @@
         <source>da-lm</source>
         <translation>DA-LM</translation>
     </message>
+    <message>
+        <source>columns</source>
+        <translation>姿态列 qw,qx,qy,qz</translation>
+    </message>
+    <message>
+        <source>plan</source>
+        <translation>引导计划的名义姿态</translation>
+    </message>
+    <message>
+        <source>offset</source>
+        <translation>零偏</translation>
+    </message>
+    <message>
+        <source>offset+scale</source>
+        <translation>零偏和标度</translation>
+    </message>
 </context>
 <context>
     <name>Messages</name>
@@ -367,6 +383,30 @@
         <translation>记录阵列姿态（qw,qx,qy,qz，或引导日志的 step 配合 --attitude plan）可使场地梯度可辨识：请使用 --site-gradient 校准</translation>
     </message>
     <message>
+        <source>site terms: closed-form linear least squares on the tensor components jointly with the site gradient G_lab (attitudes: {attitude}), then a Gauss-Newton polish</source>
+        <translation>场地项：在张量分量上与场地梯度 G_lab 联合做闭式线性最小二乘（姿态：{attitude}），再做一步 Gauss-Newton 精化</translation>
+    </message>
+    <message>
+        <source>site terms: closed-form linear least squares on the tensor components jointly with the temperature terms ({model}), then a Gauss-Newton polish</source>
+        <translation>场地项：在张量分量上与温度项（{model}）联合做闭式线性最小二乘，再做一步 Gauss-Newton 精化</translation>
+    </message>
+    <message>
+        <source>site terms: closed-form linear least squares on the tensor components jointly with the site gradient G_lab (attitudes: {attitude}) and the temperature terms ({model}), then a Gauss-Newton polish</source>
+        <translation>场地项：在张量分量上与场地梯度 G_lab（姿态：{attitude}）及温度项（{model}）联合做闭式线性最小二乘，再做一步 Gauss-Newton 精化</translation>
+    </message>
+    <message>
+        <source>the site gradient and temperature terms need the paper model on the cross layout (the full and scalar models: not yet)</source>
+        <translation>场地梯度和温度项需要十字布局上的论文模型（完整模型和标量模型：尚不支持）</translation>
+    </message>
+    <message>
+        <source>the site gradient and temperature terms are fitted on the tensor components; objective {objective} would not see them (leave the objective automatic)</source>
+        <translation>场地梯度和温度项在张量分量上拟合；目标函数 {objective} 无法反映它们（请将目标函数设为自动）</translation>
+    </message>
+    <message>
+        <source>the calibration has a site gradient but this log has no attitudes: C_T after includes the site&apos;s own gradient</source>
+        <translation>该校准含有场地梯度，但此日志没有姿态：校正后的 C_T 包含场地自身的梯度</translation>
+    </message>
+    <message>
         <source>{file} is marked not identifiable: the data did not determine this calibration; the export says so</source>
         <translation>{file} 被标记为不可辨识：数据未能确定此校准；导出文件中已注明</translation>
     </message>
@@ -412,6 +452,10 @@
     <message>
         <source>offset B0 (x, y, z), nT</source>
         <translation>零偏 B0 (x, y, z)，nT</translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation>场地</translation>
     </message>
 </context>
 <context>
@@ -792,6 +836,34 @@
     <message>
         <source>From P = (T L A)^-1, Q = -P B0: scale factors from L, non-orthogonality from A, misalignment from the rotation T (degrees), offsets B0 = -(T L A) Q (nT).</source>
         <translation>由 P = (T L A)^-1、Q = -P B0 得到：标度因数来自 L，非正交角来自 A，失准角来自旋转 T（度），零偏 B0 = -(T L A) Q（nT）。</translation>
+    </message>
+    <message>
+        <source>Site gradient and temperature terms</source>
+        <translation>场地梯度与温度项</translation>
+    </message>
+    <message>
+        <source>The site&apos;s own gradient G_lab, constant in the lab frame (symmetric and traceless), estimated with the sensors from the logged attitudes; in the array frame of each sample it reads R^T G_lab R.</source>
+        <translation>场地自身的梯度 G_lab 在实验室坐标系中为常量（对称且无迹），由记录的姿态与传感器一起估计；在每个样本的阵列坐标系中为 R^T G_lab R。</translation>
+    </message>
+    <message>
+        <source>Temperature coefficients per sensor: Q(T) = Q + dQ/dT (T - T_ref)%1. The correction above holds at T_ref; every corrected output applies it at each sample&apos;s own temperature.</source>
+        <translation>各传感器的温度系数：Q(T) = Q + dQ/dT (T - T_ref)%1。上面的校正在 T_ref 处成立；每个校正输出都按各样本自身的温度应用它。</translation>
+    </message>
+    <message>
+        <source>, P(T) = P + dP/dT (T - T_ref)</source>
+        <translation>，P(T) = P + dP/dT (T - T_ref)</translation>
+    </message>
+    <message>
+        <source>C_T against temperature</source>
+        <translation>C_T 随温度的变化</translation>
+    </message>
+    <message>
+        <source>Each sample&apos;s C_T against its temperature: a drift the correction did not remove shows as a slope of the corrected points.</source>
+        <translation>每个样本的 C_T 随其温度的变化：校正未消除的漂移表现为校正后各点的斜率。</translation>
+    </message>
+    <message>
+        <source>The site&apos;s own gradient was estimated with the sensors (see Site gradient and temperature terms): C_T after correction is of the measured tensor minus the modelled site gradient.</source>
+        <translation>场地自身的梯度已与传感器一起估计（见“场地梯度与温度项”）：校正后的 C_T 为测量张量减去模型化场地梯度后的值。</translation>
     </message>
 </context>
 <context>
@@ -1180,6 +1252,10 @@
         <source>corrected</source>
         <translation>校正后</translation>
     </message>
+    <message>
+        <source>Each sample is corrected at its own temperature (terms about T_ref = %1 °C).</source>
+        <translation>每个样本按其自身温度校正（温度项参考 T_ref = %1 °C）。</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CalibSettingsWidget</name>
@@ -1565,6 +1641,18 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
     <message>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
+    </message>
+    <message>
+        <source>The site gradient and the temperature term go with the paper model in a field whose gradient they model: choose the paper model and a uniform field, or set the site terms off.</source>
+        <translation>场地梯度和温度项需配合论文模型，并在其所建模梯度的场中使用：请选择论文模型和均匀场，或关闭场地项。</translation>
+    </message>
+    <message>
+        <source>the session</source>
+        <translation>本会话</translation>
+    </message>
+    <message>
+        <source>Cannot calibrate with the site terms: %1</source>
+        <translation>无法带场地项校准：%1</translation>
     </message>
 </context>
 <context>
@@ -2058,6 +2146,10 @@ used</source>
         <source>&lt;b&gt;Physical errors&lt;/b&gt; (from P = (T L A)&lt;sup&gt;-1&lt;/sup&gt;, Q = -P B&lt;sub&gt;0&lt;/sub&gt;; ± first-order sd, entries taken as independent)</source>
         <translation>&lt;b&gt;物理误差&lt;/b&gt;（由 P = (T L A)&lt;sup&gt;-1&lt;/sup&gt;、Q = -P B&lt;sub&gt;0&lt;/sub&gt; 得到；± 为一阶标准差，假定各元素相互独立）</translation>
     </message>
+    <message>
+        <source>&lt;b&gt;Site terms&lt;/b&gt;: the site gradient G_lab in the lab frame and the temperature coefficients about T_ref (value ± standard deviation)</source>
+        <translation>&lt;b&gt;场地项&lt;/b&gt;：实验室坐标系中的场地梯度 G_lab，以及以 T_ref 为参考的温度系数（值 ± 标准差）</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::PositioningPanel</name>
@@ -2289,6 +2381,18 @@ used</source>
         <source>Warnings</source>
         <translation>警告</translation>
     </message>
+    <message>
+        <source>Distribution</source>
+        <translation>分布</translation>
+    </message>
+    <message>
+        <source>Against temperature</source>
+        <translation>随温度变化</translation>
+    </message>
+    <message>
+        <source>C_T of each sample against its temperature (logs with temp_C or temp1_C..temp4_C).</source>
+        <translation>每个样本的 C_T 随其温度的变化（适用于含 temp_C 或 temp1_C..temp4_C 的日志）。</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::SerialControls</name>
@@ -2346,6 +2450,141 @@ used</source>
     <message>
         <source>%1 The port was closed; all %2 samples acquired are kept.</source>
         <translation>%1 端口已关闭；已采集的全部 %2 个样本均保留。</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::SiteSettingsBox</name>
+    <message>
+        <source>Site</source>
+        <translation>场地</translation>
+    </message>
+    <message>
+        <source>Site gradient: estimate</source>
+        <translation>场地梯度：估计</translation>
+    </message>
+    <message>
+        <source>Estimates the gradient of the rotation site itself (constant in the lab frame) with the sensors, so that it no longer biases the offsets of sensors 3 and 4.
+Needs the array&apos;s attitude for every sample: qw,qx,qy,qz columns from a turntable encoder or an IMU, or the guided plan&apos;s nominal attitudes.
+C_T after is then of the measured tensor minus the modelled site gradient.</source>
+        <translation>与传感器一起估计旋转场地自身的梯度（在实验室坐标系中为常量），使其不再使传感器 3 和 4 的零偏产生偏差。
+需要每个样本的阵列姿态：来自转台编码器或 IMU 的 qw,qx,qy,qz 列，或引导计划的名义姿态。
+此时校正后的 C_T 为测量张量减去模型化场地梯度后的值。</translation>
+    </message>
+    <message>
+        <source>Automatic (the log&apos;s qw,qx,qy,qz columns)</source>
+        <translation>自动（日志的 qw,qx,qy,qz 列）</translation>
+    </message>
+    <message>
+        <source>The log&apos;s qw,qx,qy,qz columns</source>
+        <translation>日志的 qw,qx,qy,qz 列</translation>
+    </message>
+    <message>
+        <source>The guided turntable plan (each row&apos;s step)</source>
+        <translation>引导转台计划（每行的 step）</translation>
+    </message>
+    <message>
+        <source>Where the attitude of each sample comes from (site gradient only). The guided plan&apos;s nominal attitudes need a log with the step column.</source>
+        <translation>每个样本的姿态来源（仅用于场地梯度）。引导计划的名义姿态需要带 step 列的日志。</translation>
+    </message>
+    <message>
+        <source>Attitudes</source>
+        <translation>姿态</translation>
+    </message>
+    <message>
+        <source>None</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>Offset drift (nT/°C)</source>
+        <translation>零偏漂移（nT/°C）</translation>
+    </message>
+    <message>
+        <source>Offset and scale drift</source>
+        <translation>零偏和标度漂移</translation>
+    </message>
+    <message>
+        <source>Linear temperature terms of sensors 3 and 4 about the log&apos;s mean temperature T_ref: Q(T) = Q + K (T - T_ref).
+Needs a temp_C (or temp1_C..temp4_C) column and a span of at least 2 °C (a warm-up, or a second rotation at another temperature).</source>
+        <translation>传感器 3 和 4 关于日志平均温度 T_ref 的线性温度项：Q(T) = Q + K (T - T_ref)。
+需要 temp_C（或 temp1_C..temp4_C）列，且温度跨度至少 2 °C（预热过程，或在另一温度下再做一次旋转）。</translation>
+    </message>
+    <message>
+        <source>Temperature term</source>
+        <translation>温度项</translation>
+    </message>
+</context>
+<context>
+    <name>SiteRows</name>
+    <message>
+        <source>n/d</source>
+        <translation>未确定</translation>
+    </message>
+    <message>
+        <source>dQ/dT (nT/°C)</source>
+        <translation>dQ/dT（nT/°C）</translation>
+    </message>
+    <message>
+        <source>not identifiable</source>
+        <translation>不可辨识</translation>
+    </message>
+    <message>
+        <source>dP/dT row %1 (1/°C)</source>
+        <translation>dP/dT 第 %1 行（1/°C）</translation>
+    </message>
+    <message>
+        <source>Site gradient (lab frame): C_T %1 nT/m, the site&apos;s own; residual C_T after correction: %2 nT/m RMS.</source>
+        <translation>场地梯度（实验室坐标系）：场地自身的 C_T 为 %1 nT/m；校正后残余 C_T：%2 nT/m RMS。</translation>
+    </message>
+    <message>
+        <source>C_T after is of the measured tensor minus the modelled site gradient.</source>
+        <translation>校正后的 C_T 为测量张量减去模型化场地梯度后的值。</translation>
+    </message>
+    <message>
+        <source>offset and scale</source>
+        <translation>零偏和标度</translation>
+    </message>
+    <message>
+        <source>offset</source>
+        <translation>零偏</translation>
+    </message>
+    <message>
+        <source>Temperature terms (%1) about T_ref = %2 °C, the log&apos;s mean; the samples span %3 °C.</source>
+        <translation>温度项（%1）以 T_ref = %2 °C（日志平均温度）为参考；样本温度跨度 %3 °C。</translation>
+    </message>
+    <message>
+        <source>Temperature terms (%1) not identifiable: the samples span only %2 °C.</source>
+        <translation>温度项（%1）不可辨识：样本温度跨度仅 %2 °C。</translation>
+    </message>
+    <message>
+        <source>G_lab row x (nT/m)</source>
+        <translation>G_lab x 行（nT/m）</translation>
+    </message>
+    <message>
+        <source>G_lab row y (nT/m)</source>
+        <translation>G_lab y 行（nT/m）</translation>
+    </message>
+    <message>
+        <source>G_lab row z (nT/m)</source>
+        <translation>G_lab z 行（nT/m）</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::TemperaturePlot</name>
+    <message>
+        <source>C_T against temperature, before and after correction</source>
+        <translation>校正前后 C_T 随温度的变化</translation>
+    </message>
+    <message>
+        <source>temperature (°C)</source>
+        <translation>温度（°C）</translation>
+    </message>
+    <message>
+        <source>before</source>
+        <translation>校正前</translation>
+    </message>
+    <message>
+        <source>after</source>
+        <translation>校正后</translation>
     </message>
 </context>
 </TS>

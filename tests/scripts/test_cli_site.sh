@@ -29,6 +29,24 @@ python3 -c "import sys; a, b = float(sys.argv[1]), float(sys.argv[2]); sys.exit(
     "$(rms_after "$TMP/site.json")" "$(rms_after "$TMP/plain.json")" ||
     fail "C_T after: site $(rms_after "$TMP/site.json"), plain $(rms_after "$TMP/plain.json")"
 
+# The site terms run with the robust loss and held-out validation (the defaults), and say why.
+grep -q 'robust: huber loss' "$TMP/out.txt" || fail "site fit without the robust loss"
+grep -q 'validation: k-fold by attitude cell .*with the site terms' "$TMP/out.txt" ||
+    fail "site fit without validation: $(grep validation "$TMP/out.txt")"
+grep -q 'at the noise floor' "$TMP/out.txt" || fail "site fit: held-out C_T not at the noise floor"
+grep -q 'why: site terms: closed-form linear least squares' "$TMP/out.txt" ||
+    fail "site fit: no reason: $(grep why "$TMP/out.txt")"
+"$CLI" calibrate "$TMP/site.csv" -o "$TMP/none.json" -q --site-gradient --loss none --folds 0 \
+    >"$TMP/none.txt" || fail "site gradient, --loss none --folds 0"
+grep -q 'robust:' "$TMP/none.txt" && fail "--loss none still robust"
+grep -q 'validation:' "$TMP/none.txt" && fail "--folds 0 still validated"
+# An invariant objective would not see the site terms: refused, exit 2, nothing written.
+"$CLI" calibrate "$TMP/site.csv" -o "$TMP/ct.json" -q --site-gradient --objective ct \
+    2>"$TMP/err.txt" >/dev/null
+rc=$?; [ $rc -eq 2 ] || fail "--objective ct with --site-gradient: exit $rc, expected 2"
+grep -q 'objective ct would not see them' "$TMP/err.txt" || fail "ct: $(cat "$TMP/err.txt")"
+[ ! -f "$TMP/ct.json" ] || fail "ct: file written"
+
 "$CLI" simulate --noise 0.1 -o "$TMP/noatt.csv" 2>/dev/null || fail "simulate without attitudes"
 "$CLI" calibrate "$TMP/noatt.csv" -o "$TMP/noatt.json" -q --site-gradient 2>"$TMP/err.txt" >/dev/null
 rc=$?; [ $rc -eq 2 ] || fail "no attitudes: exit $rc, expected 2"

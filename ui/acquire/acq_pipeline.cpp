@@ -12,10 +12,16 @@ void AcqPipeline::setGeometry(const ArrayGeometry& geometry) {
     geometry_ = geometry;
 }
 
-ArrayCorrection AcqPipeline::liveCorrection() const {
-    if (!corrected_.load()) return {};
-    const auto calibration = store_->calibration();
-    return calibration ? calibration->correction : ArrayCorrection{};
+std::shared_ptr<const CalibrationResult> AcqPipeline::liveCalibration() const {
+    return corrected_.load() ? store_->calibration() : nullptr;
+}
+
+void AcqPipeline::pushToRing(std::span<const Sample> samples, const ArrayGeometry& geometry) {
+    // The temperature terms too: a warm-up must not reappear in the corrected plot.
+    const auto cal = liveCalibration();
+    const TemperatureTerms* terms =
+        cal && cal->temperature && cal->temperature->identifiable ? &*cal->temperature : nullptr;
+    ring_->push(samples, geometry, cal ? cal->correction : ArrayCorrection{}, terms);
 }
 
 void AcqPipeline::setCorrected(bool corrected) {
@@ -34,7 +40,7 @@ void AcqPipeline::rederive() {
     std::vector<Sample> tail;
     store_->copySamples(n - keep, keep, tail);
     ring_->clear();
-    ring_->push(tail, geometry, liveCorrection());
+    pushToRing(tail, geometry);
 }
 
 void AcqPipeline::push(std::span<const Sample> samples) {
@@ -49,7 +55,7 @@ void AcqPipeline::push(std::span<const Sample> samples) {
         geometry = geometry_;
     }
     // Raw unless the operator chose corrected values (and a calibration exists).
-    if (ring_) ring_->push(samples, geometry, liveCorrection());
+    if (ring_) pushToRing(samples, geometry);
     pushed_.fetch_add(samples.size(), std::memory_order_release);
     last_push_ns_.store(std::chrono::steady_clock::now().time_since_epoch().count());
 }

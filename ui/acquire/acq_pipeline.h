@@ -10,6 +10,7 @@
 #include <span>
 
 #include "session/ring_buffer.h"
+#include "tensorcal/calibration.h"
 #include "tensorcal/journal.h"
 
 namespace tensorcal::ui {
@@ -42,7 +43,9 @@ class AcqPipeline {
     SessionStore* store_;
     LiveRing* ring_;
     std::atomic<JournalWriter*> journal_{nullptr};
-    ArrayCorrection liveCorrection() const;
+    // The session's calibration when corrected values are shown, else null.
+    std::shared_ptr<const CalibrationResult> liveCalibration() const;
+    void pushToRing(std::span<const Sample> samples, const ArrayGeometry& geometry);
     std::mutex push_mutex_;  // one push or re-derivation at a time: the ring stays in order
     std::atomic<bool> corrected_{false};
     mutable std::mutex mutex_;

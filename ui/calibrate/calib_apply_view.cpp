@@ -8,9 +8,11 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include "calibrate/export_files.h"
 #include "calibrate/results_plots.h"
 #include "calibrate/results_text.h"
 #include "session/session_store.h"
+#include "tensorcal/tensor.h"
 
 namespace tensorcal::ui {
 
@@ -57,7 +59,7 @@ Status CalibApplyView::loadFile(const QString& path) {
                                   QString::fromStdString(r.status.message).toHtmlEscaped()));
         return r.status;
     }
-    useCorrection(r.file.correction, QFileInfo(path).fileName());
+    useCorrection(r.file.correction, r.file.temperature, QFileInfo(path).fileName());
     from_file_ = true;
     if (!r.file.identifiable)
         status_->setText(status_->text() + "<br><span style='color:#b3261e'>" +
@@ -65,12 +67,24 @@ Status CalibApplyView::loadFile(const QString& path) {
     return Status::success();
 }
 
-void CalibApplyView::useCorrection(const ArrayCorrection& correction, const QString& name) {
+const TemperatureTerms* CalibApplyView::temperature() const {
+    return correction_ ? usableTemperature(temperature_) : nullptr;
+}
+
+void CalibApplyView::useCorrection(const ArrayCorrection& correction,
+                                   const std::optional<TemperatureTerms>& temperature,
+                                   const QString& name) {
     correction_ = correction;
+    temperature_ = temperature;
     name_ = name;
     from_file_ = false;
-    status_->setText(tr("Applying <b>%1</b> to the session's samples (live while acquiring).")
-                         .arg(name.toHtmlEscaped()));
+    QString text = tr("Applying <b>%1</b> to the session's samples (live while acquiring).")
+                       .arg(name.toHtmlEscaped());
+    if (const TemperatureTerms* t = this->temperature())
+        text += ' ' + tr("Each sample is corrected at its own temperature (terms about T_ref = "
+                         "%1 °C).")
+                          .arg(QString::number(t->ref_C, 'f', 2));
+    status_->setText(text);
     seen_revision_ = ~std::uint64_t(0);
     refresh();
 }
@@ -81,20 +95,24 @@ void CalibApplyView::refresh() {
     std::vector<Sample> tail;
     session_->copySamples(n > want ? n - want : 0, want, tail);
     const ArrayGeometry geometry = session_->geometry();
-    std::vector<Readings> readings;
+    std::vector<Invariants> raw, corrected;
+    const TemperatureTerms* terms = temperature();
     for (const Sample& s : tail) {
-        bool complete = true;
+        bool complete = geometry.hasTensor();
         for (int k = 0; k < geometry.sensorCount(); ++k) complete = complete && s.measured(k);
-        if (complete) readings.push_back(s.b_nT);
+        if (!complete) continue;
+        raw.push_back(invariants(gradientTensor(geometry, s.b_nT)));
+        // Each sample at its own temperature, as tensorcal-cli apply corrects it.
+        if (correction_)
+            corrected.push_back(
+                invariants(gradientTensor(geometry, applyCorrection(*correction_, terms, s))));
     }
-    if (readings.empty() || !geometry.hasTensor()) {
+    if (raw.empty()) {
         plot_->clearSeries();
         live_->setText(tr("No complete samples yet."));
         return;
     }
-    const ArrayCorrection identity = ArrayCorrection::identity(geometry.sensorCount());
-    const auto raw = invariantSeries(geometry, identity, readings);
-    const auto corrected = correction_ ? invariantSeries(geometry, *correction_, readings) : raw;
+    if (!correction_) corrected = raw;
     plot_->setSeries(raw, corrected, InvariantKind::CT);
     plot_->setTitle(tr("C_T of the stream: raw and corrected"));
     last_ct_after_ = corrected.back().CT_nT_m;

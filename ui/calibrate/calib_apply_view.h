@@ -23,10 +23,14 @@ class CalibApplyView : public QWidget {
 
     // Reads a calibration file; errors are shown in the view and returned.
     Status loadFile(const QString& path);
-    void useCorrection(const ArrayCorrection& correction, const QString& name);
+    // With temperature terms (identifiable ones), each sample is corrected at its temperature.
+    void useCorrection(const ArrayCorrection& correction,
+                       const std::optional<TemperatureTerms>& temperature, const QString& name);
     bool hasCorrection() const { return correction_.has_value(); }
     bool fromFile() const { return from_file_; }  // false: the latest calibration
     const ArrayCorrection* correction() const { return correction_ ? &*correction_ : nullptr; }
+    // The temperature terms applied with correction(), or null.
+    const TemperatureTerms* temperature() const;
     QString correctionName() const { return name_; }
     void refresh();  // recompute now (the timer calls it when the session changed)
     InvariantPlot* plot() const { return plot_; }
@@ -35,6 +39,7 @@ class CalibApplyView : public QWidget {
   private:
     SessionStore* session_;
     std::optional<ArrayCorrection> correction_;
+    std::optional<TemperatureTerms> temperature_;
     QString name_;
     bool from_file_ = false;
     std::uint64_t seen_revision_ = ~std::uint64_t(0);

@@ -16,6 +16,12 @@ CalibRunner::~CalibRunner() {
 }
 
 bool CalibRunner::start(CalibrationData data, CalibrationOptions options) {
+    SiteData site_data;
+    site_data.base = std::move(data);
+    return start(std::move(site_data), std::move(options), SiteFitOptions{});
+}
+
+bool CalibRunner::start(SiteData data, CalibrationOptions options, SiteFitOptions site) {
     if (running_) return false;
     running_ = true;
     cancel_.store(false);
@@ -34,8 +40,15 @@ bool CalibRunner::start(CalibrationData data, CalibrationOptions options) {
         return !cancel_.load(std::memory_order_relaxed);
     };
     watcher_.setFuture(
-        QtConcurrent::run([this, data = std::move(data), options = std::move(options)]() {
-            auto result = std::make_shared<const CalibrationResult>(calibrate(data, options));
+        QtConcurrent::run([this, data = std::move(data), options = std::move(options), site]() {
+            const bool site_fit = site.site_gradient || site.temperature != TemperatureModel::None;
+            CalibrationResult r =
+                site_fit ? calibrateSite(data, options, site) : calibrate(data.base, options);
+            // The residual-against-temperature plot of a fit without a temperature term.
+            if (r.sample_temp_C.empty() && data.temp_C.size() == r.after.size())
+                for (const auto& t : data.temp_C)
+                    r.sample_temp_C.push_back(meanTemperature(t, data.base.geometry.sensorCount()));
+            auto result = std::make_shared<const CalibrationResult>(std::move(r));
             returned_ns_.store(clock_.nsecsElapsed());
             return result;
         }));

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tensorcal/calibration.h"
+#include "tensorcal/site_gradient.h"
 
 namespace tensorcal::ui {
 
@@ -31,6 +32,9 @@ class CalibRunner : public QObject {
 
     // False (and nothing started) when a run is in progress.
     bool start(CalibrationData data, CalibrationOptions options);
+    // With the site terms the options ask for (calibrateSite), else calibrate() on data.base;
+    // either way the result carries each sample's temperature when data has them.
+    bool start(SiteData data, CalibrationOptions options, SiteFitOptions site);
     void cancel();  // returns at once; finished() follows
     bool running() const { return running_; }
     void wait();  // blocks until the worker ends (shutdown only)

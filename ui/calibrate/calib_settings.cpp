@@ -11,6 +11,8 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include "calibrate/site_settings.h"
+
 namespace tensorcal::ui {
 namespace {
 
@@ -78,6 +80,9 @@ CalibSettingsWidget::CalibSettingsWidget(QWidget* parent) : QWidget(parent) {
            "harder to identify; the verdict will say so."));
     model_form->addRow(uniform_);
     layout->addWidget(model_box);
+    site_ = new SiteSettingsBox(this);
+    layout->addWidget(site_);
+    connect(site_, &SiteSettingsBox::changed, this, &CalibSettingsWidget::changed);
 
     auto* solver_box = new QGroupBox(tr("Solver"), this);
     auto* solver_form = new QFormLayout(solver_box);
@@ -200,6 +205,11 @@ void CalibSettingsWidget::setOptions(const CalibrationOptions& o) {
 
 void CalibSettingsWidget::restoreDefaults() {
     setOptions(CalibrationOptions{});
+    if (site_) site_->setOptions(SiteFitOptions{});
+}
+
+SiteFitOptions CalibSettingsWidget::siteOptions() const {
+    return site_->options();
 }
 
 void CalibSettingsWidget::updateEnabled() {
@@ -246,6 +256,7 @@ void CalibSettingsWidget::load(QSettings& s) {
     o.da.seed = s.value("solver/seed", qulonglong(o.da.seed)).toULongLong();
     o.lm.max_iterations = s.value("solver/lm_iterations", o.lm.max_iterations).toInt();
     setOptions(o);
+    site_->load(s);
 }
 
 void CalibSettingsWidget::save(QSettings& s) const {
@@ -261,6 +272,7 @@ void CalibSettingsWidget::save(QSettings& s) const {
     s.setValue("solver/da_q_bound_nT", o.da.q_bound_nT);
     s.setValue("solver/seed", qulonglong(o.da.seed));
     s.setValue("solver/lm_iterations", o.lm.max_iterations);
+    site_->save(s);
 }
 
 }  // namespace tensorcal::ui

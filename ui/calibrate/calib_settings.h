@@ -5,6 +5,7 @@
 #include <QWidget>
 
 #include "tensorcal/calibration.h"
+#include "tensorcal/site_gradient.h"
 
 class QComboBox;
 class QSpinBox;
@@ -13,6 +14,8 @@ class QCheckBox;
 class QSettings;
 
 namespace tensorcal::ui {
+
+class SiteSettingsBox;
 
 class CalibSettingsWidget : public QWidget {
     Q_OBJECT
@@ -23,6 +26,9 @@ class CalibSettingsWidget : public QWidget {
     CalibrationOptions options() const;
     void setOptions(const CalibrationOptions& options);
     void restoreDefaults();
+    // The site terms (site_settings.h): the site gradient, attitudes, temperature term.
+    SiteFitOptions siteOptions() const;
+    SiteSettingsBox* site() const { return site_; }
 
     void load(QSettings& settings);  // group "solver/"
     void save(QSettings& settings) const;
@@ -44,6 +50,7 @@ class CalibSettingsWidget : public QWidget {
     QDoubleSpinBox* q_bound_ = nullptr;
     QSpinBox* seed_ = nullptr;
     QSpinBox* lm_iterations_ = nullptr;
+    SiteSettingsBox* site_ = nullptr;
 };
 
 }  // namespace tensorcal::ui

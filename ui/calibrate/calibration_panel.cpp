@@ -29,6 +29,7 @@
 #include "calibrate/param_table.h"
 #include "calibrate/results_text.h"
 #include "calibrate/results_view.h"
+#include "calibrate/site_settings.h"
 #include "positioning/positioning_panel.h"
 #include "positioning/positioning_text.h"
 #include "positioning/positioning_view.h"
@@ -36,6 +37,8 @@
 #include "session/session_store.h"
 #include "shell/language_menu.h"
 #include "shell/main_window.h"
+#include "tensorcal/site_gradient.h"
+#include "text/message_text.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -224,8 +227,37 @@ double CalibrationPanel::lastCancelLatencyMs() const {
 bool CalibrationPanel::startCalibration() {
     if (runner_->running()) return false;
     const Dataset log = session_->snapshot();
-    CalibrationData data = calibrationData(log);
-    if (data.measured_nT.empty()) {
+    const SiteFitOptions site = settings_->siteOptions();
+    const bool site_fit = site.site_gradient || site.temperature != TemperatureModel::None;
+    SiteData data;
+    if (site_fit && !log.samples.empty()) {
+        const CalibrationOptions o = settings_->options();
+        if (o.model != ModelKind::Paper || !o.uniform_field) {
+            showMessage(tr("The site gradient and the temperature term go with the paper model in "
+                           "a field whose gradient they model: choose the paper model and a "
+                           "uniform field, or set the site terms off."),
+                        true);
+            return false;
+        }
+        const QString name = session_->source().isEmpty()
+                                 ? tr("the session")
+                                 : QFileInfo(session_->source()).fileName();
+        if (Status st = siteData(log, name.toStdString(), site, &data); !st.ok()) {
+            showMessage(tr("Cannot calibrate with the site terms: %1").arg(statusText(st)), true);
+            return false;
+        }
+    } else {
+        data.base = calibrationData(log);
+        // Temperatures for the residual-against-temperature plot, when every sample has one.
+        SiteFitOptions temps;
+        temps.temperature = TemperatureModel::Offset;
+        temps.attitude = AttitudeSource::None;
+        SiteData with;
+        if ((log.has_temp || log.has_sensor_temp) && siteData(log, "", temps, &with).ok() &&
+            with.base.measured_nT.size() == data.base.measured_nT.size())
+            data.temp_C = std::move(with.temp_C);
+    }
+    if (data.base.measured_nT.empty()) {
         showMessage(log.samples.empty()
                         ? tr("No samples: connect a device, open a log, or start the demo.")
                         : tr("None of the %1 samples has every sensor measured: nothing to "
@@ -242,13 +274,13 @@ bool CalibrationPanel::startCalibration() {
     }
     convergence_->reset();
     progress_->setValue(0);
-    stage_->setText(tr("Starting on %1 samples ...").arg(data.measured_nT.size()));
+    stage_->setText(tr("Starting on %1 samples ...").arg(data.base.measured_nT.size()));
     run_revision_ = session_->revision();
     run_samples_ = log.samples.size();
     stage_shows_run_ = true;
     stage_shows_new_data_ = false;
     showMessage(QString(), false);
-    runner_->start(std::move(data), options);
+    runner_->start(std::move(data), options, site);
     setBusy(true);
     QSettings s;
     settings_->save(s);
@@ -324,7 +356,8 @@ void CalibrationPanel::onCalibrationChanged() {
     params_->setResult(result.get());
     if (result && result->status.code != StatusCode::BadInput &&
         result->status.code != StatusCode::Cancelled && !apply_->fromFile())
-        apply_->useCorrection(result->correction, tr("the latest calibration"));
+        apply_->useCorrection(result->correction, result->temperature,
+                              tr("the latest calibration"));
     updateDataState();
 }
 
@@ -383,11 +416,15 @@ Status CalibrationPanel::exportCorrectedLog(const QString& path) {
     auto result = exportableResult(&why);
     const ArrayCorrection* applied = apply_->correction();
     if (!applied && !result) return Status::error(StatusCode::BadInput, why.toStdString());
-    // The correction on the Apply tab when one is loaded, else the latest calibration.
+    // The correction on the Apply tab when one is loaded, else the latest calibration; each
+    // sample at its own temperature when the calibration has temperature terms.
     const ArrayCorrection& correction = applied ? *applied : result->correction;
+    const TemperatureTerms* terms =
+        applied ? apply_->temperature() : usableTemperature(result->temperature);
     if (QFileInfo(path).suffix().toLower() == "xyz")
-        return exportCorrectedXyz(path, session_->snapshot(), correction, session_->source());
-    return exportCorrectedCsv(path, session_->snapshot(), correction);
+        return exportCorrectedXyz(path, session_->snapshot(), correction, session_->source(),
+                                  terms);
+    return exportCorrectedCsv(path, session_->snapshot(), correction, terms);
 }
 
 Status CalibrationPanel::exportReport(const QString& path) {

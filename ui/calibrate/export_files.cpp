@@ -37,33 +37,44 @@ Status exportCalibrationJson(const QString& path, const CalibrationResult& resul
     return writeCalibrationFile(path.toStdString(), result, info);
 }
 
-Dataset correctedDataset(const Dataset& log, const ArrayCorrection& correction) {
+const TemperatureTerms* usableTemperature(const std::optional<TemperatureTerms>& terms) {
+    return terms && terms->identifiable ? &*terms : nullptr;
+}
+
+Dataset correctedDataset(const Dataset& log, const ArrayCorrection& correction,
+                         const TemperatureTerms* terms) {
     Dataset out = log;
     for (Sample& s : out.samples) {
-        Readings corrected = applyCorrection(correction, s.b_nT);
+        const Readings corrected = applyCorrection(correction, terms, s);
         // Unmeasured readings stay empty cells.
         for (int k = 0; k < log.geometry.sensorCount() && k < kMaxSensors; ++k)
             if (s.measured(k)) s.b_nT[std::size_t(k)] = corrected[std::size_t(k)];
     }
     out.setMeta("corrected", "true");
+    if (terms)  // where the temperature terms were taken about
+        out.setMeta("temp_ref_C", std::to_string(terms->ref_C));
     return out;
 }
 
 Status exportCorrectedCsv(const QString& path, const Dataset& log,
-                          const ArrayCorrection& correction) {
+                          const ArrayCorrection& correction, const TemperatureTerms* terms) {
     if (log.samples.empty()) return Status::error(StatusCode::BadInput, "the log has no samples");
-    return writeLog(path.toStdString(), correctedDataset(log, correction));
+    return writeLog(path.toStdString(), correctedDataset(log, correction, terms));
 }
 
 Status exportCorrectedXyz(const QString& path, const Dataset& log,
-                          const ArrayCorrection& correction, const QString& source) {
+                          const ArrayCorrection& correction, const QString& source,
+                          const TemperatureTerms* terms) {
     if (log.samples.empty()) return Status::error(StatusCode::BadInput, "the log has no samples");
-    const std::vector<std::string> provenance = {
+    std::vector<std::string> provenance = {
         "source_log=" + (source.isEmpty() ? std::string("live session") : source.toStdString()),
         "source_log_sha256=" + logFingerprint(log, source),
         "correction=B = P B_measured + Q per sensor (nT); tensor completed by curl and "
         "divergence"};
-    return writeGeosoftXyz(path.toStdString(), correctedDataset(log, correction), provenance)
+    if (terms)
+        provenance.push_back("temperature=P(T), Q(T) at each row's temperature, about temp_ref_C " +
+                             std::to_string(terms->ref_C) + " degC");
+    return writeGeosoftXyz(path.toStdString(), correctedDataset(log, correction, terms), provenance)
         .status;
 }
 

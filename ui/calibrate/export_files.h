@@ -8,6 +8,7 @@
 
 #include "tensorcal/calibration.h"
 #include "tensorcal/dataset.h"
+#include "tensorcal/site_model.h"
 #include "tensorcal/status.h"
 
 class QwtPlot;
@@ -20,14 +21,23 @@ std::string logFingerprint(const Dataset& log, const QString& source);
 Status exportCalibrationJson(const QString& path, const CalibrationResult& result,
                              const Dataset& log, const QString& source);
 
-// The log with every measured reading corrected; metadata records what was applied.
-Dataset correctedDataset(const Dataset& log, const ArrayCorrection& correction);
+// The temperature terms a correction should apply: null when there are none or the data could
+// not identify them (then P and Q hold at every temperature, as tensorcal-cli apply does).
+const TemperatureTerms* usableTemperature(const std::optional<TemperatureTerms>& terms);
+
+// The log with every measured reading corrected; metadata records what was applied. With
+// `terms`, each sensor is corrected at its own temperature (Sample::temperature(), T_ref when
+// the row has none), exactly as tensorcal-cli apply does.
+Dataset correctedDataset(const Dataset& log, const ArrayCorrection& correction,
+                         const TemperatureTerms* terms = nullptr);
 Status exportCorrectedCsv(const QString& path, const Dataset& log,
-                          const ArrayCorrection& correction);
+                          const ArrayCorrection& correction,
+                          const TemperatureTerms* terms = nullptr);
 // The same as Geosoft XYZ (core writeGeosoftXyz): time, corrected fields, tensor, C_T.
 // `source` names the log (its SHA-256 goes into the provenance lines).
 Status exportCorrectedXyz(const QString& path, const Dataset& log,
-                          const ArrayCorrection& correction, const QString& source);
+                          const ArrayCorrection& correction, const QString& source,
+                          const TemperatureTerms* terms = nullptr);
 
 // Format from the suffix: png, svg or pdf. size_mm is the document size.
 Status exportPlot(QwtPlot* plot, const QString& path, QSizeF size_mm = QSizeF(240, 150));

@@ -21,6 +21,7 @@ std::vector<int> estimatedSensors(const CalibrationResult& result) {
 }
 
 QString sensorName(int sensor) {
+    if (sensor < 0) return QCoreApplication::translate("ParamRows", "Site");  // the site terms
     return QCoreApplication::translate("ParamRows", "Sensor %1").arg(sensor + 1);
 }
 

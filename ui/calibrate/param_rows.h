@@ -31,6 +31,6 @@ std::vector<ParamRow> physicalRows(const CalibrationResult& result);
 PhysicalErrors physicalSd(const SensorCorrection& correction, const SensorCorrection& sd);
 
 QString valueWithSd(double value, double sd, int decimals);
-QString sensorName(int sensor);  // "Sensor 3"
+QString sensorName(int sensor);  // "Sensor 3"; "Site" for -1 (the site gradient rows)
 
 }  // namespace tensorcal::ui

@@ -8,6 +8,7 @@
 
 #include "calibrate/param_rows.h"
 #include "calibrate/results_text.h"
+#include "calibrate/site_rows.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -73,6 +74,21 @@ ParamTable::ParamTable(QWidget* parent) : QWidget(parent) {
     physical_ =
         makeTable(this, {tr("Sensor"), tr("Quantity"), tr("1"), tr("2"), tr("3")}, "physicalTable");
     layout->addWidget(physical_, 1);
+    site_heading_ = heading(
+        tr("<b>Site terms</b>: the site gradient G_lab in the lab frame and the temperature "
+           "coefficients about T_ref (value ± standard deviation)"));
+    layout->addWidget(site_heading_);
+    site_note_ = heading(QString());
+    site_note_->setObjectName("siteNote");
+    layout->addWidget(site_note_);
+    site_ = makeTable(
+        this,
+        {tr("Sensor"), tr("Term"), tr("x / column 1"), tr("y / column 2"), tr("z / column 3")},
+        "siteTable");
+    layout->addWidget(site_, 1);
+    for (QWidget* w : {static_cast<QWidget*>(site_heading_), static_cast<QWidget*>(site_note_),
+                       static_cast<QWidget*>(site_)})
+        w->setVisible(false);
 }
 
 void ParamTable::setResult(const CalibrationResult* result) {
@@ -80,12 +96,24 @@ void ParamTable::setResult(const CalibrationResult* result) {
         result->status.code == StatusCode::BadInput) {
         correction_->setRowCount(0);
         physical_->setRowCount(0);
+        site_->setRowCount(0);
+        for (QWidget* w : {static_cast<QWidget*>(site_heading_), static_cast<QWidget*>(site_note_),
+                           static_cast<QWidget*>(site_)})
+            w->setVisible(false);
         note_->setText(result ? tr("No parameters: %1").arg(outcomeTitle(outcomeOf(*result)))
                               : tr("No calibration yet."));
         return;
     }
     fill(correction_, correctionRows(*result));
     fill(physical_, physicalRows(*result));
+    std::vector<ParamRow> site = siteGradientRows(*result);
+    for (ParamRow& row : temperatureRows(*result)) site.push_back(std::move(row));
+    fill(site_, site);
+    site_note_->setText(siteSummaryLines(*result).join(' ').toHtmlEscaped());
+    const bool has_site = hasSiteTerms(*result);
+    for (QWidget* w : {static_cast<QWidget*>(site_heading_), static_cast<QWidget*>(site_note_),
+                       static_cast<QWidget*>(site_)})
+        w->setVisible(has_site);
     QStringList refs;
     const std::vector<int> est = estimatedSensors(*result);
     for (int s = 0; s < int(result->correction.sensors.size()); ++s)

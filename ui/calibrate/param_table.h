@@ -18,12 +18,18 @@ class ParamTable : public QWidget {
 
     QTableWidget* correctionTable() const { return correction_; }
     QTableWidget* physicalTable() const { return physical_; }
+    // The site gradient and temperature coefficients; hidden without site terms.
+    QTableWidget* siteTable() const { return site_; }
+    QLabel* siteNote() const { return site_note_; }
     QLabel* note() const { return note_; }
 
   private:
     QLabel* note_ = nullptr;
     QTableWidget* correction_ = nullptr;
     QTableWidget* physical_ = nullptr;
+    QLabel* site_heading_ = nullptr;
+    QLabel* site_note_ = nullptr;
+    QTableWidget* site_ = nullptr;
 };
 
 }  // namespace tensorcal::ui

@@ -7,6 +7,7 @@
 #include <qwt_plot_grid.h>
 #include <qwt_scale_draw.h>
 #include <qwt_scale_engine.h>
+#include <qwt_symbol.h>
 #include <qwt_text.h>
 #include <QPen>
 #include <algorithm>
@@ -179,6 +180,58 @@ void InvariantPlot::clearSeries() {
     before_->setSamples(QVector<QPointF>());
     after_->setSamples(QVector<QPointF>());
     replot();
+}
+
+TemperaturePlot::TemperaturePlot(QWidget* parent) : QwtPlot(parent) {
+    setObjectName("TemperaturePlot");
+    styleLogPlot(this, tr("C_T against temperature, before and after correction"),
+                 tr("temperature (°C)"), QStringLiteral("C_T (nT/m)"));
+    before_ = makeCurve(this, tr("before"), beforeColour());
+    after_ = makeCurve(this, tr("after"), afterColour());
+    for (QwtPlotCurve* c : {before_, after_}) {
+        c->setStyle(QwtPlotCurve::NoCurve);
+        const QColor colour = c->pen().color();
+        c->setSymbol(new QwtSymbol(QwtSymbol::Ellipse, QBrush(colour), QPen(colour), QSize(3, 3)));
+        c->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
+    }
+    setMinimumSize(320, 200);
+}
+
+void TemperaturePlot::setSeries(const std::vector<double>& temp_C,
+                                const std::vector<Invariants>& before,
+                                const std::vector<Invariants>& after) {
+    double lo = INFINITY, hi = 0.0, t_lo = INFINITY, t_hi = -INFINITY;
+    auto points = [&](const std::vector<Invariants>& series) {
+        QVector<QPointF> out;
+        const std::size_t n = std::min(temp_C.size(), series.size());
+        for (std::size_t i = 0; i < n; ++i) {
+            if (!std::isfinite(temp_C[i])) continue;
+            const double v = std::abs(series[i].CT_nT_m);
+            const double y = std::isfinite(v) ? std::max(v, kFloor) : kFloor;
+            out.append(QPointF(temp_C[i], y));
+            lo = std::min(lo, y), hi = std::max(hi, y);
+            t_lo = std::min(t_lo, temp_C[i]), t_hi = std::max(t_hi, temp_C[i]);
+        }
+        return out;
+    };
+    before_->setSamples(points(before));
+    after_->setSamples(points(after));
+    if (t_hi >= t_lo) {
+        const double pad = std::max(0.05 * (t_hi - t_lo), 0.1);
+        setAxisScale(QwtPlot::xBottom, t_lo - pad, t_hi + pad);
+    }
+    setLogRange(this, lo, hi);
+    replot();
+}
+
+void TemperaturePlot::clearSeries() {
+    before_->setSamples(QVector<QPointF>());
+    after_->setSamples(QVector<QPointF>());
+    replot();
+}
+
+int TemperaturePlot::points() const {
+    return int(after_->dataSize());
 }
 
 OverlayPlot::OverlayPlot(QWidget* parent) : QwtPlot(parent) {

@@ -48,6 +48,23 @@ class InvariantPlot : public QwtPlot {
     QwtPlotCurve* after_ = nullptr;
 };
 
+// C_T per sample against the sample's temperature, before and after correction, as dots: a
+// drift the correction left shows as a slope or a bow of the after-dots.
+class TemperaturePlot : public QwtPlot {
+    Q_OBJECT
+  public:
+    explicit TemperaturePlot(QWidget* parent = nullptr);
+    // temp_C and the series have one entry per sample (shorter: the common length).
+    void setSeries(const std::vector<double>& temp_C, const std::vector<Invariants>& before,
+                   const std::vector<Invariants>& after);
+    void clearSeries();
+    int points() const;  // of the after series
+
+  private:
+    QwtPlotCurve* before_ = nullptr;
+    QwtPlotCurve* after_ = nullptr;
+};
+
 // Several pipelines' after-curves on one axis (plus the raw data), for the comparison tab.
 class OverlayPlot : public QwtPlot {
     Q_OBJECT

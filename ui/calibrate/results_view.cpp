@@ -6,9 +6,11 @@
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QVBoxLayout>
 
 #include "calibrate/results_text.h"
+#include "calibrate/site_rows.h"
 #include "widgets/histogram_plot.h"
 
 namespace tensorcal::ui {
@@ -41,8 +43,18 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
     plots_layout->addLayout(kind_row);
     invariant_plot_ = new InvariantPlot(plots);
     plots_layout->addWidget(invariant_plot_, 3);
-    histogram_ = new HistogramPlot(plots);
-    plots_layout->addWidget(histogram_, 2);
+    // The distribution, and C_T against temperature when the log has temperatures: one slot,
+    // so the window needs no more height than before.
+    lower_ = new QTabWidget(plots);
+    lower_->setObjectName("resultsLowerTabs");
+    histogram_ = new HistogramPlot(lower_);
+    temperature_ = new TemperaturePlot(lower_);
+    lower_->addTab(histogram_, tr("Distribution"));
+    lower_->addTab(temperature_, tr("Against temperature"));
+    lower_->setTabToolTip(1, tr("C_T of each sample against its temperature (logs with temp_C "
+                                "or temp1_C..temp4_C)."));
+    lower_->setTabEnabled(1, false);
+    plots_layout->addWidget(lower_, 2);
     split->addWidget(plots);
 
     auto* side = new QWidget(split);
@@ -91,6 +103,9 @@ void ResultsView::refresh() {
         banner_->setStyleSheet("QLabel { padding: 8px; background: #eef1f5; }");
         invariant_plot_->clearSeries();
         histogram_->setValues({}, {}, QStringLiteral("C_T (nT/m)"));
+        temperature_->clearSeries();
+        lower_->setCurrentIndex(0);
+        lower_->setTabEnabled(1, false);
         stats_->clear();
         warnings_->clear();
         summary_->clear();
@@ -110,6 +125,13 @@ void ResultsView::refresh() {
     invariant_plot_->setSeries(r.before, r.after, kind);
     const QString quantity = QString("%1 (%2)").arg(invariantName(kind), invariantUnit(kind));
     histogram_->setValues(before, after, quantity);
+    const bool temps = !r.sample_temp_C.empty() && r.sample_temp_C.size() == r.after.size();
+    if (temps)
+        temperature_->setSeries(r.sample_temp_C, r.before, r.after);
+    else
+        temperature_->clearSeries();
+    if (!temps) lower_->setCurrentIndex(0);
+    lower_->setTabEnabled(1, temps);
 
     const ResidualStats sb = statsOf(before), sa = statsOf(after);
     auto row = [](const QString& name, double b, double a) {
@@ -134,6 +156,13 @@ void ResultsView::refresh() {
     if (r.field_before.max > 0.0 || r.field_after.max > 0.0)
         html += "<br>" + tr("Total field error | |B| - F |: before %1, after %2")
                              .arg(statsLine(r.field_before, "nT"), statsLine(r.field_after, "nT"));
+    // The site terms: the site's own C_T beside the residual, and what the residual is of.
+    const QStringList site = siteSummaryLines(r);
+    if (!site.isEmpty()) {
+        QStringList lines;
+        for (const QString& line : site) lines << line.toHtmlEscaped();
+        html += "<p>" + lines.join("<br>") + "</p>";
+    }
     stats_->setText(html);
 
     const QStringList warnings = warningLines(r);

@@ -11,6 +11,7 @@
 class QComboBox;
 class QLabel;
 class QPlainTextEdit;
+class QTabWidget;
 
 namespace tensorcal::ui {
 
@@ -24,6 +25,9 @@ class ResultsView : public QWidget {
 
     InvariantPlot* invariantPlot() const { return invariant_plot_; }
     HistogramPlot* histogramPlot() const { return histogram_; }
+    // C_T against temperature (its tab is enabled when the result has temperatures).
+    TemperaturePlot* temperaturePlot() const { return temperature_; }
+    QTabWidget* lowerTabs() const { return lower_; }
     QLabel* banner() const { return banner_; }
     QPlainTextEdit* summary() const { return summary_; }
     QLabel* statsLabel() const { return stats_; }
@@ -37,6 +41,8 @@ class ResultsView : public QWidget {
     QComboBox* kind_ = nullptr;
     InvariantPlot* invariant_plot_ = nullptr;
     HistogramPlot* histogram_ = nullptr;
+    TemperaturePlot* temperature_ = nullptr;
+    QTabWidget* lower_ = nullptr;
     QLabel* stats_ = nullptr;
     QLabel* warnings_ = nullptr;
     QPlainTextEdit* summary_ = nullptr;

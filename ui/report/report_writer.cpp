@@ -17,9 +17,11 @@
 #include "calibrate/param_rows.h"
 #include "calibrate/results_plots.h"
 #include "calibrate/results_text.h"
+#include "calibrate/site_rows.h"
 #include "calibrate/verdict_text.h"
 #include "report/report_pdf.h"
 #include "tensorcal/log_io.h"
+#include "tensorcal/site_gradient.h"
 #include "tensorcal/version.h"
 #include "widgets/histogram_plot.h"
 
@@ -172,6 +174,13 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
                 .arg(modelName(r.model), objectiveWithResidual(r), pipelineName(r.pipeline_used),
                      !r.pipeline_reason ? QString() : " (" + pipelineReasonText(r) + ")"));
 
+        if (r.site_gradient)
+            L.paragraph(QCoreApplication::translate(
+                "Report",
+                "The site's own gradient was estimated with the sensors (see Site gradient and "
+                "temperature terms): C_T after "
+                "correction is of the measured tensor minus the modelled site gradient."));
+
         L.heading(
             QCoreApplication::translate("Report", "Tensor norm C_T before and after correction"));
         invariantFigures(L, r, InvariantKind::CT);
@@ -243,6 +252,50 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
                  QCoreApplication::translate("Report", "Quantity"), "1", "2", "3"},
                 tableRows(physicalRows(r)), {0.10, 0.33, 0.19, 0.19, 0.19});
 
+        if (hasSiteTerms(r)) {
+            L.heading(QCoreApplication::translate("Report", "Site gradient and temperature terms"));
+            const std::vector<double> site_widths = {0.10, 0.24, 0.22, 0.22, 0.22};
+            const QStringList site_headers = {
+                QCoreApplication::translate("Report", "Sensor"),
+                QCoreApplication::translate("Report", "Term"),
+                QCoreApplication::translate("Report", "column 1 / x"),
+                QCoreApplication::translate("Report", "column 2 / y"),
+                QCoreApplication::translate("Report", "column 3 / z")};
+            if (r.site_gradient) {
+                for (const QString& line : siteGradientLines(r)) L.paragraph(line);
+                L.paragraph(QCoreApplication::translate(
+                    "Report",
+                    "The site's own gradient G_lab, constant in the lab frame (symmetric and "
+                    "traceless), estimated with the sensors from the logged attitudes; in the "
+                    "array frame of each sample it reads R^T G_lab R."));
+                L.table(site_headers, tableRows(siteGradientRows(r)), site_widths);
+            }
+            if (r.temperature) {
+                for (const QString& line : temperatureLines(r)) L.paragraph(line);
+                L.paragraph(
+                    QCoreApplication::translate(
+                        "Report",
+                        "Temperature coefficients per sensor: Q(T) = Q + dQ/dT (T - T_ref)%1. The "
+                        "correction above holds at T_ref; every corrected output applies it at "
+                        "each "
+                        "sample's own temperature.")
+                        .arg(r.temperature->scale ? QCoreApplication::translate(
+                                                        "Report", ", P(T) = P + dP/dT (T - T_ref)")
+                                                  : QString()));
+                L.table(site_headers, tableRows(temperatureRows(r)), site_widths);
+            }
+        }
+        if (!r.sample_temp_C.empty() && r.sample_temp_C.size() == r.after.size()) {
+            L.heading(QCoreApplication::translate("Report", "C_T against temperature"));
+            L.paragraph(QCoreApplication::translate(
+                "Report",
+                "Each sample's C_T against its temperature: a drift the correction did not "
+                "remove shows as a slope of the corrected points."));
+            TemperaturePlot plot;
+            plot.setSeries(r.sample_temp_C, r.before, r.after);
+            L.figure(0.45, [&](QPainter& p, const QRectF& rect) { renderPlot(&plot, p, rect); });
+        }
+
         // Then identifiability, warnings and the solver, flowing on.
         L.heading(QCoreApplication::translate("Report", "Identifiability"));
         L.paragraph(r.identifiable
@@ -310,11 +363,47 @@ CalibrationResult resultFromFile(const CalibrationFile& file, const Dataset& log
             r.parameters.push_back({QString("Q%1[%2]").arg(s + 1).arg(k).toStdString(), s,
                                     c.Q_nT(k), std::nan(""), true});
     }
-    const CalibrationData data = calibrationData(log);
-    const ArrayCorrection identity = ArrayCorrection::identity(data.geometry.sensorCount());
-    r.before = invariantSeries(data.geometry, identity, data.measured_nT);
-    r.after = invariantSeries(data.geometry, file.correction, data.measured_nT);
-    r.samples = int(data.measured_nT.size());
+    r.site_gradient = file.site_gradient;
+    r.temperature = file.temperature;
+    // The log's samples with what the file's terms need: each sample's temperatures, and its
+    // attitude (from where the fit took them) to remove the modelled site gradient.
+    SiteFitOptions want;
+    want.site_gradient = file.site_gradient.has_value();
+    want.temperature =
+        log.has_temp || log.has_sensor_temp ? TemperatureModel::Offset : TemperatureModel::None;
+    const MessageArg* source =
+        file.pipeline_reason ? file.pipeline_reason->arg("attitude") : nullptr;
+    if (source) parseAttitudeSource(source->text, &want.attitude);
+    SiteData data;
+    bool have = siteData(log, "", want, &data).ok();
+    if (!have && want.site_gradient) {  // no attitudes: C_T after keeps the site's gradient
+        want.site_gradient = false;
+        r.warnings.push_back(makeMessage(MessageCode::SiteGradientNotRemoved));
+        have = siteData(log, "", want, &data).ok();
+    }
+    if (!have) {  // a row without a temperature: every sample at T_ref
+        data = SiteData{};
+        data.base = calibrationData(log);
+    }
+    const TemperatureTerms* terms =
+        file.temperature && file.temperature->identifiable ? &*file.temperature : nullptr;
+    const std::size_t n = data.base.measured_nT.size();
+    for (std::size_t i = 0; i < n; ++i) {
+        Sample s;
+        s.b_nT = data.base.measured_nT[i];
+        if (!data.temp_C.empty()) s.sensor_temp_C = data.temp_C[i];
+        r.before.push_back(invariants(gradientTensor(data.base.geometry, s.b_nT)));
+        Eigen::Matrix3d T =
+            gradientTensor(data.base.geometry, applyCorrection(file.correction, terms, s));
+        if (file.site_gradient && data.R_array_to_lab.size() == n)
+            T -= data.R_array_to_lab[i].transpose() * file.site_gradient->G_lab_nT_m *
+                 data.R_array_to_lab[i];
+        r.after.push_back(invariants(T));
+        if (!data.temp_C.empty())
+            r.sample_temp_C.push_back(
+                meanTemperature(data.temp_C[i], data.base.geometry.sensorCount()));
+    }
+    r.samples = int(n);
     std::vector<double> ct_b, ct_a;
     for (const Invariants& v : r.before) ct_b.push_back(v.CT_nT_m);
     for (const Invariants& v : r.after) ct_a.push_back(v.CT_nT_m);

@@ -37,7 +37,7 @@ void LiveRing::clear(std::size_t capacity) {
 }
 
 void LiveRing::push(std::span<const Sample> samples, const ArrayGeometry& geometry,
-                    const ArrayCorrection& correction) {
+                    const ArrayCorrection& correction, const TemperatureTerms* terms) {
     if (samples.empty()) return;
     constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
     const int sensors = std::min(geometry.sensorCount(), kMaxSensors);
@@ -49,7 +49,7 @@ void LiveRing::push(std::span<const Sample> samples, const ArrayGeometry& geomet
         float* row = rows.data() + k * channel::kCount;
         bool complete = geometry.hasTensor();
         // Components, totals and invariants alike: all raw or all corrected.
-        const Readings r = corrected ? applyCorrection(correction, s.b_nT) : s.b_nT;
+        const Readings r = corrected ? applyCorrection(correction, terms, s) : s.b_nT;
         for (int i = 0; i < kMaxSensors; ++i) {
             if (!s.measured(i)) {
                 complete = complete && i >= sensors;

@@ -15,6 +15,7 @@
 
 #include "tensorcal/dataset.h"
 #include "tensorcal/model.h"
+#include "tensorcal/site_model.h"
 
 namespace tensorcal::ui {
 
@@ -34,9 +35,10 @@ class LiveRing {
     explicit LiveRing(std::size_t capacity = std::size_t(1) << 18);
 
     // Any thread. Derives the plot values of each sample; invariants with `correction`
-    // (identity = raw), NaN when a sensor of the geometry is not measured.
+    // (identity = raw), NaN when a sensor of the geometry is not measured. With `terms`, each
+    // sensor is corrected at its own temperature (as tensorcal-cli apply does).
     void push(std::span<const Sample> samples, const ArrayGeometry& geometry,
-              const ArrayCorrection& correction);
+              const ArrayCorrection& correction, const TemperatureTerms* terms = nullptr);
     // Drops everything; a new capacity (0 = keep) for a loaded log that should fit whole.
     void clear(std::size_t capacity = 0);
 

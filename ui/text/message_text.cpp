@@ -283,6 +283,33 @@ const Entry kTable[] = {
          "Messages",
          "logging the array's attitude (qw,qx,qy,qz, or a guided log's step with --attitude plan) "
          "makes the site gradient identifiable: calibrate with --site-gradient")},
+    {MessageCode::SiteReasonGradient,
+     QT_TRANSLATE_NOOP(
+         "Messages",
+         "site terms: closed-form linear least squares on the tensor components jointly with the "
+         "site gradient G_lab (attitudes: {attitude}), then a Gauss-Newton polish")},
+    {MessageCode::SiteReasonTemperature,
+     QT_TRANSLATE_NOOP("Messages",
+                       "site terms: closed-form linear least squares on the tensor components "
+                       "jointly with the temperature terms ({model}), then a Gauss-Newton polish")},
+    {MessageCode::SiteReasonBoth,
+     QT_TRANSLATE_NOOP("Messages",
+                       "site terms: closed-form linear least squares on the tensor components "
+                       "jointly with the site gradient G_lab (attitudes: {attitude}) and the "
+                       "temperature terms ({model}), then a Gauss-Newton polish")},
+    {MessageCode::SiteNeedsPaper,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the site gradient and temperature terms need the paper model on the cross "
+                       "layout (the full and scalar models: not yet)")},
+    {MessageCode::SiteNeedsComponents,
+     QT_TRANSLATE_NOOP(
+         "Messages",
+         "the site gradient and temperature terms are fitted on the tensor components; objective "
+         "{objective} would not see them (leave the objective automatic)")},
+    {MessageCode::SiteGradientNotRemoved,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the calibration has a site gradient but this log has no attitudes: C_T "
+                       "after includes the site's own gradient")},
     {MessageCode::ExportNotIdentifiable,
      QT_TRANSLATE_NOOP("Messages",
                        "{file} is marked not identifiable: the data did not determine this "
@@ -299,7 +326,7 @@ const Entry kTable[] = {
 // Text arguments that are ids of core's enums ("ct", "da-lm"): English keeps the id, a
 // translation names the thing.
 bool isId(const std::string& name) {
-    return name == "objective" || name == "pipeline";
+    return name == "objective" || name == "pipeline" || name == "attitude" || name == "model";
 }
 
 QString argText(const MessageArg& a) {

@@ -232,6 +232,9 @@ struct CalibrationResult {
     // C_T of the measured tensor minus the modelled site gradient.
     std::optional<SiteGradient> site_gradient;
     std::optional<TemperatureTerms> temperature;
+    // Per sample (the order of before and after), the array's temperature (degC) when the
+    // data had temperatures: what the residual-against-temperature plot shows. Else empty.
+    std::vector<double> sample_temp_C;
     std::uint64_t seed = 0;
     int samples = 0;
     double wall_seconds = 0.0;

@@ -228,6 +228,28 @@ TENSORCAL_MESSAGE(SiteAttitudesWouldHelp, "site_attitudes_would_help", Severity:
                   "logging the array's attitude (qw,qx,qy,qz, or a guided log's step with "
                   "--attitude plan) makes the site gradient identifiable: calibrate with "
                   "--site-gradient")
+// Why the site pipeline ran: {attitude} is an attitude source id ("columns", "plan"), {model}
+// a temperature model id ("offset", "offset+scale").
+TENSORCAL_MESSAGE(SiteReasonGradient, "site_reason_gradient", Severity::Info,
+                  "site terms: closed-form linear least squares on the tensor components jointly "
+                  "with the site gradient G_lab (attitudes: {attitude}), then a Gauss-Newton "
+                  "polish")
+TENSORCAL_MESSAGE(SiteReasonTemperature, "site_reason_temperature", Severity::Info,
+                  "site terms: closed-form linear least squares on the tensor components jointly "
+                  "with the temperature terms ({model}), then a Gauss-Newton polish")
+TENSORCAL_MESSAGE(SiteReasonBoth, "site_reason_both", Severity::Info,
+                  "site terms: closed-form linear least squares on the tensor components jointly "
+                  "with the site gradient G_lab (attitudes: {attitude}) and the temperature terms "
+                  "({model}), then a Gauss-Newton polish")
+TENSORCAL_MESSAGE(SiteNeedsPaper, "site_needs_paper", Severity::Error,
+                  "the site gradient and temperature terms need the paper model on the cross "
+                  "layout (the full and scalar models: not yet)")
+TENSORCAL_MESSAGE(SiteNeedsComponents, "site_needs_components", Severity::Error,
+                  "the site gradient and temperature terms are fitted on the tensor components; "
+                  "objective {objective} would not see them (leave the objective automatic)")
+TENSORCAL_MESSAGE(SiteGradientNotRemoved, "site_gradient_not_removed", Severity::Warning,
+                  "the calibration has a site gradient but this log has no attitudes: C_T after "
+                  "includes the site's own gradient")
 
 // --- exports (calibration export, Geosoft XYZ) ---------------------------------------------
 TENSORCAL_MESSAGE(ExportNotIdentifiable, "export_not_identifiable", Severity::Warning,

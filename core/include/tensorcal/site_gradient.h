@@ -32,6 +32,10 @@ struct SiteData {
     AttitudeSource attitude_used = AttitudeSource::None;
 };
 
+// The array's temperature of one sample: the mean of the first `sensors` temperatures that
+// are logged (NaN when none is).
+double meanTemperature(const std::array<double, kMaxSensors>& temp_C, int sensors);
+
 // From a log: complete samples (two-pass logs paired by step), their attitudes from the
 // source options.attitude names and their temperatures. BadInput, naming `name` and what is
 // missing, when the options need attitudes or temperatures the log does not have (e.g. a row
@@ -39,9 +43,11 @@ struct SiteData {
 Status siteData(const Dataset& log, const std::string& name, const SiteFitOptions& options,
                 SiteData* out);
 
-// The paper model with the site terms the options ask for. The result's correction holds P
-// and Q at temperature_ref_C; result.site_gradient and result.temperature the new terms;
-// ct_after is C_T of the measured tensor minus the modelled site gradient.
+// The paper model with the site terms the options ask for, on the tensor components (an
+// invariant objective is refused: BadInput), with the calibration's robust loss and held-out
+// validation. The result's correction holds P and Q at temp_ref_C; result.site_gradient and
+// result.temperature the new terms; ct_after is C_T of the measured tensor minus the modelled
+// site gradient; sample_temp_C each sample's temperature when the data have them.
 CalibrationResult calibrateSite(const SiteData& data, const CalibrationOptions& calibration,
                                 const SiteFitOptions& options);
 

@@ -89,6 +89,15 @@ Readings applyCorrection(const ArrayCorrection& correction, const TemperatureTer
     return out;
 }
 
+double meanTemperature(const std::array<double, kMaxSensors>& temp_C, int sensors) {
+    double sum = 0.0;
+    int count = 0;
+    for (int i = 0; i < sensors && i < kMaxSensors; ++i)
+        if (!std::isnan(temp_C[static_cast<std::size_t>(i)]))
+            sum += temp_C[static_cast<std::size_t>(i)], ++count;
+    return count ? sum / count : std::nan("");
+}
+
 Status siteData(const Dataset& log, const std::string& name, const SiteFitOptions& o,
                 SiteData* out) {
     *out = SiteData{};
@@ -123,6 +132,7 @@ Status siteData(const Dataset& log, const std::string& name, const SiteFitOption
     CalibrationData& d = out->base;
     d.geometry = log.geometry;
     bool all_f = paired->has_f_ref;
+    bool all_lines = paired == &log;  // a paired sample has no one line (outlier messages)
     for (std::size_t row = 0; row < paired->samples.size(); ++row) {
         const Sample& s = paired->samples[row];
         if (!paired->allMeasured(s)) continue;
@@ -153,10 +163,13 @@ Status siteData(const Dataset& log, const std::string& name, const SiteFitOption
             out->temp_C.push_back(t);
         }
         d.measured_nT.push_back(s.b_nT);
+        d.line.push_back(s.line);
+        all_lines = all_lines && s.line > 0;
         d.f_ref_nT.push_back(s.f_ref_nT);
         all_f = all_f && std::isfinite(s.f_ref_nT) && s.f_ref_nT > 0.0;
     }
     if (!all_f) d.f_ref_nT.clear();
+    if (!all_lines) d.line.clear();
     if (d.measured_nT.empty()) return bad("no sample with every sensor measured");
     return Status::success();
 }

@@ -161,14 +161,19 @@ ValidationSummary validatePaperComponents(const CalibrationData& data, const Pap
     for (std::size_t i = 0; i < n; ++i)
         if (!skip[i]) ct2 += held_ct[i] * held_ct[i], ++count;
     v.held_out_quantity_rms = count ? std::sqrt(ct2 / double(count)) : 0.0;
+    v.noise_floor = paperNoiseFloor(data, d.inv_Lx, d.inv_Ly, v.in_sample_rms);
+    return v;
+}
+
+double paperNoiseFloor(const CalibrationData& data, double inv_Lx, double inv_Ly,
+                       double in_sample_rms) {
     double s[4];
     for (int k = 0; k < 4; ++k) s[k] = readingNoise(data, k);
-    const double sx2 = (s[0] * s[0] + s[2] * s[2]) * d.inv_Lx * d.inv_Lx;
-    const double sy2 = (s[1] * s[1] + s[3] * s[3]) * d.inv_Ly * d.inv_Ly;
+    const double sx2 = (s[0] * s[0] + s[2] * s[2]) * inv_Lx * inv_Lx;
+    const double sy2 = (s[1] * s[1] + s[3] * s[3]) * inv_Ly * inv_Ly;
     const double from_diff = std::sqrt(5.0 * (sx2 + sy2));
-    const double from_fit = std::sqrt(10.0) * v.in_sample_rms;
-    v.noise_floor = std::isfinite(from_diff) ? std::min(from_diff, from_fit) : from_fit;
-    return v;
+    const double from_fit = std::sqrt(10.0) * in_sample_rms;
+    return std::isfinite(from_diff) ? std::min(from_diff, from_fit) : from_fit;
 }
 
 void warnValidation(CalibrationResult& r) {

@@ -40,6 +40,11 @@ ValidationSummary validatePaperComponents(const CalibrationData& data, const Pap
                                           const PairWeights& w, const double* x,
                                           const std::vector<int>& outliers, int K);
 
+// The held-out C_T a perfect correction would still show (see above): the smaller of the
+// reading-noise and the in-sample estimates. inv_Lx, inv_Ly: 1 / pair distance (1/m).
+double paperNoiseFloor(const CalibrationData& data, double inv_Lx, double inv_Ly,
+                       double in_sample_rms);
+
 // Generic K-fold bookkeeping for a model with p residual components per sample.
 // fit_and_predict(train, e2) fits on the samples with train[i] != 0 and writes the squared
 // residual norm of every other sample into e2[i]; false = the fold could not be fitted.

@@ -75,8 +75,18 @@ TEST(SiteGradient, ExactAttitudesRecoverOffsetsAndGradient) {
     // (0.1 nT per component on a 0.2 m baseline: ~1-2 nT/m), the raw one is not.
     EXPECT_LT(r.ct_after.rms, 3.0);
     EXPECT_GT(plain.ct_after.rms, 10.0);
-    EXPECT_EQ(r.stages.size(), 2u);
+    // Closed form, its Gauss-Newton polish, then the default robust (Huber) refit.
+    ASSERT_EQ(r.stages.size(), 3u);
     EXPECT_LE(r.stages[1].final_cost, r.stages[1].initial_cost * (1.0 + 1e-12));
+    EXPECT_EQ(r.stages[2].stage, "robust-refit");
+    EXPECT_TRUE(r.stages[2].converged);
+    EXPECT_EQ(r.loss, RobustLoss::Huber);
+    // Why it ran: the site pipeline's own message, naming where the attitudes came from.
+    ASSERT_TRUE(r.pipeline_reason);
+    EXPECT_EQ(r.pipeline_reason->code, MessageCode::SiteReasonGradient);
+    EXPECT_NE(englishPipelineReason(r).find("site gradient G_lab (attitudes: columns)"),
+              std::string::npos)
+        << englishPipelineReason(r);
 }
 
 TEST(SiteGradient, TwoDegreesOfAttitudeError) {
@@ -234,4 +244,119 @@ TEST(SiteTemperature, HalfADegreeSpanIsNotIdentifiable) {
     EXPECT_NE(englishVerdict(r).find("temperature coefficients not identifiable"),
               std::string::npos)
         << englishVerdict(r);
+}
+
+namespace {
+
+// The warm-up in the site gradient, with attitudes, and `spikes` samples whose sensor 3 reading
+// jumps by 300 nT on x (a bumped cable, a passing car): outliers the fit must not follow.
+SimulationResult warmUpWithSpikes(int spikes) {
+    SimulationOptions o = warmUp(15.0, 35.0);
+    o.gradient_nT_m = siteGradient(100.0);
+    o.log_attitude = true;
+    SimulationResult sim = simulate(o);
+    for (int k = 0; k < spikes; ++k)
+        sim.log.samples[static_cast<std::size_t>(17 + 29 * k)].b_nT[2](0) += 300.0;
+    return sim;
+}
+
+CalibrationResult fitBoth(const SimulationResult& sim, const CalibrationOptions& o) {
+    SiteFitOptions site;
+    site.site_gradient = true;
+    site.temperature = TemperatureModel::Offset;
+    SiteData data;
+    EXPECT_TRUE(siteData(sim.log, "sim.csv", site, &data).ok());
+    return calibrateSite(data, o, site);
+}
+
+}  // namespace
+
+TEST(SiteRobust, HuberLossIgnoresSpikesThatBiasLeastSquares) {
+    const SimulationResult sim = warmUpWithSpikes(10);
+    CalibrationOptions ls;
+    ls.loss = RobustLoss::None;
+    ls.validation_folds = 0;
+    const CalibrationResult plain = fitBoth(sim, ls);
+    // Least squares follows the spikes: 10 x 300 nT over 360 samples moves Q3 by ~8 nT.
+    EXPECT_GT(maxOffsetError(plain, sim.truth), 2.0);
+    EXPECT_TRUE(plain.outliers.empty());
+
+    for (RobustLoss loss : {RobustLoss::Huber, RobustLoss::Cauchy}) {
+        CalibrationOptions o;
+        o.loss = loss;
+        o.validation_folds = 0;
+        const CalibrationResult r = fitBoth(sim, o);
+        ASSERT_TRUE(r.status.ok()) << r.status.message;
+        EXPECT_EQ(r.loss, loss);
+        // The spikes are found, and only they (0.9999 quantile: ~0 false alarms in 360).
+        ASSERT_EQ(r.outliers.size(), 10u) << toString(loss);
+        for (int k = 0; k < 10; ++k) EXPECT_EQ(r.outliers[std::size_t(k)], 17 + 29 * k);
+        // Huber still weighs the spikes linearly: a little bias remains; Cauchy removes them.
+        EXPECT_LT(maxOffsetError(r, sim.truth), loss == RobustLoss::Huber ? 0.6 : 0.2)
+            << toString(loss);
+        EXPECT_LT((r.site_gradient->G_lab_nT_m - sim.site_gradient_nT_m).cwiseAbs().maxCoeff(),
+                  1.0);
+        for (int s = 2; s < 4; ++s)
+            EXPECT_LT((r.temperature->Q_temp_nT_per_C[s] - sim.temperature->Q_temp_nT_per_C[s])
+                          .cwiseAbs()
+                          .maxCoeff(),
+                      0.1);
+        // The MAD scale is the noise's, not the spikes': 0.1 nT on 0.2 m is 0.71 nT/m per
+        // component of a pair's difference.
+        EXPECT_NEAR(r.robust_scale, 0.1 * std::sqrt(2.0) / 0.2, 0.15);
+        bool warned = false;
+        for (const Message& w : r.warnings) warned = warned || w.code == MessageCode::CalOutliers;
+        EXPECT_TRUE(warned);
+    }
+}
+
+TEST(SiteValidation, HeldOutResidualAtTheNoiseFloor) {
+    const SimulationResult sim = warmUpWithSpikes(0);
+    const CalibrationResult r = fitBoth(sim, CalibrationOptions{});  // Huber, 5 folds
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    ASSERT_TRUE(r.validation);
+    const ValidationSummary& v = *r.validation;
+    EXPECT_EQ(v.folds, 5);
+    EXPECT_NE(v.method.find("with the site terms"), std::string::npos) << v.method;
+    EXPECT_EQ(v.quantity, "C_T");
+    // 29 unknowns from 360 samples: held out a little above in-sample, never below it.
+    EXPECT_GE(v.held_out_rms, v.in_sample_rms);
+    EXPECT_LT(v.held_out_rms, 1.3 * v.in_sample_rms);
+    // The floor from the reading noise: C_T of 0.1 nT noise on a 0.2 m cross is
+    // sqrt(5 * 4 * 0.1^2 / 0.2^2) = 2.24 nT/m; the held-out C_T is at it.
+    EXPECT_NEAR(v.noise_floor, 2.24, 0.25);
+    EXPECT_LT(v.held_out_quantity_rms, 1.5 * v.noise_floor);
+    EXPECT_EQ(noiseFloorMessage(v).code, MessageCode::CalNoiseFloor);
+
+    // Without the temperature term the same log leaves the drift: held out far above the floor.
+    SiteFitOptions site;
+    site.site_gradient = true;
+    SiteData data;
+    ASSERT_TRUE(siteData(sim.log, "sim.csv", site, &data).ok());
+    const CalibrationResult no_temp = calibrateSite(data, CalibrationOptions{}, site);
+    ASSERT_TRUE(no_temp.validation);
+    EXPECT_GT(no_temp.validation->held_out_quantity_rms, 10.0 * v.noise_floor);
+    // (Its own floor is no judge here: on a schedule that turns every sample, the reading
+    // noise estimate falls back to the in-sample residual, which the drift inflates.)
+}
+
+TEST(SiteOptions, InvariantObjectiveIsRefusedAndReasonIsAMessage) {
+    const SimulationResult sim = warmUpWithSpikes(0);
+    CalibrationOptions ct;
+    ct.objective = Objective::CT;
+    const CalibrationResult r = fitBoth(sim, ct);
+    EXPECT_EQ(r.status.code, StatusCode::BadInput);
+    ASSERT_TRUE(r.status.detail);
+    EXPECT_EQ(r.status.detail->code, MessageCode::SiteNeedsComponents);
+    EXPECT_NE(r.status.message.find("objective ct would not see them"), std::string::npos)
+        << r.status.message;
+
+    const CalibrationResult both = fitBoth(sim, CalibrationOptions{});
+    ASSERT_TRUE(both.pipeline_reason);
+    EXPECT_EQ(both.pipeline_reason->code, MessageCode::SiteReasonBoth);
+    EXPECT_NE(englishPipelineReason(both).find("temperature terms (offset)"), std::string::npos);
+    // Each sample's temperature, for the residual-against-temperature plot: the ramp.
+    ASSERT_EQ(both.sample_temp_C.size(), sim.log.samples.size());
+    EXPECT_NEAR(both.sample_temp_C.front(), 15.0, 1e-9);
+    EXPECT_NEAR(both.sample_temp_C.back(), 35.0, 1e-9);
 }

@@ -30,7 +30,7 @@ QTableWidget* makeTable(QWidget* parent, const QStringList& headers, const QStri
 
 void fill(QTableWidget* table, const std::vector<ParamRow>& rows) {
     table->setRowCount(int(rows.size()));
-    int last_sensor = -1;
+    int last_sensor = -2;  // -1 is the site rows
     for (int i = 0; i < int(rows.size()); ++i) {
         const ParamRow& r = rows[std::size_t(i)];
         // The sensor name only on its first row keeps the blocks readable.

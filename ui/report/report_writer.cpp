@@ -77,7 +77,7 @@ void invariantFigures(ReportLayout& L, const CalibrationResult& r, InvariantKind
 
 std::vector<QStringList> tableRows(const std::vector<ParamRow>& rows) {
     std::vector<QStringList> out;
-    int last = -1;
+    int last = -2;  // -1 is the site rows
     for (const ParamRow& r : rows) {
         out.push_back({r.sensor != last ? sensorName(r.sensor) : QString(), r.term, r.cells[0],
                        r.cells[1], r.cells[2]});

@@ -125,7 +125,8 @@ CalibrationResult calibrateSite(const SiteData& data, const CalibrationOptions& 
     };
     const detail::SiteWeights unit;
     double cost0 = 0.0, cost1 = 0.0;
-    Eigen::VectorXd x = detail::solveSite(prob, unit, &cost0, &cost1);
+    Eigen::MatrixXd N;
+    Eigen::VectorXd x = detail::solveSite(prob, unit, &cost0, &cost1, &N);
     StageSummary linear;
     linear.stage = "linear";
     linear.iterations = 1;
@@ -170,10 +171,11 @@ CalibrationResult calibrateSite(const SiteData& data, const CalibrationOptions& 
 
     // Covariance and identifiability, as the other pipelines judge them (robust weights in
     // the Jacobian and the residual, as calibratePaper does).
-    Eigen::MatrixXd N;
-    Eigen::VectorXd v;
-    double yy = 0.0;
-    prob.normal(robust.weights, &N, &v, &yy);
+    if (options.loss != RobustLoss::None) {  // at the weights of the solution
+        Eigen::VectorXd v;
+        double yy = 0.0;
+        prob.normal(robust.weights, &N, &v, &yy);
+    }
     detail::RFactor rf(n);
     rf.addRows(detail::SiteNormalSolver(N).root());
     const detail::CovarianceReport cov = detail::analyseCovariance(rf, 2.0 * res.final_cost, rows);

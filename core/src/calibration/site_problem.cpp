@@ -61,35 +61,40 @@ void SiteProblem::normal(const SiteWeights& w, Eigen::MatrixXd* N, Eigen::Vector
     N->setZero(n, n);
     v->setZero(n);
     *yy = 0.0;
-    Eigen::MatrixXd S[kSitePairs] = {Eigen::MatrixXd::Zero(m, m), Eigen::MatrixXd::Zero(m, m)};
-    Eigen::MatrixXd C[kSitePairs][3];
-    Eigen::VectorXd sv[kSitePairs][3];
+    // Fixed-size blocks of the largest design (m <= 8; the unused tail of u stays 0): the
+    // outer products vectorise, which dynamic-size ones do not.
+    using Vec8 = Eigen::Matrix<double, 8, 1>;
+    using Mat8 = Eigen::Matrix<double, 8, 8>;
+    using Mat85 = Eigen::Matrix<double, 8, kSiteGradient>;
+    Mat8 S[kSitePairs] = {Mat8::Zero(), Mat8::Zero()};
+    Mat85 C[kSitePairs][3];
+    Vec8 sv[kSitePairs][3];
     for (int p = 0; p < kSitePairs; ++p)
         for (int k = 0; k < 3; ++k) {
-            C[p][k] = Eigen::MatrixXd::Zero(m, kSiteGradient);
-            sv[p][k] = Eigen::VectorXd::Zero(m);
+            C[p][k].setZero();
+            sv[p][k].setZero();
         }
     Eigen::Matrix<double, kSiteGradient, kSiteGradient> H =
         Eigen::Matrix<double, kSiteGradient, kSiteGradient>::Zero();
     Eigen::Matrix<double, kSiteGradient, 1> hv = Eigen::Matrix<double, kSiteGradient, 1>::Zero();
-    double u_buf[8];
+    Vec8 u = Vec8::Zero();
     for (std::size_t i = 0; i < data.base.measured_nT.size(); ++i) {
         for (int p = 0; p < kSitePairs; ++p) {
             const double wi = w.at(p, i);
             if (wi == 0.0) continue;
             Eigen::Vector3d d;
-            design(i, p, u_buf, &d);
-            const Eigen::Map<const Eigen::VectorXd> u(u_buf, m);
+            design(i, p, u.data(), &d);
             const double inv_L = 1.0 / pairs[p].distance_m;
-            S[p].noalias() += (wi * u) * u.transpose();
+            const Vec8 wu = wi * u;
+            S[p].noalias() += wu * u.transpose();
             for (int k = 0; k < 3; ++k) {
                 const double y = d(k) * inv_L;
                 *yy += wi * y * y;
-                sv[p][k].noalias() += u * (wi * y);  // times inv_L below
+                sv[p][k] += wu * y;  // times inv_L below
                 if (!unknowns.gradient) continue;
                 Eigen::Matrix<double, kSiteGradient, 1> h;
                 gradientRow(data.R_array_to_lab[i], k, pairs[p].axis, h.data());
-                C[p][k].noalias() += (wi * u) * h.transpose();  // times inv_L below
+                C[p][k].noalias() += wu * h.transpose();  // times inv_L below
                 H.noalias() += (wi * h) * h.transpose();
                 hv += h * (wi * y);
             }
@@ -99,11 +104,11 @@ void SiteProblem::normal(const SiteWeights& w, Eigen::MatrixXd* N, Eigen::Vector
         const double inv_L = 1.0 / pairs[p].distance_m;
         for (int k = 0; k < 3; ++k) {
             const int base = (p * 3 + k) * m;
-            N->block(base, base, m, m) = S[p] * (inv_L * inv_L);
-            v->segment(base, m) = sv[p][k] * inv_L;
+            N->block(base, base, m, m) = S[p].topLeftCorner(m, m) * (inv_L * inv_L);
+            v->segment(base, m) = sv[p][k].head(m) * inv_L;
             if (!unknowns.gradient) continue;
-            N->block(base, gb, m, kSiteGradient) = C[p][k] * inv_L;
-            N->block(gb, base, kSiteGradient, m) = (C[p][k] * inv_L).transpose();
+            N->block(base, gb, m, kSiteGradient) = C[p][k].topRows(m) * inv_L;
+            N->block(gb, base, kSiteGradient, m) = (C[p][k].topRows(m) * inv_L).transpose();
         }
     }
     if (unknowns.gradient) {
@@ -191,7 +196,7 @@ Eigen::MatrixXd SiteNormalSolver::root() const {
 }
 
 Eigen::VectorXd solveSite(const SiteProblem& prob, const SiteWeights& w, double* cost0,
-                          double* cost1) {
+                          double* cost1, Eigen::MatrixXd* normal_out) {
     Eigen::MatrixXd N;
     Eigen::VectorXd v;
     double yy = 0.0;
@@ -203,6 +208,7 @@ Eigen::VectorXd solveSite(const SiteProblem& prob, const SiteWeights& w, double*
     x += solver.solve(g);
     if (cost0) *cost0 = c0;
     if (cost1) *cost1 = prob.gradient(w, x, &g);
+    if (normal_out) *normal_out = std::move(N);
     return x;
 }
 

@@ -65,9 +65,10 @@ struct SiteNormalSolver {
 };
 
 // Closed form then one Gauss-Newton step from the exact residuals (the residual is linear:
-// the step only removes the normal equations' rounding). cost0/cost1: before and after it.
+// the step only removes the normal equations' rounding). cost0/cost1: before and after it;
+// normal: the normal matrix at w (for the covariance and the folds).
 Eigen::VectorXd solveSite(const SiteProblem& prob, const SiteWeights& w, double* cost0 = nullptr,
-                          double* cost1 = nullptr);
+                          double* cost1 = nullptr, Eigen::MatrixXd* normal = nullptr);
 
 // Robust refit (IRLS with the loss's weights, MAD scale per pair, as robust.h does for the
 // plain components fit) from x, which it updates.

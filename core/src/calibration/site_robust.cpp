@@ -64,7 +64,7 @@ SiteRobust robustSiteRefit(const SiteProblem& prob, RobustLoss loss, Eigen::Vect
         measure();
         if (step < 1e-6) break;
     }
-    *x = solveSite(prob, out.weights);  // the polish at the final weights
+    *x = solveSite(prob, out.weights);  // the polish, once, at the final weights
     measure();
     out.stage.iterations = std::min(it + 1, max_iterations);
     out.stage.evaluations = out.stage.iterations;

@@ -180,6 +180,7 @@ class TestSiteDisplay : public QObject {
         QTableWidget* table = f.panel.parameters()->siteTable();
         QVERIFY(table->isVisibleTo(f.panel.parameters()));
         QCOMPARE(table->rowCount(), 3 + 2);  // G_lab rows x, y, z; dQ/dT of sensors 3 and 4
+        QCOMPARE(table->item(0, 0)->text(), QString("Site"));  // the gradient rows' owner
         const SiteGradient& g = *file.file.site_gradient;
         for (int k = 0; k < 3; ++k)
             for (int j = 0; j < 3; ++j) {

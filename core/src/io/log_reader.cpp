@@ -21,6 +21,7 @@
 #include <unordered_map>
 #include <vector>
 
+#include "io/huge_pages.h"
 #include "io/log_rows.h"
 #include "io/log_text.h"
 #include "tensorcal/log_io.h"
@@ -393,7 +394,7 @@ Status Parser::rows() {
         segment_index.emplace(log.segment_names[i], static_cast<int>(i));
     std::size_t total = log.samples.size();
     for (std::size_t k = 1; k < chunks.size(); ++k) total += chunks[k].samples.size();
-    log.samples.reserve(total);
+    logrows::reserveRows(log.samples, total);
     for (std::size_t k = 1; k < chunks.size(); ++k) {
         RowChunk& c = chunks[k];
         const std::size_t from = log.samples.size();
@@ -448,7 +449,7 @@ namespace {
 
 // The bytes of a log in memory; `data` is not zero-filled first (a 2 GB log would pay for it).
 struct LogBytes {
-    std::unique_ptr<char[]> owned;
+    hugepages::Bytes owned;
     std::string stream;  // pipes: grown as read
     std::string_view text;
 };
@@ -463,7 +464,10 @@ std::string tooBig(const std::string& path, std::uint64_t bytes) {
 }
 
 Status readRegular(int fd, const std::string& path, std::size_t size, LogBytes* out) {
-    out->owned.reset(new char[size ? size : 1]);
+    out->owned = hugepages::allocate(size);
+    if (!out->owned)
+        return Status::error(StatusCode::IoError,
+                             path + ": not enough memory for " + std::to_string(size) + " bytes");
     std::size_t got = 0;
     while (got < size) {
         const ssize_t n =

@@ -3,8 +3,6 @@
 // Errors name FILE:LINE:COL and what was expected.
 #include "io/log_rows.h"
 
-#include <sys/mman.h>
-
 #include <algorithm>
 #include <charconv>
 #include <cmath>
@@ -12,6 +10,7 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "io/huge_pages.h"
 #include "io/log_text.h"
 #include "io/number_cell.h"
 
@@ -30,7 +29,8 @@ class RowParser {
           skip_bad_rows_(skip_bad_rows),
           out_(out),
           pos_(out.begin),
-          end_(out.end) {}
+          end_(out.end),
+          limit_(text.data() + text.size()) {}
 
     void run();
 
@@ -39,6 +39,8 @@ class RowParser {
     bool row(std::string_view line, bool last_unterminated, Sample& s);
     bool number(std::string_view cell, const Column& c, std::size_t col, double* value);
     bool fail(std::size_t col, std::string message);
+    // The last column's cell ended at a comma; `start` is past it.
+    bool tooManyCells(std::string_view line, std::size_t start, std::size_t n);
     int segmentIndex(std::string_view name);
     // Next line without its terminator; false at the end of the chunk.
     bool nextLine(std::string_view* line, bool* unterminated);
@@ -50,6 +52,7 @@ class RowParser {
     const bool skip_bad_rows_;
     RowChunk& out_;
     std::size_t pos_, end_;
+    const char* limit_;  // number cells may load bytes up to here (the end of the text)
     std::vector<std::string_view> extra_cells_;
     std::unordered_map<std::string_view, int> segments_;  // name (in the text) -> index
     bool line_too_long_ = false;
@@ -85,6 +88,13 @@ bool RowParser::fail(std::size_t col, std::string message) {
     error_ += ": ";
     error_ += message;
     return false;
+}
+
+bool RowParser::tooManyCells(std::string_view line, std::size_t start, std::size_t n) {
+    std::size_t extra = 1;
+    for (char ch : line.substr(start)) extra += ch == ',';
+    return fail(start + 1, "too many cells: expected " + std::to_string(n) + ", found " +
+                               std::to_string(n + extra));
 }
 
 // Hashed: a log whose every row names a new segment stays linear.
@@ -138,36 +148,35 @@ bool RowParser::row(std::string_view line, bool last_unterminated, Sample& s) {
         const char* end = line.data() + line.size();
         // Number cells: parsed where they stand, the parser finding the comma. A cell it
         // cannot decide (empty, spaces, odd forms, bad text, out of range) goes the slow way.
-        double fast = 0.0;
-        const char* q = nullptr;
         if (c.kind == Kind::B || c.kind == Kind::Time || c.kind == Kind::FRef) {
-            q = numbers::numberCell(base, end, fast);
-            if (q && c.kind != Kind::Time && !(std::fabs(fast) <= kMaxLogValue)) q = nullptr;
+            double fast = 0.0;
+            const char* q = numbers::numberCell(base, end, limit_,
+                                                c.kind == Kind::Time ? 0.0 : kMaxLogValue, fast);
+            if (q) {
+                if (c.kind == Kind::B) {
+                    s.b_nT[c.sensor](c.axis) = fast;
+                    ++filled[c.sensor];
+                } else if (c.kind == Kind::Time) {
+                    s.t_s = fast;
+                } else {
+                    s.f_ref_nT = fast;
+                }
+                start = static_cast<std::size_t>(q - line.data()) + 1;
+                if (k + 1 == n && q != end) return tooManyCells(line, start, n);
+                continue;
+            }
         }
-        const bool fast_cell = q != nullptr;
-        if (!fast_cell) {
-            q = base;  // cells are short: a plain loop beats a memchr call per cell
-            while (q != end && *q != ',') ++q;
-        }
+        const char* q = base;  // cells are short: a plain loop beats a memchr call per cell
+        while (q != end && *q != ',') ++q;
         const bool comma = q != end;
         const std::size_t len = static_cast<std::size_t>(q - base);
         const std::size_t col = start + 1;
         const std::string_view cell = logtext::trim(std::string_view(base, len));
         start += len + 1;  // past the comma (or one past the end)
-        if (k + 1 == n && comma) {
-            std::size_t extra = 1;
-            for (char ch : line.substr(start)) extra += ch == ',';
-            return fail(start + 1, "too many cells: expected " + std::to_string(n) + ", found " +
-                                       std::to_string(n + extra));
-        }
+        if (k + 1 == n && comma) return tooManyCells(line, start, n);
         double v = 0.0;
         switch (c.kind) {
             case Kind::B:
-                if (fast_cell) {
-                    s.b_nT[c.sensor](c.axis) = fast;
-                    ++filled[c.sensor];
-                    break;
-                }
                 if (cell.empty()) {
                     if (!empty_col[c.sensor]) empty_col[c.sensor] = col;
                     break;
@@ -177,19 +186,12 @@ bool RowParser::row(std::string_view line, bool last_unterminated, Sample& s) {
                 ++filled[c.sensor];
                 break;
             case Kind::Time:
-                if (fast_cell) {
-                    s.t_s = fast;
-                    break;
-                }
                 if (cell.empty())
                     return fail(col, "expected a time in column t, found an empty cell");
                 if (!number(cell, c, col, &s.t_s)) return false;
                 break;
             case Kind::FRef:
-                if (fast_cell)
-                    s.f_ref_nT = fast;
-                else if (!cell.empty() && !number(cell, c, col, &s.f_ref_nT))
-                    return false;
+                if (!cell.empty() && !number(cell, c, col, &s.f_ref_nT)) return false;
                 break;
             case Kind::Step:
                 if (cell.empty()) break;
@@ -275,6 +277,8 @@ void RowParser::run() {
             out_.status = Status::error(StatusCode::Cancelled, name_ + ": reading cancelled");
             return;
         }
+        if (samples.size() == samples.capacity())  // the estimate was short
+            reserveRows(samples, samples.size() + samples.size() / 2 + 1024);
         Sample& s = samples.emplace_back();    // every sensor not measured until its cells say so
         s.line = out_.line_base + out_.lines;  // chunk-local when parsed blind: see readRows
         if (!row(line, unterminated, s)) {
@@ -295,24 +299,40 @@ void RowParser::run() {
 
 }  // namespace
 
+// The mean length of up to 16 lines spread over the range, plus a margin: rows vary in length
+// (signs, digits), and a short estimate costs a reallocation and a copy.
 std::size_t estimateRows(std::string_view text, std::size_t begin, std::size_t end) {
     if (begin >= end) return 0;
-    const void* nl = std::memchr(text.data() + begin, '\n', end - begin);
-    const std::size_t first =
-        nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - (text.data() + begin)) + 1
-           : end - begin;
-    return (end - begin) / std::max<std::size_t>(first, 8) + 16;
+    constexpr std::size_t kProbes = 16;
+    const std::size_t bytes = end - begin;
+    std::size_t probed = 0, lines = 0;
+    for (std::size_t k = 0; k < kProbes; ++k) {
+        std::size_t at = begin + bytes / kProbes * k;
+        if (k > 0) {  // to the next line start
+            const void* nl = std::memchr(text.data() + at, '\n', std::min(end - at, kMaxLineBytes));
+            if (!nl) break;
+            at = static_cast<std::size_t>(static_cast<const char*>(nl) - text.data()) + 1;
+        }
+        if (at >= end) break;
+        const void* nl = std::memchr(text.data() + at, '\n', std::min(end - at, kMaxLineBytes));
+        probed +=
+            nl ? static_cast<std::size_t>(static_cast<const char*>(nl) - (text.data() + at)) + 1
+               : end - at;
+        ++lines;
+    }
+    const std::size_t mean = std::max<std::size_t>(probed / std::max<std::size_t>(lines, 1), 8);
+    return bytes / mean + bytes / mean / 8 + 16;
 }
 
+// Grown into a fresh buffer advised before it is touched (a plain reserve() copies into pages
+// it has not advised yet).
 void reserveRows(std::vector<Sample>& samples, std::size_t rows) {
-    samples.reserve(rows);
-#ifdef MADV_HUGEPAGE
-    constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
-    const auto first = reinterpret_cast<std::uintptr_t>(samples.data());
-    const std::uintptr_t begin = (first + kHuge - 1) & ~(kHuge - 1);
-    const std::uintptr_t end = (first + samples.capacity() * sizeof(Sample)) & ~(kHuge - 1);
-    if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
-#endif
+    if (rows <= samples.capacity()) return;
+    std::vector<Sample> grown;
+    grown.reserve(rows);
+    hugepages::advise(grown.data(), grown.capacity() * sizeof(Sample));
+    grown.insert(grown.end(), samples.begin(), samples.end());
+    samples.swap(grown);
 }
 
 void parseChunk(std::string_view text, const std::string& name, const ColumnLayout& layout,

@@ -42,11 +42,12 @@ struct RowChunk {
     Status status;
 };
 
-// Rows from the first row's length: memory stays proportional to the samples.
+// Rows from the mean length of a few lines: memory stays proportional to the samples.
 std::size_t estimateRows(std::string_view text, std::size_t begin, std::size_t end);
 
-// Reserves room for `rows` samples. Filling fresh memory costs a page fault per 4 KiB, most of
-// the reader's time on short rows: the buffer asks for transparent huge pages (Linux).
+// Reserves room for `rows` samples, keeping those there. Filling fresh memory costs a page
+// fault per 4 KiB, most of the reader's time on short rows: the buffer asks for transparent
+// huge pages (io/huge_pages.h).
 void reserveRows(std::vector<Sample>& samples, std::size_t rows);
 
 // Parses the rows of [chunk.begin, chunk.end) into chunk.

@@ -39,9 +39,8 @@ inline int digitRun8(std::uint64_t v) {
     return non_digit ? __builtin_ctzll(non_digit) >> 3 : 8;
 }
 
-// The value of 8 ASCII digits (little-endian, first digit in the low byte).
-inline std::uint32_t parse8(std::uint64_t v) {
-    v -= 0x3030303030303030ULL;
+// The value of 8 digits (little-endian, first digit in the low byte), '0' already subtracted.
+inline std::uint32_t parse8Digits(std::uint64_t v) {
     v = (v * 10) + (v >> 8);
     v = (((v & 0x000000FF000000FFULL) * 0x000F424000000064ULL) +
          (((v >> 16) & 0x000000FF000000FFULL) * 0x0000271000000001ULL)) >>
@@ -49,17 +48,25 @@ inline std::uint32_t parse8(std::uint64_t v) {
     return static_cast<std::uint32_t>(v);
 }
 
-// Digits starting at p (not past e) into m; returns the end of the run.
-inline const char* digits(const char* p, const char* e, std::uint64_t& m) {
-    while (e - p >= 8) {
-        const std::uint64_t v = load8(p);
-        const int run = digitRun8(v);
+inline constexpr std::uint64_t kPow10Int[] = {1,      10,      100,      1000,     10000,
+                                              100000, 1000000, 10000000, 100000000};
+
+// Digits starting at p into m; returns the end of the run. The run ends before e; bytes up to
+// `limit` (>= e) may be loaded, so the byte at e must not be a digit when e < limit. Eight
+// bytes at a time, a partial run (a short number's usual case) without a loop: its digits are
+// shifted to the top of the word, zeros before them, and converted like eight.
+inline const char* digits(const char* p, const char* e, const char* limit, std::uint64_t& m) {
+    while (limit - p >= 8) {
+        const std::uint64_t v = load8(p) - 0x3030303030303030ULL;
+        const int run = digitRun8(v + 0x3030303030303030ULL);
         if (run == 8) {
-            m = m * 100000000 + parse8(v);
+            m = m * 100000000 + parse8Digits(v);
             p += 8;
             continue;
         }
-        for (int k = 0; k < run; ++k) m = m * 10 + static_cast<unsigned>(p[k] - '0');
+        if (run == 0) return p;
+        // Borrows from the bytes after the run only reach higher bytes: shifted out here.
+        m = m * kPow10Int[run] + parse8Digits(v << (8 * (8 - run)));
         return p + run;
     }
     while (p != e && static_cast<unsigned>(*p - '0') < 10u) {
@@ -72,19 +79,22 @@ inline const char* digits(const char* p, const char* e, std::uint64_t& m) {
 // [-]D+[.D+] with at most 19 digits in all, ending at e or a ','; nullptr otherwise. The
 // conversion is fast_float's own for such a number (Clinger's fast path, else Eisel-Lemire),
 // so the bits are from_chars' bits; a number it cannot settle so goes back to from_chars.
-inline const char* plainDecimal(const char* b, const char* e, double& value) {
+// *int_digits: the digits before the point (the value is below 10 to that power).
+inline const char* plainDecimal(const char* b, const char* e, const char* limit, double& value,
+                                int* int_digits) {
     const char* p = b;
     const bool negative = p != e && *p == '-';
     p += negative;
     std::uint64_t m = 0;
-    const char* int_end = digits(p, e, m);
+    const char* int_end = digits(p, e, limit, m);
     if (int_end == p) return nullptr;  // ".5", "-", text: fast_float decides
     std::size_t n = static_cast<std::size_t>(int_end - p);
+    *int_digits = static_cast<int>(n);
     int fraction = 0;
     const char* q = int_end;
     if (q != e && *q == '.') {
         const char* frac_begin = q + 1;
-        q = digits(frac_begin, e, m);
+        q = digits(frac_begin, e, limit, m);
         fraction = static_cast<int>(q - frac_begin);
         if (fraction == 0) return nullptr;  // "5." is valid, but rare: fast_float
         n += static_cast<std::size_t>(fraction);
@@ -107,14 +117,30 @@ inline const char* plainDecimal(const char* b, const char* e, double& value) {
 }  // namespace detail
 
 // The finite number at the start of [b, e) when it ends at e or at a ','; nullptr otherwise
-// (empty, text, inf or nan, out of range, zero), for the caller's slow path with its messages.
-inline const char* numberCell(const char* b, const char* e, double& value) {
-    if (const char* q = detail::plainDecimal(b, e, value)) return q;
+// (empty, text, inf or nan, out of range, zero, or beyond `bound` in magnitude when `bound`
+// is positive), for the caller's slow path with its messages. Bytes up to `limit` may be read
+// (see detail::digits). The bound is decided on the digits where it can, not on the value,
+// so the caller need not wait for the division.
+inline const char* numberCell(const char* b, const char* e, const char* limit, double bound,
+                              double& value) {
+    int int_digits = 0;
+    if (const char* q = detail::plainDecimal(b, e, limit, value, &int_digits)) {
+        // |value| < 10^int_digits; rounding keeps it at or under a bound at or above that.
+        if (bound <= 0.0 || (int_digits <= 22 && detail::kPow10[int_digits] <= bound) ||
+            std::fabs(value) <= bound)
+            return q;
+        return nullptr;
+    }
     const fast_float::from_chars_result r = fast_float::from_chars(b, e, value);
     // Zero goes the slow way too: from_chars calls an underflow ("1e-400") out of range.
     if (r.ec != std::errc() || r.ptr == b || !std::isfinite(value) || value == 0.0) return nullptr;
     if (r.ptr != e && *r.ptr != ',') return nullptr;
+    if (bound > 0.0 && !(std::fabs(value) <= bound)) return nullptr;
     return r.ptr;
+}
+
+inline const char* numberCell(const char* b, const char* e, double& value) {
+    return numberCell(b, e, e, 0.0, value);
 }
 
 }  // namespace tensorcal::numbers

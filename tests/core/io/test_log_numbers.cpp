@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <random>
 #include <string>
@@ -160,4 +161,89 @@ TEST(LogNumbers, MagnetometerScaleValues) {
             }
         }
     }
+}
+
+namespace {
+
+// The row parser's call: the cell ends at a line end ('\n' or "\r\n") with more text after
+// it, which the parser may load (limit past e). Returns "" when it agrees with strtod and
+// from_chars bit for bit, and with the bound as from_chars' value decides it.
+std::string compareInLine(const std::string& text, const char* terminator, double bound) {
+    const std::string line = text + terminator + "12345678,-9.87654321\n";
+    const char* e = line.data() + text.size();
+    double c = 0.0;
+    const char* stop = numbers::numberCell(line.data(), e, line.data() + line.size(), bound, c);
+    double f = 0.0;
+    const auto y = std::from_chars(text.data(), text.data() + text.size(), f);
+    const double s = std::strtod(text.c_str(), nullptr);
+    const bool whole = y.ec == std::errc() && y.ptr == text.data() + text.size();
+    if (whole && std::bit_cast<std::uint64_t>(f) != std::bit_cast<std::uint64_t>(s))
+        return text + ": from_chars and strtod differ";  // the reference itself
+    if (!stop) {
+        // Declining is right only for what the slow path must see: bad text, zero, beyond
+        // the bound; every plain short decimal within the bound must be taken here.
+        const bool plain = text.find_first_not_of("-0123456789.") == std::string::npos;
+        if (whole && plain && f != 0.0 && std::fabs(f) <= bound && text.size() < 20)
+            return text + ": declined a plain number";
+        return "";
+    }
+    if (stop != e) return text + ": cell end differs";
+    if (!whole) return text + ": accepted a bad cell";
+    if (std::bit_cast<std::uint64_t>(c) != std::bit_cast<std::uint64_t>(s))
+        return text + ": value differs from strtod";
+    if (bound > 0.0 && !(std::fabs(s) <= bound)) return text + ": accepted beyond the bound";
+    return "";
+}
+
+}  // namespace
+
+TEST(LogNumbers, ShortDecimalsAsDevicesSendThem) {
+    // "%.Nf" with 0..8 decimals over the magnitudes logs hold, and their long neighbours, at
+    // a line end (LF and CRLF) with digits after it: strtod's bits, and the +-1e9 nT bound.
+    std::mt19937_64 rng(31);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::uniform_int_distribution<int> ex(-3, 10);
+    int failures = 0;
+    for (int k = 0; k < 400000 && failures < 10; ++k) {
+        const double v = u(rng) * std::pow(10.0, ex(rng));
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%.*f", k % 9, v);
+        for (const std::string& text : {std::string(buf), formatNumber(v)})
+            for (const char* terminator : {"\n", "\r\n", ","}) {
+                const std::string d = compareInLine(text, terminator, k % 2 ? kMaxLogValue : 0.0);
+                if (!d.empty()) {
+                    ADD_FAILURE() << d;
+                    ++failures;
+                }
+            }
+    }
+}
+
+TEST(LogNumbers, BoundIsDecidedExactly) {
+    // Around 1e9: the bound accepts what is at most 1e9 after rounding, declines the rest
+    // (left to the slow path's message).
+    const char* cases[] = {"999999999",
+                           "999999999.9999999999",
+                           "1000000000",
+                           "1000000000.0",
+                           "1000000000.0000001",
+                           "-1000000000",
+                           "-1000000000.00001",
+                           "0999999999.5",
+                           "00000000001000000001",
+                           "1e9",
+                           "1.0000000001e9"};
+    for (const char* c : cases)
+        for (const char* terminator : {"\n", ","})
+            EXPECT_EQ(compareInLine(c, terminator, kMaxLogValue), "") << c;
+    double v = 0.0;
+    const std::string over = "1000000000.5\n";
+    EXPECT_EQ(numbers::numberCell(over.data(), over.data() + 12, over.data() + over.size(),
+                                  kMaxLogValue, v),
+              nullptr);
+    const std::string at = "1000000000\n";
+    EXPECT_EQ(
+        numbers::numberCell(at.data(), at.data() + 10, at.data() + at.size(), kMaxLogValue, v),
+        at.data() + 10);
+    EXPECT_EQ(v, 1e9);
 }

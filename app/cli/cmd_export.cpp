@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `tensorcal-cli export CAL.json --format c-header|csv|json -o FILE`: the calibration for
 // other programs (firmware, spreadsheets, scripts), with its provenance.
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -19,11 +18,6 @@ struct ExportArgs {
     std::string cal, format = "c-header", out;
 };
 
-bool sameFile(const std::string& a, const std::string& b) {
-    std::error_code ec;
-    return std::filesystem::equivalent(a, b, ec) && !ec;
-}
-
 void warn(const Message& m) {
     std::cerr << "export: warning: " << renderEnglish(m) << "\n";
 }
@@ -34,8 +28,9 @@ int run(const ExportArgs& a) {
         std::cerr << "export: unknown --format '" << a.format << "' (c-header, csv or json)\n";
         return kUsage;
     }
-    if (sameFile(a.cal, a.out)) {
-        std::cerr << "export: " << a.out << " is the calibration file itself: choose another -o\n";
+    // As every command: not the input (by device and inode), not a folder, device or FIFO.
+    if (Status s = checkOutputPaths({a.out}, {a.cal}); !s.ok()) {
+        std::cerr << "export: " << s.message << "\n";
         return kUsage;
     }
     const CalibrationFileResult cal = readCalibrationFile(a.cal);

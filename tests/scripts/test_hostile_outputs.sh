@@ -48,6 +48,20 @@ expect 1 "$bin" apply cal.json in.csv -o hard.csv
 contains "is the same file as the input in.csv"
 ln -s "$work/in.csv" soft.csv
 expect 1 "$bin" calibrate soft.csv -o ./in.csv
+# export: the same check (it compared paths only, and let a FIFO or a folder through).
+expect 1 "$bin" export cal.json --format csv -o cal.json
+contains "cal.json: is the same file as the input cal.json"
+ln cal.json hard.json
+expect 1 "$bin" export cal.json --format c-header -o hard.json
+contains "hard.json: is the same file as the input cal.json"
+ln -s "$work/cal.json" soft.json
+expect 1 "$bin" export soft.json --format json -o ./cal.json
+contains "is the same file as the input soft.json"
+mkfifo export.fifo
+expect 1 "$bin" export cal.json --format csv -o export.fifo
+contains "export.fifo: exists and is not a regular file"
+[ -p export.fifo ] || fail "export.fifo is no longer a FIFO"
+cmp -s hard.json cal.copy || fail "hard.json (a link to cal.json) was changed"
 unchanged in.csv in.copy
 unchanged cal.json cal.copy
 

@@ -14,6 +14,7 @@
 
 #include "command.h"
 #include "tensorcal/calibration_file.h"
+#include "tensorcal/huge_pages.h"
 #include "tensorcal/log_io.h"
 #include "tensorcal/tensor.h"
 
@@ -164,7 +165,9 @@ int run(const InvariantsArgs& a) {
     // Per sample, in two halves on two threads; incomplete samples are dropped afterwards, so
     // the output keeps the log's order whatever the threads do.
     const std::size_t n = log.samples.size();
-    std::vector<double> t(n), ct(n), i1(n), i2(n);
+    // Fresh memory costs a page fault per 4 KiB (most of it on a virtual machine): huge pages.
+    std::vector<double> t = hugepages::vector<double>(n), ct = hugepages::vector<double>(n),
+                        i1 = hugepages::vector<double>(n), i2 = hugepages::vector<double>(n);
     std::vector<char> keep(n, 0);
     auto work = [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {

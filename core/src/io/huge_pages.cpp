@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-#include "io/huge_pages.h"
+#include "tensorcal/huge_pages.h"
 
 #include <sys/mman.h>
 

@@ -21,9 +21,9 @@
 #include <unordered_map>
 #include <vector>
 
-#include "io/huge_pages.h"
 #include "io/log_rows.h"
 #include "io/log_text.h"
+#include "tensorcal/huge_pages.h"
 #include "tensorcal/log_io.h"
 
 namespace tensorcal {
@@ -46,6 +46,7 @@ class Parser {
     Status metadata();
     Status header(std::string_view line);
     Status rows();
+    void mergeChunks(std::vector<RowChunk>& chunks);
     int chunkCount() const;
     std::string where(std::size_t col) const {
         std::string out = name_;
@@ -299,10 +300,11 @@ int Parser::chunkCount() const {
     return static_cast<int>(std::max<std::size_t>(n, 1));
 }
 
-// Rows in up to chunkCount() chunks split at line starts, parsed in parallel and merged in
-// order, so the result is the one-thread result bit for bit. A chunk after the first does not
-// know its first line number while it runs; when it has a bad row, it is parsed again (up to
-// that row) once the lines before it are counted, so messages name the right line.
+// Rows in up to chunkCount() chunks split at line starts, parsed in parallel, so the result is
+// the one-thread result bit for bit. Several chunks count their lines first: each then knows
+// its first line (messages name the right one) and its place in the samples, which it fills
+// where they stand (no copy after the parse; a gap is left only by comment, blank or skipped
+// lines, and closed in order).
 Status Parser::rows() {
     Dataset& log = out_.log;
     const std::size_t begin = pos_, size = text_.size();
@@ -323,86 +325,87 @@ Status Parser::rows() {
         chunks.emplace_back().begin = next;
     }
     chunks.back().end = size;
-    chunks[0].line_base = line_no_;
-    // The first chunk holds everything in the end: reserve for all rows at once.
-    logrows::reserveRows(chunks[0].samples, logrows::estimateRows(text_, begin, size));
-    for (std::size_t k = 1; k < chunks.size(); ++k)
-        logrows::reserveRows(chunks[k].samples,
-                             logrows::estimateRows(text_, chunks[k].begin, chunks[k].end));
-
     const bool skip = options_.skip_bad_rows;
-    {
-        std::vector<std::thread> workers;
-        std::vector<std::exception_ptr> errors(chunks.size());
-        for (std::size_t k = 1; k < chunks.size(); ++k) {
-            auto work = [&, k] {
-                try {
-                    logrows::parseChunk(text_, name_, layout_, options_, skip, chunks[k]);
-                } catch (...) {
-                    errors[k] = std::current_exception();
-                }
-            };
-            try {
-                workers.emplace_back(work);
-            } catch (const std::system_error&) {
-                work();  // no thread to be had: parse it here
-            }
+    auto parse = [&](std::size_t k) {
+        logrows::parseChunk(text_, name_, layout_, options_, skip, chunks[k]);
+    };
+    chunks[0].line_base = line_no_;
+    if (chunks.size() == 1) {
+        logrows::reserveRows(chunks[0].samples, logrows::estimateRows(text_, begin, size));
+        parse(0);
+    } else {
+        std::vector<std::int64_t> lines(chunks.size());
+        logrows::forEachChunk(chunks.size(), [&](std::size_t k) {
+            lines[k] = logrows::countLines(text_, chunks[k].begin, chunks[k].end);
+        });
+        std::size_t total = 0;
+        for (std::size_t k = 0; k < chunks.size(); ++k) {
+            if (k > 0) chunks[k].line_base = chunks[k - 1].line_base + lines[k - 1];
+            chunks[k].first_slot = total;
+            chunks[k].slot_count = static_cast<std::size_t>(lines[k]);
+            total += chunks[k].slot_count;
         }
-        try {
-            logrows::parseChunk(text_, name_, layout_, options_, skip, chunks[0]);
-        } catch (...) {
-            errors[0] = std::current_exception();
+        // In place when the lines are as long as rows can be (a row has a byte per column at
+        // least): memory stays proportional to the samples the text can hold. Mostly blank or
+        // comment lines: chunks append to their own samples, merged by copy.
+        const std::size_t min_row = layout_.columns.size() + 1;
+        if (total <= (size - begin) / min_row + 1) {
+            logrows::reserveRows(log.samples, total);
+            log.samples.resize(total);  // every sensor not measured until its cells say so
+            for (RowChunk& c : chunks) c.slots = log.samples.data() + c.first_slot;
+        } else {
+            for (RowChunk& c : chunks)
+                logrows::reserveRows(c.samples, logrows::estimateRows(text_, c.begin, c.end));
         }
-        for (std::thread& w : workers) w.join();
-        for (const std::exception_ptr& e : errors)
-            if (e) std::rethrow_exception(e);
+        logrows::forEachChunk(chunks.size(), parse);
     }
-
-    std::int64_t line_base = chunks[0].line_base;
-    std::vector<std::int64_t> true_base(chunks.size(), 0);
-    for (std::size_t k = 0; k < chunks.size(); ++k) {
-        RowChunk& c = chunks[k];
-        true_base[k] = line_base;
-        const bool need_message = !c.status.ok() || (c.skipped > 0 && out_.skipped_rows == 0);
-        if (k > 0 && need_message && c.status.code != StatusCode::Cancelled) {
-            RowChunk again;
-            again.begin = c.begin;
-            again.end = c.end;
-            again.line_base = line_base;
-            logrows::parseChunk(text_, name_, layout_, options_, false, again);
-            if (!c.status.ok())
-                c.status = again.status;
-            else
-                c.first_skipped = again.status.message;
-        }
+    for (const RowChunk& c : chunks) {
         if (!c.status.ok()) return c.status;
         if (c.skipped > 0 && out_.skipped_rows == 0) out_.first_skipped = c.first_skipped;
         out_.skipped_rows += c.skipped;
-        for (std::int64_t l : c.skipped_lines)
-            if (out_.skipped_lines.size() < kListedSkippedRows)
-                out_.skipped_lines.push_back(l + line_base - c.line_base);
-        line_base += c.lines;
+        for (std::int64_t l : c.skipped_lines)  // file lines: every chunk knows its first
+            if (out_.skipped_lines.size() < kListedSkippedRows) out_.skipped_lines.push_back(l);
     }
+    if (chunks.size() > 1) {
+        mergeChunks(chunks);
+    } else {
+        log.samples = std::move(chunks[0].samples);
+        log.extra_values = std::move(chunks[0].extra_values);
+        log.segment_names = std::move(chunks[0].segment_names);
+    }
+    if (log.samples.empty() && !options_.allow_empty)
+        return Status::error(
+            StatusCode::BadInput,
+            name_ + ": no data rows after the header" +
+                (out_.skipped_rows ? " (" + std::to_string(out_.skipped_rows) + " bad rows skipped)"
+                                   : std::string()));
+    return Status::success();
+}
 
-    RowChunk& first = chunks[0];
-    log.samples = std::move(first.samples);
-    log.extra_values = std::move(first.extra_values);
-    log.segment_names = std::move(first.segment_names);
+// The chunks' rows closed up in order, their segment indices made global and their extra
+// cells appended: the one-thread result.
+void Parser::mergeChunks(std::vector<RowChunk>& chunks) {
+    Dataset& log = out_.log;
+    log.extra_values.assign(layout_.extras, {});
     // Segment name -> global index, so merging stays linear in the number of names.
     std::unordered_map<std::string, int> segment_index;
-    for (std::size_t i = 0; i < log.segment_names.size(); ++i)
-        segment_index.emplace(log.segment_names[i], static_cast<int>(i));
-    std::size_t total = log.samples.size();
-    for (std::size_t k = 1; k < chunks.size(); ++k) total += chunks[k].samples.size();
-    logrows::reserveRows(log.samples, total);
-    for (std::size_t k = 1; k < chunks.size(); ++k) {
+    const bool in_place = chunks[0].slots != nullptr;
+    if (!in_place) {
+        std::size_t total = 0;
+        for (const RowChunk& c : chunks) total += c.samples.size();
+        logrows::reserveRows(log.samples, total);
+    }
+    std::size_t used = 0;
+    for (std::size_t k = 0; k < chunks.size(); ++k) {
         RowChunk& c = chunks[k];
-        const std::size_t from = log.samples.size();
-        log.samples.insert(log.samples.end(), c.samples.begin(), c.samples.end());
-        // Chunks parsed blind counted lines from 0: shift their samples to the file's lines.
-        const std::int64_t shift = true_base[k] - c.line_base;
-        if (shift != 0)
-            for (std::size_t i = from; i < log.samples.size(); ++i) log.samples[i].line += shift;
+        if (!in_place) {
+            log.samples.insert(log.samples.end(), c.samples.begin(), c.samples.end());
+            std::vector<Sample>().swap(c.samples);  // release as we go
+            c.used = log.samples.size() - used;
+        }
+        Sample* const samples = log.samples.data();
+        if (in_place && used != c.first_slot)
+            std::copy(samples + c.first_slot, samples + c.first_slot + c.used, samples + used);
         if (!c.segment_names.empty()) {
             // Names new to this chunk come after the earlier chunks' names, in the order they
             // first appear: the one-thread order.
@@ -413,25 +416,18 @@ Status Parser::rows() {
                 if (added) log.segment_names.push_back(c.segment_names[i]);
                 global[i] = it->second;
             }
-            for (std::size_t i = from; i < log.samples.size(); ++i)
-                if (log.samples[i].segment >= 0)
-                    log.samples[i].segment =
-                        global[static_cast<std::size_t>(log.samples[i].segment)];
+            for (std::size_t i = used; i < used + c.used; ++i)
+                if (samples[i].segment >= 0)
+                    samples[i].segment = global[static_cast<std::size_t>(samples[i].segment)];
         }
         for (std::size_t e = 0; e < c.extra_values.size(); ++e) {
             auto& dst = log.extra_values[e];
             dst.insert(dst.end(), std::make_move_iterator(c.extra_values[e].begin()),
                        std::make_move_iterator(c.extra_values[e].end()));
         }
-        std::vector<Sample>().swap(c.samples);  // release as we go
+        used += c.used;
     }
-    if (log.samples.empty() && !options_.allow_empty)
-        return Status::error(
-            StatusCode::BadInput,
-            name_ + ": no data rows after the header" +
-                (out_.skipped_rows ? " (" + std::to_string(out_.skipped_rows) + " bad rows skipped)"
-                                   : std::string()));
-    return Status::success();
+    log.samples.resize(used);
 }
 
 }  // namespace

@@ -8,11 +8,14 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <exception>
+#include <system_error>
+#include <thread>
 #include <unordered_map>
 
-#include "io/huge_pages.h"
 #include "io/log_text.h"
 #include "io/number_cell.h"
+#include "tensorcal/huge_pages.h"
 
 namespace tensorcal::logrows {
 namespace {
@@ -277,12 +280,20 @@ void RowParser::run() {
             out_.status = Status::error(StatusCode::Cancelled, name_ + ": reading cancelled");
             return;
         }
-        if (samples.size() == samples.capacity())  // the estimate was short
-            reserveRows(samples, samples.size() + samples.size() / 2 + 1024);
-        Sample& s = samples.emplace_back();    // every sensor not measured until its cells say so
-        s.line = out_.line_base + out_.lines;  // chunk-local when parsed blind: see readRows
-        if (!row(line, unterminated, s)) {
-            samples.pop_back();
+        Sample* s = nullptr;
+        if (out_.slots) {
+            s = out_.slots + out_.used;  // default-constructed, or reset after a bad row
+        } else {
+            if (samples.size() == samples.capacity())  // the estimate was short
+                reserveRows(samples, samples.size() + samples.size() / 2 + 1024);
+            s = &samples.emplace_back();  // every sensor not measured until its cells say so
+        }
+        s->line = out_.line_base + out_.lines;
+        if (!row(line, unterminated, *s)) {
+            if (out_.slots)
+                *s = Sample();
+            else
+                samples.pop_back();
             if (!skip_bad_rows_) {
                 out_.status = Status::error(StatusCode::BadInput, error_);
                 return;
@@ -292,6 +303,7 @@ void RowParser::run() {
                 out_.skipped_lines.push_back(out_.line_base + out_.lines);
             continue;
         }
+        out_.used += out_.slots != nullptr;
         for (std::size_t k = 0; k < extra_cells_.size(); ++k)
             out_.extra_values[k].emplace_back(extra_cells_[k]);
     }
@@ -333,6 +345,38 @@ void reserveRows(std::vector<Sample>& samples, std::size_t rows) {
     hugepages::advise(grown.data(), grown.capacity() * sizeof(Sample));
     grown.insert(grown.end(), samples.begin(), samples.end());
     samples.swap(grown);
+}
+
+std::int64_t countLines(std::string_view text, std::size_t begin, std::size_t end) {
+    if (begin >= end) return 0;
+    const char* p = text.data() + begin;
+    const char* e = text.data() + end;
+    std::int64_t lines = 0;
+    for (; p != e; ++p) lines += *p == '\n';  // vectorised by the compiler
+    return lines + (e[-1] != '\n');
+}
+
+void forEachChunk(std::size_t n, const std::function<void(std::size_t)>& f) {
+    std::vector<std::thread> workers;
+    std::vector<std::exception_ptr> errors(n);
+    auto guarded = [&](std::size_t k) {
+        try {
+            f(k);
+        } catch (...) {
+            errors[k] = std::current_exception();
+        }
+    };
+    for (std::size_t k = 1; k < n; ++k) {
+        try {
+            workers.emplace_back(guarded, k);
+        } catch (const std::system_error&) {
+            guarded(k);  // no thread to be had: run it here
+        }
+    }
+    if (n > 0) guarded(0);
+    for (std::thread& w : workers) w.join();
+    for (const std::exception_ptr& e : errors)
+        if (e) std::rethrow_exception(e);
 }
 
 void parseChunk(std::string_view text, const std::string& name, const ColumnLayout& layout,

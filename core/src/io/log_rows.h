@@ -3,6 +3,7 @@
 // Row parsing of a tensorcal log v1: the column layout the header produced, and the rows of
 // one byte range parsed with no state shared with other ranges (so ranges run in parallel).
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -31,14 +32,18 @@ struct ColumnLayout {
 // independently (possibly in parallel) and merged in order; see Parser::rows().
 struct RowChunk {
     std::size_t begin = 0, end = 0;
-    std::int64_t line_base = 0;  // lines before `begin` (0 for a chunk parsed blind)
+    std::int64_t line_base = 0;  // lines before `begin`
     std::int64_t lines = 0;      // lines consumed
+    // Rows go to `slots` (slot_count default-constructed samples, one per line of the range)
+    // when set, else appended to `samples`. `used`: rows in slots.
+    Sample* slots = nullptr;
+    std::size_t first_slot = 0, slot_count = 0, used = 0;
     std::vector<Sample> samples;
     std::vector<std::vector<std::string>> extra_values;
     std::vector<std::string> segment_names;
     std::int64_t skipped = 0;
     std::string first_skipped;
-    std::vector<std::int64_t> skipped_lines;  // chunk-local like Sample::line
+    std::vector<std::int64_t> skipped_lines;  // file lines, like Sample::line
     Status status;
 };
 
@@ -49,6 +54,13 @@ std::size_t estimateRows(std::string_view text, std::size_t begin, std::size_t e
 // fault per 4 KiB, most of the reader's time on short rows: the buffer asks for transparent
 // huge pages (io/huge_pages.h).
 void reserveRows(std::vector<Sample>& samples, std::size_t rows);
+
+// Lines in [begin, end) as the parser counts them: one per '\n', one for an unterminated end.
+std::int64_t countLines(std::string_view text, std::size_t begin, std::size_t end);
+
+// f(0) .. f(n - 1), f(k) for k > 0 each on a thread of its own (or here when none can be
+// had), f(0) here; an exception is rethrown after all have ended.
+void forEachChunk(std::size_t n, const std::function<void(std::size_t)>& f);
 
 // Parses the rows of [chunk.begin, chunk.end) into chunk.
 void parseChunk(std::string_view text, const std::string& name, const ColumnLayout& layout,

@@ -35,6 +35,7 @@ void expectSameResult(const LogReadResult& a, const LogReadResult& b, const std:
         ASSERT_EQ(x.step, y.step) << what << " row " << i;
         ASSERT_EQ(x.pass, y.pass) << what << " row " << i;
         ASSERT_EQ(x.segment, y.segment) << what << " row " << i;
+        ASSERT_EQ(x.line, y.line) << what << " row " << i;
     }
     EXPECT_EQ(a.log.segment_names, b.log.segment_names) << what;
     EXPECT_EQ(a.log.extra_names, b.log.extra_names) << what;
@@ -194,5 +195,39 @@ TEST(LogThreads, RandomlyDamagedLogsAgree) {
                 expectSameResult(one, parseWith(t, threads, skip),
                                  "case " + std::to_string(k) + (skip ? " skip" : ""));
         }
+    }
+}
+
+TEST(LogThreads, MostlyBlankLinesAndLineNumbers) {
+    // Rows placed where they stand (their lines counted first) and, when blank and comment
+    // lines far outnumber what rows could fill, appended per chunk and copied: both give the
+    // one-thread samples, lines and messages.
+    const std::string good = bigLog(300);
+    std::string sparse;
+    std::size_t at = 0;
+    for (int line = 1; at < good.size(); ++line) {
+        const std::size_t nl = good.find('\n', at);
+        sparse += good.substr(at, nl + 1 - at);
+        if (line > kHeaderLines) sparse += line % 2 ? std::string(40, '\n') : "#\n\n \n";
+        at = nl + 1;
+    }
+    const LogReadResult one = parseWith(sparse, 1);
+    ASSERT_TRUE(one.status.ok()) << one.status.message;
+    ASSERT_EQ(one.log.samples.size(), 300u);
+    EXPECT_EQ(one.log.samples[0].line, kHeaderLines + 1);
+    EXPECT_EQ(one.log.samples[2].line, kHeaderLines + 1 + 41 + 4);
+    for (const std::string& t : {good, sparse}) {
+        const LogReadResult ref = parseWith(t, 1);
+        for (int threads : {2, 3, 4}) expectSameResult(ref, parseWith(t, threads), "threads");
+        // A bad row late in the text: the same message, with its line, in any chunk.
+        const std::size_t late = t.rfind("\n", t.size() - 100 * (t.size() / 1000));
+        std::string bad = t;
+        bad.insert(late + 1, kBadRow + "\n");
+        const LogReadResult bad_one = parseWith(bad, 1);
+        ASSERT_FALSE(bad_one.status.ok());
+        for (bool skip : {false, true})
+            for (int threads : {2, 3})
+                expectSameResult(parseWith(bad, 1, skip), parseWith(bad, threads, skip),
+                                 skip ? "bad, skipped" : "bad");
     }
 }

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdlib>
 #include <memory>
+#include <vector>
 
 namespace tensorcal::hugepages {
 
@@ -21,5 +22,16 @@ using Bytes = std::unique_ptr<char[], FreeDeleter>;
 // At least `bytes` (not zero-filled), 2 MiB aligned and advised when that large; null when
 // out of memory.
 Bytes allocate(std::size_t bytes);
+
+// `n` value-initialised elements, on huge pages when that large (reserved and advised before
+// they are touched).
+template <typename T>
+std::vector<T> vector(std::size_t n) {
+    std::vector<T> v;
+    v.reserve(n);
+    advise(v.data(), n * sizeof(T));
+    v.resize(n);
+    return v;
+}
 
 }  // namespace tensorcal::hugepages

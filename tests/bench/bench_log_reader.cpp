@@ -4,11 +4,14 @@
 // of file side by side: full-precision numbers as the simulator writes them (digits 0) and
 // short numbers as devices send them (digits 4: "47450.1234").
 // Targets (README "Performance"): <= 1.5 s per million rows; >= 600 MB/s per core on the
-// short-number file (bytes_per_second of the one-thread runs). Wall time is what the targets
-// mean: with two threads the process CPU time is about twice the wall time.
+// short-number file. bytes_per_second is per wall second; cpu_MB_per_s is per second of
+// process CPU time (all threads), the per-core figure, and the one that still means something
+// on a loaded machine, where wall time is mostly waiting for a core.
 #include <benchmark/benchmark.h>
 
+#include <charconv>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <random>
@@ -18,6 +21,17 @@
 using namespace tensorcal;
 
 namespace {
+
+double processCpu_s() {
+    timespec ts{};
+    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// Bytes per second of process CPU time over the timed loop.
+void setCpuRate(benchmark::State& state, double bytes, double cpu_s) {
+    state.counters["cpu_MB_per_s"] = cpu_s > 0 ? bytes / cpu_s / 1e6 : 0.0;
+}
 
 // A number with `digits` decimals ("%.*f"), or full precision (shortest round trip) for 0.
 std::string cellText(double v, int digits) {
@@ -57,17 +71,54 @@ void BM_ParseLog(benchmark::State& state) {
         bigLog(static_cast<int>(state.range(0)), static_cast<int>(state.range(2)));
     LogReadOptions options;
     options.threads = static_cast<int>(state.range(1));
+    double cpu_s = 0.0;
     for (auto _ : state) {
-        LogReadResult r = parseLog(text, "bench.csv", options);
-        if (!r.status.ok()) state.SkipWithError(r.status.message.c_str());
-        benchmark::DoNotOptimize(r.log.samples.data());
+        const double c0 = processCpu_s();
+        {
+            LogReadResult r = parseLog(text, "bench.csv", options);
+            if (!r.status.ok()) state.SkipWithError(r.status.message.c_str());
+            benchmark::DoNotOptimize(r.log.samples.data());
+        }  // the result's release counted, as in the timing
+        cpu_s += processCpu_s() - c0;
     }
     state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+    setCpuRate(state, static_cast<double>(state.iterations() * text.size()), cpu_s);
     state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_ParseLog)
     ->ArgsProduct({{1000000}, {1, 2}, {0, 4}})
     ->ArgNames({"rows", "threads", "digits"})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// The peer, in the same run: the least any reader does, std::from_chars over every cell of
+// the same text and nothing else (no checks, no samples). The reader's time over this one's
+// is its overhead.
+void BM_FromCharsCells(benchmark::State& state) {
+    const std::string& text =
+        bigLog(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+    const char* const first_row = text.data() + text.find("b4z\n") + 4;
+    double cpu_s = 0.0;
+    for (auto _ : state) {
+        const double c0 = processCpu_s();
+        double sum = 0.0;
+        const char* p = first_row;
+        const char* const e = text.data() + text.size();
+        while (p < e) {
+            double v = 0.0;
+            p = std::from_chars(p, e, v).ptr + 1;  // past the ',' or '\n'
+            sum += v;
+        }
+        benchmark::DoNotOptimize(sum);
+        cpu_s += processCpu_s() - c0;
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+    setCpuRate(state, static_cast<double>(state.iterations() * text.size()), cpu_s);
+}
+BENCHMARK(BM_FromCharsCells)
+    ->ArgsProduct({{1000000}, {0, 4}})
+    ->ArgNames({"rows", "digits"})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
@@ -80,12 +131,18 @@ void BM_ReadLogFile(benchmark::State& state) {
     if (!writeFileAtomically(path, text).ok()) state.SkipWithError("cannot write");
     LogReadOptions options;
     options.threads = static_cast<int>(state.range(1));
+    double cpu_s = 0.0;
     for (auto _ : state) {
-        LogReadResult r = readLog(path, options);
-        if (!r.status.ok()) state.SkipWithError(r.status.message.c_str());
-        benchmark::DoNotOptimize(r.log.samples.data());
+        const double c0 = processCpu_s();
+        {
+            LogReadResult r = readLog(path, options);
+            if (!r.status.ok()) state.SkipWithError(r.status.message.c_str());
+            benchmark::DoNotOptimize(r.log.samples.data());
+        }  // the result's release counted, as in the timing
+        cpu_s += processCpu_s() - c0;
     }
     state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+    setCpuRate(state, static_cast<double>(state.iterations() * text.size()), cpu_s);
     std::remove(path.c_str());
 }
 BENCHMARK(BM_ReadLogFile)

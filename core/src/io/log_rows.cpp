@@ -352,8 +352,19 @@ std::int64_t countLines(std::string_view text, std::size_t begin, std::size_t en
     const char* p = text.data() + begin;
     const char* e = text.data() + end;
     std::int64_t lines = 0;
-    for (; p != e; ++p) lines += *p == '\n';  // vectorised by the compiler
-    return lines + (e[-1] != '\n');
+    // Eight bytes at a time: a byte's high bit is set in `nl` exactly when it is '\n' (no
+    // borrow between bytes, unlike the usual has-zero test).
+    constexpr std::uint64_t kLow7 = 0x7F7F7F7F7F7F7F7FULL;
+    for (; e - p >= 8; p += 8) {
+        std::uint64_t v;
+        std::memcpy(&v, p, 8);
+        const std::uint64_t x = v ^ 0x0A0A0A0A0A0A0A0AULL;
+        const std::uint64_t nl = ~(((x & kLow7) + kLow7) | x) & ~kLow7;
+        lines +=
+            static_cast<std::int64_t>(((nl >> 7) * 0x0101010101010101ULL) >> 56);  // bytes summed
+    }
+    for (; p != e; ++p) lines += *p == '\n';
+    return lines + (text[end - 1] != '\n');
 }
 
 void forEachChunk(std::size_t n, const std::function<void(std::size_t)>& f) {

@@ -345,11 +345,12 @@ Status Parser::rows() {
             chunks[k].slot_count = static_cast<std::size_t>(lines[k]);
             total += chunks[k].slot_count;
         }
-        // In place when the lines are as long as rows can be (a row has a byte per column at
-        // least): memory stays proportional to the samples the text can hold. Mostly blank or
-        // comment lines: chunks append to their own samples, merged by copy.
-        const std::size_t min_row = layout_.columns.size() + 1;
-        if (total <= (size - begin) / min_row + 1) {
+        // In place when a sample per line takes at most kInPlaceRatio times the text: the
+        // samples are constructed before the parse, so a text of mostly blank or comment lines
+        // must not cost a sample per line. Such a text (and a narrow log of short rows)
+        // appends to per-chunk samples, merged by copy.
+        constexpr std::size_t kInPlaceRatio = 3;
+        if (total <= kInPlaceRatio * (size - begin) / sizeof(Sample) + 1) {
             logrows::reserveRows(log.samples, total);
             log.samples.resize(total);  // every sensor not measured until its cells say so
             for (RowChunk& c : chunks) c.slots = log.samples.data() + c.first_slot;

@@ -200,8 +200,8 @@ TEST(LogThreads, RandomlyDamagedLogsAgree) {
 
 TEST(LogThreads, MostlyBlankLinesAndLineNumbers) {
     // Rows placed where they stand (their lines counted first) and, when blank and comment
-    // lines far outnumber what rows could fill, appended per chunk and copied: both give the
-    // one-thread samples, lines and messages.
+    // lines make a sample per line cost more than 3 times the text, appended per chunk and
+    // copied: both give the one-thread samples, lines and messages.
     const std::string good = bigLog(300);
     std::string sparse;
     std::size_t at = 0;

@@ -877,6 +877,11 @@
 <context>
     <name>Results</name>
     <message>
+        <source>.</source>
+        <comment>full stop</comment>
+        <translation>.</translation>
+    </message>
+    <message>
         <source>Calibrated</source>
         <translation>Calibrated</translation>
     </message>

@@ -909,6 +909,11 @@
 <context>
     <name>Results</name>
     <message>
+        <source>.</source>
+        <comment>full stop</comment>
+        <translation>。</translation>
+    </message>
+    <message>
         <source>Calibrated</source>
         <translation>已校正</translation>
     </message>

@@ -89,10 +89,14 @@ QString verdictText(const CalibrationResult& r) {
     }
     if (text.isEmpty()) text = outcomeTitle(outcomeOf(r));
     // The lab manager's pass/fail: held-out residual against the floor the noise allows.
-    if (r.validation && r.validation->folds >= 2)
+    if (r.validation && r.validation->folds >= 2) {
+        // The verdict's clauses end without a full stop; the validation is a sentence of its own.
+        const QString stop = QCoreApplication::translate("Results", ".", "full stop");
+        if (!text.isEmpty() && !text.endsWith(stop)) text += stop;
         text += ' ' + QCoreApplication::translate("Results", "Validation (%1 folds): %2.")
                           .arg(r.validation->folds)
                           .arg(messageText(noiseFloorMessage(*r.validation)));
+    }
     return text;
 }
 

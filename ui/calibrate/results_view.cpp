@@ -135,10 +135,11 @@ void ResultsView::refresh() {
 
     const ResidualStats sb = statsOf(before), sa = statsOf(after);
     auto row = [](const QString& name, double b, double a) {
-        // nowrap: a narrow column must not break a number in two ("9." over "303").
+        // A narrow column must not break a number in two ("4." over "493"): Qt's rich text
+        // ignores the nowrap attribute but honours the CSS property.
         return QString(
-                   "<tr><td>%1</td><td align='right' nowrap>%2</td>"
-                   "<td align='right' nowrap>%3</td></tr>")
+                   "<tr><td>%1</td><td align='right' style='white-space:nowrap'>%2</td>"
+                   "<td align='right' style='white-space:nowrap'>%3</td></tr>")
             .arg(name, QString::number(b, 'g', 4), QString::number(a, 'g', 4));
     };
     QString html =

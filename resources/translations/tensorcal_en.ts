@@ -315,20 +315,52 @@
         <translation>Not enough data yet: {missing}.</translation>
     </message>
     <message>
-        <source>the quick calibration needs at least {n} orientations</source>
-        <translation>the quick calibration needs at least {n} orientations</translation>
-    </message>
-    <message>
         <source>the quick calibration is not identifiable yet (turn about another axis)</source>
         <translation>the quick calibration is not identifiable yet (turn about another axis)</translation>
     </message>
     <message>
-        <source>{min} orientations needed, {n} recorded</source>
-        <translation>{min} orientations needed, {n} recorded</translation>
+        <source>{n} of {min} orientations recorded</source>
+        <translation>{n} of {min} orientations recorded</translation>
     </message>
     <message>
         <source>coverage {coverage} % of the {min} % needed</source>
         <translation>coverage {coverage} % of the {min} % needed</translation>
+    </message>
+    <message>
+        <source>{file}, line {line}: {reason}</source>
+        <translation>{file}, line {line}: {reason}</translation>
+    </message>
+    <message>
+        <source>unknown keyword &apos;{word}&apos; (a line is hold_s, move_s, two_pass or step)</source>
+        <translation>unknown keyword &apos;{word}&apos; (a line is hold_s, move_s, two_pass or step)</translation>
+    </message>
+    <message>
+        <source>{key} needs one number of seconds (hold_s above 0, move_s 0 or more), got &apos;{text}&apos;</source>
+        <translation>{key} needs one number of seconds (hold_s above 0, move_s 0 or more), got &apos;{text}&apos;</translation>
+    </message>
+    <message>
+        <source>two_pass needs yes or no, got &apos;{text}&apos;</source>
+        <translation>two_pass needs yes or no, got &apos;{text}&apos;</translation>
+    </message>
+    <message>
+        <source>a step is &apos;step x|y TILT HEADING&apos; (tilt axis, then degrees: tilt within 180, heading within 360), got &apos;{text}&apos;</source>
+        <translation>a step is &apos;step x|y TILT HEADING&apos; (tilt axis, then degrees: tilt within 180, heading within 360), got &apos;{text}&apos;</translation>
+    </message>
+    <message>
+        <source>more than {max} steps</source>
+        <translation>more than {max} steps</translation>
+    </message>
+    <message>
+        <source>{file} lists no step (a line &apos;step x 0 0&apos; is one)</source>
+        <translation>{file} lists no step (a line &apos;step x 0 0&apos; is one)</translation>
+    </message>
+    <message>
+        <source>{file} cannot be read: {reason}</source>
+        <translation>{file} cannot be read: {reason}</translation>
+    </message>
+    <message>
+        <source>{file} is larger than {max_kB} kB: not a plan</source>
+        <translation>{file} is larger than {max_kB} kB: not a plan</translation>
     </message>
     <message>
         <source>; </source>
@@ -1568,10 +1600,6 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <translation>, best cost %1</translation>
     </message>
     <message>
-        <source>Cancelled after %1 ms; the previous result is kept.</source>
-        <translation>Cancelled after %1 ms; the previous result is kept.</translation>
-    </message>
-    <message>
         <source>Failed.</source>
         <translation>Failed.</translation>
     </message>
@@ -1654,6 +1682,14 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
     <message>
         <source>Prepare data</source>
         <translation>Prepare data</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 s (stopped %2 ms after Cancel); the previous calibration is kept.</source>
+        <translation>Cancelled after %1 s (stopped %2 ms after Cancel); the previous calibration is kept.</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 s (stopped %2 ms after Cancel); there is no calibration yet.</source>
+        <translation>Cancelled after %1 s (stopped %2 ms after Cancel); there is no calibration yet.</translation>
     </message>
 </context>
 <context>
@@ -1839,6 +1875,10 @@ used</translation>
         <translation>Array still for %1 s.</translation>
     </message>
     <message>
+        <source>Still means within the noise (%1 nT) for %2 samples (%3 s at %4 Hz).</source>
+        <translation>Still means within the noise (%1 nT) for %2 samples (%3 s at %4 Hz).</translation>
+    </message>
+    <message>
         <source>Array moving.</source>
         <translation>Array moving.</translation>
     </message>
@@ -1847,8 +1887,8 @@ used</translation>
         <translation>Pass A: %1, pass B: %2 orientations (%3 paired).</translation>
     </message>
     <message>
-        <source>%1 orientations recorded.</source>
-        <translation>%1 orientations recorded.</translation>
+        <source>%1 orientations: %2 held still, %3 swept while turning.</source>
+        <translation>%1 orientations: %2 held still, %3 swept while turning.</translation>
     </message>
     <message>
         <source>Reached by turning about x: %1, y: %2, z: %3.</source>
@@ -1861,6 +1901,34 @@ used</translation>
     <message>
         <source>Attitude coverage: field direction in the array frame (azimuth, elevation)</source>
         <translation>Attitude coverage: field direction in the array frame (azimuth, elevation)</translation>
+    </message>
+    <message>
+        <source>Load plan...</source>
+        <translation>Load plan...</translation>
+    </message>
+    <message>
+        <source>A custom turntable plan from a plan file (see the manual).</source>
+        <translation>A custom turntable plan from a plan file (see the manual).</translation>
+    </message>
+    <message>
+        <source>Default plan</source>
+        <translation>Default plan</translation>
+    </message>
+    <message>
+        <source>Load plan</source>
+        <translation>Load plan</translation>
+    </message>
+    <message>
+        <source>Plan files (*.plan *.txt);;All files (*)</source>
+        <translation>Plan files (*.plan *.txt);;All files (*)</translation>
+    </message>
+    <message>
+        <source>Plan: the default turntable plan, %1 steps.</source>
+        <translation>Plan: the default turntable plan, %1 steps.</translation>
+    </message>
+    <message>
+        <source>Plan: %1, %2 steps.</source>
+        <translation>Plan: %1, %2 steps.</translation>
     </message>
 </context>
 <context>

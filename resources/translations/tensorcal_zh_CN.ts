@@ -315,20 +315,52 @@
         <translation>数据尚不足：{missing}。</translation>
     </message>
     <message>
-        <source>the quick calibration needs at least {n} orientations</source>
-        <translation>快速校正至少需要 {n} 个姿态</translation>
-    </message>
-    <message>
         <source>the quick calibration is not identifiable yet (turn about another axis)</source>
         <translation>快速校正尚不可辨识（请绕另一轴转动）</translation>
     </message>
     <message>
-        <source>{min} orientations needed, {n} recorded</source>
-        <translation>需要 {min} 个姿态，已记录 {n} 个</translation>
+        <source>{n} of {min} orientations recorded</source>
+        <translation>已记录 {n} 个姿态，共需 {min} 个</translation>
     </message>
     <message>
         <source>coverage {coverage} % of the {min} % needed</source>
         <translation>覆盖率 {coverage} %，需要 {min} %</translation>
+    </message>
+    <message>
+        <source>{file}, line {line}: {reason}</source>
+        <translation>{file}，第 {line} 行：{reason}</translation>
+    </message>
+    <message>
+        <source>unknown keyword &apos;{word}&apos; (a line is hold_s, move_s, two_pass or step)</source>
+        <translation>未知关键字“{word}”（每行应为 hold_s、move_s、two_pass 或 step）</translation>
+    </message>
+    <message>
+        <source>{key} needs one number of seconds (hold_s above 0, move_s 0 or more), got &apos;{text}&apos;</source>
+        <translation>{key} 需要一个秒数（hold_s 大于 0，move_s 不小于 0），实际为“{text}”</translation>
+    </message>
+    <message>
+        <source>two_pass needs yes or no, got &apos;{text}&apos;</source>
+        <translation>two_pass 需要 yes 或 no，实际为“{text}”</translation>
+    </message>
+    <message>
+        <source>a step is &apos;step x|y TILT HEADING&apos; (tilt axis, then degrees: tilt within 180, heading within 360), got &apos;{text}&apos;</source>
+        <translation>步骤格式为“step x|y 倾角 航向”（倾斜轴，然后为度数：倾角不超过 180，航向不超过 360），实际为“{text}”</translation>
+    </message>
+    <message>
+        <source>more than {max} steps</source>
+        <translation>步骤超过 {max} 个</translation>
+    </message>
+    <message>
+        <source>{file} lists no step (a line &apos;step x 0 0&apos; is one)</source>
+        <translation>{file} 未列出任何步骤（例如一行“step x 0 0”即为一步）</translation>
+    </message>
+    <message>
+        <source>{file} cannot be read: {reason}</source>
+        <translation>无法读取 {file}：{reason}</translation>
+    </message>
+    <message>
+        <source>{file} is larger than {max_kB} kB: not a plan</source>
+        <translation>{file} 大于 {max_kB} kB：不是计划文件</translation>
     </message>
     <message>
         <source>; </source>
@@ -1604,10 +1636,6 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <translation>，最佳代价 %1</translation>
     </message>
     <message>
-        <source>Cancelled after %1 ms; the previous result is kept.</source>
-        <translation>%1 ms 后已取消；保留先前的结果。</translation>
-    </message>
-    <message>
         <source>Failed.</source>
         <translation>失败。</translation>
     </message>
@@ -1702,6 +1730,14 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
     <message>
         <source>Cannot calibrate with the site terms: %1</source>
         <translation>无法带场地项校准：%1</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 s (stopped %2 ms after Cancel); the previous calibration is kept.</source>
+        <translation>已在 %1 秒后取消（按下取消后 %2 毫秒停止）；保留之前的校正结果。</translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 s (stopped %2 ms after Cancel); there is no calibration yet.</source>
+        <translation>已在 %1 秒后取消（按下取消后 %2 毫秒停止）；尚无校正结果。</translation>
     </message>
 </context>
 <context>
@@ -1887,6 +1923,10 @@ used</source>
         <translation>阵列已静止 %1 秒。</translation>
     </message>
     <message>
+        <source>Still means within the noise (%1 nT) for %2 samples (%3 s at %4 Hz).</source>
+        <translation>静止指连续 %2 个样本（%4 Hz 下 %3 秒）在噪声（%1 nT）以内。</translation>
+    </message>
+    <message>
         <source>Array moving.</source>
         <translation>阵列正在移动。</translation>
     </message>
@@ -1895,8 +1935,8 @@ used</source>
         <translation>A 次：%1，B 次：%2 个姿态（%3 个配对）。</translation>
     </message>
     <message>
-        <source>%1 orientations recorded.</source>
-        <translation>已记录 %1 个姿态。</translation>
+        <source>%1 orientations: %2 held still, %3 swept while turning.</source>
+        <translation>%1 个姿态：%2 个静止保持，%3 个转动中扫过。</translation>
     </message>
     <message>
         <source>Reached by turning about x: %1, y: %2, z: %3.</source>
@@ -1909,6 +1949,34 @@ used</source>
     <message>
         <source>Attitude coverage: field direction in the array frame (azimuth, elevation)</source>
         <translation>姿态覆盖：阵列坐标系中的磁场方向（方位角，仰角）</translation>
+    </message>
+    <message>
+        <source>Load plan...</source>
+        <translation>加载计划...</translation>
+    </message>
+    <message>
+        <source>A custom turntable plan from a plan file (see the manual).</source>
+        <translation>从计划文件加载自定义转台计划（见手册）。</translation>
+    </message>
+    <message>
+        <source>Default plan</source>
+        <translation>默认计划</translation>
+    </message>
+    <message>
+        <source>Load plan</source>
+        <translation>加载计划</translation>
+    </message>
+    <message>
+        <source>Plan files (*.plan *.txt);;All files (*)</source>
+        <translation>计划文件 (*.plan *.txt);;所有文件 (*)</translation>
+    </message>
+    <message>
+        <source>Plan: the default turntable plan, %1 steps.</source>
+        <translation>计划：默认转台计划，共 %1 步。</translation>
+    </message>
+    <message>
+        <source>Plan: %1, %2 steps.</source>
+        <translation>计划：%1，共 %2 步。</translation>
     </message>
 </context>
 <context>

@@ -2,16 +2,22 @@
 #include "acquire/guide_panel.h"
 
 #include <QComboBox>
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QGroupBox>
+#include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
+#include <QMessageBox>
 #include <QProgressBar>
+#include <QPushButton>
 #include <QTimer>
 #include <QVBoxLayout>
 
 #include "acquire/coverage_map.h"
 #include "acquire/guide_text.h"
 #include "session/session_store.h"
+#include "text/message_text.h"
 
 namespace tensorcal::ui {
 
@@ -49,9 +55,24 @@ GuidePanel::GuidePanel(SessionStore* store, QWidget* parent) : QWidget(parent), 
     steps_->setWordWrap(true);
     steps_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
 
+    plan_label_ = new QLabel(this);
+    plan_label_->setObjectName("guidePlan");
+    plan_label_->setWordWrap(true);
+    auto* load = new QPushButton(tr("Load plan..."), this);
+    load->setObjectName("guideLoadPlan");
+    load->setToolTip(tr("A custom turntable plan from a plan file (see the manual)."));
+    auto* builtin = new QPushButton(tr("Default plan"), this);
+    builtin->setObjectName("guideDefaultPlan");
+    auto* plan_row = new QHBoxLayout;
+    plan_row->setContentsMargins(0, 0, 0, 0);
+    plan_row->addWidget(plan_label_, 1);
+    plan_row->addWidget(load);
+    plan_row->addWidget(builtin);
+
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(6, 0, 0, 0);
     layout->addWidget(mode_);
+    layout->addLayout(plan_row);
     layout->addWidget(instruction_);
     layout->addWidget(motion_);
     layout->addWidget(steps_bar_);
@@ -69,6 +90,8 @@ GuidePanel::GuidePanel(SessionStore* store, QWidget* parent) : QWidget(parent), 
 
     connect(mode_, &QComboBox::currentIndexChanged, this,
             [this] { setTwoPass(mode_->currentData().toBool()); });
+    connect(load, &QPushButton::clicked, this, &GuidePanel::choosePlanFile);
+    connect(builtin, &QPushButton::clicked, this, &GuidePanel::useDefaultPlan);
     connect(store_, &SessionStore::datasetReplaced, this, &GuidePanel::restart);
     timer_ = new QTimer(this);
     connect(timer_, &QTimer::timeout, this, &GuidePanel::poll);
@@ -94,11 +117,54 @@ void GuidePanel::setPlan(const ProcedurePlan& plan) {
     restart();
 }
 
+bool GuidePanel::loadPlan(const QString& path, QString* error) {
+    ProcedurePlan plan;
+    const Status st = loadPlanFile(path.toStdString(), &plan);
+    if (!st.ok()) {
+        if (error) *error = messageText(messageOf(st));
+        return false;
+    }
+    plan_path_ = path;
+    setPlan(plan);
+    return true;
+}
+
+void GuidePanel::useDefaultPlan() {
+    PlanOptions o;
+    o.two_pass = plan_.two_pass;
+    plan_path_.clear();
+    setPlan(turntablePlan(o));
+}
+
+void GuidePanel::choosePlanFile() {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Load plan"), QFileInfo(plan_path_).absolutePath(),
+                                     tr("Plan files (*.plan *.txt);;All files (*)"));
+    if (path.isEmpty()) return;
+    QString error;
+    if (!loadPlan(path, &error)) QMessageBox::warning(this, tr("Load plan"), error);
+}
+
+void GuidePanel::showPlanName() {
+    plan_label_->setText(
+        plan_path_.isEmpty()
+            ? tr("Plan: the default turntable plan, %1 steps.").arg(plan_.totalSteps())
+            : tr("Plan: %1, %2 steps.")
+                  .arg(QFileInfo(plan_path_).fileName())
+                  .arg(plan_.totalSteps()));
+    plan_label_->setToolTip(plan_path_);
+}
+
+QString GuidePanel::planText() const {
+    return plan_label_->text();
+}
+
 void GuidePanel::fillSteps() {
     steps_->clear();
     for (int k = 0; k < plan_.totalSteps(); ++k) steps_->addItem(guideStepText(plan_, k));
     steps_bar_->setRange(0, plan_.totalSteps());
     shown_step_ = -1;
+    showPlanName();
 }
 
 void GuidePanel::restart() {
@@ -106,6 +172,8 @@ void GuidePanel::restart() {
     consumed_ = 0;
     seen_revision_ = ~std::uint64_t(0);
     assessed_segments_ = ~std::size_t(0);
+    assessed_swept_ = ~std::size_t(0);
+    assessed_clock_.invalidate();
     poll();
 }
 
@@ -122,10 +190,20 @@ void GuidePanel::poll() {
     tracker_.add(fresh);
     state_ = guideState(plan_, tracker_);
     instruction_->setText(guideInstructionText(plan_, state_));
-    motion_->setText(tracker_.sampleCount() == 0 ? tr("Waiting for data.")
-                     : tracker_.runSeconds() > 0.3
+    QString motion = tracker_.sampleCount() == 0 ? tr("Waiting for data.")
+                     : !tracker_.moving()
                          ? tr("Array still for %1 s.").arg(tracker_.runSeconds(), 0, 'f', 1)
-                         : tr("Array moving."));
+                         : tr("Array moving.");
+    // How a hold is told from a turn, from the data.
+    if (tracker_.noise_nT() > 0.0 && tracker_.rate_Hz() > 0.0)
+        motion +=
+            QLatin1Char(' ') + tr("Still means within the noise (%1 nT) for %2 samples "
+                                  "(%3 s at %4 Hz).")
+                                   .arg(tracker_.noise_nT(), 0, 'g', 2)
+                                   .arg(tracker_.windowSamples())
+                                   .arg(tracker_.windowSamples() / tracker_.rate_Hz(), 0, 'g', 2)
+                                   .arg(tracker_.rate_Hz(), 0, 'g', 3);
+    motion_->setText(motion);
     steps_bar_->setValue(state_.step);
     if (state_.step != shown_step_) {
         shown_step_ = state_.step;
@@ -144,21 +222,38 @@ void GuidePanel::poll() {
     assess();
 }
 
+void GuidePanel::refresh() {
+    poll();
+    assessed_clock_.invalidate();
+    assess();
+}
+
 void GuidePanel::assess() {
     const std::vector<StaticSegment> segments = tracker_.segments();
-    if (segments.size() == assessed_segments_) return;  // a calibration only on news
+    // A calibration only on news: a new hold, or new swept directions at most once a second.
+    const std::size_t swept = tracker_.sweptCandidates();
+    const bool new_holds = segments.size() != assessed_segments_;
+    const bool new_swept = swept != assessed_swept_ &&
+                           (!assessed_clock_.isValid() || assessed_clock_.elapsed() >= 1000);
+    if (!new_holds && !new_swept) return;
     assessed_segments_ = segments.size();
+    assessed_swept_ = swept;
+    assessed_clock_.start();
     ProcedureOptions options;
     options.geometry = store_->geometry();
     options.two_pass = plan_.two_pass;
     const bool was = assessment_.enough;
-    assessment_ = assessProcedure(segments, options);
+    const std::vector<SweptSample> moving = tracker_.swept();
+    assessment_ = assessProcedure(segments, options, moving);
     const auto& a = assessment_;
     QString counts = plan_.two_pass ? tr("Pass A: %1, pass B: %2 orientations (%3 paired).")
                                           .arg(a.pass_a)
                                           .arg(a.pass_b)
                                           .arg(a.orientations)
-                                    : tr("%1 orientations recorded.").arg(a.orientations);
+                                    : tr("%1 orientations: %2 held still, %3 swept while turning.")
+                                          .arg(a.orientations)
+                                          .arg(a.held)
+                                          .arg(a.swept);
     counts += QLatin1Char(' ') + tr("Reached by turning about x: %1, y: %2, z: %3.")
                                      .arg(a.per_axis[0])
                                      .arg(a.per_axis[1])
@@ -167,6 +262,8 @@ void GuidePanel::assess() {
     std::vector<Eigen::Vector3d> dirs;
     for (const StaticSegment& s : segments)
         if (s.new_orientation) dirs.push_back(s.direction);
+    if (!plan_.two_pass)
+        for (const SweptSample& w : moving) dirs.push_back(w.direction);
     map_->setCoverage(a.coverage, dirs);
     coverage_label_->setText(tr("%1 of %2 equal-area cells hold a direction (%3 %).")
                                  .arg(a.coverage.covered())

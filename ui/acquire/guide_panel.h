@@ -4,6 +4,7 @@
 // coverage map and the "enough data" signal, all computed by core (procedure.h) from the
 // session store, polled on a timer. One-pass or two-pass rig (1 & 3, then 2 & 4). The
 // sentences are the interface language's (guide_text.h), not core's English.
+#include <QElapsedTimer>
 #include <QStringList>
 #include <QWidget>
 
@@ -28,8 +29,15 @@ class GuidePanel : public QWidget {
     void setTwoPass(bool two_pass);
     bool twoPass() const { return plan_.two_pass; }
     void setPlan(const ProcedurePlan& plan);
-    void restart();  // forget what was seen (the store was replaced)
-    void poll();     // reads new samples from the store; what the timer calls
+    // A custom plan from a plan file (README "Plan file"); false, with the reason in the
+    // interface language, when the file is not a plan. The guide keeps its plan then.
+    bool loadPlan(const QString& path, QString* error = nullptr);
+    void useDefaultPlan();
+    const ProcedurePlan& plan() const { return plan_; }
+    QString planText() const;  // the plan line as shown
+    void restart();            // forget what was seen (the store was replaced)
+    void poll();               // reads new samples from the store; what the timer calls
+    void refresh();  // poll, then assess even if the last assessment was under a second ago
 
     const GuideState& state() const { return state_; }
     const ProcedureAssessment& assessment() const { return assessment_; }
@@ -43,6 +51,8 @@ class GuidePanel : public QWidget {
 
   private:
     void assess();
+    void choosePlanFile();
+    void showPlanName();
     void fillSteps();
 
     SessionStore* store_;
@@ -53,8 +63,12 @@ class GuidePanel : public QWidget {
     std::size_t consumed_ = 0;
     std::uint64_t seen_revision_ = ~std::uint64_t(0);
     std::size_t assessed_segments_ = ~std::size_t(0);
+    std::size_t assessed_swept_ = ~std::size_t(0);
+    QElapsedTimer assessed_clock_;
     int shown_step_ = -1;
     QComboBox* mode_ = nullptr;
+    QLabel* plan_label_ = nullptr;
+    QString plan_path_;  // empty: the built-in turntable plan
     QLabel* instruction_ = nullptr;
     QLabel* motion_ = nullptr;
     QProgressBar* steps_bar_ = nullptr;

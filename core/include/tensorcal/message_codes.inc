@@ -204,14 +204,32 @@ TENSORCAL_MESSAGE(GuideEnough, "guide_enough", Severity::Info,
                   "identifiable (max C_T {ct_before} -> {ct_after} nT/m).")
 TENSORCAL_MESSAGE(GuideNotEnough, "guide_not_enough", Severity::Warning,
                   "Not enough data yet: {missing}.")
-TENSORCAL_MESSAGE(GuideQuickNeeds, "guide_quick_needs", Severity::Warning,
-                  "the quick calibration needs at least {n} orientations")
 TENSORCAL_MESSAGE(GuideQuickNotIdentifiable, "guide_quick_not_identifiable", Severity::Warning,
                   "the quick calibration is not identifiable yet (turn about another axis)")
 TENSORCAL_MESSAGE(GuideOrientationsNeeded, "guide_orientations_needed", Severity::Warning,
-                  "{min} orientations needed, {n} recorded")
+                  "{n} of {min} orientations recorded")
 TENSORCAL_MESSAGE(GuideCoverageNeeded, "guide_coverage_needed", Severity::Warning,
                   "coverage {coverage} % of the {min} % needed")
+
+// A custom plan file (README "Plan file"): {reason} holds one of the clauses after it.
+TENSORCAL_MESSAGE(PlanBadLine, "plan_bad_line", Severity::Error,
+                  "{file}, line {line}: {reason}")
+TENSORCAL_MESSAGE(PlanUnknownKeyword, "plan_unknown_keyword", Severity::Error,
+                  "unknown keyword '{word}' (a line is hold_s, move_s, two_pass or step)")
+TENSORCAL_MESSAGE(PlanBadSeconds, "plan_bad_seconds", Severity::Error,
+                  "{key} needs one number of seconds (hold_s above 0, move_s 0 or more), got '{text}'")
+TENSORCAL_MESSAGE(PlanBadYesNo, "plan_bad_yes_no", Severity::Error,
+                  "two_pass needs yes or no, got '{text}'")
+TENSORCAL_MESSAGE(PlanBadStep, "plan_bad_step", Severity::Error,
+                  "a step is 'step x|y TILT HEADING' (tilt axis, then degrees: tilt within 180, heading within 360), got '{text}'")
+TENSORCAL_MESSAGE(PlanTooManySteps, "plan_too_many_steps", Severity::Error,
+                  "more than {max} steps")
+TENSORCAL_MESSAGE(PlanNoSteps, "plan_no_steps", Severity::Error,
+                  "{file} lists no step (a line 'step x 0 0' is one)")
+TENSORCAL_MESSAGE(PlanCannotRead, "plan_cannot_read", Severity::Error,
+                  "{file} cannot be read: {reason}")
+TENSORCAL_MESSAGE(PlanTooLarge, "plan_too_large", Severity::Error,
+                  "{file} is larger than {max_kB} kB: not a plan")
 
 // --- files and input -----------------------------------------------------------------------
 

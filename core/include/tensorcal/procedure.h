@@ -8,14 +8,18 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <random>
 #include <span>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "tensorcal/calibration.h"
 #include "tensorcal/dataset.h"
 #include "tensorcal/simulation.h"
+#include "tensorcal/status.h"
 
 namespace tensorcal {
 
@@ -50,6 +54,12 @@ struct PlanOptions {
 
 // Tilts about x, then about y; at each tilt the full turn of the table in heading steps.
 ProcedurePlan turntablePlan(const PlanOptions& options = {});
+
+// A custom plan from a plan file's text (README "Plan file": hold_s, move_s, two_pass and
+// one "step x|y TILT HEADING" line per step, # comments). `name` names the file in messages,
+// which give the line. *out is untouched on error.
+Status parsePlan(std::string_view text, const std::string& name, ProcedurePlan* out);
+Status loadPlanFile(const std::string& path, ProcedurePlan* out);
 
 // The array -> world rotation of a step (the simulator's convention: tilt, then heading).
 Eigen::Quaterniond stepAttitude(const TurntableStep& step);
@@ -99,9 +109,17 @@ class ProcedureSimulator {
     std::normal_distribution<double> noise_{0.0, 1.0};
 };
 
+// A hold is found from the data, not from a fixed duration: a window of the last
+// max(min_hold_samples, min_hold_s x rate) samples whose variance is below what the sensor
+// noise explains (estimated from the data unless given) and below still_nT. Consecutive still
+// windows make one hold; samples in no hold are moving and still count as orientations
+// ("swept") when their field direction is new: a continuous rotation counts too.
 struct SegmentOptions {
-    double still_nT = 100.0;            // a sample further than this from the run's anchor: moving
-    double min_static_s = 1.0;          // a still run at least this long is a static segment
+    double noise_nT = 0.0;         // sensor noise per component; 0 = estimated from the data
+    double noise_floor_nT = 0.02;  // the estimate's floor (noise-free or quantised data)
+    double still_nT = 100.0;       // a window whose RMS spread exceeds this moves, whatever noise
+    double min_hold_s = 0.3;       // a hold spans at least this long ...
+    int min_hold_samples = 4;      // ... and at least this many samples
     double same_orientation_deg = 2.0;  // field directions closer than this: same orientation
 
     bool isValid(std::string* why) const;
@@ -120,7 +138,19 @@ struct StaticSegment {
     double duration_s() const { return t_end_s - t_begin_s; }
 };
 
-// Incremental segment detector: feed samples in arrival order (any chunking).
+// A moving sample whose field direction no earlier moving sample had (within
+// same_orientation_deg): one reading of an orientation swept through while turning.
+struct SweptSample {
+    std::size_t index = 0;  // in arrival order
+    double t_s = 0.0;
+    Readings b_nT;
+    char pass = 0;
+    Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
+    int axis = -1;  // as StaticSegment::axis, from the previous swept sample
+};
+
+// Incremental segment detector: feed samples in arrival order (any chunking gives the same
+// segments).
 class ProcedureTracker {
   public:
     explicit ProcedureTracker(SegmentOptions options = {});
@@ -128,27 +158,58 @@ class ProcedureTracker {
     void reset();
 
     std::size_t sampleCount() const { return count_; }
-    bool moving() const { return run_samples_ == 0 || runSeconds() < options_.min_static_s; }
-    double runSeconds() const;  // how long the array has been still now
-    // Completed static segments plus the current run when it is already long enough.
+    bool moving() const { return !in_run_; }
+    double runSeconds() const;  // how long the current hold has lasted (0 while moving)
+    // Completed static segments plus the current run.
     std::vector<StaticSegment> segments() const;
+    // Swept orientations not within same_orientation_deg of a held one, in arrival order.
+    std::vector<SweptSample> swept() const;
+    std::size_t sweptCandidates() const { return swept_.size(); }
     const SegmentOptions& options() const { return options_; }
+    // What the detector derived from the data so far (0 before the first full window).
+    double noise_nT() const;  // per component, as used for the threshold
+    double rate_Hz() const;
+    int windowSamples() const;  // samples in a hold's shortest window at this rate
 
   private:
+    struct Pending {
+        std::size_t index = 0;
+        Sample sample;
+        bool in_run = false;
+    };
+    void push(const Sample& s, int ref);
+    double windowVariance(Eigen::Vector3d* mean) const;
+    void accumulate(Pending& p);
     void closeRun();
+    void flushWindow();
+    void sweep(const Pending& p);
     StaticSegment makeSegment() const;
     void classify(StaticSegment& s, const std::vector<StaticSegment>& before) const;
+    void noteVariance(double variance, int samples);
 
     SegmentOptions options_;
     std::vector<StaticSegment> done_;
     std::size_t count_ = 0;
-    // The current still run.
+    // The window: the latest samples of the reference sensor, oldest first.
+    std::deque<Pending> window_;
+    int anchor_sensor_ = -1;
+    // The rate: median of the first sample intervals.
+    std::vector<double> intervals_s_;
+    double rate_Hz_ = 0.0;
+    // Noise: log-spaced histogram of window variance estimates of sigma^2.
+    std::vector<std::uint32_t> noise_hist_;
+    std::uint64_t noise_windows_ = 0;
+    double noise_var_ = 0.0;  // cached: the histogram's quantile, refreshed as windows arrive
+    // The current run.
+    bool in_run_ = false;
     std::size_t run_begin_ = 0, run_samples_ = 0;
     double run_t0_ = 0.0, run_t1_ = 0.0;
-    Eigen::Vector3d anchor_ = Eigen::Vector3d::Zero();
-    int anchor_sensor_ = -1;
+    Eigen::Vector3d run_direction_ = Eigen::Vector3d::UnitX();
     std::array<Eigen::Vector3d, kMaxSensors> sum_{};
     std::array<std::size_t, kMaxSensors> n_{};
+    // Swept candidates and a hash of their directions (cube cells of the orientation chord).
+    std::vector<SweptSample> swept_;
+    std::unordered_multimap<std::int64_t, std::uint32_t> swept_hash_;
 };
 
 // Equal-area map of unit directions (Lambert cylindrical): columns split the azimuth, rows
@@ -177,6 +238,7 @@ struct ProcedureOptions {
 
 struct ProcedureAssessment {
     int orientations = 0;           // usable orientations (paired steps when two-pass)
+    int held = 0, swept = 0;        // of which held still, and swept through while turning
     int pass_a = 0, pass_b = 0;     // distinct orientations per pass (two-pass mode)
     std::array<int, 3> per_axis{};  // new orientations reached by turning about x, y, z
     CoverageMap coverage;
@@ -184,17 +246,20 @@ struct ProcedureAssessment {
     bool identifiable = false;
     double condition_number = 0.0;
     double ct_before_max = 0.0, ct_after_max = 0.0;  // quick calibration, nT/m
-    int min_orientations = 0;  // the options' minimums the verdict compares with
+    int min_orientations = 0;  // the minimums the verdict compares with (at least the quick one)
     double min_coverage = 0.0;
     bool enough = false;
     Message verdict;       // what is missing, or that the data are enough
     CalibrationData data;  // one complete reading per orientation, for the quick calibration
 };
 
-// Counts, coverage, and a quick linear calibration (uniform field, components) on one mean
-// reading per orientation: "enough" when the calibration is identifiable and the counts
-// and coverage reach the options' minimums.
+// Counts, coverage, and a quick linear calibration (uniform field, components) on one reading
+// per orientation (a hold's mean, or a swept sample): "enough" when the calibration is
+// identifiable and the counts and coverage reach the options' minimums. Two-pass: holds only.
 ProcedureAssessment assessProcedure(const std::vector<StaticSegment>& segments,
+                                    const ProcedureOptions& options,
+                                    std::span<const SweptSample> swept = {});
+ProcedureAssessment assessProcedure(const ProcedureTracker& tracker,
                                     const ProcedureOptions& options);
 
 // Where the operator is in the plan.

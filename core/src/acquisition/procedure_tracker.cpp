@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Static/moving segments, orientation counts, coverage and the "enough data" verdict.
+// Orientation counts, coverage, the "enough data" verdict and where the operator is in the
+// plan (the segments themselves: segment_detector.cpp).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -8,129 +9,11 @@
 
 namespace tensorcal {
 namespace {
-constexpr double kDeg = M_PI / 180.0;
-
-int firstMeasured(const Sample& s) {
-    for (int i = 0; i < kMaxSensors; ++i)
-        if (s.measured(i)) return i;
-    return -1;
-}
-
 // A fraction as a whole percentage ("%.0f"; the text puts the " %").
 MessageArg percent(const char* name, double fraction) {
     return MessageArg::fixed(name, 100.0 * fraction, "%", 0);
 }
 }  // namespace
-
-bool SegmentOptions::isValid(std::string* why) const {
-    if (!(still_nT > 0.0) || !(min_static_s >= 0.0) || !(same_orientation_deg >= 0.0)) {
-        if (why) *why = "still_nT must be > 0, min_static_s and same_orientation_deg >= 0";
-        return false;
-    }
-    return true;
-}
-
-ProcedureTracker::ProcedureTracker(SegmentOptions options) : options_(options) {}
-
-void ProcedureTracker::reset() {
-    done_.clear();
-    count_ = 0;
-    run_samples_ = 0;
-    anchor_sensor_ = -1;
-}
-
-double ProcedureTracker::runSeconds() const {
-    return run_samples_ == 0 ? 0.0 : run_t1_ - run_t0_;
-}
-
-void ProcedureTracker::add(std::span<const Sample> samples) {
-    for (const Sample& s : samples) {
-        const int ref = firstMeasured(s);
-        if (ref < 0) {  // nothing measured: cannot be still or moving, only counted
-            ++count_;
-            continue;
-        }
-        const Eigen::Vector3d& b = s.b_nT[static_cast<std::size_t>(ref)];
-        // A change of the measured sensor set (the next pass) also ends a run.
-        if (run_samples_ > 0 && (ref != anchor_sensor_ || (b - anchor_).norm() > options_.still_nT))
-            closeRun();
-        if (run_samples_ == 0) {
-            run_begin_ = count_;
-            run_t0_ = s.t_s;
-            anchor_ = b;
-            anchor_sensor_ = ref;
-            sum_.fill(Eigen::Vector3d::Zero());
-            n_.fill(0);
-        }
-        for (int i = 0; i < kMaxSensors; ++i) {
-            if (!s.measured(i)) continue;
-            sum_[static_cast<std::size_t>(i)] += s.b_nT[static_cast<std::size_t>(i)];
-            ++n_[static_cast<std::size_t>(i)];
-        }
-        run_t1_ = s.t_s;
-        ++run_samples_;
-        ++count_;
-    }
-}
-
-void ProcedureTracker::closeRun() {
-    if (run_samples_ > 0 && runSeconds() >= options_.min_static_s) {
-        StaticSegment s = makeSegment();
-        classify(s, done_);
-        done_.push_back(s);
-    }
-    run_samples_ = 0;
-}
-
-StaticSegment ProcedureTracker::makeSegment() const {
-    StaticSegment s;
-    s.begin = run_begin_;
-    s.end = run_begin_ + run_samples_;
-    s.t_begin_s = run_t0_;
-    s.t_end_s = run_t1_;
-    Eigen::Vector3d sum_dir = Eigen::Vector3d::Zero();
-    bool measured[kMaxSensors] = {};
-    for (int i = 0; i < kMaxSensors; ++i) {
-        const auto k = static_cast<std::size_t>(i);
-        if (n_[k] == 0) {
-            s.mean_nT[k].setConstant(kNotMeasured);
-            continue;
-        }
-        measured[i] = true;
-        s.mean_nT[k] = sum_[k] / static_cast<double>(n_[k]);
-        sum_dir += s.mean_nT[k];
-    }
-    if (measured[0] && measured[2] && !measured[1] && !measured[3]) s.pass = 'A';
-    if (measured[1] && measured[3] && !measured[0] && !measured[2]) s.pass = 'B';
-    if (sum_dir.norm() > 0.0) s.direction = sum_dir.normalized();
-    return s;
-}
-
-void ProcedureTracker::classify(StaticSegment& s, const std::vector<StaticSegment>& before) const {
-    const double same = std::cos(options_.same_orientation_deg * kDeg);
-    const StaticSegment* previous = nullptr;
-    for (const StaticSegment& b : before) {
-        if (b.pass != s.pass || !b.new_orientation) continue;
-        if (b.direction.dot(s.direction) >= same) s.new_orientation = false;
-        previous = &b;
-    }
-    if (!s.new_orientation || !previous) return;
-    // A turn about array axis k leaves the field's k component unchanged: the axis is the
-    // one along which the direction changed least.
-    const Eigen::Vector3d change = s.direction - previous->direction;
-    if (change.norm() < 1e-9) return;
-    change.cwiseAbs().minCoeff(&s.axis);
-}
-
-std::vector<StaticSegment> ProcedureTracker::segments() const {
-    std::vector<StaticSegment> out = done_;
-    if (run_samples_ > 0 && runSeconds() >= options_.min_static_s) {
-        StaticSegment s = makeSegment();
-        classify(s, done_);
-        out.push_back(s);
-    }
-    return out;
-}
 
 int CoverageMap::cellOf(const Eigen::Vector3d& d, int columns, int rows) {
     const double az = std::atan2(d.y(), d.x());  // -pi .. pi
@@ -164,9 +47,16 @@ CoverageMap coverageMap(std::span<const Eigen::Vector3d> directions, int columns
 }
 
 ProcedureAssessment assessProcedure(const std::vector<StaticSegment>& segments,
-                                    const ProcedureOptions& options) {
+                                    const ProcedureOptions& options,
+                                    std::span<const SweptSample> swept) {
     ProcedureAssessment a;
     a.data.geometry = options.geometry;
+    const int sensors = std::min(options.geometry.sensorCount(), kMaxSensors);
+    auto complete = [&](const Readings& r) {
+        for (int i = 0; i < sensors; ++i)
+            if (std::isnan(r[static_cast<std::size_t>(i)].x())) return false;
+        return true;
+    };
     std::vector<const StaticSegment*> pass_a, pass_b;
     std::vector<Eigen::Vector3d> directions;
     for (const StaticSegment& s : segments) {
@@ -180,12 +70,11 @@ ProcedureAssessment assessProcedure(const std::vector<StaticSegment>& segments,
             pass_a.push_back(&s);
         }
     }
-    a.coverage = coverageMap(directions);
-    const int sensors = std::min(options.geometry.sensorCount(), kMaxSensors);
     if (options.two_pass) {
         a.pass_a = static_cast<int>(pass_a.size());
         a.pass_b = static_cast<int>(pass_b.size());
         // Steps are matched in order: the k-th orientation of pass B repeats pass A's k-th.
+        // Swept samples cannot be paired so: a two-pass rig counts its holds only.
         const std::size_t pairs = std::min(pass_a.size(), pass_b.size());
         for (std::size_t k = 0; k < pairs; ++k) {
             Readings r = pass_a[k]->mean_nT;
@@ -193,18 +82,25 @@ ProcedureAssessment assessProcedure(const std::vector<StaticSegment>& segments,
             r[3] = pass_b[k]->mean_nT[3];
             a.data.measured_nT.push_back(r);
         }
+        a.held = static_cast<int>(a.data.measured_nT.size());
     } else {
-        for (const StaticSegment* s : pass_a) {
-            bool complete = true;
-            for (int i = 0; i < sensors; ++i)
-                complete = complete && !std::isnan(s->mean_nT[static_cast<std::size_t>(i)].x());
-            if (complete) a.data.measured_nT.push_back(s->mean_nT);
-        }
+        for (const StaticSegment* s : pass_a)
+            if (complete(s->mean_nT)) a.data.measured_nT.push_back(s->mean_nT);
         a.pass_a = static_cast<int>(pass_a.size());
+        a.held = static_cast<int>(a.data.measured_nT.size());
+        for (const SweptSample& w : swept) {
+            if (w.pass != 0 || !complete(w.b_nT)) continue;
+            if (w.axis >= 0) ++a.per_axis[static_cast<std::size_t>(w.axis)];
+            directions.push_back(w.direction);
+            a.data.measured_nT.push_back(w.b_nT);
+            ++a.swept;
+        }
     }
+    a.coverage = coverageMap(directions);
     a.orientations = static_cast<int>(a.data.measured_nT.size());
 
-    a.min_orientations = options.min_orientations;
+    // One minimum, said once: the quick calibration's own is the floor of the options'.
+    a.min_orientations = std::max(options.min_orientations, kQuickCalibrationOrientations);
     a.min_coverage = options.min_coverage;
     std::vector<Message> missing;
     if (a.orientations >= kQuickCalibrationOrientations && options.geometry.hasTensor()) {
@@ -221,14 +117,11 @@ ProcedureAssessment assessProcedure(const std::vector<StaticSegment>& segments,
         a.ct_before_max = r.ct_before.max;
         a.ct_after_max = r.ct_after.max;
         if (!a.identifiable) missing.push_back(makeMessage(MessageCode::GuideQuickNotIdentifiable));
-    } else {
-        missing.push_back(makeMessage(MessageCode::GuideQuickNeeds,
-                                      {MessageArg::count("n", kQuickCalibrationOrientations)}));
     }
-    if (a.orientations < options.min_orientations)
+    if (a.orientations < a.min_orientations)
         missing.push_back(makeMessage(MessageCode::GuideOrientationsNeeded,
-                                      {MessageArg::count("min", options.min_orientations),
-                                       MessageArg::count("n", a.orientations)}));
+                                      {MessageArg::count("n", a.orientations),
+                                       MessageArg::count("min", a.min_orientations)}));
     if (a.coverage.fraction() < options.min_coverage)
         missing.push_back(makeMessage(
             MessageCode::GuideCoverageNeeded,
@@ -244,6 +137,12 @@ ProcedureAssessment assessProcedure(const std::vector<StaticSegment>& segments,
         a.verdict = makeMessage(MessageCode::GuideNotEnough,
                                 {MessageArg::nested("missing", std::move(missing))});
     return a;
+}
+
+ProcedureAssessment assessProcedure(const ProcedureTracker& tracker,
+                                    const ProcedureOptions& options) {
+    const std::vector<SweptSample> swept = tracker.swept();
+    return assessProcedure(tracker.segments(), options, swept);
 }
 
 GuideState guideState(const ProcedurePlan& plan, const ProcedureTracker& tracker) {

@@ -158,9 +158,12 @@ MovingDetection detectMoving(const Dataset& log, const MovingOptions& options) {
     const double cap = options.max_still_fraction * median(std::move(field));
     if (cap > 0.0) d.still_nT = std::min(d.still_nT, std::max(cap, options.min_still_nT));
 
+    // The guide's hold detector: windows of min_static_s whose variance the noise explains
+    // and whose RMS spread is below still_nT.
     SegmentOptions so;
     so.still_nT = d.still_nT;
-    so.min_static_s = options.min_static_s;
+    so.min_hold_s = options.min_static_s;
+    so.noise_nT = d.noise_nT;  // 0 (noise-free): the detector's own estimate and floor
     ProcedureTracker tracker(so);
     tracker.add(log.samples);
     const std::vector<StaticSegment> segments = tracker.segments();

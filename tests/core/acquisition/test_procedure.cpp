@@ -171,10 +171,13 @@ TEST(ProcedureAssessment, TableTurnsAloneAreNotEnoughTheFullPlanIs) {
     const std::vector<Sample> samples = stream(sim, 50.0);
     ProcedureTracker tracker;
     ProcedureOptions options;
-    // The first tilt only: 12 turns about z, field directions on one cone.
-    tracker.add(std::span(samples).first(static_cast<std::size_t>(12 * 3.0 * 50.0)));
-    const ProcedureAssessment z_only = assessProcedure(tracker.segments(), options);
-    EXPECT_EQ(z_only.orientations, 12);
+    // The first tilt only, to the end of its 12th hold: turns about z, field directions on one
+    // cone (the move to the next tilt turns about x, which the swept samples would see).
+    const auto z_end = static_cast<std::size_t>((12 * 3.0 - 1.0) * 50.0);
+    tracker.add(std::span(samples).first(z_end));
+    const ProcedureAssessment z_only = assessProcedure(tracker, options);
+    EXPECT_EQ(z_only.held, 12);
+    EXPECT_EQ(z_only.orientations, z_only.held + z_only.swept);
     EXPECT_TRUE(z_only.calibrated);
     EXPECT_FALSE(z_only.identifiable);
     EXPECT_FALSE(z_only.enough);
@@ -188,17 +191,23 @@ TEST(ProcedureAssessment, TableTurnsAloneAreNotEnoughTheFullPlanIs) {
                          0),
               0u);
 
-    tracker.add(std::span(samples).subspan(static_cast<std::size_t>(12 * 3.0 * 50.0)));
-    const ProcedureAssessment full = assessProcedure(tracker.segments(), options);
-    EXPECT_EQ(full.orientations, 72);
+    tracker.add(std::span(samples).subspan(z_end));
+    const ProcedureAssessment full = assessProcedure(tracker, options);
+    EXPECT_EQ(full.held, 72);
+    EXPECT_GT(full.swept, 0);  // the turns between the holds
     EXPECT_TRUE(full.identifiable) << renderEnglish(full.verdict);
     EXPECT_TRUE(full.enough) << renderEnglish(full.verdict);
     EXPECT_NE(renderEnglish(full.verdict).find("Enough data"), std::string::npos);
     // Paper Table 1 errors: C_T of order 1e3 nT/m raw (paper: 1000-2500), ~noise after.
     EXPECT_GT(full.ct_before_max, 1000.0);
     EXPECT_LT(full.ct_before_max, 5000.0);
-    // 0.3 nT noise averaged over a 2 s hold at 50 Hz: ~0.6 nT/m typical, max below 2.
-    EXPECT_LT(full.ct_after_max, 2.0);
+    // On the holds: 0.3 nT noise averaged over a 2 s hold at 50 Hz, ~0.6 nT/m typical, max
+    // below 2. With the swept samples (one noisy reading each, ~2 nT/m per gradient entry)
+    // the max is that of several hundred single readings.
+    const ProcedureAssessment held = assessProcedure(tracker.segments(), options);
+    EXPECT_EQ(held.orientations, 72);
+    EXPECT_LT(held.ct_after_max, 2.0);
+    EXPECT_LT(full.ct_after_max, 20.0);
     EXPECT_GT(full.coverage.fraction(), options.min_coverage);
     EXPECT_GE(full.per_axis[2], 66);
 }
@@ -215,7 +224,7 @@ TEST(GuideState, FollowsTheOperatorThroughTheSteps) {
         tracker.add(chunk);
         return guideState(plan, tracker);
     };
-    GuideState g = until(0.5);  // still, but not long enough to count
+    GuideState g = until(0.2);  // still, but not for a window's 0.3 s yet
     EXPECT_EQ(g.step, 0);
     EXPECT_NE(renderEnglish(g.instruction).find("Step 1 of 72"), std::string::npos)
         << renderEnglish(g.instruction);

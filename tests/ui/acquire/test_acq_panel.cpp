@@ -221,7 +221,7 @@ class TestAcqPanel : public QObject {
             store.append(chunk);
             guide.poll();
         };
-        feed(0.4);
+        feed(0.2);  // still, but not for a window (0.3 s) yet
         QCOMPARE(guide.state().step, 0);
         QVERIFY2(guide.instructionText().contains("Step 1 of 72"),
                  qPrintable(guide.instructionText()));
@@ -229,7 +229,7 @@ class TestAcqPanel : public QObject {
         QCOMPARE(guide.state().step, 1);
         QVERIFY2(guide.instructionText().contains("Hold still"),
                  qPrintable(guide.instructionText()));
-        feed(3.0 * 12 - 0.5);  // the first tilt done: turns about z only
+        feed(3.0 * 12 - 1.0);  // the first tilt's last hold: turns about z only
         QCOMPARE(guide.state().step, 12);
         QVERIFY(!guide.assessment().enough);
         QVERIFY2(guide.verdictText().contains("not identifiable"), qPrintable(guide.verdictText()));

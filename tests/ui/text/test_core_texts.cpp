@@ -105,7 +105,7 @@ class TestCoreTexts : public QObject {
         for (const ProcedurePlan& plan : {turntablePlan(), turntablePlan(two)}) {
             GuideRun run(plan);
             // Waiting, holding, moving, a tilt's end, the pass change, finished.
-            for (double t = 0.4; t < run.sim.duration_s() + 1.0; t += 1.3) {
+            for (double t = 0.2; t < run.sim.duration_s() + 1.0; t += 1.3) {
                 run.feed(t);
                 QCOMPARE(run.guide.instructionText(),
                          QString::fromStdString(renderEnglish(run.guide.state().instruction)));
@@ -115,7 +115,8 @@ class TestCoreTexts : public QObject {
             QVERIFY(run.guide.state().finished);
             QVERIFY(run.guide.assessment().enough);
         }
-        ProcedureAssessment none = assessProcedure({}, ProcedureOptions{});
+        ProcedureAssessment none =
+            assessProcedure(std::vector<StaticSegment>{}, ProcedureOptions{});
         QCOMPARE(guideVerdictText(none), QString::fromStdString(renderEnglish(none.verdict)));
     }
 
@@ -130,7 +131,7 @@ class TestCoreTexts : public QObject {
     void chineseGuide() {
         ZhTranslation zh;
         GuideRun run(turntablePlan());
-        run.feed(0.4);
+        run.feed(0.2);
         const QString first = run.guide.instructionText();
         QVERIFY2(first.contains(QString::fromUtf8("下一步")) &&
                      first.contains(QString::fromUtf8("第 1 步")),
@@ -146,7 +147,7 @@ class TestCoreTexts : public QObject {
         for (const QString& s : steps) CHECK_CHINESE(s);
         QVERIFY(steps[12].contains(QString::fromUtf8("倾斜")));   // a new tilt
         QVERIFY(!steps[13].contains(QString::fromUtf8("倾斜")));  // the table turns only
-        run.feed(3.0 * 12 - 0.5);                                 // turns about z only
+        run.feed(3.0 * 12 - 1.0);  // the first tilt's last hold: turns about z only
         QVERIFY2(run.guide.verdictText().contains(QString::fromUtf8("不可辨识")),
                  qPrintable(run.guide.verdictText()));
         CHECK_CHINESE(run.guide.verdictText());
@@ -171,7 +172,8 @@ class TestCoreTexts : public QObject {
                 "next", {makeMessage(MessageCode::GuideNext,
                                      {MessageArg::nested("step", {stepMessage(p2, 72)})})})});
         CHECK_CHINESE(guideInstructionText(p2, change));
-        CHECK_CHINESE(guideVerdictText(assessProcedure({}, ProcedureOptions{})));
+        CHECK_CHINESE(
+            guideVerdictText(assessProcedure(std::vector<StaticSegment>{}, ProcedureOptions{})));
     }
 
     void chineseVerdicts() {

@@ -1,0 +1,146 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// The guide on real widgets, offscreen: a loaded log shows its coverage (the paper's log,
+// no hold in it), an emulator's short steps count, and a custom plan file is followed or
+// refused with its file and line.
+#include <QFile>
+#include <QLabel>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "acquire/guide_panel.h"
+#include "session/session_store.h"
+#include "tensorcal/procedure.h"
+#include "tensorcal/simulation.h"
+#include "ui/calib_test_support.h"
+
+using namespace tensorcal;
+using namespace tensorcal::ui;
+
+namespace {
+
+QString labelText(const GuidePanel& guide, const char* contains) {
+    for (const QLabel* l : guide.findChildren<QLabel*>())
+        if (l->text().contains(QString::fromUtf8(contains))) return l->text();
+    return {};
+}
+
+// Streams the simulated operator through the store at rate_Hz, as the Acquire tab does.
+void follow(SessionStore& store, GuidePanel& guide, const ProcedurePlan& plan, double rate_Hz) {
+    SimulationOptions o = paperScenario();
+    o.noise_nT = 0.3;
+    ProcedureSimulator sim(o, plan);
+    std::vector<Sample> chunk;
+    for (std::size_t i = 0; static_cast<double>(i) / rate_Hz <= sim.duration_s(); ++i) {
+        chunk.push_back(sim.sampleAt(static_cast<double>(i) / rate_Hz));
+        if (chunk.size() == 7) {
+            store.append(chunk);
+            chunk.clear();
+            guide.poll();
+        }
+    }
+    store.append(chunk);
+    guide.refresh();
+}
+
+}  // namespace
+
+class TestGuidePanel : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() { useTestSettings("test_guide_panel"); }
+
+    // The paper's log: 360 orientations turned through, never held. Its calibration reaches
+    // rank 24 of 24; the guide says enough, with the orientations it swept.
+    void loadedLogShowsItsCoverage() {
+        SessionStore store;
+        GuidePanel guide(&store);
+        guide.resize(420, 700);
+        guide.show();
+        store.replace(simulate(paperScenario()).log, "paper.csv");
+        guide.refresh();
+        const ProcedureAssessment& a = guide.assessment();
+        QCOMPARE(a.held, 0);
+        QVERIFY2(a.swept > 280 && a.swept <= 300, qPrintable(QString::number(a.swept)));
+        QVERIFY(a.enough);
+        QVERIFY2(guide.verdictText().startsWith(
+                     QString("Enough data: %1 orientations").arg(a.orientations)),
+                 qPrintable(guide.verdictText()));
+        const QString counts = labelText(guide, "held still");
+        QCOMPARE(counts.left(counts.indexOf(" Reached")),
+                 QString("%1 orientations: 0 held still, %1 swept while turning.").arg(a.swept));
+        QVERIFY2(labelText(guide, "equal-area cells")
+                     .contains(QString("%1 of 72 equal-area cells").arg(a.coverage.covered())),
+                 qPrintable(labelText(guide, "equal-area cells")));
+        QVERIFY(a.coverage.covered() > 14);  // the 20 % the verdict asks for
+        // The 10 Hz rate and its 4-sample window are said.
+        QVERIFY2(labelText(guide, "Still means").contains("for 4 samples"),
+                 qPrintable(labelText(guide, "Still means")));
+    }
+
+    // An emulator's 0.5 s steps at 10 Hz: each step is a hold of 5-6 samples.
+    void shortStepsCount() {
+        SessionStore store;
+        GuidePanel guide(&store);
+        PlanOptions po;
+        po.hold_s = 0.5;
+        po.move_s = 0.5;
+        const ProcedurePlan plan = turntablePlan(po);
+        guide.setPlan(plan);
+        follow(store, guide, plan, 10.0);
+        QCOMPARE(guide.state().step, 72);
+        QVERIFY(guide.state().finished);
+        QCOMPARE(guide.assessment().held, 72);
+        QVERIFY(guide.assessment().enough);
+        QVERIFY2(guide.instructionText().contains("All 72 steps recorded"),
+                 qPrintable(guide.instructionText()));
+    }
+
+    void customPlanFromAFile() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("three.plan");
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(
+            "# three tilts, four headings\nhold_s 0.5\nmove_s 0.5\n"
+            "step x 0 0\nstep x 0 90\nstep x 0 180\nstep x 0 270\n"
+            "step x 60 0\nstep x 60 90\nstep x 60 180\nstep x 60 270\n"
+            "step y 45 0\nstep y 45 90\nstep y 45 180\nstep y 45 270\n");
+        f.close();
+        SessionStore store;
+        GuidePanel guide(&store);
+        QVERIFY(guide.findChild<QPushButton*>("guideLoadPlan"));
+        QVERIFY2(guide.planText().contains("the default turntable plan, 72 steps"),
+                 qPrintable(guide.planText()));
+        QString error;
+        QVERIFY2(guide.loadPlan(path, &error), qPrintable(error));
+        QCOMPARE(guide.planText(), QString("Plan: three.plan, 12 steps."));
+        const QStringList steps = guide.stepTexts();
+        QCOMPARE(steps.size(), 12);
+        QCOMPARE(steps[9],
+                 QString::fromUtf8("Step 10 of 12: turn the table to 90\u00b0, hold 0.5 s."));
+        follow(store, guide, guide.plan(), 25.0);
+        QCOMPARE(guide.state().step, 12);
+        QVERIFY2(guide.instructionText().contains("All 12 steps recorded"),
+                 qPrintable(guide.instructionText()));
+
+        // A bad file: refused with its name and line, the plan kept.
+        const QString bad = dir.filePath("bad.plan");
+        QFile b(bad);
+        QVERIFY(b.open(QIODevice::WriteOnly));
+        b.write("step x 0 0\nstep x 0 ninety\n");
+        b.close();
+        QVERIFY(!guide.loadPlan(bad, &error));
+        QVERIFY2(error.startsWith(bad + ", line 2: a step is 'step x|y TILT HEADING'"),
+                 qPrintable(error));
+        QCOMPARE(guide.plan().steps.size(), std::size_t(12));
+        QCOMPARE(guide.planText(), QString("Plan: three.plan, 12 steps."));
+        // Back to the built-in plan.
+        guide.findChild<QPushButton*>("guideDefaultPlan")->click();
+        QCOMPARE(guide.stepTexts().size(), 72);
+        QVERIFY(guide.planText().contains("default"));
+    }
+};
+
+QTEST_MAIN(TestGuidePanel)
+#include "test_guide_panel.moc"

@@ -9,7 +9,10 @@
 #include <QTranslator>
 #include <cstdio>
 
+#include "acquire/acquisition_panel.h"
+#include "session/journal_session.h"
 #include "shell/app_resources.h"
+#include "shell/guarded_application.h"
 #include "shell/main_window.h"
 #include "tensorcal/version.h"
 
@@ -55,7 +58,7 @@ int main(int argc, char** argv) {
         parser.process(core);  // prints and exits
         return 0;
     }
-    QApplication app(argc, argv);
+    tensorcal::ui::GuardedApplication app(argc, argv);      // an escaping exception is shown
     QApplication::setWindowIcon(tensorcal::ui::appIcon());  // dialogs too
 
     QCommandLineParser parser;
@@ -73,6 +76,10 @@ int main(int argc, char** argv) {
         QApplication::installTranslator(&translator);
 
     tensorcal::ui::MainWindow window;
+    tensorcal::ui::GuardedApplication::setJournalPathProvider([&window] {
+        const tensorcal::ui::JournalSession* j = window.acquisition()->journal();
+        return j && !j->currentPath().isEmpty() ? j->currentPath() : QString();
+    });
     window.show();
     const QStringList args = parser.positionalArguments();
     if (!args.isEmpty()) {
@@ -80,5 +87,7 @@ int main(int argc, char** argv) {
     } else if (parser.isSet(demo)) {
         QTimer::singleShot(0, &window, [&] { window.startDemo(); });
     }
-    return QApplication::exec();
+    const int rc = QApplication::exec();
+    tensorcal::ui::GuardedApplication::setJournalPathProvider({});  // the window goes first
+    return rc;
 }

@@ -15,6 +15,7 @@ AcqBanner::AcqBanner(QWidget* parent) : QFrame(parent) {
     first_ = new QPushButton(this);
     second_ = new QPushButton(this);
     auto* close = new QPushButton(tr("Dismiss"), this);
+    close->setObjectName("bannerDismiss");
     close->setFlat(true);
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(8, 4, 8, 4);
@@ -32,7 +33,11 @@ AcqBanner::AcqBanner(QWidget* parent) : QFrame(parent) {
         dismiss();
         if (run) run();
     });
-    connect(close, &QPushButton::clicked, this, &AcqBanner::dismiss);
+    connect(close, &QPushButton::clicked, this, [this] {
+        auto run = std::move(on_dismiss_);
+        dismiss();
+        if (run) run();
+    });
     setVisible(false);
 }
 
@@ -48,6 +53,7 @@ void AcqBanner::post(Kind kind, const QString& text, const QString& action1,
     first_->setVisible(!action1.isEmpty());
     second_->setText(action2);
     second_->setVisible(!action2.isEmpty());
+    on_dismiss_ = {};
     run1_ = std::move(run1);
     run2_ = std::move(run2);
     setVisible(true);

@@ -21,6 +21,9 @@ class AcqBanner : public QFrame {
               std::function<void()> run1 = {}, const QString& action2 = {},
               std::function<void()> run2 = {});
     void dismiss();
+    // What the operator's Dismiss does besides hiding, for the banner posted last (post()
+    // clears it; dismiss() from code does not run it).
+    void setOnDismiss(std::function<void()> run) { on_dismiss_ = std::move(run); }
     QString text() const;
     QPushButton* button(int index) const { return index == 0 ? first_ : second_; }
 
@@ -28,7 +31,7 @@ class AcqBanner : public QFrame {
     QLabel* label_ = nullptr;
     QPushButton* first_ = nullptr;
     QPushButton* second_ = nullptr;
-    std::function<void()> run1_, run2_;
+    std::function<void()> run1_, run2_, on_dismiss_;
 };
 
 }  // namespace tensorcal::ui

@@ -247,6 +247,8 @@ void AcquisitionPanel::setSessionMetadata(std::vector<std::pair<std::string, std
     session_meta_ = std::move(meta);
     // A device session in progress takes them at once; a loaded log keeps its own.
     if (device_session_) session_->setMetadata(session_meta_);
+    // The journal's header is written: the details go beside it, for a recovery.
+    if (device_session_ && journal_->writer()) journal_->writeDetails(session_meta_);
 }
 
 bool AcquisitionPanel::endSession() {
@@ -462,6 +464,9 @@ void AcquisitionPanel::checkForRecovery() {
             .arg((f.size() + 1023) / 1024),
         tr("Recover"), [this, path = left.front()] { recover(path); }, tr("Discard"),
         [path = left.front()] { JournalSession::retire(path, ".discarded.csv"); });
+    // Dismissed: kept beside the others (it opens as a log), but not offered at every start.
+    banner_->setOnDismiss(
+        [path = left.front()] { JournalSession::retire(path, ".dismissed.csv"); });
 }
 
 void AcquisitionPanel::recover(const QString& path) {

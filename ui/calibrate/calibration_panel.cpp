@@ -297,6 +297,7 @@ bool CalibrationPanel::startCalibration() {
     stage_shows_run_ = true;
     stage_shows_new_data_ = false;
     showMessage(QString(), false);
+    run_clock_.start();
     runner_->start(std::move(data), options, site);
     setBusy(true);
     QSettings s;
@@ -346,8 +347,15 @@ void CalibrationPanel::onFinished(std::shared_ptr<const CalibrationResult> resul
     progress_->setValue(result->status.code == StatusCode::Cancelled ? 0 : 1000);
     switch (result->status.code) {
         case StatusCode::Cancelled:
-            stage_->setText(tr("Cancelled after %1 ms; the previous result is kept.")
-                                .arg(QString::number(runner_->lastCancelLatencyMs(), 'f', 0)));
+            // Say what is true: how long it ran, and whether there is an earlier result.
+            stage_->setText(
+                (session_->calibration()
+                     ? tr("Cancelled after %1 s (stopped %2 ms after Cancel); the previous "
+                          "calibration is kept.")
+                     : tr("Cancelled after %1 s (stopped %2 ms after Cancel); there is no "
+                          "calibration yet."))
+                    .arg(QString::number(run_clock_.elapsed() / 1000.0, 'f', 1),
+                         QString::number(runner_->lastCancelLatencyMs(), 'f', 0)));
             break;
         case StatusCode::BadInput:
         case StatusCode::IoError:

@@ -3,6 +3,7 @@
 // Calibrate, inspect, export: solver settings, the worker with progress and cancel, the results
 // (invariants, histograms, parameters, verdict), pipelines compared, a calibration applied
 // live, and every export (calibration JSON, corrected log, plots, report PDF).
+#include <QElapsedTimer>
 #include <QWidget>
 #include <memory>
 
@@ -110,6 +111,7 @@ class CalibrationPanel : public QWidget {
     QAction* calibrate_action_ = nullptr;
     QAction* cancel_action_ = nullptr;
     std::shared_ptr<const CalibrationResult> last_result_;
+    QElapsedTimer run_clock_;  // since Calibrate was pressed
     std::uint64_t seen_revision_ = ~std::uint64_t(0);
     // The data the last run saw: the stage label speaks of that run until the data change.
     std::uint64_t run_revision_ = 0;

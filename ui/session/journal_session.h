@@ -7,6 +7,9 @@
 #include <QString>
 #include <QStringList>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "tensorcal/journal.h"
 
@@ -24,8 +27,12 @@ class JournalSession {
     void end();
     JournalWriter* writer() { return writer_ && writer_->isOpen() ? writer_.get() : nullptr; }
     QString currentPath() const { return current_; }
+    // Session details entered after the journal began (its header is already written): kept
+    // beside it in <journal>.details, atomically; recover() adds them to the log's metadata.
+    bool writeDetails(const std::vector<std::pair<std::string, std::string>>& details);
 
-    // Journals left open by an earlier run (excluding the current one), newest first.
+    // Journals left open by an earlier run, newest first: not the current one, nor one that
+    // another running instance holds (each instance holds a lock on its open journal).
     QStringList unfinished() const;
     static JournalRecovery recover(const QString& path);
     // After a recovery or a refusal the journal is renamed, never deleted.
@@ -35,6 +42,7 @@ class JournalSession {
     QString dir_;
     QString current_;
     std::unique_ptr<JournalWriter> writer_;
+    int lock_fd_ = -1;  // flock(2) on the open journal, released with it (or by the OS on a crash)
 };
 
 }  // namespace tensorcal::ui

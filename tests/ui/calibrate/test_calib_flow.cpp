@@ -124,6 +124,14 @@ class TestCalibFlow : public QObject {
         QVERIFY(panel.calibrateButton()->isEnabled());
         QVERIFY(!panel.cancelButton()->isEnabled());
         QVERIFY(!session.calibration());  // a cancelled run never replaces a calibration
+        // Said as it is: how long it ran (at least the 0.4 s waited), and no earlier result.
+        const QLabel* stage = panel.findChild<QLabel*>("stageLabel");
+        QVERIFY(stage);
+        auto ranSeconds = [&] {
+            return stage->text().section("Cancelled after ", 1).section(" s", 0, 0).toDouble();
+        };
+        QVERIFY2(stage->text().endsWith("there is no calibration yet."), qPrintable(stage->text()));
+        QVERIFY2(ranSeconds() >= 0.4 && ranSeconds() < 20.0, qPrintable(stage->text()));
 
         // Calibrate again with the defaults, to the end.
         panel.settings()->restoreDefaults();
@@ -134,6 +142,16 @@ class TestCalibFlow : public QObject {
         QVERIFY(result->identifiable);
         QCOMPARE(int(result->before.size()), 360);
         QVERIFY(panel.results()->banner()->text().contains("Calibrated"));
+        // Cancelled with a calibration in hand: that one is kept, and said to be.
+        panel.settings()->setOptions(slow);
+        QVERIFY(panel.startCalibration());
+        QTest::qWait(200);
+        panel.cancelCalibration();
+        QTRY_VERIFY_WITH_TIMEOUT(!panel.isRunning(), 20000);
+        QVERIFY2(stage->text().endsWith("the previous calibration is kept."),
+                 qPrintable(stage->text()));
+        QCOMPARE(session.calibration(), result);
+        panel.settings()->restoreDefaults();
 
         // The estimate against the simulator's truth (Table 1, 0.5 nT noise).
         const ArrayCorrection truth = relativeTruth(sim.truth);

@@ -1930,6 +1930,10 @@ used</translation>
         <source>Plan: %1, %2 steps.</source>
         <translation>Plan: %1, %2 steps.</translation>
     </message>
+    <message>
+        <source>No hold yet: orientations are counted as the array turns.</source>
+        <translation>No hold yet: orientations are counted as the array turns.</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::HistogramPlot</name>

@@ -1978,6 +1978,10 @@ used</source>
         <source>Plan: %1, %2 steps.</source>
         <translation>计划：%1，共 %2 步。</translation>
     </message>
+    <message>
+        <source>No hold yet: orientations are counted as the array turns.</source>
+        <translation>尚无静止保持：姿态在阵列转动时计数。</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::HistogramPlot</name>

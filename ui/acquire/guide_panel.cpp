@@ -194,8 +194,13 @@ void GuidePanel::poll() {
                      : !tracker_.moving()
                          ? tr("Array still for %1 s.").arg(tracker_.runSeconds(), 0, 'f', 1)
                          : tr("Array moving.");
-    // How a hold is told from a turn, from the data.
-    if (tracker_.noise_nT() > 0.0 && tracker_.rate_Hz() > 0.0)
+    // How a hold is told from a turn, from the data; before the first hold the estimate is
+    // the turning itself, not the noise: not worth a number.
+    const bool any_hold = tracker_.sampleCount() > 0 && !tracker_.segments().empty();
+    if (tracker_.sampleCount() > 0 && !any_hold)
+        motion +=
+            QLatin1Char(' ') + tr("No hold yet: orientations are counted as the array turns.");
+    if (any_hold && tracker_.noise_nT() > 0.0 && tracker_.rate_Hz() > 0.0)
         motion +=
             QLatin1Char(' ') + tr("Still means within the noise (%1 nT) for %2 samples "
                                   "(%3 s at %4 Hz).")

@@ -7,6 +7,7 @@
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <cmath>
 
 #include "acquire/guide_panel.h"
 #include "session/session_store.h"
@@ -73,9 +74,10 @@ class TestGuidePanel : public QObject {
                      .contains(QString("%1 of 72 equal-area cells").arg(a.coverage.covered())),
                  qPrintable(labelText(guide, "equal-area cells")));
         QVERIFY(a.coverage.covered() > 14);  // the 20 % the verdict asks for
-        // The 10 Hz rate and its 4-sample window are said.
-        QVERIFY2(labelText(guide, "Still means").contains("for 4 samples"),
-                 qPrintable(labelText(guide, "Still means")));
+        // No hold: said so, and no "noise" that is the turning itself.
+        QVERIFY2(labelText(guide, "No hold yet").contains("counted as the array turns"),
+                 qPrintable(labelText(guide, "Array")));
+        QVERIFY(labelText(guide, "Still means").isEmpty());
     }
 
     // An emulator's 0.5 s steps at 10 Hz: each step is a hold of 5-6 samples.
@@ -88,6 +90,12 @@ class TestGuidePanel : public QObject {
         const ProcedurePlan plan = turntablePlan(po);
         guide.setPlan(plan);
         follow(store, guide, plan, 10.0);
+        // The 10 Hz rate, its 4-sample window and the simulator's 0.3 nT noise are said.
+        QVERIFY2(labelText(guide, "Still means").contains("for 4 samples (0.4 s at 10 Hz)"),
+                 qPrintable(labelText(guide, "Still means")));
+        const double noise_nT =
+            labelText(guide, "Still means").section("noise (", 1).section(" nT", 0, 0).toDouble();
+        QVERIFY2(std::abs(noise_nT - 0.3) <= 0.03, qPrintable(labelText(guide, "Still means")));
         QCOMPARE(guide.state().step, 72);
         QVERIFY(guide.state().finished);
         QCOMPARE(guide.assessment().held, 72);

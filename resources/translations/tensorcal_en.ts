@@ -1608,6 +1608,10 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <translation>Calibration failed: %1</translation>
     </message>
     <message>
+        <source>Finished in %1 ms: %2</source>
+        <translation>Finished in %1 ms: %2</translation>
+    </message>
+    <message>
         <source>Finished in %1 s: %2</source>
         <translation>Finished in %1 s: %2</translation>
     </message>

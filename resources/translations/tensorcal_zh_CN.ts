@@ -1644,6 +1644,10 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <translation>校正失败：%1</translation>
     </message>
     <message>
+        <source>Finished in %1 ms: %2</source>
+        <translation>用时 %1 ms 完成：%2</translation>
+    </message>
+    <message>
         <source>Finished in %1 s: %2</source>
         <translation>用时 %1 s 完成：%2</translation>
     </message>

@@ -360,14 +360,17 @@ void CalibrationPanel::onFinished(std::shared_ptr<const CalibrationResult> resul
         case StatusCode::BadInput:
         case StatusCode::IoError:
             stage_->setText(tr("Failed."));
-            showMessage(
-                tr("Calibration failed: %1").arg(QString::fromStdString(result->status.message)),
-                true);
+            showMessage(tr("Calibration failed: %1").arg(statusText(result->status)), true);
             break;
         default:
-            stage_->setText(tr("Finished in %1 s: %2")
-                                .arg(QString::number(result->wall_seconds, 'f', 2),
-                                     outcomeTitle(outcomeOf(*result))));
+            // Most fits take milliseconds: "0.00 s" read as if nothing had run.
+            stage_->setText(
+                (result->wall_seconds < 1.0
+                     ? tr("Finished in %1 ms: %2")
+                           .arg(QString::number(std::max(1.0, result->wall_seconds * 1e3), 'f', 0))
+                     : tr("Finished in %1 s: %2")
+                           .arg(QString::number(result->wall_seconds, 'f', 2)))
+                    .arg(outcomeTitle(outcomeOf(*result))));
             prepared_result_ = result;
             result_preparation_ = run_preparation_;
             prepare_model_->setOutliers(run_times_, result->outliers);

@@ -172,6 +172,22 @@ MovingDetection detectMoving(const Dataset& log, const MovingOptions& options) {
     std::vector<char> still(log.samples.size(), 0);
     for (const StaticSegment& seg : segments)
         for (std::size_t i = seg.begin; i < seg.end && i < still.size(); ++i) still[i] = 1;
+    // The detector opens a hold a sample late after an instant jump (the jump is in its first
+    // window); a neighbour that reads the hold's mean within the noise is held too.
+    const double radius2 = 25.9 * std::max(d.noise_nT, 1e-3) * std::max(d.noise_nT, 1e-3);
+    auto matches = [&](std::size_t i, const StaticSegment& seg) {
+        const int ref = firstMeasured(log.samples[i]);
+        if (ref < 0) return false;
+        const Eigen::Vector3d& mean = seg.mean_nT[static_cast<std::size_t>(ref)];
+        return mean.allFinite() &&
+               (log.samples[i].b_nT[static_cast<std::size_t>(ref)] - mean).squaredNorm() <= radius2;
+    };
+    for (const StaticSegment& seg : segments) {
+        for (std::size_t i = seg.begin; i > 0 && !still[i - 1] && matches(i - 1, seg); --i)
+            still[i - 1] = 1;
+        for (std::size_t i = seg.end; i < still.size() && !still[i] && matches(i, seg); ++i)
+            still[i] = 1;
+    }
     for (std::size_t i = 0; i < still.size();) {
         if (still[i]) {
             ++i;

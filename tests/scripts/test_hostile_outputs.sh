@@ -35,6 +35,9 @@ contains "refusing to overwrite an input"
 if [ -x "$bindir/tensorcal-report" ]; then
   expect 1 "$bin" report in.csv cal.json -o in.csv
   contains "is the same file as the input in.csv"
+elif [ "${TENSORCAL_SANITIZED:-0}" = 1 ]; then
+  # The sanitizer preset builds core and the CLI only: no Qt, so no report program.
+  echo "note: tensorcal-report is not in this build (sanitizer preset); its checks skipped"
 else
   fail "tensorcal-report is not built"
 fi

@@ -5,6 +5,10 @@
 # Args: BIN_DIR TESTS_DIR.
 set -euo pipefail
 bin="${1:?bin dir}"
+if [ ! -x "$bin/tensorcal" ] && [ "${TENSORCAL_SANITIZED:-0}" = 1 ]; then
+  echo "note: the GUI is not in this build (sanitizer preset: core and CLI only); skipped"
+  exit 0
+fi
 fail() { echo "test_gui_info: FAIL: $*" >&2; exit 1; }
 headless() { env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM timeout 20 "$bin/tensorcal" "$@"; }
 

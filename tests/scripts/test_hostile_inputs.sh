@@ -10,17 +10,21 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+# AddressSanitizer reserves terabytes of address space for its shadow memory and runs a few
+# times slower: under the sanitizer preset the memory limit goes and the time limit is 30 s.
+vmem=1048576 secs=10
+if [ "${TENSORCAL_SANITIZED:-0}" = 1 ]; then vmem=unlimited secs=30; fi
 # limited CODE CMD...: CMD under 10 s and 1 GB (virtual), output in $work/out, exit code checked.
 limited() {
   local want=$1; shift
-  (ulimit -v 1048576; exec timeout -k 1 10 "$@") >"$work/out" 2>&1
+  (ulimit -v "$vmem"; exec timeout -k 1 "$secs" "$@") >"$work/out" 2>&1
   local got=$?
   [ "$got" -eq "$want" ] || { fail "exit $got (want $want; 124 = over 10 s): $*"; sed 's/^/  | /' "$work/out" | head -5; }
 }
 # piped CODE PRODUCER CMD...: PRODUCER's stdout is CMD's /dev/stdin; same limits on CMD.
 piped() {
   local want=$1 producer=$2; shift 2
-  (ulimit -v 1048576; bash -c "$producer" 2>/dev/null | timeout -k 1 10 "$@") >"$work/out" 2>&1
+  (ulimit -v "$vmem"; bash -c "$producer" 2>/dev/null | timeout -k 1 "$secs" "$@") >"$work/out" 2>&1
   local got=$?
   [ "$got" -eq "$want" ] || { fail "exit $got (want $want): $producer | $*"; sed 's/^/  | /' "$work/out" | head -5; }
 }

@@ -165,7 +165,11 @@ void InvariantPlot::setSeries(const std::vector<Invariants>& before,
     logSeries(invariantColumn(after, kind), &x, &y, &lo, &hi);
     after_->setSamples(x.data(), y.data(), int(x.size()));
     setAxisTitle(QwtPlot::yLeft, QString("%1 (%2)").arg(invariantName(kind), invariantUnit(kind)));
-    setTitle(tr("%1 per sample, before and after correction").arg(invariantName(kind)));
+    // Wraps in a narrow pane (1024 px) instead of losing both ends.
+    QwtText title = this->title();  // keeps styleLogPlot's font
+    title.setText(tr("%1 per sample, before and after correction").arg(invariantName(kind)));
+    title.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
+    setTitle(title);
     setAxisScale(QwtPlot::xBottom, 0.0, double(std::max<std::size_t>(before.size(), 1)) + 1.0);
     setLogRange(this, lo, hi);
     replot();

@@ -127,6 +127,17 @@ std::unique_ptr<ceres::LossFunction> makeLoss(RobustLoss loss, double a) {
     return nullptr;
 }
 
+double robustCost(RobustLoss loss, std::span<const double> e2, double sigma, int p) {
+    const auto rho = makeLoss(loss, lossScale(loss, sigma, p));
+    double c = 0.0;
+    for (double s : e2) {
+        double r[3] = {s, 1.0, 0.0};
+        if (rho) rho->Evaluate(s, r);
+        c += 0.5 * r[0];
+    }
+    return c;
+}
+
 std::vector<int> outlierSamples(std::span<const double> e2, double sigma, int p) {
     std::vector<int> out;
     const double limit = sigma * sigma * chi2Quantile9999(p);
@@ -193,13 +204,7 @@ RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[
     auto cost = [&] {  // the robust cost at the current weights' scale
         double c = 0.0;
         for (int pair = 0; pair < 2; ++pair) {
-            const double a = lossScale(loss, out.sigma_pair[pair], 3);
-            const auto rho = makeLoss(loss, a);
-            for (double s : e2[pair]) {
-                double r[3] = {s, 1.0, 0.0};
-                if (rho) rho->Evaluate(s, r);
-                c += 0.5 * r[0];
-            }
+            c += robustCost(loss, e2[pair], out.sigma_pair[pair], 3);
         }
         return c;
     };

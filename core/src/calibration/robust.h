@@ -26,6 +26,9 @@ namespace tensorcal::detail {
 double chi2Median(int p);
 double chi2Quantile9999(int p);
 
+// The robust cost sum 0.5 rho(e2_i), rho scaled by lossScale(loss, sigma, p); 0.5 sum e2 for None.
+double robustCost(RobustLoss loss, std::span<const double> e2, double sigma, int p);
+
 // sigma from per-sample squared residual norms of p components (0 when empty).
 double madScale(std::span<const double> e2, int p);
 double lossScale(RobustLoss loss, double sigma, int p);

@@ -36,14 +36,7 @@ SiteRobust robustSiteRefit(const SiteProblem& prob, RobustLoss loss, Eigen::Vect
     };
     auto cost = [&] {  // the robust cost at the current scale
         double c = 0.0;
-        for (int p = 0; p < kSitePairs; ++p) {
-            const auto rho = makeLoss(loss, lossScale(loss, sigma_pair[p], 3));
-            for (double s : e2[p]) {
-                double r[3] = {s, 1.0, 0.0};
-                if (rho) rho->Evaluate(s, r);
-                c += 0.5 * r[0];
-            }
-        }
+        for (int p = 0; p < kSitePairs; ++p) c += robustCost(loss, e2[p], sigma_pair[p], 3);
         return c;
     };
     measure();

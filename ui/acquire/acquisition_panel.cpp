@@ -60,6 +60,8 @@ AcquisitionPanel::AcquisitionPanel(SessionStore* session, QWidget* parent)
     cancel_load_->setVisible(false);
     status_ = new QLabel(this);
     status_->setObjectName("acqStatus");
+    // The status names the journal and its rows: it wraps rather than widen the window.
+    status_->setWordWrap(true);
     status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
     auto* split = new QSplitter(Qt::Horizontal, this);

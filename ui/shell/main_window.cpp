@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "shell/main_window.h"
 
+#include <algorithm>
+
 #include <QApplication>
 #include <QCloseEvent>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
 #include <QSettings>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -54,7 +57,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     statusBar()->showMessage(tr("Connect a device, open a log, or start the demo."));
 
     QSettings settings;
-    if (!restoreGeometry(settings.value("window/geometry").toByteArray())) resize(1280, 820);
+    if (!restoreGeometry(settings.value("window/geometry").toByteArray())) {
+        // The first window fits the screen it opens on (a 1024x700 laptop, or no window manager
+        // to shrink it), and is no larger than 1280x820 on a big one.
+        const QRect avail = screen() ? screen()->availableGeometry() : QRect(0, 0, 1280, 820);
+        resize(std::min(1280, avail.width()), std::min(820, avail.height()));
+    }
     restoreState(settings.value("window/state").toByteArray());
 }
 

@@ -214,6 +214,32 @@ class TestLayout : public QObject {
         QVERIFY2(p.isEmpty(), qPrintable(p.join('\n')));
     }
 
+    // The demo streaming at 1024x700: the status line then names the journal and its rows,
+    // and the demo's own source bar is shown; neither may widen the window past the screen.
+    void smallScreenWhileStreaming() {
+        MainWindow window;
+        const QSize size(1024, 700);
+        window.resize(size);
+        window.setMaximumSize(size);
+        QTemporaryDir dir;
+        window.acquisition()->setJournalDirectory(dir.path());
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.acquisition()->startDemo();
+        QTest::qWait(2500);
+        QVERIFY2(!window.acquisition()->statusText().isEmpty(), "the demo shows no status");
+        const QSize need = window.minimumSizeHint();
+        QStringList problems;
+        if (need.width() > size.width() || need.height() > size.height())
+            problems << QString("streaming, the window needs %1x%2 px; what holds it:")
+                            .arg(need.width())
+                            .arg(need.height())
+                     << whatHoldsIt(&window, size);
+        problems << layoutProblems(&window);
+        window.acquisition()->stopSource();
+        QVERIFY2(problems.isEmpty(), qPrintable(problems.join('\n')));
+    }
+
     // TENSORCAL_LAYOUT_SIZE=WxH: one more size, e.g. to see what a smaller screen breaks.
     void extraSize() {
         const QStringList wh = qEnvironmentVariable("TENSORCAL_LAYOUT_SIZE").split('x');

@@ -998,14 +998,6 @@
         <translation>Model: %1; objective: %2</translation>
     </message>
     <message>
-        <source>Samples: %1; seed: %2; wall time: %3 s</source>
-        <translation>Samples: %1; seed: %2; wall time: %3 s</translation>
-    </message>
-    <message>
-        <source>Stage %1: %2 iterations, %3 evaluations, cost %4 -&gt; %5, %6 s</source>
-        <translation>Stage %1: %2 iterations, %3 evaluations, cost %4 -&gt; %5, %6 s</translation>
-    </message>
-    <message>
         <source>Final cost %1; Jacobian condition number %2; noise sigma %3 %4</source>
         <translation>Final cost %1; Jacobian condition number %2; noise sigma %3 %4</translation>
     </message>
@@ -1052,6 +1044,42 @@
     <message>
         <source>Validation (%1 folds): %2.</source>
         <translation>Validation (%1 folds): %2.</translation>
+    </message>
+    <message>
+        <source>Samples: %1; seed: %2; wall time: %3</source>
+        <translation>Samples: %1; seed: %2; wall time: %3</translation>
+    </message>
+    <message>
+        <source>Stage %1: %2, %3, cost %4 -&gt; %5, %6</source>
+        <translation>Stage %1: %2, %3, cost %4 -&gt; %5, %6</translation>
+    </message>
+    <message>
+        <source>1 iteration</source>
+        <translation>1 iteration</translation>
+    </message>
+    <message>
+        <source>%1 iterations</source>
+        <translation>%1 iterations</translation>
+    </message>
+    <message>
+        <source>1 evaluation</source>
+        <translation>1 evaluation</translation>
+    </message>
+    <message>
+        <source>%1 evaluations</source>
+        <translation>%1 evaluations</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
+        <source>under 0.1 ms</source>
+        <translation>under 0.1 ms</translation>
     </message>
 </context>
 <context>
@@ -1241,6 +1269,18 @@
     <message>
         <source>%1 unreadable lines</source>
         <translation>%1 unreadable lines</translation>
+    </message>
+    <message>
+        <source>1 checksum error</source>
+        <translation>1 checksum error</translation>
+    </message>
+    <message>
+        <source>1 sequence gap (%1 missing)</source>
+        <translation>1 sequence gap (%1 missing)</translation>
+    </message>
+    <message>
+        <source>1 unreadable line</source>
+        <translation>1 unreadable line</translation>
     </message>
 </context>
 <context>

@@ -1030,14 +1030,6 @@
         <translation>模型：%1；目标：%2</translation>
     </message>
     <message>
-        <source>Samples: %1; seed: %2; wall time: %3 s</source>
-        <translation>样本：%1；种子：%2；耗时：%3 s</translation>
-    </message>
-    <message>
-        <source>Stage %1: %2 iterations, %3 evaluations, cost %4 -&gt; %5, %6 s</source>
-        <translation>阶段 %1：%2 次迭代，%3 次求值，代价 %4 -&gt; %5，%6 s</translation>
-    </message>
-    <message>
         <source>Final cost %1; Jacobian condition number %2; noise sigma %3 %4</source>
         <translation>最终代价 %1；雅可比条件数 %2；噪声标准差 %3 %4</translation>
     </message>
@@ -1084,6 +1076,42 @@
     <message>
         <source>Validation (%1 folds): %2.</source>
         <translation>验证（%1 折）：%2。</translation>
+    </message>
+    <message>
+        <source>Samples: %1; seed: %2; wall time: %3</source>
+        <translation>样本：%1；种子：%2；耗时：%3</translation>
+    </message>
+    <message>
+        <source>Stage %1: %2, %3, cost %4 -&gt; %5, %6</source>
+        <translation>阶段 %1：%2，%3，代价 %4 -&gt; %5，%6</translation>
+    </message>
+    <message>
+        <source>1 iteration</source>
+        <translation>1 次迭代</translation>
+    </message>
+    <message>
+        <source>%1 iterations</source>
+        <translation>%1 次迭代</translation>
+    </message>
+    <message>
+        <source>1 evaluation</source>
+        <translation>1 次求值</translation>
+    </message>
+    <message>
+        <source>%1 evaluations</source>
+        <translation>%1 次求值</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 秒</translation>
+    </message>
+    <message>
+        <source>%1 ms</source>
+        <translation>%1 毫秒</translation>
+    </message>
+    <message>
+        <source>under 0.1 ms</source>
+        <translation>不到 0.1 毫秒</translation>
     </message>
 </context>
 <context>
@@ -1273,6 +1301,18 @@
     <message>
         <source>%1 unreadable lines</source>
         <translation>%1 行无法读取</translation>
+    </message>
+    <message>
+        <source>1 checksum error</source>
+        <translation>1 个校验和错误</translation>
+    </message>
+    <message>
+        <source>1 sequence gap (%1 missing)</source>
+        <translation>1 处序号间断（缺失 %1）</translation>
+    </message>
+    <message>
+        <source>1 unreadable line</source>
+        <translation>1 行无法读取</translation>
     </message>
 </context>
 <context>

@@ -511,12 +511,17 @@ void AcquisitionPanel::updateStatus() {
     parts << tr("%L1 samples").arg(session_->size());
     if (dynamic_cast<SerialSource*>(source_.get()) || last_status_.checksum_errors ||
         last_status_.seq_gaps)
-        parts << tr("%1 checksum errors").arg(last_status_.checksum_errors)
-              << tr("%1 sequence gaps (%2 missing)")
-                     .arg(last_status_.seq_gaps)
-                     .arg(last_status_.seq_missing);
+        parts << (last_status_.checksum_errors == 1
+                      ? tr("1 checksum error")
+                      : tr("%1 checksum errors").arg(last_status_.checksum_errors))
+              << (last_status_.seq_gaps == 1
+                      ? tr("1 sequence gap (%1 missing)").arg(last_status_.seq_missing)
+                      : tr("%1 sequence gaps (%2 missing)")
+                            .arg(last_status_.seq_gaps)
+                            .arg(last_status_.seq_missing));
     // CSV mode has no checksum or sequence: a broken row shows here or nowhere.
-    if (last_status_.malformed) parts << tr("%1 unreadable lines").arg(last_status_.malformed);
+    if (last_status_.malformed == 1) parts << tr("1 unreadable line");
+    if (last_status_.malformed > 1) parts << tr("%1 unreadable lines").arg(last_status_.malformed);
     // Where the journal is, so the operator can find it (the folder is in the tooltip).
     if (JournalWriter* j = journal_->writer()) {
         parts << tr("journal %1: %L2 rows on disk")

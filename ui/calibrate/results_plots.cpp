@@ -129,6 +129,8 @@ void styleLogPlot(QwtPlot* plot, const QString& title, const QString& x_title,
     plot->setAxisTitle(QwtPlot::yLeft, y_title);
     plot->setAxisScaleEngine(QwtPlot::yLeft, new QwtLogScaleEngine);
     setPowerOfTenLabels(plot, QwtPlot::yLeft);
+    // Empty, a log axis autoscales to 1e-150..1: show the usual span of C_T until data comes.
+    setLogRange(plot, 1.0, 1e4);
     auto* grid = new QwtPlotGrid;
     grid->setMajorPen(QPen(QColor(220, 220, 220), 0.0, Qt::DotLine));
     grid->attach(plot);

@@ -200,6 +200,28 @@ QString fitDescription(const CalibrationResult& r) {
         .arg(modelName(r.model), objectiveWithResidual(r), pipelineName(r.pipeline_used));
 }
 
+namespace {
+QString iterationsText(int n) {
+    if (n == 1) return QCoreApplication::translate("Results", "1 iteration");
+    return QCoreApplication::translate("Results", "%1 iterations").arg(n);
+}
+
+QString evaluationsText(int n) {
+    if (n == 1) return QCoreApplication::translate("Results", "1 evaluation");
+    return QCoreApplication::translate("Results", "%1 evaluations").arg(n);
+}
+
+// A stage of a fast fit takes well under 10 ms: "0.00 s" would say it took no time at all.
+QString durationText(double seconds) {
+    if (seconds >= 1.0)
+        return QCoreApplication::translate("Results", "%1 s").arg(QString::number(seconds, 'f', 2));
+    const double ms = seconds * 1e3;
+    if (ms < 0.1) return QCoreApplication::translate("Results", "under 0.1 ms");
+    return QCoreApplication::translate("Results", "%1 ms")
+        .arg(QString::number(ms, 'f', ms < 10.0 ? 1 : 0));
+}
+}  // namespace
+
 QStringList solverSummaryLines(const CalibrationResult& r) {
     QStringList out;
     QString pipeline = pipelineName(r.pipeline_used);
@@ -212,22 +234,19 @@ QStringList solverSummaryLines(const CalibrationResult& r) {
     out << QCoreApplication::translate("Results", "Model: %1; objective: %2")
                .arg(modelName(r.model), objectiveWithResidual(r));
     if (r.wall_seconds > 0.0)
-        out << QCoreApplication::translate("Results", "Samples: %1; seed: %2; wall time: %3 s")
+        out << QCoreApplication::translate("Results", "Samples: %1; seed: %2; wall time: %3")
                    .arg(r.samples)
                    .arg(qulonglong(r.seed))
-                   .arg(QString::number(r.wall_seconds, 'f', 2));
+                   .arg(durationText(r.wall_seconds));
     else
         out << QCoreApplication::translate("Results", "Samples: %1; seed: %2")
                    .arg(r.samples)
                    .arg(qulonglong(r.seed));
     for (const StageSummary& s : r.stages) {
-        QString line =
-            QCoreApplication::translate(
-                "Results", "Stage %1: %2 iterations, %3 evaluations, cost %4 -> %5, %6 s")
-                .arg(stageName(s.stage))
-                .arg(s.iterations)
-                .arg(s.evaluations)
-                .arg(num(s.initial_cost), num(s.final_cost), QString::number(s.seconds, 'f', 2));
+        QString line = QCoreApplication::translate("Results", "Stage %1: %2, %3, cost %4 -> %5, %6")
+                           .arg(stageName(s.stage), iterationsText(s.iterations),
+                                evaluationsText(s.evaluations), num(s.initial_cost),
+                                num(s.final_cost), durationText(s.seconds));
         if (!s.message.empty()) line += " (" + QString::fromStdString(s.message) + ")";
         out << line;
     }

@@ -72,6 +72,7 @@ HistogramPlot::HistogramPlot(QWidget* parent) : QwtPlot(parent) {
     // Counts are linear, the values logarithmic.
     setAxisScaleEngine(QwtPlot::yLeft, new QwtLinearScaleEngine);
     setAxisScaleDraw(QwtPlot::yLeft, new QwtScaleDraw);
+    setAxisAutoScale(QwtPlot::yLeft);  // counts: linear, from the data
     setAxisScaleEngine(QwtPlot::xBottom, new QwtLogScaleEngine);
     setPowerOfTenLabels(this, QwtPlot::xBottom);
     before_ = makeHistogram(this, tr("before"), beforeColour());

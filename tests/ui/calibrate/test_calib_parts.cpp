@@ -290,6 +290,31 @@ class TestCalibParts : public QObject {
         QVERIFY(!fitDescription(r).contains("residual"));
     }
 
+    // A fast fit's times in ms (never "0.00 s"), and counts in the singular when they are 1.
+    void summaryTimesAndCounts() {
+        CalibrationResult r;
+        r.samples = 360;
+        r.wall_seconds = 0.0034;
+        StageSummary closed;
+        closed.stage = "linear";
+        closed.iterations = 1;
+        closed.evaluations = 2;
+        closed.seconds = 0.00004;
+        StageSummary lm;
+        lm.stage = "levenberg-marquardt";
+        lm.iterations = 12;
+        lm.evaluations = 1;
+        lm.seconds = 1.5;
+        r.stages = {closed, lm};
+        const QString lines = solverSummaryLines(r).join('\n');
+        QVERIFY2(lines.contains("wall time: 3.4 ms"), qPrintable(lines));
+        QVERIFY2(lines.contains(": 1 iteration, 2 evaluations,"), qPrintable(lines));
+        QVERIFY2(lines.contains("under 0.1 ms"), qPrintable(lines));
+        QVERIFY2(lines.contains(": 12 iterations, 1 evaluation,"), qPrintable(lines));
+        QVERIFY2(lines.contains("1.50 s"), qPrintable(lines));
+        QVERIFY2(!lines.contains("0.00 s") && !lines.contains("1 iterations"), qPrintable(lines));
+    }
+
     void objectiveNamesDropCWhenItIsZero() {
         CalibrationResult r;
         r.objective = Objective::CT;

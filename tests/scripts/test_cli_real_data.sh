@@ -18,18 +18,19 @@ fail() { echo "FAIL: $*"; exit 1; }
 # "|B|-F before  max X  rms Y" -> Y
 rms_of() { awk -v key="$2" '$0 ~ key { for (i = 1; i <= NF; ++i) if ($i == "rms") print $(i + 1) }' "$1"; }
 
-# broad: columns t_s, mag_x/y/z_uT (uT -> nT).
-{
-    printf '# tensorcal-log v1\n# layout=single\nt,b1x,b1y,b1z\n'
-    awk -F, 'NR > 1 { printf "%s,%.1f,%.1f,%.1f\n", $1, $2 * 1000, $3 * 1000, $4 * 1000 }' \
-        "$TESTS/data/broad/02_undisturbed_slow_rotation_B_every20.csv"
-} >"$TMP/broad.csv"
-# ck-explorer: ax,ay,az,mx,my,mz (gauss -> nT), no time column: 0.01 s per row.
-{
-    printf '# tensorcal-log v1\n# layout=single\nt,b1x,b1y,b1z\n'
-    awk -F, 'NR > 1 { printf "%.2f,%.1f,%.1f,%.1f\n", (NR - 2) * 0.01, $4 * 1e5, $5 * 1e5, $6 * 1e5 }' \
-        "$TESTS/data/ck-explorer/acc_mag_log_first4000.csv"
-} >"$TMP/ck.csv"
+# The captures as their producers wrote them, through `tensorcal-cli import` as a user would:
+# broad's t_s, mag_x/y/z_uT (unit from the names); ck-explorer's ax..mz, whose unit (gauss)
+# and rate are not in the file, so import must refuse until both are given.
+"$CLI" import "$TESTS/data/broad/02_undisturbed_slow_rotation_B_every20.csv" -o "$TMP/broad.csv" \
+    >"$TMP/import.txt" 2>&1 || { cat "$TMP/import.txt"; fail "import broad"; }
+grep -q 'b1x <- mag_x_uT' "$TMP/import.txt" || fail "import broad: mapping not shown"
+ck="$TESTS/data/ck-explorer/acc_mag_log_first4000.csv"
+"$CLI" import "$ck" -o "$TMP/ck.csv" >"$TMP/import.txt" 2>&1
+rc=$?
+[ $rc -eq 2 ] && grep -q -- '--unit' "$TMP/import.txt" || fail "import ck without a unit: exit $rc"
+[ -e "$TMP/ck.csv" ] && fail "import ck without a unit wrote a file"
+"$CLI" import "$ck" --unit G --rate-Hz 100 -o "$TMP/ck.csv" >"$TMP/import.txt" 2>&1 ||
+    { cat "$TMP/import.txt"; fail "import ck"; }
 
 for name in broad ck; do
     "$CLI" calibrate "$TMP/$name.csv" --model scalar -o "$TMP/$name.json" -q >"$TMP/$name.txt" 2>&1

@@ -2134,6 +2134,14 @@ used</translation>
         <source>%1 unreadable rows skipped: %2 (first: %3).</source>
         <translation>%1 unreadable rows skipped: %2 (first: %3).</translation>
     </message>
+    <message>
+        <source>%1 is not a TensorCal log, and reading it as another program's CSV failed: %2. Name its columns, unit or rate with: tensorcal-cli import FILE --field X,Y,Z --unit uT --rate-Hz 100 -o log.csv</source>
+        <translation>%1 is not a TensorCal log, and reading it as another program's CSV failed: %2. Name its columns, unit or rate with: tensorcal-cli import FILE --field X,Y,Z --unit uT --rate-Hz 100 -o log.csv</translation>
+    </message>
+    <message>
+        <source>Imported from another program's CSV: %1.</source>
+        <translation>Imported from another program's CSV: %1.</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::MainWindow</name>

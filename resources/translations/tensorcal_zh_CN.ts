@@ -2182,6 +2182,14 @@ used</source>
         <source>%1 unreadable rows skipped: %2 (first: %3).</source>
         <translation>跳过了 %1 个无法读取的行：%2（第一个：%3）。</translation>
     </message>
+    <message>
+        <source>%1 is not a TensorCal log, and reading it as another program's CSV failed: %2. Name its columns, unit or rate with: tensorcal-cli import FILE --field X,Y,Z --unit uT --rate-Hz 100 -o log.csv</source>
+        <translation>%1 不是 TensorCal 日志，按其他程序的 CSV 读取也失败：%2。请用以下命令指明列、单位或采样率：tensorcal-cli import FILE --field X,Y,Z --unit uT --rate-Hz 100 -o log.csv</translation>
+    </message>
+    <message>
+        <source>Imported from another program's CSV: %1.</source>
+        <translation>已从其他程序的 CSV 导入：%1。</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::MainWindow</name>

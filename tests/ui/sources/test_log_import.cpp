@@ -1,0 +1,85 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Opening another program's CSV in the GUI: the BROAD capture as its producer wrote it loads
+// (its unit is in the column names), the ck-explorer board's (no unit, no time) is refused
+// with what to name, and a real tensorcal log still goes to the log reader.
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "sources/log_loader.h"
+#include "tensorcal/log_io.h"
+#include "tensorcal/simulation.h"
+
+using namespace tensorcal;
+using namespace tensorcal::ui;
+
+class TestLogImport : public QObject {
+    Q_OBJECT
+    struct Outcome {
+        std::shared_ptr<Dataset> log;
+        QString note, error;
+    };
+    static Outcome load(const QString& path) {
+        LogLoader loader;
+        Outcome out;
+        bool done = false;
+        connect(&loader, &LogLoader::loaded,
+                [&](const QString&, std::shared_ptr<Dataset> l, const QString& n) {
+                    out.log = std::move(l);
+                    out.note = n;
+                    done = true;
+                });
+        connect(&loader, &LogLoader::failed, [&](const QString&, const QString& m) {
+            out.error = m;
+            done = true;
+        });
+        loader.load(path);
+        if (!QTest::qWaitFor([&] { return done; }, 20000)) out.error = "timed out";
+        return out;
+    }
+
+  private slots:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("TensorCalTest");
+        QCoreApplication::setApplicationName("test_log_import");
+    }
+
+    void broadCaptureLoadsAsItIs() {
+        const QString path =
+            QString(TENSORCAL_TEST_DATA) + "/broad/02_undisturbed_slow_rotation_B_every20.csv";
+        const Outcome o = load(path);
+        QVERIFY2(o.error.isEmpty(), qPrintable(o.error));
+        QVERIFY(o.log);
+        QCOMPARE(o.log->geometry.sensorCount(), 1);
+        // Every data row of the slice (its first line is the header).
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const int rows = int(f.readAll().count('\n')) - 1;
+        QCOMPARE(int(o.log->samples.size()), rows);
+        // First row of the file: 0.4058 uT -> 405.8 nT, exactly the decimal.
+        QCOMPARE(o.log->samples[0].b_nT[0].x(), 405.8);
+        QVERIFY2(o.note.contains("Imported") && o.note.contains("mag_x_uT"), qPrintable(o.note));
+    }
+
+    void boardWithoutUnitSaysWhatToName() {
+        const Outcome o =
+            load(QString(TENSORCAL_TEST_DATA) + "/ck-explorer/acc_mag_log_first4000.csv");
+        QVERIFY(!o.log);
+        QVERIFY2(o.error.contains("is not a TensorCal log") && o.error.contains("--unit") &&
+                     o.error.contains("tensorcal-cli import"),
+                 qPrintable(o.error));
+    }
+
+    void aTensorcalLogStillGoesToTheReader() {
+        QTemporaryDir dir;
+        const QString path = dir.filePath("paper.csv");
+        QVERIFY(writeLog(path.toStdString(), simulate(paperScenario()).log).ok());
+        const Outcome o = load(path);
+        QVERIFY2(o.error.isEmpty(), qPrintable(o.error));
+        QCOMPARE(int(o.log->samples.size()), 360);
+        QVERIFY(!o.note.contains("Imported"));
+    }
+};
+
+QTEST_MAIN(TestLogImport)
+#include "test_log_import.moc"

@@ -1735,6 +1735,10 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <source>Cancelled after %1 s (stopped %2 ms after Cancel); there is no calibration yet.</source>
         <translation>Cancelled after %1 s (stopped %2 ms after Cancel); there is no calibration yet.</translation>
     </message>
+    <message>
+        <source>One sensor in this log: the error model is set to scalar (|B| = F), the one that applies to a single sensor.</source>
+        <translation>One sensor in this log: the error model is set to scalar (|B| = F), the one that applies to a single sensor.</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CompareView</name>

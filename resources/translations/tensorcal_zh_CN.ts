@@ -1783,6 +1783,10 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
         <source>Cancelled after %1 s (stopped %2 ms after Cancel); there is no calibration yet.</source>
         <translation>已在 %1 秒后取消（按下取消后 %2 毫秒停止）；尚无校正结果。</translation>
     </message>
+    <message>
+        <source>One sensor in this log: the error model is set to scalar (|B| = F), the one that applies to a single sensor.</source>
+        <translation>此日志只有一个传感器：误差模型已设为标量（|B| = F），这是单个传感器适用的模型。</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CompareView</name>

@@ -242,6 +242,20 @@ bool CalibrationPanel::startCalibration() {
         return false;
     }
     const Dataset& log = prepared.log;
+    // One sensor (an imported board or IMU): only the scalar model applies; the others need
+    // the cross's four. Said, not silently swapped.
+    QString model_note;
+    if (log.geometry.layout == Layout::Single) {
+        CalibrationOptions o = settings_->options();
+        if (o.model != ModelKind::Scalar) {
+            o.model = ModelKind::Scalar;
+            if (o.objective && *o.objective != Objective::Scalar) o.objective.reset();
+            settings_->setOptions(o);
+            model_note =
+                tr("One sensor in this log: the error model is set to scalar (|B| = F), "
+                   "the one that applies to a single sensor.");
+        }
+    }
     const SiteFitOptions site = settings_->siteOptions();
     const bool site_fit = site.site_gradient || site.temperature != TemperatureModel::None;
     SiteData data;
@@ -296,7 +310,7 @@ bool CalibrationPanel::startCalibration() {
     run_preparation_ = prepared.summary;
     stage_shows_run_ = true;
     stage_shows_new_data_ = false;
-    showMessage(QString(), false);
+    showMessage(model_note, false);
     run_clock_.start();
     runner_->start(std::move(data), options, site);
     setBusy(true);

@@ -2,13 +2,18 @@
 // Opening another program's CSV in the GUI: the BROAD capture as its producer wrote it loads
 // (its unit is in the column names), the ck-explorer board's (no unit, no time) is refused
 // with what to name, and a real tensorcal log still goes to the log reader.
+#include <QLabel>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "calibrate/calib_settings.h"
+#include "calibrate/calibration_panel.h"
+#include "session/session_store.h"
 #include "sources/log_loader.h"
 #include "tensorcal/log_io.h"
 #include "tensorcal/simulation.h"
+#include "ui/calib_test_support.h"
 
 using namespace tensorcal;
 using namespace tensorcal::ui;
@@ -39,10 +44,7 @@ class TestLogImport : public QObject {
     }
 
   private slots:
-    void initTestCase() {
-        QCoreApplication::setOrganizationName("TensorCalTest");
-        QCoreApplication::setApplicationName("test_log_import");
-    }
+    void initTestCase() { useTestSettings("test_log_import"); }
 
     void broadCaptureLoadsAsItIs() {
         const QString path =
@@ -59,6 +61,36 @@ class TestLogImport : public QObject {
         // First row of the file: 0.4058 uT -> 405.8 nT, exactly the decimal.
         QCOMPARE(o.log->samples[0].b_nT[0].x(), 405.8);
         QVERIFY2(o.note.contains("Imported") && o.note.contains("mag_x_uT"), qPrintable(o.note));
+    }
+
+    // Calibrate on the one-sensor capture: the paper model (the default) cannot apply, so the
+    // panel says it uses the scalar model, and the |B| spread falls (as tensorcal-cli's
+    // calibrate --model scalar on the same slice: 1033 -> 839 nT RMS, test_cli_real_data).
+    void oneSensorCalibratesWithTheScalarModel() {
+        const Outcome o = load(QString(TENSORCAL_TEST_DATA) +
+                               "/broad/02_undisturbed_slow_rotation_B_every20.csv");
+        QVERIFY(o.log);
+        SessionStore session;
+        CalibrationPanel panel(&session);
+        panel.resize(1280, 820);
+        panel.show();
+        CalibrationOptions paper;
+        paper.model = ModelKind::Paper;
+        panel.findChild<CalibSettingsWidget*>()->setOptions(paper);
+        session.replace(*o.log, "broad slice");
+        QSignalSpy done(&panel, &CalibrationPanel::calibrationFinished);
+        QVERIFY(panel.startCalibration());
+        QVERIFY(done.wait(60000));
+        const auto r = panel.lastResult();
+        QVERIFY(r);
+        QCOMPARE(r->model, ModelKind::Scalar);
+        QCOMPARE(r->outcome, CalibrationOutcome::Calibrated);
+        QVERIFY2(r->field_after.rms < r->field_before.rms,
+                 qPrintable(QString("%1 -> %2").arg(r->field_before.rms).arg(r->field_after.rms)));
+        bool said = false;
+        for (QLabel* l : panel.findChildren<QLabel*>())
+            said = said || l->text().contains("the error model is set to scalar");
+        QVERIFY(said);
     }
 
     void boardWithoutUnitSaysWhatToName() {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "calibrate/results_view.h"
 
+#include <algorithm>
+
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
@@ -133,7 +135,12 @@ void ResultsView::refresh() {
     if (!temps) lower_->setCurrentIndex(0);
     lower_->setTabEnabled(1, temps);
 
-    const ResidualStats sb = statsOf(before), sa = statsOf(after);
+    // The scalar model has no tensor: its table is the total field error | |B| - F |.
+    const bool field_only =
+        r.before.empty() && (r.field_before.max > 0.0 || r.field_after.max > 0.0);
+    const ResidualStats sb = field_only ? r.field_before : statsOf(before);
+    const ResidualStats sa = field_only ? r.field_after : statsOf(after);
+    const std::size_t shown = field_only ? std::size_t(std::max(0, r.samples)) : before.size();
     auto row = [](const QString& name, double b, double a) {
         // A narrow column must not break a number in two ("4." over "493"): Qt's rich text
         // ignores the nowrap attribute but honours the CSS property.
@@ -142,19 +149,19 @@ void ResultsView::refresh() {
                    "<td align='right' style='white-space:nowrap'>%3</td></tr>")
             .arg(name, QString::number(b, 'g', 4), QString::number(a, 'g', 4));
     };
-    QString html =
-        QString(
-            "<b>%1</b> (%2), %3<table cellspacing='6'>"
-            "<tr><th></th><th>%4</th><th>%5</th></tr>")
-            .arg(invariantName(kind), invariantUnit(kind))
-            .arg(before.size() == 1 ? tr("1 sample") : tr("%L1 samples").arg(before.size()))
-            .arg(tr("before"), tr("after"));
+    QString html = QString(
+                       "<b>%1</b> (%2), %3<table cellspacing='6'>"
+                       "<tr><th></th><th>%4</th><th>%5</th></tr>")
+                       .arg(field_only ? QStringLiteral("| |B| - F |") : invariantName(kind),
+                            field_only ? QStringLiteral("nT") : invariantUnit(kind))
+                       .arg(shown == 1 ? tr("1 sample") : tr("%L1 samples").arg(shown))
+                       .arg(tr("before"), tr("after"));
     html += row(tr("max"), sb.max, sa.max) + row(tr("RMS"), sb.rms, sa.rms) +
             row(tr("median"), sb.p50, sa.p50) + row(tr("95th percentile"), sb.p95, sa.p95) +
             "</table>";
     if (sa.rms > 0.0 && sb.rms > 0.0)
         html += tr("RMS reduced by a factor of %1.").arg(QString::number(sb.rms / sa.rms, 'g', 3));
-    if (r.field_before.max > 0.0 || r.field_after.max > 0.0)
+    if (!field_only && (r.field_before.max > 0.0 || r.field_after.max > 0.0))
         html += "<br>" + tr("Total field error | |B| - F |: before %1, after %2")
                              .arg(statsLine(r.field_before, "nT"), statsLine(r.field_after, "nT"));
     // The site terms: the site's own C_T beside the residual, and what the residual is of.

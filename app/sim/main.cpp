@@ -117,6 +117,11 @@ int runSim(int argc, char** argv) {
                    "time factor: 1 real time, 10 faster, 0 as fast as "
                    "the reader reads")
         ->capture_default_str();
+    double resolution_nT = 0.01;
+    app.add_option("--resolution", resolution_nT,
+                   "digitiser step in nT: readings go out rounded to it, as short numbers "
+                   "(default 0.01; a --replay log is sent as written unless given; 0 = full "
+                   "double precision)");
     app.add_option("--count", eo.count, "stop after N samples (0 = the whole scenario)");
     app.add_flag("--loop", eo.loop, "repeat the scenario until --count or a signal");
     app.add_option("--fault", fault, "inject: none | garbage | drop | checksum | stall | hangup")
@@ -157,6 +162,7 @@ int runSim(int argc, char** argv) {
     if (!sc.replay_path.empty() && app.count("--rate") == 0) sc.rate_Hz = 10.0;
     eo.rate_Hz = !sc.replay_path.empty() && app.count("--rate") ? sc.rate_Hz : 0.0;
     eo.seed = sc.seed;
+    eo.resolution_nT = !sc.replay_path.empty() && !app.count("--resolution") ? 0.0 : resolution_nT;
     std::string why;
     if (!eo.isValid(&why)) {
         std::cerr << "tensorcal-sim: " << why << "\n";

@@ -31,6 +31,9 @@ struct EmulatorOptions {
     bool loop = false;        // start over at the end (seq and time keep increasing)
     int sensors = 4;
     bool send_f_ref = true;  // a $TCF line after each sample that has f_ref
+    // The digitiser's step: readings (and f_ref) go out rounded to it, as short numbers
+    // (47450.11 at 0.01 nT), the way a device sends them. 0 sends every double in full.
+    double resolution_nT = 0.0;
 
     FaultKind fault = FaultKind::None;
     // Per-sample probability of the fault (Garbage, Drop, Checksum, Stall) ...

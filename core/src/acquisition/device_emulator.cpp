@@ -9,6 +9,17 @@
 
 namespace tensorcal {
 namespace {
+
+// `v` rounded to a multiple of `step`. A step of 10^-k divides by 10^k (one rounding), so the
+// value prints as the short decimal (47450.11), where multiplying by 0.01 would not.
+double quantized(double v, double step) {
+    if (std::isnan(v)) return v;
+    const double inv = std::round(1.0 / step);
+    const bool decimal = inv >= 1.0 && std::abs(inv * step - 1.0) < 1e-12;
+    const double units = std::round(decimal ? v * inv : v / step);
+    return decimal ? units / inv : units * step;
+}
+
 // splitmix64: small, deterministic across platforms (std distributions are not).
 std::uint64_t nextRandom(std::uint64_t& state) {
     std::uint64_t z = (state += 0x9E3779B97F4A7C15ULL);
@@ -72,6 +83,8 @@ bool EmulatorOptions::isValid(std::string* why) const {
     if (!(fault_rate >= 0.0 && fault_rate <= 1.0)) return fail("fault rate must be in [0, 1]");
     if (!(stall_s >= 0.0) || !std::isfinite(stall_s)) return fail("stall time must be >= 0 s");
     if (garbage_bytes < 1 || garbage_bytes > 4096) return fail("garbage bytes must be 1..4096");
+    if (!(resolution_nT >= 0.0 && resolution_nT <= 1000.0))
+        return fail("resolution must be in [0, 1000] nT");
     if (fault != FaultKind::None && fault_rate == 0.0 && fault_at_s < 0.0)
         return fail("a fault needs a rate (--fault-rate) or a time (--fault-at)");
     if (fault == FaultKind::Hangup && fault_rate > 0.0 && fault_at_s < 0.0)
@@ -157,6 +170,11 @@ bool DeviceEmulator::next(Emission* out) {
     if (fault && o_.fault == FaultKind::Drop) {
         ++counters_.dropped;
         return true;  // nothing but the time passes; the reader sees a seq gap later
+    }
+    if (o_.resolution_nT > 0.0) {
+        for (int i = 0; i < kMaxSensors; ++i)
+            for (int a = 0; a < 3; ++a) s.b_nT[i](a) = quantized(s.b_nT[i](a), o_.resolution_nT);
+        s.f_ref_nT = quantized(s.f_ref_nT, o_.resolution_nT);
     }
     if (o_.send_f_ref && !std::isnan(s.f_ref_nT)) out->bytes += encodeTCF(seq, t, s.f_ref_nT);
     // Attitude and temperatures go out as $TCA / $TCT just before the sample they belong to.

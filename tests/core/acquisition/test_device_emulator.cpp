@@ -64,6 +64,50 @@ TEST(DeviceEmulator, CleanStreamCarriesEverySampleExactly) {
     }
 }
 
+// A 0.01 nT digitiser: every reading goes out as a decimal with at most two places, within
+// half a step of the simulated value, and reads back as exactly that decimal.
+TEST(DeviceEmulator, ResolutionSendsShortNumbers) {
+    const Dataset log = paperLog();
+    EmulatorOptions o;
+    o.resolution_nT = 0.01;
+    DeviceEmulator emu(log, o);
+    const Played p = play(emu);
+    std::size_t tcs = 0;
+    for (std::size_t start = 0; start < p.bytes.size();) {
+        const std::size_t end = p.bytes.find("\r\n", start);
+        const std::string line = p.bytes.substr(start, end - start);
+        start = end + 2;
+        if (line.rfind("$TCS,", 0) != 0) continue;
+        ++tcs;
+        const std::string body = line.substr(0, line.find('*'));
+        std::size_t field = 0, from = 0;
+        while (from <= body.size()) {
+            std::size_t comma = body.find(',', from);
+            if (comma == std::string::npos) comma = body.size();
+            const std::string cell = body.substr(from, comma - from);
+            if (field >= 3) {  // after $TCS, seq, t: the twelve readings
+                const std::size_t point = cell.find('.');
+                EXPECT_TRUE(point == std::string::npos || cell.size() - point - 1 <= 2) << cell;
+            }
+            ++field;
+            from = comma + 1;
+        }
+        EXPECT_EQ(field, 15u) << line;
+    }
+    EXPECT_EQ(tcs, 360u);
+    const std::vector<Sample> got = parse(p.bytes);
+    ASSERT_EQ(got.size(), 360u);
+    for (std::size_t i = 0; i < got.size(); ++i)
+        for (int s = 0; s < 4; ++s)
+            for (int a = 0; a < 3; ++a) {
+                const double v = got[i].b_nT[s](a), truth = log.samples[i].b_nT[s](a);
+                EXPECT_LE(std::abs(v - truth), 0.005 + 1e-9);
+                EXPECT_EQ(v, std::round(v * 100.0) / 100.0);  // the decimal itself
+            }
+    o.resolution_nT = -1.0;
+    EXPECT_FALSE(o.isValid(nullptr));
+}
+
 TEST(DeviceEmulator, SpeedAndRateRetimeTheStream) {
     EmulatorOptions o;
     o.speed = 10.0;

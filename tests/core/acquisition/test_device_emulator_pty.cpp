@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <termios.h>
 #include <unistd.h>
+#include <cmath>
 
 #include <chrono>
 #include <cstdio>
@@ -150,11 +151,15 @@ TEST(SimPty, PaperScenarioArrivesIntactWithItsTruth) {
     EXPECT_TRUE(r.hung_up);
     ASSERT_EQ(r.samples.size(), 360u);
     EXPECT_EQ(r.counters.checksum_errors + r.counters.seq_gaps + r.counters.malformed, 0u);
-    // Same readings as the core simulator's paper scenario (section 3.1).
+    // Same readings as the core simulator's paper scenario (section 3.1), each component
+    // rounded to the default 0.01 nT digitiser step.
     const SimulationResult expect = simulate(paperScenario());
     for (std::size_t i = 0; i < 360; ++i)
         for (int s = 0; s < 4; ++s)
-            ASSERT_LT((r.samples[i].b_nT[s] - expect.log.samples[i].b_nT[s]).norm(), 1e-6) << i;
+            for (int a = 0; a < 3; ++a)
+                ASSERT_LE(std::abs(r.samples[i].b_nT[s](a) - expect.log.samples[i].b_nT[s](a)),
+                          0.005 + 1e-9)
+                    << i;
     // The truth file holds Table 1's P3 and Q4.
     const CalibrationFileResult cal = readCalibrationFile(truth);
     ASSERT_TRUE(cal.status.ok()) << cal.status.message;
@@ -166,11 +171,26 @@ TEST(SimPty, PaperScenarioArrivesIntactWithItsTruth) {
     for (std::size_t i = 0; i < 360; i += 37) {
         const Eigen::Vector3d b1 = cal.file.correction.sensors[0].apply(r.samples[i].b_nT[0]);
         const Eigen::Vector3d b3 = cal.file.correction.sensors[2].apply(r.samples[i].b_nT[2]);
-        EXPECT_LT((b1 - b3).norm(), 1e-6) << i;
+        EXPECT_LT((b1 - b3).norm(), 0.02) << i;  // two readings' rounding, at most 0.017 nT
     }
     const nlohmann::json st = readStats(stats);
     ASSERT_TRUE(st.is_object());
     EXPECT_EQ(st["samples_written"].get<std::uint64_t>(), 360u);
+}
+
+// --resolution 0: every double in full, the simulator's readings to the last bit.
+TEST(SimPty, ResolutionZeroSendsFullPrecision) {
+    Sim sim({"--scenario", "paper", "--speed", "0", "--resolution", "0", "--count", "40"});
+    ASSERT_TRUE(sim.readSlave()) << sim.stderrText();
+    const int fd = openRaw(sim.slave);
+    ASSERT_GE(fd, 0);
+    const ReadResult r = readPort(fd);
+    ::close(fd);
+    ASSERT_EQ(sim.wait(), 0) << sim.stderrText();
+    ASSERT_EQ(r.samples.size(), 40u);
+    const SimulationResult expect = simulate(paperScenario());
+    for (std::size_t i = 0; i < r.samples.size(); ++i)
+        for (int s = 0; s < 4; ++s) EXPECT_EQ(r.samples[i].b_nT[s], expect.log.samples[i].b_nT[s]);
 }
 
 TEST(SimPty, HangupMidStreamDeliversEveryWrittenSample) {

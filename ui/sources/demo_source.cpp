@@ -6,8 +6,13 @@
 #include <vector>
 
 #include "acquire/acq_pipeline.h"
+#include "tensorcal/device_emulator.h"
 
 namespace tensorcal::ui {
+namespace {
+// The demo's digitiser, as tensorcal-sim's default: readings saved from it are short numbers.
+constexpr double kDemoResolution_nT = 0.01;
+}  // namespace
 
 DemoSource::DemoSource(const DemoOptions& options, QObject* parent)
     : AcqSource(parent), options_(options), speed_(options.speed) {
@@ -69,6 +74,7 @@ void DemoSource::run(AcqPipeline* sink) {
                 break;
             }
             batch.push_back(simulator.sampleAt(t));
+            roundReadings(batch.back(), kDemoResolution_nT);
             ++index;
         }
         sink->push(batch);

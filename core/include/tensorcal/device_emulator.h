@@ -47,6 +47,10 @@ struct EmulatorOptions {
     bool isValid(std::string* why) const;
 };
 
+// Rounds every reading and f_ref of `sample` to a multiple of `step_nT` (> 0), the nearest
+// double of the short decimal (47450.11 at 0.01 nT): what a digitiser sends.
+void roundReadings(Sample& sample, double step_nT);
+
 struct EmulatorCounters {
     std::uint64_t samples_sent = 0;  // sample lines sent intact (what a reader must keep)
     std::uint64_t dropped = 0, bad_checksum = 0, garbage_bursts = 0, garbage_bytes = 0;

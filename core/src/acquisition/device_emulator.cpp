@@ -72,6 +72,12 @@ bool parseFaultKind(const std::string& text, FaultKind* out) {
     return false;
 }
 
+void roundReadings(Sample& sample, double step_nT) {
+    for (int i = 0; i < kMaxSensors; ++i)
+        for (int a = 0; a < 3; ++a) sample.b_nT[i](a) = quantized(sample.b_nT[i](a), step_nT);
+    sample.f_ref_nT = quantized(sample.f_ref_nT, step_nT);
+}
+
 bool EmulatorOptions::isValid(std::string* why) const {
     auto fail = [why](const char* msg) {
         if (why) *why = msg;
@@ -171,11 +177,7 @@ bool DeviceEmulator::next(Emission* out) {
         ++counters_.dropped;
         return true;  // nothing but the time passes; the reader sees a seq gap later
     }
-    if (o_.resolution_nT > 0.0) {
-        for (int i = 0; i < kMaxSensors; ++i)
-            for (int a = 0; a < 3; ++a) s.b_nT[i](a) = quantized(s.b_nT[i](a), o_.resolution_nT);
-        s.f_ref_nT = quantized(s.f_ref_nT, o_.resolution_nT);
-    }
+    if (o_.resolution_nT > 0.0) roundReadings(s, o_.resolution_nT);
     if (o_.send_f_ref && !std::isnan(s.f_ref_nT)) out->bytes += encodeTCF(seq, t, s.f_ref_nT);
     // Attitude and temperatures go out as $TCA / $TCT just before the sample they belong to.
     if (s.hasAttitude()) out->bytes += encodeTCA(seq, t, s.q);

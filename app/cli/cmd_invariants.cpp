@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -118,10 +119,125 @@ void runInTwo(std::size_t n, F f) {
     if (other.joinable()) other.join();
 }
 
+// Per-sample values of the complete samples, in order.
+struct Values {
+    std::vector<double> t, ct, i1, i2;
+    void reserve(std::size_t n) {
+        for (std::vector<double>* v : {&t, &ct, &i1, &i2}) {
+            v->reserve(n);
+            hugepages::advise(v->data(), n * sizeof(double));  // before a page is touched
+        }
+    }
+};
+
+// The invariants computed as the rows are read, block by block, on the reader's threads: no
+// sample outlives its block (a kept sample would cost ~200 bytes of fresh memory per row).
+// Two-pass logs (a pass column) keep their samples instead, to be paired by step afterwards.
+class InvariantsSink final : public LogRowSink {
+  public:
+    explicit InvariantsSink(const CalibrationFile* cal) : cal_(cal) {}
+
+    bool begin(const Dataset& header, std::span<const std::size_t> estimated_rows) override {
+        sensors_ = header.geometry.sensorCount();
+        geometry_ = header.geometry;
+        correction_ = ArrayCorrection::identity(sensors_);
+        // A calibration that does not fit the log is reported after the log's own errors.
+        usable_ = header.geometry.hasTensor() &&
+                  (!cal_ || static_cast<int>(cal_->correction.sensors.size()) == sensors_);
+        if (cal_ && usable_) {
+            correction_ = cal_->correction;
+            if (cal_->temperature && cal_->temperature->identifiable)
+                temperature_ = cal_->temperature;
+        }
+        keep_ = header.has_pass;
+        const std::size_t n = estimated_rows.size();
+        ranges_.assign(n, {});
+        kept_.assign(keep_ ? n : 0, {});
+        rows_.assign(n, 0);
+        std::size_t total = 0;
+        for (std::size_t e : estimated_rows) total += e;
+        // Range 0 gets room for all: the others are appended to it.
+        for (std::size_t k = 0; usable_ && !keep_ && k < n; ++k)
+            ranges_[k].reserve(k == 0 ? total : estimated_rows[k]);
+        return true;
+    }
+
+    bool rows(const LogRowBlock& block) override {
+        const auto k = static_cast<std::size_t>(block.range);
+        rows_[k] += block.samples.size();
+        if (keep_)
+            kept_[k].insert(kept_[k].end(), block.samples.begin(), block.samples.end());
+        else if (usable_)
+            compute(block.samples, ranges_[k]);
+        return true;
+    }
+
+    void compute(std::span<const Sample> samples, Values& out) const {
+        for (const Sample& s : samples) {
+            bool complete = true;
+            for (int i = 0; i < sensors_; ++i) complete = complete && s.measured(i);
+            if (!complete) continue;
+            const Invariants inv = invariants(gradientTensor(
+                geometry_,
+                applyCorrection(correction_, temperature_ ? &*temperature_ : nullptr, s)));
+            out.t.push_back(s.t_s);
+            out.ct.push_back(inv.CT_nT_m);
+            out.i1.push_back(inv.I1);
+            out.i2.push_back(inv.I2);
+        }
+    }
+
+    std::size_t rows() const {
+        std::size_t n = 0;
+        for (std::size_t r : rows_) n += r;
+        return n;
+    }
+    bool kept() const { return keep_; }
+    // The kept samples of every range, in file order (two-pass logs).
+    std::vector<Sample> takeSamples() {
+        std::vector<Sample> all;
+        for (std::vector<Sample>& k : kept_) {
+            all.insert(all.end(), k.begin(), k.end());
+            std::vector<Sample>().swap(k);
+        }
+        return all;
+    }
+    // The values of every range, in file order.
+    Values takeValues() {
+        if (ranges_.empty()) return {};
+        Values all = std::move(ranges_[0]);
+        for (std::size_t k = 1; k < ranges_.size(); ++k) {
+            Values& r = ranges_[k];
+            all.t.insert(all.t.end(), r.t.begin(), r.t.end());
+            all.ct.insert(all.ct.end(), r.ct.begin(), r.ct.end());
+            all.i1.insert(all.i1.end(), r.i1.begin(), r.i1.end());
+            all.i2.insert(all.i2.end(), r.i2.begin(), r.i2.end());
+            r = Values{};
+        }
+        return all;
+    }
+
+  private:
+    const CalibrationFile* cal_;
+    int sensors_ = 0;
+    ArrayGeometry geometry_;
+    ArrayCorrection correction_;
+    std::optional<TemperatureTerms> temperature_;  // each sensor at its own temperature
+    bool usable_ = false, keep_ = false;
+    std::vector<Values> ranges_;
+    std::vector<std::vector<Sample>> kept_;
+    std::vector<std::size_t> rows_;
+};
+
 int run(const InvariantsArgs& a) {
+    // The calibration is read first (the rows need it as they come), its errors reported after
+    // the log's, as they always were.
+    std::optional<CalibrationFileResult> cal;
+    if (!a.cal.empty()) cal = readCalibrationFile(a.cal);
+    InvariantsSink sink(cal && cal->status.ok() ? &cal->file : nullptr);
     LogReadOptions options;
     options.skip_bad_rows = a.skip_bad_rows;
-    LogReadResult r = readLog(a.log, options);
+    LogReadResult r = readLogRows(a.log, options, sink);
     if (!r.status.ok()) {
         std::cerr << "invariants: " << r.status.message << "\n";
         return kBadInput;
@@ -129,68 +245,42 @@ int run(const InvariantsArgs& a) {
     if (r.skipped_rows)
         std::cerr << "invariants: skipped " << r.skipped_rows
                   << " bad rows (first: " << r.first_skipped << ")\n";
-    const Dataset& raw = r.log;
+    Dataset& raw = r.log;  // the header: the rows went to the sink
     if (!raw.geometry.hasTensor()) {
         std::cerr << "invariants: " << a.log << ": layout " << toString(raw.geometry.layout)
                   << " has no gradient tensor (needs layout=cross)\n";
         return kBadInput;
     }
-    ArrayCorrection correction = ArrayCorrection::identity(raw.geometry.sensorCount());
-    std::optional<TemperatureTerms> temperature;  // each sensor at its own temperature
-    if (!a.cal.empty()) {
-        const CalibrationFileResult cal = readCalibrationFile(a.cal);
-        if (!cal.status.ok()) {
-            std::cerr << "invariants: " << cal.status.message << "\n";
+    if (cal) {
+        if (!cal->status.ok()) {
+            std::cerr << "invariants: " << cal->status.message << "\n";
             return kBadInput;
         }
-        if (cal.file.correction.sensors.size() != correction.sensors.size()) {
-            std::cerr << "invariants: " << a.cal << " holds " << cal.file.correction.sensors.size()
-                      << " sensors, the log " << correction.sensors.size() << "\n";
+        if (static_cast<int>(cal->file.correction.sensors.size()) != raw.geometry.sensorCount()) {
+            std::cerr << "invariants: " << a.cal << " holds " << cal->file.correction.sensors.size()
+                      << " sensors, the log " << raw.geometry.sensorCount() << "\n";
             return kBadInput;
         }
-        correction = cal.file.correction;
-        if (cal.file.temperature && cal.file.temperature->identifiable)
-            temperature = cal.file.temperature;
     }
+    const std::size_t rows = sink.rows();
     // Two-pass logs are paired by step first; otherwise only complete rows count.
     bool two_pass = false;
-    for (const Sample& s : raw.samples)
-        if (s.pass) {
-            two_pass = true;
-            break;
-        }
     int unpaired = 0;
-    const Dataset paired = two_pass ? pairTwoPass(raw, &unpaired) : Dataset{};
-    const Dataset& log = two_pass ? paired : raw;
-    // Per sample, in two halves on two threads; incomplete samples are dropped afterwards, so
-    // the output keeps the log's order whatever the threads do.
-    const std::size_t n = log.samples.size();
-    // Fresh memory costs a page fault per 4 KiB (most of it on a virtual machine): huge pages.
-    std::vector<double> t = hugepages::vector<double>(n), ct = hugepages::vector<double>(n),
-                        i1 = hugepages::vector<double>(n), i2 = hugepages::vector<double>(n);
-    std::vector<char> keep(n, 0);
-    auto work = [&](std::size_t begin, std::size_t end) {
-        for (std::size_t k = begin; k < end; ++k) {
-            const Sample& s = log.samples[k];
-            if (!log.allMeasured(s)) continue;
-            const Invariants inv = invariants(gradientTensor(
-                log.geometry,
-                applyCorrection(correction, temperature ? &*temperature : nullptr, s)));
-            t[k] = s.t_s;
-            ct[k] = inv.CT_nT_m;
-            i1[k] = inv.I1;
-            i2[k] = inv.I2;
-            keep[k] = 1;
-        }
-    };
-    runInTwo(n, work);
-    std::size_t kept = 0;
-    for (std::size_t k = 0; k < n; ++k)
-        if (keep[k]) {
-            t[kept] = t[k], ct[kept] = ct[k], i1[kept] = i1[k], i2[kept] = i2[k];
-            ++kept;
-        }
-    for (std::vector<double>* v : {&t, &ct, &i1, &i2}) v->resize(kept);
+    Values values;
+    if (sink.kept()) {
+        raw.samples = sink.takeSamples();
+        for (const Sample& s : raw.samples)
+            if (s.pass) {
+                two_pass = true;
+                break;
+            }
+        const Dataset paired = two_pass ? pairTwoPass(raw, &unpaired) : Dataset{};
+        const Dataset& log = two_pass ? paired : raw;
+        sink.compute(log.samples, values);
+    } else {
+        values = sink.takeValues();
+    }
+    std::vector<double>&t = values.t, &ct = values.ct, &i1 = values.i1, &i2 = values.i2;
     if (ct.empty()) {
         std::cerr << "invariants: " << a.log << ": no sample has every sensor measured"
                   << (two_pass ? " (no step appears in both passes)" : "") << "\n";
@@ -222,7 +312,7 @@ int run(const InvariantsArgs& a) {
     if (a.json) {
         std::string out = "{\n  \"log\": " + jsonString(a.log) +
                           ",\n  \"calibration\": " + (a.cal.empty() ? "null" : jsonString(a.cal)) +
-                          ",\n  \"rows\": " + std::to_string(raw.samples.size()) +
+                          ",\n  \"rows\": " + std::to_string(rows) +
                           ",\n  \"samples\": " + std::to_string(ct.size()) +
                           ",\n  \"two_pass\": " + (two_pass ? "true" : "false") +
                           ",\n  \"unpaired_steps\": " + std::to_string(unpaired) +
@@ -246,8 +336,8 @@ int run(const InvariantsArgs& a) {
         std::fwrite(out.data(), 1, out.size(), stdout);
         return kOk;
     }
-    std::printf("log: %s, %zu rows, %zu complete samples%s\n", a.log.c_str(), raw.samples.size(),
-                ct.size(), two_pass ? " (two-pass, paired by step)" : "");
+    std::printf("log: %s, %zu rows, %zu complete samples%s\n", a.log.c_str(), rows, ct.size(),
+                two_pass ? " (two-pass, paired by step)" : "");
     std::printf("calibration: %s\n", a.cal.empty() ? "none (raw readings)" : a.cal.c_str());
     std::printf("%-14s %12s %12s %12s %12s %12s %12s\n", "", "mean", "sd", "min", "max", "p50",
                 "p95");

@@ -4,6 +4,7 @@
 // See README "Log format". Errors name file:line:column and what was expected.
 #include <cstdint>
 #include <functional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -60,6 +61,35 @@ struct LogReadResult {
 LogReadResult readLog(const std::string& path, const LogReadOptions& options = {});
 LogReadResult parseLog(std::string_view text, const std::string& name,
                        const LogReadOptions& options = {});
+
+// Rows handed over block by block instead of kept (readLogRows): memory stays O(block) however
+// long the log, for a pass that needs each row once (tensorcal-cli invariants).
+struct LogRowBlock {
+    int range = 0;  // the text is split into ranges at line starts, parsed in parallel
+    std::span<const Sample> samples;  // consecutive rows of that range, file order
+    // Sample::segment indexes these: the segment names this range has seen so far (each
+    // range names its own, so indices differ between ranges).
+    std::span<const std::string> segment_names;
+};
+
+class LogRowSink {
+  public:
+    virtual ~LogRowSink() = default;
+    // Once, after the header and before any row: the header (metadata, geometry, column
+    // flags; no samples) and, per range, an estimate of its rows. false cancels the read.
+    virtual bool begin(const Dataset& header, std::span<const std::size_t> estimated_rows) = 0;
+    // A block of rows (never empty). Ranges run at the same time on threads of their own; one
+    // range's blocks come in order on one thread. false cancels the read.
+    virtual bool rows(const LogRowBlock& block) = 0;
+};
+
+// readLog/parseLog with the rows handed to `sink` instead of kept: the same checks, messages,
+// skipped rows and Status, the same Sample values and lines. LogReadResult::log holds the
+// header only (no samples, extra cells or segment names). After an error the rows already
+// handed over are to be discarded: a later range may have delivered rows past it.
+LogReadResult readLogRows(const std::string& path, const LogReadOptions& options, LogRowSink& sink);
+LogReadResult parseLogRows(std::string_view text, const std::string& name,
+                           const LogReadOptions& options, LogRowSink& sink);
 
 // Shortest representation that reads back bit-identical.
 std::string formatNumber(double value);

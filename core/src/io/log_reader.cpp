@@ -37,8 +37,8 @@ using logrows::RowChunk;
 class Parser {
   public:
     Parser(std::string_view text, const std::string& name, const LogReadOptions& options,
-           LogReadResult& out)
-        : text_(text), name_(name), options_(options), out_(out) {}
+           LogReadResult& out, LogRowSink* sink = nullptr)
+        : text_(text), name_(name), options_(options), out_(out), sink_(sink) {}
 
     Status run();
 
@@ -46,6 +46,8 @@ class Parser {
     Status metadata();
     Status header(std::string_view line);
     Status rows();
+    // The chunks' rows handed to sink_ in blocks; the chunks know their first lines.
+    void sinkRows(std::vector<RowChunk>& chunks);
     void mergeChunks(std::vector<RowChunk>& chunks);
     int chunkCount() const;
     std::string where(std::size_t col) const {
@@ -73,6 +75,7 @@ class Parser {
     const std::string& name_;
     const LogReadOptions& options_;
     LogReadResult& out_;
+    LogRowSink* sink_;
     std::size_t pos_ = 0;
     std::int64_t line_no_ = 0;
     bool line_too_long_ = false;
@@ -330,7 +333,9 @@ Status Parser::rows() {
         logrows::parseChunk(text_, name_, layout_, options_, skip, chunks[k]);
     };
     chunks[0].line_base = line_no_;
-    if (chunks.size() == 1) {
+    if (sink_) {
+        sinkRows(chunks);
+    } else if (chunks.size() == 1) {
         logrows::reserveRows(chunks[0].samples, logrows::estimateRows(text_, begin, size));
         parse(0);
     } else {
@@ -367,20 +372,54 @@ Status Parser::rows() {
         for (std::int64_t l : c.skipped_lines)  // file lines: every chunk knows its first
             if (out_.skipped_lines.size() < kListedSkippedRows) out_.skipped_lines.push_back(l);
     }
-    if (chunks.size() > 1) {
+    std::size_t rows = log.samples.size();
+    if (sink_) {
+        rows = 0;
+        for (const RowChunk& c : chunks) rows += c.delivered;
+    } else if (chunks.size() > 1) {
         mergeChunks(chunks);
+        rows = log.samples.size();
     } else {
         log.samples = std::move(chunks[0].samples);
         log.extra_values = std::move(chunks[0].extra_values);
         log.segment_names = std::move(chunks[0].segment_names);
+        rows = log.samples.size();
     }
-    if (log.samples.empty() && !options_.allow_empty)
+    if (rows == 0 && !options_.allow_empty)
         return Status::error(
             StatusCode::BadInput,
             name_ + ": no data rows after the header" +
                 (out_.skipped_rows ? " (" + std::to_string(out_.skipped_rows) + " bad rows skipped)"
                                    : std::string()));
     return Status::success();
+}
+
+// Each chunk needs only the lines before it (the last one's are never counted), and blocks of
+// kBlockRows rows: samples that stay in cache, reused for every block.
+void Parser::sinkRows(std::vector<RowChunk>& chunks) {
+    constexpr std::size_t kBlockRows = 2048;
+    std::vector<std::int64_t> lines(chunks.size());
+    logrows::forEachChunk(chunks.size() - 1, [&](std::size_t k) {
+        lines[k] = logrows::countLines(text_, chunks[k].begin, chunks[k].end);
+    });
+    std::vector<std::size_t> estimates(chunks.size());
+    for (std::size_t k = 0; k < chunks.size(); ++k) {
+        if (k > 0) chunks[k].line_base = chunks[k - 1].line_base + lines[k - 1];
+        estimates[k] = logrows::estimateRows(text_, chunks[k].begin, chunks[k].end);
+    }
+    if (!sink_->begin(out_.log, estimates)) {
+        chunks[0].status = Status::error(StatusCode::Cancelled, name_ + ": reading cancelled");
+        return;
+    }
+    for (std::size_t k = 0; k < chunks.size(); ++k) {
+        chunks[k].block_rows = kBlockRows;
+        chunks[k].block = [this, k](RowChunk& c) {
+            return sink_->rows(LogRowBlock{static_cast<int>(k), c.samples, c.segment_names});
+        };
+    }
+    logrows::forEachChunk(chunks.size(), [&](std::size_t k) {
+        logrows::parseChunk(text_, name_, layout_, options_, options_.skip_bad_rows, chunks[k]);
+    });
 }
 
 // The chunks' rows closed up in order, their segment indices made global and their extra
@@ -442,149 +481,11 @@ LogReadResult parseLog(std::string_view text, const std::string& name,
     return result;
 }
 
-namespace {
-
-// The bytes of a log in memory; `data` is not zero-filled first (a 2 GB log would pay for it).
-struct LogBytes {
-    hugepages::Bytes owned;
-    std::string stream;  // pipes: grown as read
-    std::string_view text;
-};
-
-Status readError(const std::string& path, const char* what) {
-    return Status::error(StatusCode::IoError, path + ": " + what + ": " + std::strerror(errno));
-}
-
-std::string tooBig(const std::string& path, std::uint64_t bytes) {
-    return path + ": " + std::to_string(bytes) + " bytes or more; a log is at most " +
-           std::to_string(kMaxLogBytes >> 30) + " GiB";
-}
-
-Status readRegular(int fd, const std::string& path, std::size_t size, LogBytes* out) {
-    out->owned = hugepages::allocate(size);
-    if (!out->owned)
-        return Status::error(StatusCode::IoError,
-                             path + ": not enough memory for " + std::to_string(size) + " bytes");
-    std::size_t got = 0;
-    while (got < size) {
-        const ssize_t n =
-            ::read(fd, out->owned.get() + got, std::min<std::size_t>(size - got, 1 << 24));
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) return readError(path, "read failed");
-        if (n == 0) break;
-        got += static_cast<std::size_t>(n);
-    }
-    struct stat after {};
-    if (got < size || (::fstat(fd, &after) == 0 && static_cast<std::size_t>(after.st_size) < size))
-        return Status::error(StatusCode::IoError, path + ": the file changed while it was read (" +
-                                                      std::to_string(size) +
-                                                      " bytes when opened, " + std::to_string(got) +
-                                                      " read): read it again when it is complete");
-    out->text = std::string_view(out->owned.get(), size);
-    return Status::success();
-}
-
-// Whether a stream that starts with `text` can still become a log: once its first line is
-// complete (or over the line limit) it must look like '# tensorcal-log', and no line may
-// exceed kMaxLineBytes. A stream that cannot is read no further (/dev/zero, random bytes):
-// the parser names the problem from what was read.
-class StreamCheck {
-  public:
-    bool hopeless(std::string_view text) {
-        for (;;) {
-            const std::size_t left = text.size() - line_start_;
-            const void* nl = std::memchr(text.data() + line_start_, '\n', left);
-            if (!nl)
-                return left > kMaxLineBytes + 1 || (first_ && left > 64 && !looksLikeLog(text));
-            if (first_ && !looksLikeLog(text)) return true;
-            const std::string_view line = logtext::trim(std::string_view(
-                text.data() + line_start_,
-                static_cast<std::size_t>(static_cast<const char*>(nl) - text.data()) -
-                    line_start_));
-            if (!first_ && !line.empty() && line[0] != '#') in_metadata_ = false;
-            first_ = false;
-            line_start_ = static_cast<std::size_t>(static_cast<const char*>(nl) - text.data()) + 1;
-            // Endless '#' lines: past the first line and the metadata limit, read no more.
-            if (in_metadata_ && line_start_ > kMaxLineBytes + kMaxMetadataBytes + 2) return true;
-        }
-    }
-
-  private:
-    static bool looksLikeLog(std::string_view text) {
-        if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
-        const std::string_view t = logtext::trim(text.substr(0, 64));
-        if (t.empty()) return true;
-        if (t[0] != '#') return false;
-        const std::string_view rest = logtext::trim(t.substr(1));
-        const std::string_view sig = "tensorcal-log";
-        return rest.substr(0, sig.size()) == sig.substr(0, rest.size());
-    }
-    std::size_t line_start_ = 0;
-    bool first_ = true, in_metadata_ = true;
-};
-
-Status readStream(int fd, const std::string& path, LogBytes* out) {
-    std::string& text = out->stream;
-    StreamCheck check;
-    char buffer[1 << 16];
-    for (;;) {
-        const ssize_t n = ::read(fd, buffer, sizeof buffer);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) return readError(path, "read failed");
-        if (n == 0) break;
-        if (text.size() + static_cast<std::size_t>(n) > kMaxLogBytes)
-            return Status::error(StatusCode::BadInput, tooBig(path, kMaxLogBytes));
-        text.append(buffer, static_cast<std::size_t>(n));
-        if (check.hopeless(text)) break;
-    }
-    out->text = text;
-    return Status::success();
-}
-
-}  // namespace
-
-LogReadResult readLog(const std::string& path, const LogReadOptions& options) {
+LogReadResult parseLogRows(std::string_view text, const std::string& name,
+                           const LogReadOptions& options, LogRowSink& sink) {
     LogReadResult result;
-    const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) {
-        result.status =
-            Status::error(StatusCode::IoError, path + ": cannot open: " + std::strerror(errno));
-        return result;
-    }
-    struct stat st {};
-    LogBytes bytes;
-    Status s;
-    if (::fstat(fd, &st) != 0) {
-        s = readError(path, "cannot stat");
-    } else if (S_ISREG(st.st_mode)) {
-        const auto size = static_cast<std::uint64_t>(st.st_size);
-        if (size > kMaxLogBytes)
-            s = Status::error(StatusCode::BadInput, tooBig(path, size));
-        else
-            s = readRegular(fd, path, static_cast<std::size_t>(size), &bytes);
-    } else if (S_ISFIFO(st.st_mode) || S_ISSOCK(st.st_mode)) {
-        s = readStream(fd, path, &bytes);  // read once: a pipe has no second reading
-    } else {
-        s = Status::error(StatusCode::BadInput,
-                          path +
-                              ": not a regular file or a pipe (a folder or a device such as "
-                              "/dev/zero is not a log)");
-    }
-    ::close(fd);
-    if (!s.ok()) {
-        result.status = s;
-        return result;
-    }
-    // The provenance hash of exactly these bytes, on another core while they are parsed.
-    std::future<std::string> hash;
-    if (options.sha256) {
-        try {
-            hash = std::async(std::launch::async, [t = bytes.text] { return sha256(t); });
-        } catch (const std::system_error&) {
-        }
-    }
-    result = parseLog(bytes.text, path, options);
-    if (options.sha256) result.sha256 = hash.valid() ? hash.get() : sha256(bytes.text);
+    Parser parser(text, name, options, result, &sink);
+    result.status = parser.run();
     return result;
 }
 

@@ -47,6 +47,8 @@ class RowParser {
     int segmentIndex(std::string_view name);
     // Next line without its terminator; false at the end of the chunk.
     bool nextLine(std::string_view* line, bool* unterminated);
+    // Block mode: hands the rows parsed so far to the block callback; false when it cancels.
+    bool flush();
 
     std::string_view text_;
     const std::string& name_;
@@ -259,9 +261,25 @@ bool RowParser::row(std::string_view line, bool last_unterminated, Sample& s) {
     return true;
 }
 
+bool RowParser::flush() {
+    std::vector<Sample>& samples = out_.samples;
+    if (samples.empty()) return true;
+    out_.delivered += samples.size();
+    const bool more = out_.block(out_);
+    samples.clear();  // capacity kept: the next block reuses memory already in cache
+    if (!more) {
+        out_.status = Status::error(StatusCode::Cancelled, name_ + ": reading cancelled");
+        return false;
+    }
+    return true;
+}
+
 void RowParser::run() {
+    const bool blocks = out_.block && !out_.slots;
+    // Block mode keeps no extra cells: a cell would cost a string per row.
     extra_cells_.assign(layout_.extras, {});
-    out_.extra_values.assign(layout_.extras, {});
+    out_.extra_values.assign(blocks ? 0 : layout_.extras, {});
+    if (blocks) out_.samples.reserve(std::max<std::size_t>(out_.block_rows, 1));
     std::string_view line;
     bool unterminated = false;
     std::uint64_t counter = 0;
@@ -304,9 +322,14 @@ void RowParser::run() {
             continue;
         }
         out_.used += out_.slots != nullptr;
+        if (blocks) {
+            if (samples.size() >= out_.block_rows && !flush()) return;
+            continue;
+        }
         for (std::size_t k = 0; k < extra_cells_.size(); ++k)
             out_.extra_values[k].emplace_back(extra_cells_[k]);
     }
+    if (blocks) flush();
 }
 
 }  // namespace

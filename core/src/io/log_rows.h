@@ -45,6 +45,11 @@ struct RowChunk {
     std::string first_skipped;
     std::vector<std::int64_t> skipped_lines;  // file lines, like Sample::line
     Status status;
+    // Block mode (block set, slots not): rows go to `samples` in blocks of up to block_rows,
+    // each handed to `block` and then dropped (capacity kept, so no fresh memory per row);
+    // extra cells are not kept. A false return cancels. `delivered`: rows handed over.
+    std::size_t block_rows = 0, delivered = 0;
+    std::function<bool(RowChunk&)> block;
 };
 
 // Rows from the mean length of a few lines: memory stays proportional to the samples.

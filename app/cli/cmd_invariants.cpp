@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -31,8 +33,53 @@ struct Stats {
     double mean = 0, sd = 0, min = 0, max = 0, p50 = 0, p95 = 0;
 };
 
-// Sum, spread and extremes in one pass; percentiles by nth_element, p95 only in the part
-// above p50, so the values are partitioned twice, not sorted. Reorders `v`.
+// Doubles as unsigned keys in the same order (finite values; -0 just below +0).
+std::uint64_t orderKey(double x) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    return bits >> 63 ? ~bits : bits | (std::uint64_t(1) << 63);
+}
+
+// The values of ranks ka <= kb (0-based, ascending) by one counting pass over 2^16 buckets of
+// the key range and nth_element on the two buckets holding them: a few per cent of the
+// values, not all of them twice. A finite non-zero value equals only itself bit for bit, so
+// this is nth_element's answer; a zero (nth_element may pick -0 or +0) returns false.
+bool selectRanks(const std::vector<double>& v, double lo, double hi, std::size_t ka, std::size_t kb,
+                 double* a, double* b) {
+    constexpr int kBits = 16;
+    // The extremes' keys; a zero extreme may be either zero.
+    const std::uint64_t base = orderKey(lo == 0.0 ? -0.0 : lo);
+    const std::uint64_t span = orderKey(hi == 0.0 ? 0.0 : hi) - base;
+    int shift = 0;
+    while ((span >> shift) >= (std::uint64_t(1) << kBits)) ++shift;
+    std::vector<std::size_t> count((span >> shift) + 1, 0);
+    for (double x : v) ++count[(orderKey(x) - base) >> shift];
+    auto bucketOf = [&](std::size_t k, std::size_t* below) {
+        std::size_t seen = 0, bucket = 0;
+        while (seen + count[bucket] <= k) seen += count[bucket++];
+        *below = seen;
+        return bucket;
+    };
+    std::size_t below_a = 0, below_b = 0;
+    const std::size_t ba = bucketOf(ka, &below_a), bb = bucketOf(kb, &below_b);
+    std::vector<double> in_a, in_b;
+    in_a.reserve(count[ba]);
+    if (bb != ba) in_b.reserve(count[bb]);
+    for (double x : v) {
+        const std::size_t bucket = (orderKey(x) - base) >> shift;
+        if (bucket == ba) in_a.push_back(x);
+        if (bucket == bb && bb != ba) in_b.push_back(x);
+    }
+    std::vector<double>& vb = bb == ba ? in_a : in_b;
+    std::nth_element(in_a.begin(), in_a.begin() + std::ptrdiff_t(ka - below_a), in_a.end());
+    *a = in_a[ka - below_a];
+    std::nth_element(vb.begin(), vb.begin() + std::ptrdiff_t(kb - below_b), vb.end());
+    *b = vb[kb - below_b];
+    return *a != 0.0 && *b != 0.0;
+}
+
+// Sum, spread and extremes in one pass each; percentiles by selectRanks, else (a zero) by
+// nth_element, p95 only in the part above p50. May reorder `v`.
 Stats stats(std::vector<double>& v) {
     Stats s;
     if (v.empty()) return s;
@@ -51,6 +98,7 @@ Stats stats(std::vector<double>& v) {
         return static_cast<std::ptrdiff_t>(std::llround(q * double(v.size() - 1)));
     };
     const std::ptrdiff_t k50 = rank(0.5), k95 = rank(0.95);
+    if (selectRanks(v, s.min, s.max, std::size_t(k50), std::size_t(k95), &s.p50, &s.p95)) return s;
     std::nth_element(v.begin(), v.begin() + k50, v.end());
     s.p50 = v[static_cast<std::size_t>(k50)];
     // Everything after k50 is >= p50, and k95 >= k50: the p95 element is in that part.

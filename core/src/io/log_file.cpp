@@ -10,9 +10,11 @@
 #include <cstring>
 #include <functional>
 #include <future>
+#include <optional>
 #include <string>
 #include <system_error>
 
+#include "io/log_rows.h"
 #include "io/log_text.h"
 #include "tensorcal/huge_pages.h"
 #include "tensorcal/log_io.h"
@@ -173,6 +175,8 @@ LogReadResult readLog(const std::string& path, const LogReadOptions& options) {
 
 LogReadResult readLogRows(const std::string& path, const LogReadOptions& options,
                           LogRowSink& sink) {
+    if (std::optional<LogReadResult> r = logrows::readRowsInWindows(path, options, sink))
+        return std::move(*r);
     return readAndParse(path, options, [&](std::string_view text) {
         return parseLogRows(text, path, options, sink);
     });

@@ -41,6 +41,11 @@ class Parser {
         : text_(text), name_(name), options_(options), out_(out), sink_(sink) {}
 
     Status run();
+    // The checks before the metadata, the metadata and the header row; no rows.
+    Status head();
+    const ColumnLayout& layout() const { return layout_; }
+    std::size_t pos() const { return pos_; }
+    std::int64_t lineNo() const { return line_no_; }
 
   private:
     Status metadata();
@@ -101,6 +106,12 @@ bool Parser::nextLine(std::string_view* line, bool* unterminated) {
 }
 
 Status Parser::run() {
+    Status s = head();
+    if (!s.ok()) return s;
+    return rows();
+}
+
+Status Parser::head() {
     if (text_.size() >= 2 &&
         ((text_[0] == '\xFF' && text_[1] == '\xFE') || (text_[0] == '\xFE' && text_[1] == '\xFF')))
         return Status::error(StatusCode::BadInput,
@@ -109,9 +120,7 @@ Status Parser::run() {
     if (text_.size() == pos_)
         return Status::error(StatusCode::BadInput,
                              name_ + ": the file is empty (expected '# tensorcal-log v1')");
-    Status s = metadata();
-    if (!s.ok()) return s;
-    return rows();
+    return metadata();
 }
 
 Status Parser::metadata() {
@@ -365,14 +374,8 @@ Status Parser::rows() {
         }
         logrows::forEachChunk(chunks.size(), parse);
     }
-    for (const RowChunk& c : chunks) {
-        if (!c.status.ok()) return c.status;
-        if (c.skipped > 0 && out_.skipped_rows == 0) out_.first_skipped = c.first_skipped;
-        out_.skipped_rows += c.skipped;
-        for (std::int64_t l : c.skipped_lines)  // file lines: every chunk knows its first
-            if (out_.skipped_lines.size() < kListedSkippedRows) out_.skipped_lines.push_back(l);
-    }
-    std::size_t rows = log.samples.size();
+    if (Status s = logrows::collectChunks(chunks, out_); !s.ok()) return s;
+    std::size_t rows = 0;
     if (sink_) {
         rows = 0;
         for (const RowChunk& c : chunks) rows += c.delivered;
@@ -385,12 +388,7 @@ Status Parser::rows() {
         log.segment_names = std::move(chunks[0].segment_names);
         rows = log.samples.size();
     }
-    if (rows == 0 && !options_.allow_empty)
-        return Status::error(
-            StatusCode::BadInput,
-            name_ + ": no data rows after the header" +
-                (out_.skipped_rows ? " (" + std::to_string(out_.skipped_rows) + " bad rows skipped)"
-                                   : std::string()));
+    if (rows == 0 && !options_.allow_empty) return logrows::noDataRows(name_, out_.skipped_rows);
     return Status::success();
 }
 
@@ -479,6 +477,17 @@ LogReadResult parseLog(std::string_view text, const std::string& name,
     result.status = parser.run();
     if (!result.status.ok()) result.log.samples.clear();
     return result;
+}
+
+Status logrows::parseHeader(std::string_view text, const std::string& name,
+                            const LogReadOptions& options, LogReadResult& out, ColumnLayout& layout,
+                            std::size_t* rows_begin, std::int64_t* line_no) {
+    Parser parser(text, name, options, out);
+    Status s = parser.head();
+    layout = parser.layout();
+    *rows_begin = parser.pos();
+    *line_no = parser.lineNo();
+    return s;
 }
 
 LogReadResult parseLogRows(std::string_view text, const std::string& name,

@@ -59,7 +59,6 @@ class RowParser {
     std::size_t pos_, end_;
     const char* limit_;  // number cells may load bytes up to here (the end of the text)
     std::vector<std::string_view> extra_cells_;
-    std::unordered_map<std::string_view, int> segments_;  // name (in the text) -> index
     bool line_too_long_ = false;
     std::string error_;
 };
@@ -105,9 +104,13 @@ bool RowParser::tooManyCells(std::string_view line, std::size_t start, std::size
 // Hashed: a log whose every row names a new segment stays linear.
 int RowParser::segmentIndex(std::string_view name) {
     auto& names = out_.segment_names;
-    const auto [it, added] = segments_.emplace(name, static_cast<int>(names.size()));
-    if (added) names.emplace_back(name);
-    return it->second;
+    if (const auto it = out_.segment_index.find(name); it != out_.segment_index.end())
+        return it->second;
+    const std::string_view kept = out_.segment_store.emplace_back(name);
+    const int index = static_cast<int>(names.size());
+    out_.segment_index.emplace(kept, index);
+    names.emplace_back(name);
+    return index;
 }
 
 bool RowParser::number(std::string_view cell, const Column& c, std::size_t col, double* value) {
@@ -411,6 +414,25 @@ void forEachChunk(std::size_t n, const std::function<void(std::size_t)>& f) {
     for (std::thread& w : workers) w.join();
     for (const std::exception_ptr& e : errors)
         if (e) std::rethrow_exception(e);
+}
+
+Status collectChunks(const std::vector<RowChunk>& chunks, LogReadResult& out) {
+    for (const RowChunk& c : chunks) {
+        if (!c.status.ok()) return c.status;
+        if (c.skipped > 0 && out.skipped_rows == 0) out.first_skipped = c.first_skipped;
+        out.skipped_rows += c.skipped;
+        for (std::int64_t l : c.skipped_lines)  // file lines: every chunk knows its first
+            if (out.skipped_lines.size() < kListedSkippedRows) out.skipped_lines.push_back(l);
+    }
+    return Status::success();
+}
+
+Status noDataRows(const std::string& name, std::int64_t skipped_rows) {
+    return Status::error(
+        StatusCode::BadInput,
+        name + ": no data rows after the header" +
+            (skipped_rows ? " (" + std::to_string(skipped_rows) + " bad rows skipped)"
+                          : std::string()));
 }
 
 void parseChunk(std::string_view text, const std::string& name, const ColumnLayout& layout,

@@ -3,9 +3,12 @@
 // Row parsing of a tensorcal log v1: the column layout the header produced, and the rows of
 // one byte range parsed with no state shared with other ranges (so ranges run in parallel).
 #include <cstdint>
+#include <deque>
 #include <functional>
+#include <optional>
 #include <string>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "tensorcal/log_io.h"
@@ -41,6 +44,10 @@ struct RowChunk {
     std::vector<Sample> samples;
     std::vector<std::vector<std::string>> extra_values;
     std::vector<std::string> segment_names;
+    // Name -> index into segment_names; the keys view segment_store, which never moves its
+    // strings, so a chunk parsed window by window (text reused) keeps its names.
+    std::unordered_map<std::string_view, int> segment_index;
+    std::deque<std::string> segment_store;
     std::int64_t skipped = 0;
     std::string first_skipped;
     std::vector<std::int64_t> skipped_lines;  // file lines, like Sample::line
@@ -70,5 +77,22 @@ void forEachChunk(std::size_t n, const std::function<void(std::size_t)>& f);
 // Parses the rows of [chunk.begin, chunk.end) into chunk.
 void parseChunk(std::string_view text, const std::string& name, const ColumnLayout& layout,
                 const LogReadOptions& options, bool skip_bad_rows, RowChunk& chunk);
+
+// The chunks' statuses in order (the first error wins) and their skipped rows into `out`.
+Status collectChunks(const std::vector<RowChunk>& chunks, LogReadResult& out);
+// "NAME: no data rows after the header", with the skipped rows when there were some.
+Status noDataRows(const std::string& name, std::int64_t skipped_rows);
+
+// The metadata and header row at the start of `text` into out.log and `layout`; the rows
+// start at byte *rows_begin, after *line_no lines.
+Status parseHeader(std::string_view text, const std::string& name, const LogReadOptions& options,
+                   LogReadResult& out, ColumnLayout& layout, std::size_t* rows_begin,
+                   std::int64_t* line_no);
+
+// readLogRows on a large regular file read window by window (pread into a buffer per range
+// that is reused, so no fresh memory per row); nullopt where that does not apply (small file,
+// pipe, sha256 or progress wanted, a header the whole-file reader must judge).
+std::optional<LogReadResult> readRowsInWindows(const std::string& path,
+                                               const LogReadOptions& options, LogRowSink& sink);
 
 }  // namespace tensorcal::logrows

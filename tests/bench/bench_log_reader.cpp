@@ -15,6 +15,8 @@
 #include <filesystem>
 #include <map>
 #include <random>
+#include <span>
+#include <vector>
 
 #include "tensorcal/log_io.h"
 
@@ -86,6 +88,47 @@ void BM_ParseLog(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_ParseLog)
+    ->ArgsProduct({{1000000}, {1, 2}, {0, 4}})
+    ->ArgNames({"rows", "threads", "digits"})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// The reader alone, rows handed over in blocks and dropped (parseLogRows, as `invariants`
+// reads): the parse without the ~200 bytes of fresh memory per kept Sample. The sink sums the
+// times so no row can be skipped unseen.
+class SumSink final : public LogRowSink {
+  public:
+    bool begin(const Dataset&, std::span<const std::size_t> estimated_rows) override {
+        sums.assign(estimated_rows.size(), 0.0);
+        return true;
+    }
+    bool rows(const LogRowBlock& block) override {
+        double& sum = sums[static_cast<std::size_t>(block.range)];
+        for (const Sample& s : block.samples) sum += s.t_s + s.b_nT[3].z();
+        return true;
+    }
+    std::vector<double> sums;
+};
+
+void BM_ParseLogRows(benchmark::State& state) {
+    const std::string& text =
+        bigLog(static_cast<int>(state.range(0)), static_cast<int>(state.range(2)));
+    LogReadOptions options;
+    options.threads = static_cast<int>(state.range(1));
+    double cpu_s = 0.0;
+    for (auto _ : state) {
+        const double c0 = processCpu_s();
+        SumSink sink;
+        LogReadResult r = parseLogRows(text, "bench.csv", options, sink);
+        if (!r.status.ok()) state.SkipWithError(r.status.message.c_str());
+        benchmark::DoNotOptimize(sink.sums.data());
+        cpu_s += processCpu_s() - c0;
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+    setCpuRate(state, static_cast<double>(state.iterations() * text.size()), cpu_s);
+}
+BENCHMARK(BM_ParseLogRows)
     ->ArgsProduct({{1000000}, {1, 2}, {0, 4}})
     ->ArgNames({"rows", "threads", "digits"})
     ->Unit(benchmark::kMillisecond)

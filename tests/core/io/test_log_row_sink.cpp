@@ -4,7 +4,9 @@
 // skipped rows; blocks stay small (memory O(block)); a sink can cancel.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -66,12 +68,9 @@ LogReadOptions optionsFor(int threads, bool skip) {
     return o;
 }
 
-// parseLogRows(text) against parseLog(text) with the same options.
-void expectSameAsParseLog(const std::string& text, int threads, bool skip,
-                          const std::string& what) {
-    const LogReadResult ref = parseLog(text, "big.csv", optionsFor(threads, skip));
-    Collect sink;
-    const LogReadResult got = parseLogRows(text, "big.csv", optionsFor(threads, skip), sink);
+// The sink's rows and the result against parseLog's (or readLog's) result.
+void expectSame(const LogReadResult& ref, const LogReadResult& got, const Collect& sink,
+                const std::string& what) {
     ASSERT_EQ(got.status.code, ref.status.code) << what;
     ASSERT_EQ(got.status.message, ref.status.message) << what;
     ASSERT_EQ(got.skipped_rows, ref.skipped_rows) << what;
@@ -99,6 +98,28 @@ void expectSameAsParseLog(const std::string& text, int threads, bool skip,
             y.segment < 0 ? "-" : ref.log.segment_names[static_cast<std::size_t>(y.segment)];
         ASSERT_EQ(names[i], want) << what << " row " << i;
     }
+}
+
+// parseLogRows(text) against parseLog(text) with the same options.
+void expectSameAsParseLog(const std::string& text, int threads, bool skip,
+                          const std::string& what) {
+    const LogReadResult ref = parseLog(text, "big.csv", optionsFor(threads, skip));
+    Collect sink;
+    expectSame(ref, parseLogRows(text, "big.csv", optionsFor(threads, skip), sink), sink, what);
+}
+
+// readLogRows(file) against readLog(file): over 16 MiB, the file is read window by window.
+void expectFileSameAsReadLog(const std::string& text, int threads, bool skip,
+                             const std::string& what) {
+    const std::string path = testing::TempDir() + "/tensorcal_row_sink.csv";
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << text;
+    }
+    const LogReadResult ref = readLog(path, optionsFor(threads, skip));
+    Collect sink;
+    expectSame(ref, readLogRows(path, optionsFor(threads, skip), sink), sink, what);
+    std::remove(path.c_str());
 }
 
 // Two-pass rows with every optional column; segment names first appear late; CRLF in a third.
@@ -189,4 +210,30 @@ TEST(LogRowSink, SinkCancels) {
     EXPECT_EQ(r2.status.code, StatusCode::Cancelled);
     EXPECT_EQ(r2.status.message, "big.csv: reading cancelled");
     EXPECT_EQ(stop.blocks, 2u);  // nothing handed over after the refusal
+}
+
+TEST(LogRowSink, LargeFilesReadInWindowsGiveReadLogsResult) {
+    // ~20 MB: over the 16 MiB from which readLogRows reads window by window.
+    const std::string good = bigLog(190000);
+    ASSERT_GT(good.size(), std::size_t(17) << 20);
+    for (int threads : {1, 3}) expectFileSameAsReadLog(good, threads, false, "good");
+    // Bad rows early and late (in the first and the last range), failing or skipped.
+    std::string bad = good;
+    for (std::size_t at : {bad.size() - 5000, bad.size() / 3}) {
+        at = bad.find('\n', at) + 1;
+        bad.insert(at, "1,2,3\n");
+    }
+    for (int threads : {1, 2})
+        for (bool skip : {false, true}) expectFileSameAsReadLog(bad, threads, skip, "bad rows");
+    // A line over the 1 MiB limit in the middle of the second range, and a cut last row.
+    std::string long_line = good;
+    long_line.insert(long_line.find('\n', long_line.size() * 3 / 4) + 1,
+                     std::string(std::size_t(3) << 19, '7') + "\n");
+    expectFileSameAsReadLog(long_line, 2, true, "long line");
+    expectFileSameAsReadLog(good.substr(0, good.size() - 30), 2, false, "cut last row");
+    // The header 5 MB down, past the first bytes read: readLog's own path, the same answer.
+    const std::size_t header = good.find("t,b1x");
+    std::string low = good;
+    low.insert(header, std::string(std::size_t(5) << 20, '\n'));
+    expectFileSameAsReadLog(low, 2, false, "header far down");
 }

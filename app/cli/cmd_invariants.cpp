@@ -79,8 +79,8 @@ bool selectRanks(const std::vector<double>& v, double lo, double hi, std::size_t
 }
 
 // Sum, spread and extremes in one pass each; percentiles by selectRanks, else (a zero) by
-// nth_element, p95 only in the part above p50. May reorder `v`.
-Stats stats(std::vector<double>& v) {
+// nth_element on a copy, p95 only in the part above p50.
+Stats stats(const std::vector<double>& v) {
     Stats s;
     if (v.empty()) return s;
     double sum = 0;
@@ -99,11 +99,12 @@ Stats stats(std::vector<double>& v) {
     };
     const std::ptrdiff_t k50 = rank(0.5), k95 = rank(0.95);
     if (selectRanks(v, s.min, s.max, std::size_t(k50), std::size_t(k95), &s.p50, &s.p95)) return s;
-    std::nth_element(v.begin(), v.begin() + k50, v.end());
-    s.p50 = v[static_cast<std::size_t>(k50)];
+    std::vector<double> w = v;
+    std::nth_element(w.begin(), w.begin() + k50, w.end());
+    s.p50 = w[static_cast<std::size_t>(k50)];
     // Everything after k50 is >= p50, and k95 >= k50: the p95 element is in that part.
-    std::nth_element(v.begin() + k50, v.begin() + k95, v.end());
-    s.p95 = v[static_cast<std::size_t>(k95)];
+    std::nth_element(w.begin() + k50, w.begin() + k95, w.end());
+    s.p95 = w[static_cast<std::size_t>(k95)];
     return s;
 }
 
@@ -143,11 +144,17 @@ void appendStats(std::string& out, const char* name, const Stats& s) {
     }
     out += "}";
 }
+// Written to stdout in blocks of ~1 MiB from one reused buffer: no output-sized string.
 void appendArray(std::string& out, const char* name, const std::vector<double>& v) {
+    constexpr std::size_t kFlushBytes = std::size_t(1) << 20;
     out += "    \"" + std::string(name) + "\": [";
     for (std::size_t k = 0; k < v.size(); ++k) {
         if (k) out += ',';
         appendNumber(out, v[k]);
+        if (out.size() >= kFlushBytes) {
+            std::fwrite(out.data(), 1, out.size(), stdout);
+            out.clear();
+        }
     }
     out += "]";
 }
@@ -342,19 +349,13 @@ int run(const InvariantsArgs& a) {
                       << (a.cal.empty() ? "" : " with " + a.cal) << "\n";
             return kBadInput;
         }
-    // Text output needs the values only for the statistics: reorder them in place. JSON
-    // prints them per sample afterwards, in order: statistics on copies then.
+    // The statistics leave the values in order (JSON prints them per sample afterwards).
     Stats sct, si1, si2;
-    std::vector<double> cct, ci1, ci2;
-    if (a.json) cct = ct, ci1 = i1, ci2 = i2;
-    std::vector<double>& vct = a.json ? cct : ct;
-    std::vector<double>& vi1 = a.json ? ci1 : i1;
-    std::vector<double>& vi2 = a.json ? ci2 : i2;
     runInTwo(3, [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
-            if (k == 0) sct = stats(vct);
-            if (k == 1) si1 = stats(vi1);
-            if (k == 2) si2 = stats(vi2);
+            if (k == 0) sct = stats(ct);
+            if (k == 1) si1 = stats(i1);
+            if (k == 2) si2 = stats(i2);
         }
     });
     if (a.json) {
@@ -372,7 +373,7 @@ int run(const InvariantsArgs& a) {
         out += ",\n    ";
         appendStats(out, "I2", si2);
         out += "\n  },\n  \"per_sample\": {\n";
-        out.reserve(out.size() + ct.size() * 80);
+        out.reserve(std::size_t(1) << 21);
         appendArray(out, "t_s", t);
         out += ",\n";
         appendArray(out, "CT_nT_m", ct);

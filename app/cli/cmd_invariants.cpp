@@ -3,10 +3,13 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -30,9 +33,54 @@ struct Stats {
     double mean = 0, sd = 0, min = 0, max = 0, p50 = 0, p95 = 0;
 };
 
-// Sum, spread and extremes in one pass; percentiles by nth_element, p95 only in the part
-// above p50, so the values are partitioned twice, not sorted. Reorders `v`.
-Stats stats(std::vector<double>& v) {
+// Doubles as unsigned keys in the same order (finite values; -0 just below +0).
+std::uint64_t orderKey(double x) {
+    std::uint64_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    return bits >> 63 ? ~bits : bits | (std::uint64_t(1) << 63);
+}
+
+// The values of ranks ka <= kb (0-based, ascending) by one counting pass over 2^16 buckets of
+// the key range and nth_element on the two buckets holding them: a few per cent of the
+// values, not all of them twice. A finite non-zero value equals only itself bit for bit, so
+// this is nth_element's answer; a zero (nth_element may pick -0 or +0) returns false.
+bool selectRanks(const std::vector<double>& v, double lo, double hi, std::size_t ka, std::size_t kb,
+                 double* a, double* b) {
+    constexpr int kBits = 16;
+    // The extremes' keys; a zero extreme may be either zero.
+    const std::uint64_t base = orderKey(lo == 0.0 ? -0.0 : lo);
+    const std::uint64_t span = orderKey(hi == 0.0 ? 0.0 : hi) - base;
+    int shift = 0;
+    while ((span >> shift) >= (std::uint64_t(1) << kBits)) ++shift;
+    std::vector<std::size_t> count((span >> shift) + 1, 0);
+    for (double x : v) ++count[(orderKey(x) - base) >> shift];
+    auto bucketOf = [&](std::size_t k, std::size_t* below) {
+        std::size_t seen = 0, bucket = 0;
+        while (seen + count[bucket] <= k) seen += count[bucket++];
+        *below = seen;
+        return bucket;
+    };
+    std::size_t below_a = 0, below_b = 0;
+    const std::size_t ba = bucketOf(ka, &below_a), bb = bucketOf(kb, &below_b);
+    std::vector<double> in_a, in_b;
+    in_a.reserve(count[ba]);
+    if (bb != ba) in_b.reserve(count[bb]);
+    for (double x : v) {
+        const std::size_t bucket = (orderKey(x) - base) >> shift;
+        if (bucket == ba) in_a.push_back(x);
+        if (bucket == bb && bb != ba) in_b.push_back(x);
+    }
+    std::vector<double>& vb = bb == ba ? in_a : in_b;
+    std::nth_element(in_a.begin(), in_a.begin() + std::ptrdiff_t(ka - below_a), in_a.end());
+    *a = in_a[ka - below_a];
+    std::nth_element(vb.begin(), vb.begin() + std::ptrdiff_t(kb - below_b), vb.end());
+    *b = vb[kb - below_b];
+    return *a != 0.0 && *b != 0.0;
+}
+
+// Sum, spread and extremes in one pass each; percentiles by selectRanks, else (a zero) by
+// nth_element on a copy, p95 only in the part above p50.
+Stats stats(const std::vector<double>& v) {
     Stats s;
     if (v.empty()) return s;
     double sum = 0;
@@ -50,11 +98,13 @@ Stats stats(std::vector<double>& v) {
         return static_cast<std::ptrdiff_t>(std::llround(q * double(v.size() - 1)));
     };
     const std::ptrdiff_t k50 = rank(0.5), k95 = rank(0.95);
-    std::nth_element(v.begin(), v.begin() + k50, v.end());
-    s.p50 = v[static_cast<std::size_t>(k50)];
+    if (selectRanks(v, s.min, s.max, std::size_t(k50), std::size_t(k95), &s.p50, &s.p95)) return s;
+    std::vector<double> w = v;
+    std::nth_element(w.begin(), w.begin() + k50, w.end());
+    s.p50 = w[static_cast<std::size_t>(k50)];
     // Everything after k50 is >= p50, and k95 >= k50: the p95 element is in that part.
-    std::nth_element(v.begin() + k50, v.begin() + k95, v.end());
-    s.p95 = v[static_cast<std::size_t>(k95)];
+    std::nth_element(w.begin() + k50, w.begin() + k95, w.end());
+    s.p95 = w[static_cast<std::size_t>(k95)];
     return s;
 }
 
@@ -94,11 +144,17 @@ void appendStats(std::string& out, const char* name, const Stats& s) {
     }
     out += "}";
 }
+// Written to stdout in blocks of ~1 MiB from one reused buffer: no output-sized string.
 void appendArray(std::string& out, const char* name, const std::vector<double>& v) {
+    constexpr std::size_t kFlushBytes = std::size_t(1) << 20;
     out += "    \"" + std::string(name) + "\": [";
     for (std::size_t k = 0; k < v.size(); ++k) {
         if (k) out += ',';
         appendNumber(out, v[k]);
+        if (out.size() >= kFlushBytes) {
+            std::fwrite(out.data(), 1, out.size(), stdout);
+            out.clear();
+        }
     }
     out += "]";
 }
@@ -118,10 +174,125 @@ void runInTwo(std::size_t n, F f) {
     if (other.joinable()) other.join();
 }
 
+// Per-sample values of the complete samples, in order.
+struct Values {
+    std::vector<double> t, ct, i1, i2;
+    void reserve(std::size_t n) {
+        for (std::vector<double>* v : {&t, &ct, &i1, &i2}) {
+            v->reserve(n);
+            hugepages::advise(v->data(), n * sizeof(double));  // before a page is touched
+        }
+    }
+};
+
+// The invariants computed as the rows are read, block by block, on the reader's threads: no
+// sample outlives its block (a kept sample would cost ~200 bytes of fresh memory per row).
+// Two-pass logs (a pass column) keep their samples instead, to be paired by step afterwards.
+class InvariantsSink final : public LogRowSink {
+  public:
+    explicit InvariantsSink(const CalibrationFile* cal) : cal_(cal) {}
+
+    bool begin(const Dataset& header, std::span<const std::size_t> estimated_rows) override {
+        sensors_ = header.geometry.sensorCount();
+        geometry_ = header.geometry;
+        correction_ = ArrayCorrection::identity(sensors_);
+        // A calibration that does not fit the log is reported after the log's own errors.
+        usable_ = header.geometry.hasTensor() &&
+                  (!cal_ || static_cast<int>(cal_->correction.sensors.size()) == sensors_);
+        if (cal_ && usable_) {
+            correction_ = cal_->correction;
+            if (cal_->temperature && cal_->temperature->identifiable)
+                temperature_ = cal_->temperature;
+        }
+        keep_ = header.has_pass;
+        const std::size_t n = estimated_rows.size();
+        ranges_.assign(n, {});
+        kept_.assign(keep_ ? n : 0, {});
+        rows_.assign(n, 0);
+        std::size_t total = 0;
+        for (std::size_t e : estimated_rows) total += e;
+        // Range 0 gets room for all: the others are appended to it.
+        for (std::size_t k = 0; usable_ && !keep_ && k < n; ++k)
+            ranges_[k].reserve(k == 0 ? total : estimated_rows[k]);
+        return true;
+    }
+
+    bool rows(const LogRowBlock& block) override {
+        const auto k = static_cast<std::size_t>(block.range);
+        rows_[k] += block.samples.size();
+        if (keep_)
+            kept_[k].insert(kept_[k].end(), block.samples.begin(), block.samples.end());
+        else if (usable_)
+            compute(block.samples, ranges_[k]);
+        return true;
+    }
+
+    void compute(std::span<const Sample> samples, Values& out) const {
+        for (const Sample& s : samples) {
+            bool complete = true;
+            for (int i = 0; i < sensors_; ++i) complete = complete && s.measured(i);
+            if (!complete) continue;
+            const Invariants inv = invariants(gradientTensor(
+                geometry_,
+                applyCorrection(correction_, temperature_ ? &*temperature_ : nullptr, s)));
+            out.t.push_back(s.t_s);
+            out.ct.push_back(inv.CT_nT_m);
+            out.i1.push_back(inv.I1);
+            out.i2.push_back(inv.I2);
+        }
+    }
+
+    std::size_t rows() const {
+        std::size_t n = 0;
+        for (std::size_t r : rows_) n += r;
+        return n;
+    }
+    bool kept() const { return keep_; }
+    // The kept samples of every range, in file order (two-pass logs).
+    std::vector<Sample> takeSamples() {
+        std::vector<Sample> all;
+        for (std::vector<Sample>& k : kept_) {
+            all.insert(all.end(), k.begin(), k.end());
+            std::vector<Sample>().swap(k);
+        }
+        return all;
+    }
+    // The values of every range, in file order.
+    Values takeValues() {
+        if (ranges_.empty()) return {};
+        Values all = std::move(ranges_[0]);
+        for (std::size_t k = 1; k < ranges_.size(); ++k) {
+            Values& r = ranges_[k];
+            all.t.insert(all.t.end(), r.t.begin(), r.t.end());
+            all.ct.insert(all.ct.end(), r.ct.begin(), r.ct.end());
+            all.i1.insert(all.i1.end(), r.i1.begin(), r.i1.end());
+            all.i2.insert(all.i2.end(), r.i2.begin(), r.i2.end());
+            r = Values{};
+        }
+        return all;
+    }
+
+  private:
+    const CalibrationFile* cal_;
+    int sensors_ = 0;
+    ArrayGeometry geometry_;
+    ArrayCorrection correction_;
+    std::optional<TemperatureTerms> temperature_;  // each sensor at its own temperature
+    bool usable_ = false, keep_ = false;
+    std::vector<Values> ranges_;
+    std::vector<std::vector<Sample>> kept_;
+    std::vector<std::size_t> rows_;
+};
+
 int run(const InvariantsArgs& a) {
+    // The calibration is read first (the rows need it as they come), its errors reported after
+    // the log's, as they always were.
+    std::optional<CalibrationFileResult> cal;
+    if (!a.cal.empty()) cal = readCalibrationFile(a.cal);
+    InvariantsSink sink(cal && cal->status.ok() ? &cal->file : nullptr);
     LogReadOptions options;
     options.skip_bad_rows = a.skip_bad_rows;
-    LogReadResult r = readLog(a.log, options);
+    LogReadResult r = readLogRows(a.log, options, sink);
     if (!r.status.ok()) {
         std::cerr << "invariants: " << r.status.message << "\n";
         return kBadInput;
@@ -129,68 +300,42 @@ int run(const InvariantsArgs& a) {
     if (r.skipped_rows)
         std::cerr << "invariants: skipped " << r.skipped_rows
                   << " bad rows (first: " << r.first_skipped << ")\n";
-    const Dataset& raw = r.log;
+    Dataset& raw = r.log;  // the header: the rows went to the sink
     if (!raw.geometry.hasTensor()) {
         std::cerr << "invariants: " << a.log << ": layout " << toString(raw.geometry.layout)
                   << " has no gradient tensor (needs layout=cross)\n";
         return kBadInput;
     }
-    ArrayCorrection correction = ArrayCorrection::identity(raw.geometry.sensorCount());
-    std::optional<TemperatureTerms> temperature;  // each sensor at its own temperature
-    if (!a.cal.empty()) {
-        const CalibrationFileResult cal = readCalibrationFile(a.cal);
-        if (!cal.status.ok()) {
-            std::cerr << "invariants: " << cal.status.message << "\n";
+    if (cal) {
+        if (!cal->status.ok()) {
+            std::cerr << "invariants: " << cal->status.message << "\n";
             return kBadInput;
         }
-        if (cal.file.correction.sensors.size() != correction.sensors.size()) {
-            std::cerr << "invariants: " << a.cal << " holds " << cal.file.correction.sensors.size()
-                      << " sensors, the log " << correction.sensors.size() << "\n";
+        if (static_cast<int>(cal->file.correction.sensors.size()) != raw.geometry.sensorCount()) {
+            std::cerr << "invariants: " << a.cal << " holds " << cal->file.correction.sensors.size()
+                      << " sensors, the log " << raw.geometry.sensorCount() << "\n";
             return kBadInput;
         }
-        correction = cal.file.correction;
-        if (cal.file.temperature && cal.file.temperature->identifiable)
-            temperature = cal.file.temperature;
     }
+    const std::size_t rows = sink.rows();
     // Two-pass logs are paired by step first; otherwise only complete rows count.
     bool two_pass = false;
-    for (const Sample& s : raw.samples)
-        if (s.pass) {
-            two_pass = true;
-            break;
-        }
     int unpaired = 0;
-    const Dataset paired = two_pass ? pairTwoPass(raw, &unpaired) : Dataset{};
-    const Dataset& log = two_pass ? paired : raw;
-    // Per sample, in two halves on two threads; incomplete samples are dropped afterwards, so
-    // the output keeps the log's order whatever the threads do.
-    const std::size_t n = log.samples.size();
-    // Fresh memory costs a page fault per 4 KiB (most of it on a virtual machine): huge pages.
-    std::vector<double> t = hugepages::vector<double>(n), ct = hugepages::vector<double>(n),
-                        i1 = hugepages::vector<double>(n), i2 = hugepages::vector<double>(n);
-    std::vector<char> keep(n, 0);
-    auto work = [&](std::size_t begin, std::size_t end) {
-        for (std::size_t k = begin; k < end; ++k) {
-            const Sample& s = log.samples[k];
-            if (!log.allMeasured(s)) continue;
-            const Invariants inv = invariants(gradientTensor(
-                log.geometry,
-                applyCorrection(correction, temperature ? &*temperature : nullptr, s)));
-            t[k] = s.t_s;
-            ct[k] = inv.CT_nT_m;
-            i1[k] = inv.I1;
-            i2[k] = inv.I2;
-            keep[k] = 1;
-        }
-    };
-    runInTwo(n, work);
-    std::size_t kept = 0;
-    for (std::size_t k = 0; k < n; ++k)
-        if (keep[k]) {
-            t[kept] = t[k], ct[kept] = ct[k], i1[kept] = i1[k], i2[kept] = i2[k];
-            ++kept;
-        }
-    for (std::vector<double>* v : {&t, &ct, &i1, &i2}) v->resize(kept);
+    Values values;
+    if (sink.kept()) {
+        raw.samples = sink.takeSamples();
+        for (const Sample& s : raw.samples)
+            if (s.pass) {
+                two_pass = true;
+                break;
+            }
+        const Dataset paired = two_pass ? pairTwoPass(raw, &unpaired) : Dataset{};
+        const Dataset& log = two_pass ? paired : raw;
+        sink.compute(log.samples, values);
+    } else {
+        values = sink.takeValues();
+    }
+    std::vector<double>&t = values.t, &ct = values.ct, &i1 = values.i1, &i2 = values.i2;
     if (ct.empty()) {
         std::cerr << "invariants: " << a.log << ": no sample has every sensor measured"
                   << (two_pass ? " (no step appears in both passes)" : "") << "\n";
@@ -204,25 +349,19 @@ int run(const InvariantsArgs& a) {
                       << (a.cal.empty() ? "" : " with " + a.cal) << "\n";
             return kBadInput;
         }
-    // Text output needs the values only for the statistics: reorder them in place. JSON
-    // prints them per sample afterwards, in order: statistics on copies then.
+    // The statistics leave the values in order (JSON prints them per sample afterwards).
     Stats sct, si1, si2;
-    std::vector<double> cct, ci1, ci2;
-    if (a.json) cct = ct, ci1 = i1, ci2 = i2;
-    std::vector<double>& vct = a.json ? cct : ct;
-    std::vector<double>& vi1 = a.json ? ci1 : i1;
-    std::vector<double>& vi2 = a.json ? ci2 : i2;
     runInTwo(3, [&](std::size_t begin, std::size_t end) {
         for (std::size_t k = begin; k < end; ++k) {
-            if (k == 0) sct = stats(vct);
-            if (k == 1) si1 = stats(vi1);
-            if (k == 2) si2 = stats(vi2);
+            if (k == 0) sct = stats(ct);
+            if (k == 1) si1 = stats(i1);
+            if (k == 2) si2 = stats(i2);
         }
     });
     if (a.json) {
         std::string out = "{\n  \"log\": " + jsonString(a.log) +
                           ",\n  \"calibration\": " + (a.cal.empty() ? "null" : jsonString(a.cal)) +
-                          ",\n  \"rows\": " + std::to_string(raw.samples.size()) +
+                          ",\n  \"rows\": " + std::to_string(rows) +
                           ",\n  \"samples\": " + std::to_string(ct.size()) +
                           ",\n  \"two_pass\": " + (two_pass ? "true" : "false") +
                           ",\n  \"unpaired_steps\": " + std::to_string(unpaired) +
@@ -234,7 +373,7 @@ int run(const InvariantsArgs& a) {
         out += ",\n    ";
         appendStats(out, "I2", si2);
         out += "\n  },\n  \"per_sample\": {\n";
-        out.reserve(out.size() + ct.size() * 80);
+        out.reserve(std::size_t(1) << 21);
         appendArray(out, "t_s", t);
         out += ",\n";
         appendArray(out, "CT_nT_m", ct);
@@ -246,8 +385,8 @@ int run(const InvariantsArgs& a) {
         std::fwrite(out.data(), 1, out.size(), stdout);
         return kOk;
     }
-    std::printf("log: %s, %zu rows, %zu complete samples%s\n", a.log.c_str(), raw.samples.size(),
-                ct.size(), two_pass ? " (two-pass, paired by step)" : "");
+    std::printf("log: %s, %zu rows, %zu complete samples%s\n", a.log.c_str(), rows, ct.size(),
+                two_pass ? " (two-pass, paired by step)" : "");
     std::printf("calibration: %s\n", a.cal.empty() ? "none (raw readings)" : a.cal.c_str());
     std::printf("%-14s %12s %12s %12s %12s %12s %12s\n", "", "mean", "sd", "min", "max", "p50",
                 "p95");

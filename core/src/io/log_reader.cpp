@@ -130,9 +130,15 @@ Status Parser::metadata() {
     if (line_too_long_) return tooLong();
     const std::string_view first = logtext::trim(line);
     if (first.substr(0, 1) != "#" ||
-        logtext::trim(first.substr(1)).substr(0, 13) != "tensorcal-log")
+        logtext::trim(first.substr(1)).substr(0, 13) != "tensorcal-log") {
+        // A header row of another program's CSV: say how to bring it in.
+        const bool csv = first.find_first_of(",;\t") != std::string_view::npos;
         return bad(1, "not a tensorcal log: the first line must be '# tensorcal-log v1', found '" +
-                          logtext::quote(line) + "'");
+                          logtext::quote(line) + "'" +
+                          (csv ? "; another program's CSV is converted with 'tensorcal-cli "
+                                 "import' (columns, unit and time named there)"
+                               : ""));
+    }
     const std::string_view version = logtext::trim(logtext::trim(first.substr(1)).substr(13));
     if (version != "v1")
         return bad(

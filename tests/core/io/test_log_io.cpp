@@ -201,7 +201,8 @@ TEST(LogIo, ErrorsNameFileLineColumn) {
         {"", "f.csv: the file is empty (expected '# tensorcal-log v1')"},
         {"t,b1x\n1,2\n",
          "f.csv:1:1: not a tensorcal log: the first line must be '# tensorcal-log v1', found "
-         "'t,b1x'"},
+         "'t,b1x'; another program's CSV is converted with 'tensorcal-cli import' (columns, unit "
+         "and time named there)"},
         {"# tensorcal-log v2\nt\n",
          "f.csv:1:1: unknown log version 'v2' (this TensorCal reads v1)"},
         {"# tensorcal-log v1\n# site=x\n",

@@ -470,7 +470,7 @@ Status CalibrationPanel::exportCorrectedLog(const QString& path) {
     if (QFileInfo(path).suffix().toLower() == "xyz")
         return exportCorrectedXyz(path, session_->snapshot(), correction, session_->source(),
                                   terms);
-    return exportCorrectedCsv(path, session_->snapshot(), correction, terms);
+    return exportCorrectedCsv(path, session_->snapshotToSave(), correction, terms);
 }
 
 Status CalibrationPanel::exportReport(const QString& path) {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "session/session_store.h"
 
+#include <cmath>
+
 namespace tensorcal::ui {
 
 SessionStore::SessionStore(QObject* parent) : QObject(parent) {}
@@ -103,6 +105,22 @@ Dataset SessionStore::snapshot() const {
     Dataset copy = dataset_;
     copy.samples.assign(samples_.begin(), samples_.end());
     copy.padExtraColumns();  // appended samples have empty cells in a loaded log's extras
+    return copy;
+}
+
+Dataset SessionStore::snapshotToSave() const {
+    Dataset copy = snapshot();
+    bool f_ref = false, attitude = false, temp = false, sensor_temp = false;
+    for (const Sample& s : copy.samples) {
+        f_ref = f_ref || !std::isnan(s.f_ref_nT);
+        attitude = attitude || s.hasAttitude();
+        temp = temp || !std::isnan(s.temp_C);
+        for (double t : s.sensor_temp_C) sensor_temp = sensor_temp || !std::isnan(t);
+    }
+    copy.has_f_ref = copy.has_f_ref && f_ref;
+    copy.has_attitude = copy.has_attitude && attitude;
+    copy.has_temp = copy.has_temp && temp;
+    copy.has_sensor_temp = copy.has_sensor_temp && sensor_temp;
     return copy;
 }
 

@@ -48,6 +48,9 @@ class SessionStore : public QObject {
     // The index of a segment name (`segment` column), added when new; for stamping samples.
     int segmentIndex(const std::string& name);
     Dataset snapshot() const;  // a copy of everything
+    // A copy to save: a live session's header opens f_ref, attitude and temperature columns in
+    // case the device sends them; those it never sent are left out of the file.
+    Dataset snapshotToSave() const;
     // Copies samples [from, from + count) (clamped) into out; returns how many.
     std::size_t copySamples(std::size_t from, std::size_t count, std::vector<Sample>& out) const;
     ArrayGeometry geometry() const;

@@ -110,7 +110,7 @@ bool SessionActions::saveAs() {
 }
 
 Status SessionActions::saveTo(const QString& path) {
-    const Dataset log = session_->snapshot();
+    const Dataset log = session_->snapshotToSave();
     if (log.samples.empty())
         return Status::error(StatusCode::BadInput, "the session has no samples yet");
     const Status st = writeLog(path.toStdString(), log);

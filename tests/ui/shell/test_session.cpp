@@ -140,6 +140,29 @@ class TestSession : public QObject {
 
     // Opening a log over unsaved samples asks: Cancel keeps them, Save writes them to the
     // session's log first, Discard drops them; quitting asks the same.
+    // A live session opens f_ref, attitude and temperature columns in case the device sends
+    // them; the saved log keeps only those it did send (here one attitude, no f_ref or temps).
+    void savedLogKeepsOnlyTheColumnsTheDeviceSent() {
+        QTemporaryDir dir;
+        MainWindow window;
+        Dataset live = fieldLog(5);
+        live.has_f_ref = live.has_attitude = live.has_temp = live.has_sensor_temp = true;
+        live.samples[3].q = {1.0, 0.0, 0.0, 0.0};
+        window.session()->replace(live, "Serial /dev/pts/9");
+        const QString path = dir.filePath("live.csv");
+        QVERIFY(window.sessionActions()->saveTo(path).ok());
+        QFile f(path);
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        const QString text = QString::fromUtf8(f.readAll());
+        QVERIFY2(text.contains("\nt,b1x,b1y,b1z,b2x,b2y,b2z,b3x,b3y,b3z,b4x,b4y,b4z,qw,qx,qy,qz\n"),
+                 qPrintable(text.left(400)));
+        QVERIFY(!text.contains("f_ref") && !text.contains("temp"));
+        const LogReadResult r = readLog(path.toStdString());
+        QVERIFY2(r.status.ok(), r.status.message.c_str());
+        QCOMPARE(r.log.samples.size(), std::size_t(5));
+        QVERIFY(r.log.samples[3].hasAttitude() && !r.log.samples[2].hasAttitude());
+    }
+
     void unsavedSamplesAreNeverReplacedSilently() {
         QTemporaryDir dir;
         const QString other = dir.filePath("other.csv"), own = dir.filePath("own.csv");

@@ -2,11 +2,7 @@
 // tensorcal: the desktop application.
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QLibraryInfo>
-#include <QLocale>
-#include <QSettings>
 #include <QTimer>
-#include <QTranslator>
 #include <cstdio>
 
 #include "acquire/acquisition_panel.h"
@@ -15,6 +11,7 @@
 #include "shell/guarded_application.h"
 #include "shell/main_window.h"
 #include "tensorcal/version.h"
+#include "text/retranslate.h"
 
 namespace {
 struct Options {
@@ -68,12 +65,10 @@ int main(int argc, char** argv) {
     const QCommandLineOption& demo = options.demo;
     const QCommandLineOption& lang = options.lang;
 
-    const QString code =
-        parser.isSet(lang) ? parser.value(lang)
-                           : QSettings().value("ui/language", QLocale::system().name()).toString();
-    QTranslator translator;
-    if (translator.load(QString(":/i18n/tensorcal_%1.qm").arg(code)))
-        QApplication::installTranslator(&translator);
+    // --lang is for this run; View > Language is remembered.
+    const QString code = parser.isSet(lang) ? parser.value(lang) : tensorcal::ui::savedLanguage();
+    tensorcal::ui::setLanguage(
+        code.startsWith("zh") ? QStringLiteral("zh_CN") : QStringLiteral("en"), false);
 
     tensorcal::ui::MainWindow window;
     tensorcal::ui::GuardedApplication::setJournalPathProvider([&window] {

@@ -486,6 +486,18 @@
         <source>the time window and exclusions leave no sample of {n} {n|sample|samples}</source>
         <translation>the time window and exclusions leave no sample of {n} {n|sample|samples}</translation>
     </message>
+    <message>
+        <source>Recovered {n} {n|sample|samples} from {file}.</source>
+        <translation>Recovered {n} {n|sample|samples} from {file}.</translation>
+    </message>
+    <message>
+        <source>The final row (line {line}) was cut off by the interruption and was dropped.</source>
+        <translation>The final row (line {line}) was cut off by the interruption and was dropped.</translation>
+    </message>
+    <message>
+        <source>{n} unreadable {n|row was|rows were} skipped (first: {first}).</source>
+        <translation>{n} unreadable {n|row was|rows were} skipped (first: {first}).</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>
@@ -677,6 +689,30 @@
     <message>
         <source>Default (ours)</source>
         <translation>Default (ours)</translation>
+    </message>
+    <message>
+        <source>| Ctrl+1, Ctrl+2, Ctrl+3 | Acquire, Calibrate, Positioning tab |</source>
+        <translation>| Ctrl+1, Ctrl+2, Ctrl+3 | Acquire, Calibrate, Positioning tab |</translation>
+    </message>
+    <message>
+        <source>| Keys | Does |</source>
+        <translation>| Keys | Does |</translation>
+    </message>
+    <message>
+        <source>The manual is not part of this build.</source>
+        <translation>The manual is not part of this build.</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>Keyboard shortcuts</translation>
+    </message>
+    <message>
+        <source>TensorCal manual</source>
+        <translation>TensorCal manual</translation>
+    </message>
+    <message>
+        <source>%1: the device stopped answering (unplugged or hung up).</source>
+        <translation>%1: the device stopped answering (unplugged or hung up).</translation>
     </message>
 </context>
 <context>
@@ -1046,6 +1082,18 @@
         <translation>Validation (%1 folds): %2.</translation>
     </message>
     <message>
+        <source>Made worse: do not use this calibration</source>
+        <translation>Made worse: do not use this calibration</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
         <source>Samples: %1; seed: %2; wall time: %3</source>
         <translation>Samples: %1; seed: %2; wall time: %3</translation>
     </message>
@@ -1070,16 +1118,18 @@
         <translation>%1 evaluations</translation>
     </message>
     <message>
-        <source>%1 s</source>
-        <translation>%1 s</translation>
-    </message>
-    <message>
-        <source>%1 ms</source>
-        <translation>%1 ms</translation>
-    </message>
-    <message>
         <source>under 0.1 ms</source>
         <translation>under 0.1 ms</translation>
+        <source>Stage %1: %2, %3, cost %4 -&gt; %5</source>
+        <translation>Stage %1: %2, %3, cost %4 -&gt; %5</translation>
+    </message>
+    <message>
+        <source>; finished</source>
+        <translation>; finished</translation>
+    </message>
+    <message>
+        <source>; stopped before converging</source>
+        <translation>; stopped before converging</translation>
     </message>
 </context>
 <context>
@@ -1281,6 +1331,40 @@
     <message>
         <source>1 unreadable line</source>
         <translation>1 unreadable line</translation>
+        <source>ending the session</source>
+        <translation>ending the session</translation>
+    </message>
+    <message>
+        <source>starting the demo</source>
+        <translation>starting the demo</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>connecting</translation>
+    </message>
+    <message>
+        <source>opening %1</source>
+        <translation>opening %1</translation>
+    </message>
+    <message>
+        <source>recovering the journal</source>
+        <translation>recovering the journal</translation>
+    </message>
+    <message>
+        <source>journal %1: %L2 rows on disk</source>
+        <translation>journal %1: %L2 rows on disk</translation>
+    </message>
+    <message>
+        <source>Session journal: %1</source>
+        <translation>Session journal: %1</translation>
+    </message>
+    <message>
+        <source>1 sample not saved</source>
+        <translation>1 sample not saved</translation>
+    </message>
+    <message>
+        <source>%L1 samples not saved</source>
+        <translation>%L1 samples not saved</translation>
     </message>
 </context>
 <context>
@@ -1738,6 +1822,16 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
     <message>
         <source>One sensor in this log: the error model is set to scalar (|B| = F), the one that applies to a single sensor.</source>
         <translation>One sensor in this log: the error model is set to scalar (|B| = F), the one that applies to a single sensor.</translation>
+        <source>Finished in %1: %2</source>
+        <translation>Finished in %1: %2</translation>
+    </message>
+    <message>
+        <source>New data since the last calibration (1 more sample): press Calibrate to include it.</source>
+        <translation>New data since the last calibration (1 more sample): press Calibrate to include it.</translation>
+    </message>
+    <message>
+        <source>New data since the last calibration (%L1 more samples): press Calibrate to include them.</source>
+        <translation>New data since the last calibration (%L1 more samples): press Calibrate to include them.</translation>
     </message>
 </context>
 <context>
@@ -1982,6 +2076,14 @@ used</translation>
         <source>No hold yet: orientations are counted as the array turns.</source>
         <translation>No hold yet: orientations are counted as the array turns.</translation>
     </message>
+    <message>
+        <source>Attitude coverage</source>
+        <translation>Attitude coverage</translation>
+    </message>
+    <message>
+        <source>The field direction in the array frame (azimuth, elevation).</source>
+        <translation>The field direction in the array frame (azimuth, elevation).</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::HistogramPlot</name>
@@ -2123,6 +2225,46 @@ used</translation>
         <source>%1 ms/frame</source>
         <translation>%1 ms/frame</translation>
     </message>
+    <message>
+        <source>Raw</source>
+        <translation>Raw</translation>
+    </message>
+    <message>
+        <source>Corrected</source>
+        <translation>Corrected</translation>
+    </message>
+    <message>
+        <source>Raw readings, or readings corrected with the latest calibration: all three plots show the same.</source>
+        <translation>Raw readings, or readings corrected with the latest calibration: all three plots show the same.</translation>
+    </message>
+    <message>
+        <source>Whose components the top plot shows.</source>
+        <translation>Whose components the top plot shows.</translation>
+    </message>
+    <message>
+        <source>corrected</source>
+        <translation>corrected</translation>
+    </message>
+    <message>
+        <source>raw</source>
+        <translation>raw</translation>
+    </message>
+    <message>
+        <source>B (nT), %1</source>
+        <translation>B (nT), %1</translation>
+    </message>
+    <message>
+        <source>|B| (nT), %1</source>
+        <translation>|B| (nT), %1</translation>
+    </message>
+    <message>
+        <source>C_T (nT/m), %1</source>
+        <translation>C_T (nT/m), %1</translation>
+    </message>
+    <message>
+        <source>C_T %1</source>
+        <translation>C_T %1</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::LogLoader</name>
@@ -2200,6 +2342,14 @@ used</translation>
     <message>
         <source>&lt;b&gt;TensorCal %1&lt;/b&gt;&lt;p&gt;Calibration of cross-shaped magnetic gradient tensor arrays: DA-LM (Li &amp;amp; Zhang) and better.&lt;/p&gt;</source>
         <translation>&lt;b&gt;TensorCal %1&lt;/b&gt;&lt;p&gt;Calibration of cross-shaped magnetic gradient tensor arrays: DA-LM (Li &amp;amp; Zhang) and better.&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Manual</source>
+        <translation>&amp;Manual</translation>
+    </message>
+    <message>
+        <source>quitting</source>
+        <translation>quitting</translation>
     </message>
 </context>
 <context>
@@ -2370,6 +2520,10 @@ used</translation>
         <source>after: %1</source>
         <translation>after: %1</translation>
     </message>
+    <message>
+        <source>No target found in %1: the data hold no magnetic anomaly above the noise (the fit puts it %2 m away, give or take %3 m). Record with the target near the array, or mark target and background segments.</source>
+        <translation>No target found in %1: the data hold no magnetic anomaly above the noise (the fit puts it %2 m away, give or take %3 m). Record with the target near the array, or mark target and background segments.</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::PositioningView</name>
@@ -2511,6 +2665,14 @@ used</translation>
         <source>Warnings</source>
         <translation>Warnings</translation>
     </message>
+    <message>
+        <source>1 sample</source>
+        <translation>1 sample</translation>
+    </message>
+    <message>
+        <source>%L1 samples</source>
+        <translation>%L1 samples</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::SerialControls</name>
@@ -2568,6 +2730,10 @@ used</translation>
     <message>
         <source>%1 The port was closed; all %2 samples acquired are kept.</source>
         <translation>%1 The port was closed; all %2 samples acquired are kept.</translation>
+    </message>
+    <message>
+        <source>%1 The port was closed; the 1 sample acquired is kept.</source>
+        <translation>%1 The port was closed; the 1 sample acquired is kept.</translation>
     </message>
 </context>
 <context>
@@ -2734,6 +2900,135 @@ used</translation>
     <message>
         <source>Marking: target</source>
         <translation>Marking: target</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::GuardedApplication</name>
+    <message>
+        <source>An internal error stopped the last action: %1.</source>
+        <translation>An internal error stopped the last action: %1.</translation>
+    </message>
+    <message>
+        <source>No acquisition was running. Please report this error.</source>
+        <translation>No acquisition was running. Please report this error.</translation>
+    </message>
+    <message>
+        <source>The samples acquired so far are safe in the session journal %1. Save the session (File &gt; Save session log), then restart TensorCal; please report this error.</source>
+        <translation>The samples acquired so far are safe in the session journal %1. Save the session (File &gt; Save session log), then restart TensorCal; please report this error.</translation>
+    </message>
+    <message>
+        <source>an unknown exception</source>
+        <translation>an unknown exception</translation>
+    </message>
+    <message>
+        <source>TensorCal: internal error</source>
+        <translation>TensorCal: internal error</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::SessionActions</name>
+    <message>
+        <source>Who, where and with what: written into the session log</source>
+        <translation>Who, where and with what: written into the session log</translation>
+    </message>
+    <message>
+        <source>Session &amp;details...</source>
+        <translation>Session &amp;details...</translation>
+    </message>
+    <message>
+        <source>&amp;Save session log</source>
+        <translation>&amp;Save session log</translation>
+    </message>
+    <message>
+        <source>Save session log &amp;as...</source>
+        <translation>Save session log &amp;as...</translation>
+    </message>
+    <message>
+        <source>Session details: not entered</source>
+        <translation>Session details: not entered</translation>
+    </message>
+    <message>
+        <source>Session: %1</source>
+        <translation>Session: %1</translation>
+    </message>
+    <message>
+        <source>Save session log</source>
+        <translation>Save session log</translation>
+    </message>
+    <message>
+        <source>The session has no samples yet.</source>
+        <translation>The session has no samples yet.</translation>
+    </message>
+    <message>
+        <source>tensorcal logs (*.csv)</source>
+        <translation>tensorcal logs (*.csv)</translation>
+    </message>
+    <message>
+        <source>Could not save the session log %1: %2</source>
+        <translation>Could not save the session log %1: %2</translation>
+    </message>
+    <message>
+        <source>Saved 1 sample to %1.</source>
+        <translation>Saved 1 sample to %1.</translation>
+    </message>
+    <message>
+        <source>Saved %L1 samples to %2.</source>
+        <translation>Saved %L1 samples to %2.</translation>
+    </message>
+    <message>
+        <source>Unsaved samples</source>
+        <translation>Unsaved samples</translation>
+    </message>
+    <message>
+        <source>The session has 1 sample not saved in a log.</source>
+        <translation>The session has 1 sample not saved in a log.</translation>
+    </message>
+    <message>
+        <source>The session has %L1 samples not saved in a log.</source>
+        <translation>The session has %L1 samples not saved in a log.</translation>
+    </message>
+    <message>
+        <source>Save them before %1?</source>
+        <translation>Save them before %1?</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::SessionDialog</name>
+    <message>
+        <source>Session details</source>
+        <translation>Session details</translation>
+    </message>
+    <message>
+        <source>e.g. magnetically quiet hut, field station</source>
+        <translation>e.g. magnetically quiet hut, field station</translation>
+    </message>
+    <message>
+        <source>e.g. S1 1042, S2 1043, S3 1044, S4 1045</source>
+        <translation>e.g. S1 1042, S2 1043, S3 1044, S4 1045</translation>
+    </message>
+    <message>
+        <source>&amp;Operator:</source>
+        <translation>&amp;Operator:</translation>
+    </message>
+    <message>
+        <source>&amp;Site:</source>
+        <translation>&amp;Site:</translation>
+    </message>
+    <message>
+        <source>&amp;Instrument:</source>
+        <translation>&amp;Instrument:</translation>
+    </message>
+    <message>
+        <source>&amp;Array serials:</source>
+        <translation>&amp;Array serials:</translation>
+    </message>
+    <message>
+        <source>&amp;Notes:</source>
+        <translation>&amp;Notes:</translation>
+    </message>
+    <message>
+        <source>Written into the session log, the calibration file and the report. Remembered for each instrument.</source>
+        <translation>Written into the session log, the calibration file and the report. Remembered for each instrument.</translation>
     </message>
 </context>
 </TS>

@@ -486,6 +486,18 @@
         <source>the time window and exclusions leave no sample of {n} {n|sample|samples}</source>
         <translation>时间窗和排除范围去掉了全部 {n} 个样本{n||}</translation>
     </message>
+    <message>
+        <source>Recovered {n} {n|sample|samples} from {file}.</source>
+        <translation>已从 {file} 恢复 {n} 个样本{n||}。</translation>
+    </message>
+    <message>
+        <source>The final row (line {line}) was cut off by the interruption and was dropped.</source>
+        <translation>最后一行（第 {line} 行）因中断而不完整，已丢弃。</translation>
+    </message>
+    <message>
+        <source>{n} unreadable {n|row was|rows were} skipped (first: {first}).</source>
+        <translation>已跳过 {n} 行无法读取的数据{n||}（第一处：{first}）。</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>
@@ -681,6 +693,30 @@
     <message>
         <source>Default (ours)</source>
         <translation>默认（本软件）</translation>
+    </message>
+    <message>
+        <source>| Ctrl+1, Ctrl+2, Ctrl+3 | Acquire, Calibrate, Positioning tab |</source>
+        <translation>| Ctrl+1, Ctrl+2, Ctrl+3 | 采集、校正、定位选项卡 |</translation>
+    </message>
+    <message>
+        <source>| Keys | Does |</source>
+        <translation>| 按键 | 作用 |</translation>
+    </message>
+    <message>
+        <source>The manual is not part of this build.</source>
+        <translation>此版本未包含手册。</translation>
+    </message>
+    <message>
+        <source>Keyboard shortcuts</source>
+        <translation>键盘快捷键</translation>
+    </message>
+    <message>
+        <source>TensorCal manual</source>
+        <translation>TensorCal 手册</translation>
+    </message>
+    <message>
+        <source>%1: the device stopped answering (unplugged or hung up).</source>
+        <translation>%1：设备停止响应（已拔出或已挂断）。</translation>
     </message>
 </context>
 <context>
@@ -1078,6 +1114,18 @@
         <translation>验证（%1 折）：%2。</translation>
     </message>
     <message>
+        <source>Made worse: do not use this calibration</source>
+        <translation>变差：请勿使用此校正结果</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation>%1 s</translation>
+    </message>
+    <message>
+        <source>%1 ms</source>
+        <translation>%1 ms</translation>
+    </message>
+    <message>
         <source>Samples: %1; seed: %2; wall time: %3</source>
         <translation>样本：%1；种子：%2；耗时：%3</translation>
     </message>
@@ -1102,16 +1150,18 @@
         <translation>%1 次求值</translation>
     </message>
     <message>
-        <source>%1 s</source>
-        <translation>%1 秒</translation>
-    </message>
-    <message>
-        <source>%1 ms</source>
-        <translation>%1 毫秒</translation>
-    </message>
-    <message>
         <source>under 0.1 ms</source>
         <translation>不到 0.1 毫秒</translation>
+        <source>Stage %1: %2, %3, cost %4 -&gt; %5</source>
+        <translation>阶段 %1：%2，%3，代价 %4 -&gt; %5</translation>
+    </message>
+    <message>
+        <source>; finished</source>
+        <translation>；完成</translation>
+    </message>
+    <message>
+        <source>; stopped before converging</source>
+        <translation>；未收敛即停止</translation>
     </message>
 </context>
 <context>
@@ -1313,6 +1363,40 @@
     <message>
         <source>1 unreadable line</source>
         <translation>1 行无法读取</translation>
+        <source>ending the session</source>
+        <translation>结束会话</translation>
+    </message>
+    <message>
+        <source>starting the demo</source>
+        <translation>启动演示</translation>
+    </message>
+    <message>
+        <source>connecting</source>
+        <translation>连接设备</translation>
+    </message>
+    <message>
+        <source>opening %1</source>
+        <translation>打开 %1</translation>
+    </message>
+    <message>
+        <source>recovering the journal</source>
+        <translation>恢复会话日志</translation>
+    </message>
+    <message>
+        <source>journal %1: %L2 rows on disk</source>
+        <translation>会话日志 %1：已写入磁盘 %L2 行</translation>
+    </message>
+    <message>
+        <source>Session journal: %1</source>
+        <translation>会话日志：%1</translation>
+    </message>
+    <message>
+        <source>1 sample not saved</source>
+        <translation>1 个样本未保存</translation>
+    </message>
+    <message>
+        <source>%L1 samples not saved</source>
+        <translation>%L1 个样本未保存</translation>
     </message>
 </context>
 <context>
@@ -1786,6 +1870,16 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
     <message>
         <source>One sensor in this log: the error model is set to scalar (|B| = F), the one that applies to a single sensor.</source>
         <translation>此日志只有一个传感器：误差模型已设为标量（|B| = F），这是单个传感器适用的模型。</translation>
+        <source>Finished in %1: %2</source>
+        <translation>用时 %1 完成：%2</translation>
+    </message>
+    <message>
+        <source>New data since the last calibration (1 more sample): press Calibrate to include it.</source>
+        <translation>自上次校正以来有新数据（多 1 个样本）：按“校正”将其纳入。</translation>
+    </message>
+    <message>
+        <source>New data since the last calibration (%L1 more samples): press Calibrate to include them.</source>
+        <translation>自上次校正以来有新数据（多 %L1 个样本）：按“校正”将其纳入。</translation>
     </message>
 </context>
 <context>
@@ -2030,6 +2124,14 @@ used</source>
         <source>No hold yet: orientations are counted as the array turns.</source>
         <translation>尚无静止保持：姿态在阵列转动时计数。</translation>
     </message>
+    <message>
+        <source>Attitude coverage</source>
+        <translation>姿态覆盖</translation>
+    </message>
+    <message>
+        <source>The field direction in the array frame (azimuth, elevation).</source>
+        <translation>阵列坐标系中的磁场方向（方位角、仰角）。</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::HistogramPlot</name>
@@ -2171,6 +2273,46 @@ used</source>
         <source>%1 ms/frame</source>
         <translation>%1 ms/帧</translation>
     </message>
+    <message>
+        <source>Raw</source>
+        <translation>原始</translation>
+    </message>
+    <message>
+        <source>Corrected</source>
+        <translation>校正后</translation>
+    </message>
+    <message>
+        <source>Raw readings, or readings corrected with the latest calibration: all three plots show the same.</source>
+        <translation>原始读数，或用最新校正结果校正后的读数：三幅图显示相同的选择。</translation>
+    </message>
+    <message>
+        <source>Whose components the top plot shows.</source>
+        <translation>上图显示哪个传感器的分量。</translation>
+    </message>
+    <message>
+        <source>corrected</source>
+        <translation>校正后</translation>
+    </message>
+    <message>
+        <source>raw</source>
+        <translation>原始</translation>
+    </message>
+    <message>
+        <source>B (nT), %1</source>
+        <translation>B (nT)，%1</translation>
+    </message>
+    <message>
+        <source>|B| (nT), %1</source>
+        <translation>|B| (nT)，%1</translation>
+    </message>
+    <message>
+        <source>C_T (nT/m), %1</source>
+        <translation>C_T (nT/m)，%1</translation>
+    </message>
+    <message>
+        <source>C_T %1</source>
+        <translation>C_T %1</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::LogLoader</name>
@@ -2248,6 +2390,14 @@ used</source>
     <message>
         <source>&lt;b&gt;TensorCal %1&lt;/b&gt;&lt;p&gt;Calibration of cross-shaped magnetic gradient tensor arrays: DA-LM (Li &amp;amp; Zhang) and better.&lt;/p&gt;</source>
         <translation>&lt;b&gt;TensorCal %1&lt;/b&gt;&lt;p&gt;十字形磁梯度张量阵列校正：DA-LM（Li &amp;amp; Zhang）及更优方法。&lt;/p&gt;</translation>
+    </message>
+    <message>
+        <source>&amp;Manual</source>
+        <translation>手册(&amp;M)</translation>
+    </message>
+    <message>
+        <source>quitting</source>
+        <translation>退出</translation>
     </message>
 </context>
 <context>
@@ -2422,6 +2572,10 @@ used</source>
         <source>after: %1</source>
         <translation>校正后：%1</translation>
     </message>
+    <message>
+        <source>No target found in %1: the data hold no magnetic anomaly above the noise (the fit puts it %2 m away, give or take %3 m). Record with the target near the array, or mark target and background segments.</source>
+        <translation>在 %1 中未找到目标：数据中没有高于噪声的磁异常（拟合给出的距离为 %2 m，误差约 %3 m）。请在目标靠近阵列时记录，或标记目标段和背景段。</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::PositioningView</name>
@@ -2574,6 +2728,14 @@ used</source>
         <source>C_T of each sample against its temperature (logs with temp_C or temp1_C..temp4_C).</source>
         <translation>每个样本的 C_T 随其温度的变化（适用于含 temp_C 或 temp1_C..temp4_C 的日志）。</translation>
     </message>
+    <message>
+        <source>1 sample</source>
+        <translation>1 个样本</translation>
+    </message>
+    <message>
+        <source>%L1 samples</source>
+        <translation>%L1 个样本</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::SerialControls</name>
@@ -2631,6 +2793,10 @@ used</source>
     <message>
         <source>%1 The port was closed; all %2 samples acquired are kept.</source>
         <translation>%1 端口已关闭；已采集的全部 %2 个样本均保留。</translation>
+    </message>
+    <message>
+        <source>%1 The port was closed; the 1 sample acquired is kept.</source>
+        <translation>%1 端口已关闭；已采集的 1 个样本保留。</translation>
     </message>
 </context>
 <context>
@@ -2932,6 +3098,135 @@ Needs a temp_C (or temp1_C..temp4_C) column and a span of at least 2 °C (a warm
     <message>
         <source>after</source>
         <translation>校正后</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::GuardedApplication</name>
+    <message>
+        <source>An internal error stopped the last action: %1.</source>
+        <translation>内部错误中止了上一个操作：%1。</translation>
+    </message>
+    <message>
+        <source>No acquisition was running. Please report this error.</source>
+        <translation>当时没有正在进行的采集。请报告此错误。</translation>
+    </message>
+    <message>
+        <source>The samples acquired so far are safe in the session journal %1. Save the session (File &gt; Save session log), then restart TensorCal; please report this error.</source>
+        <translation>已采集的样本安全保存在会话日志 %1 中。请保存会话（文件 &gt; 保存会话记录），然后重新启动 TensorCal；并请报告此错误。</translation>
+    </message>
+    <message>
+        <source>an unknown exception</source>
+        <translation>未知异常</translation>
+    </message>
+    <message>
+        <source>TensorCal: internal error</source>
+        <translation>TensorCal：内部错误</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::SessionActions</name>
+    <message>
+        <source>Who, where and with what: written into the session log</source>
+        <translation>谁、在哪里、用什么仪器：写入会话记录</translation>
+    </message>
+    <message>
+        <source>Session &amp;details...</source>
+        <translation>会话详情(&amp;D)...</translation>
+    </message>
+    <message>
+        <source>&amp;Save session log</source>
+        <translation>保存会话记录(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save session log &amp;as...</source>
+        <translation>会话记录另存为(&amp;A)...</translation>
+    </message>
+    <message>
+        <source>Session details: not entered</source>
+        <translation>会话详情：未填写</translation>
+    </message>
+    <message>
+        <source>Session: %1</source>
+        <translation>会话：%1</translation>
+    </message>
+    <message>
+        <source>Save session log</source>
+        <translation>保存会话记录</translation>
+    </message>
+    <message>
+        <source>The session has no samples yet.</source>
+        <translation>会话中还没有样本。</translation>
+    </message>
+    <message>
+        <source>tensorcal logs (*.csv)</source>
+        <translation>tensorcal 日志 (*.csv)</translation>
+    </message>
+    <message>
+        <source>Could not save the session log %1: %2</source>
+        <translation>无法保存会话记录 %1：%2</translation>
+    </message>
+    <message>
+        <source>Saved 1 sample to %1.</source>
+        <translation>已将 1 个样本保存到 %1。</translation>
+    </message>
+    <message>
+        <source>Saved %L1 samples to %2.</source>
+        <translation>已将 %L1 个样本保存到 %2。</translation>
+    </message>
+    <message>
+        <source>Unsaved samples</source>
+        <translation>未保存的样本</translation>
+    </message>
+    <message>
+        <source>The session has 1 sample not saved in a log.</source>
+        <translation>会话中有 1 个样本尚未保存到日志。</translation>
+    </message>
+    <message>
+        <source>The session has %L1 samples not saved in a log.</source>
+        <translation>会话中有 %L1 个样本尚未保存到日志。</translation>
+    </message>
+    <message>
+        <source>Save them before %1?</source>
+        <translation>在%1之前保存它们吗？</translation>
+    </message>
+</context>
+<context>
+    <name>tensorcal::ui::SessionDialog</name>
+    <message>
+        <source>Session details</source>
+        <translation>会话详情</translation>
+    </message>
+    <message>
+        <source>e.g. magnetically quiet hut, field station</source>
+        <translation>例如：磁静小屋、野外观测站</translation>
+    </message>
+    <message>
+        <source>e.g. S1 1042, S2 1043, S3 1044, S4 1045</source>
+        <translation>例如：S1 1042, S2 1043, S3 1044, S4 1045</translation>
+    </message>
+    <message>
+        <source>&amp;Operator:</source>
+        <translation>操作员(&amp;O)：</translation>
+    </message>
+    <message>
+        <source>&amp;Site:</source>
+        <translation>地点(&amp;S)：</translation>
+    </message>
+    <message>
+        <source>&amp;Instrument:</source>
+        <translation>仪器(&amp;I)：</translation>
+    </message>
+    <message>
+        <source>&amp;Array serials:</source>
+        <translation>阵列序列号(&amp;A)：</translation>
+    </message>
+    <message>
+        <source>&amp;Notes:</source>
+        <translation>备注(&amp;N)：</translation>
+    </message>
+    <message>
+        <source>Written into the session log, the calibration file and the report. Remembered for each instrument.</source>
+        <translation>写入会话记录、校正文件和报告。按仪器分别记住。</translation>
     </message>
 </context>
 </TS>

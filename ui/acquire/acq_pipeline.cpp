@@ -9,6 +9,18 @@ namespace tensorcal::ui {
 
 AcqPipeline::AcqPipeline(SessionStore* store, LiveRing* ring) : store_(store), ring_(ring) {}
 
+void AcqPipeline::setJournal(JournalWriter* journal) {
+    if (journal) journal->setSegmentNames(store_->segmentNames());
+    journal_.store(journal);
+}
+
+void AcqPipeline::markSegment(const std::string& name) {
+    const int index = name.empty() ? -1 : store_->segmentIndex(name);
+    if (JournalWriter* j = journal_.load(); j && index >= 0)
+        j->setSegmentNames(store_->segmentNames());
+    mark_.store(index);
+}
+
 void AcqPipeline::setGeometry(const ArrayGeometry& geometry) {
     std::lock_guard lock(mutex_);
     geometry_ = geometry;

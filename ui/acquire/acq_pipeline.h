@@ -24,7 +24,8 @@ class AcqPipeline {
     // Any thread, in arrival order (one producer at a time).
     void push(std::span<const Sample> samples);
     // GUI thread, no source running. The journal (may be null) receives every sample pushed.
-    void setJournal(JournalWriter* journal) { journal_.store(journal); }
+    // It learns the store's segment names, so the marks reach the disk too.
+    void setJournal(JournalWriter* journal);
     JournalWriter* journal() const { return journal_.load(); }
     void setGeometry(const ArrayGeometry& geometry);
     // GUI thread. The live plots' values: raw readings, or corrected with the session's
@@ -36,6 +37,9 @@ class AcqPipeline {
     // Any thread. Samples pushed from now on carry this segment (an index from
     // SessionStore::segmentIndex: "background", "target"); -1 = none, as they came.
     void setSegmentMark(int segment) { mark_.store(segment); }
+    // GUI thread. Marks the samples from now on with segment `name` ("background", "target";
+    // empty: none), telling the journal the name first.
+    void markSegment(const std::string& name);
     int segmentMark() const { return mark_.load(); }
 
     std::uint64_t pushed() const { return pushed_.load(std::memory_order_acquire); }

@@ -30,6 +30,8 @@
 #include "sources/demo_source.h"
 #include "sources/log_loader.h"
 #include "sources/serial_controls.h"
+#include "text/message_text.h"
+#include "text/retranslate.h"
 #include "widgets/live_plot.h"
 
 namespace tensorcal::ui {
@@ -52,7 +54,7 @@ AcquisitionPanel::AcquisitionPanel(SessionStore* session, QWidget* parent)
     progress_ = new QProgressBar(this);
     progress_->setObjectName("loadProgress");
     progress_->setRange(0, 100);
-    cancel_load_ = new QPushButton(tr("Cancel"), this);
+    cancel_load_ = new QPushButton(this);
     auto* load_row = new QHBoxLayout;
     load_row->addWidget(progress_, 1);
     load_row->addWidget(cancel_load_);
@@ -98,7 +100,7 @@ AcquisitionPanel::AcquisitionPanel(SessionStore* session, QWidget* parent)
                 session_->replace(std::move(*log), path, path);  // the file holds them
                 session_->setSkippedRows(loader_->lastSkippedRows(), loader_->lastSkippedLines());
                 device_session_ = false;
-                source_name_ = tr("Log %1").arg(QFileInfo(path).fileName());
+                source_name_ = [f = QFileInfo(path).fileName()] { return tr("Log %1").arg(f); };
                 plot_->setWindowSeconds(0.0);
                 if (!note.isEmpty()) banner_->post(AcqBanner::Kind::Warning, note);
                 updateStatus();
@@ -107,8 +109,10 @@ AcquisitionPanel::AcquisitionPanel(SessionStore* session, QWidget* parent)
     connect(loader_, &LogLoader::failed, this, [this](const QString&, const QString& message) {
         progress_->setVisible(false);
         cancel_load_->setVisible(false);
-        banner_->post(AcqBanner::Kind::Error, tr("Could not open the log: %1").arg(message),
-                      tr("Open another log..."), [this] { chooseLog(); });
+        banner_->post(
+            AcqBanner::Kind::Error,
+            [message] { return tr("Could not open the log: %1").arg(message); },
+            [] { return tr("Open another log..."); }, [this] { chooseLog(); });
         updateStatus();
     });
 
@@ -123,7 +127,7 @@ AcquisitionPanel::AcquisitionPanel(SessionStore* session, QWidget* parent)
     status_timer_ = new QTimer(this);
     connect(status_timer_, &QTimer::timeout, this, &AcquisitionPanel::updateStatus);
     status_timer_->start(500);
-    updateStatus();
+    onLanguageChange(this, [this] { retranslateUi(); });
     QTimer::singleShot(0, this, &AcquisitionPanel::checkForRecovery);
 }
 
@@ -142,23 +146,22 @@ QWidget* AcquisitionPanel::buildSourceBar() {
     auto* bar = new QWidget(this);
     source_kind_ = new QComboBox(bar);
     source_kind_->setObjectName("sourceKind");
-    source_kind_->addItem(tr("Demo (simulated array)"));
-    source_kind_->addItem(tr("Serial device"));
-    source_kind_->addItem(tr("Log file"));
+    for (int k = 0; k < 3; ++k) source_kind_->addItem(QString());
     source_pages_ = new QStackedWidget(bar);
 
     auto* demo = new QWidget(source_pages_);
     demo_speed_ = new QComboBox(demo);
     demo_speed_->setObjectName("demoSpeed");
-    for (double s : {1.0, 2.0, 5.0, 10.0}) demo_speed_->addItem(tr("%1\u00d7 real time").arg(s), s);
+    for (double s : {1.0, 2.0, 5.0, 10.0}) demo_speed_->addItem(QString(), s);
     // For scripted screenshots and demos: TENSORCAL_DEMO_SPEED=10 preselects the speed.
     const int preset =
         demo_speed_->findData(qEnvironmentVariableIntValue("TENSORCAL_DEMO_SPEED") * 1.0);
     if (preset >= 0) demo_speed_->setCurrentIndex(preset);
-    demo_two_pass_ = new QCheckBox(tr("two-pass rig"), demo);
+    demo_two_pass_ = new QCheckBox(demo);
     auto* demo_layout = new QHBoxLayout(demo);
     demo_layout->setContentsMargins(0, 0, 0, 0);
-    demo_layout->addWidget(new QLabel(tr("Paper Table 1 errors, 100 Hz, turntable plan."), demo));
+    demo_note_ = new QLabel(demo);
+    demo_layout->addWidget(demo_note_);
     demo_layout->addWidget(demo_speed_);
     demo_layout->addWidget(demo_two_pass_);
     demo_layout->addStretch(1);
@@ -171,31 +174,30 @@ QWidget* AcquisitionPanel::buildSourceBar() {
     auto* log = new QWidget(source_pages_);
     auto* log_layout = new QHBoxLayout(log);
     log_layout->setContentsMargins(0, 0, 0, 0);
-    log_layout->addWidget(
-        new QLabel(tr("Open a tensorcal log (or drop one on this window)."), log));
+    log_note_ = new QLabel(log);
+    log_layout->addWidget(log_note_);
     log_layout->addStretch(1);
     source_pages_->addWidget(demo);
     source_pages_->addWidget(serial_);
     source_pages_->addWidget(log);
 
-    start_ = new QPushButton(tr("Start demo"), bar);
+    start_ = new QPushButton(bar);
     start_->setObjectName("sourceStart");
     start_->setDefault(true);
-    stop_ = new QPushButton(tr("Stop"), bar);
+    stop_ = new QPushButton(bar);
     stop_->setObjectName("sourceStop");
     stop_->setEnabled(false);
     auto* layout = new QHBoxLayout(bar);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(new QLabel(tr("Source:"), bar));
+    source_label_ = new QLabel(bar);
+    layout->addWidget(source_label_);
     layout->addWidget(source_kind_);
     layout->addWidget(source_pages_, 1);
     layout->addWidget(start_);
     layout->addWidget(stop_);
     connect(source_kind_, &QComboBox::currentIndexChanged, this, [this](int k) {
         source_pages_->setCurrentIndex(k);
-        start_->setText(k == kDemo     ? tr("Start demo")
-                        : k == kSerial ? tr("Connect")
-                                       : tr("Open log..."));
+        start_->setText(startText(k));
     });
     connect(start_, &QPushButton::clicked, this, [this] {
         switch (source_kind_->currentIndex()) {
@@ -214,23 +216,52 @@ QWidget* AcquisitionPanel::buildSourceBar() {
     return bar;
 }
 
+QString AcquisitionPanel::startText(int kind) {
+    return kind == kDemo ? tr("Start demo") : kind == kSerial ? tr("Connect") : tr("Open log...");
+}
+
+// Every text the panel sets itself; the banner, the plots, the guide and the marks re-set
+// theirs on the same language change.
+void AcquisitionPanel::retranslateUi() {
+    cancel_load_->setText(tr("Cancel"));
+    source_kind_->setItemText(kDemo, tr("Demo (simulated array)"));
+    source_kind_->setItemText(kSerial, tr("Serial device"));
+    source_kind_->setItemText(kLog, tr("Log file"));
+    for (int k = 0; k < demo_speed_->count(); ++k)
+        demo_speed_->setItemText(k,
+                                 tr("%1\u00d7 real time").arg(demo_speed_->itemData(k).toDouble()));
+    demo_two_pass_->setText(tr("two-pass rig"));
+    demo_note_->setText(tr("Paper Table 1 errors, 100 Hz, turntable plan."));
+    log_note_->setText(tr("Open a tensorcal log (or drop one on this window)."));
+    source_label_->setText(tr("Source:"));
+    start_->setText(startText(source_kind_->currentIndex()));
+    stop_->setText(tr("Stop"));
+    if (open_action_) {
+        open_action_->setText(tr("&Open log..."));
+        demo_action_->setText(tr("Start &demo"));
+        stop_action_->setText(tr("S&top acquisition"));
+        pause_action_->setText(tr("&Pause plots"));
+    }
+    updateStatus();
+}
+
 void AcquisitionPanel::installActions(MainWindow* window) {
     window_ = window;
     QMenu* file = window->fileMenu();
     QAction* first = file->actions().isEmpty() ? nullptr : file->actions().front();
-    auto* open = new QAction(tr("&Open log..."), this);
+    auto* open = open_action_ = new QAction(tr("&Open log..."), this);
     open->setShortcut(QKeySequence::Open);
     connect(open, &QAction::triggered, this, &AcquisitionPanel::chooseLog);
-    auto* demo = new QAction(tr("Start &demo"), this);
+    auto* demo = demo_action_ = new QAction(tr("Start &demo"), this);
     connect(demo, &QAction::triggered, this, [this, window] {
         window->showPanel(this);
         startDemo();
     });
-    auto* stop = new QAction(tr("S&top acquisition"), this);
+    auto* stop = stop_action_ = new QAction(tr("S&top acquisition"), this);
     connect(stop, &QAction::triggered, this, &AcquisitionPanel::stopSource);
     file->insertActions(first, {open, demo, stop});
     file->insertSeparator(first);
-    auto* pause = new QAction(tr("&Pause plots"), this);
+    auto* pause = pause_action_ = new QAction(tr("&Pause plots"), this);
     pause->setShortcut(Qt::Key_F5);
     pause->setCheckable(true);
     connect(pause, &QAction::toggled, plot_, &LivePlot::setPaused);
@@ -272,11 +303,12 @@ bool AcquisitionPanel::beginSession(const Dataset& header, const QString& source
     plot_->setWindowSeconds(30.0);
     QString error;
     if (!journal_->begin(header, &error)) {
-        banner_->post(AcqBanner::Kind::Warning,
-                      tr("No session journal (%1): samples are kept in memory only.").arg(error));
+        banner_->post(AcqBanner::Kind::Warning, [error] {
+            return tr("No session journal (%1): samples are kept in memory only.").arg(error);
+        });
     }
     pipeline_->setJournal(journal_->writer());
-    source_name_ = source_name;
+    source_name_ = [source_name] { return source_name; };
     last_status_ = {};
     if (window_) window_->statusBar()->clearMessage();  // the panel's status line says more
     return true;
@@ -340,18 +372,20 @@ bool AcquisitionPanel::startSerial(const SerialSettings& settings, bool continue
         } else {  // the journal was ended: a new one holds what comes now
             QString error;
             if (!journal_->begin(header, &error))
-                banner_->post(
-                    AcqBanner::Kind::Warning,
-                    tr("No session journal (%1): samples are kept in memory only.").arg(error));
+                banner_->post(AcqBanner::Kind::Warning, [error] {
+                    return tr("No session journal (%1): samples are kept in memory only.")
+                        .arg(error);
+                });
         }
         device_session_ = true;
     }
     pipeline_->setJournal(journal_->writer());
-    source_name_ = serial->name();
+    source_name_ = [name = serial->name()] { return name; };
     QString error;
     if (!serial->start(pipeline_.get(), &error)) {
         banner_->post(
-            AcqBanner::Kind::Error, tr("Could not connect: %1").arg(error), tr("Retry"),
+            AcqBanner::Kind::Error, [error] { return tr("Could not connect: %1").arg(error); },
+            [] { return tr("Retry"); },
             [this, settings, continue_session] { startSerial(settings, continue_session); });
         updateStatus();
         return false;
@@ -406,8 +440,8 @@ void AcquisitionPanel::onSourceFinished(const QString& reason, bool error) {
 
 void AcquisitionPanel::postUnplugged(const QString& reason) {
     banner_->post(
-        AcqBanner::Kind::Warning, reason, tr("Reconnect"),
-        [this] { startSerial(last_serial_, true); }, tr("End session"),
+        AcqBanner::Kind::Warning, [reason] { return reason; }, [] { return tr("Reconnect"); },
+        [this] { startSerial(last_serial_, true); }, [] { return tr("End session"); },
         [this, reason] {
             if (!endSession()) postUnplugged(reason);
         });
@@ -460,11 +494,14 @@ void AcquisitionPanel::checkForRecovery() {
     const QFileInfo f(left.front());
     banner_->post(
         AcqBanner::Kind::Warning,
-        tr("The session of %1 was not closed (the program ended unexpectedly). Its "
-           "journal %2 (%3 kB) can be recovered.")
-            .arg(f.lastModified().toString("yyyy-MM-dd HH:mm"), f.fileName())
-            .arg((f.size() + 1023) / 1024),
-        tr("Recover"), [this, path = left.front()] { recover(path); }, tr("Discard"),
+        [f] {
+            return tr("The session of %1 was not closed (the program ended unexpectedly). Its "
+                      "journal %2 (%3 kB) can be recovered.")
+                .arg(f.lastModified().toString("yyyy-MM-dd HH:mm"), f.fileName())
+                .arg((f.size() + 1023) / 1024);
+        },
+        [] { return tr("Recover"); }, [this, path = left.front()] { recover(path); },
+        [] { return tr("Discard"); },
         [path = left.front()] { JournalSession::retire(path, ".discarded.csv"); });
     // Dismissed: kept beside the others (it opens as a log), but not offered at every start.
     banner_->setOnDismiss(
@@ -486,11 +523,12 @@ void AcquisitionPanel::recover(const QString& path) {
     guide_->setTwoPass(r.log.has_pass);
     session_->replace(std::move(r.log), path);  // not saved yet: the journal is retired
     device_session_ = false;
-    source_name_ = tr("Recovered %1").arg(QFileInfo(path).fileName());
+    source_name_ = [f = QFileInfo(path).fileName()] { return tr("Recovered %1").arg(f); };
     plot_->setWindowSeconds(0.0);
     JournalSession::retire(path, ".recovered.csv");
-    banner_->post(r.truncated_row_dropped ? AcqBanner::Kind::Warning : AcqBanner::Kind::Info,
-                  QString::fromStdString(r.message));
+    banner_->post(r.truncated_row_dropped || r.skipped_rows ? AcqBanner::Kind::Warning
+                                                            : AcqBanner::Kind::Info,
+                  [messages = r.messages] { return messageLines(messages).join(' '); });
     updateStatus();
 }
 
@@ -503,10 +541,10 @@ QString AcquisitionPanel::bannerText() const {
 
 void AcquisitionPanel::updateStatus() {
     QStringList parts;
-    parts << (source_name_.isEmpty() ? tr("No source") : source_name_);
+    parts << (source_name_ ? source_name_() : tr("No source"));
     if (source_ && source_->running())
         parts << tr("%1 samples/s").arg(last_status_.rate_Hz, 0, 'f', 0);
-    else if (!source_name_.isEmpty())
+    else if (source_name_)
         parts << tr("stopped");
     parts << tr("%L1 samples").arg(session_->size());
     if (dynamic_cast<SerialSource*>(source_.get()) || last_status_.checksum_errors ||

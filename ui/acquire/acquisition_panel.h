@@ -13,6 +13,7 @@
 #include "sources/acq_source.h"
 #include "sources/serial_source.h"
 
+class QAction;
 class QCheckBox;
 class QComboBox;
 class QLabel;
@@ -81,6 +82,8 @@ class AcquisitionPanel : public QWidget {
 
   private:
     QWidget* buildSourceBar();
+    void retranslateUi();
+    static QString startText(int kind);
     bool beginSession(const Dataset& header, const QString& source_name);
     void attachSource(std::unique_ptr<AcqSource> source);
     void onSourceFinished(const QString& reason, bool error);
@@ -113,7 +116,14 @@ class AcquisitionPanel : public QWidget {
     SegmentMarks* marks_ = nullptr;
     QTimer* status_timer_ = nullptr;
     SourceStatus last_status_;
-    QString source_name_;
+    std::function<QString()> source_name_;  // in the current language; empty: no source
+    QLabel* demo_note_ = nullptr;
+    QLabel* log_note_ = nullptr;
+    QLabel* source_label_ = nullptr;
+    QAction* open_action_ = nullptr;
+    QAction* demo_action_ = nullptr;
+    QAction* stop_action_ = nullptr;
+    QAction* pause_action_ = nullptr;
     SerialSettings last_serial_;
     bool recovery_checked_ = false;
     bool device_session_ = false;  // the samples come from a serial device (details apply)

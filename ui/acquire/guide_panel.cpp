@@ -18,6 +18,7 @@
 #include "acquire/guide_text.h"
 #include "session/session_store.h"
 #include "text/message_text.h"
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 
@@ -98,6 +99,7 @@ GuidePanel::GuidePanel(SessionStore* store, QWidget* parent) : QWidget(parent), 
     timer_->start(250);
     fillSteps();
     restart();
+    onLanguageChange(this, [this] { retranslateUi(); });
 }
 
 void GuidePanel::setTwoPass(bool two_pass) {
@@ -280,6 +282,28 @@ void GuidePanel::assess() {
                                      : "background:#f4f4f4; border:1px solid #cfcfcf; "
                                        "border-radius:3px;");
     if (was != a.enough) emit enoughChanged(a.enough);
+}
+
+// A language change: the fixed texts again, then the plan, the steps, the instruction and the
+// counts rendered again from the guide's state (nothing is re-read from the data).
+void GuidePanel::retranslateUi() {
+    mode_->setItemText(0, tr("One pass: four sensors"));
+    mode_->setItemText(1, tr("Two-pass rig: 1 & 3, then 2 & 4"));
+    steps_bar_->setFormat(tr("%v of %m steps"));
+    if (auto* load = findChild<QPushButton*>("guideLoadPlan")) {
+        load->setText(tr("Load plan..."));
+        load->setToolTip(tr("A custom turntable plan from a plan file (see the manual)."));
+    }
+    if (auto* builtin = findChild<QPushButton*>("guideDefaultPlan"))
+        builtin->setText(tr("Default plan"));
+    if (auto* cov = findChild<QGroupBox*>()) {
+        cov->setTitle(tr("Attitude coverage"));
+        cov->setToolTip(tr("The field direction in the array frame (azimuth, elevation)."));
+    }
+    fillSteps();
+    seen_revision_ = ~std::uint64_t(0);    // poll() renders the instruction and the motion
+    assessed_segments_ = ~std::size_t(0);  // assess() the counts and the verdict
+    poll();
 }
 
 QString GuidePanel::instructionText() const {

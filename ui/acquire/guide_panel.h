@@ -54,6 +54,7 @@ class GuidePanel : public QWidget {
     void choosePlanFile();
     void showPlanName();
     void fillSteps();
+    void retranslateUi();
 
     SessionStore* store_;
     ProcedurePlan plan_;

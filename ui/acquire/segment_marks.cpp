@@ -7,6 +7,7 @@
 
 #include "acquire/acq_pipeline.h"
 #include "session/session_store.h"
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 
@@ -18,15 +19,9 @@ SegmentMarks::SegmentMarks(AcqPipeline* pipeline, QWidget* parent)
     background_ = new QPushButton(this);
     background_->setObjectName("markBackground");
     background_->setCheckable(true);
-    background_->setToolTip(
-        tr("Mark the samples from now on as background (no target near the array); press "
-           "again to stop. Positioning subtracts the background."));
     target_ = new QPushButton(this);
     target_->setObjectName("markTarget");
     target_->setCheckable(true);
-    target_->setToolTip(
-        tr("Mark the samples from now on as target (the magnet near the "
-           "array); press again to stop. Positioning locates it."));
     state_ = new QLabel(this);
     state_->setObjectName("markState");
     layout->addWidget(state_);
@@ -38,13 +33,21 @@ SegmentMarks::SegmentMarks(AcqPipeline* pipeline, QWidget* parent)
             [this](bool on) { mark(on ? QStringLiteral("target") : QString()); });
     // A new data set (another log, a new session) ends the mark: its names are its own.
     connect(pipeline_->store(), &SessionStore::datasetReplaced, this, [this] { mark(QString()); });
-    updateButtons();
+    onLanguageChange(this, [this] {
+        background_->setToolTip(
+            tr("Mark the samples from now on as background (no target near the array); press "
+               "again to stop. Positioning subtracts the background."));
+        target_->setToolTip(
+            tr("Mark the samples from now on as target (the magnet near the "
+               "array); press again to stop. Positioning locates it."));
+        updateButtons();
+    });
 }
 
 void SegmentMarks::mark(const QString& name) {
     current_ = name;
-    pipeline_->setSegmentMark(
-        name.isEmpty() ? -1 : pipeline_->store()->segmentIndex(name.toStdString()));
+    // The journal learns the name before a sample carries it: a crash keeps the marks.
+    pipeline_->markSegment(name.toStdString());
     updateButtons();
 }
 

@@ -8,6 +8,7 @@
 
 #include "calibrate/results_plots.h"
 #include "calibrate/results_text.h"
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -23,6 +24,12 @@ ConvergencePlot::ConvergencePlot(QWidget* parent) : QwtPlot(parent) {
     styleLogPlot(this, tr("Convergence"), tr("solver step"), tr("cost"));  // short: the plot is low
     setMinimumSize(260, 180);
     reset();
+    onLanguageChange(this, [this] {
+        setPlotTitle(this, tr("Convergence"));
+        setAxisTitle(QwtPlot::xBottom, tr("solver step"));
+        setAxisTitle(QwtPlot::yLeft, tr("cost"));
+        replot();
+    });
 }
 
 void ConvergencePlot::reset() {

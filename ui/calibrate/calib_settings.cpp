@@ -6,12 +6,14 @@
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QLabel>
 #include <QPushButton>
 #include <QSettings>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
 #include "calibrate/site_settings.h"
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -169,6 +171,7 @@ CalibSettingsWidget::CalibSettingsWidget(QWidget* parent) : QWidget(parent) {
         connect(box, &QSpinBox::valueChanged, this, &CalibSettingsWidget::changed);
     for (QDoubleSpinBox* box : {p_bound_, q_bound_})
         connect(box, &QDoubleSpinBox::valueChanged, this, &CalibSettingsWidget::changed);
+    onLanguageChange(this, [this] { retranslateUi(); });
 }
 
 CalibrationOptions CalibSettingsWidget::options() const {
@@ -273,6 +276,91 @@ void CalibSettingsWidget::save(QSettings& s) const {
     s.setValue("solver/seed", qulonglong(o.da.seed));
     s.setValue("solver/lm_iterations", o.lm.max_iterations);
     site_->save(s);
+}
+
+}  // namespace tensorcal::ui
+
+namespace tensorcal::ui {
+
+// A language change: every text of the form again (the constructor's words, word for word).
+void CalibSettingsWidget::retranslateUi() {
+    auto label = [](QWidget* field, const QString& text) {
+        auto* form = qobject_cast<QFormLayout*>(field->parentWidget()->layout());
+        if (auto* l = form ? qobject_cast<QLabel*>(form->labelForField(field)) : nullptr)
+            l->setText(text);
+    };
+    if (auto* box = qobject_cast<QGroupBox*>(model_->parentWidget())) box->setTitle(tr("Model"));
+    if (auto* box = qobject_cast<QGroupBox*>(pipeline_->parentWidget()))
+        box->setTitle(tr("Solver"));
+    model_->setItemText(0, tr("Paper (sensors 3, 4 relative to 1, 2)"));
+    model_->setItemText(1, tr("Full (every sensor to one orthogonal frame)"));
+    model_->setItemText(2, tr("Scalar (one sensor against |B| = F)"));
+    model_->setToolTip(
+        tr("Paper: estimates P and Q of sensors 3 and 4 only (24 parameters), treating sensors 1 "
+           "and 2 as references, as Li & Zhang do.\nFull: calibrates sensor 1 against the total "
+           "field (|B| = F) and aligns sensors 2-4 to it, so every sensor ends in one "
+           "orthogonal frame."));
+    label(model_, tr("Error model"));
+    objective_->setItemText(0, tr("Automatic (best for model and data)"));
+    objective_->setItemText(1, tr("Tensor components (uniform field)"));
+    objective_->setItemText(4, tr("Total field |B| - F"));
+    objective_->setToolTip(
+        tr("What the solver drives to zero for every sample.\nComponents: every tensor entry "
+           "(uniform field only; smooth, reaches machine precision).\nC_T - c: the tensor "
+           "norm.\nI1 - c: the paper's invariant; it has spurious minima and often stalls.\n"
+           "Total field: the scalar reference sensor against F."));
+    label(objective_, tr("Objective"));
+    ct_residual_->setItemText(0, tr("Tensor entries (same cost, faster)"));
+    ct_residual_->setItemText(1, tr("Per sample C_T (the paper's)"));
+    ct_residual_->setToolTip(
+        tr("How the C_T objective is posed to Levenberg-Marquardt (C_T or automatic "
+           "objective only).\nTensor entries: 7 squared tensor entries per sample; the same "
+           "cost 1/2 sum C_T^2 and the same minimum, with a full-rank Gauss-Newton model, "
+           "about 10 times faster.\nPer sample C_T: the paper's literal residual, one C_T per "
+           "sample, solved by an exact trust-region LM.\nWith the invariant constant c "
+           "estimated (field not uniform) the residual is always per sample."));
+    label(ct_residual_, tr("C_T residual"));
+    uniform_->setText(tr("Uniform field (no gradient at the rotation site)"));
+    uniform_->setToolTip(
+        tr("Checked: the invariants are 0 at every attitude (rotation far from magnetic "
+           "objects).\nUnchecked: the invariant constant c is estimated too, which is much "
+           "harder to identify; the verdict will say so."));
+    pipeline_->setItemText(0, tr("Default (most robust for the data)"));
+    pipeline_->setItemText(1, tr("Linear (closed form)"));
+    pipeline_->setItemText(2, tr("Levenberg-Marquardt from identity"));
+    pipeline_->setItemText(3, tr("DA-LM (Dragonfly, then LM: the paper)"));
+    pipeline_->setToolTip(
+        tr("Default picks the most robust pipeline for the data and reports what it picked.\n"
+           "Linear: closed-form least squares (uniform field, components objective).\nLM: "
+           "local search from the identity.\nDA-LM: a Dragonfly global search seeds LM, as "
+           "in the paper; slower."));
+    label(pipeline_, tr("Pipeline"));
+    population_->setToolTip(
+        tr("Dragonflies per iteration (DA-LM only). More explores better "
+           "and costs proportionally more time."));
+    label(population_, tr("DA population"));
+    iterations_->setToolTip(tr("Dragonfly iterations (DA-LM only) before LM refines the best."));
+    label(iterations_, tr("DA iterations"));
+    p_bound_->setToolTip(
+        tr("Dragonfly search box for P: identity +- this value per entry. It "
+           "must contain the truth (2 % scale error needs at least 0.02)."));
+    label(p_bound_, tr("DA bound on P (+-)"));
+    q_bound_->setSuffix(tr(" nT"));
+    q_bound_->setToolTip(
+        tr("Dragonfly search box for the offsets Q, in nT. The paper's "
+           "offsets of 114 nT need more than 100 nT."));
+    label(q_bound_, tr("DA bound on Q (+-)"));
+    seed_->setToolTip(
+        tr("Random seed of the Dragonfly search: the same seed and data give "
+           "the same result."));
+    label(seed_, tr("Seed"));
+    lm_iterations_->setToolTip(tr("Maximum Levenberg-Marquardt iterations."));
+    label(lm_iterations_, tr("LM iterations"));
+    for (auto* b : findChildren<QPushButton*>(QString(), Qt::FindDirectChildrenOnly)) {
+        b->setText(tr("Restore defaults"));
+        b->setToolTip(tr("Set every solver setting back to its default."));
+    }
+    updateEnabled();  // the C_T and I1 items' names follow the uniform-field choice
 }
 
 }  // namespace tensorcal::ui

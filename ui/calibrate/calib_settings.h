@@ -38,6 +38,7 @@ class CalibSettingsWidget : public QWidget {
 
   private:
     void updateEnabled();
+    void retranslateUi();  // on QEvent::LanguageChange
 
     QComboBox* model_ = nullptr;
     QComboBox* objective_ = nullptr;

@@ -41,6 +41,7 @@
 #include "shell/main_window.h"
 #include "tensorcal/site_gradient.h"
 #include "text/message_text.h"
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -51,11 +52,13 @@ QWidget* emptyState(QWidget* parent) {
     w->setObjectName("emptyState");
     auto* layout = new QVBoxLayout(w);
     layout->addStretch(1);
-    auto* label = new QLabel(
-        QObject::tr("<h2>Nothing to calibrate yet</h2><p>Connect a device, open a log, or start "
-                    "the demo (File menu or the Acquire tab).</p><p>Then rotate the array "
-                    "through many attitudes and press <b>Calibrate</b> (Ctrl+K).</p>"),
-        w);
+    auto* label = new QLabel(w);
+    onLanguageChange(label, [label] {
+        label->setText(QObject::tr(
+            "<h2>Nothing to calibrate yet</h2><p>Connect a device, open a log, or start "
+            "the demo (File menu or the Acquire tab).</p><p>Then rotate the array "
+            "through many attitudes and press <b>Calibrate</b> (Ctrl+K).</p>"));
+    });
     label->setAlignment(Qt::AlignCenter);
     label->setWordWrap(true);
     layout->addWidget(label);
@@ -92,13 +95,11 @@ CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
     scroll->setMinimumHeight(std::min(settings_->sizeHint().height(), 160));
     left_layout->addWidget(scroll, 0);
     auto* buttons = new QHBoxLayout;
-    calibrate_ = new QPushButton(tr("Calibrate"), left);
+    calibrate_ = new QPushButton(left);
     calibrate_->setObjectName("calibrateButton");
-    calibrate_->setToolTip(tr("Calibrate the session's samples with these settings (Ctrl+K)."));
     calibrate_->setDefault(true);
-    cancel_ = new QPushButton(tr("Cancel"), left);
+    cancel_ = new QPushButton(left);
     cancel_->setObjectName("cancelButton");
-    cancel_->setToolTip(tr("Stop the running calibration (Esc); the previous result is kept."));
     buttons->addWidget(calibrate_, 2);
     buttons->addWidget(cancel_, 1);
     left_layout->addLayout(buttons);
@@ -107,7 +108,7 @@ CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
     progress_->setRange(0, 1000);
     progress_->setTextVisible(false);
     left_layout->addWidget(progress_);
-    stage_ = new QLabel(tr("Idle."), left);
+    stage_ = new QLabel(left);
     stage_->setObjectName("stageLabel");
     stage_->setWordWrap(true);
     left_layout->addWidget(stage_);
@@ -129,13 +130,13 @@ CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
     params_ = new ParamTable(tabs_);
     compare_ = new CompareView(tabs_);
     apply_ = new CalibApplyView(session_, tabs_);
-    tabs_->addTab(results_, tr("Results"));
-    tabs_->addTab(params_, tr("Parameters"));
-    tabs_->addTab(compare_, tr("Compare pipelines"));
-    tabs_->addTab(apply_, tr("Apply to stream"));
+    tabs_->addTab(results_, QString());
+    tabs_->addTab(params_, QString());
+    tabs_->addTab(compare_, QString());
+    tabs_->addTab(apply_, QString());
     prepare_model_ = new PrepareModel(session_, this);
     prepare_ = new PreparePanel(session_, prepare_model_, tabs_);
-    tabs_->addTab(prepare_, tr("Prepare data"));
+    tabs_->addTab(prepare_, QString());
     stack_->addWidget(tabs_);
     split->addWidget(stack_);
     split->setStretchFactor(0, 1);
@@ -160,9 +161,33 @@ CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
 
     QSettings s;
     settings_->load(s);
+    setStage([] { return tr("Idle."); });
     setBusy(false);
-    updateDataState();
+    onLanguageChange(this, [this] { retranslateUi(); });
     onCalibrationChanged();
+}
+
+// The panel's own texts; the stage and the message are re-rendered from what they said.
+void CalibrationPanel::retranslateUi() {
+    calibrate_->setText(tr("Calibrate"));
+    calibrate_->setToolTip(tr("Calibrate the session's samples with these settings (Ctrl+K)."));
+    cancel_->setText(tr("Cancel"));
+    cancel_->setToolTip(tr("Stop the running calibration (Esc); the previous result is kept."));
+    tabs_->setTabText(tabs_->indexOf(results_), tr("Results"));
+    tabs_->setTabText(tabs_->indexOf(params_), tr("Parameters"));
+    tabs_->setTabText(tabs_->indexOf(compare_), tr("Compare pipelines"));
+    tabs_->setTabText(tabs_->indexOf(apply_), tr("Apply to stream"));
+    tabs_->setTabText(tabs_->indexOf(prepare_), tr("Prepare data"));
+    stage_->setText(stage_text_ ? stage_text_() : QString());
+    message_->setText(message_text_ ? message_text_() : QString());
+    for (const auto& [action, text] : action_texts_) action->setText(text());
+    params_->setResult(session_->calibration().get());  // its rows and note, in the new words
+    updateDataState();
+}
+
+void CalibrationPanel::setStage(std::function<QString()> text) {
+    stage_text_ = std::move(text);
+    stage_->setText(stage_text_ ? stage_text_() : QString());
 }
 
 CalibrationPanel::~CalibrationPanel() {
@@ -183,42 +208,47 @@ void CalibrationPanel::installActions(MainWindow* window) {
     window_ = window;
     QMenu* tools = window->toolsMenu();
     calibrate_action_ = tools->addAction(tr("&Calibrate"), this, [this] { startCalibration(); });
+    action_texts_.emplace_back(calibrate_action_, [] { return tr("&Calibrate"); });
     calibrate_action_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_K));
     cancel_action_ =
         tools->addAction(tr("Cancel calibration"), this, &CalibrationPanel::cancelCalibration);
     cancel_action_->setShortcut(QKeySequence(Qt::Key_Escape));
+    action_texts_.emplace_back(cancel_action_, [] { return tr("Cancel calibration"); });
     QAction* compare = tools->addAction(tr("Compare &pipelines"), this, [this, window] {
         window->showPanel(this);
         tabs_->setCurrentWidget(compare_);
         compare_->start();
     });
     compare->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_K));
+    action_texts_.emplace_back(compare, [] { return tr("Compare &pipelines"); });
 
     QMenu* file = window->fileMenu();
     // Before Quit, wherever the other panels put their actions.
     QAction* first = nullptr;
     for (QAction* a : file->actions())
         if (a->shortcut() == QKeySequence(QKeySequence::Quit)) first = a;
-    auto add = [&](const QString& text, QKeySequence key, auto slot) {
-        auto* a = new QAction(text, file);
+    auto add = [&](std::function<QString()> text, QKeySequence key, auto slot) {
+        auto* a = new QAction(text(), file);
+        action_texts_.emplace_back(a, std::move(text));
         a->setShortcut(key);
         connect(a, &QAction::triggered, this, slot);
         file->insertAction(first, a);
         return a;
     };
-    add(tr("Load &calibration file..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O),
+    add([] { return tr("Load &calibration file..."); },
+        QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O),
         [this, window] {
             window->showPanel(this);
             loadCalibrationWithDialog();
         });
-    add(tr("&Export calibration (JSON)..."), QKeySequence(Qt::CTRL | Qt::Key_E),
+    add([] { return tr("&Export calibration (JSON)..."); }, QKeySequence(Qt::CTRL | Qt::Key_E),
         [this] { exportWithDialog(kJson); });
-    add(tr("Export corrected &log (CSV, XYZ)..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E),
-        [this] { exportWithDialog(kCsv); });
-    add(tr("Export &report (PDF)..."), QKeySequence(Qt::CTRL | Qt::Key_R),
+    add([] { return tr("Export corrected &log (CSV, XYZ)..."); },
+        QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E), [this] { exportWithDialog(kCsv); });
+    add([] { return tr("Export &report (PDF)..."); }, QKeySequence(Qt::CTRL | Qt::Key_R),
         [this] { exportWithDialog(kReport); });
-    add(tr("Export &plot (PNG, SVG, PDF)..."), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P),
-        [this] { exportWithDialog(kPlot); });
+    add([] { return tr("Export &plot (PNG, SVG, PDF)..."); },
+        QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P), [this] { exportWithDialog(kPlot); });
     if (first) file->insertSeparator(first);
     installLanguageMenu(window->viewMenu(), window);
 }
@@ -235,25 +265,22 @@ bool CalibrationPanel::startCalibration() {
     // The window and exclusions of Prepare data apply; the outliers map back by time.
     PreparedLog prepared = prepare_model_->prepare(session_->snapshot());
     if (prepared.summary.samples_kept == 0 && prepared.summary.samples_total > 0) {
-        showMessage(
-            messageText(makeMessage(MessageCode::PrepNothingKept,
-                                    {MessageArg::count("n", prepared.summary.samples_total)})),
-            true);
+        const Message m = makeMessage(MessageCode::PrepNothingKept,
+                                      {MessageArg::count("n", prepared.summary.samples_total)});
+        showMessage([m] { return messageText(m); }, true);
         return false;
     }
     const Dataset& log = prepared.log;
     // One sensor (an imported board or IMU): only the scalar model applies; the others need
     // the cross's four. Said, not silently swapped.
-    QString model_note;
+    bool scalar_note = false;
     if (log.geometry.layout == Layout::Single) {
         CalibrationOptions o = settings_->options();
         if (o.model != ModelKind::Scalar) {
             o.model = ModelKind::Scalar;
             if (o.objective && *o.objective != Objective::Scalar) o.objective.reset();
             settings_->setOptions(o);
-            model_note =
-                tr("One sensor in this log: the error model is set to scalar (|B| = F), "
-                   "the one that applies to a single sensor.");
+            scalar_note = true;
         }
     }
     const SiteFitOptions site = settings_->siteOptions();
@@ -262,17 +289,23 @@ bool CalibrationPanel::startCalibration() {
     if (site_fit && !log.samples.empty()) {
         const CalibrationOptions o = settings_->options();
         if (o.model != ModelKind::Paper || !o.uniform_field) {
-            showMessage(tr("The site gradient and the temperature term go with the paper model in "
-                           "a field whose gradient they model: choose the paper model and a "
-                           "uniform field, or set the site terms off."),
-                        true);
+            showMessage(
+                [] {
+                    return tr(
+                        "The site gradient and the temperature term go with the paper model "
+                        "in a field whose gradient they model: choose the paper model and a "
+                        "uniform field, or set the site terms off.");
+                },
+                true);
             return false;
         }
         const QString name = session_->source().isEmpty()
                                  ? tr("the session")
                                  : QFileInfo(session_->source()).fileName();
         if (Status st = siteData(log, name.toStdString(), site, &data); !st.ok()) {
-            showMessage(tr("Cannot calibrate with the site terms: %1").arg(statusText(st)), true);
+            showMessage(
+                [st] { return tr("Cannot calibrate with the site terms: %1").arg(statusText(st)); },
+                true);
             return false;
         }
     } else {
@@ -287,30 +320,43 @@ bool CalibrationPanel::startCalibration() {
             data.temp_C = std::move(with.temp_C);
     }
     if (data.base.measured_nT.empty()) {
-        showMessage(log.samples.empty()
-                        ? tr("No samples: connect a device, open a log, or start the demo.")
-                        : tr("None of the %1 samples has every sensor measured: nothing to "
-                             "calibrate.")
-                              .arg(log.samples.size()),
-                    true);
+        const std::size_t n = log.samples.size();
+        showMessage(
+            [n] {
+                return n == 0 ? tr("No samples: connect a device, open a log, or start the demo.")
+                              : tr("None of the %1 samples has every sensor measured: nothing to "
+                                   "calibrate.")
+                                    .arg(n);
+            },
+            true);
         return false;
     }
     const CalibrationOptions options = settings_->options();
     std::string why;
     if (!options.isValid(&why)) {
-        showMessage(tr("Invalid settings: %1").arg(QString::fromStdString(why)), true);
+        showMessage([w = QString::fromStdString(why)] { return tr("Invalid settings: %1").arg(w); },
+                    true);
         return false;
     }
     convergence_->reset();
     progress_->setValue(0);
-    stage_->setText(tr("Starting on %1 samples ...").arg(data.base.measured_nT.size()));
+    const std::size_t n = data.base.measured_nT.size();
+    setStage([n] { return tr("Starting on %1 samples ...").arg(n); });
     run_revision_ = session_->revision();
     run_samples_ = session_->size();
     run_times_ = calibrationSampleTimes(log);
     run_preparation_ = prepared.summary;
     stage_shows_run_ = true;
     stage_shows_new_data_ = false;
-    showMessage(model_note, false);
+    if (scalar_note)
+        showMessage(
+            [] {
+                return tr("One sensor in this log: the error model is set to scalar (|B| = F), "
+                          "the one that applies to a single sensor.");
+            },
+            false);
+    else
+        showMessage(std::function<QString()>(), false);
     run_clock_.start();
     runner_->start(std::move(data), options, site);
     setBusy(true);
@@ -322,7 +368,7 @@ bool CalibrationPanel::startCalibration() {
 void CalibrationPanel::cancelCalibration() {
     if (!runner_->running()) return;
     runner_->cancel();
-    stage_->setText(tr("Cancelling ..."));
+    setStage([] { return tr("Cancelling ..."); });
 }
 
 void CalibrationPanel::setBusy(bool busy) {
@@ -344,10 +390,11 @@ void CalibrationPanel::poll() {
     const ProgressPoint& p = points.back();
     progress_->setValue(int(std::clamp(p.fraction, 0.0, 1.0) * 1000));
     progress_->setFormat(QString("%1 %p%").arg(stageName(p.stage)));
-    QString text = tr("%1: iteration %2").arg(stageName(p.stage)).arg(p.iteration);
-    if (p.iterations > 0) text += tr(" of %1").arg(p.iterations);
-    text += tr(", best cost %1").arg(QString::number(p.best_cost, 'g', 4));
-    stage_->setText(text);
+    setStage([p] {
+        QString text = tr("%1: iteration %2").arg(stageName(p.stage)).arg(p.iteration);
+        if (p.iterations > 0) text += tr(" of %1").arg(p.iterations);
+        return text + tr(", best cost %1").arg(QString::number(p.best_cost, 'g', 4));
+    });
 }
 
 void CalibrationPanel::onFinished(std::shared_ptr<const CalibrationResult> result) {
@@ -362,29 +409,29 @@ void CalibrationPanel::onFinished(std::shared_ptr<const CalibrationResult> resul
     switch (result->status.code) {
         case StatusCode::Cancelled:
             // Say what is true: how long it ran, and whether there is an earlier result.
-            stage_->setText(
-                (session_->calibration()
-                     ? tr("Cancelled after %1 s (stopped %2 ms after Cancel); the previous "
-                          "calibration is kept.")
-                     : tr("Cancelled after %1 s (stopped %2 ms after Cancel); there is no "
-                          "calibration yet."))
-                    .arg(QString::number(run_clock_.elapsed() / 1000.0, 'f', 1),
-                         QString::number(runner_->lastCancelLatencyMs(), 'f', 0)));
+            setStage([kept = session_->calibration() != nullptr,
+                      ran_s = run_clock_.elapsed() / 1000.0,
+                      latency_ms = runner_->lastCancelLatencyMs()] {
+                return (kept ? tr("Cancelled after %1 s (stopped %2 ms after Cancel); the "
+                                  "previous calibration is kept.")
+                             : tr("Cancelled after %1 s (stopped %2 ms after Cancel); there is "
+                                  "no calibration yet."))
+                    .arg(QString::number(ran_s, 'f', 1), QString::number(latency_ms, 'f', 0));
+            });
             break;
         case StatusCode::BadInput:
         case StatusCode::IoError:
-            stage_->setText(tr("Failed."));
-            showMessage(tr("Calibration failed: %1").arg(statusText(result->status)), true);
+            setStage([] { return tr("Failed."); });
+            showMessage(
+                [st = result->status] { return tr("Calibration failed: %1").arg(statusText(st)); },
+                true);
             break;
         default:
             // Most fits take milliseconds: "0.00 s" read as if nothing had run.
-            stage_->setText(
-                (result->wall_seconds < 1.0
-                     ? tr("Finished in %1 ms: %2")
-                           .arg(QString::number(std::max(1.0, result->wall_seconds * 1e3), 'f', 0))
-                     : tr("Finished in %1 s: %2")
-                           .arg(QString::number(result->wall_seconds, 'f', 2)))
-                    .arg(outcomeTitle(outcomeOf(*result))));
+            setStage([result] {
+                return tr("Finished in %1: %2")
+                    .arg(durationText(result->wall_seconds), outcomeTitle(outcomeOf(*result)));
+            });
             prepared_result_ = result;
             result_preparation_ = run_preparation_;
             prepare_model_->setOutliers(run_times_, result->outliers);
@@ -416,16 +463,18 @@ void CalibrationPanel::updateDataState() {
         stage_shows_new_data_ = false;
         progress_->setValue(0);
         if (!session_->calibration()) {
-            stage_->setText(tr("Idle."));
+            setStage([] { return tr("Idle."); });
             convergence_->reset();
         } else {
             const std::size_t added = n > run_samples_ ? n - run_samples_ : 0;
             stage_shows_new_data_ = true;  // counts on as samples keep arriving
-            stage_->setText(added == 1 ? tr("New data since the last calibration (1 more "
-                                            "sample): press Calibrate to include it.")
-                                       : tr("New data since the last calibration (%L1 more "
-                                            "samples): press Calibrate to include them.")
-                                             .arg(added));
+            setStage([added] {
+                return added == 1 ? tr("New data since the last calibration (1 more "
+                                       "sample): press Calibrate to include it.")
+                                  : tr("New data since the last calibration (%L1 more "
+                                       "samples): press Calibrate to include them.")
+                                        .arg(added);
+            });
         }
     }
     const QString source = session_->source();
@@ -439,7 +488,13 @@ void CalibrationPanel::updateDataState() {
 }
 
 void CalibrationPanel::showMessage(const QString& text, bool error) {
-    message_->setText(text);
+    showMessage(
+        text.isEmpty() ? std::function<QString()>() : [text] { return text; }, error);
+}
+
+void CalibrationPanel::showMessage(std::function<QString()> text, bool error) {
+    message_text_ = std::move(text);
+    message_->setText(message_text_ ? message_text_() : QString());
     message_->setStyleSheet(error ? "QLabel { color: #b3261e; font-weight: bold; }" : "");
 }
 
@@ -528,9 +583,11 @@ void CalibrationPanel::exportWithDialog(int kind) {
             break;
     }
     if (st.ok())
-        showMessage(tr("Wrote %1").arg(QDir::toNativeSeparators(path)), false);
+        showMessage([p = QDir::toNativeSeparators(path)] { return tr("Wrote %1").arg(p); }, false);
     else
-        showMessage(tr("Export failed: %1").arg(QString::fromStdString(st.message)), true);
+        showMessage(
+            [m = QString::fromStdString(st.message)] { return tr("Export failed: %1").arg(m); },
+            true);
 }
 
 void CalibrationPanel::loadCalibrationWithDialog() {

@@ -5,7 +5,10 @@
 // live, and every export (calibration JSON, corrected log, plots, report PDF).
 #include <QElapsedTimer>
 #include <QWidget>
+#include <functional>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "tensorcal/calibration.h"
 #include "tensorcal/data_preparation.h"
@@ -77,7 +80,11 @@ class CalibrationPanel : public QWidget {
     void poll();
     void setBusy(bool busy);
     void updateDataState();
-    void showMessage(const QString& text, bool error);
+    void showMessage(const QString& text, bool error);  // fixed words (a file's own error)
+    void showMessage(std::function<QString()> text,
+                     bool error);  // re-rendered on a language change
+    void setStage(std::function<QString()> text);
+    void retranslateUi();
     void exportWithDialog(int kind);
     void loadCalibrationWithDialog();
     std::shared_ptr<const CalibrationResult> exportableResult(QString* why) const;
@@ -108,6 +115,8 @@ class CalibrationPanel : public QWidget {
     std::shared_ptr<const CalibrationResult> prepared_result_;
     PreparationSummary result_preparation_;
     QTimer* timer_ = nullptr;
+    std::function<QString()> stage_text_, message_text_;
+    std::vector<std::pair<QAction*, std::function<QString()>>> action_texts_;
     QAction* calibrate_action_ = nullptr;
     QAction* cancel_action_ = nullptr;
     std::shared_ptr<const CalibrationResult> last_result_;

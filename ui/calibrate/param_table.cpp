@@ -5,10 +5,12 @@
 #include <QLabel>
 #include <QTableWidget>
 #include <QVBoxLayout>
+#include <functional>
 
 #include "calibrate/param_rows.h"
 #include "calibrate/results_text.h"
 #include "calibrate/site_rows.h"
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -56,35 +58,55 @@ ParamTable::ParamTable(QWidget* parent) : QWidget(parent) {
     note_ = new QLabel(tr("No calibration yet."), this);
     note_->setWordWrap(true);
     layout->addWidget(note_);
-    // Headings wrap: unwrapped, they set the window's minimum width.
-    auto heading = [this](const QString& text) {
-        auto* label = new QLabel(text, this);
+    // Headings wrap: unwrapped, they set the window's minimum width. Each is set again on a
+    // language change.
+    auto heading = [this](std::function<QString()> text) {
+        auto* label = new QLabel(this);
         label->setWordWrap(true);
+        if (text) onLanguageChange(label, [label, text] { label->setText(text()); });
         return label;
     };
-    layout->addWidget(heading(tr("<b>Correction B = P B_m + Q</b> (value ± standard deviation)")));
+    // The tables' headers likewise.
+    auto headers = [](QTableWidget* table, std::function<QStringList()> labels) {
+        onLanguageChange(table, [table, labels] { table->setHorizontalHeaderLabels(labels()); });
+    };
+    const auto sensor_term = [] {
+        return QStringList{tr("Sensor"), tr("Term"), tr("x / column 1"), tr("y / column 2"),
+                           tr("z / column 3")};
+    };
+    layout->addWidget(
+        heading([] { return tr("<b>Correction B = P B_m + Q</b> (value ± standard deviation)"); }));
     correction_ = makeTable(
         this,
         {tr("Sensor"), tr("Term"), tr("x / column 1"), tr("y / column 2"), tr("z / column 3")},
         "correctionTable");
+    headers(correction_, sensor_term);
     layout->addWidget(correction_, 1);
-    layout->addWidget(
-        heading(tr("<b>Physical errors</b> (from P = (T L A)<sup>-1</sup>, "
-                   "Q = -P B<sub>0</sub>; ± first-order sd, entries taken as independent)")));
+    layout->addWidget(heading([] {
+        return tr(
+            "<b>Physical errors</b> (from P = (T L A)<sup>-1</sup>, "
+            "Q = -P B<sub>0</sub>; ± first-order sd, entries taken as independent)");
+    }));
     physical_ =
         makeTable(this, {tr("Sensor"), tr("Quantity"), tr("1"), tr("2"), tr("3")}, "physicalTable");
+    headers(physical_, [] {
+        return QStringList{tr("Sensor"), tr("Quantity"), tr("1"), tr("2"), tr("3")};
+    });
     layout->addWidget(physical_, 1);
-    site_heading_ = heading(
-        tr("<b>Site terms</b>: the site gradient G_lab in the lab frame and the temperature "
-           "coefficients about T_ref (value ± standard deviation)"));
+    site_heading_ = heading([] {
+        return tr(
+            "<b>Site terms</b>: the site gradient G_lab in the lab frame and the temperature "
+            "coefficients about T_ref (value ± standard deviation)");
+    });
     layout->addWidget(site_heading_);
-    site_note_ = heading(QString());
+    site_note_ = heading({});
     site_note_->setObjectName("siteNote");
     layout->addWidget(site_note_);
     site_ = makeTable(
         this,
         {tr("Sensor"), tr("Term"), tr("x / column 1"), tr("y / column 2"), tr("z / column 3")},
         "siteTable");
+    headers(site_, sensor_term);
     layout->addWidget(site_, 1);
     for (QWidget* w : {static_cast<QWidget*>(site_heading_), static_cast<QWidget*>(site_note_),
                        static_cast<QWidget*>(site_)})

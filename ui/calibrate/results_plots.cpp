@@ -13,6 +13,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "text/retranslate.h"
+
 namespace tensorcal::ui {
 namespace {
 // Values below this are shown at the floor: log axes cannot show zero.
@@ -137,6 +139,12 @@ void styleLogPlot(QwtPlot* plot, const QString& title, const QString& x_title,
     plot->insertLegend(new QwtLegend, QwtPlot::BottomLegend);
 }
 
+void setPlotTitle(QwtPlot* plot, const QString& text) {
+    QwtText title = plot->title();  // keeps the font and the flags
+    title.setText(text);
+    plot->setTitle(title);
+}
+
 void logSeries(const std::vector<double>& values, std::vector<double>* x, std::vector<double>* y,
                double* lo, double* hi) {
     x->resize(values.size());
@@ -156,10 +164,26 @@ InvariantPlot::InvariantPlot(QWidget* parent) : QwtPlot(parent) {
     before_ = makeCurve(this, tr("before"), beforeColour());
     after_ = makeCurve(this, tr("after"), afterColour());
     setMinimumSize(320, 220);
+    onLanguageChange(this, [this] { retranslateUi(); });
+}
+
+void InvariantPlot::retranslateUi() {
+    setPlotTitle(this,
+                 has_series_
+                     ? tr("%1 per sample, before and after correction").arg(invariantName(kind_))
+                     : tr("Invariant per sample"));
+    setAxisTitle(QwtPlot::xBottom, tr("sample"));
+    if (!own_titles_) {
+        before_->setTitle(tr("before"));
+        after_->setTitle(tr("after"));
+    }
+    replot();
 }
 
 void InvariantPlot::setSeries(const std::vector<Invariants>& before,
                               const std::vector<Invariants>& after, InvariantKind kind) {
+    kind_ = kind;
+    has_series_ = true;
     double lo = INFINITY, hi = 0.0;
     std::vector<double> x, y;
     logSeries(invariantColumn(before, kind), &x, &y, &lo, &hi);
@@ -178,6 +202,7 @@ void InvariantPlot::setSeries(const std::vector<Invariants>& before,
 }
 
 void InvariantPlot::setCurveTitles(const QString& before, const QString& after) {
+    own_titles_ = true;
     before_->setTitle(before);
     after_->setTitle(after);
 }
@@ -194,6 +219,7 @@ TemperaturePlot::TemperaturePlot(QWidget* parent) : QwtPlot(parent) {
                  tr("temperature (°C)"), QStringLiteral("C_T (nT/m)"));
     before_ = makeCurve(this, tr("before"), beforeColour());
     after_ = makeCurve(this, tr("after"), afterColour());
+    onLanguageChange(this, [this] { retranslateUi(); });
     for (QwtPlotCurve* c : {before_, after_}) {
         c->setStyle(QwtPlotCurve::NoCurve);
         const QColor colour = c->pen().color();
@@ -201,6 +227,14 @@ TemperaturePlot::TemperaturePlot(QWidget* parent) : QwtPlot(parent) {
         c->setLegendAttribute(QwtPlotCurve::LegendShowSymbol, true);
     }
     setMinimumSize(320, 200);
+}
+
+void TemperaturePlot::retranslateUi() {
+    setPlotTitle(this, tr("C_T against temperature, before and after correction"));
+    setAxisTitle(QwtPlot::xBottom, tr("temperature (°C)"));
+    before_->setTitle(tr("before"));
+    after_->setTitle(tr("after"));
+    replot();
 }
 
 void TemperaturePlot::setSeries(const std::vector<double>& temp_C,
@@ -244,6 +278,12 @@ OverlayPlot::OverlayPlot(QWidget* parent) : QwtPlot(parent) {
     setObjectName("OverlayPlot");
     styleLogPlot(this, tr("C_T after each pipeline"), tr("sample"), QStringLiteral("C_T (nT/m)"));
     setMinimumSize(320, 220);
+    // The curves are named by pipeline: CompareView renames them when it redraws.
+    onLanguageChange(this, [this] {
+        setPlotTitle(this, tr("C_T after each pipeline"));
+        setAxisTitle(QwtPlot::xBottom, tr("sample"));
+        replot();
+    });
 }
 
 void OverlayPlot::clearCurves() {

@@ -23,6 +23,8 @@ std::vector<double> invariantColumn(const std::vector<Invariants>& series, Invar
 // A white, gridded plot with a legend and a log y axis: the house style of every plot.
 void styleLogPlot(QwtPlot* plot, const QString& title, const QString& x_title,
                   const QString& y_title);
+// Re-sets a plot's title in styleLogPlot's font (a language change).
+void setPlotTitle(QwtPlot* plot, const QString& text);
 // Labels a log axis 10^n at powers of ten (Qwt's default mixes "1e+11" and "100,000").
 void setPowerOfTenLabels(QwtPlot* plot, int axis);
 // "10^n" as rich text for a power of ten, else the value with 3 significant digits.
@@ -44,8 +46,13 @@ class InvariantPlot : public QwtPlot {
     void setCurveTitles(const QString& before, const QString& after);
 
   private:
+    void retranslateUi();
+
     QwtPlotCurve* before_ = nullptr;
     QwtPlotCurve* after_ = nullptr;
+    InvariantKind kind_ = InvariantKind::CT;
+    bool has_series_ = false;
+    bool own_titles_ = false;  // setCurveTitles() was called: its caller re-sets them
 };
 
 // C_T per sample against the sample's temperature, before and after correction, as dots: a
@@ -61,6 +68,8 @@ class TemperaturePlot : public QwtPlot {
     int points() const;  // of the after series
 
   private:
+    void retranslateUi();
+
     QwtPlotCurve* before_ = nullptr;
     QwtPlotCurve* after_ = nullptr;
 };

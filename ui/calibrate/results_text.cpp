@@ -6,6 +6,7 @@
 
 #include "calibrate/verdict_text.h"
 #include "text/message_text.h"
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -210,9 +211,11 @@ QString evaluationsText(int n) {
     if (n == 1) return QCoreApplication::translate("Results", "1 evaluation");
     return QCoreApplication::translate("Results", "%1 evaluations").arg(n);
 }
+}  // namespace
 
 // A stage of a fast fit takes well under 10 ms: "0.00 s" would say it took no time at all.
 QString durationText(double seconds) {
+    if (!(seconds > 0.0)) return {};  // not measured
     if (seconds >= 1.0)
         return QCoreApplication::translate("Results", "%1 s").arg(QString::number(seconds, 'f', 2));
     const double ms = seconds * 1e3;
@@ -220,7 +223,6 @@ QString durationText(double seconds) {
     return QCoreApplication::translate("Results", "%1 ms")
         .arg(QString::number(ms, 'f', ms < 10.0 ? 1 : 0));
 }
-}  // namespace
 
 QStringList solverSummaryLines(const CalibrationResult& r) {
     QStringList out;
@@ -243,11 +245,23 @@ QStringList solverSummaryLines(const CalibrationResult& r) {
                    .arg(r.samples)
                    .arg(qulonglong(r.seed));
     for (const StageSummary& s : r.stages) {
-        QString line = QCoreApplication::translate("Results", "Stage %1: %2, %3, cost %4 -> %5, %6")
-                           .arg(stageName(s.stage), iterationsText(s.iterations),
-                                evaluationsText(s.evaluations), num(s.initial_cost),
-                                num(s.final_cost), durationText(s.seconds));
-        if (!s.message.empty()) line += " (" + QString::fromStdString(s.message) + ")";
+        QString line =
+            s.seconds > 0.0
+                ? QCoreApplication::translate("Results", "Stage %1: %2, %3, cost %4 -> %5, %6")
+                      .arg(stageName(s.stage), iterationsText(s.iterations),
+                           evaluationsText(s.evaluations), num(s.initial_cost),
+                           num(s.final_cost), durationText(s.seconds))
+                : QCoreApplication::translate("Results", "Stage %1: %2, %3, cost %4 -> %5")
+                      .arg(stageName(s.stage), iterationsText(s.iterations),
+                           evaluationsText(s.evaluations), num(s.initial_cost),
+                           num(s.final_cost));
+        line += s.converged ? QCoreApplication::translate("Results", "; finished")
+                            : QCoreApplication::translate("Results", "; stopped before converging");
+        // The stage's detail is the solver library's (or core's) English free text: shown in
+        // English; another language has the translated status above (the CLI and the
+        // calibration file keep the detail).
+        if (!s.message.empty() && currentLanguage() == QLatin1String("en"))
+            line += " (" + QString::fromStdString(s.message) + ")";
         out << line;
     }
     out << QCoreApplication::translate(

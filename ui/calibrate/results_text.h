@@ -23,6 +23,10 @@ QString statsLine(const ResidualStats& stats, const QString& unit);
 // Statistics of |values|.
 ResidualStats statsOf(const std::vector<double>& values);
 
+// A measured duration as people read it: "2.41 s" from 1 s, "37 ms", "4.2 ms", "under 0.1 ms";
+// never a rounded zero ("0.00 s" read as if nothing had run). Empty when not measured (<= 0).
+QString durationText(double seconds);
+
 // One line per stage plus the pipeline, objective, model and diagnostics.
 QStringList solverSummaryLines(const CalibrationResult& result);
 

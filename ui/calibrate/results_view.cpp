@@ -13,6 +13,7 @@
 
 #include "calibrate/results_text.h"
 #include "calibrate/site_rows.h"
+#include "text/retranslate.h"
 #include "widgets/histogram_plot.h"
 
 namespace tensorcal::ui {
@@ -31,15 +32,12 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
     auto* plots_layout = new QVBoxLayout(plots);
     plots_layout->setContentsMargins(0, 0, 0, 0);
     auto* kind_row = new QHBoxLayout;
-    kind_row->addWidget(new QLabel(tr("Invariant:"), plots));
+    kind_label_ = new QLabel(plots);
+    kind_row->addWidget(kind_label_);
     kind_ = new QComboBox(plots);
     kind_->setObjectName("invariantKind");
-    kind_->addItem(tr("C_T (tensor norm)"), int(InvariantKind::CT));
-    kind_->addItem(tr("|I1| (second invariant)"), int(InvariantKind::I1));
-    kind_->addItem(tr("|I2| (determinant)"), int(InvariantKind::I2));
-    kind_->setToolTip(
-        tr("Which rotation invariant to plot. In a uniform field all are 0 for a "
-           "perfectly calibrated array."));
+    for (InvariantKind k : {InvariantKind::CT, InvariantKind::I1, InvariantKind::I2})
+        kind_->addItem(QString(), int(k));
     kind_row->addWidget(kind_);
     kind_row->addStretch(1);
     plots_layout->addLayout(kind_row);
@@ -51,10 +49,8 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
     lower_->setObjectName("resultsLowerTabs");
     histogram_ = new HistogramPlot(lower_);
     temperature_ = new TemperaturePlot(lower_);
-    lower_->addTab(histogram_, tr("Distribution"));
-    lower_->addTab(temperature_, tr("Against temperature"));
-    lower_->setTabToolTip(1, tr("C_T of each sample against its temperature (logs with temp_C "
-                                "or temp1_C..temp4_C)."));
+    lower_->addTab(histogram_, QString());
+    lower_->addTab(temperature_, QString());
     lower_->setTabEnabled(1, false);
     plots_layout->addWidget(lower_, 2);
     split->addWidget(plots);
@@ -73,7 +69,8 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
     warnings_->setWordWrap(true);
     warnings_->setTextFormat(Qt::RichText);
     side_layout->addWidget(warnings_);
-    side_layout->addWidget(new QLabel(tr("<b>Solver summary</b>"), side));
+    summary_title_ = new QLabel(side);
+    side_layout->addWidget(summary_title_);
     summary_ = new QPlainTextEdit(side);
     summary_->setObjectName("solverSummary");
     summary_->setReadOnly(true);
@@ -85,6 +82,24 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
     layout->addWidget(split, 1);
 
     connect(kind_, &QComboBox::currentIndexChanged, this, &ResultsView::refresh);
+    onLanguageChange(this, [this] { retranslateUi(); });
+}
+
+// The labels, then everything made from the result again (verdict, numbers, warnings and
+// the solver summary are rendered from its data, in the new language).
+void ResultsView::retranslateUi() {
+    kind_label_->setText(tr("Invariant:"));
+    kind_->setItemText(0, tr("C_T (tensor norm)"));
+    kind_->setItemText(1, tr("|I1| (second invariant)"));
+    kind_->setItemText(2, tr("|I2| (determinant)"));
+    kind_->setToolTip(
+        tr("Which rotation invariant to plot. In a uniform field all are 0 for a "
+           "perfectly calibrated array."));
+    lower_->setTabText(0, tr("Distribution"));
+    lower_->setTabText(1, tr("Against temperature"));
+    lower_->setTabToolTip(1, tr("C_T of each sample against its temperature (logs with temp_C "
+                                "or temp1_C..temp4_C)."));
+    summary_title_->setText(tr("<b>Solver summary</b>"));
     refresh();
 }
 

@@ -35,10 +35,13 @@ class ResultsView : public QWidget {
 
   private:
     void refresh();
+    void retranslateUi();
 
     std::shared_ptr<const CalibrationResult> result_;
     QLabel* banner_ = nullptr;
     QComboBox* kind_ = nullptr;
+    QLabel* kind_label_ = nullptr;
+    QLabel* summary_title_ = nullptr;
     InvariantPlot* invariant_plot_ = nullptr;
     HistogramPlot* histogram_ = nullptr;
     TemperaturePlot* temperature_ = nullptr;

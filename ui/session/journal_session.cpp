@@ -42,7 +42,9 @@ bool JournalSession::begin(const Dataset& header, QString* error) {
     const QString stamp = QDateTime::currentDateTime().toString("yyyyMMdd-HHmmss-zzz");
     current_ = dir_ + "/session-" + stamp + ".journal.csv";
     writer_ = std::make_unique<JournalWriter>();
-    const Status s = writer_->open(current_.toStdString(), header);
+    JournalOptions options;
+    options.segment_column = true;  // the operator may mark background and target
+    const Status s = writer_->open(current_.toStdString(), header, options);
     if (!s.ok()) {
         if (error) *error = QString::fromStdString(s.message);
         writer_.reset();

@@ -95,6 +95,11 @@ std::vector<std::int64_t> SessionStore::skippedLines() const {
     return skipped_lines_;
 }
 
+std::vector<std::string> SessionStore::segmentNames() const {
+    std::lock_guard lock(mutex_);
+    return dataset_.segment_names;
+}
+
 int SessionStore::segmentIndex(const std::string& name) {
     std::lock_guard lock(mutex_);
     return dataset_.segmentIndex(name);

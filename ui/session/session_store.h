@@ -47,6 +47,7 @@ class SessionStore : public QObject {
     std::vector<std::int64_t> skippedLines() const;
     // The index of a segment name (`segment` column), added when new; for stamping samples.
     int segmentIndex(const std::string& name);
+    std::vector<std::string> segmentNames() const;
     Dataset snapshot() const;  // a copy of everything
     // A copy to save: a live session's header opens f_ref, attitude and temperature columns in
     // case the device sends them; those it never sent are left out of the file.

@@ -2,33 +2,32 @@
 #include "shell/language_menu.h"
 
 #include <QActionGroup>
-#include <QLocale>
 #include <QMenu>
-#include <QMessageBox>
-#include <QSettings>
+
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 
 void installLanguageMenu(QMenu* view_menu, QWidget* parent) {
-    QMenu* menu = view_menu->addMenu(QMenu::tr("&Language"));
+    QMenu* menu = view_menu->addMenu(QString());
     menu->setObjectName("languageMenu");
+    // Each language in its own words: an operator who cannot read the current one finds hers.
     auto* group = new QActionGroup(menu);
-    const QString current = QSettings().value("ui/language", QLocale::system().name()).toString();
     const std::pair<QString, QString> languages[] = {{"en", QStringLiteral("English")},
-                                                     {"zh_CN", QStringLiteral("简体中文")}};
+                                                     {"zh_CN", QStringLiteral("中文")}};
     for (const auto& [code, name] : languages) {
         QAction* a = menu->addAction(name);
+        a->setObjectName("language_" + code);
         a->setCheckable(true);
         a->setData(code);
-        a->setChecked(current.startsWith(code.left(2)));
         group->addAction(a);
-        QObject::connect(a, &QAction::triggered, parent, [parent, code = code] {
-            QSettings().setValue("ui/language", code);
-            QMessageBox::information(parent, QMenu::tr("Language"),
-                                     QMenu::tr("The language changes when TensorCal is "
-                                               "restarted."));
-        });
+        QObject::connect(a, &QAction::triggered, parent, [code = code] { setLanguage(code); });
     }
+    onLanguageChange(menu, [menu, group] {
+        menu->setTitle(QMenu::tr("&Language"));
+        for (QAction* a : group->actions())
+            a->setChecked(a->data().toString() == currentLanguage());
+    });
 }
 
 }  // namespace tensorcal::ui

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
-// View > Language: stores the choice in QSettings ("ui/language"); the GUI main loads the
-// translation at start-up, so the change takes effect on restart (the menu says so).
+// View > Language: English or 中文, switched at once (setLanguage() installs the translation
+// and every widget re-renders its texts); the choice is remembered for the next start.
 class QMenu;
 class QWidget;
 

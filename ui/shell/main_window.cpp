@@ -16,17 +16,19 @@
 #include "acquire/acquisition_panel.h"
 #include "calibrate/calibration_panel.h"
 #include "positioning/positioning_panel.h"
+#include "prepare/prepare_model.h"
 #include "session/session_store.h"
 #include "shell/app_resources.h"
 #include "shell/manual_dialog.h"
 #include "shell/session_actions.h"
 #include "tensorcal/version.h"
+#include "text/retranslate.h"
+#include "widgets/live_plot.h"
 
 namespace tensorcal::ui {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setObjectName("MainWindow");
-    setWindowTitle(tr("TensorCal"));
     setWindowIcon(appIcon());
     session_ = new SessionStore(this);
     tabs_ = new QTabWidget(this);
@@ -34,9 +36,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     acquisition_ = new AcquisitionPanel(session_, this);
     calibration_ = new CalibrationPanel(session_, this);
     positioning_ = new PositioningPanel(session_, this);
-    tabs_->addTab(acquisition_, tr("1  Acquire"));
-    tabs_->addTab(calibration_, tr("2  Calibrate"));
-    tabs_->addTab(positioning_, tr("3  Positioning"));
+    tabs_->addTab(acquisition_, QString());
+    tabs_->addTab(calibration_, QString());
+    tabs_->addTab(positioning_, QString());
     setCentralWidget(tabs_);
     buildMenus();
     session_actions_ = new SessionActions(session_, acquisition_, this);
@@ -53,8 +55,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
         addAction(go);
     }
     calibration_->installActions(this);
+    // What Prepare data leaves out is shaded on the live plots too.
+    auto shade = [this] {
+        acquisition_->livePlot()->setPreparation(calibration_->prepareModel()->preparation());
+    };
+    connect(calibration_->prepareModel(), &PrepareModel::changed, this, shade);
+    shade();
     positioning_->installActions(this);
-    statusBar()->showMessage(tr("Connect a device, open a log, or start the demo."));
+    onLanguageChange(this, [this] { retranslateUi(); });
 
     QSettings settings;
     if (!restoreGeometry(settings.value("window/geometry").toByteArray())) {
@@ -79,16 +87,40 @@ void MainWindow::shutdownPanels() {
 }
 
 void MainWindow::buildMenus() {
-    file_menu_ = menuBar()->addMenu(tr("&File"));
-    tools_menu_ = menuBar()->addMenu(tr("&Tools"));
-    view_menu_ = menuBar()->addMenu(tr("&View"));
-    QMenu* help = menuBar()->addMenu(tr("&Help"));
-    QAction* manual = help->addAction(tr("&Manual"), this, [this] { showManual(this, menuBar()); });
-    manual->setObjectName("manualAction");
-    manual->setShortcut(QKeySequence::HelpContents);
-    help->addAction(tr("&About TensorCal"), this, &MainWindow::showAbout);
-    quit_ = file_menu_->addAction(tr("&Quit"), this, &QWidget::close);
+    file_menu_ = menuBar()->addMenu(QString());
+    file_menu_->setObjectName("fileMenu");
+    tools_menu_ = menuBar()->addMenu(QString());
+    tools_menu_->setObjectName("toolsMenu");
+    view_menu_ = menuBar()->addMenu(QString());
+    view_menu_->setObjectName("viewMenu");
+    help_menu_ = menuBar()->addMenu(QString());
+    help_menu_->setObjectName("helpMenu");
+    manual_ = help_menu_->addAction(QString(), this, [this] { showManual(this, menuBar()); });
+    manual_->setObjectName("manualAction");
+    manual_->setShortcut(QKeySequence::HelpContents);
+    about_ = help_menu_->addAction(QString(), this, &MainWindow::showAbout);
+    quit_ = file_menu_->addAction(QString(), this, &QWidget::close);
     quit_->setShortcut(QKeySequence::Quit);
+}
+
+// The window's own texts; each panel re-sets its own on the same QEvent::LanguageChange.
+void MainWindow::retranslateUi() {
+    setWindowTitle(tr("TensorCal"));
+    // The first hint, while it is still shown (a panel's later message replaces it).
+    if (statusBar()->currentMessage() == hint_) {
+        hint_ = tr("Connect a device, open a log, or start the demo.");
+        statusBar()->showMessage(hint_);
+    }
+    tabs_->setTabText(tabs_->indexOf(acquisition_), tr("1  Acquire"));
+    tabs_->setTabText(tabs_->indexOf(calibration_), tr("2  Calibrate"));
+    tabs_->setTabText(tabs_->indexOf(positioning_), tr("3  Positioning"));
+    file_menu_->setTitle(tr("&File"));
+    tools_menu_->setTitle(tr("&Tools"));
+    view_menu_->setTitle(tr("&View"));
+    help_menu_->setTitle(tr("&Help"));
+    manual_->setText(tr("&Manual"));
+    about_->setText(tr("&About TensorCal"));
+    quit_->setText(tr("&Quit"));
 }
 
 void MainWindow::openLog(const QString& path) {

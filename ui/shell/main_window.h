@@ -40,6 +40,7 @@ class MainWindow : public QMainWindow {
 
   private:
     void buildMenus();
+    void retranslateUi();
     void showAbout();
     void shutdownPanels();
 
@@ -50,6 +51,10 @@ class MainWindow : public QMainWindow {
     PositioningPanel* positioning_ = nullptr;
     SessionActions* session_actions_ = nullptr;
     QAction* quit_ = nullptr;
+    QAction* manual_ = nullptr;
+    QAction* about_ = nullptr;
+    QMenu* help_menu_ = nullptr;
+    QString hint_;  // the status bar's first hint, in the language it was shown in
     QMenu* file_menu_ = nullptr;
     QMenu* tools_menu_ = nullptr;
     QMenu* view_menu_ = nullptr;

@@ -16,6 +16,7 @@
 #include "session/session_store.h"
 #include "shell/session_dialog.h"
 #include "tensorcal/log_io.h"
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 
@@ -27,23 +28,31 @@ SessionActions::SessionActions(SessionStore* session, AcquisitionPanel* acquisit
     status_button_ = new QPushButton(window);
     status_button_->setObjectName("sessionDetailsButton");
     status_button_->setFlat(true);
-    status_button_->setToolTip(tr("Who, where and with what: written into the session log"));
     connect(status_button_, &QPushButton::clicked, this, &SessionActions::editDetails);
     // A new session (a new connection, a loaded log) is a new document: Ctrl+S asks again.
     connect(session_, &SessionStore::datasetReplaced, this, [this] {
         if (session_->savedPath() != own_log_) own_log_.clear();
     });
-    updateButton();
+    // The button's words, and the menu's once installed, in the current language.
+    onLanguageChange(status_button_, [this] {
+        status_button_->setToolTip(tr("Who, where and with what: written into the session log"));
+        updateButton();
+        if (details_action_) {
+            details_action_->setText(tr("Session &details..."));
+            save_action_->setText(tr("&Save session log"));
+            save_as_action_->setText(tr("Save session log &as..."));
+        }
+    });
 }
 
 void SessionActions::installActions(QMenu* file, QAction* before) {
-    auto* details = new QAction(tr("Session &details..."), this);
+    auto* details = details_action_ = new QAction(tr("Session &details..."), this);
     connect(details, &QAction::triggered, this, &SessionActions::editDetails);
-    auto* save = new QAction(tr("&Save session log"), this);
+    auto* save = save_action_ = new QAction(tr("&Save session log"), this);
     save->setObjectName("saveSessionAction");
     save->setShortcut(QKeySequence::Save);
     connect(save, &QAction::triggered, this, &SessionActions::save);
-    auto* save_as = new QAction(tr("Save session log &as..."), this);
+    auto* save_as = save_as_action_ = new QAction(tr("Save session log &as..."), this);
     save_as->setShortcut(QKeySequence::SaveAs);
     connect(save_as, &QAction::triggered, this, &SessionActions::saveAs);
     file->insertActions(before, {details, save, save_as});

@@ -54,6 +54,9 @@ class SessionActions : public QObject {
     SessionDetails details_;
     QString own_log_;  // the path this session was saved to (Ctrl+S writes there again)
     QPushButton* status_button_ = nullptr;
+    QAction* details_action_ = nullptr;
+    QAction* save_action_ = nullptr;
+    QAction* save_as_action_ = nullptr;
 };
 
 }  // namespace tensorcal::ui

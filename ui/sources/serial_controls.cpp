@@ -9,6 +9,8 @@
 #include <QSettings>
 #include <QTimer>
 
+#include "text/retranslate.h"
+
 namespace tensorcal::ui {
 
 SerialControls::SerialControls(QWidget* parent) : QWidget(parent) {
@@ -41,12 +43,26 @@ SerialControls::SerialControls(QWidget* parent) : QWidget(parent) {
 
     auto* layout = new QHBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(new QLabel(tr("Port:"), this));
+    auto* port_label = new QLabel(this);
+    layout->addWidget(port_label);
     layout->addWidget(port_, 1);
     layout->addWidget(baud_);
     layout->addWidget(parity_);
     layout->addWidget(flow_);
     layout->addWidget(mode_);
+    onLanguageChange(this, [this, port_label] {
+        port_->lineEdit()->setPlaceholderText(tr("port or path, e.g. /dev/pts/3"));
+        port_->setToolTip(
+            tr("Pick a port (the list follows plug and unplug) or type a device path."));
+        parity_->setItemText(0, tr("no parity"));
+        parity_->setItemText(1, tr("even"));
+        parity_->setItemText(2, tr("odd"));
+        flow_->setItemText(0, tr("no flow control"));
+        flow_->setItemText(1, tr("RTS/CTS"));
+        flow_->setItemText(2, tr("XON/XOFF"));
+        mode_->setToolTip(tr("$TCS: NMEA-style lines with checksum; CSV: the log's columns."));
+        port_label->setText(tr("Port:"));
+    });
 
     auto* timer = new QTimer(this);
     connect(timer, &QTimer::timeout, this, &SerialControls::refreshPorts);

@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "calibrate/results_plots.h"
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -78,6 +79,13 @@ HistogramPlot::HistogramPlot(QWidget* parent) : QwtPlot(parent) {
     before_ = makeHistogram(this, tr("before"), beforeColour());
     after_ = makeHistogram(this, tr("after"), afterColour());
     setMinimumSize(260, 200);
+    onLanguageChange(this, [this] {
+        before_->setTitle(tr("before"));
+        after_->setTitle(tr("after"));
+        setAxisTitle(QwtPlot::yLeft, tr("samples"));
+        setPlotTitle(this, tr("Distribution of %1").arg(quantity_));
+        replot();
+    });
 }
 
 void HistogramPlot::setValues(const std::vector<double>& before, const std::vector<double>& after,
@@ -86,7 +94,8 @@ void HistogramPlot::setValues(const std::vector<double>& before, const std::vect
     before_->setSamples(samples(h, h.before));
     after_->setSamples(samples(h, h.after));
     setAxisTitle(QwtPlot::xBottom, quantity);
-    setTitle(tr("Distribution of %1").arg(quantity));
+    quantity_ = quantity;
+    setPlotTitle(this, tr("Distribution of %1").arg(quantity));
     setAxisScale(QwtPlot::xBottom, h.edges.front(), h.edges.back());
     setAxisAutoScale(QwtPlot::yLeft);
     replot();

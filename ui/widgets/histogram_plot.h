@@ -29,6 +29,7 @@ class HistogramPlot : public QwtPlot {
   private:
     QwtPlotHistogram* before_ = nullptr;
     QwtPlotHistogram* after_ = nullptr;
+    QString quantity_ = QStringLiteral("C_T (nT/m)");
 };
 
 }  // namespace tensorcal::ui

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "widgets/live_plot.h"
 
+#include <qwt_interval.h>
 #include <qwt_legend.h>
 #include <qwt_picker_machine.h>
 #include <qwt_plot.h>
@@ -21,8 +22,11 @@
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "session/ring_buffer.h"
+#include "text/retranslate.h"
+#include "widgets/exclusion_shading.h"
 #include "widgets/live_plot_series.h"
 
 namespace tensorcal::ui {
@@ -67,45 +71,29 @@ LivePlot::LivePlot(LiveRing* ring, QWidget* parent) : QWidget(parent), ring_(rin
     bar->setContentsMargins(0, 0, 0, 0);
     window_box_ = new QComboBox(this);
     window_box_->setObjectName("plotWindow");
-    for (auto [label, seconds] : {std::pair{tr("10 s"), 10.0},
-                                  {tr("30 s"), 30.0},
-                                  {tr("1 min"), 60.0},
-                                  {tr("5 min"), 300.0},
-                                  {tr("All"), 0.0}})
-        window_box_->addItem(label, seconds);
+    for (double seconds : {10.0, 30.0, 60.0, 300.0, 0.0}) window_box_->addItem(QString(), seconds);
     window_box_->setCurrentIndex(1);
     sensor_box_ = new QComboBox(this);
     sensor_box_->setObjectName("plotSensor");
-    for (int i = 1; i <= 4; ++i) sensor_box_->addItem(tr("Sensor %1").arg(i), i - 1);
+    for (int i = 1; i <= 4; ++i) sensor_box_->addItem(QString(), i - 1);
     right_box_ = new QComboBox(this);
     right_box_->setObjectName("plotRight");
-    right_box_->addItem(tr("C_T only"), 0);
-    right_box_->addItem(tr("C_T and I1"), 1);
-    right_box_->addItem(tr("C_T and I2"), 2);
+    for (int k = 0; k < 3; ++k) right_box_->addItem(QString(), k);
     values_box_ = new QComboBox(this);
     values_box_->setObjectName("plotValues");
-    values_box_->addItem(tr("Raw"), false);
-    values_box_->addItem(tr("Corrected"), true);
-    values_box_->setToolTip(
-        tr("Raw readings, or readings corrected with the latest calibration: all three plots "
-           "show the same."));
+    values_box_->addItem(QString(), false);
+    values_box_->addItem(QString(), true);
     values_box_->setEnabled(false);
     pause_ = new QToolButton(this);
     pause_->setObjectName("plotPause");
-    pause_->setText(tr("Pause"));
     pause_->setCheckable(true);
-    pause_->setToolTip(
-        tr("Freeze the view (acquisition continues). Zooming or panning pauses "
-           "too; press again to follow the live data."));
-    auto* scale = new QToolButton(this);
-    scale->setText(tr("Autoscale"));
-    scale->setToolTip(tr("Fit the vertical axes to the visible data again."));
+    auto* scale = scale_ = new QToolButton(this);
     frame_label_ = new QLabel(this);
     frame_label_->setObjectName("plotFrameTime");
     frame_label_->setStyleSheet("color: #666;");
-    bar->addWidget(new QLabel(tr("Window:"), this));
+    window_label_ = new QLabel(this);
+    bar->addWidget(window_label_);
     bar->addWidget(window_box_);
-    sensor_box_->setToolTip(tr("Whose components the top plot shows."));
     bar->addWidget(sensor_box_);
     bar->addWidget(right_box_);
     bar->addWidget(values_box_);
@@ -115,16 +103,16 @@ LivePlot::LivePlot(LiveRing* ring, QWidget* parent) : QWidget(parent), ring_(rin
     bar->addWidget(frame_label_);
 
     auto* split = new QSplitter(Qt::Vertical, this);
-    plots_[0] = makePlot(tr("B (nT)"), false);
-    plots_[1] = makePlot(tr("|B| (nT)"), false);
-    plots_[2] = makePlot(tr("C_T (nT/m)"), true);
+    plots_[0] = makePlot(QStringLiteral("B (nT)"), false);
+    plots_[1] = makePlot(QStringLiteral("|B| (nT)"), false);
+    plots_[2] = makePlot(QStringLiteral("C_T (nT/m)"), true);
     for (QwtPlot* p : plots_) split->addWidget(p);
-    plots_[2]->setAxisTitle(QwtPlot::yRight, tr("I1 ((nT/m)\u00b2)"));
     for (int a = 0; a < 3; ++a)
         addCurve(0, channel::component(0, a), QStringLiteral("B%1").arg(QChar('x' + a)),
                  kAxisColors[a], QwtPlot::yLeft);
     for (int s = 0; s < 4; ++s)
-        addCurve(1, channel::total(s), tr("|B%1|").arg(s + 1), kSensorColors[s], QwtPlot::yLeft);
+        addCurve(1, channel::total(s), QStringLiteral("|B%1|").arg(s + 1), kSensorColors[s],
+                 QwtPlot::yLeft);
     addCurve(2, channel::kCT, QStringLiteral("C_T"), QColor(20, 20, 20), QwtPlot::yLeft);
     addCurve(2, channel::kI1, QStringLiteral("I1"), QColor(200, 80, 30), QwtPlot::yRight);
     curves_.back().curve->setVisible(false);
@@ -147,13 +135,43 @@ LivePlot::LivePlot(LiveRing* ring, QWidget* parent) : QWidget(parent), ring_(rin
     connect(scale, &QToolButton::clicked, this, &LivePlot::autoscale);
 
     setSensor(0);
-    updateValueTitles();
+    onLanguageChange(this, [this] { retranslateUi(); });
     timer_ = new QTimer(this);
     timer_->setTimerType(Qt::PreciseTimer);
     connect(timer_, &QTimer::timeout, this, [this] { refreshNow(false); });
     timer_->start(kFrameMs);
     label_clock_.start();
 }
+
+void LivePlot::retranslateUi() {
+    const QString windows[] = {tr("10 s"), tr("30 s"), tr("1 min"), tr("5 min"), tr("All")};
+    for (int k = 0; k < window_box_->count(); ++k) window_box_->setItemText(k, windows[k]);
+    for (int k = 0; k < sensor_box_->count(); ++k)
+        sensor_box_->setItemText(k, tr("Sensor %1").arg(k + 1));
+    right_box_->setItemText(0, tr("C_T only"));
+    right_box_->setItemText(1, tr("C_T and I1"));
+    right_box_->setItemText(2, tr("C_T and I2"));
+    values_box_->setItemText(0, tr("Raw"));
+    values_box_->setItemText(1, tr("Corrected"));
+    values_box_->setToolTip(
+        tr("Raw readings, or readings corrected with the latest calibration: all three plots "
+           "show the same."));
+    pause_->setText(tr("Pause"));
+    pause_->setToolTip(
+        tr("Freeze the view (acquisition continues). Zooming or panning pauses "
+           "too; press again to follow the live data."));
+    scale_->setText(tr("Autoscale"));
+    scale_->setToolTip(tr("Fit the vertical axes to the visible data again."));
+    window_label_->setText(tr("Window:"));
+    sensor_box_->setToolTip(tr("Whose components the top plot shows."));
+    plots_[2]->setAxisTitle(QwtPlot::xBottom, tr("time (s)"));
+    plots_[2]->setAxisTitle(QwtPlot::yRight, curves_.back().channel == channel::kI2
+                                                 ? tr("I2 ((nT/m)\u00b3)")
+                                                 : tr("I1 ((nT/m)\u00b2)"));
+    updateValueTitles();  // and replots
+}
+
+LivePlot::~LivePlot() = default;
 
 QString LivePlot::valuesWord() const {
     return corrected_ ? tr("corrected") : tr("raw");
@@ -197,7 +215,7 @@ QwtPlot* LivePlot::makePlot(const QString& y_title, bool x_title) {
         canvas->setPaintAttribute(QwtPlotCanvas::BackingStore, false);
     }
     plot->setAxisTitle(QwtPlot::yLeft, y_title);
-    if (x_title) plot->setAxisTitle(QwtPlot::xBottom, tr("time (s)"));
+    if (x_title) plot->setAxisTitle(QwtPlot::xBottom, QStringLiteral("time (s)"));
     plot->setAxisAutoScale(QwtPlot::yLeft, true);
     plot->setAxisAutoScale(QwtPlot::yRight, true);
     plot->setAxisMaxMinor(QwtPlot::xBottom, 5);
@@ -292,6 +310,21 @@ void LivePlot::setRightInvariant(int which) {
                             which == 2 ? tr("I2 ((nT/m)\u00b3)") : tr("I1 ((nT/m)\u00b2)"));
     dirty_ = true;
     refreshNow(true);
+}
+
+void LivePlot::setPreparation(const DataPreparation& prep) {
+    // An outlier is one sample: at least 1/500 of the visible time, as on the Prepare plot.
+    const QwtInterval x = plots_[2]->axisInterval(QwtPlot::xBottom);
+    const double min_width_s = 0.002 * std::max(x.width(), 1e-3);
+    for (std::size_t k = 0; k < plots_.size(); ++k) {
+        if (!shading_[k]) shading_[k] = std::make_unique<ExclusionShading>(plots_[k]);
+        shading_[k]->set(prep, min_width_s);
+        plots_[k]->replot();
+    }
+}
+
+const ExclusionShading* LivePlot::shading(int plot) const {
+    return shading_[static_cast<std::size_t>(plot)].get();
 }
 
 void LivePlot::setTensorAvailable(bool available) {

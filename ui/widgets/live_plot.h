@@ -7,7 +7,10 @@
 #include <QElapsedTimer>
 #include <QWidget>
 #include <array>
+#include <memory>
 #include <vector>
+
+#include "tensorcal/data_preparation.h"
 
 class QComboBox;
 class QLabel;
@@ -20,11 +23,13 @@ namespace tensorcal::ui {
 
 class LiveRing;
 class LivePlotSeries;
+class ExclusionShading;
 
 class LivePlot : public QWidget {
     Q_OBJECT
   public:
     explicit LivePlot(LiveRing* ring, QWidget* parent = nullptr);
+    ~LivePlot() override;
 
     void setWindowSeconds(double seconds);  // 0 = everything in the ring
     void setPaused(bool paused);
@@ -33,6 +38,9 @@ class LivePlot : public QWidget {
     void setRightInvariant(int which);  // 0 none, 1 I1, 2 I2
     void autoscale();
     void setTensorAvailable(bool available);  // false: single sensor, no C_T plot
+    // Prepare data's window and exclusions, shaded on the three plots.
+    void setPreparation(const DataPreparation& prep);
+    const ExclusionShading* shading(int plot) const;  // null before setPreparation()
     // Raw or corrected values, one choice for all three plots, said on each plot's axis.
     // Corrected can be chosen once a calibration exists; without one the plots show raw.
     void setCorrectionAvailable(bool available);
@@ -52,6 +60,7 @@ class LivePlot : public QWidget {
     void showCorrectedChanged(bool corrected);
 
   private:
+    void retranslateUi();
     void updateValueTitles();
     struct Curve {
         QwtPlotCurve* curve = nullptr;
@@ -65,6 +74,7 @@ class LivePlot : public QWidget {
 
     LiveRing* ring_;
     std::array<QwtPlot*, 3> plots_{};
+    std::array<std::unique_ptr<ExclusionShading>, 3> shading_;
     std::vector<Curve> curves_;
     QTimer* timer_ = nullptr;
     QComboBox* window_box_ = nullptr;
@@ -73,6 +83,8 @@ class LivePlot : public QWidget {
     QComboBox* values_box_ = nullptr;
     bool corrected_ = false;
     QToolButton* pause_ = nullptr;
+    QToolButton* scale_ = nullptr;
+    QLabel* window_label_ = nullptr;
     QLabel* frame_label_ = nullptr;
     double window_s_ = 30.0;
     bool following_ = true;

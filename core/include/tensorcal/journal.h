@@ -12,8 +12,10 @@
 #include <span>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "tensorcal/dataset.h"
+#include "tensorcal/message.h"
 #include "tensorcal/status.h"
 
 namespace tensorcal {
@@ -21,6 +23,9 @@ namespace tensorcal {
 struct JournalOptions {
     double flush_interval_s = 0.25;  // the writer thread's period (must be in (0, 1])
     bool fsync = true;               // fsync after each flush (at most once per second)
+    // A `segment` column from the first row, for marks made while the journal is open
+    // (setSegmentNames() names them); without it, a header with no segment has none.
+    bool segment_column = false;
 };
 
 class JournalWriter {
@@ -35,6 +40,9 @@ class JournalWriter {
     Status open(const std::string& path, const Dataset& header, const JournalOptions& options = {});
     // Any thread: formats the rows now, the writer thread writes them.
     void append(std::span<const Sample> samples);
+    // Any thread: the names of the samples' segment indices from now on (index k names
+    // Sample::segment == k), so a mark made after open() reaches the file.
+    void setSegmentNames(std::vector<std::string> names);
     Status flush();  // writes what is pending now (any thread)
     Status close();  // flushes, stops the thread, closes the file
 
@@ -49,7 +57,9 @@ class JournalWriter {
 
     std::string path_;
     JournalOptions options_;
-    Dataset header_;
+    Dataset header_;  // rows are formatted from it; its segment names under names_mutex_
+    std::mutex names_mutex_;
+    bool segment_column_ = false;
     std::FILE* file_ = nullptr;
     mutable std::mutex mutex_;  // pending_, rows_pending_, error_
     std::mutex file_mutex_;     // the FILE, one flusher at a time
@@ -69,7 +79,8 @@ struct JournalRecovery {
     bool truncated_row_dropped = false;
     std::int64_t dropped_line = 0;  // 1-based line of the dropped row
     std::int64_t skipped_rows = 0;  // unparsable complete rows (reported, skipped)
-    std::string message;            // plain words for the operator
+    std::vector<Message> messages;  // what the operator is told, as data (JournalRecovered ...)
+    std::string message;            // the same in English, one sentence after the other
 };
 
 JournalRecovery recoverJournal(const std::string& path);

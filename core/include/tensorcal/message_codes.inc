@@ -232,6 +232,13 @@ TENSORCAL_MESSAGE(PlanTooLarge, "plan_too_large", Severity::Error,
                   "{file} is larger than {max_kB} kB: not a plan")
 
 // --- files and input -----------------------------------------------------------------------
+// A session journal recovered after a crash: {file} is its path, {line} 1-based.
+TENSORCAL_MESSAGE(JournalRecovered, "journal_recovered", Severity::Info,
+                  "Recovered {n} {n|sample|samples} from {file}.")
+TENSORCAL_MESSAGE(JournalRowCutOff, "journal_row_cut_off", Severity::Warning,
+                  "The final row (line {line}) was cut off by the interruption and was dropped.")
+TENSORCAL_MESSAGE(JournalRowsSkipped, "journal_rows_skipped", Severity::Warning,
+                  "{n} unreadable {n|row was|rows were} skipped (first: {first}).")
 
 // --- data preparation (time window, exclusions, skipped rows) ------------------------------
 // Times in seconds of the log's t; {n} counts samples (rows for PrepRowsSkipped).

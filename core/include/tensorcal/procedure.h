@@ -146,7 +146,11 @@ struct SweptSample {
     Readings b_nT;
     char pass = 0;
     Eigen::Vector3d direction = Eigen::Vector3d::UnitX();
-    int axis = -1;  // as StaticSegment::axis, from the previous swept sample
+    int axis = -1;  // as StaticSegment::axis, from the plane of the turn that reached it
+    // False: an earlier swept direction lies within the orientation chord (where the turns
+    // about two axes cross), so it is no new orientation, but it is one for its axis: the
+    // per-axis counts take it, the orientation count and the data do not.
+    bool new_orientation = true;
 };
 
 // Incremental segment detector: feed samples in arrival order (any chunking gives the same
@@ -207,9 +211,14 @@ class ProcedureTracker {
     Eigen::Vector3d run_direction_ = Eigen::Vector3d::UnitX();
     std::array<Eigen::Vector3d, kMaxSensors> sum_{};
     std::array<std::size_t, kMaxSensors> n_{};
-    // Swept candidates and a hash of their directions (cube cells of the orientation chord).
+    // Swept candidates and a hash of their directions (cube cells of the orientation chord);
+    // one hash per rotation axis of the candidates attributed to it.
     std::vector<SweptSample> swept_;
     std::unordered_multimap<std::int64_t, std::uint32_t> swept_hash_;
+    std::array<std::unordered_multimap<std::int64_t, std::uint32_t>, 3> axis_hash_;
+    // The latest swept directions (any newness), oldest first: the turn's plane is read
+    // from three of them.
+    std::deque<std::pair<char, Eigen::Vector3d>> turn_;
 };
 
 // Equal-area map of unit directions (Lambert cylindrical): columns split the azimuth, rows

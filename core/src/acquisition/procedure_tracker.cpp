@@ -91,6 +91,7 @@ ProcedureAssessment assessProcedure(const std::vector<StaticSegment>& segments,
         for (const SweptSample& w : swept) {
             if (w.pass != 0 || !complete(w.b_nT)) continue;
             if (w.axis >= 0) ++a.per_axis[static_cast<std::size_t>(w.axis)];
+            if (!w.new_orientation) continue;  // new for its axis only (turns crossing)
             directions.push_back(w.direction);
             a.data.measured_nT.push_back(w.b_nT);
             ++a.swept;

@@ -51,6 +51,19 @@ int axisBetween(const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
     return axis;
 }
 
+// The rotation axis of a turn through three directions a chord apart: both chords lie in the
+// plane normal to the axis, so their cross product points along it. Reading it from one chord
+// (axisBetween) fails where the chord runs along an array axis: two components then barely
+// change and the noise picks. -1 when the three are too nearly in line to say.
+int turnAxis(const Eigen::Vector3d& d0, const Eigen::Vector3d& d1, const Eigen::Vector3d& d2) {
+    const Eigen::Vector3d a = d1 - d0, b = d2 - d1;
+    const Eigen::Vector3d n = a.cross(b);
+    if (!(n.norm() > 0.01 * a.norm() * b.norm())) return -1;  // chords within 0.6 deg
+    int axis = -1;
+    n.cwiseAbs().maxCoeff(&axis);
+    return axis;
+}
+
 double sweptChord(const SegmentOptions& o) {
     return 2.0 * std::sin(0.5 * std::max(o.same_orientation_deg, kMinSweptDeg) * kDeg);
 }
@@ -91,6 +104,8 @@ void ProcedureTracker::reset() {
     run_samples_ = 0;
     swept_.clear();
     swept_hash_.clear();
+    for (auto& h : axis_hash_) h.clear();
+    turn_.clear();
 }
 
 double ProcedureTracker::runSeconds() const {
@@ -285,26 +300,72 @@ void ProcedureTracker::sweep(const Pending& p) {
     w.pass = passOf(measured);
     w.direction = sum.normalized();
     const double chord = sweptChord(options_);
+    // The axis first, from the plane of the turn: the last two directions a chord apart.
+    if (!turn_.empty() && turn_.back().first != w.pass) turn_.clear();
+    const Eigen::Vector3d* d1 = nullptr;
+    const Eigen::Vector3d* d0 = nullptr;
+    for (auto it = turn_.rbegin(); it != turn_.rend(); ++it) {
+        const Eigen::Vector3d& d = it->second;
+        if (!d1) {
+            if ((d - w.direction).norm() >= chord) d1 = &d;
+        } else if ((d - *d1).norm() >= chord) {
+            d0 = &d;
+            break;
+        }
+    }
+    if (d0) w.axis = turnAxis(*d0, *d1, w.direction);
+    // Where the turn changes axis, d0 and d1 lie on the old circle: the plane is a mix. The
+    // last chord itself must keep the axis' component (a turn about k leaves it unchanged);
+    // if it does not, the last chord's own reading is the better one.
+    if (w.axis >= 0) {
+        const Eigen::Vector3d last = w.direction - *d1;
+        if (std::abs(last(w.axis)) > 0.25 * last.norm()) w.axis = axisBetween(*d1, w.direction);
+    }
+    if (w.axis < 0) {  // the turn's start (or a straight line): the last new one's way
+        for (auto it = swept_.rbegin(); it != swept_.rend(); ++it)
+            if (it->pass == w.pass) {
+                w.axis = axisBetween(it->direction, w.direction);
+                break;
+            }
+    }
+    turn_.emplace_back(w.pass, w.direction);
+    if (turn_.size() > 64) turn_.pop_front();
+
     const Eigen::Vector3d cell = (w.direction / chord).array().floor();
     const auto cx = static_cast<std::int64_t>(cell.x());
     const auto cy = static_cast<std::int64_t>(cell.y());
     const auto cz = static_cast<std::int64_t>(cell.z());
     // Two directions closer than the chord sit in the same or a neighbouring cell.
-    for (std::int64_t dx = -1; dx <= 1; ++dx)
-        for (std::int64_t dy = -1; dy <= 1; ++dy)
-            for (std::int64_t dz = -1; dz <= 1; ++dz) {
-                const auto range = swept_hash_.equal_range(cellKey(cx + dx, cy + dy, cz + dz));
-                for (auto it = range.first; it != range.second; ++it) {
-                    const SweptSample& o = swept_[it->second];
-                    if (o.pass == w.pass && (o.direction - w.direction).norm() < chord) return;
+    auto seen = [&](const std::unordered_multimap<std::int64_t, std::uint32_t>& hash) {
+        for (std::int64_t dx = -1; dx <= 1; ++dx)
+            for (std::int64_t dy = -1; dy <= 1; ++dy)
+                for (std::int64_t dz = -1; dz <= 1; ++dz) {
+                    const auto range = hash.equal_range(cellKey(cx + dx, cy + dy, cz + dz));
+                    for (auto it = range.first; it != range.second; ++it) {
+                        const SweptSample& o = swept_[it->second];
+                        if (o.pass == w.pass && (o.direction - w.direction).norm() < chord)
+                            return true;
+                    }
                 }
-            }
-    for (auto it = swept_.rbegin(); it != swept_.rend(); ++it)
-        if (it->pass == w.pass) {
-            w.axis = axisBetween(it->direction, w.direction);
-            break;
-        }
-    swept_hash_.emplace(cellKey(cx, cy, cz), static_cast<std::uint32_t>(swept_.size()));
+        return false;
+    };
+    // The very first orientation has no turn before it: it belongs to the turn it starts
+    // (attributed before this one is judged, so the two are not both new for the axis).
+    if (w.axis >= 0 && !swept_.empty() && swept_[0].axis < 0 && swept_[0].pass == w.pass) {
+        swept_[0].axis = w.axis;
+        const Eigen::Vector3d c0 = (swept_[0].direction / chord).array().floor();
+        axis_hash_[static_cast<std::size_t>(w.axis)].emplace(
+            cellKey(static_cast<std::int64_t>(c0.x()), static_cast<std::int64_t>(c0.y()),
+                    static_cast<std::int64_t>(c0.z())),
+            0u);
+    }
+    w.new_orientation = !seen(swept_hash_);
+    const bool new_for_axis = w.axis >= 0 && !seen(axis_hash_[static_cast<std::size_t>(w.axis)]);
+    if (!w.new_orientation && !new_for_axis) return;
+    const auto index = static_cast<std::uint32_t>(swept_.size());
+    if (w.new_orientation) swept_hash_.emplace(cellKey(cx, cy, cz), index);
+    if (new_for_axis)
+        axis_hash_[static_cast<std::size_t>(w.axis)].emplace(cellKey(cx, cy, cz), index);
     swept_.push_back(w);
 }
 

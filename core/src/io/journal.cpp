@@ -28,6 +28,10 @@ Status JournalWriter::open(const std::string& path, const Dataset& header,
     header_.samples.clear();
     header_.extra_names.clear();
     header_.extra_values.clear();
+    segment_column_ = options.segment_column || !header_.segment_names.empty();
+    // The column exists from the header on; an empty name stands in until a mark names one
+    // (a row without a segment writes an empty cell either way).
+    if (segment_column_ && header_.segment_names.empty()) header_.segment_names = {""};
     const std::string text = logHeaderText(header_);
     if (std::fwrite(text.data(), 1, text.size(), f) != text.size() || std::fflush(f) != 0) {
         std::fclose(f);
@@ -49,11 +53,21 @@ void JournalWriter::append(std::span<const Sample> samples) {
     std::string rows;
     rows.reserve(samples.size() * 160);
     const std::uint64_t first = appended_.fetch_add(samples.size());
-    for (std::size_t k = 0; k < samples.size(); ++k)
-        rows += logRowText(header_, samples[k], static_cast<std::size_t>(first + k));
+    {
+        std::lock_guard names(names_mutex_);
+        for (std::size_t k = 0; k < samples.size(); ++k)
+            rows += logRowText(header_, samples[k], static_cast<std::size_t>(first + k));
+    }
     std::lock_guard lock(mutex_);
     pending_ += rows;
     rows_pending_ += samples.size();
+}
+
+void JournalWriter::setSegmentNames(std::vector<std::string> names) {
+    std::lock_guard lock(names_mutex_);
+    if (!segment_column_) return;  // the header has no column for them
+    if (names.empty()) names = {""};
+    header_.segment_names = std::move(names);
 }
 
 Status JournalWriter::flush() {
@@ -145,14 +159,19 @@ JournalRecovery recoverJournal(const std::string& path) {
         return r;
     }
     r.log = std::move(read.log);
-    r.message = "Recovered " + std::to_string(r.log.samples.size()) + " samples from " + path + ".";
+    r.messages.push_back(
+        makeMessage(MessageCode::JournalRecovered,
+                    {MessageArg::count("n", static_cast<std::int64_t>(r.log.samples.size())),
+                     MessageArg::str("file", path)}));
     if (r.truncated_row_dropped)
-        r.message += " The final row (line " + std::to_string(r.dropped_line) +
-                     ") was cut off by the interruption and was dropped.";
+        r.messages.push_back(makeMessage(MessageCode::JournalRowCutOff,
+                                         {MessageArg::count("line", r.dropped_line)}));
     if (r.skipped_rows > 0)
-        r.message += std::string(" ") + std::to_string(r.skipped_rows) +
-                     std::string(" unreadable rows were skipped (first: ") + read.first_skipped +
-                     ").";
+        r.messages.push_back(makeMessage(MessageCode::JournalRowsSkipped,
+                                         {MessageArg::count("n", r.skipped_rows),
+                                          MessageArg::str("first", read.first_skipped)}));
+    for (const std::string& line : renderEnglish(r.messages))
+        r.message += (r.message.empty() ? "" : " ") + line;
     return r;
 }
 

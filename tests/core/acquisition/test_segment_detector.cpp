@@ -134,12 +134,18 @@ TEST(SegmentDetector, PaperLogCountsItsOrientationsFromTheMovingData) {
     const auto decided = samples.size() - static_cast<std::size_t>(tracker.windowSamples() - 1);
     EXPECT_NEAR(a.swept, distinctDirections({samples.begin(), samples.begin() + decided}, 2.0), 1);
     EXPECT_EQ(a.orientations, a.swept);
-    // The axis of each new direction is the component that changed least: about x ~60, y
-    // and z most of their 120 (where two components barely change the sensors' errors pick).
-    EXPECT_NEAR(a.per_axis[0], 60, 5);
-    EXPECT_GE(a.per_axis[1], 105);
-    EXPECT_GE(a.per_axis[2], 105);
-    EXPECT_EQ(a.per_axis[0] + a.per_axis[1] + a.per_axis[2], a.swept - 1);
+    // Per axis, the schedule's own count: the orientations each turn reaches that its axis had
+    // not reached before. About x every other step is new (1.52 deg < the 2 deg chord): 60,
+    // the first orientation included; about y all 120; about z all 120 but the last samples
+    // the window still holds. Where the turns cross an earlier one's cone the direction is
+    // no new orientation (the total says so) but it is one for its axis. Where the turn
+    // changes axis its first steps lie on both circles (the start is on all three): read as
+    // the axis before (1 or 2 steps).
+    const int held_back = tracker.windowSamples() - 1;
+    EXPECT_NEAR(a.per_axis[0], 60, 1);
+    EXPECT_NEAR(a.per_axis[1], 120, 1);
+    EXPECT_NEAR(a.per_axis[2], 120 - held_back, 2);
+    EXPECT_GE(a.per_axis[0] + a.per_axis[1] + a.per_axis[2], a.swept);
     // Rank 24 of 24, as the calibration of the whole log: enough, and said with its count.
     EXPECT_TRUE(a.identifiable);
     EXPECT_TRUE(a.enough) << renderEnglish(a.verdict);

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: GPL-3.0-or-later
+// Live language switching with real widgets: View > Language > 中文 re-renders the menus, the
+// tabs, the buttons, a banner made from core's Messages (a recovered journal) and the solver
+// summary at once, and English comes back word for word; the choice is remembered. A
+// screenshot pair at 1024x700 goes to $TENSORCAL_LAYOUT_DIR (default /tmp/tensorcal-layout).
+#include <qwt_plot.h>
+#include <qwt_text.h>
+#include <QComboBox>
+#include <QDir>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QPlainTextEdit>
+#include <QPushButton>
+#include <QSettings>
+#include <QTabWidget>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include "acquire/acq_banner.h"
+#include "acquire/acquisition_panel.h"
+#include "acquire/guide_panel.h"
+#include "calibrate/calibration_panel.h"
+#include "calibrate/results_view.h"
+#include "session/session_store.h"
+#include "shell/main_window.h"
+#include "tensorcal/journal.h"
+#include "tensorcal/simulation.h"
+#include "text/retranslate.h"
+#include "ui/calib_test_support.h"
+#include "ui/chinese_text.h"
+#include "widgets/live_plot.h"
+
+using namespace tensorcal;
+using namespace tensorcal::ui;
+
+namespace {
+
+QString shotDir() {
+    return qEnvironmentVariable("TENSORCAL_LAYOUT_DIR", "/tmp/tensorcal-layout");
+}
+
+// What an operator reads, collected from the window.
+struct Texts {
+    QString file_menu, view_menu, tab_calibrate, calibrate_button, start_button, banner, summary,
+        stage, c_t_axis, guide_mode, language_menu;
+    bool operator==(const Texts&) const = default;
+};
+
+QMenu* languageMenu(MainWindow& w) {
+    return w.findChild<QMenu*>("languageMenu");
+}
+
+Texts read(MainWindow& w) {
+    Texts t;
+    t.file_menu = w.fileMenu()->title();
+    t.view_menu = w.viewMenu()->title();
+    t.tab_calibrate = w.tabs()->tabText(1);
+    t.calibrate_button = w.calibration()->calibrateButton()->text();
+    t.start_button = w.acquisition()->findChild<QPushButton*>("sourceStart")->text();
+    t.banner = w.acquisition()->bannerText();
+    t.summary = w.calibration()->results()->summary()->toPlainText();
+    t.stage = w.calibration()->stageLabel()->text();
+    t.c_t_axis = w.acquisition()->livePlot()->plot(2)->axisTitle(QwtPlot::yLeft).text();
+    t.guide_mode = w.acquisition()->guide()->findChild<QComboBox*>("guideMode")->currentText();
+    t.language_menu = languageMenu(w)->title();
+    return t;
+}
+
+// The menu's own action, as the operator picks it.
+void choose(MainWindow& w, const QString& code) {
+    QAction* a = w.findChild<QAction*>("language_" + code);
+    QVERIFY(a);
+    a->trigger();
+    QCoreApplication::processEvents();  // the LanguageChange events
+}
+
+}  // namespace
+
+class TestLanguageSwitch : public QObject {
+    Q_OBJECT
+  private slots:
+    void initTestCase() {
+        useTestSettings("test_language_switch");
+        QVERIFY(setLanguage("en"));
+    }
+
+    void switchesAtOnceAndBack() {
+        // A journal left by a crash: its recovery banner is rendered from core's Messages.
+        QTemporaryDir dir;
+        const Dataset sim = simulate(paperScenario()).log;
+        {
+            JournalWriter j;
+            QVERIFY(
+                j.open(dir.filePath("session-20260101-120000-000.journal.csv").toStdString(), sim)
+                    .ok());
+            j.append(sim.samples);
+            QVERIFY(j.close().ok());
+        }
+        MainWindow window;
+        window.acquisition()->setJournalDirectory(dir.path());
+        window.resize(1024, 700);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.acquisition()->checkForRecovery();
+        window.acquisition()->banner()->button(0)->click();  // Recover
+        QVERIFY2(window.acquisition()->bannerText().startsWith("Recovered 360 samples from "),
+                 qPrintable(window.acquisition()->bannerText()));
+        QCOMPARE(window.session()->size(), std::size_t(360));
+
+        // A calibration, for the solver summary and the stage line.
+        QVERIFY(window.calibration()->startCalibration());
+        QTRY_VERIFY_WITH_TIMEOUT(!window.calibration()->isRunning(), 60000);
+        QVERIFY2(window.calibration()->stageLabel()->text().startsWith("Finished in "),
+                 qPrintable(window.calibration()->stageLabel()->text()));
+
+        const Texts en = read(window);
+        QCOMPARE(en.file_menu, QString("&File"));
+        QCOMPARE(en.calibrate_button, QString("Calibrate"));
+        QCOMPARE(en.tab_calibrate, QString("2  Calibrate"));
+        QVERIFY2(en.summary.contains("wall time: "), qPrintable(en.summary));
+        QVERIFY2(en.c_t_axis.startsWith("C_T (nT/m), raw"), qPrintable(en.c_t_axis));
+        window.tabs()->setCurrentIndex(0);
+        QDir().mkpath(shotDir());
+        QVERIFY(window.grab().save(shotDir() + "/language-en-1024x700.png"));
+
+        choose(window, "zh_CN");
+        QCOMPARE(currentLanguage(), QString("zh_CN"));
+        QCOMPARE(QSettings().value("ui/language").toString(), QString("zh_CN"));
+        const Texts zh = read(window);
+        // Each text changed, and into Chinese (no English sentence left in it).
+        for (const auto& [name, before, after] :
+             {std::tuple{"File menu", en.file_menu, zh.file_menu},
+              std::tuple{"View menu", en.view_menu, zh.view_menu},
+              std::tuple{"Calibrate tab", en.tab_calibrate, zh.tab_calibrate},
+              std::tuple{"Calibrate button", en.calibrate_button, zh.calibrate_button},
+              std::tuple{"Start button", en.start_button, zh.start_button},
+              std::tuple{"recovery banner", en.banner, zh.banner},
+              std::tuple{"solver summary", en.summary, zh.summary},
+              std::tuple{"stage line", en.stage, zh.stage},
+              std::tuple{"C_T axis", en.c_t_axis, zh.c_t_axis},
+              std::tuple{"guide mode", en.guide_mode, zh.guide_mode},
+              std::tuple{"Language menu", en.language_menu, zh.language_menu}}) {
+            QVERIFY2(before != after,
+                     qPrintable(QString("%1 did not change: %2").arg(name, after)));
+            QVERIFY2(hasChinese(after) && !hasEnglishSentence(after),
+                     qPrintable(QString("%1 is not Chinese: %2").arg(name, after)));
+        }
+        // The banner is the same Message in other words: its numbers and file stay.
+        QVERIFY2(zh.banner.contains("360") && zh.banner.contains("session-20260101"),
+                 qPrintable(zh.banner));
+        QVERIFY(window.grab().save(shotDir() + "/language-zh_CN-1024x700.png"));
+
+        choose(window, "en");
+        QCOMPARE(QSettings().value("ui/language").toString(), QString("en"));
+        const Texts back = read(window);
+        QCOMPARE(back.file_menu, en.file_menu);
+        QCOMPARE(back.calibrate_button, en.calibrate_button);
+        QCOMPARE(back.banner, en.banner);
+        QCOMPARE(back.summary, en.summary);
+        QCOMPARE(back.stage, en.stage);
+        QCOMPARE(back.c_t_axis, en.c_t_axis);
+        QVERIFY(back == en);
+    }
+};
+
+QTEST_MAIN(TestLanguageSwitch)
+#include "test_language_switch.moc"

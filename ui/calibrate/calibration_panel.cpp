@@ -351,8 +351,9 @@ bool CalibrationPanel::startCalibration() {
     if (scalar_note)
         showMessage(
             [] {
-                return tr("One sensor in this log: the error model is set to scalar (|B| = F), "
-                          "the one that applies to a single sensor.");
+                return tr(
+                    "One sensor in this log: the error model is set to scalar (|B| = F), "
+                    "the one that applies to a single sensor.");
             },
             false);
     else

@@ -249,12 +249,11 @@ QStringList solverSummaryLines(const CalibrationResult& r) {
             s.seconds > 0.0
                 ? QCoreApplication::translate("Results", "Stage %1: %2, %3, cost %4 -> %5, %6")
                       .arg(stageName(s.stage), iterationsText(s.iterations),
-                           evaluationsText(s.evaluations), num(s.initial_cost),
-                           num(s.final_cost), durationText(s.seconds))
+                           evaluationsText(s.evaluations), num(s.initial_cost), num(s.final_cost),
+                           durationText(s.seconds))
                 : QCoreApplication::translate("Results", "Stage %1: %2, %3, cost %4 -> %5")
                       .arg(stageName(s.stage), iterationsText(s.iterations),
-                           evaluationsText(s.evaluations), num(s.initial_cost),
-                           num(s.final_cost));
+                           evaluationsText(s.evaluations), num(s.initial_cost), num(s.final_cost));
         line += s.converged ? QCoreApplication::translate("Results", "; finished")
                             : QCoreApplication::translate("Results", "; stopped before converging");
         // The stage's detail is the solver library's (or core's) English free text: shown in

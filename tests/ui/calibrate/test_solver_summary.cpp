@@ -49,7 +49,9 @@ class TestSolverSummary : public QObject {
         const double shown_s = m.captured(1).toDouble() * (m.captured(2) == "ms" ? 1e-3 : 1.0);
         QVERIFY(shown_s > 0.0);
         // Within half the last digit shown (0.05 ms below 10 ms, 0.5 ms below 1 s).
-        const double half_digit_s = r.wall_seconds < 0.01 ? 0.05e-3 : r.wall_seconds < 1 ? 0.5e-3 : 5e-3;
+        const double half_digit_s = r.wall_seconds < 0.01 ? 0.05e-3
+                                    : r.wall_seconds < 1  ? 0.5e-3
+                                                          : 5e-3;
         QVERIFY2(std::abs(shown_s - r.wall_seconds) <= half_digit_s + 1e-12,
                  qPrintable(QString("%1 vs %2 s").arg(m.captured(0)).arg(r.wall_seconds)));
         // Grammar: one iteration is "1 iteration".

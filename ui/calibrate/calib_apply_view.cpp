@@ -13,6 +13,7 @@
 #include "calibrate/results_text.h"
 #include "session/session_store.h"
 #include "tensorcal/tensor.h"
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 
@@ -26,7 +27,8 @@ CalibApplyView::CalibApplyView(SessionStore* session, QWidget* parent)
     status_->setWordWrap(true);
     layout->addWidget(status_);
     auto* row = new QHBoxLayout;
-    row->addWidget(new QLabel(tr("Show the last"), this));
+    auto* show_last = new QLabel(tr("Show the last"), this);
+    row->addWidget(show_last);
     window_ = new QSpinBox(this);
     window_->setRange(10, 100000);
     window_->setValue(2000);
@@ -42,6 +44,15 @@ CalibApplyView::CalibApplyView(SessionStore* session, QWidget* parent)
     plot_->setTitle(tr("C_T of the stream: raw and corrected"));
     plot_->setCurveTitles(tr("raw"), tr("corrected"));
     layout->addWidget(plot_, 1);
+    // A language change: the fixed words; the numbers line is made again by refresh().
+    onLanguageChange(this, [this, show_last] {
+        show_last->setText(tr("Show the last"));
+        window_->setSuffix(tr(" samples"));
+        window_->setToolTip(tr("How many of the most recent samples the live plot shows."));
+        plot_->setTitle(tr("C_T of the stream: raw and corrected"));
+        plot_->setCurveTitles(tr("raw"), tr("corrected"));
+        plot_->replot();
+    });
     timer_ = new QTimer(this);
     timer_->setInterval(250);  // 4 Hz is plenty for reading numbers; painting stays cheap
     connect(timer_, &QTimer::timeout, this, [this] {

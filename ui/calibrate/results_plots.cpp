@@ -168,15 +168,14 @@ InvariantPlot::InvariantPlot(QWidget* parent) : QwtPlot(parent) {
 }
 
 void InvariantPlot::retranslateUi() {
+    if (own_titles_) return;  // its owner names it (the Apply tab) and re-sets the names
     setPlotTitle(this,
                  has_series_
                      ? tr("%1 per sample, before and after correction").arg(invariantName(kind_))
                      : tr("Invariant per sample"));
     setAxisTitle(QwtPlot::xBottom, tr("sample"));
-    if (!own_titles_) {
-        before_->setTitle(tr("before"));
-        after_->setTitle(tr("after"));
-    }
+    before_->setTitle(tr("before"));
+    after_->setTitle(tr("after"));
     replot();
 }
 

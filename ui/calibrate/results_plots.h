@@ -52,7 +52,7 @@ class InvariantPlot : public QwtPlot {
     QwtPlotCurve* after_ = nullptr;
     InvariantKind kind_ = InvariantKind::CT;
     bool has_series_ = false;
-    bool own_titles_ = false;  // setCurveTitles() was called: its caller re-sets them
+    bool own_titles_ = false;  // setCurveTitles() was called: its caller re-sets the titles
 };
 
 // C_T per sample against the sample's temperature, before and after correction, as dots: a

@@ -19,6 +19,7 @@
 #include "session/session_store.h"
 #include "shell/main_window.h"
 #include "text/message_text.h"
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 
@@ -43,7 +44,8 @@ PositioningPanel::PositioningPanel(SessionStore* session, QWidget* parent)
     background_->addItem(tr("Background: ignore the log, fit a uniform field"), 1);
     bar->addWidget(simulate_);
     bar->addWidget(locate_);
-    bar->addWidget(new QLabel(tr("Method:"), this));
+    auto* method_label = new QLabel(this);
+    bar->addWidget(method_label);
     bar->addWidget(method_);
     bar->addWidget(background_);
     bar->addStretch(1);
@@ -61,7 +63,24 @@ PositioningPanel::PositioningPanel(SessionStore* session, QWidget* parent)
     side_layout->setContentsMargins(0, 0, 0, 0);
     numbers_ = new QTableWidget(0, 2, side);
     numbers_->setObjectName("positioningNumbers");
-    numbers_->setHorizontalHeaderLabels({tr("Quantity"), tr("Value")});
+    // The fixed words again on a language change (the message and the numbers are made
+    // from the last result when it is shown again).
+    onLanguageChange(this, [this, method_label] {
+        simulate_->setText(tr("Simulate Table 2 target"));
+        simulate_->setToolTip(
+            tr("The paper's Table 2 case: 2 A m^2 at (1.25, 1.285, -0.75) m, "
+               "moment +z, Table 1 errors on sensors 3 and 4, 0.05 nT noise"));
+        locate_->setText(tr("Locate in session data"));
+        locate_->setToolTip(
+            tr("Target rows (segment \"target\", or every row) of the session's "
+               "log, with the session's calibration applied"));
+        method_->setItemText(0, tr("Dipole fit (12 components)"));
+        method_->setItemText(1, tr("Closed form (Euler)"));
+        background_->setItemText(0, tr("Background: subtract the log's when present"));
+        background_->setItemText(1, tr("Background: ignore the log, fit a uniform field"));
+        method_label->setText(tr("Method:"));
+        numbers_->setHorizontalHeaderLabels({tr("Quantity"), tr("Value")});
+    });
     numbers_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     numbers_->horizontalHeader()->setStretchLastSection(true);
     numbers_->verticalHeader()->hide();

@@ -20,8 +20,11 @@
 #include "acquire/acq_banner.h"
 #include "acquire/acquisition_panel.h"
 #include "acquire/guide_panel.h"
+#include "calibrate/calib_apply_view.h"
 #include "calibrate/calibration_panel.h"
+#include "calibrate/results_plots.h"
 #include "calibrate/results_view.h"
+#include "positioning/positioning_panel.h"
 #include "session/session_store.h"
 #include "shell/main_window.h"
 #include "tensorcal/journal.h"
@@ -43,7 +46,7 @@ QString shotDir() {
 // What an operator reads, collected from the window.
 struct Texts {
     QString file_menu, view_menu, tab_calibrate, calibrate_button, start_button, banner, summary,
-        stage, c_t_axis, guide_mode, language_menu;
+        stage, c_t_axis, guide_mode, language_menu, locate_button, apply_title;
     bool operator==(const Texts&) const = default;
 };
 
@@ -64,6 +67,10 @@ Texts read(MainWindow& w) {
     t.c_t_axis = w.acquisition()->livePlot()->plot(2)->axisTitle(QwtPlot::yLeft).text();
     t.guide_mode = w.acquisition()->guide()->findChild<QComboBox*>("guideMode")->currentText();
     t.language_menu = languageMenu(w)->title();
+    // The positioning buttons are the panel's only ones; Locate is the second.
+    const auto buttons = w.positioning()->findChildren<QPushButton*>();
+    t.locate_button = buttons.size() >= 2 ? buttons.at(1)->text() : QString();
+    t.apply_title = w.calibration()->applyView()->findChild<InvariantPlot*>()->title().text();
     return t;
 }
 
@@ -120,6 +127,8 @@ class TestLanguageSwitch : public QObject {
         QCOMPARE(en.tab_calibrate, QString("2  Calibrate"));
         QVERIFY2(en.summary.contains("wall time: "), qPrintable(en.summary));
         QVERIFY2(en.c_t_axis.startsWith("C_T (nT/m), raw"), qPrintable(en.c_t_axis));
+        QCOMPARE(en.locate_button, QString("Locate in session data"));
+        QCOMPARE(en.apply_title, QString("C_T of the stream: raw and corrected"));
         window.tabs()->setCurrentIndex(0);
         QDir().mkpath(shotDir());
         QVERIFY(window.grab().save(shotDir() + "/language-en-1024x700.png"));
@@ -140,7 +149,9 @@ class TestLanguageSwitch : public QObject {
               std::tuple{"stage line", en.stage, zh.stage},
               std::tuple{"C_T axis", en.c_t_axis, zh.c_t_axis},
               std::tuple{"guide mode", en.guide_mode, zh.guide_mode},
-              std::tuple{"Language menu", en.language_menu, zh.language_menu}}) {
+              std::tuple{"Language menu", en.language_menu, zh.language_menu},
+              std::tuple{"Locate button", en.locate_button, zh.locate_button},
+              std::tuple{"Apply plot title", en.apply_title, zh.apply_title}}) {
             QVERIFY2(before != after,
                      qPrintable(QString("%1 did not change: %2").arg(name, after)));
             QVERIFY2(hasChinese(after) && !hasEnglishSentence(after),

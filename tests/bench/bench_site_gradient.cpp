@@ -49,6 +49,8 @@ void BM_SiteGradient100k(benchmark::State& state) {
     }
     state.counters["samples"] = double(d.base.measured_nT.size());
     state.counters["rms_ct_nT_m"] = r.ct_after.rms;
+    for (const StageSummary& s : r.stages)
+        if (s.stage == "robust-refit") state.counters["robust_iterations"] = s.iterations;
 }
 
 void BM_SiteGradientTemperature100k(benchmark::State& state) {

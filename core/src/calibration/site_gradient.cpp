@@ -15,8 +15,10 @@
 namespace tensorcal {
 namespace {
 
+using detail::FoldPlan;
 using detail::kSiteGradient;
 using detail::kSitePairs;
+using detail::SiteGram;
 
 std::string entryName(const char* what, int sensor, int k, int j) {
     std::string n = what;
@@ -29,6 +31,23 @@ std::string entryName(const char* what, int sensor, int k, int j) {
     }
     n += ']';
     return n;
+}
+
+// The paper model's field scale Fs (makePaperData's): the median |B| of sensors 1 and 2.
+double fieldScale(const CalibrationData& data) {
+    std::vector<double> mags;
+    mags.reserve(2 * data.measured_nT.size());
+    for (const Readings& r : data.measured_nT) {
+        mags.push_back(r[0].norm());
+        mags.push_back(r[1].norm());
+    }
+    double scale = detail::PaperData{}.field_scale_nT;
+    if (!mags.empty()) {
+        std::nth_element(mags.begin(), mags.begin() + long(mags.size() / 2), mags.end());
+        const double median = mags[mags.size() / 2];
+        if (median > 0.0 && std::isfinite(median)) scale = median;
+    }
+    return scale;
 }
 
 }  // namespace
@@ -70,8 +89,8 @@ CalibrationResult calibrateSite(const SiteData& data, const CalibrationOptions& 
     }
 
     detail::SiteProblem prob{data, {}, 1.0, 0.0, {base.geometry.pairs[0], base.geometry.pairs[1]}};
-    const detail::PaperData paper = detail::makePaperData(base);  // for its field scale
-    prob.inv_scale = paper.inv_scale;
+    const double field_scale_nT = fieldScale(base);
+    prob.inv_scale = 1.0 / field_scale_nT;
     std::vector<bool> estimated(4, false);
     for (const GradientPair& g : prob.pairs) estimated[static_cast<std::size_t>(g.minus)] = true;
 
@@ -124,61 +143,75 @@ CalibrationResult calibrateSite(const SiteData& data, const CalibrationOptions& 
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - from).count();
     };
     const detail::SiteWeights unit;
-    double cost0 = 0.0, cost1 = 0.0;
+    const bool robust_fit = options.loss != RobustLoss::None;
+    double cost0 = 0.0, cost1 = 0.0, yy = 0.0;
     Eigen::MatrixXd N;
-    Eigen::VectorXd x = detail::solveSite(prob, unit, &cost0, &cost1, &N);
+    // With a robust refit to follow, the closed form's polish is left to it: each of its
+    // steps is taken from the exact residuals, and the pass it would cost is saved.
+    FoldPlan plan;  // validation's folds; their Grams come from the fit's own passes
+    if (options.validation_folds >= 2)
+        plan = detail::attitudeFolds(base, 0, options.validation_folds);
+    std::vector<SiteGram> fold_grams;
+    Eigen::VectorXd x = detail::solveSite(prob, unit, &cost0, &cost1, &N, &yy, !robust_fit,
+                                          robust_fit ? nullptr : &plan, &fold_grams);
     StageSummary linear;
     linear.stage = "linear";
     linear.iterations = 1;
     linear.evaluations = 1;
-    linear.initial_cost = 0.0;
-    for (std::size_t i = 0; i < base.measured_nT.size(); ++i)
-        for (const GradientPair& g : prob.pairs) {
-            const Eigen::Vector3d d =
-                (base.measured_nT[i][g.plus] - base.measured_nT[i][g.minus]) / g.distance_m;
-            linear.initial_cost += 0.5 * d.squaredNorm();
-        }
-    linear.final_cost = cost0;
+    linear.initial_cost = 0.5 * yy;  // at x = 0: half the squared measured tensor columns
     linear.seconds = seconds(t_stage);
     linear.message = "closed form: normal equations of " + std::to_string(n) +
                      " unknowns (sensors 3, 4" + (U.gradient ? ", site gradient" : "") +
-                     (U.offset ? ", temperature" : "") + "), then one Gauss-Newton step";
-    res.stages.push_back(linear);
+                     (U.offset ? ", temperature" : "") + ")" +
+                     (robust_fit ? "" : ", then one Gauss-Newton step");
     if (options.cancel && options.cancel->load()) {
         res.status = Status::error(StatusCode::Cancelled, "calibration cancelled");
         return res;
     }
-    StageSummary polish;
-    polish.stage = "levenberg-marquardt";
-    polish.iterations = 1;
-    polish.evaluations = 2;
-    polish.initial_cost = cost0;
-    polish.final_cost = cost1;
-    polish.message = "linear residual: one Gauss-Newton step from the closed form";
-    res.stages.push_back(polish);
 
     // Robust refit with the same loss and MAD scale as the plain components fit.
     detail::SiteRobust robust;
-    if (options.loss != RobustLoss::None) {
-        robust = detail::robustSiteRefit(prob, options.loss, &x);
-        res.stages.push_back(robust.stage);
+    if (robust_fit) {
+        robust = detail::robustSiteRefit(prob, options.loss, &x, &plan);
+        cost0 = cost1 = robust.initial_ls_cost;
         res.loss = options.loss;
         res.robust_scale = robust.sigma;
         res.outliers = robust.outliers;
     }
-    Eigen::VectorXd g_final;
-    res.final_cost = prob.gradient(robust.weights, x, &g_final);
+    linear.final_cost = cost0;
+    res.stages.push_back(linear);
+    StageSummary polish;
+    polish.stage = "levenberg-marquardt";
+    polish.iterations = robust_fit ? 0 : 1;
+    polish.evaluations = robust_fit ? 0 : 2;
+    polish.initial_cost = cost0;
+    polish.final_cost = cost1;
+    polish.message = robust_fit ? "linear residual: no step here; the robust refit's steps are "
+                                  "Gauss-Newton steps from the exact residuals"
+                                : "linear residual: one Gauss-Newton step from the closed form";
+    res.stages.push_back(polish);
+    if (robust_fit) res.stages.push_back(robust.stage);
+    res.final_cost = robust_fit ? robust.weighted_cost : cost1;
 
     // Covariance and identifiability, as the other pipelines judge them (robust weights in
-    // the Jacobian and the residual, as calibratePaper does).
-    if (options.loss != RobustLoss::None) {  // at the weights of the solution
+    // the Jacobian and the residual, as calibratePaper does): at the weights of the solution,
+    // from the Grams the fit's last pass left (per fold with validation; summed here).
+    if (robust_fit) {
+        fold_grams = std::move(robust.grams);
         Eigen::VectorXd v;
-        double yy = 0.0;
-        prob.normal(robust.weights, &N, &v, &yy);
+        double y2 = 0.0;
+        prob.assemble(detail::sumGrams(fold_grams), &N, &v, &y2);
+        if (plan.folds < 2) fold_grams.clear();
     }
     detail::RFactor rf(n);
     rf.addRows(detail::SiteNormalSolver(N).root());
-    const detail::CovarianceReport cov = detail::analyseCovariance(rf, 2.0 * res.final_cost, rows);
+    // The noise-relative null test, as calibratePaper applies it: the root of the normal
+    // equations resolves singular values to ~1e-8 of the largest only, so a direction the
+    // data cannot see (z-only turns) is judged against the noise, not against rounding.
+    detail::CovarianceLimits limits;
+    limits.field_scale_nT = field_scale_nT;
+    const detail::CovarianceReport cov =
+        detail::analyseCovariance(rf, 2.0 * res.final_cost, rows, limits);
     res.noise_sigma = cov.sigma;
     res.condition_number = cov.condition_number;
     res.rank = cov.rank;
@@ -236,7 +269,7 @@ CalibrationResult calibrateSite(const SiteData& data, const CalibrationOptions& 
                                              "G_lab[yz]"};
         SiteGradient sg;
         // Covariance of the 5 unknowns, for the sds of all 9 entries (zz = -xx - yy).
-        const Eigen::MatrixXd full = detail::covarianceMatrix(rf, cov.sigma, rows);
+        const Eigen::MatrixXd full = detail::covarianceMatrix(rf, cov.sigma, rows, limits);
         const Eigen::MatrixXd Cg = full.block(U.gBase(), U.gBase(), kSiteGradient, kSiteGradient);
         for (int j = 0; j < kSiteGradient; ++j) {
             const auto uj = static_cast<std::size_t>(U.gBase() + j);
@@ -326,9 +359,10 @@ CalibrationResult calibrateSite(const SiteData& data, const CalibrationOptions& 
     }
     if (!res.identifiable) res.status = detail::notIdentifiable(res.verdict);
     detail::warnOutliers(res, base, robust.sigma, "nT/m");
-    if (options.validation_folds >= 2 && res.identifiable) {
+    if (plan.folds >= 2 && res.identifiable) {
+        if (!robust_fit) prob.residual2(x, robust.e2);
         ValidationSummary val =
-            detail::validateSite(prob, robust.weights, x, res.outliers, options.validation_folds);
+            detail::validateSite(prob, plan, fold_grams, robust.e2, res.outliers);
         if (val.folds >= 2) res.validation = std::move(val);
         detail::warnValidation(res);
     }

@@ -14,56 +14,80 @@
 #include "calibration/validation.h"
 
 namespace tensorcal::detail {
+namespace {
+constexpr std::size_t kMadSamples = 20000;
+}  // namespace
 
-SiteRobust robustSiteRefit(const SiteProblem& prob, RobustLoss loss, Eigen::VectorXd* x) {
+SiteRobust robustSiteRefit(const SiteProblem& prob, RobustLoss loss, Eigen::VectorXd* x,
+                           const FoldPlan* plan) {
     const auto t0 = std::chrono::steady_clock::now();
     SiteRobust out;
     out.stage.stage = "robust-refit";
     const std::size_t n = prob.data.base.measured_nT.size();
-    std::vector<double> e2[kSitePairs];
-    double sigma_pair[kSitePairs] = {0.0, 0.0};
-    auto measure = [&] {
-        prob.residual2(*x, e2);
-        for (int p = 0; p < kSitePairs; ++p) sigma_pair[p] = madScale(e2[p], 3);
-    };
-    auto reweight = [&] {
+    // The MAD scale from at most ~20 000 evenly spaced samples (all of them below 40 000): the
+    // median's relative error is then ~1 %, and a long log costs one cheap pass per scale.
+    const std::size_t stride = std::max<std::size_t>(1, n / kMadSamples);
+    std::vector<double>* e2 = out.e2;
+    double sigma_pair[kSitePairs] = {0.0, 0.0}, a[kSitePairs] = {0.0, 0.0};
+    auto scale = [&] {  // at x; below kMadSamples * 2 samples it also leaves e2 at x
+        std::vector<double> sub[kSitePairs];
+        prob.residual2(*x, stride > 1 ? sub : e2, stride);
         for (int p = 0; p < kSitePairs; ++p) {
-            const double a = lossScale(loss, sigma_pair[p], 3);
-            out.weights.w[p].resize(n);
-            for (std::size_t i = 0; i < n; ++i)
-                out.weights.w[p][i] = robustWeight(loss, e2[p][i], a);
+            sigma_pair[p] = madScale(stride > 1 ? sub[p] : e2[p], 3);
+            a[p] = lossScale(loss, sigma_pair[p], 3);
         }
+    };
+    const SiteProblem::WeighFn weigh = [&](int p, std::size_t, const double* e, double* w,
+                                           Eigen::Index rows) {
+        for (Eigen::Index r = 0; r < rows; ++r) w[r] = robustWeight(loss, e[r], a[p]);
     };
     auto cost = [&] {  // the robust cost at the current scale
         double c = 0.0;
         for (int p = 0; p < kSitePairs; ++p) c += robustCost(loss, e2[p], sigma_pair[p], 3);
         return c;
     };
-    measure();
-    out.stage.initial_cost = cost();
+    scale();
+    // Each iteration is one pass at x: the residuals, the weights they give, the weighted
+    // normal equations and J^T W r; the step N^-1 J^T W r from the exact residuals is the
+    // reweighted closed form's, and the last one is the polish.
     double step = 0.0;
     int it = 0;
     const int max_iterations = 100;
+    Eigen::MatrixXd N;
+    Eigen::VectorXd v, g;
+    double yy = 0.0;
+    std::vector<SiteGram> gram(1);
     for (; it < max_iterations; ++it) {
-        reweight();
-        // The normal equations alone per iteration; the polish once, at the end.
-        Eigen::MatrixXd N;
-        Eigen::VectorXd v;
-        double yy = 0.0;
-        prob.normal(out.weights, &N, &v, &yy);
-        const Eigen::VectorXd next = SiteNormalSolver(N).solve(v);
-        step = (next - *x).cwiseAbs().maxCoeff();
-        *x = next;
-        measure();
-        if (step < 1e-6) break;
+        prob.pass(*x, weigh, e2, &gram, nullptr, &g, nullptr);
+        if (it == 0) {
+            out.stage.initial_cost = cost();
+            for (int p = 0; p < kSitePairs; ++p)
+                for (double e : e2[p]) out.initial_ls_cost += 0.5 * e;
+        }
+        prob.assemble(gram.front(), &N, &v, &yy);
+        const Eigen::VectorXd delta = SiteNormalSolver(N).solve(g);
+        step = delta.cwiseAbs().maxCoeff();
+        *x += delta;
+        if (!(step >= 1e-6)) break;  // NaN ends it too
+        scale();
     }
-    *x = solveSite(prob, out.weights);  // the polish, once, at the final weights
-    measure();
+    // At the solution: its scale, then in one pass its residuals, weights and Grams (per fold
+    // for the validation; their sum is the covariance's).
+    scale();
+    const bool folds = plan && plan->folds >= 2;
+    out.grams.resize(folds ? std::size_t(plan->folds) : 1);
+    prob.pass(*x, weigh, e2, &out.grams, folds ? &plan->fold : nullptr, nullptr, nullptr);
     out.stage.iterations = std::min(it + 1, max_iterations);
     out.stage.evaluations = out.stage.iterations;
     out.stage.converged = step < 1e-6;
     out.stage.final_cost = cost();
-    reweight();  // the weights at the solution
+    out.weighted_cost = 0.0;
+    for (int p = 0; p < kSitePairs; ++p) {
+        out.weights.w[p].resize(n);
+        weigh(p, 0, e2[p].data(), out.weights.w[p].data(), Eigen::Index(n));
+        for (std::size_t i = 0; i < n; ++i)
+            out.weighted_cost += 0.5 * out.weights.w[p][i] * e2[p][i];
+    }
     out.sigma = std::sqrt(0.5 * (sigma_pair[0] * sigma_pair[0] + sigma_pair[1] * sigma_pair[1]));
     std::vector<char> flagged(n, 0);
     for (int p = 0; p < kSitePairs; ++p)
@@ -81,42 +105,59 @@ SiteRobust robustSiteRefit(const SiteProblem& prob, RobustLoss loss, Eigen::Vect
     return out;
 }
 
-ValidationSummary validateSite(const SiteProblem& prob, const SiteWeights& w,
-                               const Eigen::VectorXd& x, const std::vector<int>& outliers, int K) {
+ValidationSummary validateSite(const SiteProblem& prob, const FoldPlan& plan,
+                               const std::vector<SiteGram>& fold_grams,
+                               const std::vector<double> e2[kSitePairs],
+                               const std::vector<int>& outliers) {
     const CalibrationData& data = prob.data.base;
-    const FoldPlan plan = attitudeFolds(data, 0, K);
     const std::size_t n = data.measured_nT.size();
-    std::vector<double> e2[kSitePairs];
-    prob.residual2(x, e2);
+    if (plan.folds < 2 || fold_grams.size() != std::size_t(plan.folds)) return {};
     std::vector<double> in_e2(n);
     for (std::size_t i = 0; i < n; ++i) in_e2[i] = e2[0][i] + e2[1][i];
-    std::vector<double> held_ct(n, 0.0);
-    // The columns of the residual tensor: ctOf takes the x column, then the y column.
-    const int x_pair = prob.pairs[0].axis == 0 ? 0 : 1;
-    // Each fold's own normal equations (one pass over the samples in all): a fold's fit is
-    // the whole problem's minus its own, solved without a polish (prediction needs no more).
-    Eigen::MatrixXd N_all;
-    Eigen::VectorXd v_all;
-    double yy = 0.0;
-    prob.normal(w, &N_all, &v_all, &yy);
+    // Each fold's fit from the others' Grams, without a polish (prediction needs no more).
+    const auto folds = std::size_t(plan.folds);
+    // Per pair, the folds' residual coefficients side by side: one product per block.
+    Eigen::MatrixXd X[kSitePairs];
+    for (auto& Xp : X) Xp.resize(prob.unknowns.width(), 3 * Eigen::Index(folds));
+    std::vector<char> solved(folds, 0);
+    for (std::size_t f = 0; f < folds; ++f) {
+        const SiteGram train = sumGrams(fold_grams, int(f));
+        Eigen::MatrixXd N;
+        Eigen::VectorXd v;
+        double yy = 0.0;
+        prob.assemble(train, &N, &v, &yy);
+        const Eigen::VectorXd xf = SiteNormalSolver(N).solve(v);
+        solved[f] = xf.allFinite();
+        for (int p = 0; p < kSitePairs; ++p)
+            X[p].middleCols(3 * Eigen::Index(f), 3) = prob.coefficients(xf, p);
+    }
+    // Every sample predicted by its own fold's fit, in one pass per pair.
+    const int x_pair = prob.pairs[0].axis == 0 ? 0 : 1;  // ctOf takes the x column first
+    std::vector<double> held_e2(n, 0.0), held_ct(n, 0.0);
+    std::vector<Eigen::Vector3d> col_x(n);
+    for (int q = 0; q < kSitePairs; ++q) {
+        const int p = q == 0 ? x_pair : 1 - x_pair;
+        Eigen::MatrixXd R;
+        prob.forEachBlock(p, [&](std::size_t first, const Eigen::Ref<const Eigen::MatrixXd>& F) {
+            R.noalias() = F * X[p];
+            for (Eigen::Index r = 0; r < F.rows(); ++r) {
+                const std::size_t i = first + std::size_t(r);
+                const Eigen::Index c = 3 * Eigen::Index(plan.fold[i]);
+                const Eigen::Vector3d g(R(r, c), R(r, c + 1), R(r, c + 2));
+                held_e2[i] += g.squaredNorm();
+                if (q == 0)
+                    col_x[i] = g;
+                else
+                    held_ct[i] = ctOf(col_x[i].data(), g.data());
+            }
+        });
+    }
     const FoldFit fit = [&](const std::vector<char>& train, std::vector<double>& out) {
-        SiteWeights held;
-        for (int p = 0; p < kSitePairs; ++p) {
-            held.w[p].resize(n);
-            for (std::size_t i = 0; i < n; ++i) held.w[p][i] = train[i] ? 0.0 : w.at(p, i);
-        }
-        Eigen::MatrixXd N_f;
-        Eigen::VectorXd v_f;
-        prob.normal(held, &N_f, &v_f, &yy);
-        const Eigen::VectorXd xf = SiteNormalSolver(N_all - N_f).solve(v_all - v_f);
-        if (!xf.allFinite()) return false;
-        for (std::size_t i = 0; i < n; ++i) {
-            if (train[i]) continue;
-            const Eigen::Vector3d gx = prob.residual(xf, i, x_pair);
-            const Eigen::Vector3d gy = prob.residual(xf, i, 1 - x_pair);
-            out[i] = gx.squaredNorm() + gy.squaredNorm();
-            held_ct[i] = ctOf(gx.data(), gy.data());
-        }
+        const auto held = std::find(train.begin(), train.end(), 0);
+        if (held == train.end()) return true;
+        if (!solved[std::size_t(plan.fold[std::size_t(held - train.begin())])]) return false;
+        for (std::size_t i = 0; i < n; ++i)
+            if (!train[i]) out[i] = held_e2[i];
         return true;
     };
     ValidationSummary v = kFold(plan, in_e2, 6, outliers, fit);

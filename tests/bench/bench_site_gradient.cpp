@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The site-gradient fit (sensors + G_lab, closed form + polish + covariance + C_T after) on
-// 100 000 samples, beside the plain default pipeline on the same samples as its peer.
+// The site-gradient fit (sensors + G_lab, closed form, robust refit, covariance, 5-fold
+// validation, C_T after) on 100 000 samples, without the robust loss and the folds, and with
+// the temperature term, beside the plain default pipeline on the same samples as its peer.
 // Run: build/bin/bench_site_gradient (Release). Target (issue 14): <= 0.2 s.
 #include <benchmark/benchmark.h>
 
@@ -53,6 +54,22 @@ void BM_SiteGradient100k(benchmark::State& state) {
         if (s.stage == "robust-refit") state.counters["robust_iterations"] = s.iterations;
 }
 
+// The same fit without the robust loss and the validation folds (closed form and polish).
+void BM_SiteGradientPlain100k(benchmark::State& state) {
+    const SiteData& d = bigData(false);
+    SiteFitOptions so;
+    so.site_gradient = true;
+    CalibrationOptions co;
+    co.loss = RobustLoss::None;
+    co.validation_folds = 0;
+    CalibrationResult r;
+    for (auto _ : state) {
+        r = calibrateSite(d, co, so);
+        benchmark::DoNotOptimize(r.final_cost);
+    }
+    state.counters["rms_ct_nT_m"] = r.ct_after.rms;
+}
+
 void BM_SiteGradientTemperature100k(benchmark::State& state) {
     const SiteData& d = bigData(true);
     SiteFitOptions so;
@@ -77,6 +94,10 @@ void BM_Default100k(benchmark::State& state) {
 }
 
 BENCHMARK(BM_SiteGradient100k)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_SiteGradientPlain100k)
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

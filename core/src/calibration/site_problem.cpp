@@ -120,25 +120,43 @@ SiteGram sumGrams(const std::vector<SiteGram>& grams, int except) {
 }
 
 void SiteProblem::forEachBlock(int p, const BlockFn& fn, std::size_t stride) const {
+    // design() and gradientRow() written out on raw columns: this fill is a third of a pass.
     const SiteUnknowns& U = unknowns;
-    const int m = U.m();
     const std::size_t n = data.base.measured_nT.size();
     const std::size_t count = stride > 1 ? (n + stride - 1) / stride : n;
-    const double inv_L = 1.0 / pairs[p].distance_m;
+    const double inv_L = 1.0 / pairs[p].distance_m, b_scale = inv_scale * inv_L;
+    const auto minus = static_cast<std::size_t>(pairs[p].minus);
+    const auto plus = static_cast<std::size_t>(pairs[p].plus);
+    const int axis = pairs[p].axis, y0 = U.yCol(0);
+    const bool temp = !data.temp_C.empty();
     Eigen::MatrixXd F(std::min<std::size_t>(kSiteBlock, count), U.width());
-    double u[8], h[kSiteGradient];
+    const Eigen::Index ld = F.rows();
     for (std::size_t first = 0; first < count; first += kSiteBlock) {
         const Eigen::Index rows = Eigen::Index(std::min<std::size_t>(kSiteBlock, count - first));
         for (Eigen::Index r = 0; r < rows; ++r) {
             const std::size_t i = (first + std::size_t(r)) * stride;
-            Eigen::Vector3d d;
-            design(i, p, u, &d);
-            for (int j = 0; j < m; ++j) F(r, j) = u[j] * inv_L;
+            const Readings& reading = data.base.measured_nT[i];
+            const Eigen::Vector3d& bm = reading[minus];
+            double* f = F.data() + r;  // f[j * ld] = F(r, j)
+            f[0] = bm.x() * b_scale, f[ld] = bm.y() * b_scale, f[2 * ld] = bm.z() * b_scale;
+            f[3 * ld] = inv_L;
+            Eigen::Index j = 4;
+            const double dT = temp ? data.temp_C[i][minus] - ref_C : 0.0;
+            if (U.offset) f[j++ * ld] = dT * inv_L;
+            if (U.scale)
+                for (int c = 0; c < 3; ++c) f[j++ * ld] = f[c * ld] * dT;
+            for (int k = 0; k < 3; ++k) f[(y0 + k) * ld] = (reading[plus](k) - bm(k)) * inv_L;
+            if (!U.gradient) continue;
+            const Eigen::Matrix3d& R = data.R_array_to_lab[i];
+            const Eigen::Vector3d c = R.col(axis);
             for (int k = 0; k < 3; ++k) {
-                F(r, U.yCol(k)) = d(k) * inv_L;
-                if (!U.gradient) continue;
-                gradientRow(data.R_array_to_lab[i], k, pairs[p].axis, h);
-                for (int j = 0; j < kSiteGradient; ++j) F(r, U.hCol(k) + j) = h[j];
+                const Eigen::Vector3d a = R.col(k);
+                double* h = f + U.hCol(k) * ld;
+                h[0] = a.x() * c.x() - a.z() * c.z();
+                h[ld] = a.y() * c.y() - a.z() * c.z();
+                h[2 * ld] = a.x() * c.y() + a.y() * c.x();
+                h[3 * ld] = a.x() * c.z() + a.z() * c.x();
+                h[4 * ld] = a.y() * c.z() + a.z() * c.y();
             }
         }
         fn(first * stride, F.topRows(rows));

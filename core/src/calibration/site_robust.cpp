@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "calibration/objectives.h"
@@ -50,25 +51,37 @@ SiteRobust robustSiteRefit(const SiteProblem& prob, RobustLoss loss, Eigen::Vect
     // Each iteration is one pass at x: the residuals, the weights they give, the weighted
     // normal equations and J^T W r; the step N^-1 J^T W r from the exact residuals is the
     // reweighted closed form's, and the last one is the polish.
-    double step = 0.0;
-    int it = 0;
+    // The steps N^-1 J^T W r come from the exact residuals at the current weights, so the
+    // fixed point is the reweighted closed form's whatever N is: N is that of the latest
+    // Gram pass, refreshed only when the steps stop shrinking fast (the weights moved), and
+    // an iteration in between is a residual-and-gradient pass at a third of the cost.
+    double step = 0.0, last_step = INFINITY;
+    int it = 0, gram_passes = 0;
     const int max_iterations = 100;
+    std::optional<SiteNormalSolver> solver;
     Eigen::MatrixXd N;
     Eigen::VectorXd v, g;
     double yy = 0.0;
     std::vector<SiteGram> gram(1);
+    bool refresh = true;
     for (; it < max_iterations; ++it) {
-        prob.pass(*x, weigh, e2, &gram, nullptr, &g, nullptr);
+        prob.pass(*x, weigh, e2, refresh ? &gram : nullptr, nullptr, &g, nullptr);
         if (it == 0) {
             out.stage.initial_cost = cost();
             for (int p = 0; p < kSitePairs; ++p)
                 for (double e : e2[p]) out.initial_ls_cost += 0.5 * e;
         }
-        prob.assemble(gram.front(), &N, &v, &yy);
-        const Eigen::VectorXd delta = SiteNormalSolver(N).solve(g);
+        if (refresh) {
+            prob.assemble(gram.front(), &N, &v, &yy);
+            solver.emplace(N);
+            ++gram_passes;
+        }
+        const Eigen::VectorXd delta = solver->solve(g);
         step = delta.cwiseAbs().maxCoeff();
         *x += delta;
         if (!(step >= 1e-6)) break;  // NaN ends it too
+        refresh = !(step < 0.1 * last_step);
+        last_step = step;
         scale();
     }
     // At the solution: its scale, then in one pass its residuals, weights and Grams (per fold
@@ -97,7 +110,8 @@ SiteRobust robustSiteRefit(const SiteProblem& prob, RobustLoss loss, Eigen::Vect
     std::ostringstream msg;
     msg << toString(loss) << " loss scaled by the MAD noise (" << sigma_pair[0] << ", "
         << sigma_pair[1] << " nT/m per component), reweighted closed form with the site terms; "
-        << "last step " << step << " (scaled nT)"
+        << "normal matrices: " << gram_passes << " for " << std::min(it + 1, max_iterations)
+        << " steps; last step " << step << " (scaled nT)"
         << (out.stage.converged ? "" : ": iteration limit");
     out.stage.message = msg.str();
     out.stage.seconds =

@@ -261,11 +261,24 @@ int run(const CalibrateArgs& a) {
         return kUsage;
     }
     const bool site_fit = site.site_gradient || site.temperature != TemperatureModel::None;
-    if (site_fit && (a.non_uniform || o.model != ModelKind::Paper)) {
-        std::cerr << "calibrate: --site-gradient and --temperature go with the paper model in a "
-                     "field whose gradient they model (not --non-uniform, not --model "
-                  << a.model << ")\n";
-        return kUsage;
+    // Conflicting options, refused before the log is fitted with exit 2 like --objective ct
+    // with the site terms: the site fit models the gradient on the tensor components, and the
+    // invariant constant c of --non-uniform is what the modelled gradient replaces.
+    const std::string site_flags = site.site_gradient && site.temperature != TemperatureModel::None
+                                       ? "--site-gradient and --temperature"
+                                   : site.site_gradient ? "--site-gradient"
+                                                        : "--temperature";
+    if (site_fit && a.non_uniform) {
+        std::cerr << "calibrate: --non-uniform conflicts with " << site_flags
+                  << ": the site fit models the lab's gradient on the tensor components "
+                     "(with attitudes, --site-gradient), which the invariant constant c of "
+                     "--non-uniform only stands in for; drop --non-uniform\n";
+        return kBadInput;
+    }
+    if (site_fit && o.model != ModelKind::Paper) {
+        std::cerr << "calibrate: --model " << a.model << " conflicts with " << site_flags
+                  << ": the site terms go with the paper model (--model paper)\n";
+        return kBadInput;
     }
     SiteData site_data;
     if (site_fit) {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # tensorcal-cli with site terms end to end: --site-gradient and --temperature on simulated
-# logs (exit 0, the file's keys, C_T after at the noise floor), exit 2 without attitudes,
+# logs (exit 0, the file's keys, C_T after at the noise floor), exit 2 without attitudes or
+# with conflicting options (--non-uniform, --objective ct, --model full),
 # exit 3 for a 0.5 degC span, apply and invariants --cal at each row's temperature.
 set -u
 BIN="$1"
@@ -46,6 +47,27 @@ grep -q 'validation:' "$TMP/none.txt" && fail "--folds 0 still validated"
 rc=$?; [ $rc -eq 2 ] || fail "--objective ct with --site-gradient: exit $rc, expected 2"
 grep -q 'objective ct would not see them' "$TMP/err.txt" || fail "ct: $(cat "$TMP/err.txt")"
 [ ! -f "$TMP/ct.json" ] || fail "ct: file written"
+
+# --non-uniform (the invariant constant c) with the site terms: refused, exit 2, the message
+# names both options, nothing written; so is a model other than the paper's.
+nu_refused() {  # flags (one word each), then the names the message must give
+    local flags="$1" named="$2"
+    # shellcheck disable=SC2086
+    "$CLI" calibrate "$TMP/site.csv" -o "$TMP/nu.json" -q --non-uniform $flags \
+        2>"$TMP/err.txt" >/dev/null
+    rc=$?; [ $rc -eq 2 ] || fail "--non-uniform $flags: exit $rc, expected 2"
+    grep -q -- "--non-uniform conflicts with $named: " "$TMP/err.txt" ||
+        fail "--non-uniform $flags: $(cat "$TMP/err.txt")"
+    [ ! -f "$TMP/nu.json" ] || fail "--non-uniform $flags: file written"
+}
+nu_refused "--site-gradient" "--site-gradient"
+nu_refused "--temperature offset" "--temperature"
+nu_refused "--site-gradient --temperature offset" "--site-gradient and --temperature"
+"$CLI" calibrate "$TMP/site.csv" -o "$TMP/full.json" -q --model full --site-gradient \
+    2>"$TMP/err.txt" >/dev/null
+rc=$?; [ $rc -eq 2 ] || fail "--model full --site-gradient: exit $rc, expected 2"
+grep -q -- '--model full conflicts with --site-gradient' "$TMP/err.txt" ||
+    fail "--model full: $(cat "$TMP/err.txt")"
 
 "$CLI" simulate --noise 0.1 -o "$TMP/noatt.csv" 2>/dev/null || fail "simulate without attitudes"
 "$CLI" calibrate "$TMP/noatt.csv" -o "$TMP/noatt.json" -q --site-gradient 2>"$TMP/err.txt" >/dev/null

@@ -678,6 +678,34 @@
         <source>Default (ours)</source>
         <translation>Default (ours)</translation>
     </message>
+    <message>
+        <source>Default with the site terms (as Calibrate)</source>
+        <translation>Default with the site terms (as Calibrate)</translation>
+    </message>
+    <message>
+        <source>Default, no site terms</source>
+        <translation>Default, no site terms</translation>
+    </message>
+    <message>
+        <source>The invariant objectives cannot carry the site terms (a constant gradient has a constant C_T): this case runs without them.</source>
+        <translation>The invariant objectives cannot carry the site terms (a constant gradient has a constant C_T): this case runs without them.</translation>
+    </message>
+    <message>
+        <source>The default pipeline without Calibrate&apos;s site terms, for what they buy.</source>
+        <translation>The default pipeline without Calibrate&apos;s site terms, for what they buy.</translation>
+    </message>
+    <message>
+        <source>gradient (attitudes: %1)</source>
+        <translation>gradient (attitudes: %1)</translation>
+    </message>
+    <message>
+        <source>temperature: %1</source>
+        <translation>temperature: %1</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>none</translation>
+    </message>
 </context>
 <context>
     <name>Report</name>
@@ -1857,6 +1885,20 @@ used</translation>
     <message>
         <source>entries</source>
         <translation>entries</translation>
+    </message>
+    <message>
+        <source>Site
+terms</source>
+        <translation>Site
+terms</translation>
+    </message>
+    <message>
+        <source>The site gradient and temperature terms the case ran with. The cases take Calibrate&apos;s site settings where their objective can carry them.</source>
+        <translation>The site gradient and temperature terms the case ran with. The cases take Calibrate&apos;s site settings where their objective can carry them.</translation>
+    </message>
+    <message>
+        <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</source>
+        <translation>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</translation>
     </message>
 </context>
 <context>

@@ -682,6 +682,34 @@
         <source>Default (ours)</source>
         <translation>默认（本软件）</translation>
     </message>
+    <message>
+        <source>Default with the site terms (as Calibrate)</source>
+        <translation>默认（含场地项，同“校准”）</translation>
+    </message>
+    <message>
+        <source>Default, no site terms</source>
+        <translation>默认，不含场地项</translation>
+    </message>
+    <message>
+        <source>The invariant objectives cannot carry the site terms (a constant gradient has a constant C_T): this case runs without them.</source>
+        <translation>不变量目标函数无法包含场地项（恒定梯度的 C_T 为常数）：此情形不含场地项运行。</translation>
+    </message>
+    <message>
+        <source>The default pipeline without Calibrate&apos;s site terms, for what they buy.</source>
+        <translation>不含“校准”场地项的默认流程，用于对比场地项的作用。</translation>
+    </message>
+    <message>
+        <source>gradient (attitudes: %1)</source>
+        <translation>梯度（姿态：%1）</translation>
+    </message>
+    <message>
+        <source>temperature: %1</source>
+        <translation>温度：%1</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
 </context>
 <context>
     <name>Report</name>
@@ -1905,6 +1933,20 @@ used</source>
     <message>
         <source>entries</source>
         <translation>张量分量</translation>
+    </message>
+    <message>
+        <source>Site
+terms</source>
+        <translation>场地
+项</translation>
+    </message>
+    <message>
+        <source>The site gradient and temperature terms the case ran with. The cases take Calibrate&apos;s site settings where their objective can carry them.</source>
+        <translation>此情形运行时所用的场地梯度与温度项。目标函数能包含场地项的情形沿用“校准”的场地设置。</translation>
+    </message>
+    <message>
+        <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</source>
+        <translation>场地项同“校准”：%1；不变量目标函数的情形不含场地项运行（见“场地项”列）。</translation>
     </message>
 </context>
 <context>

@@ -143,8 +143,15 @@ CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
     left->setMinimumWidth(settings_->sizeHint().width() + 24);
     split->setSizes({400, 1000});
 
+    // The comparison runs on what Calibrate would: the prepared log with the site terms.
     compare_->setSources(
-        [this] { return calibrationData(prepare_model_->prepare(session_->snapshot()).log); },
+        [this] {
+            CompareInput in;
+            in.site = settings_->siteOptions();
+            in.error =
+                siteInput(prepare_model_->prepare(session_->snapshot()).log, in.site, &in.data);
+            return in;
+        },
         [this] { return settings_->options(); });
 
     connect(calibrate_, &QPushButton::clicked, this, [this] { startCalibration(); });
@@ -230,6 +237,35 @@ double CalibrationPanel::lastCancelLatencyMs() const {
     return runner_->lastCancelLatencyMs();
 }
 
+QString CalibrationPanel::siteInput(const Dataset& log, const SiteFitOptions& site,
+                                    SiteData* data) const {
+    const bool site_fit = site.site_gradient || site.temperature != TemperatureModel::None;
+    if (site_fit && !log.samples.empty()) {
+        const CalibrationOptions o = settings_->options();
+        if (o.model != ModelKind::Paper || !o.uniform_field)
+            return tr(
+                "The site gradient and the temperature term go with the paper model in "
+                "a field whose gradient they model: choose the paper model and a "
+                "uniform field, or set the site terms off.");
+        const QString name = session_->source().isEmpty()
+                                 ? tr("the session")
+                                 : QFileInfo(session_->source()).fileName();
+        if (Status st = siteData(log, name.toStdString(), site, data); !st.ok())
+            return tr("Cannot calibrate with the site terms: %1").arg(statusText(st));
+        return {};
+    }
+    data->base = calibrationData(log);
+    // Temperatures for the residual-against-temperature plot, when every sample has one.
+    SiteFitOptions temps;
+    temps.temperature = TemperatureModel::Offset;
+    temps.attitude = AttitudeSource::None;
+    SiteData with;
+    if ((log.has_temp || log.has_sensor_temp) && siteData(log, "", temps, &with).ok() &&
+        with.base.measured_nT.size() == data->base.measured_nT.size())
+        data->temp_C = std::move(with.temp_C);
+    return {};
+}
+
 bool CalibrationPanel::startCalibration() {
     if (runner_->running()) return false;
     // The window and exclusions of Prepare data apply; the outliers map back by time.
@@ -257,34 +293,10 @@ bool CalibrationPanel::startCalibration() {
         }
     }
     const SiteFitOptions site = settings_->siteOptions();
-    const bool site_fit = site.site_gradient || site.temperature != TemperatureModel::None;
     SiteData data;
-    if (site_fit && !log.samples.empty()) {
-        const CalibrationOptions o = settings_->options();
-        if (o.model != ModelKind::Paper || !o.uniform_field) {
-            showMessage(tr("The site gradient and the temperature term go with the paper model in "
-                           "a field whose gradient they model: choose the paper model and a "
-                           "uniform field, or set the site terms off."),
-                        true);
-            return false;
-        }
-        const QString name = session_->source().isEmpty()
-                                 ? tr("the session")
-                                 : QFileInfo(session_->source()).fileName();
-        if (Status st = siteData(log, name.toStdString(), site, &data); !st.ok()) {
-            showMessage(tr("Cannot calibrate with the site terms: %1").arg(statusText(st)), true);
-            return false;
-        }
-    } else {
-        data.base = calibrationData(log);
-        // Temperatures for the residual-against-temperature plot, when every sample has one.
-        SiteFitOptions temps;
-        temps.temperature = TemperatureModel::Offset;
-        temps.attitude = AttitudeSource::None;
-        SiteData with;
-        if ((log.has_temp || log.has_sensor_temp) && siteData(log, "", temps, &with).ok() &&
-            with.base.measured_nT.size() == data.base.measured_nT.size())
-            data.temp_C = std::move(with.temp_C);
+    if (const QString error = siteInput(log, site, &data); !error.isEmpty()) {
+        showMessage(error, true);
+        return false;
     }
     if (data.base.measured_nT.empty()) {
         showMessage(log.samples.empty()

@@ -9,6 +9,7 @@
 
 #include "tensorcal/calibration.h"
 #include "tensorcal/data_preparation.h"
+#include "tensorcal/site_gradient.h"
 #include "tensorcal/status.h"
 
 class QLabel;
@@ -72,6 +73,9 @@ class CalibrationPanel : public QWidget {
     void calibrationFinished();
 
   private:
+    // The samples Calibrate (and Compare) fit, with the attitudes and temperatures the site
+    // terms need; the message when they cannot be had, else empty.
+    QString siteInput(const Dataset& log, const SiteFitOptions& site, SiteData* data) const;
     void onFinished(std::shared_ptr<const CalibrationResult> result);
     void onCalibrationChanged();
     void poll();

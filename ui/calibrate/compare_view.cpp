@@ -30,13 +30,28 @@ enum Column {
     kSdP,
     kSdQ,
     kTime,
+    kSite,
     kColumns
 };
 
+bool hasSiteTerms(const SiteFitOptions& s) {
+    return s.site_gradient || s.temperature != TemperatureModel::None;
+}
+
+// "gradient (attitudes: columns), temperature: offset", or "none".
+QString siteTermsText(const SiteFitOptions& s, AttitudeSource used) {
+    QStringList parts;
+    if (s.site_gradient)
+        parts << QObject::tr("gradient (attitudes: %1)").arg(QString::fromLatin1(toString(used)));
+    if (s.temperature != TemperatureModel::None)
+        parts << QObject::tr("temperature: %1").arg(QString::fromLatin1(toString(s.temperature)));
+    return parts.isEmpty() ? QObject::tr("none") : parts.join(", ");
+}
+
 QColor caseColour(std::size_t i) {
     static const QColor colours[] = {QColor(20, 140, 90), QColor(220, 120, 20), QColor(30, 90, 200),
-                                     QColor(120, 60, 170)};
-    return colours[i % 4];
+                                     QColor(120, 60, 170), QColor(110, 110, 110)};
+    return colours[i % 5];
 }
 
 QString num(double v) {
@@ -44,27 +59,43 @@ QString num(double v) {
 }
 }  // namespace
 
-std::vector<CompareCase> defaultCompareCases(const CalibrationOptions& base) {
+std::vector<CompareCase> defaultCompareCases(const CalibrationOptions& base,
+                                             const SiteFitOptions& site) {
     std::vector<CompareCase> cases;
     // The paper as written: DA-LM with eq. 8 on C_T, one residual per sample.
     CalibrationOptions paper = base;
     paper.pipeline = Pipeline::DALM;
     paper.objective = Objective::CT;
     paper.ct_residual = CtResidual::PerSample;
-    cases.push_back({QObject::tr("DA-LM, per-sample C_T (the paper)"), paper});
+    cases.push_back({QObject::tr("DA-LM, per-sample C_T (the paper)"), paper, {}, {}});
     // The paper's other invariant.
     CalibrationOptions i1 = paper;
     i1.objective = Objective::I1;
-    cases.push_back({QObject::tr("DA-LM, I1 (the paper's alternative)"), i1});
+    cases.push_back({QObject::tr("DA-LM, I1 (the paper's alternative)"), i1, {}, {}});
     // Same search and cost, our residual: what the entries form buys in time alone.
     CalibrationOptions entries = paper;
     entries.ct_residual = CtResidual::Entries;
-    cases.push_back({QObject::tr("DA-LM, C_T entries (ours)"), entries});
+    cases.push_back({QObject::tr("DA-LM, C_T entries (ours)"), entries, {}, {}});
     CalibrationOptions def = base;
     def.pipeline = Pipeline::Default;
     def.objective.reset();
     def.ct_residual = CtResidual::Entries;
-    cases.push_back({QObject::tr("Default (ours)"), def});
+    cases.push_back({QObject::tr("Default (ours)"), def, {}, {}});
+    if (!hasSiteTerms(site)) return cases;
+    // The site terms live on the tensor components: the invariant cases cannot carry them.
+    for (std::size_t i = 0; i + 1 < cases.size(); ++i)
+        cases[i].site_note = QObject::tr(
+            "The invariant objectives cannot carry the site terms "
+            "(a constant gradient has a constant C_T): this case "
+            "runs without them.");
+    CompareCase plain = cases.back();
+    plain.name = QObject::tr("Default, no site terms");
+    plain.site_note = QObject::tr(
+        "The default pipeline without Calibrate's site terms, for "
+        "what they buy.");
+    cases.back().name = QObject::tr("Default with the site terms (as Calibrate)");
+    cases.back().site = site;
+    cases.push_back(plain);
     return cases;
 }
 
@@ -108,7 +139,10 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
     table_->setHorizontalHeaderLabels(
         {tr("Case"), tr("Pipeline\nused"), tr("Objective"), tr("C_T\nresidual"), tr("Outcome"),
          tr("C_T max\nafter (nT/m)"), tr("C_T RMS\nafter (nT/m)"), tr("Largest sd\nof P"),
-         tr("Largest sd\nof Q (nT)"), tr("Time (ms)")});
+         tr("Largest sd\nof Q (nT)"), tr("Time (ms)"), tr("Site\nterms")});
+    table_->horizontalHeaderItem(kSite)->setToolTip(
+        tr("The site gradient and temperature terms the case ran with. The cases take "
+           "Calibrate's site settings where their objective can carry them."));
     table_->horizontalHeaderItem(kSdP)->setToolTip(
         tr("Largest standard deviation of an estimated P entry (dimensionless)."));
     table_->horizontalHeaderItem(kSdQ)->setToolTip(
@@ -137,7 +171,18 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
 
 void CompareView::setSources(std::function<CalibrationData()> data,
                              std::function<CalibrationOptions()> options) {
-    data_source_ = std::move(data);
+    setSources(
+        [data = std::move(data)] {
+            CompareInput in;
+            in.data.base = data();
+            return in;
+        },
+        std::move(options));
+}
+
+void CompareView::setSources(std::function<CompareInput()> input,
+                             std::function<CalibrationOptions()> options) {
+    input_source_ = std::move(input);
     options_source_ = std::move(options);
 }
 
@@ -146,23 +191,31 @@ bool CompareView::running() const {
 }
 
 bool CompareView::start() {
-    if (runner_->running() || !data_source_ || !options_source_) return false;
-    data_ = data_source_();
-    if (data_.measured_nT.empty()) {
+    if (runner_->running() || !input_source_ || !options_source_) return false;
+    CompareInput in = input_source_();
+    if (!in.error.isEmpty()) {
+        status_->setText(
+            QString("<span style='color:#b3261e'>%1</span>").arg(in.error.toHtmlEscaped()));
+        return false;
+    }
+    data_ = std::move(in.data);
+    site_ = in.site;
+    const CalibrationData& base = data_.base;
+    if (base.measured_nT.empty()) {
         status_->setText(
             tr("<span style='color:#b3261e'>No complete samples: acquire or open a "
                "log first.</span>"));
         return false;
     }
-    cases_ = defaultCompareCases(options_source_());
+    cases_ = defaultCompareCases(options_source_(), site_);
     results_.clear();
     next_ = 0;
     cancelled_ = false;
     table_->setRowCount(0);
     plot_->clearCurves();
-    const ArrayCorrection identity = ArrayCorrection::identity(data_.geometry.sensorCount());
+    const ArrayCorrection identity = ArrayCorrection::identity(base.geometry.sensorCount());
     plot_->addCurve(tr("before"),
-                    invariantColumn(invariantSeries(data_.geometry, identity, data_.measured_nT),
+                    invariantColumn(invariantSeries(base.geometry, identity, base.measured_nT),
                                     InvariantKind::CT),
                     beforeColour());
     run_->setEnabled(false);
@@ -183,7 +236,11 @@ void CompareView::runNext() {
         QString text = cancelled_ ? tr("Comparison cancelled.")
                                   : tr("Done: %1 pipelines on %2 samples.")
                                         .arg(results_.size())
-                                        .arg(data_.measured_nT.size());
+                                        .arg(data_.base.measured_nT.size());
+        if (hasSiteTerms(site_) && !cancelled_)
+            text += ' ' + tr("Site terms as in Calibrate: %1; the invariant-objective cases "
+                             "ran without them (see the Site terms column).")
+                              .arg(siteTermsText(site_, data_.attitude_used));
         // Identical after-curves draw on top of each other: say so rather than hide one.
         bool same = false;
         auto close = [](double a, double b) { return std::abs(a - b) <= 1e-6 * std::abs(b); };
@@ -200,7 +257,7 @@ void CompareView::runNext() {
     }
     status_->setText(
         tr("Running %1 of %2: %3 ...").arg(next_ + 1).arg(cases_.size()).arg(cases_[next_].name));
-    runner_->start(data_, cases_[next_].options);
+    runner_->start(data_, cases_[next_].options, cases_[next_].site);
 }
 
 void CompareView::onFinished(std::shared_ptr<const CalibrationResult> result) {
@@ -209,9 +266,9 @@ void CompareView::onFinished(std::shared_ptr<const CalibrationResult> result) {
         addRow(cases_[next_], *result);
         // Cases on the same minimum coincide: later ones dashed and dotted so each shows.
         static const Qt::PenStyle styles[] = {Qt::SolidLine, Qt::SolidLine, Qt::DashLine,
-                                              Qt::DotLine};
+                                              Qt::DotLine, Qt::DashDotLine};
         plot_->addCurve(cases_[next_].name, invariantColumn(result->after, InvariantKind::CT),
-                        caseColour(next_), styles[next_ % 4]);
+                        caseColour(next_), styles[next_ % 5]);
         results_.push_back(result);
     }
     ++next_;
@@ -229,12 +286,12 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
     auto sd = [usable](double v) {
         return !usable ? QString("-") : std::isnan(v) ? tr("n/d") : num(v);
     };
-    const QStringList cells = {c.name, pipelineName(r.pipeline_used), objectiveName(r), residual,
-                               outcomeTitle(outcomeOf(r)).section(':', 0, 0),
-                               usable ? num(r.ct_after.max) : "-",
-                               usable ? num(r.ct_after.rms) : "-", sd(sd_p), sd(sd_q),
-                               // ms to 3 digits: the closed form takes well under 10 ms.
-                               QString::number(r.wall_seconds * 1e3, 'g', 3)};
+    const QStringList cells = {
+        c.name, pipelineName(r.pipeline_used), objectiveName(r), residual,
+        outcomeTitle(outcomeOf(r)).section(':', 0, 0), usable ? num(r.ct_after.max) : "-",
+        usable ? num(r.ct_after.rms) : "-", sd(sd_p), sd(sd_q),
+        // ms to 3 digits: the closed form takes well under 10 ms.
+        QString::number(r.wall_seconds * 1e3, 'g', 3), siteTermsText(c.site, data_.attitude_used)};
     for (int k = 0; k < cells.size(); ++k) {
         auto* item = new QTableWidgetItem(cells[k]);
         if (k >= kCtMax) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
@@ -247,6 +304,7 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
         QString tip = tr("Final cost %1 (%2)").arg(num(r.final_cost), objectiveName(r));
         if (!r.status.ok() || !r.warnings.empty()) tip += '\n' + verdictText(r);
         for (const QString& w : warningLines(r)) tip += '\n' + w;
+        if (!c.site_note.isEmpty()) tip += '\n' + c.site_note;
         item->setToolTip(tip);
         table_->setItem(i, k, item);
     }

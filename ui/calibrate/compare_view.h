@@ -3,12 +3,18 @@
 // Pipelines side by side on the same data: the paper's DA-LM (per-sample C_T, and I1), DA-LM on
 // our C_T entries residual, and the default, run one after another on a worker; a table of
 // what each reached (C_T, time, largest sds) and their C_T curves overlaid.
+//
+// With the site terms of Calibrate (site gradient, temperature, attitudes) every case that can
+// carry them runs with them; the invariant-objective cases cannot (a constant gradient has a
+// constant C_T), so they run without, and one more case is the default without them. The
+// table's "Site terms" column says what each row ran with.
 #include <QWidget>
 #include <functional>
 #include <memory>
 #include <vector>
 
 #include "tensorcal/calibration.h"
+#include "tensorcal/site_gradient.h"
 
 class QLabel;
 class QPushButton;
@@ -22,10 +28,22 @@ class OverlayPlot;
 struct CompareCase {
     QString name;
     CalibrationOptions options;
+    SiteFitOptions site;  // the site terms this case runs with (none: calibrate())
+    QString site_note;    // why a case runs without Calibrate's site terms, else empty
 };
 
-// The four cases, with the Dragonfly and LM settings taken from `base`.
-std::vector<CompareCase> defaultCompareCases(const CalibrationOptions& base);
+// The four cases, with the Dragonfly and LM settings taken from `base`; with site terms in
+// `site`, the default carries them and a fifth case is the default without them.
+std::vector<CompareCase> defaultCompareCases(const CalibrationOptions& base,
+                                             const SiteFitOptions& site = {});
+
+// What a comparison runs on: the samples with the attitudes and temperatures the site terms
+// need, those terms, or why they cannot be had (shown instead of running).
+struct CompareInput {
+    SiteData data;
+    SiteFitOptions site;
+    QString error;
+};
 
 class CompareView : public QWidget {
     Q_OBJECT
@@ -34,6 +52,8 @@ class CompareView : public QWidget {
 
     // Where the data and base options come from when Run is pressed.
     void setSources(std::function<CalibrationData()> data,
+                    std::function<CalibrationOptions()> options);
+    void setSources(std::function<CompareInput()> input,
                     std::function<CalibrationOptions()> options);
     bool start();  // false when there are no data or a run is in progress
     void cancel();
@@ -52,9 +72,10 @@ class CompareView : public QWidget {
     void onFinished(std::shared_ptr<const CalibrationResult> result);
     void addRow(const CompareCase& c, const CalibrationResult& r);
 
-    std::function<CalibrationData()> data_source_;
+    std::function<CompareInput()> input_source_;
     std::function<CalibrationOptions()> options_source_;
-    CalibrationData data_;
+    SiteData data_;
+    SiteFitOptions site_;
     std::vector<CompareCase> cases_;
     std::vector<std::shared_ptr<const CalibrationResult>> results_;
     std::size_t next_ = 0;

@@ -21,6 +21,7 @@
 #include "calibrate/calib_apply_view.h"
 #include "calibrate/calib_settings.h"
 #include "calibrate/calibration_panel.h"
+#include "calibrate/compare_view.h"
 #include "calibrate/param_table.h"
 #include "calibrate/results_view.h"
 #include "calibrate/site_settings.h"
@@ -150,6 +151,66 @@ class TestSiteDisplay : public QObject {
         QVERIFY2(f.panel.messageLabel()->text().contains("needs the array's attitude"),
                  qPrintable(f.panel.messageLabel()->text()));
         QVERIFY(!f.panel.isRunning());
+    }
+
+    // Compare pipelines runs with Calibrate's site terms (issue 14): the default case carries
+    // them and reaches Calibrate's own C_T (the noise floor, ~2.2 nT/m), the invariant cases
+    // and the default without them are marked "none" and keep the gradient's C_T, and the
+    // table's Site terms column says which is which.
+    void compareRunsWithCalibratesSiteTerms() {
+        const SimulationResult sim = warmUp(true);
+        PanelOnLog f(sim.log);
+        setSite(f.panel, true, TemperatureModel::Offset);
+        CalibrationOptions o = f.panel.settings()->options();
+        o.da.population = 12;  // the DA-LM cases: short searches, the point is the site terms
+        o.da.iterations = 60;
+        f.panel.settings()->setOptions(o);
+        QVERIFY(f.calibrate());
+        const auto calibrated = f.panel.lastResult();
+        QVERIFY(calibrated && calibrated->site_gradient);
+
+        CompareView* compare = f.panel.compare();
+        QSignalSpy compared(compare, &CompareView::allFinished);
+        QVERIFY(compare->start());
+        QTRY_VERIFY_WITH_TIMEOUT(compared.count() == 1, 180000);
+        QTableWidget* table = compare->table();
+        QCOMPARE(table->rowCount(), 5);
+        int site_col = -1, rms_col = -1;
+        for (int c = 0; c < table->columnCount(); ++c) {
+            const QString h = table->horizontalHeaderItem(c)->text();
+            if (h.startsWith("Site")) site_col = c;
+            if (h.startsWith("C_T RMS")) rms_col = c;
+        }
+        QVERIFY(site_col >= 0 && rms_col >= 0);
+        // The default with the site terms: the same fit as Calibrate's.
+        QCOMPARE(table->item(3, 0)->text(), QString("Default with the site terms (as Calibrate)"));
+        QCOMPARE(table->item(3, site_col)->text(),
+                 QString("gradient (attitudes: columns), temperature: offset"));
+        const auto& results = compare->results();
+        QCOMPARE(int(results.size()), 5);
+        QVERIFY(results[3]->site_gradient && results[3]->temperature);
+        QVERIFY((results[3]->site_gradient->G_lab_nT_m - calibrated->site_gradient->G_lab_nT_m)
+                    .cwiseAbs()
+                    .maxCoeff() < 1e-9);
+        QVERIFY(std::abs(results[3]->ct_after.rms - calibrated->ct_after.rms) <=
+                1e-9 * calibrated->ct_after.rms);
+        QVERIFY2(results[3]->ct_after.rms < 3.0, qPrintable(table->item(3, rms_col)->text()));
+        // The rows without: "none", the reason in the tooltip, and the gradient left in C_T
+        // (100 nT/m plus the drift: tens of nT/m after).
+        for (int row : {0, 1, 2, 4}) {
+            QCOMPARE(table->item(row, site_col)->text(), QString("none"));
+            QVERIFY(!results[std::size_t(row)]->site_gradient);
+        }
+        QVERIFY2(table->item(0, 0)->toolTip().contains("cannot carry the site terms"),
+                 qPrintable(table->item(0, 0)->toolTip()));
+        QCOMPARE(table->item(4, 0)->text(), QString("Default, no site terms"));
+        QVERIFY2(results[4]->ct_after.rms > 10.0 * results[3]->ct_after.rms,
+                 qPrintable(table->item(4, rms_col)->text()));
+        QVERIFY2(compare->findChild<QLabel*>() != nullptr, "no status line");
+        bool says = false;
+        for (QLabel* l : compare->findChildren<QLabel*>())
+            says = says || l->text().contains("Site terms as in Calibrate: gradient");
+        QVERIFY(says);
     }
 
     void tablesShowTheFilesNumbers() {

@@ -486,6 +486,18 @@
         <source>the time window and exclusions leave no sample of {n} {n|sample|samples}</source>
         <translation>the time window and exclusions leave no sample of {n} {n|sample|samples}</translation>
     </message>
+    <message>
+        <source>Rotation {rotation}, at another temperature: {next}</source>
+        <translation>Rotation {rotation}, at another temperature: {next}</translation>
+    </message>
+    <message>
+        <source>Temperature span so far {span_C} degC ({low_C} to {high_C} degC): enough for the temperature term (at least {min_C} degC).</source>
+        <translation>Temperature span so far {span_C} degC ({low_C} to {high_C} degC): enough for the temperature term (at least {min_C} degC).</translation>
+    </message>
+    <message>
+        <source>Temperature span so far {span_C} degC ({low_C} to {high_C} degC): the temperature term needs at least {min_C} degC, else its coefficients are not identifiable. Repeat the rotation at another temperature.</source>
+        <translation>Temperature span so far {span_C} degC ({low_C} to {high_C} degC): the temperature term needs at least {min_C} degC, else its coefficients are not identifiable. Repeat the rotation at another temperature.</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>
@@ -2023,6 +2035,14 @@ terms</translation>
     <message>
         <source>No hold yet: orientations are counted as the array turns.</source>
         <translation>No hold yet: orientations are counted as the array turns.</translation>
+    </message>
+    <message>
+        <source>Repeat the rotation at another temperature</source>
+        <translation>Repeat the rotation at another temperature</translation>
+    </message>
+    <message>
+        <source>Follow the plan once more after the array has warmed or cooled: with both rotations the temperature term (Calibrate &gt; Site) can tell the offsets&apos; drift from the offsets.</source>
+        <translation>Follow the plan once more after the array has warmed or cooled: with both rotations the temperature term (Calibrate &gt; Site) can tell the offsets&apos; drift from the offsets.</translation>
     </message>
 </context>
 <context>

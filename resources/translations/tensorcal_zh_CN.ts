@@ -486,6 +486,18 @@
         <source>the time window and exclusions leave no sample of {n} {n|sample|samples}</source>
         <translation>时间窗和排除范围去掉了全部 {n} 个样本{n||}</translation>
     </message>
+    <message>
+        <source>Rotation {rotation}, at another temperature: {next}</source>
+        <translation>第 {rotation} 次旋转（在另一温度下）：{next}</translation>
+    </message>
+    <message>
+        <source>Temperature span so far {span_C} degC ({low_C} to {high_C} degC): enough for the temperature term (at least {min_C} degC).</source>
+        <translation>目前温度跨度 {span_C} °C（{low_C} 至 {high_C} °C）：足以估计温度项（至少 {min_C} °C）。</translation>
+    </message>
+    <message>
+        <source>Temperature span so far {span_C} degC ({low_C} to {high_C} degC): the temperature term needs at least {min_C} degC, else its coefficients are not identifiable. Repeat the rotation at another temperature.</source>
+        <translation>目前温度跨度 {span_C} °C（{low_C} 至 {high_C} °C）：温度项至少需要 {min_C} °C，否则其系数不可辨识。请在另一温度下重复旋转。</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>
@@ -684,7 +696,7 @@
     </message>
     <message>
         <source>Default with the site terms (as Calibrate)</source>
-        <translation>默认（含场地项，同“校准”）</translation>
+        <translation>默认（含场地项，同“校正”）</translation>
     </message>
     <message>
         <source>Default, no site terms</source>
@@ -696,7 +708,7 @@
     </message>
     <message>
         <source>The default pipeline without Calibrate&apos;s site terms, for what they buy.</source>
-        <translation>不含“校准”场地项的默认流程，用于对比场地项的作用。</translation>
+        <translation>不含“校正”场地项的默认流程，用于对比场地项的作用。</translation>
     </message>
     <message>
         <source>gradient (attitudes: %1)</source>
@@ -1942,11 +1954,11 @@ terms</source>
     </message>
     <message>
         <source>The site gradient and temperature terms the case ran with. The cases take Calibrate&apos;s site settings where their objective can carry them.</source>
-        <translation>此情形运行时所用的场地梯度与温度项。目标函数能包含场地项的情形沿用“校准”的场地设置。</translation>
+        <translation>此情形运行时所用的场地梯度与温度项。目标函数能包含场地项的情形沿用“校正”的场地设置。</translation>
     </message>
     <message>
         <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</source>
-        <translation>场地项同“校准”：%1；不变量目标函数的情形不含场地项运行（见“场地项”列）。</translation>
+        <translation>场地项同“校正”：%1；不变量目标函数的情形不含场地项运行（见“场地项”列）。</translation>
     </message>
 </context>
 <context>
@@ -2071,6 +2083,14 @@ terms</source>
     <message>
         <source>No hold yet: orientations are counted as the array turns.</source>
         <translation>尚无静止保持：姿态在阵列转动时计数。</translation>
+    </message>
+    <message>
+        <source>Repeat the rotation at another temperature</source>
+        <translation>在另一温度下重复旋转</translation>
+    </message>
+    <message>
+        <source>Follow the plan once more after the array has warmed or cooled: with both rotations the temperature term (Calibrate &gt; Site) can tell the offsets&apos; drift from the offsets.</source>
+        <translation>待阵列升温或降温后再按计划旋转一次：有了两次旋转，温度项（校正 &gt; 场地）才能把零偏的漂移与零偏本身区分开。</translation>
     </message>
 </context>
 <context>

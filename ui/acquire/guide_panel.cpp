@@ -49,6 +49,17 @@ GuidePanel::GuidePanel(SessionStore* store, QWidget* parent) : QWidget(parent), 
     verdict_->setObjectName("guideVerdict");
     verdict_->setWordWrap(true);
     verdict_->setMargin(6);
+    temperature_ = new QLabel(this);
+    temperature_->setObjectName("guideTemperature");
+    temperature_->setWordWrap(true);
+    temperature_->setVisible(false);
+    repeat_ = new QPushButton(tr("Repeat the rotation at another temperature"), this);
+    repeat_->setObjectName("guideRepeatRotation");
+    repeat_->setToolTip(
+        tr("Follow the plan once more after the array has warmed or cooled: with both "
+           "rotations the temperature term (Calibrate > Site) can tell the offsets' drift "
+           "from the offsets."));
+    repeat_->setVisible(false);
     steps_ = new QListWidget(this);
     steps_->setObjectName("guideSteps");
     steps_->setMinimumHeight(90);
@@ -86,11 +97,14 @@ GuidePanel::GuidePanel(SessionStore* store, QWidget* parent) : QWidget(parent), 
     cov_layout->addWidget(coverage_label_);
     layout->addWidget(cov, 2);
     layout->addWidget(verdict_);
+    layout->addWidget(temperature_);
+    layout->addWidget(repeat_);
     layout->addWidget(steps_, 1);
 
     connect(mode_, &QComboBox::currentIndexChanged, this,
             [this] { setTwoPass(mode_->currentData().toBool()); });
     connect(load, &QPushButton::clicked, this, &GuidePanel::choosePlanFile);
+    connect(repeat_, &QPushButton::clicked, this, &GuidePanel::repeatRotation);
     connect(builtin, &QPushButton::clicked, this, &GuidePanel::useDefaultPlan);
     connect(store_, &SessionStore::datasetReplaced, this, &GuidePanel::restart);
     timer_ = new QTimer(this);
@@ -167,7 +181,20 @@ void GuidePanel::fillSteps() {
     showPlanName();
 }
 
+void GuidePanel::repeatRotation() {
+    rotation_.rotation = 2;
+    rotation_.first_sample = tracker_.sampleCount();
+    shown_step_ = -1;  // the step list starts again
+    seen_revision_ = ~std::uint64_t(0);
+    poll();
+}
+
+QString GuidePanel::temperatureText() const {
+    return temperature_->text();
+}
+
 void GuidePanel::restart() {
+    rotation_ = GuideRotation{};
     tracker_.reset();
     consumed_ = 0;
     seen_revision_ = ~std::uint64_t(0);
@@ -188,8 +215,13 @@ void GuidePanel::poll() {
     }
     consumed_ += store_->copySamples(consumed_, std::size_t(1) << 22, fresh);
     tracker_.add(fresh);
-    state_ = guideState(plan_, tracker_);
+    state_ = guideState(plan_, tracker_, rotation_);
     instruction_->setText(guideInstructionText(plan_, state_));
+    temperature_->setVisible(state_.has_temperature);
+    temperature_->setText(state_.has_temperature ? messageText(state_.temperature) : QString());
+    temperature_->setStyleSheet(
+        state_.has_temperature && !state_.temp_span_enough ? "color:#8a5a00;" : QString());
+    repeat_->setVisible(state_.offer_repeat);
     QString motion = tracker_.sampleCount() == 0 ? tr("Waiting for data.")
                      : !tracker_.moving()
                          ? tr("Array still for %1 s.").arg(tracker_.runSeconds(), 0, 'f', 1)

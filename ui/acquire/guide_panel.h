@@ -14,6 +14,7 @@ class QComboBox;
 class QLabel;
 class QListWidget;
 class QProgressBar;
+class QPushButton;
 class QTimer;
 
 namespace tensorcal::ui {
@@ -45,6 +46,12 @@ class GuidePanel : public QWidget {
     QString instructionText() const;
     QString verdictText() const;
     QStringList stepTexts() const;  // the step list as shown
+    // The rotation repeated at another temperature (issue 14): offered when the first is
+    // done and the log has temperatures; the guide then counts the plan's steps afresh.
+    void repeatRotation();
+    int rotation() const { return rotation_.rotation; }
+    QPushButton* repeatButton() const { return repeat_; }
+    QString temperatureText() const;  // the span so far against the temperature term's need
 
   signals:
     void enoughChanged(bool enough);
@@ -78,6 +85,9 @@ class GuidePanel : public QWidget {
     QLabel* verdict_ = nullptr;
     QListWidget* steps_ = nullptr;
     QTimer* timer_ = nullptr;
+    GuideRotation rotation_;
+    QPushButton* repeat_ = nullptr;
+    QLabel* temperature_ = nullptr;
 };
 
 }  // namespace tensorcal::ui

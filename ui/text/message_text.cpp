@@ -213,6 +213,17 @@ const Entry kTable[] = {
      QT_TRANSLATE_NOOP("Messages", "Hold still: {held} of {hold} s. {next}")},
     {MessageCode::GuideAllRecorded,
      QT_TRANSLATE_NOOP("Messages", "All {n} steps recorded: open the Calibrate tab.")},
+    {MessageCode::GuideRotationRepeat,
+     QT_TRANSLATE_NOOP("Messages", "Rotation {rotation}, at another temperature: {next}")},
+    {MessageCode::GuideTempSpan,
+     QT_TRANSLATE_NOOP("Messages",
+                       "Temperature span so far {span_C} degC ({low_C} to {high_C} degC): "
+                       "enough for the temperature term (at least {min_C} degC).")},
+    {MessageCode::GuideTempSpanTooSmall,
+     QT_TRANSLATE_NOOP("Messages",
+                       "Temperature span so far {span_C} degC ({low_C} to {high_C} degC): the "
+                       "temperature term needs at least {min_C} degC, else its coefficients "
+                       "are not identifiable. Repeat the rotation at another temperature.")},
     {MessageCode::GuideEnough,
      QT_TRANSLATE_NOOP("Messages",
                        "Enough data: {n} orientations, coverage {coverage} %, quick "

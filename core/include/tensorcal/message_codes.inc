@@ -198,6 +198,16 @@ TENSORCAL_MESSAGE(GuideHoldStill, "guide_hold_still", Severity::Info,
                   "Hold still: {held} of {hold} s. {next}")
 TENSORCAL_MESSAGE(GuideAllRecorded, "guide_all_recorded", Severity::Info,
                   "All {n} steps recorded: open the Calibrate tab.")
+// A second rotation at another temperature (issue 14); {next} holds the instruction.
+TENSORCAL_MESSAGE(GuideRotationRepeat, "guide_rotation_repeat", Severity::Info,
+                  "Rotation {rotation}, at another temperature: {next}")
+TENSORCAL_MESSAGE(GuideTempSpan, "guide_temp_span", Severity::Info,
+                  "Temperature span so far {span_C} degC ({low_C} to {high_C} degC): enough for "
+                  "the temperature term (at least {min_C} degC).")
+TENSORCAL_MESSAGE(GuideTempSpanTooSmall, "guide_temp_span_too_small", Severity::Warning,
+                  "Temperature span so far {span_C} degC ({low_C} to {high_C} degC): the "
+                  "temperature term needs at least {min_C} degC, else its coefficients are not "
+                  "identifiable. Repeat the rotation at another temperature.")
 // The "enough data" verdict; {missing} holds the clauses below. Coverage in percent.
 TENSORCAL_MESSAGE(GuideEnough, "guide_enough", Severity::Info,
                   "Enough data: {n} orientations, coverage {coverage} %, quick calibration "

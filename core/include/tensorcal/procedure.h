@@ -9,6 +9,7 @@
 #include <array>
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <random>
 #include <span>
 #include <string>
@@ -19,6 +20,7 @@
 #include "tensorcal/calibration.h"
 #include "tensorcal/dataset.h"
 #include "tensorcal/simulation.h"
+#include "tensorcal/site_gradient.h"
 #include "tensorcal/status.h"
 
 namespace tensorcal {
@@ -98,6 +100,9 @@ class ProcedureSimulator {
     // step is the step within its pass while holding, -1 while moving; pass 'A'/'B' when
     // two-pass, and only the pass's sensors are measured.
     Sample sampleAt(double t_s);
+    // The array's temperature from now on (logged as temp_C): each sensor's offsets drift by
+    // SimulationOptions::temp_drift_nT_per_C per degC about ref_C. NaN: none (the default).
+    void setTemperature(double temp_C, double ref_C);
 
   private:
     SimulationOptions sim_;
@@ -107,6 +112,7 @@ class ProcedureSimulator {
     Eigen::Vector3d earth_nT_;
     std::mt19937_64 rng_;
     std::normal_distribution<double> noise_{0.0, 1.0};
+    double temp_C_ = std::numeric_limits<double>::quiet_NaN(), temp_ref_C_ = 0.0;
 };
 
 // A hold is found from the data, not from a fixed duration: a window of the last
@@ -170,6 +176,10 @@ class ProcedureTracker {
     double noise_nT() const;  // per component, as used for the threshold
     double rate_Hz() const;
     int windowSamples() const;  // samples in a hold's shortest window at this rate
+    // The lowest and highest temperature of any sensor (temp_C, temp1_C..) seen so far, degC;
+    // NaN before the first logged temperature.
+    double tempLow_C() const { return temp_lo_C_; }
+    double tempHigh_C() const { return temp_hi_C_; }
 
   private:
     struct Pending {
@@ -210,6 +220,8 @@ class ProcedureTracker {
     // Swept candidates and a hash of their directions (cube cells of the orientation chord).
     std::vector<SweptSample> swept_;
     std::unordered_multimap<std::int64_t, std::uint32_t> swept_hash_;
+    double temp_lo_C_ = std::numeric_limits<double>::quiet_NaN();
+    double temp_hi_C_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Equal-area map of unit directions (Lambert cylindrical): columns split the azimuth, rows
@@ -271,8 +283,28 @@ struct GuideState {
     bool change_sensors = false;  // two-pass: pass A done, B not begun: move the sensors
     bool finished = false;
     Message instruction;  // what to do next
+    // The rotation repeated at another temperature (issue 14): which rotation this is, and,
+    // when the first is finished and the log has temperatures, the offer of a second.
+    int rotation = 1;
+    bool offer_repeat = false;
+    // The temperature span reached so far (tracker), against the span the site fit needs
+    // for the temperature term (SiteFitOptions::min_temp_span_C; below it the coefficients
+    // are not identifiable). has_temperature false: no temperature logged, no note.
+    bool has_temperature = false;
+    double temp_low_C = 0.0, temp_high_C = 0.0, temp_span_C = 0.0;
+    bool temp_span_enough = false;
+    Message temperature;  // GuideTempSpan or GuideTempSpanTooSmall
 };
 
-GuideState guideState(const ProcedurePlan& plan, const ProcedureTracker& tracker);
+// A second rotation at another temperature: the plan again from its first step, counted from
+// first_sample (the tracker's sample count when it began), its orientations new again.
+struct GuideRotation {
+    int rotation = 1;  // 1: the first rotation; 2: the repeat
+    std::size_t first_sample = 0;
+    double min_temp_span_C = SiteFitOptions{}.min_temp_span_C;
+};
+
+GuideState guideState(const ProcedurePlan& plan, const ProcedureTracker& tracker,
+                      const GuideRotation& rotation = {});
 
 }  // namespace tensorcal

@@ -160,14 +160,22 @@ Sample ProcedureSimulator::sampleAt(double t_s) {
                             (truth - truth_.sensors[static_cast<std::size_t>(i)].Q_nT);
         if (sim_.noise_nT > 0.0)
             for (int c = 0; c < 3; ++c) m(c) += sim_.noise_nT * noise_(rng_);
+        if (std::isfinite(temp_C_) && i < static_cast<int>(sim_.temp_drift_nT_per_C.size()))
+            m += sim_.temp_drift_nT_per_C[static_cast<std::size_t>(i)] * (temp_C_ - temp_ref_C_);
         if (in_pass) s.b_nT[static_cast<std::size_t>(i)] = m;
     }
+    if (std::isfinite(temp_C_)) s.temp_C = temp_C_;
     if (sim_.log_f_ref) {
         Eigen::Vector3d c = earth_nT_;
         if (sim_.target) c += dipoleField_nT(*sim_.target, R * sim_.geometry.centre_m());
         s.f_ref_nT = c.norm();
     }
     return s;
+}
+
+void ProcedureSimulator::setTemperature(double temp_C, double ref_C) {
+    temp_C_ = temp_C;
+    temp_ref_C_ = ref_C;
 }
 
 }  // namespace tensorcal

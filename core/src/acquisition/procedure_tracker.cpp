@@ -145,12 +145,55 @@ ProcedureAssessment assessProcedure(const ProcedureTracker& tracker,
     return assessProcedure(tracker.segments(), options, swept);
 }
 
-GuideState guideState(const ProcedurePlan& plan, const ProcedureTracker& tracker) {
+namespace {
+// The segments of a repeated rotation: those from first_sample on, each new when its field
+// direction is not within same_orientation_deg of an earlier one of the same rotation and pass.
+std::vector<StaticSegment> rotationSegments(std::vector<StaticSegment> all,
+                                            std::size_t first_sample, double same_deg) {
+    const double cos_same = std::cos(same_deg * M_PI / 180.0);
+    std::vector<StaticSegment> mine;
+    for (StaticSegment& s : all) {
+        if (s.begin < first_sample) continue;
+        s.new_orientation = true;
+        for (const StaticSegment& m : mine)
+            if (m.pass == s.pass && m.direction.dot(s.direction) > cos_same) {
+                s.new_orientation = false;
+                break;
+            }
+        mine.push_back(s);
+    }
+    return mine;
+}
+
+void temperatureNote(const ProcedureTracker& tracker, const GuideRotation& rot, GuideState* g) {
+    g->has_temperature = std::isfinite(tracker.tempLow_C()) && std::isfinite(tracker.tempHigh_C());
+    if (!g->has_temperature) return;
+    g->temp_low_C = tracker.tempLow_C();
+    g->temp_high_C = tracker.tempHigh_C();
+    g->temp_span_C = g->temp_high_C - g->temp_low_C;
+    // The site fit's own test (site_gradient.cpp): span >= min_temp_span_C.
+    g->temp_span_enough = g->temp_span_C >= rot.min_temp_span_C;
+    g->temperature = makeMessage(
+        g->temp_span_enough ? MessageCode::GuideTempSpan : MessageCode::GuideTempSpanTooSmall,
+        {MessageArg::num("span_C", g->temp_span_C, "degC"),
+         MessageArg::num("low_C", g->temp_low_C, "degC"),
+         MessageArg::num("high_C", g->temp_high_C, "degC"),
+         MessageArg::num("min_C", rot.min_temp_span_C, "degC")});
+}
+}  // namespace
+
+GuideState guideState(const ProcedurePlan& plan, const ProcedureTracker& tracker,
+                      const GuideRotation& rotation) {
     GuideState g;
+    g.rotation = std::max(1, rotation.rotation);
+    temperatureNote(tracker, rotation, &g);
     const int n = static_cast<int>(plan.steps.size());
     int count_a = 0, count_b = 0;
     bool current_new = false;
-    const std::vector<StaticSegment> segs = tracker.segments();
+    const std::vector<StaticSegment> segs =
+        g.rotation > 1 ? rotationSegments(tracker.segments(), rotation.first_sample,
+                                          tracker.options().same_orientation_deg)
+                       : tracker.segments();
     for (const StaticSegment& s : segs) {
         if (!s.new_orientation) continue;
         if (plan.two_pass ? s.pass == 'A' : s.pass == 0) ++count_a;
@@ -164,6 +207,7 @@ GuideState guideState(const ProcedurePlan& plan, const ProcedureTracker& tracker
     g.hold_countdown = g.holding && g.held_s < plan.hold_s;
     g.change_sensors = plan.two_pass && count_a >= n && count_b == 0 && !g.holding;
     g.finished = g.step >= plan.totalSteps();
+    g.offer_repeat = g.finished && g.rotation == 1 && g.has_temperature && n > 0;
     if (n == 0) {
         g.instruction = makeMessage(MessageCode::GuideNoSteps);
         return g;
@@ -183,6 +227,10 @@ GuideState guideState(const ProcedurePlan& plan, const ProcedureTracker& tracker
         next = makeMessage(MessageCode::GuideHoldStill,
                            {MessageArg::fixed("held", g.held_s, "s", 1),
                             MessageArg::fixed("hold", plan.hold_s, "s", 0),
+                            MessageArg::nested("next", {std::move(next)})});
+    if (g.rotation > 1)  // "Rotation 2 (at another temperature): ..."
+        next = makeMessage(MessageCode::GuideRotationRepeat,
+                           {MessageArg::count("rotation", g.rotation),
                             MessageArg::nested("next", {std::move(next)})});
     g.instruction = std::move(next);
     return g;

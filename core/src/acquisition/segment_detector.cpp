@@ -79,6 +79,7 @@ ProcedureTracker::ProcedureTracker(SegmentOptions options) : options_(options) {
 
 void ProcedureTracker::reset() {
     done_.clear();
+    temp_lo_C_ = temp_hi_C_ = std::numeric_limits<double>::quiet_NaN();
     count_ = 0;
     window_.clear();
     anchor_sensor_ = -1;
@@ -114,6 +115,12 @@ double ProcedureTracker::noise_nT() const {
 
 void ProcedureTracker::add(std::span<const Sample> samples) {
     for (const Sample& s : samples) {
+        for (int k = 0; k < kMaxSensors; ++k) {  // temperature(k): its own, else the array's
+            const double T = s.temperature(k);
+            if (!std::isfinite(T)) continue;
+            if (!(T >= temp_lo_C_)) temp_lo_C_ = T;  // NaN compares false: the first one
+            if (!(T <= temp_hi_C_)) temp_hi_C_ = T;
+        }
         const int ref = firstMeasured(s);
         if (ref >= 0) push(s, ref);  // nothing measured: cannot be still or moving, only counted
         ++count_;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The guide on real widgets, offscreen: a loaded log shows its coverage (the paper's log,
 // no hold in it), an emulator's short steps count, and a custom plan file is followed or
-// refused with its file and line.
+// refused with its file and line, and the rotation is repeated at another temperature.
 #include <QFile>
 #include <QLabel>
 #include <QPushButton>
@@ -34,6 +34,24 @@ void follow(SessionStore& store, GuidePanel& guide, const ProcedurePlan& plan, d
     std::vector<Sample> chunk;
     for (std::size_t i = 0; static_cast<double>(i) / rate_Hz <= sim.duration_s(); ++i) {
         chunk.push_back(sim.sampleAt(static_cast<double>(i) / rate_Hz));
+        if (chunk.size() == 7) {
+            store.append(chunk);
+            chunk.clear();
+            guide.poll();
+        }
+    }
+    store.append(chunk);
+    guide.refresh();
+}
+
+// One rotation of the plan at temp_C through the store (offsets drifting about 25 degC).
+void rotateAt(SessionStore& store, GuidePanel& guide, ProcedureSimulator& sim, double temp_C,
+              double t0_s) {
+    sim.setTemperature(temp_C, 25.0);
+    std::vector<Sample> chunk;
+    for (std::size_t i = 0; static_cast<double>(i) / 10.0 <= sim.duration_s(); ++i) {
+        chunk.push_back(sim.sampleAt(static_cast<double>(i) / 10.0));
+        chunk.back().t_s += t0_s;
         if (chunk.size() == 7) {
             store.append(chunk);
             chunk.clear();
@@ -101,6 +119,57 @@ class TestGuidePanel : public QObject {
         QCOMPARE(guide.assessment().held, 72);
         QVERIFY(guide.assessment().enough);
         QVERIFY2(guide.instructionText().contains("All 72 steps recorded"),
+                 qPrintable(guide.instructionText()));
+    }
+
+    // Issue 14: after the first rotation the guide offers a second at another temperature,
+    // says the span is too small for the temperature term, and once the operator repeats the
+    // plan at 30 degC counts its steps afresh and says the 10 degC span is enough.
+    void repeatsTheRotationAtAnotherTemperature() {
+        SessionStore store;
+        GuidePanel guide(&store);
+        PlanOptions po;
+        po.tilts_x_deg = {0.0, 45.0, 90.0};
+        po.tilts_y_deg = {45.0};
+        po.heading_step_deg = 60.0;
+        po.hold_s = 0.5;
+        po.move_s = 0.5;
+        const ProcedurePlan plan = turntablePlan(po);
+        guide.setPlan(plan);
+        SimulationOptions o = paperScenario();
+        o.noise_nT = 0.3;
+        o.temp_drift_nT_per_C = {
+            Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), {1.3, -2.1, 2.8}, {-1.7, 2.4, -1.1}};
+        ProcedureSimulator sim(o, plan);
+        QVERIFY(guide.repeatButton()->isHidden());  // nothing recorded yet
+        QVERIFY(guide.temperatureText().isEmpty());
+        rotateAt(store, guide, sim, 20.0, 0.0);
+        QVERIFY(guide.state().finished);
+        QCOMPARE(guide.rotation(), 1);
+        QVERIFY(!guide.repeatButton()->isHidden());
+        QCOMPARE(guide.repeatButton()->text(),
+                 QString("Repeat the rotation at another temperature"));
+        QVERIFY2(guide.temperatureText().contains("the temperature term needs at least 2 degC"),
+                 qPrintable(guide.temperatureText()));
+
+        QTest::mouseClick(guide.repeatButton(), Qt::LeftButton);
+        QCOMPARE(guide.rotation(), 2);
+        QCOMPARE(guide.state().step, 0);
+        QVERIFY(guide.repeatButton()->isHidden());
+        QVERIFY2(guide.instructionText().startsWith(
+                     "Rotation 2, at another temperature: Next: Step 1 of 24"),
+                 qPrintable(guide.instructionText()));
+        QVERIFY(!guide.stepTexts().front().startsWith(QStringLiteral("\u2713")));
+
+        rotateAt(store, guide, sim, 30.0, sim.duration_s() + 30.0);
+        QCOMPARE(guide.state().step, plan.totalSteps());
+        QVERIFY(guide.state().finished);
+        QVERIFY(guide.repeatButton()->isHidden());  // one repeat is offered, not a third
+        QCOMPARE(guide.state().temp_span_C, 10.0);
+        QVERIFY2(guide.temperatureText().startsWith(
+                     "Temperature span so far 10 degC (20 to 30 degC): enough"),
+                 qPrintable(guide.temperatureText()));
+        QVERIFY2(guide.instructionText().contains("All 24 steps recorded"),
                  qPrintable(guide.instructionText()));
     }
 

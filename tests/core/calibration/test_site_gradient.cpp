@@ -360,3 +360,28 @@ TEST(SiteOptions, InvariantObjectiveIsRefusedAndReasonIsAMessage) {
     EXPECT_NEAR(both.sample_temp_C.front(), 15.0, 1e-9);
     EXPECT_NEAR(both.sample_temp_C.back(), 35.0, 1e-9);
 }
+
+// Above 40 000 samples the robust fit takes its MAD scale from ~20 000 evenly spaced samples
+// and rebuilds its normal matrix only when the steps stop shrinking (site_robust.cpp): the
+// result is still the truth's, the scale the noise's (0.1 nT on 0.2 m: 0.71 nT/m), and the
+// held-out C_T at the noise floor.
+TEST(SiteRobust, LongLogSubsampledScaleStillFindsTheTruth) {
+    SimulationOptions o = gradientScenario(100.0);
+    o.orientations = 50000;
+    o.schedule = AttitudeSchedule::Random;
+    const SimulationResult sim = simulate(o);
+    SiteFitOptions site;
+    site.site_gradient = true;
+    const CalibrationResult r = fitSite(sim, site);  // Huber, 5 folds
+    ASSERT_TRUE(r.status.ok()) << r.status.message;
+    EXPECT_EQ(r.samples, 50000);
+    EXPECT_LT(maxOffsetError(r, sim.truth), 0.02);
+    EXPECT_LT((r.site_gradient->G_lab_nT_m - sim.site_gradient_nT_m).cwiseAbs().maxCoeff(), 0.1);
+    EXPECT_NEAR(r.robust_scale, 0.1 * std::sqrt(2.0) / 0.2, 0.03);
+    bool robust_converged = false;
+    for (const StageSummary& s : r.stages)
+        if (s.stage == "robust-refit") robust_converged = s.converged;
+    EXPECT_TRUE(robust_converged);
+    ASSERT_TRUE(r.validation);
+    EXPECT_LT(r.validation->held_out_rms, 1.05 * r.validation->in_sample_rms);
+}

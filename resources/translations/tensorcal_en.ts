@@ -497,6 +497,16 @@
     <message>
         <source>{n} unreadable {n|row was|rows were} skipped (first: {first}).</source>
         <translation>{n} unreadable {n|row was|rows were} skipped (first: {first}).</translation>
+        <source>Rotation {rotation}, at another temperature: {next}</source>
+        <translation>Rotation {rotation}, at another temperature: {next}</translation>
+    </message>
+    <message>
+        <source>Temperature span so far {span_C} degC ({low_C} to {high_C} degC): enough for the temperature term (at least {min_C} degC).</source>
+        <translation>Temperature span so far {span_C} degC ({low_C} to {high_C} degC): enough for the temperature term (at least {min_C} degC).</translation>
+    </message>
+    <message>
+        <source>Temperature span so far {span_C} degC ({low_C} to {high_C} degC): the temperature term needs at least {min_C} degC, else its coefficients are not identifiable. Repeat the rotation at another temperature.</source>
+        <translation>Temperature span so far {span_C} degC ({low_C} to {high_C} degC): the temperature term needs at least {min_C} degC, else its coefficients are not identifiable. Repeat the rotation at another temperature.</translation>
     </message>
 </context>
 <context>
@@ -713,6 +723,32 @@
     <message>
         <source>%1: the device stopped answering (unplugged or hung up).</source>
         <translation>%1: the device stopped answering (unplugged or hung up).</translation>
+        <source>Default with the site terms (as Calibrate)</source>
+        <translation>Default with the site terms (as Calibrate)</translation>
+    </message>
+    <message>
+        <source>Default, no site terms</source>
+        <translation>Default, no site terms</translation>
+    </message>
+    <message>
+        <source>The invariant objectives cannot carry the site terms (a constant gradient has a constant C_T): this case runs without them.</source>
+        <translation>The invariant objectives cannot carry the site terms (a constant gradient has a constant C_T): this case runs without them.</translation>
+    </message>
+    <message>
+        <source>The default pipeline without Calibrate&apos;s site terms, for what they buy.</source>
+        <translation>The default pipeline without Calibrate&apos;s site terms, for what they buy.</translation>
+    </message>
+    <message>
+        <source>gradient (attitudes: %1)</source>
+        <translation>gradient (attitudes: %1)</translation>
+    </message>
+    <message>
+        <source>temperature: %1</source>
+        <translation>temperature: %1</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>none</translation>
     </message>
 </context>
 <context>
@@ -1952,6 +1988,20 @@ used</translation>
         <source>entries</source>
         <translation>entries</translation>
     </message>
+    <message>
+        <source>Site
+terms</source>
+        <translation>Site
+terms</translation>
+    </message>
+    <message>
+        <source>The site gradient and temperature terms the case ran with. The cases take Calibrate&apos;s site settings where their objective can carry them.</source>
+        <translation>The site gradient and temperature terms the case ran with. The cases take Calibrate&apos;s site settings where their objective can carry them.</translation>
+    </message>
+    <message>
+        <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</source>
+        <translation>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::ConvergencePlot</name>
@@ -2083,6 +2133,12 @@ used</translation>
     <message>
         <source>The field direction in the array frame (azimuth, elevation).</source>
         <translation>The field direction in the array frame (azimuth, elevation).</translation>
+        <source>Repeat the rotation at another temperature</source>
+        <translation>Repeat the rotation at another temperature</translation>
+    </message>
+    <message>
+        <source>Follow the plan once more after the array has warmed or cooled: with both rotations the temperature term (Calibrate &gt; Site) can tell the offsets&apos; drift from the offsets.</source>
+        <translation>Follow the plan once more after the array has warmed or cooled: with both rotations the temperature term (Calibrate &gt; Site) can tell the offsets&apos; drift from the offsets.</translation>
     </message>
 </context>
 <context>

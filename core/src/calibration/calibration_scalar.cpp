@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "calibration/calibration_internal.h"
+#include "calibration/full_alignment.h"
 #include "calibration/validation.h"
 
 namespace tensorcal::detail {
@@ -358,7 +359,7 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
 // What the scalar fit adds to a result beyond the parameters: the robust stage, its outliers,
 // the warnings and the validation.
 void addScalarExtras(CalibrationResult& res, ScalarFit& fit, const CalibrationData& data,
-                     const CalibrationOptions& o) {
+                     const CalibrationOptions& o, bool warn_outliers = true) {
     if (fit.robust_stage) res.stages.push_back(*fit.robust_stage);
     for (Message& m : fit.messages) addWarning(res, std::move(m));
     warnImprecise(res, fit.parameters, fit.imprecise);
@@ -366,7 +367,7 @@ void addScalarExtras(CalibrationResult& res, ScalarFit& fit, const CalibrationDa
         res.loss = o.loss;
         res.robust_scale = fit.robust_scale;
         res.outliers = fit.outliers;
-        warnOutliers(res, data, fit.robust_scale, "nT");
+        if (warn_outliers) warnOutliers(res, data, fit.robust_scale, "nT");
     }
     if (fit.identifiable && fit.validation) {
         res.validation = fit.validation;
@@ -430,7 +431,7 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
         return res;
     }
     res.stages.push_back(fit.stage);
-    addScalarExtras(res, fit, data, o);
+    addScalarExtras(res, fit, data, o, false);  // outliers: after the alignment adds its own
     res.correction.sensors[0] = fit.correction;
     res.correction_sd.sensors[0] = fit.sd;
     res.parameters = fit.parameters;
@@ -447,9 +448,22 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
     std::vector<Message> verdict = fit.verdict;
     StageSummary st;
     st.stage = "linear";
+    std::vector<char> outlier(std::size_t(n), 0);
+    for (int i : res.outliers) outlier[std::size_t(i)] = 1;
+    std::ostringstream robust_note;
+    bool all_converged = true;
     for (int s = 1; s < 4; ++s) {
-        Eigen::MatrixXd A(n, 4);
-        for (int i = 0; i < n; ++i) A.row(i) << data.measured_nT[i][s].transpose() / scale, 1.0;
+        std::vector<Eigen::Vector3d> b(data.measured_nT.size());
+        for (int i = 0; i < n; ++i) b[std::size_t(i)] = data.measured_nT[i][s];
+        // A closed form, reweighted with the loss so spikes on sensors 2-4 do not move it.
+        const AlignmentFit al = alignSensor(ref, b, scale, o.loss);
+        all_converged = all_converged && al.converged;
+        for (int i : al.outliers) outlier[std::size_t(i)] = 1;
+        if (o.loss != RobustLoss::None)
+            robust_note << (s > 1 ? ", " : "") << "sensor " << s + 1 << " " << al.sigma_nT
+                        << " nT (" << al.iterations << " solves" << (al.converged ? "" : ", limit")
+                        << ", " << al.outliers.size() << " outliers)";
+        const Eigen::MatrixXd A = weightedDesign(b, scale, al.weights);
         Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
         RFactor rf(4);
         rf.addRows(A);
@@ -460,8 +474,9 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
         SensorCorrection& sd = res.correction_sd.sensors[s];
         for (int k = 0; k < 3; ++k) {
             Eigen::VectorXd rhs(n);
-            for (int i = 0; i < n; ++i) rhs(i) = ref[i](k) - data.measured_nT[i][s](k);
-            const Eigen::Vector4d x = cod.solve(rhs);
+            for (int i = 0; i < n; ++i)
+                rhs(i) = std::sqrt(al.weights[std::size_t(i)]) * (ref[i](k) - b[std::size_t(i)](k));
+            const Eigen::Vector4d x = al.X.col(k);
             const double ssr = (A * x - rhs).squaredNorm();
             st.final_cost += 0.5 * ssr;
             st.initial_cost += 0.5 * rhs.squaredNorm();
@@ -470,13 +485,14 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
             const CovarianceReport cov = analyseCovariance(rf, ssr, n, limits);
             // Sensor 1's own uncertainty, to first order: x depends on its 9 parameters
             // through the target ref(k) = sum_b P1(k, b) b1(b) + Q1(k), so
-            // cov(x) += (A^+ G) C1 (A^+ G)^T with G = d ref(k) / d theta1.
+            // cov(x) += (A^+ G) C1 (A^+ G)^T with G = d ref(k) / d theta1 (rows weighted as A).
             Eigen::MatrixXd G = Eigen::MatrixXd::Zero(n, kScalarParams);
             for (int u = 0; u < 6; ++u)
                 if (kUpper[u][0] == k)
                     for (int i = 0; i < n; ++i)
                         G(i, u) = data.measured_nT[i][0](kUpper[u][1]) / fit.scale;
             G.col(6 + k).setOnes();
+            for (int i = 0; i < n; ++i) G.row(i) *= std::sqrt(al.weights[std::size_t(i)]);
             const Eigen::MatrixXd X = cod.solve(G);  // 4 x 9
             const Eigen::VectorXd ref_var = (X * fit.covariance * X.transpose()).diagonal();
             auto total_sd = [&](int j) {
@@ -507,9 +523,20 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
                 verdict.push_back(std::move(m));
     }
     st.iterations = 1;
+    st.converged = all_converged;
     st.message =
         "sensors 2-4 aligned to corrected sensor 1 (closed form, QR); their sds include sensor "
         "1's calibration uncertainty (first-order propagation)";
+    if (o.loss != RobustLoss::None)
+        st.message += std::string("; reweighted with the ") + toString(o.loss) +
+                      " loss, MAD scale per component: " + robust_note.str();
+    res.outliers.clear();
+    for (int i = 0; i < n; ++i)
+        if (outlier[std::size_t(i)]) res.outliers.push_back(i);
+    if (o.loss != RobustLoss::None) {
+        res.loss = o.loss;
+        warnOutliers(res, data, res.robust_scale, "nT");
+    }
     st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     res.stages.push_back(st);
     verdict.push_back(makeMessage(MessageCode::CalFullAligned));

@@ -7,6 +7,7 @@
 
 #include "calibration/calibration_internal.h"
 #include "calibration/robust.h"
+#include "calibration/robust_invariant.h"
 #include "calibration/trust_region.h"
 #include "calibration/validation.h"
 #include "tensorcal/dragonfly.h"
@@ -206,6 +207,9 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
                       per_sample ? CtResidual::PerSample : CtResidual::Entries);
     ProgressSink sink(o);
     const bool run_lm = plan.pipeline != Pipeline::Linear || plan.polish;
+    // ct takes the loss in its LM stage; i1 keeps least squares (robust_invariant.h says why).
+    const bool robust_invariant =
+        run_lm && o.loss != RobustLoss::None && plan.objective == Objective::CT;
 
     if (plan.pipeline == Pipeline::Linear) {
         sink.setSpan(0.0, run_lm ? 0.2 : 0.9);
@@ -270,6 +274,7 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         res.status = Status::error(StatusCode::Cancelled, makeMessage(MessageCode::CalCancelled));
         return res;
     }
+    InvariantRefit inv;
     if (run_lm) {
         sink.setSpan(plan.pipeline == Pipeline::DALM ? 0.8 : 0.2, 0.95);
         // The literal per-sample C_T with c = 0 has a rank-9 Jacobian on which Ceres' LM
@@ -290,6 +295,21 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
             return res;
         }
         if (!lm.status.ok()) res.warnings.push_back(messageOf(lm.status));
+        if (robust_invariant) {
+            // ct's LM stage again with the loss, from the least-squares solution
+            // (robust_invariant.h); the stall check below judges where it ended.
+            inv = robustInvariantRefit(d, plan.objective, with_c, prob.x, o, sink);
+            res.stages.push_back(inv.stage);
+            if (inv.status.code == StatusCode::Cancelled ||
+                inv.status.code == StatusCode::BadInput) {
+                res.status = inv.status;
+                return res;
+            }
+            if (!inv.status.ok()) res.warnings.push_back(messageOf(inv.status));
+            res.loss = o.loss;
+            res.robust_scale = inv.sigma;
+            res.outliers = inv.outliers;
+        }
         // An invariant objective can converge in its own terms where C_T, the quantity the
         // user sees, is far from its minimum (I1 = 0 on a large set): that is not converged.
         if (o.uniform_field && !with_c && plan.objective != Objective::Components) {
@@ -310,7 +330,8 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
     }
 
     // Robust refit: the components residual is linear, so the robust M-estimate is the
-    // reweighted closed form (the same rho as Ceres' losses). Invariant objectives keep LS.
+    // reweighted closed form (the same rho as Ceres' losses). Invariant objectives had theirs
+    // above; their weights per sample carry into the covariance of both pairs.
     RobustRefit robust;
     const bool robust_fit = o.loss != RobustLoss::None && plan.objective == Objective::Components;
     if (robust_fit) {
@@ -319,10 +340,14 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         res.loss = o.loss;
         res.robust_scale = robust.sigma;
         res.outliers = robust.outliers;
+    } else if (!inv.weights.empty()) {
+        robust.weights.w[0] = robust.weights.w[1] = inv.weights;
+        robust.sigma = inv.sigma;
     } else if (o.loss != RobustLoss::None) {
         addWarning(res, makeMessage(MessageCode::CalRobustNotApplied,
                                     {MessageArg::str("objective", toString(plan.objective))}));
     }
+    const bool weighted = robust_fit || !inv.weights.empty();
 
     // Covariance and identifiability at the solution.
     sink.setSpan(0.95, 1.0);
@@ -335,12 +360,12 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         // residuals have no useful Jacobian (a norm's kink, I1's quadratic zero); in a uniform
         // field every component is 0 there, so the components residual carries the same
         // information smoothly.
-        componentsRFactor(d, &rf, robust_fit ? &robust.weights : nullptr);
+        componentsRFactor(d, &rf, weighted ? &robust.weights : nullptr);
         ev.ssr = 0.0;
         for (int pair = 0; pair < 2; ++pair) {
             const std::vector<double> e2 = componentsResidual2(d, prob.x, pair);
             for (std::size_t i = 0; i < e2.size(); ++i)
-                ev.ssr += (robust_fit ? robust.weights.w[pair][i] : 1.0) * e2[i];
+                ev.ssr += (weighted ? robust.weights.w[pair][i] : 1.0) * e2[i];
         }
         ev.residuals = 6L * static_cast<long>(d.samples.size());
     } else {

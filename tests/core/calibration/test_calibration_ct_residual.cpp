@@ -27,6 +27,9 @@ CalibrationOptions ctOptions(Pipeline p, CtResidual residual) {
     o.pipeline = p;
     o.objective = Objective::CT;
     o.ct_residual = residual;
+    // The least-squares residual forms and their stages: the robust refit that follows them
+    // by default is test_calibration_robust_invariant's.
+    o.loss = RobustLoss::None;
     return o;
 }
 

@@ -32,8 +32,9 @@ TEST(CalibrationDaLm, PaperScenarioCtReachesPaperResult) {
         ASSERT_TRUE(r.status.ok()) << "seed " << seed << ": " << r.status.message;
         EXPECT_EQ(r.pipeline_used, Pipeline::DALM);
         EXPECT_EQ(r.seed, seed);
-        ASSERT_EQ(r.stages.size(), 2u);
+        ASSERT_EQ(r.stages.size(), 3u);  // DA, LM, and the default loss's robust refit
         EXPECT_EQ(r.stages[0].stage, "dragonfly");
+        EXPECT_EQ(r.stages[2].stage, "robust-refit");
         EXPECT_EQ(r.stages[0].evaluations, 30 * 100);
         EXPECT_NE(r.stages[0].message.find("bounds"), std::string::npos);
         EXPECT_TRUE(std::isfinite(r.stages[0].final_cost));

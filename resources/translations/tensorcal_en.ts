@@ -399,6 +399,10 @@
         <translation>held-out {quantity} RMS {held_out} {unit}: {ratio} times the noise floor ({floor} {unit} from the estimated sensor noise): model error remains</translation>
     </message>
     <message>
+        <source>held-out {quantity} RMS {held_out} {unit}: the noise floor is unknown (consecutive samples do not resolve the sensor noise: the attitude changes too much between samples); hold each attitude for a few samples, or turn slower, to measure it</source>
+        <translation>held-out {quantity} RMS {held_out} {unit}: the noise floor is unknown (consecutive samples do not resolve the sensor noise: the attitude changes too much between samples); hold each attitude for a few samples, or turn slower, to measure it</translation>
+    </message>
+    <message>
         <source>no total field given (--field) and no f_ref column: F = {field} nT, the geometric-mean radius of the fitted ellipsoid (det P = 1: the sensor keeps its own mean gain), so the absolute scale of the sensor is not determined</source>
         <translation>no total field given (--field) and no f_ref column: F = {field} nT, the geometric-mean radius of the fitted ellipsoid (det P = 1: the sensor keeps its own mean gain), so the absolute scale of the sensor is not determined</translation>
     </message>
@@ -1131,6 +1135,34 @@
         <source>; stopped before converging</source>
         <translation>; stopped before converging</translation>
     </message>
+    <message>
+        <source>Robust loss: %1, scaled by the MAD noise %2 %3</source>
+        <translation>Robust loss: %1, scaled by the MAD noise %2 %3</translation>
+    </message>
+    <message>
+        <source>Robust loss: none (least squares)</source>
+        <translation>Robust loss: none (least squares)</translation>
+    </message>
+    <message>
+        <source>Validation: %1 folds by attitude; in-sample RMS %2 %3, held out %4 %3</source>
+        <translation>Validation: %1 folds by attitude; in-sample RMS %2 %3, held out %4 %3</translation>
+    </message>
+    <message>
+        <source>Validation: not run</source>
+        <translation>Validation: not run</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>none</translation>
+    </message>
+    <message>
+        <source>Huber</source>
+        <translation>Huber</translation>
+    </message>
+    <message>
+        <source>Cauchy</source>
+        <translation>Cauchy</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -1619,6 +1651,44 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
     <message>
         <source>I1 (the paper&apos;s)</source>
         <translation>I1 (the paper&apos;s)</translation>
+    </message>
+    <message>
+        <source>Huber (default)</source>
+        <translation>Huber (default)</translation>
+    </message>
+    <message>
+        <source>Cauchy</source>
+        <translation>Cauchy</translation>
+    </message>
+    <message>
+        <source>None (least squares)</source>
+        <translation>None (least squares)</translation>
+    </message>
+    <message>
+        <source>Robust loss of the final fit, scaled by a MAD estimate of the noise: samples far beyond the noise (spikes, a knock) are down-weighted and counted as outliers.
+Huber: down-weights gently. Cauchy: more strongly.
+None: plain least squares, every sample weighs fully. The I1 objective is always least squares.</source>
+        <translation>Robust loss of the final fit, scaled by a MAD estimate of the noise: samples far beyond the noise (spikes, a knock) are down-weighted and counted as outliers.
+Huber: down-weights gently. Cauchy: more strongly.
+None: plain least squares, every sample weighs fully. The I1 objective is always least squares.</translation>
+    </message>
+    <message>
+        <source>Robust loss</source>
+        <translation>Robust loss</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>Off</translation>
+    </message>
+    <message>
+        <source>Held-out validation: the attitudes are split into this many folds, each refit without one fold and checked on it, so the report can say whether the fit generalises (overfitting) and how far it is above the noise floor.
+Off: no validation (faster on very long logs).</source>
+        <translation>Held-out validation: the attitudes are split into this many folds, each refit without one fold and checked on it, so the report can say whether the fit generalises (overfitting) and how far it is above the noise floor.
+Off: no validation (faster on very long logs).</translation>
+    </message>
+    <message>
+        <source>Validation folds</source>
+        <translation>Validation folds</translation>
     </message>
 </context>
 <context>

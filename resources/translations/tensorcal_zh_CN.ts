@@ -399,6 +399,10 @@
         <translation>留出 {quantity} 均方根 {held_out} {unit}：为噪声底（由估计的传感器噪声得 {floor} {unit}）的 {ratio} 倍：仍有模型误差</translation>
     </message>
     <message>
+        <source>held-out {quantity} RMS {held_out} {unit}: the noise floor is unknown (consecutive samples do not resolve the sensor noise: the attitude changes too much between samples); hold each attitude for a few samples, or turn slower, to measure it</source>
+        <translation>留出 {quantity} 均方根 {held_out} {unit}：噪声底未知（相邻样本分辨不出传感器噪声：样本间姿态变化过大）；每个姿态保持几个样本或转得更慢即可测得</translation>
+    </message>
+    <message>
         <source>no total field given (--field) and no f_ref column: F = {field} nT, the geometric-mean radius of the fitted ellipsoid (det P = 1: the sensor keeps its own mean gain), so the absolute scale of the sensor is not determined</source>
         <translation>未给出总场（--field）且无 f_ref 列：F = {field} nT，取拟合椭球的几何平均半径（det P = 1：传感器保持其自身平均增益），因此传感器的绝对标度未确定</translation>
     </message>
@@ -1163,6 +1167,34 @@
         <source>; stopped before converging</source>
         <translation>；未收敛即停止</translation>
     </message>
+    <message>
+        <source>Robust loss: %1, scaled by the MAD noise %2 %3</source>
+        <translation>稳健损失：%1，按 MAD 噪声 %2 %3 缩放</translation>
+    </message>
+    <message>
+        <source>Robust loss: none (least squares)</source>
+        <translation>稳健损失：无（最小二乘）</translation>
+    </message>
+    <message>
+        <source>Validation: %1 folds by attitude; in-sample RMS %2 %3, held out %4 %3</source>
+        <translation>验证：按姿态分 %1 折；样本内均方根 %2 %3，留出 %4 %3</translation>
+    </message>
+    <message>
+        <source>Validation: not run</source>
+        <translation>验证：未运行</translation>
+    </message>
+    <message>
+        <source>none</source>
+        <translation>无</translation>
+    </message>
+    <message>
+        <source>Huber</source>
+        <translation>Huber</translation>
+    </message>
+    <message>
+        <source>Cauchy</source>
+        <translation>Cauchy</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -1655,6 +1687,44 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
     <message>
         <source>I1 (the paper&apos;s)</source>
         <translation>I1（论文方法）</translation>
+    </message>
+    <message>
+        <source>Huber (default)</source>
+        <translation>Huber（默认）</translation>
+    </message>
+    <message>
+        <source>Cauchy</source>
+        <translation>Cauchy</translation>
+    </message>
+    <message>
+        <source>None (least squares)</source>
+        <translation>无（最小二乘）</translation>
+    </message>
+    <message>
+        <source>Robust loss of the final fit, scaled by a MAD estimate of the noise: samples far beyond the noise (spikes, a knock) are down-weighted and counted as outliers.
+Huber: down-weights gently. Cauchy: more strongly.
+None: plain least squares, every sample weighs fully. The I1 objective is always least squares.</source>
+        <translation>最终拟合的稳健损失，按噪声的 MAD 估计缩放：远超噪声的样本（尖峰、磕碰）被降权并计为离群点。
+Huber：温和降权。Cauchy：降权更强。
+无：普通最小二乘，每个样本全权重。I1 目标函数始终为最小二乘。</translation>
+    </message>
+    <message>
+        <source>Robust loss</source>
+        <translation>稳健损失</translation>
+    </message>
+    <message>
+        <source>Off</source>
+        <translation>关</translation>
+    </message>
+    <message>
+        <source>Held-out validation: the attitudes are split into this many folds, each refit without one fold and checked on it, so the report can say whether the fit generalises (overfitting) and how far it is above the noise floor.
+Off: no validation (faster on very long logs).</source>
+        <translation>留出验证：将姿态分成这么多折，每次去掉一折重新拟合并在该折上检验，报告据此说明拟合能否推广（过拟合）以及高出噪声底多少。
+关：不验证（很长的日志更快）。</translation>
+    </message>
+    <message>
+        <source>Validation folds</source>
+        <translation>验证折数</translation>
     </message>
 </context>
 <context>

@@ -11,6 +11,7 @@
 #include <QSettings>
 #include <QSpinBox>
 #include <QVBoxLayout>
+#include <algorithm>
 
 #include "calibrate/site_settings.h"
 #include "text/retranslate.h"
@@ -149,6 +150,29 @@ CalibSettingsWidget::CalibSettingsWidget(QWidget* parent) : QWidget(parent) {
     lm_iterations_->setRange(1, 10000);
     lm_iterations_->setToolTip(tr("Maximum Levenberg-Marquardt iterations."));
     solver_form->addRow(tr("LM iterations"), lm_iterations_);
+
+    loss_ = new QComboBox(solver_box);
+    loss_->setObjectName("loss");
+    loss_->addItem(tr("Huber (default)"), int(RobustLoss::Huber));
+    loss_->addItem(tr("Cauchy"), int(RobustLoss::Cauchy));
+    loss_->addItem(tr("None (least squares)"), int(RobustLoss::None));
+    loss_->setToolTip(
+        tr("Robust loss of the final fit, scaled by a MAD estimate of the noise: samples far "
+           "beyond the noise (spikes, a knock) are down-weighted and counted as outliers.\n"
+           "Huber: down-weights gently. Cauchy: more strongly.\nNone: plain least squares, "
+           "every sample weighs fully. The I1 objective is always least squares."));
+    solver_form->addRow(tr("Robust loss"), loss_);
+
+    folds_ = new QSpinBox(solver_box);
+    folds_->setObjectName("validation_folds");
+    folds_->setRange(1, 10);
+    folds_->setSpecialValueText(tr("Off"));
+    folds_->setToolTip(
+        tr("Held-out validation: the attitudes are split into this many folds, each refit "
+           "without one fold and checked on it, so the report can say whether the fit "
+           "generalises (overfitting) and how far it is above the noise floor.\nOff: no "
+           "validation (faster on very long logs)."));
+    solver_form->addRow(tr("Validation folds"), folds_);
     layout->addWidget(solver_box);
 
     auto* defaults = new QPushButton(tr("Restore defaults"), this);
@@ -158,7 +182,7 @@ CalibSettingsWidget::CalibSettingsWidget(QWidget* parent) : QWidget(parent) {
     layout->addStretch(1);
 
     restoreDefaults();
-    for (QComboBox* box : {model_, objective_, ct_residual_, pipeline_})
+    for (QComboBox* box : {model_, objective_, ct_residual_, pipeline_, loss_})
         connect(box, &QComboBox::currentIndexChanged, this, [this] {
             updateEnabled();
             emit changed();
@@ -167,7 +191,7 @@ CalibSettingsWidget::CalibSettingsWidget(QWidget* parent) : QWidget(parent) {
         updateEnabled();
         emit changed();
     });
-    for (QSpinBox* box : {population_, iterations_, seed_, lm_iterations_})
+    for (QSpinBox* box : {population_, iterations_, seed_, lm_iterations_, folds_})
         connect(box, &QSpinBox::valueChanged, this, &CalibSettingsWidget::changed);
     for (QDoubleSpinBox* box : {p_bound_, q_bound_})
         connect(box, &QDoubleSpinBox::valueChanged, this, &CalibSettingsWidget::changed);
@@ -188,6 +212,8 @@ CalibrationOptions CalibSettingsWidget::options() const {
     o.da.q_bound_nT = q_bound_->value();
     o.da.seed = static_cast<std::uint64_t>(seed_->value());
     o.lm.max_iterations = lm_iterations_->value();
+    o.loss = static_cast<RobustLoss>(loss_->currentData().toInt());
+    o.validation_folds = folds_->value() < 2 ? 0 : folds_->value();
     return o;
 }
 
@@ -203,6 +229,8 @@ void CalibSettingsWidget::setOptions(const CalibrationOptions& o) {
     q_bound_->setValue(o.da.q_bound_nT);
     seed_->setValue(static_cast<int>(o.da.seed));
     lm_iterations_->setValue(o.lm.max_iterations);
+    loss_->setCurrentIndex(comboIndexOf(loss_, int(o.loss)));
+    folds_->setValue(o.validation_folds < 2 ? 1 : std::min(o.validation_folds, folds_->maximum()));
     updateEnabled();
 }
 
@@ -258,6 +286,10 @@ void CalibSettingsWidget::load(QSettings& s) {
     o.da.q_bound_nT = s.value("solver/da_q_bound_nT", o.da.q_bound_nT).toDouble();
     o.da.seed = s.value("solver/seed", qulonglong(o.da.seed)).toULongLong();
     o.lm.max_iterations = s.value("solver/lm_iterations", o.lm.max_iterations).toInt();
+    RobustLoss loss{};
+    if (parseRobustLoss(s.value("solver/loss", toString(o.loss)).toString().toStdString(), &loss))
+        o.loss = loss;
+    o.validation_folds = s.value("solver/validation_folds", o.validation_folds).toInt();
     setOptions(o);
     site_->load(s);
 }
@@ -275,6 +307,8 @@ void CalibSettingsWidget::save(QSettings& s) const {
     s.setValue("solver/da_q_bound_nT", o.da.q_bound_nT);
     s.setValue("solver/seed", qulonglong(o.da.seed));
     s.setValue("solver/lm_iterations", o.lm.max_iterations);
+    s.setValue("solver/loss", toString(o.loss));
+    s.setValue("solver/validation_folds", o.validation_folds);
     site_->save(s);
 }
 

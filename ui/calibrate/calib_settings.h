@@ -51,6 +51,8 @@ class CalibSettingsWidget : public QWidget {
     QDoubleSpinBox* q_bound_ = nullptr;
     QSpinBox* seed_ = nullptr;
     QSpinBox* lm_iterations_ = nullptr;
+    QComboBox* loss_ = nullptr;
+    QSpinBox* folds_ = nullptr;  // 1 shows "Off" (no validation)
     SiteSettingsBox* site_ = nullptr;
 };
 

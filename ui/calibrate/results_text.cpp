@@ -180,6 +180,18 @@ QString stageName(const std::string& stage) {
     return QString::fromStdString(stage);
 }
 
+QString lossName(RobustLoss l) {
+    switch (l) {
+        case RobustLoss::None:
+            return QCoreApplication::translate("Results", "none");
+        case RobustLoss::Huber:
+            return QCoreApplication::translate("Results", "Huber");
+        case RobustLoss::Cauchy:
+            return QCoreApplication::translate("Results", "Cauchy");
+    }
+    return {};
+}
+
 QString ctResidualName(CtResidual r) {
     switch (r) {
         case CtResidual::Entries:
@@ -235,6 +247,24 @@ QStringList solverSummaryLines(const CalibrationResult& r) {
         out << QCoreApplication::translate("Results", "Why: %1").arg(pipelineReasonText(r));
     out << QCoreApplication::translate("Results", "Model: %1; objective: %2")
                .arg(modelName(r.model), objectiveWithResidual(r));
+    // The robust loss and the validation the settings asked for (the outliers: a warning).
+    const QString unit = QString::fromUtf8(r.model == ModelKind::Paper ? "nT/m" : "nT");
+    if (r.loss != RobustLoss::None)
+        out << QCoreApplication::translate("Results",
+                                           "Robust loss: %1, scaled by the MAD noise %2 %3")
+                   .arg(lossName(r.loss), num(r.robust_scale), unit);
+    else
+        out << QCoreApplication::translate("Results", "Robust loss: none (least squares)");
+    if (r.validation && r.validation->folds >= 2)
+        out << QCoreApplication::translate(
+                   "Results",
+                   "Validation: %1 folds by attitude; in-sample RMS %2 %3, held out %4 %3")
+                   .arg(r.validation->folds)
+                   .arg(num(r.validation->in_sample_rms),
+                        QString::fromStdString(r.validation->unit),
+                        num(r.validation->held_out_rms));
+    else
+        out << QCoreApplication::translate("Results", "Validation: not run");
     if (r.wall_seconds > 0.0)
         out << QCoreApplication::translate("Results", "Samples: %1; seed: %2; wall time: %3")
                    .arg(r.samples)

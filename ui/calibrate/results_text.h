@@ -40,6 +40,7 @@ QString objectiveName(const CalibrationResult& result);
 // "covariance") translated, any other id as it is.
 QString stageName(const std::string& stage);
 QString ctResidualName(CtResidual residual);  // "tensor entries", "per-sample C_T, the paper's"
+QString lossName(RobustLoss loss);            // "none", "Huber", "Cauchy"
 // The objective with the residual LM ran when it is ct: "C_T - c (residual: tensor entries)".
 QString objectiveWithResidual(const CalibrationResult& result);
 // "Model ...; objective ...; pipeline ..." in one line, for the parameter and compare views.

@@ -280,6 +280,12 @@ const Entry kTable[] = {
      QT_TRANSLATE_NOOP("Messages",
                        "held-out {quantity} RMS {held_out} {unit}: {ratio} times the noise floor "
                        "({floor} {unit} from the estimated sensor noise): model error remains")},
+    {MessageCode::CalNoiseFloorUnknown,
+     QT_TRANSLATE_NOOP("Messages",
+                       "held-out {quantity} RMS {held_out} {unit}: the noise floor is unknown "
+                       "(consecutive samples do not resolve the sensor noise: the attitude "
+                       "changes too much between samples); hold each attitude for a few "
+                       "samples, or turn slower, to measure it")},
     {MessageCode::CalFieldFromEllipsoid,
      QT_TRANSLATE_NOOP(
          "Messages",

@@ -169,7 +169,8 @@ struct ValidationSummary {
     double held_out_rms = 0.0;   // each sample's residual from the fit without its fold
     std::string unit;            // "nT/m" (tensor components) or "nT" (|B| - F)
     // The user's quantity: held-out C_T (paper model) or | |B| - F | (scalar), RMS, and the
-    // floor that the estimated sensor noise allows for it (same unit).
+    // floor that the estimated sensor noise allows for it (same unit; NaN when the log does
+    // not resolve the noise, e.g. a fresh attitude every sample: the floor is then unknown).
     std::string quantity;  // "C_T" or "|B| - F"
     double held_out_quantity_rms = 0.0;
     double noise_floor = 0.0;

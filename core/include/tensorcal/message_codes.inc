@@ -108,6 +108,11 @@ TENSORCAL_MESSAGE(CalNoiseFloor, "cal_noise_floor", Severity::Info,
 TENSORCAL_MESSAGE(CalAboveNoiseFloor, "cal_above_noise_floor", Severity::Warning,
                   "held-out {quantity} RMS {held_out} {unit}: {ratio} times the noise floor "
                   "({floor} {unit} from the estimated sensor noise): model error remains")
+TENSORCAL_MESSAGE(CalNoiseFloorUnknown, "cal_noise_floor_unknown", Severity::Info,
+                  "held-out {quantity} RMS {held_out} {unit}: the noise floor is unknown "
+                  "(consecutive samples do not resolve the sensor noise: the attitude changes "
+                  "too much between samples); hold each attitude for a few samples, or turn "
+                  "slower, to measure it")
 TENSORCAL_MESSAGE(CalFieldFromEllipsoid, "cal_field_from_ellipsoid", Severity::Warning,
                   "no total field given (--field) and no f_ref column: F = {field} nT, the "
                   "geometric-mean radius of the fitted ellipsoid (det P = 1: the sensor keeps "

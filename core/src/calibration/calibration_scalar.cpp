@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "calibration/calibration_internal.h"
@@ -174,7 +175,8 @@ std::optional<ValidationSummary> validateScalar(const CalibrationData& data, con
     v.quantity = "|B| - F";
     v.held_out_quantity_rms = v.held_out_rms;
     const double noise = readingNoise(data, sensor);
-    v.noise_floor = std::isfinite(noise) ? std::min(noise, v.in_sample_rms) : v.in_sample_rms;
+    v.noise_floor = std::isfinite(noise) ? std::min(noise, v.in_sample_rms)
+                                         : std::numeric_limits<double>::quiet_NaN();  // unknown
     return v;
 }
 

@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -46,27 +47,79 @@ FoldPlan attitudeFolds(const CalibrationData& data, int sensor, int K) {
     return plan;
 }
 
-double readingNoise(const CalibrationData& data, int sensor) {
+namespace {
+// 1.4826 median |d|, then again over the |d| within 4 times that: the jumps between dwells
+// that a short dwell lets into more than a few % of the windows no longer lift the median.
+double trimmedMadSigma(std::vector<double>& d) {
+    if (d.empty()) return std::numeric_limits<double>::quiet_NaN();
+    auto mid = d.begin() + long(d.size() / 2);
+    std::nth_element(d.begin(), mid, d.end());
+    const double first = 1.4826 * *mid;
+    const auto kept =
+        std::partition(d.begin(), d.end(), [&](double v) { return v <= 4.0 * first; });
+    if (kept == d.begin()) return first;
+    mid = d.begin() + (kept - d.begin()) / 2;
+    std::nth_element(d.begin(), mid, kept);
+    return 1.4826 * *mid;
+}
+}  // namespace
+
+std::array<double, kNoiseOrders> readingNoiseByOrder(const CalibrationData& data, int sensor) {
+    std::array<double, kNoiseOrders> out;
+    out.fill(std::numeric_limits<double>::quiet_NaN());
     const std::size_t n = data.measured_nT.size();
-    if (n < 10) return std::numeric_limits<double>::quiet_NaN();
     // At most ~20 000 evenly spaced differences: the median's relative error is then ~1 %,
     // and the cost stays flat on long logs.
-    const std::size_t stride = std::max<std::size_t>(1, (n - 2) / 20000);
-    std::vector<double> d2;
-    d2.reserve((n - 2) / stride + 1);
-    double var = 0.0;
-    for (int k = 0; k < 3; ++k) {
-        d2.clear();
-        for (std::size_t i = 1; i + 1 < n; i += stride)
-            d2.push_back(std::abs(data.measured_nT[i - 1][sensor](k) -
-                                  2.0 * data.measured_nT[i][sensor](k) +
-                                  data.measured_nT[i + 1][sensor](k)));
-        const auto mid = d2.begin() + long(d2.size() / 2);
-        std::nth_element(d2.begin(), mid, d2.end());
-        const double s = 1.4826 * *mid / std::sqrt(6.0);
-        var += s * s / 3.0;
+    const std::size_t stride = std::max<std::size_t>(1, n / 20000);
+    std::vector<double> dk;
+    for (int order = kMinNoiseOrder; order < kMinNoiseOrder + kNoiseOrders; ++order) {
+        if (n < std::size_t(order) + 10) break;
+        // (-1)^j C(order, j) and the variance factor sum C(order, j)^2 = C(2 order, order).
+        std::vector<double> c(std::size_t(order) + 1, 1.0);
+        for (int j = 1; j <= order; ++j)
+            c[std::size_t(j)] = -c[std::size_t(j - 1)] * (order - j + 1) / j;
+        double var_factor = 0.0;
+        for (double v : c) var_factor += v * v;
+        double var = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            dk.clear();
+            for (std::size_t i = 0; i + std::size_t(order) < n; i += stride) {
+                double d = 0.0;
+                for (int j = 0; j <= order; ++j)
+                    d += c[std::size_t(j)] * data.measured_nT[i + std::size_t(j)][sensor](k);
+                dk.push_back(std::abs(d));
+            }
+            var += trimmedMadSigma(dk) * trimmedMadSigma(dk) / (3.0 * var_factor);
+        }
+        out[std::size_t(order - kMinNoiseOrder)] = std::sqrt(var);
     }
-    return std::sqrt(var);
+    return out;
+}
+
+double readingNoise(const CalibrationData& data, int sensor) {
+    const std::array<double, kNoiseOrders> s = readingNoiseByOrder(data, sensor);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    // Consecutive samples must agree far better than the signal varies (RMS about the mean):
+    // on attitudes drawn afresh each sample every difference is signal, whatever its order.
+    const std::size_t n = data.measured_nT.size();
+    if (n < 2) return nan;
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const Readings& r : data.measured_nT) mean += r[sensor] / double(n);
+    double spread2 = 0.0;
+    for (const Readings& r : data.measured_nT)
+        spread2 += (r[sensor] - mean).squaredNorm() / (3.0 * double(n));
+    const double spread = std::sqrt(spread2);
+    // The lowest order after which a higher one no longer falls: the signal is gone there.
+    // Still falling at the highest order: the signal leaks into every order, no estimate.
+    for (int k = 0; k + 1 < kNoiseOrders; ++k) {
+        if (!std::isfinite(s[std::size_t(k)]) || !std::isfinite(s[std::size_t(k + 1)])) return nan;
+        if (s[std::size_t(k + 1)] * kNoiseOrderFall >= s[std::size_t(k)]) {
+            double best = s[std::size_t(k)];
+            for (int j = k + 1; j < kNoiseOrders; ++j) best = std::min(best, s[std::size_t(j)]);
+            return best < kNoiseSpreadRatio * spread ? best : nan;
+        }
+    }
+    return nan;
 }
 
 ValidationSummary kFold(const FoldPlan& plan, const std::vector<double>& in_e2, int p,
@@ -173,7 +226,11 @@ double paperNoiseFloor(const CalibrationData& data, double inv_Lx, double inv_Ly
     const double sy2 = (s[1] * s[1] + s[3] * s[3]) * inv_Ly * inv_Ly;
     const double from_diff = std::sqrt(5.0 * (sx2 + sy2));
     const double from_fit = std::sqrt(10.0) * in_sample_rms;
-    return std::isfinite(from_diff) ? std::min(from_diff, from_fit) : from_fit;
+    // The fit's own residual only ever lowers the floor (an overfit can hide noise); alone it
+    // would call any model "at the floor" of its own misfit, so without the model-free
+    // estimate the floor is unknown.
+    return std::isfinite(from_diff) ? std::min(from_diff, from_fit)
+                                    : std::numeric_limits<double>::quiet_NaN();
 }
 
 void warnValidation(CalibrationResult& r) {
@@ -195,7 +252,12 @@ void warnValidation(CalibrationResult& r) {
 namespace tensorcal {
 
 Message noiseFloorMessage(const ValidationSummary& v) {
-    const double ratio = v.noise_floor > 0 ? v.held_out_quantity_rms / v.noise_floor : 0.0;
+    if (!(v.noise_floor > 0.0))  // NaN: no model-free noise estimate (validation.h)
+        return makeMessage(MessageCode::CalNoiseFloorUnknown,
+                           {MessageArg::str("quantity", v.quantity),
+                            MessageArg::num("held_out", v.held_out_quantity_rms),
+                            MessageArg::str("unit", v.quantity_unit)});
+    const double ratio = v.held_out_quantity_rms / v.noise_floor;
     std::vector<MessageArg> args = {MessageArg::str("quantity", v.quantity),
                                     MessageArg::num("held_out", v.held_out_quantity_rms),
                                     MessageArg::num("floor", v.noise_floor),

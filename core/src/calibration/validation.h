@@ -8,12 +8,14 @@
 // robin in order of first appearance, so each fold spans the whole rotation.
 //
 // Noise floor: the held-out residual a perfect correction would still show, from the reading
-// noise of each sensor. That noise is the smaller of two estimates: the MAD of consecutive-sample
-// second differences (x[i-1] - 2 x[i] + x[i+1] has variance 6 sigma^2 for white noise; slow
-// rotation cancels, jumps between dwells are outliers to the MAD), and the in-sample residual
-// itself (an upper bound when attitudes change every sample). A perfect correction leaves C_T
-// with E[C_T^2] = 5 (sigma_x^2 + sigma_y^2), sigma_x^2 = (s1^2 + s3^2) / Lx^2 per tensor entry;
-// | |B| - F | keeps the reading noise along the field, sigma.
+// noise of each sensor estimated without any model: the MAD of k-th differences of consecutive
+// samples (readingNoise below: the smooth rotation cancels, dwell jumps are outliers to the
+// MAD). The in-sample residual may lower it (an overfit hides noise) but never stands in for
+// it: when the differences cannot resolve the noise the floor is unknown (NaN) and the verdict
+// says so. A perfect correction leaves C_T with E[C_T^2] = 5 (sigma_x^2 + sigma_y^2),
+// sigma_x^2 = (s1^2 + s3^2) / Lx^2 per tensor entry; | |B| - F | keeps the reading noise along
+// the field, sigma.
+#include <array>
 #include <functional>
 #include <vector>
 
@@ -31,7 +33,18 @@ struct FoldPlan {
 // Folds of attitude cells of `sensor`; folds = min(K, cells), 0 when fewer than 2 cells.
 FoldPlan attitudeFolds(const CalibrationData& data, int sensor, int K);
 
-// Reading noise of a sensor (nT per component) from second differences; NaN below 10 samples.
+// Reading noise of a sensor (nT per component, RMS over its 3 components) from the MAD of
+// k-th differences of consecutive samples, k = 1..6, each scaled by sqrt(C(2k, k)) (the
+// variance of a white-noise k-th difference); NaN where a log is too short for that order.
+// A k-th difference removes a polynomial of degree < k: a rotation of step theta per sample
+// leaves |B| (2 sin(theta / 2))^k of it, noise is left whole; dwells favour low orders.
+constexpr int kMinNoiseOrder = 1, kNoiseOrders = 6;
+std::array<double, kNoiseOrders> readingNoiseByOrder(const CalibrationData& data, int sensor);
+// The estimate: the smallest value from the first order on which the next order no longer
+// falls by kNoiseOrderFall (the signal is gone there). NaN, the noise unknown, when every
+// order still falls (the rotation too fast for the sample rate) or the estimate is not below
+// kNoiseSpreadRatio of the readings' own spread (attitudes drawn afresh each sample).
+constexpr double kNoiseOrderFall = 1.25, kNoiseSpreadRatio = 0.1;
 double readingNoise(const CalibrationData& data, int sensor);
 
 // The paper model's components fit: each fold refit by the weighted closed form (the final
@@ -41,7 +54,8 @@ ValidationSummary validatePaperComponents(const CalibrationData& data, const Pap
                                           const std::vector<int>& outliers, int K);
 
 // The held-out C_T a perfect correction would still show (see above): the smaller of the
-// reading-noise and the in-sample estimates. inv_Lx, inv_Ly: 1 / pair distance (1/m).
+// reading-noise and the in-sample estimates, NaN when the reading noise is unknown.
+// inv_Lx, inv_Ly: 1 / pair distance (1/m).
 double paperNoiseFloor(const CalibrationData& data, double inv_Lx, double inv_Ly,
                        double in_sample_rms);
 

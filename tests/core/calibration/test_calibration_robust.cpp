@@ -8,6 +8,7 @@
 #include <set>
 
 #include "../random_draw.h"
+#include "calibration/validation.h"
 #include "tensorcal/calibration.h"
 #include "tensorcal/simulation.h"
 
@@ -149,9 +150,75 @@ TEST(CalibrationValidation, WellPosedDataHeldOutMatchesInSample) {
     EXPECT_FALSE(hasMessage(r, MessageCode::CalOverfitting));
     // In-sample: the simulated noise in tensor units, sqrt(2) 0.1 nT / 0.2 m per component.
     EXPECT_NEAR(r.validation->in_sample_rms, std::sqrt(2.0) * 0.1 / 0.2, 0.05);
-    // The held-out C_T sits at the noise floor: random attitudes, so the floor comes from the
-    // residual (second differences see the attitude jumps), E[C_T^2] = 10 sigma^2.
+    // A fresh random attitude every sample: consecutive samples cannot resolve the noise, and
+    // the fit's own residual is no floor, so the verdict says the floor is unknown.
+    EXPECT_FALSE(r.validation->noise_floor > 0.0);
+    EXPECT_EQ(noiseFloorMessage(*r.validation).code, MessageCode::CalNoiseFloorUnknown);
+}
+
+// The noise floor comes from the readings, not from the fit (issue 13): the paper's schedule
+// (3 deg per sample), Table 1 errors, 0.1 nT noise.
+SimulationOptions paperNoisy() {
+    SimulationOptions so = paperScenario();
+    so.noise_nT = 0.1;
+    return so;
+}
+
+TEST(CalibrationValidation, CleanNoisyDataIsAtTheNoiseFloor) {
+    const CalibrationResult r = calibrate(
+        tensorcal::testing::calibrationData(simulate(paperNoisy())), CalibrationOptions{});
+    ASSERT_EQ(r.outcome, CalibrationOutcome::Calibrated) << r.status.message;
+    ASSERT_TRUE(r.validation);
+    // A perfect correction leaves E[C_T^2] = 10 sigma^2 / L^2 (validation.h): 2.24 nT/m.
+    EXPECT_NEAR(r.validation->noise_floor, std::sqrt(10.0) * 0.1 * std::sqrt(2.0) / 0.2, 0.2);
     EXPECT_EQ(noiseFloorMessage(*r.validation).code, MessageCode::CalNoiseFloor);
+}
+
+// A 15 -> 35 degC warm-up with 1-3 nT/degC offset drift, fitted without its temperature term:
+// held out ~150 nT/m. The in-sample residual is as large, so a floor taken from the fit would
+// read "at the noise floor"; the readings' own noise puts it ~65x above.
+TEST(CalibrationValidation, WarmUpWithoutTemperatureTermIsNotAtTheFloor) {
+    SimulationOptions so = paperNoisy();
+    so.temp_start_C = 15.0;
+    so.temp_end_C = 35.0;
+    so.temp_drift_nT_per_C = {
+        {1.0, -2.0, 1.5}, {2.0, 1.0, -1.0}, {-3.0, 1.0, 2.0}, {1.5, 2.5, -1.0}};
+    const CalibrationResult r =
+        calibrate(tensorcal::testing::calibrationData(simulate(so)), CalibrationOptions{});
+    ASSERT_TRUE(r.validation) << r.status.message;
+    EXPECT_GT(r.validation->held_out_quantity_rms, 50.0);
+    EXPECT_NEAR(r.validation->noise_floor, std::sqrt(10.0) * 0.1 * std::sqrt(2.0) / 0.2, 0.2);
+    const Message m = noiseFloorMessage(*r.validation);
+    EXPECT_EQ(m.code, MessageCode::CalAboveNoiseFloor);
+    EXPECT_TRUE(hasMessage(r, MessageCode::CalAboveNoiseFloor));
+}
+
+// Random attitudes held for 5 samples each: the differences inside the holds give the noise
+// (the jumps between holds are trimmed), so the floor is known again.
+TEST(CalibrationValidation, DwellsResolveTheNoise) {
+    SimulationOptions so = paperScenario();
+    so.schedule = AttitudeSchedule::Random;
+    so.orientations = 400;
+    so.samples_per_orientation = 5;
+    so.noise_nT = 0.1;
+    so.seed = 11;
+    const CalibrationData d = tensorcal::testing::calibrationData(simulate(so));
+    for (int s = 0; s < 4; ++s) EXPECT_NEAR(detail::readingNoise(d, s), 0.1, 0.01) << s;
+    const CalibrationResult r = calibrate(d, CalibrationOptions{});
+    ASSERT_TRUE(r.validation) << r.status.message;
+    EXPECT_EQ(noiseFloorMessage(*r.validation).code, MessageCode::CalNoiseFloor);
+}
+
+// Too fast for the sample rate (9 deg per sample): every order of difference still sees the
+// rotation, so the noise is unknown rather than overstated.
+TEST(CalibrationValidation, FastRotationLeavesTheNoiseUnknown) {
+    SimulationOptions so = paperNoisy();
+    so.orientations = 120;
+    const CalibrationData d = tensorcal::testing::calibrationData(simulate(so));
+    for (int s = 0; s < 4; ++s) EXPECT_TRUE(std::isnan(detail::readingNoise(d, s))) << s;
+    so.orientations = 3600;  // 0.3 deg per sample
+    const CalibrationData slow = tensorcal::testing::calibrationData(simulate(so));
+    for (int s = 0; s < 4; ++s) EXPECT_NEAR(detail::readingNoise(slow, s), 0.1, 0.01) << s;
 }
 
 // 12 random attitudes, 2 samples each, 2 nT noise, 9 scalar parameters: the fit follows the

@@ -64,16 +64,24 @@ double trimmedMadSigma(std::vector<double>& d) {
 }
 }  // namespace
 
-std::array<double, kNoiseOrders> readingNoiseByOrder(const CalibrationData& data, int sensor) {
-    std::array<double, kNoiseOrders> out;
-    out.fill(std::numeric_limits<double>::quiet_NaN());
-    const std::size_t n = data.measured_nT.size();
-    // At most ~20 000 evenly spaced differences: the median's relative error is then ~1 %,
-    // and the cost stays flat on long logs.
-    const std::size_t stride = std::max<std::size_t>(1, n / 20000);
+namespace {
+// One sensor's component series, contiguous, and the noise estimate of one difference order.
+struct NoiseSeries {
+    std::vector<double> x[3];
+    std::size_t n = 0, stride = 1;
     std::vector<double> dk;
-    for (int order = kMinNoiseOrder; order < kMinNoiseOrder + kNoiseOrders; ++order) {
-        if (n < std::size_t(order) + 10) break;
+
+    NoiseSeries(const CalibrationData& data, int sensor) : n(data.measured_nT.size()) {
+        // At most ~20 000 evenly spaced differences: the median's relative error is then
+        // ~1 %, and the cost stays flat on long logs.
+        stride = std::max<std::size_t>(1, n / 20000);
+        for (int k = 0; k < 3; ++k) {
+            x[k].resize(n);
+            for (std::size_t i = 0; i < n; ++i) x[k][i] = data.measured_nT[i][sensor](k);
+        }
+    }
+    double order(int order) {
+        if (n < std::size_t(order) + 10) return std::numeric_limits<double>::quiet_NaN();
         // (-1)^j C(order, j) and the variance factor sum C(order, j)^2 = C(2 order, order).
         std::vector<double> c(std::size_t(order) + 1, 1.0);
         for (int j = 1; j <= order; ++j)
@@ -85,39 +93,51 @@ std::array<double, kNoiseOrders> readingNoiseByOrder(const CalibrationData& data
             dk.clear();
             for (std::size_t i = 0; i + std::size_t(order) < n; i += stride) {
                 double d = 0.0;
-                for (int j = 0; j <= order; ++j)
-                    d += c[std::size_t(j)] * data.measured_nT[i + std::size_t(j)][sensor](k);
+                for (int j = 0; j <= order; ++j) d += c[std::size_t(j)] * x[k][i + std::size_t(j)];
                 dk.push_back(std::abs(d));
             }
-            var += trimmedMadSigma(dk) * trimmedMadSigma(dk) / (3.0 * var_factor);
+            const double s = trimmedMadSigma(dk);
+            var += s * s / (3.0 * var_factor);
         }
-        out[std::size_t(order - kMinNoiseOrder)] = std::sqrt(var);
+        return std::sqrt(var);
     }
+    double spread() const {  // RMS about the mean per component
+        double s2 = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            double mean = 0.0;
+            for (double v : x[k]) mean += v / double(n);
+            for (double v : x[k]) s2 += (v - mean) * (v - mean) / (3.0 * double(n));
+        }
+        return std::sqrt(s2);
+    }
+};
+}  // namespace
+
+std::array<double, kNoiseOrders> readingNoiseByOrder(const CalibrationData& data, int sensor) {
+    NoiseSeries series(data, sensor);
+    std::array<double, kNoiseOrders> out;
+    for (int k = 0; k < kNoiseOrders; ++k) out[std::size_t(k)] = series.order(kMinNoiseOrder + k);
     return out;
 }
 
 double readingNoise(const CalibrationData& data, int sensor) {
-    const std::array<double, kNoiseOrders> s = readingNoiseByOrder(data, sensor);
     const double nan = std::numeric_limits<double>::quiet_NaN();
-    // Consecutive samples must agree far better than the signal varies (RMS about the mean):
-    // on attitudes drawn afresh each sample every difference is signal, whatever its order.
-    const std::size_t n = data.measured_nT.size();
-    if (n < 2) return nan;
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const Readings& r : data.measured_nT) mean += r[sensor] / double(n);
-    double spread2 = 0.0;
-    for (const Readings& r : data.measured_nT)
-        spread2 += (r[sensor] - mean).squaredNorm() / (3.0 * double(n));
-    const double spread = std::sqrt(spread2);
-    // The lowest order after which a higher one no longer falls: the signal is gone there.
-    // Still falling at the highest order: the signal leaks into every order, no estimate.
-    for (int k = 0; k + 1 < kNoiseOrders; ++k) {
-        if (!std::isfinite(s[std::size_t(k)]) || !std::isfinite(s[std::size_t(k + 1)])) return nan;
-        if (s[std::size_t(k + 1)] * kNoiseOrderFall >= s[std::size_t(k)]) {
-            double best = s[std::size_t(k)];
-            for (int j = k + 1; j < kNoiseOrders; ++j) best = std::min(best, s[std::size_t(j)]);
-            return best < kNoiseSpreadRatio * spread ? best : nan;
+    if (data.measured_nT.size() < 2) return nan;
+    NoiseSeries series(data, sensor);
+    // The lowest order after which the next no longer falls: the signal is gone there (the
+    // orders are computed as needed). Still falling at the highest order: the signal leaks
+    // into every order, no estimate.
+    double prev = series.order(kMinNoiseOrder);
+    for (int k = 1; k < kNoiseOrders; ++k) {
+        const double next = series.order(kMinNoiseOrder + k);
+        if (!std::isfinite(prev) || !std::isfinite(next)) return nan;
+        if (next * kNoiseOrderFall >= prev) {
+            // Consecutive samples must agree far better than the signal varies: on attitudes
+            // drawn afresh each sample every difference is signal, whatever its order.
+            const double best = std::min(prev, next);
+            return best < kNoiseSpreadRatio * series.spread() ? best : nan;
         }
+        prev = next;
     }
     return nan;
 }

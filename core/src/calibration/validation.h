@@ -40,8 +40,8 @@ FoldPlan attitudeFolds(const CalibrationData& data, int sensor, int K);
 // leaves |B| (2 sin(theta / 2))^k of it, noise is left whole; dwells favour low orders.
 constexpr int kMinNoiseOrder = 1, kNoiseOrders = 6;
 std::array<double, kNoiseOrders> readingNoiseByOrder(const CalibrationData& data, int sensor);
-// The estimate: the smallest value from the first order on which the next order no longer
-// falls by kNoiseOrderFall (the signal is gone there). NaN, the noise unknown, when every
+// The estimate: the smaller of the first order on which the next no longer falls by
+// kNoiseOrderFall (the signal is gone there) and that next one. NaN, the noise unknown, when every
 // order still falls (the rotation too fast for the sample rate) or the estimate is not below
 // kNoiseSpreadRatio of the readings' own spread (attitudes drawn afresh each sample).
 constexpr double kNoiseOrderFall = 1.25, kNoiseSpreadRatio = 0.1;

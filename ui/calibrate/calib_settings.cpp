@@ -390,6 +390,22 @@ void CalibSettingsWidget::retranslateUi() {
     label(seed_, tr("Seed"));
     lm_iterations_->setToolTip(tr("Maximum Levenberg-Marquardt iterations."));
     label(lm_iterations_, tr("LM iterations"));
+    loss_->setItemText(0, tr("Huber (default)"));
+    loss_->setItemText(1, tr("Cauchy"));
+    loss_->setItemText(2, tr("None (least squares)"));
+    loss_->setToolTip(
+        tr("Robust loss of the final fit, scaled by a MAD estimate of the noise: samples far "
+           "beyond the noise (spikes, a knock) are down-weighted and counted as outliers.\n"
+           "Huber: down-weights gently. Cauchy: more strongly.\nNone: plain least squares, "
+           "every sample weighs fully. The I1 objective is always least squares."));
+    label(loss_, tr("Robust loss"));
+    folds_->setSpecialValueText(tr("Off"));
+    folds_->setToolTip(
+        tr("Held-out validation: the attitudes are split into this many folds, each refit "
+           "without one fold and checked on it, so the report can say whether the fit "
+           "generalises (overfitting) and how far it is above the noise floor.\nOff: no "
+           "validation (faster on very long logs)."));
+    label(folds_, tr("Validation folds"));
     for (auto* b : findChildren<QPushButton*>(QString(), Qt::FindDirectChildrenOnly)) {
         b->setText(tr("Restore defaults"));
         b->setToolTip(tr("Set every solver setting back to its default."));

@@ -4,6 +4,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/QR>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -46,27 +47,99 @@ FoldPlan attitudeFolds(const CalibrationData& data, int sensor, int K) {
     return plan;
 }
 
-double readingNoise(const CalibrationData& data, int sensor) {
-    const std::size_t n = data.measured_nT.size();
-    if (n < 10) return std::numeric_limits<double>::quiet_NaN();
-    // At most ~20 000 evenly spaced differences: the median's relative error is then ~1 %,
-    // and the cost stays flat on long logs.
-    const std::size_t stride = std::max<std::size_t>(1, (n - 2) / 20000);
-    std::vector<double> d2;
-    d2.reserve((n - 2) / stride + 1);
-    double var = 0.0;
-    for (int k = 0; k < 3; ++k) {
-        d2.clear();
-        for (std::size_t i = 1; i + 1 < n; i += stride)
-            d2.push_back(std::abs(data.measured_nT[i - 1][sensor](k) -
-                                  2.0 * data.measured_nT[i][sensor](k) +
-                                  data.measured_nT[i + 1][sensor](k)));
-        const auto mid = d2.begin() + long(d2.size() / 2);
-        std::nth_element(d2.begin(), mid, d2.end());
-        const double s = 1.4826 * *mid / std::sqrt(6.0);
-        var += s * s / 3.0;
+namespace {
+// 1.4826 median |d|, then again over the |d| within 4 times that: the jumps between dwells
+// that a short dwell lets into more than a few % of the windows no longer lift the median.
+double trimmedMadSigma(std::vector<double>& d) {
+    if (d.empty()) return std::numeric_limits<double>::quiet_NaN();
+    auto mid = d.begin() + long(d.size() / 2);
+    std::nth_element(d.begin(), mid, d.end());
+    const double first = 1.4826 * *mid;
+    const auto kept =
+        std::partition(d.begin(), d.end(), [&](double v) { return v <= 4.0 * first; });
+    if (kept == d.begin()) return first;
+    mid = d.begin() + (kept - d.begin()) / 2;
+    std::nth_element(d.begin(), mid, kept);
+    return 1.4826 * *mid;
+}
+}  // namespace
+
+namespace {
+// One sensor's component series, contiguous, and the noise estimate of one difference order.
+struct NoiseSeries {
+    std::vector<double> x[3];
+    std::size_t n = 0, stride = 1;
+    std::vector<double> dk;
+
+    NoiseSeries(const CalibrationData& data, int sensor) : n(data.measured_nT.size()) {
+        // At most ~20 000 evenly spaced differences: the median's relative error is then
+        // ~1 %, and the cost stays flat on long logs.
+        stride = std::max<std::size_t>(1, n / 20000);
+        for (int k = 0; k < 3; ++k) {
+            x[k].resize(n);
+            for (std::size_t i = 0; i < n; ++i) x[k][i] = data.measured_nT[i][sensor](k);
+        }
     }
-    return std::sqrt(var);
+    double order(int order) {
+        if (n < std::size_t(order) + 10) return std::numeric_limits<double>::quiet_NaN();
+        // (-1)^j C(order, j) and the variance factor sum C(order, j)^2 = C(2 order, order).
+        std::vector<double> c(std::size_t(order) + 1, 1.0);
+        for (int j = 1; j <= order; ++j)
+            c[std::size_t(j)] = -c[std::size_t(j - 1)] * (order - j + 1) / j;
+        double var_factor = 0.0;
+        for (double v : c) var_factor += v * v;
+        double var = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            dk.clear();
+            for (std::size_t i = 0; i + std::size_t(order) < n; i += stride) {
+                double d = 0.0;
+                for (int j = 0; j <= order; ++j) d += c[std::size_t(j)] * x[k][i + std::size_t(j)];
+                dk.push_back(std::abs(d));
+            }
+            const double s = trimmedMadSigma(dk);
+            var += s * s / (3.0 * var_factor);
+        }
+        return std::sqrt(var);
+    }
+    double spread() const {  // RMS about the mean per component
+        double s2 = 0.0;
+        for (int k = 0; k < 3; ++k) {
+            double mean = 0.0;
+            for (double v : x[k]) mean += v / double(n);
+            for (double v : x[k]) s2 += (v - mean) * (v - mean) / (3.0 * double(n));
+        }
+        return std::sqrt(s2);
+    }
+};
+}  // namespace
+
+std::array<double, kNoiseOrders> readingNoiseByOrder(const CalibrationData& data, int sensor) {
+    NoiseSeries series(data, sensor);
+    std::array<double, kNoiseOrders> out;
+    for (int k = 0; k < kNoiseOrders; ++k) out[std::size_t(k)] = series.order(kMinNoiseOrder + k);
+    return out;
+}
+
+double readingNoise(const CalibrationData& data, int sensor) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    if (data.measured_nT.size() < 2) return nan;
+    NoiseSeries series(data, sensor);
+    // The lowest order after which the next no longer falls: the signal is gone there (the
+    // orders are computed as needed). Still falling at the highest order: the signal leaks
+    // into every order, no estimate.
+    double prev = series.order(kMinNoiseOrder);
+    for (int k = 1; k < kNoiseOrders; ++k) {
+        const double next = series.order(kMinNoiseOrder + k);
+        if (!std::isfinite(prev) || !std::isfinite(next)) return nan;
+        if (next * kNoiseOrderFall >= prev) {
+            // Consecutive samples must agree far better than the signal varies: on attitudes
+            // drawn afresh each sample every difference is signal, whatever its order.
+            const double best = std::min(prev, next);
+            return best < kNoiseSpreadRatio * series.spread() ? best : nan;
+        }
+        prev = next;
+    }
+    return nan;
 }
 
 ValidationSummary kFold(const FoldPlan& plan, const std::vector<double>& in_e2, int p,
@@ -173,7 +246,11 @@ double paperNoiseFloor(const CalibrationData& data, double inv_Lx, double inv_Ly
     const double sy2 = (s[1] * s[1] + s[3] * s[3]) * inv_Ly * inv_Ly;
     const double from_diff = std::sqrt(5.0 * (sx2 + sy2));
     const double from_fit = std::sqrt(10.0) * in_sample_rms;
-    return std::isfinite(from_diff) ? std::min(from_diff, from_fit) : from_fit;
+    // The fit's own residual only ever lowers the floor (an overfit can hide noise); alone it
+    // would call any model "at the floor" of its own misfit, so without the model-free
+    // estimate the floor is unknown.
+    return std::isfinite(from_diff) ? std::min(from_diff, from_fit)
+                                    : std::numeric_limits<double>::quiet_NaN();
 }
 
 void warnValidation(CalibrationResult& r) {
@@ -195,7 +272,12 @@ void warnValidation(CalibrationResult& r) {
 namespace tensorcal {
 
 Message noiseFloorMessage(const ValidationSummary& v) {
-    const double ratio = v.noise_floor > 0 ? v.held_out_quantity_rms / v.noise_floor : 0.0;
+    if (!(v.noise_floor > 0.0))  // NaN: no model-free noise estimate (validation.h)
+        return makeMessage(MessageCode::CalNoiseFloorUnknown,
+                           {MessageArg::str("quantity", v.quantity),
+                            MessageArg::num("held_out", v.held_out_quantity_rms),
+                            MessageArg::str("unit", v.quantity_unit)});
+    const double ratio = v.held_out_quantity_rms / v.noise_floor;
     std::vector<MessageArg> args = {MessageArg::str("quantity", v.quantity),
                                     MessageArg::num("held_out", v.held_out_quantity_rms),
                                     MessageArg::num("floor", v.noise_floor),

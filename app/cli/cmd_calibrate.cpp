@@ -148,6 +148,15 @@ void printSummary(const CalibrationResult& r) {
         printStats("|B|-F before", r.field_before, "nT");
         printStats("|B|-F after", r.field_after, "nT");
     }
+    if (r.field) {
+        // The F the fit used, as data (also "field" in the calibration file).
+        const char* why = r.field->source == FieldSource::Given       ? "given by --field"
+                          : r.field->source == FieldSource::Reference ? "mean of the f_ref column"
+                                                                      : "fitted ellipsoid's "
+                                                                        "geometric-mean radius";
+        std::cout << "  field F = " << std::setprecision(8) << r.field->F_nT << " nT (source "
+                  << toString(r.field->source) << ": " << why << ")\n";
+    }
     std::cout << "  parameter          value            sd\n";
     for (const Parameter& p : r.parameters)
         std::cout << "  " << std::left << std::setw(10) << p.name << std::right << std::setw(18)

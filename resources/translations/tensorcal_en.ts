@@ -533,6 +533,14 @@
         <source>offset B0 (x, y, z), nT</source>
         <translation>offset B0 (x, y, z), nT</translation>
     </message>
+    <message>
+        <source>0 (fixed: upper-triangular P)</source>
+        <translation>0 (fixed: upper-triangular P)</translation>
+    </message>
+    <message>
+        <source>not observable from |B|</source>
+        <translation>not observable from |B|</translation>
+    </message>
 </context>
 <context>
     <name>PositioningRows</name>
@@ -940,6 +948,18 @@
     <message>
         <source>Data preparation</source>
         <translation>Data preparation</translation>
+    </message>
+    <message>
+        <source>Three-axis magnetometer, one sensor</source>
+        <translation>Three-axis magnetometer, one sensor</translation>
+    </message>
+    <message>
+        <source>The log holds %1 samples, %2 of them used. The %3 model was fitted by the %4 pipeline%5: the length of the corrected reading, |P B + Q|, is fitted to the total field F, so | |B| - F | after correction measures what is left of the sensor&apos;s scale, non-orthogonality and offset errors. Its rotation is not observable from |B|.</source>
+        <translation>The log holds %1 samples, %2 of them used. The %3 model was fitted by the %4 pipeline%5: the length of the corrected reading, |P B + Q|, is fitted to the total field F, so | |B| - F | after correction measures what is left of the sensor&apos;s scale, non-orthogonality and offset errors. Its rotation is not observable from |B|.</translation>
+    </message>
+    <message>
+        <source>Distribution of | |B| - F |</source>
+        <translation>Distribution of | |B| - F |</translation>
     </message>
 </context>
 <context>
@@ -2673,6 +2693,10 @@ used</translation>
         <source>%L1 samples</source>
         <translation>%L1 samples</translation>
     </message>
+    <message>
+        <source>| |B| - F | (total field error, nT)</source>
+        <translation>| |B| - F | (total field error, nT)</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::SerialControls</name>
@@ -3029,6 +3053,25 @@ used</translation>
     <message>
         <source>Written into the session log, the calibration file and the report. Remembered for each instrument.</source>
         <translation>Written into the session log, the calibration file and the report. Remembered for each instrument.</translation>
+    </message>
+</context>
+<context>
+    <name>FieldText</name>
+    <message>
+        <source>given (--field or the settings)</source>
+        <translation>given (--field or the settings)</translation>
+    </message>
+    <message>
+        <source>the log&apos;s f_ref column (mean over the samples)</source>
+        <translation>the log&apos;s f_ref column (mean over the samples)</translation>
+    </message>
+    <message>
+        <source>the fitted ellipsoid&apos;s geometric-mean radius (no field given: the absolute scale is not determined)</source>
+        <translation>the fitted ellipsoid&apos;s geometric-mean radius (no field given: the absolute scale is not determined)</translation>
+    </message>
+    <message>
+        <source>Total field F = %1 nT, source: %2</source>
+        <translation>Total field F = %1 nT, source: %2</translation>
     </message>
 </context>
 </TS>

@@ -537,6 +537,14 @@
         <source>Site</source>
         <translation>场地</translation>
     </message>
+    <message>
+        <source>0 (fixed: upper-triangular P)</source>
+        <translation>0（固定：P 为上三角）</translation>
+    </message>
+    <message>
+        <source>not observable from |B|</source>
+        <translation>无法由 |B| 观测</translation>
+    </message>
 </context>
 <context>
     <name>PositioningRows</name>
@@ -972,6 +980,18 @@
     <message>
         <source>The site&apos;s own gradient was estimated with the sensors (see Site gradient and temperature terms): C_T after correction is of the measured tensor minus the modelled site gradient.</source>
         <translation>场地自身的梯度已与传感器一起估计（见“场地梯度与温度项”）：校正后的 C_T 为测量张量减去模型化场地梯度后的值。</translation>
+    </message>
+    <message>
+        <source>Three-axis magnetometer, one sensor</source>
+        <translation>三轴磁强计，单个传感器</translation>
+    </message>
+    <message>
+        <source>The log holds %1 samples, %2 of them used. The %3 model was fitted by the %4 pipeline%5: the length of the corrected reading, |P B + Q|, is fitted to the total field F, so | |B| - F | after correction measures what is left of the sensor&apos;s scale, non-orthogonality and offset errors. Its rotation is not observable from |B|.</source>
+        <translation>日志共有 %1 个样本，其中 %2 个被使用。以 %4 流程拟合 %3 模型%5：将校正后读数的模长 |P B + Q| 拟合到总场 F，因此校正后的 | |B| - F | 衡量传感器标度、非正交和零偏误差的剩余部分。其旋转无法由 |B| 观测。</translation>
+    </message>
+    <message>
+        <source>Distribution of | |B| - F |</source>
+        <translation>| |B| - F | 的分布</translation>
     </message>
 </context>
 <context>
@@ -2736,6 +2756,10 @@ used</source>
         <source>%L1 samples</source>
         <translation>%L1 个样本</translation>
     </message>
+    <message>
+        <source>| |B| - F | (total field error, nT)</source>
+        <translation>| |B| - F |（总场误差，nT）</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::SerialControls</name>
@@ -3227,6 +3251,25 @@ Needs a temp_C (or temp1_C..temp4_C) column and a span of at least 2 °C (a warm
     <message>
         <source>Written into the session log, the calibration file and the report. Remembered for each instrument.</source>
         <translation>写入会话记录、校正文件和报告。按仪器分别记住。</translation>
+    </message>
+</context>
+<context>
+    <name>FieldText</name>
+    <message>
+        <source>given (--field or the settings)</source>
+        <translation>给定（--field 或设置）</translation>
+    </message>
+    <message>
+        <source>the log&apos;s f_ref column (mean over the samples)</source>
+        <translation>日志的 f_ref 列（各样本的均值）</translation>
+    </message>
+    <message>
+        <source>the fitted ellipsoid&apos;s geometric-mean radius (no field given: the absolute scale is not determined)</source>
+        <translation>拟合椭球的几何平均半径（未给定总场：绝对标度不确定）</translation>
+    </message>
+    <message>
+        <source>Total field F = %1 nT, source: %2</source>
+        <translation>总场 F = %1 nT，来源：%2</translation>
     </message>
 </context>
 </TS>

@@ -11,6 +11,12 @@ namespace {
 bool sdKnown(const CalibrationResult& r, int s) {
     return s < int(r.correction_sd.sensors.size());
 }
+
+// The scalar fit's sensor (every sensor of the scalar model, sensor 1 of the full model):
+// P is upper-triangular by construction, and its rotation is not observable from |B|.
+bool scalarFitted(const CalibrationResult& r, int s) {
+    return r.model == ModelKind::Scalar || (r.model == ModelKind::Full && s == 0);
+}
 }  // namespace
 
 std::vector<int> estimatedSensors(const CalibrationResult& result) {
@@ -43,7 +49,12 @@ std::vector<ParamRow> correctionRows(const CalibrationResult& result) {
             for (int k = 0; k < 3; ++k) {
                 const double sd =
                     has_sd ? result.correction_sd.sensors[std::size_t(s)].P(r, k) : std::nan("");
-                row.cells[std::size_t(k)] = valueWithSd(c.P(r, k), sd, 6);
+                // A structural zero is no estimate: "0.000000 ± 0" would claim one.
+                const bool fixed = scalarFitted(result, s) && r > k && c.P(r, k) == 0.0;
+                row.cells[std::size_t(k)] =
+                    fixed
+                        ? QCoreApplication::translate("ParamRows", "0 (fixed: upper-triangular P)")
+                        : valueWithSd(c.P(r, k), sd, 6);
             }
             rows.push_back(row);
         }
@@ -113,8 +124,11 @@ std::vector<ParamRow> physicalRows(const CalibrationResult& result) {
         rows.push_back(
             {s, QCoreApplication::translate("ParamRows", "non-orthogonality (xy, xz, yz), deg"),
              cells(e.nonorthogonality_deg, sd.nonorthogonality_deg, 4)});
+        const QString hidden = QCoreApplication::translate("ParamRows", "not observable from |B|");
         rows.push_back({s, QCoreApplication::translate("ParamRows", "misalignment (x, y, z), deg"),
-                        cells(e.misalignment_deg, sd.misalignment_deg, 4)});
+                        scalarFitted(result, s)
+                            ? std::array<QString, 3>{hidden, hidden, hidden}
+                            : cells(e.misalignment_deg, sd.misalignment_deg, 4)});
         rows.push_back({s, QCoreApplication::translate("ParamRows", "offset B0 (x, y, z), nT"),
                         cells(e.offset_nT, sd.offset_nT, 2)});
     }

@@ -169,10 +169,10 @@ InvariantPlot::InvariantPlot(QWidget* parent) : QwtPlot(parent) {
 
 void InvariantPlot::retranslateUi() {
     if (own_titles_) return;  // its owner names it (the Apply tab) and re-sets the names
-    setPlotTitle(this,
-                 has_series_
-                     ? tr("%1 per sample, before and after correction").arg(invariantName(kind_))
-                     : tr("Invariant per sample"));
+    setPlotTitle(this, has_series_
+                           ? tr("%1 per sample, before and after correction")
+                                 .arg(value_name_.isEmpty() ? invariantName(kind_) : value_name_)
+                           : tr("Invariant per sample"));
     setAxisTitle(QwtPlot::xBottom, tr("sample"));
     before_->setTitle(tr("before"));
     after_->setTitle(tr("after"));
@@ -182,17 +182,25 @@ void InvariantPlot::retranslateUi() {
 void InvariantPlot::setSeries(const std::vector<Invariants>& before,
                               const std::vector<Invariants>& after, InvariantKind kind) {
     kind_ = kind;
+    setValues(invariantColumn(before, kind), invariantColumn(after, kind), invariantName(kind),
+              invariantUnit(kind));
+    value_name_.clear();  // an invariant: retranslateUi() names it from kind_
+}
+
+void InvariantPlot::setValues(const std::vector<double>& before, const std::vector<double>& after,
+                              const QString& name, const QString& unit) {
     has_series_ = true;
+    value_name_ = name;
     double lo = INFINITY, hi = 0.0;
     std::vector<double> x, y;
-    logSeries(invariantColumn(before, kind), &x, &y, &lo, &hi);
+    logSeries(before, &x, &y, &lo, &hi);
     before_->setSamples(x.data(), y.data(), int(x.size()));
-    logSeries(invariantColumn(after, kind), &x, &y, &lo, &hi);
+    logSeries(after, &x, &y, &lo, &hi);
     after_->setSamples(x.data(), y.data(), int(x.size()));
-    setAxisTitle(QwtPlot::yLeft, QString("%1 (%2)").arg(invariantName(kind), invariantUnit(kind)));
+    setAxisTitle(QwtPlot::yLeft, QString("%1 (%2)").arg(name, unit));
     // Wraps in a narrow pane (1024 px) instead of losing both ends.
     QwtText title = this->title();  // keeps styleLogPlot's font
-    title.setText(tr("%1 per sample, before and after correction").arg(invariantName(kind)));
+    title.setText(tr("%1 per sample, before and after correction").arg(name));
     title.setRenderFlags(Qt::AlignCenter | Qt::TextWordWrap);
     setTitle(title);
     setAxisScale(QwtPlot::xBottom, 0.0, double(std::max<std::size_t>(before.size(), 1)) + 1.0);

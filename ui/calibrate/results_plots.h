@@ -42,6 +42,9 @@ class InvariantPlot : public QwtPlot {
     // |value| per sample; zeros are drawn at the floor of the axis, so a perfect fit shows.
     void setSeries(const std::vector<Invariants>& before, const std::vector<Invariants>& after,
                    InvariantKind kind);
+    // Any per-sample quantity (|value| drawn), e.g. | |B| - F | in nT for a scalar fit.
+    void setValues(const std::vector<double>& before, const std::vector<double>& after,
+                   const QString& name, const QString& unit);
     void clearSeries();
     void setCurveTitles(const QString& before, const QString& after);
 
@@ -52,6 +55,7 @@ class InvariantPlot : public QwtPlot {
     QwtPlotCurve* after_ = nullptr;
     InvariantKind kind_ = InvariantKind::CT;
     bool has_series_ = false;
+    QString value_name_;       // setValues()'s quantity (e.g. | |B| - F |); empty for an invariant
     bool own_titles_ = false;  // setCurveTitles() was called: its caller re-sets the titles
 };
 

@@ -6,17 +6,44 @@
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QListView>
 #include <QPlainTextEdit>
 #include <QSplitter>
+#include <QStandardItemModel>
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include "calibrate/field_text.h"
 #include "calibrate/results_text.h"
 #include "calibrate/site_rows.h"
 #include "text/retranslate.h"
 #include "widgets/histogram_plot.h"
 
 namespace tensorcal::ui {
+namespace {
+// The selector's entry for the total field error (scalar and full models), beside the kinds.
+constexpr int kFieldEntry = 100;
+
+// Offers only the quantities the result has: the invariants need a tensor, | |B| - F | a
+// scalar or full fit. A hidden entry is also disabled, so the wheel skips it.
+void offerAvailable(QComboBox* kind, bool tensor, bool field) {
+    auto* model = qobject_cast<QStandardItemModel*>(kind->model());
+    auto* view = qobject_cast<QListView*>(kind->view());
+    int first = -1;
+    for (int i = 0; i < kind->count(); ++i) {
+        const bool on = kind->itemData(i).toInt() == kFieldEntry ? field : tensor;
+        if (model) model->item(i)->setEnabled(on);
+        if (view) view->setRowHidden(i, !on);
+        if (on && first < 0) first = i;
+    }
+    const int current = kind->currentIndex();
+    const bool current_on = current >= 0 && model && model->item(current)->isEnabled();
+    if (!current_on && first >= 0) {
+        const QSignalBlocker block(kind);
+        kind->setCurrentIndex(first);
+    }
+}
+}  // namespace
 
 ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
     setObjectName("ResultsView");
@@ -38,6 +65,7 @@ ResultsView::ResultsView(QWidget* parent) : QWidget(parent) {
     kind_->setObjectName("invariantKind");
     for (InvariantKind k : {InvariantKind::CT, InvariantKind::I1, InvariantKind::I2})
         kind_->addItem(QString(), int(k));
+    kind_->addItem(QString(), kFieldEntry);
     kind_row->addWidget(kind_);
     kind_row->addStretch(1);
     plots_layout->addLayout(kind_row);
@@ -92,6 +120,7 @@ void ResultsView::retranslateUi() {
     kind_->setItemText(0, tr("C_T (tensor norm)"));
     kind_->setItemText(1, tr("|I1| (second invariant)"));
     kind_->setItemText(2, tr("|I2| (determinant)"));
+    kind_->setItemText(3, tr("| |B| - F | (total field error, nT)"));
     kind_->setToolTip(
         tr("Which rotation invariant to plot. In a uniform field all are 0 for a "
            "perfectly calibrated array."));
@@ -136,12 +165,22 @@ void ResultsView::refresh() {
     banner_->setStyleSheet(QString("QLabel { padding: 8px; color: white; background: %1; }")
                                .arg(outcomeColour(outcome)));
 
-    const auto kind = static_cast<InvariantKind>(kind_->currentData().toInt());
-    const std::vector<double> before = invariantColumn(r.before, kind);
-    const std::vector<double> after = invariantColumn(r.after, kind);
-    invariant_plot_->setSeries(r.before, r.after, kind);
-    const QString quantity = QString("%1 (%2)").arg(invariantName(kind), invariantUnit(kind));
-    histogram_->setValues(before, after, quantity);
+    offerAvailable(kind_, !r.before.empty(), hasFieldSeries(r));
+    // The scalar model has no tensor: its plots and table are the total field error.
+    const bool field_only = kind_->currentData().toInt() == kFieldEntry;
+    const auto kind =
+        field_only ? InvariantKind::CT : static_cast<InvariantKind>(kind_->currentData().toInt());
+    const std::vector<double> before =
+        field_only ? fieldErrorColumn(r, false) : invariantColumn(r.before, kind);
+    const std::vector<double> after =
+        field_only ? fieldErrorColumn(r, true) : invariantColumn(r.after, kind);
+    const QString name = field_only ? fieldErrorName() : invariantName(kind);
+    const QString unit = field_only ? fieldErrorUnit() : invariantUnit(kind);
+    if (field_only)
+        invariant_plot_->setValues(before, after, name, unit);
+    else
+        invariant_plot_->setSeries(r.before, r.after, kind);
+    histogram_->setValues(before, after, QString("%1 (%2)").arg(name, unit));
     const bool temps = !r.sample_temp_C.empty() && r.sample_temp_C.size() == r.after.size();
     if (temps)
         temperature_->setSeries(r.sample_temp_C, r.before, r.after);
@@ -150,12 +189,9 @@ void ResultsView::refresh() {
     if (!temps) lower_->setCurrentIndex(0);
     lower_->setTabEnabled(1, temps);
 
-    // The scalar model has no tensor: its table is the total field error | |B| - F |.
-    const bool field_only =
-        r.before.empty() && (r.field_before.max > 0.0 || r.field_after.max > 0.0);
     const ResidualStats sb = field_only ? r.field_before : statsOf(before);
     const ResidualStats sa = field_only ? r.field_after : statsOf(after);
-    const std::size_t shown = field_only ? std::size_t(std::max(0, r.samples)) : before.size();
+    const std::size_t shown = before.size();
     auto row = [](const QString& name, double b, double a) {
         // A narrow column must not break a number in two ("4." over "493"): Qt's rich text
         // ignores the nowrap attribute but honours the CSS property.
@@ -167,8 +203,7 @@ void ResultsView::refresh() {
     QString html = QString(
                        "<b>%1</b> (%2), %3<table cellspacing='6'>"
                        "<tr><th></th><th>%4</th><th>%5</th></tr>")
-                       .arg(field_only ? QStringLiteral("| |B| - F |") : invariantName(kind),
-                            field_only ? QStringLiteral("nT") : invariantUnit(kind))
+                       .arg(name, unit)
                        .arg(shown == 1 ? tr("1 sample") : tr("%L1 samples").arg(shown))
                        .arg(tr("before"), tr("after"));
     html += row(tr("max"), sb.max, sa.max) + row(tr("RMS"), sb.rms, sa.rms) +
@@ -179,6 +214,7 @@ void ResultsView::refresh() {
     if (!field_only && (r.field_before.max > 0.0 || r.field_after.max > 0.0))
         html += "<br>" + tr("Total field error | |B| - F |: before %1, after %2")
                              .arg(statsLine(r.field_before, "nT"), statsLine(r.field_after, "nT"));
+    if (r.field) html += "<br>" + fieldUsedText(r).toHtmlEscaped();
     // The site terms: the site's own C_T beside the residual, and what the residual is of.
     const QStringList site = siteSummaryLines(r);
     if (!site.isEmpty()) {

@@ -14,11 +14,13 @@
 #include <cmath>
 #include <cstdio>
 
+#include "calibrate/field_text.h"
 #include "calibrate/param_rows.h"
 #include "calibrate/results_plots.h"
 #include "calibrate/results_text.h"
 #include "calibrate/site_rows.h"
 #include "calibrate/verdict_text.h"
+#include "report/report_field.h"
 #include "report/report_pdf.h"
 #include "tensorcal/log_io.h"
 #include "tensorcal/site_gradient.h"
@@ -43,14 +45,7 @@ QString serials(const Dataset& log) {
 }
 
 void renderPlot(QwtPlot* plot, QPainter& p, const QRectF& r) {
-    QFont f = plot->font();
-    f.setStyleStrategy(QFont::PreferNoShaping);
-    plot->setFont(f);
-    plot->resize(900, int(900 * r.height() / r.width()));
-    plot->replot();
-    QwtPlotRenderer renderer;
-    renderer.setDiscardFlag(QwtPlotRenderer::DiscardBackground, false);
-    renderer.render(plot, &p, r);
+    renderReportPlot(plot, p, r);
 }
 
 void invariantFigures(ReportLayout& L, const CalibrationResult& r, InvariantKind kind) {
@@ -90,7 +85,7 @@ std::vector<QStringList> tableRows(const std::vector<ParamRow>& rows) {
 
 Status writeReportPdf(const QString& path, const ReportInput& in) {
     const CalibrationResult& r = in.result;
-    if (r.before.empty())
+    if (r.before.empty() && !hasFieldSeries(r))
         return Status::error(StatusCode::BadInput, "the report needs samples: the log is empty");
     // Drawn into memory, then written like every other output (log_io.h: an exclusive unique
     // temporary, fsync, rename): a fixed temporary name let concurrent reports mix and a
@@ -117,12 +112,10 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
                                 QString::fromStdString(in.log_sha256).left(16) + "…"));
 
         // Page 1: provenance, outcome, procedure, C_T.
-        L.title(
-            QCoreApplication::translate("Report", "Calibration report"),
-            QCoreApplication::translate(
-                "Report", "Cross-shaped magnetic gradient tensor array, %1 sensors, baseline %2 m")
-                .arg(in.log.geometry.sensorCount())
-                .arg(in.log.geometry.baseline_m));
+        L.title(QCoreApplication::translate("Report", "Calibration report"),
+                reportSubtitle(in.log));
+        // One sensor (or the scalar model): no tensor, so no invariant sections.
+        const bool tensor = reportHasTensor(r, in.log);
         std::vector<std::pair<QString, QString>> header = {
             {QCoreApplication::translate("Report", "Date (UTC)"), created},
             {QCoreApplication::translate("Report", "Operator"),
@@ -161,60 +154,51 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
         L.banner(outcomeTitle(outcome), verdictText(r), QColor(outcomeColour(outcome)));
 
         L.heading(QCoreApplication::translate("Report", "Procedure"));
-        L.paragraph(
-            QCoreApplication::translate(
-                "Report",
-                "The log holds %1 samples, %2 of them complete (every sensor measured) and used. "
-                "The "
-                "%3 model was fitted with the %4 objective by the %5 pipeline%6. In a uniform "
-                "field every rotation invariant of the gradient tensor is zero at every "
-                "attitude, so the invariants after correction measure what is left of the "
-                "differential sensor errors.")
-                .arg(in.log.samples.size())
-                .arg(r.samples > 0 ? r.samples : int(r.before.size()))
-                .arg(modelName(r.model), objectiveWithResidual(r), pipelineName(r.pipeline_used),
-                     !r.pipeline_reason ? QString() : " (" + pipelineReasonText(r) + ")"));
+        if (!tensor) {
+            L.paragraph(scalarProcedureText(r, in.log.samples.size()));
+            fieldSection(L, r);
+        } else {
+            L.paragraph(
+                QCoreApplication::translate(
+                    "Report",
+                    "The log holds %1 samples, %2 of them complete (every sensor measured) and "
+                    "used. "
+                    "The "
+                    "%3 model was fitted with the %4 objective by the %5 pipeline%6. In a uniform "
+                    "field every rotation invariant of the gradient tensor is zero at every "
+                    "attitude, so the invariants after correction measure what is left of the "
+                    "differential sensor errors.")
+                    .arg(in.log.samples.size())
+                    .arg(r.samples > 0 ? r.samples : int(r.before.size()))
+                    .arg(modelName(r.model), objectiveWithResidual(r),
+                         pipelineName(r.pipeline_used),
+                         !r.pipeline_reason ? QString() : " (" + pipelineReasonText(r) + ")"));
 
-        if (r.site_gradient)
-            L.paragraph(QCoreApplication::translate(
-                "Report",
-                "The site's own gradient was estimated with the sensors (see Site gradient and "
-                "temperature terms): C_T after "
-                "correction is of the measured tensor minus the modelled site gradient."));
+            if (r.site_gradient)
+                L.paragraph(QCoreApplication::translate(
+                    "Report",
+                    "The site's own gradient was estimated with the sensors (see Site gradient and "
+                    "temperature terms): C_T after "
+                    "correction is of the measured tensor minus the modelled site gradient."));
 
-        L.heading(
-            QCoreApplication::translate("Report", "Tensor norm C_T before and after correction"));
-        invariantFigures(L, r, InvariantKind::CT);
+            L.heading(QCoreApplication::translate("Report",
+                                                  "Tensor norm C_T before and after correction"));
+            invariantFigures(L, r, InvariantKind::CT);
 
-        // Page 2: distribution and the other invariants.
-        L.newPage();
-        L.heading(QCoreApplication::translate("Report", "Distribution of C_T"));
-        {
-            HistogramPlot hist;
-            hist.setValues(invariantColumn(r.before, InvariantKind::CT),
-                           invariantColumn(r.after, InvariantKind::CT), "C_T (nT/m)");
-            L.figure(0.38, [&](QPainter& p, const QRectF& rect) { renderPlot(&hist, p, rect); });
+            // Page 2: distribution and the other invariants.
+            L.newPage();
+            L.heading(QCoreApplication::translate("Report", "Distribution of C_T"));
+            {
+                HistogramPlot hist;
+                hist.setValues(invariantColumn(r.before, InvariantKind::CT),
+                               invariantColumn(r.after, InvariantKind::CT), "C_T (nT/m)");
+                L.figure(0.38,
+                         [&](QPainter& p, const QRectF& rect) { renderPlot(&hist, p, rect); });
+            }
+            fieldSection(L, r);  // the full model's reference sensor
+            L.heading(QCoreApplication::translate("Report", "Invariant I1"));
+            invariantFigures(L, r, InvariantKind::I1);
         }
-        if (r.field_before.max > 0.0 || r.field_after.max > 0.0) {
-            // Scalar and full models: the reference sensor against the total field.
-            L.heading(QCoreApplication::translate("Report", "Total field error | |B| - F |"));
-            auto row = [](const QString& name, const ResidualStats& st) {
-                return QStringList{name, QString::number(st.max, 'g', 5),
-                                   QString::number(st.rms, 'g', 5), QString::number(st.p50, 'g', 5),
-                                   QString::number(st.p95, 'g', 5)};
-            };
-            L.table(
-                {QCoreApplication::translate("Report", "| |B| - F | (nT)"),
-                 QCoreApplication::translate("Report", "max"),
-                 QCoreApplication::translate("Report", "RMS"),
-                 QCoreApplication::translate("Report", "median"),
-                 QCoreApplication::translate("Report", "95th percentile")},
-                {row(QCoreApplication::translate("Report", "before correction"), r.field_before),
-                 row(QCoreApplication::translate("Report", "after correction"), r.field_after)},
-                {0.28, 0.18, 0.18, 0.18, 0.18});
-        }
-        L.heading(QCoreApplication::translate("Report", "Invariant I1"));
-        invariantFigures(L, r, InvariantKind::I1);
 
         // Page 3: parameters.
         L.newPage();
@@ -286,7 +270,7 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
                 L.table(site_headers, tableRows(temperatureRows(r)), site_widths);
             }
         }
-        if (!r.sample_temp_C.empty() && r.sample_temp_C.size() == r.after.size()) {
+        if (tensor && !r.sample_temp_C.empty() && r.sample_temp_C.size() == r.after.size()) {
             L.heading(QCoreApplication::translate("Report", "C_T against temperature"));
             L.paragraph(QCoreApplication::translate(
                 "Report",
@@ -397,6 +381,7 @@ CalibrationResult resultFromFile(const CalibrationFile& file, const Dataset& log
         Sample s;
         s.b_nT = data.base.measured_nT[i];
         if (!data.temp_C.empty()) s.sensor_temp_C = data.temp_C[i];
+        if (!data.base.geometry.hasTensor()) continue;  // one sensor: no invariants
         r.before.push_back(invariants(gradientTensor(data.base.geometry, s.b_nT)));
         Eigen::Matrix3d T =
             gradientTensor(data.base.geometry, applyCorrection(file.correction, terms, s));
@@ -416,6 +401,7 @@ CalibrationResult resultFromFile(const CalibrationFile& file, const Dataset& log
     r.ct_after = residualStats(ct_a);
     r.field_before = file.field_before;
     r.field_after = file.field_after;
+    fieldFromFile(r, file, data.base);
     r.ct_residual = file.ct_residual;
     return r;
 }

@@ -134,6 +134,21 @@ struct CalibrationData {
 // every kept sample has one. For a single-sensor layout only sensor 1 must be measured.
 CalibrationData calibrationData(const Dataset& log);
 
+// Where the total field F of the scalar and full models came from.
+enum class FieldSource {
+    Given,      // CalibrationOptions::field_nT (the CLI's --field)
+    Reference,  // the log's per-sample f_ref column
+    Ellipsoid,  // the fitted ellipsoid's geometric-mean radius (det P = 1; no absolute scale)
+};
+const char* toString(FieldSource s);  // "given", "f_ref", "ellipsoid"
+bool parseFieldSource(const std::string& text, FieldSource* out);
+
+// The F a scalar fit used: the value given, the f_ref column's mean, or the fitted radius.
+struct FieldUsed {
+    FieldSource source = FieldSource::Given;
+    double F_nT = 0.0;
+};
+
 struct ResidualStats {
     double max = 0.0, rms = 0.0, mean = 0.0, p50 = 0.0, p95 = 0.0, p99 = 0.0;
 };
@@ -212,6 +227,10 @@ struct CalibrationResult {
     std::vector<Invariants> before, after;    // per sample
     ResidualStats ct_before, ct_after;        // C_T statistics, nT/m
     ResidualStats field_before, field_after;  // | |B| - F | per sample (scalar/full), nT
+    // Scalar and full models: the F used, and per sample (data order) the reference sensor's
+    // |B| - F before and after correction (signed, nT; field_before/after are their stats).
+    std::optional<FieldUsed> field;
+    std::vector<double> field_error_before_nT, field_error_after_nT;
     double final_cost = 0.0;
     double noise_sigma = 0.0;  // residual noise estimate used to whiten the covariance
     double condition_number = 0.0;

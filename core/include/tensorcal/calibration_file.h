@@ -69,6 +69,7 @@ struct CalibrationFile {
     std::optional<CtResidual> ct_residual;    // objective ct: the residual LM ran
     ResidualStats ct_before, ct_after;        // nT/m
     ResidualStats field_before, field_after;  // nT
+    std::optional<FieldUsed> field;           // scalar and full: "field": {"source", "F_nT"}
     double final_cost = 0.0, noise_sigma = 0.0, condition_number = 0.0;
     int samples = 0;
     // Site terms (site_model.h), when the calibration estimated them. With a site gradient,

@@ -197,6 +197,27 @@ ResidualStats residualStats(std::span<const double> values) {
     return s;
 }
 
+const char* toString(FieldSource s) {
+    switch (s) {
+        case FieldSource::Given:
+            return "given";
+        case FieldSource::Reference:
+            return "f_ref";
+        case FieldSource::Ellipsoid:
+            return "ellipsoid";
+    }
+    return "?";
+}
+
+bool parseFieldSource(const std::string& text, FieldSource* out) {
+    for (FieldSource s : {FieldSource::Given, FieldSource::Reference, FieldSource::Ellipsoid})
+        if (text == toString(s)) {
+            *out = s;
+            return true;
+        }
+    return false;
+}
+
 const char* noiseSigmaUnit(const CalibrationResult& r) {
     if (r.model != ModelKind::Paper) return "nT";
     // In a uniform field the sds come from the components residual whatever the objective.

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 #include "calibration/calibration_internal.h"
@@ -128,6 +129,7 @@ struct ScalarFit {
     SensorCorrection correction, sd;
     std::vector<Parameter> parameters;
     std::vector<double> field_before, field_after;
+    FieldUsed field;
     double sigma = 0.0, condition = 0.0, final_cost = 0.0;
     // Covariance of the 9 fitted values (upper P in units of 1 / scale, Q in nT) and the scale.
     Eigen::MatrixXd covariance;
@@ -278,6 +280,10 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
         fit.messages.push_back(makeMessage(MessageCode::CalFieldFromEllipsoid,
                                            {MessageArg::num("field", d.F[0], "nT", 6)}));
     }
+    fit.field = {o.field_nT  ? FieldSource::Given
+                 : own_field ? FieldSource::Ellipsoid
+                             : FieldSource::Reference,
+                 std::accumulate(d.F.begin(), d.F.end(), 0.0) / n};
     for (int i = 0; i < n; ++i) fit.field_before.push_back(d.b[i].norm() - d.F[i]);
     const std::vector<double> r = scalarResiduals(d, x);
     std::vector<double> r2(r.size()), w(r.size(), 1.0);
@@ -360,6 +366,9 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
 void addScalarExtras(CalibrationResult& res, ScalarFit& fit, const CalibrationData& data,
                      const CalibrationOptions& o) {
     if (fit.robust_stage) res.stages.push_back(*fit.robust_stage);
+    res.field = fit.field;
+    res.field_error_before_nT = fit.field_before;
+    res.field_error_after_nT = fit.field_after;
     for (Message& m : fit.messages) addWarning(res, std::move(m));
     warnImprecise(res, fit.parameters, fit.imprecise);
     if (fit.robust_stage) {

@@ -193,6 +193,7 @@ CalibrationFile makeCalibrationFile(const CalibrationResult& r, const Calibratio
     f.ct_after = r.ct_after;
     f.field_before = r.field_before;
     f.field_after = r.field_after;
+    f.field = r.field;
     f.final_cost = r.final_cost;
     f.noise_sigma = r.noise_sigma;
     f.condition_number = r.condition_number;

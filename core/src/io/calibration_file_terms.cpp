@@ -110,6 +110,7 @@ void writeSensorTemperature(json& o, const CalibrationFile& f, std::size_t i) {
 }
 
 void writeSiteAndTemperature(json& j, const CalibrationFile& f) {
+    if (f.field) j["field"] = {{"source", toString(f.field->source)}, {"F_nT", num(f.field->F_nT)}};
     if (f.site_gradient) {
         j["site_gradient_nT_m"] = mat(f.site_gradient->G_lab_nT_m);
         j["site_gradient_sd_nT_m"] = mat(f.site_gradient->sd_nT_m);
@@ -127,6 +128,17 @@ void writeSiteAndTemperature(json& j, const CalibrationFile& f) {
 
 void readSiteAndTemperature(const json& j, const json& sensors, CalibrationFile& f) {
     const int n = f.geometry.sensorCount();
+    if (j.contains("field") && !j["field"].is_null()) {
+        const json& fj = j["field"];
+        if (!fj.is_object()) throw Bad("field must be an object with source and F_nT");
+        FieldUsed used;
+        const std::string source = getString(fj, "source");
+        if (!parseFieldSource(source, &used.source))
+            throw Bad("field.source '" + source + "' is not given, f_ref or ellipsoid");
+        used.F_nT = getNum(field(fj, "F_nT", "field."), "field.F_nT", false);
+        if (!(used.F_nT > 0.0)) throw Bad("field.F_nT must be positive");
+        f.field = used;
+    }
     if (j.contains("site_gradient_nT_m") && !j["site_gradient_nT_m"].is_null()) {
         SiteGradient g;
         g.G_lab_nT_m = getMat(j["site_gradient_nT_m"], "site_gradient_nT_m", false);

@@ -17,7 +17,7 @@ ValidationSummary readValidation(const json& v);
 
 // Sensor i's temperature coefficients, added to its object `o` when the file has them.
 void writeSensorTemperature(json& o, const CalibrationFile& f, std::size_t i);
-// The top-level site-gradient and temperature keys.
+// The top-level field (scalar fits' F), site-gradient and temperature keys.
 void writeSiteAndTemperature(json& j, const CalibrationFile& f);
 // Both, from the top level and the (already validated) `sensors` array.
 void readSiteAndTemperature(const json& j, const json& sensors, CalibrationFile& f);

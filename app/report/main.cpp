@@ -58,7 +58,7 @@ int runReport(const ReportArgs& a) {
     in.result = ui::resultFromFile(cal.file, log.log);
     ui::setFileProvenance(in, cal.file, QString::fromStdString(a.cal));
     in.created_utc = QString::fromStdString(a.created);
-    if (in.result.before.empty()) {
+    if (in.result.before.empty() && in.result.field_error_before_nT.empty()) {
         std::cerr << "error: " << a.log << ": no sample has every sensor measured\n";
         return kBadInput;
     }

@@ -501,6 +501,8 @@
     <message>
         <source>{n} unreadable {n|row was|rows were} skipped (first: {first}).</source>
         <translation>{n} unreadable {n|row was|rows were} skipped (first: {first}).</translation>
+    </message>
+    <message>
         <source>Rotation {rotation}, at another temperature: {next}</source>
         <translation>Rotation {rotation}, at another temperature: {next}</translation>
     </message>
@@ -735,6 +737,8 @@
     <message>
         <source>%1: the device stopped answering (unplugged or hung up).</source>
         <translation>%1: the device stopped answering (unplugged or hung up).</translation>
+    </message>
+    <message>
         <source>Default with the site terms (as Calibrate)</source>
         <translation>Default with the site terms (as Calibrate)</translation>
     </message>
@@ -1180,6 +1184,8 @@
     <message>
         <source>under 0.1 ms</source>
         <translation>under 0.1 ms</translation>
+    </message>
+    <message>
         <source>Stage %1: %2, %3, cost %4 -&gt; %5</source>
         <translation>Stage %1: %2, %3, cost %4 -&gt; %5</translation>
     </message>
@@ -1419,6 +1425,8 @@
     <message>
         <source>1 unreadable line</source>
         <translation>1 unreadable line</translation>
+    </message>
+    <message>
         <source>ending the session</source>
         <translation>ending the session</translation>
     </message>
@@ -1948,6 +1956,8 @@ Off: no validation (faster on very long logs).</translation>
     <message>
         <source>One sensor in this log: the error model is set to scalar (|B| = F), the one that applies to a single sensor.</source>
         <translation>One sensor in this log: the error model is set to scalar (|B| = F), the one that applies to a single sensor.</translation>
+    </message>
+    <message>
         <source>Finished in %1: %2</source>
         <translation>Finished in %1: %2</translation>
     </message>
@@ -2223,6 +2233,8 @@ terms</translation>
     <message>
         <source>The field direction in the array frame (azimuth, elevation).</source>
         <translation>The field direction in the array frame (azimuth, elevation).</translation>
+    </message>
+    <message>
         <source>Repeat the rotation at another temperature</source>
         <translation>Repeat the rotation at another temperature</translation>
     </message>

@@ -501,6 +501,8 @@
     <message>
         <source>{n} unreadable {n|row was|rows were} skipped (first: {first}).</source>
         <translation>已跳过 {n} 行无法读取的数据{n||}（第一处：{first}）。</translation>
+    </message>
+    <message>
         <source>Rotation {rotation}, at another temperature: {next}</source>
         <translation>第 {rotation} 次旋转（在另一温度下）：{next}</translation>
     </message>
@@ -739,6 +741,8 @@
     <message>
         <source>%1: the device stopped answering (unplugged or hung up).</source>
         <translation>%1：设备停止响应（已拔出或已挂断）。</translation>
+    </message>
+    <message>
         <source>Default with the site terms (as Calibrate)</source>
         <translation>默认（含场地项，同“校正”）</translation>
     </message>
@@ -1212,6 +1216,8 @@
     <message>
         <source>under 0.1 ms</source>
         <translation>不到 0.1 毫秒</translation>
+    </message>
+    <message>
         <source>Stage %1: %2, %3, cost %4 -&gt; %5</source>
         <translation>阶段 %1：%2，%3，代价 %4 -&gt; %5</translation>
     </message>
@@ -1451,6 +1457,8 @@
     <message>
         <source>1 unreadable line</source>
         <translation>1 行无法读取</translation>
+    </message>
+    <message>
         <source>ending the session</source>
         <translation>结束会话</translation>
     </message>
@@ -1996,6 +2004,8 @@ Off: no validation (faster on very long logs).</source>
     <message>
         <source>One sensor in this log: the error model is set to scalar (|B| = F), the one that applies to a single sensor.</source>
         <translation>此日志只有一个传感器：误差模型已设为标量（|B| = F），这是单个传感器适用的模型。</translation>
+    </message>
+    <message>
         <source>Finished in %1: %2</source>
         <translation>用时 %1 完成：%2</translation>
     </message>
@@ -2271,6 +2281,8 @@ terms</source>
     <message>
         <source>The field direction in the array frame (azimuth, elevation).</source>
         <translation>阵列坐标系中的磁场方向（方位角、仰角）。</translation>
+    </message>
+    <message>
         <source>Repeat the rotation at another temperature</source>
         <translation>在另一温度下重复旋转</translation>
     </message>

@@ -254,7 +254,8 @@ class TestCalibFlow : public QObject {
         const QString pdf = dir.filePath("report.pdf");
         QVERIFY(panel.exportReport(pdf).ok());
         const QString info = toolOutput("pdfinfo", {pdf});
-        QVERIFY2(info.contains(QRegularExpression("Pages:\\s+3\\b")), qPrintable(info));
+        // 3 pages, or 4 once the solver summary (stages, loss, validation) runs over.
+        QVERIFY2(info.contains(QRegularExpression("Pages:\\s+[34]\\b")), qPrintable(info));
         const QString text = toolOutput("pdftotext", {"-layout", pdf, "-"});
         for (const QString& needle :
              {QString("Calibration report"), QString("A. Tester"), QString("Test field 3"),

@@ -11,20 +11,26 @@ CLI="$BIN/tensorcal-cli"
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
-command -v pdftotext >/dev/null || { echo "pdftotext not installed: skipped"; exit 0; }
-
 "$CLI" import "$TESTS/data/broad/02_undisturbed_slow_rotation_B_every20.csv" -o "$TMP/b.csv" \
     >"$TMP/import.txt" 2>&1 || { cat "$TMP/import.txt"; fail "import"; }
 "$CLI" calibrate "$TMP/b.csv" --model scalar -o "$TMP/b.json" >"$TMP/cal.txt" 2>&1 ||
-    { cat "$TMP/cal.txt"; fail "calibrate: exit $?"; }
+    { rc=$?; cat "$TMP/cal.txt"; fail "calibrate: exit $rc"; }
 grep -q '"source": "ellipsoid"' "$TMP/b.json" || fail "calibration file: no field source"
 F=$(awk '/"field": \{/ { f = 1 } f && /"F_nT"/ { gsub(/[,"]/, ""); print $2; exit }' "$TMP/b.json")
 [ -n "$F" ] || fail "calibration file: no field.F_nT"
 grep -q "field F = .* nT (source ellipsoid" "$TMP/cal.txt" || { cat "$TMP/cal.txt"; fail "CLI: F not printed"; }
 F1=$(awk -v f="$F" 'BEGIN { printf "%.1f", f }')
 
+if [ ! -x "$BIN/tensorcal-report" ]; then
+    # The sanitizer preset builds core and the CLI only: no Qt, so no report program.
+    [ "${TENSORCAL_SANITIZED:-0}" = 1 ] || fail "tensorcal-report is not built"
+    echo "broad: F = $F1 nT (ellipsoid); tensorcal-report not in this build (sanitizer preset): report checks skipped"
+    exit 0
+fi
+command -v pdftotext >/dev/null || { echo "pdftotext not installed: report checks skipped"; exit 0; }
+
 "$CLI" report "$TMP/b.csv" "$TMP/b.json" -o "$TMP/b.pdf" >"$TMP/report.txt" 2>&1 ||
-    { cat "$TMP/report.txt"; fail "report: exit $?"; }
+    { rc=$?; cat "$TMP/report.txt"; fail "report: exit $rc"; }
 pdftotext -layout "$TMP/b.pdf" "$TMP/b.txt" || fail "pdftotext"
 grep -q 'Three-axis magnetometer, one sensor' "$TMP/b.txt" || fail "report: title"
 for absent in 'C_T' '1 sensors' 'baseline 0 m' 'Invariant I1' '0.000000 ± 0'; do

@@ -15,6 +15,7 @@
 
 #include "io/log_text.h"
 #include "io/number_cell.h"
+#include "io/row_cells.h"
 #include "tensorcal/huge_pages.h"
 
 namespace tensorcal::logrows {
@@ -33,13 +34,25 @@ class RowParser {
           out_(out),
           pos_(out.begin),
           end_(out.end),
-          limit_(text.data() + text.size()) {}
+          limit_(text.data() + text.size()) {
+        // Rows of numbers only (time, field components, f_ref) try rowcells::plainRow first.
+        const std::vector<Column>& columns = layout_.columns;
+        plain_ = !columns.empty() && columns.size() <= rowcells::kMaxCells;
+        for (std::size_t k = 0; plain_ && k < columns.size(); ++k) {
+            const Kind kind = columns[k].kind;
+            plain_ = kind == Kind::Time || kind == Kind::B || kind == Kind::FRef;
+            bounds_[k] = kind == Kind::Time ? 0.0 : kMaxLogValue;
+        }
+    }
 
     void run();
 
   private:
     // Parses one data row into `s`; false with `error_` set on a bad row.
     bool row(std::string_view line, bool last_unterminated, Sample& s);
+    // The row when every cell is a plain decimal (rowcells::plainRow); false leaves `s` as
+    // it was, for row().
+    bool plainRow(std::string_view line, Sample& s);
     bool number(std::string_view cell, const Column& c, std::size_t col, double* value);
     bool fail(std::size_t col, std::string message);
     // The last column's cell ended at a comma; `start` is past it.
@@ -60,6 +73,9 @@ class RowParser {
     const char* limit_;  // number cells may load bytes up to here (the end of the text)
     std::vector<std::string_view> extra_cells_;
     bool line_too_long_ = false;
+    bool plain_ = false;    // every column a number column: plainRow() is tried first
+    int plain_misses_ = 0;  // rows plainRow() declined, less those it took
+    double bounds_[rowcells::kMaxCells] = {};
     std::string error_;
 };
 
@@ -264,6 +280,27 @@ bool RowParser::row(std::string_view line, bool last_unterminated, Sample& s) {
     return true;
 }
 
+bool RowParser::plainRow(std::string_view line, Sample& s) {
+    double values[rowcells::kMaxCells];
+    const std::vector<Column>& columns = layout_.columns;
+    if (!rowcells::plainRow(line.data(), line.size(), limit_, bounds_, columns.size(), values)) {
+        // A log whose rows are not of this kind stops trying after a few hundred.
+        if (++plain_misses_ > 256) plain_ = false;
+        return false;
+    }
+    if (plain_misses_ > 0) --plain_misses_;
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+        const Column& c = columns[k];
+        if (c.kind == Kind::B)
+            s.b_nT[c.sensor](c.axis) = values[k];
+        else if (c.kind == Kind::Time)
+            s.t_s = values[k];
+        else
+            s.f_ref_nT = values[k];
+    }
+    return true;
+}
+
 bool RowParser::flush() {
     std::vector<Sample>& samples = out_.samples;
     if (samples.empty()) return true;
@@ -310,7 +347,7 @@ void RowParser::run() {
             s = &samples.emplace_back();  // every sensor not measured until its cells say so
         }
         s->line = out_.line_base + out_.lines;
-        if (!row(line, unterminated, *s)) {
+        if (!(plain_ && plainRow(line, *s)) && !row(line, unterminated, *s)) {
             if (out_.slots)
                 *s = Sample();
             else

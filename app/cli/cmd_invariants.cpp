@@ -40,12 +40,22 @@ std::uint64_t orderKey(double x) {
     return bits >> 63 ? ~bits : bits | (std::uint64_t(1) << 63);
 }
 
+// The per-sample values of one quantity in pieces (one per range of the log), in file order:
+// statistics walk them in that order, so the sums are those of the concatenation.
+using Pieces = std::vector<std::span<const double>>;
+
+std::size_t totalSize(const Pieces& v) {
+    std::size_t n = 0;
+    for (std::span<const double> p : v) n += p.size();
+    return n;
+}
+
 // The values of ranks ka <= kb (0-based, ascending) by one counting pass over 2^16 buckets of
 // the key range and nth_element on the two buckets holding them: a few per cent of the
 // values, not all of them twice. A finite non-zero value equals only itself bit for bit, so
 // this is nth_element's answer; a zero (nth_element may pick -0 or +0) returns false.
-bool selectRanks(const std::vector<double>& v, double lo, double hi, std::size_t ka, std::size_t kb,
-                 double* a, double* b) {
+bool selectRanks(const Pieces& v, double lo, double hi, std::size_t ka, std::size_t kb, double* a,
+                 double* b) {
     constexpr int kBits = 16;
     // The extremes' keys; a zero extreme may be either zero.
     const std::uint64_t base = orderKey(lo == 0.0 ? -0.0 : lo);
@@ -53,7 +63,8 @@ bool selectRanks(const std::vector<double>& v, double lo, double hi, std::size_t
     int shift = 0;
     while ((span >> shift) >= (std::uint64_t(1) << kBits)) ++shift;
     std::vector<std::size_t> count((span >> shift) + 1, 0);
-    for (double x : v) ++count[(orderKey(x) - base) >> shift];
+    for (std::span<const double> p : v)
+        for (double x : p) ++count[(orderKey(x) - base) >> shift];
     auto bucketOf = [&](std::size_t k, std::size_t* below) {
         std::size_t seen = 0, bucket = 0;
         while (seen + count[bucket] <= k) seen += count[bucket++];
@@ -65,11 +76,12 @@ bool selectRanks(const std::vector<double>& v, double lo, double hi, std::size_t
     std::vector<double> in_a, in_b;
     in_a.reserve(count[ba]);
     if (bb != ba) in_b.reserve(count[bb]);
-    for (double x : v) {
-        const std::size_t bucket = (orderKey(x) - base) >> shift;
-        if (bucket == ba) in_a.push_back(x);
-        if (bucket == bb && bb != ba) in_b.push_back(x);
-    }
+    for (std::span<const double> p : v)
+        for (double x : p) {
+            const std::size_t bucket = (orderKey(x) - base) >> shift;
+            if (bucket == ba) in_a.push_back(x);
+            if (bucket == bb && bb != ba) in_b.push_back(x);
+        }
     std::vector<double>& vb = bb == ba ? in_a : in_b;
     std::nth_element(in_a.begin(), in_a.begin() + std::ptrdiff_t(ka - below_a), in_a.end());
     *a = in_a[ka - below_a];
@@ -80,26 +92,32 @@ bool selectRanks(const std::vector<double>& v, double lo, double hi, std::size_t
 
 // Sum, spread and extremes in one pass each; percentiles by selectRanks, else (a zero) by
 // nth_element on a copy, p95 only in the part above p50.
-Stats stats(const std::vector<double>& v) {
+Stats stats(const Pieces& v) {
     Stats s;
-    if (v.empty()) return s;
+    const std::size_t n = totalSize(v);
+    if (n == 0) return s;
     double sum = 0;
-    s.min = s.max = v[0];
-    for (double x : v) {
-        sum += x;
-        s.min = std::min(s.min, x);
-        s.max = std::max(s.max, x);
-    }
-    s.mean = sum / double(v.size());
+    bool first = true;
+    for (std::span<const double> p : v)
+        for (double x : p) {
+            if (first) s.min = s.max = x, first = false;
+            sum += x;
+            s.min = std::min(s.min, x);
+            s.max = std::max(s.max, x);
+        }
+    s.mean = sum / double(n);
     double sq = 0;
-    for (double x : v) sq += (x - s.mean) * (x - s.mean);
-    s.sd = v.size() > 1 ? std::sqrt(sq / double(v.size() - 1)) : 0.0;
+    for (std::span<const double> p : v)
+        for (double x : p) sq += (x - s.mean) * (x - s.mean);
+    s.sd = n > 1 ? std::sqrt(sq / double(n - 1)) : 0.0;
     auto rank = [&](double q) {
-        return static_cast<std::ptrdiff_t>(std::llround(q * double(v.size() - 1)));
+        return static_cast<std::ptrdiff_t>(std::llround(q * double(n - 1)));
     };
     const std::ptrdiff_t k50 = rank(0.5), k95 = rank(0.95);
     if (selectRanks(v, s.min, s.max, std::size_t(k50), std::size_t(k95), &s.p50, &s.p95)) return s;
-    std::vector<double> w = v;
+    std::vector<double> w;
+    w.reserve(n);
+    for (std::span<const double> p : v) w.insert(w.end(), p.begin(), p.end());
     std::nth_element(w.begin(), w.begin() + k50, w.end());
     s.p50 = w[static_cast<std::size_t>(k50)];
     // Everything after k50 is >= p50, and k95 >= k50: the p95 element is in that part.
@@ -145,17 +163,20 @@ void appendStats(std::string& out, const char* name, const Stats& s) {
     out += "}";
 }
 // Written to stdout in blocks of ~1 MiB from one reused buffer: no output-sized string.
-void appendArray(std::string& out, const char* name, const std::vector<double>& v) {
+void appendArray(std::string& out, const char* name, const Pieces& v) {
     constexpr std::size_t kFlushBytes = std::size_t(1) << 20;
     out += "    \"" + std::string(name) + "\": [";
-    for (std::size_t k = 0; k < v.size(); ++k) {
-        if (k) out += ',';
-        appendNumber(out, v[k]);
-        if (out.size() >= kFlushBytes) {
-            std::fwrite(out.data(), 1, out.size(), stdout);
-            out.clear();
+    bool first = true;
+    for (std::span<const double> p : v)
+        for (double x : p) {
+            if (!first) out += ',';
+            first = false;
+            appendNumber(out, x);
+            if (out.size() >= kFlushBytes) {
+                std::fwrite(out.data(), 1, out.size(), stdout);
+                out.clear();
+            }
         }
-    }
     out += "]";
 }
 
@@ -174,11 +195,15 @@ void runInTwo(std::size_t n, F f) {
     if (other.joinable()) other.join();
 }
 
-// Per-sample values of the complete samples, in order.
+// Per-sample values of the complete samples, in order; t only when printed (--json).
 struct Values {
     std::vector<double> t, ct, i1, i2;
-    void reserve(std::size_t n) {
+    // The first sample whose invariants are not finite (its index here), and its time.
+    std::ptrdiff_t first_bad = -1;
+    double first_bad_t = 0.0;
+    void reserve(std::size_t n, bool with_t) {
         for (std::vector<double>* v : {&t, &ct, &i1, &i2}) {
+            if (v == &t && !with_t) continue;
             v->reserve(n);
             hugepages::advise(v->data(), n * sizeof(double));  // before a page is touched
         }
@@ -190,7 +215,7 @@ struct Values {
 // Two-pass logs (a pass column) keep their samples instead, to be paired by step afterwards.
 class InvariantsSink final : public LogRowSink {
   public:
-    explicit InvariantsSink(const CalibrationFile* cal) : cal_(cal) {}
+    InvariantsSink(const CalibrationFile* cal, bool keep_t) : cal_(cal), keep_t_(keep_t) {}
 
     bool begin(const Dataset& header, std::span<const std::size_t> estimated_rows) override {
         sensors_ = header.geometry.sensorCount();
@@ -199,6 +224,7 @@ class InvariantsSink final : public LogRowSink {
         // A calibration that does not fit the log is reported after the log's own errors.
         usable_ = header.geometry.hasTensor() &&
                   (!cal_ || static_cast<int>(cal_->correction.sensors.size()) == sensors_);
+        identity_ = !(cal_ && usable_);
         if (cal_ && usable_) {
             correction_ = cal_->correction;
             if (cal_->temperature && cal_->temperature->identifiable)
@@ -209,11 +235,9 @@ class InvariantsSink final : public LogRowSink {
         ranges_.assign(n, {});
         kept_.assign(keep_ ? n : 0, {});
         rows_.assign(n, 0);
-        std::size_t total = 0;
-        for (std::size_t e : estimated_rows) total += e;
-        // Range 0 gets room for all: the others are appended to it.
+        // Each range keeps its own values: the statistics walk them in order, no concatenation.
         for (std::size_t k = 0; usable_ && !keep_ && k < n; ++k)
-            ranges_[k].reserve(k == 0 ? total : estimated_rows[k]);
+            ranges_[k].reserve(estimated_rows[k], keep_t_);
         return true;
     }
 
@@ -232,10 +256,21 @@ class InvariantsSink final : public LogRowSink {
             bool complete = true;
             for (int i = 0; i < sensors_; ++i) complete = complete && s.measured(i);
             if (!complete) continue;
+            // Raw readings need no correction: the identity returns every non-zero component
+            // bit for bit (a zero may come back with the other sign, so zeros take it).
+            bool raw = identity_;
+            for (int i = 0; raw && i < sensors_; ++i)
+                raw = s.b_nT[i].x() != 0.0 && s.b_nT[i].y() != 0.0 && s.b_nT[i].z() != 0.0;
             const Invariants inv = invariants(gradientTensor(
                 geometry_,
-                applyCorrection(correction_, temperature_ ? &*temperature_ : nullptr, s)));
-            out.t.push_back(s.t_s);
+                raw ? s.b_nT
+                    : applyCorrection(correction_, temperature_ ? &*temperature_ : nullptr, s)));
+            if (out.first_bad < 0 &&
+                !(std::isfinite(inv.CT_nT_m) && std::isfinite(inv.I1) && std::isfinite(inv.I2))) {
+                out.first_bad = static_cast<std::ptrdiff_t>(out.ct.size());
+                out.first_bad_t = s.t_s;
+            }
+            if (keep_t_) out.t.push_back(s.t_s);
             out.ct.push_back(inv.CT_nT_m);
             out.i1.push_back(inv.I1);
             out.i2.push_back(inv.I2);
@@ -258,19 +293,7 @@ class InvariantsSink final : public LogRowSink {
         return all;
     }
     // The values of every range, in file order.
-    Values takeValues() {
-        if (ranges_.empty()) return {};
-        Values all = std::move(ranges_[0]);
-        for (std::size_t k = 1; k < ranges_.size(); ++k) {
-            Values& r = ranges_[k];
-            all.t.insert(all.t.end(), r.t.begin(), r.t.end());
-            all.ct.insert(all.ct.end(), r.ct.begin(), r.ct.end());
-            all.i1.insert(all.i1.end(), r.i1.begin(), r.i1.end());
-            all.i2.insert(all.i2.end(), r.i2.begin(), r.i2.end());
-            r = Values{};
-        }
-        return all;
-    }
+    std::vector<Values> takeValues() { return std::move(ranges_); }
 
   private:
     const CalibrationFile* cal_;
@@ -278,7 +301,8 @@ class InvariantsSink final : public LogRowSink {
     ArrayGeometry geometry_;
     ArrayCorrection correction_;
     std::optional<TemperatureTerms> temperature_;  // each sensor at its own temperature
-    bool usable_ = false, keep_ = false;
+    bool keep_t_;
+    bool usable_ = false, keep_ = false, identity_ = true;
     std::vector<Values> ranges_;
     std::vector<std::vector<Sample>> kept_;
     std::vector<std::size_t> rows_;
@@ -289,7 +313,7 @@ int run(const InvariantsArgs& a) {
     // the log's, as they always were.
     std::optional<CalibrationFileResult> cal;
     if (!a.cal.empty()) cal = readCalibrationFile(a.cal);
-    InvariantsSink sink(cal && cal->status.ok() ? &cal->file : nullptr);
+    InvariantsSink sink(cal && cal->status.ok() ? &cal->file : nullptr, a.json);
     LogReadOptions options;
     options.skip_bad_rows = a.skip_bad_rows;
     LogReadResult r = readLogRows(a.log, options, sink);
@@ -321,7 +345,7 @@ int run(const InvariantsArgs& a) {
     // Two-pass logs are paired by step first; otherwise only complete rows count.
     bool two_pass = false;
     int unpaired = 0;
-    Values values;
+    std::vector<Values> ranges(1);
     if (sink.kept()) {
         raw.samples = sink.takeSamples();
         for (const Sample& s : raw.samples)
@@ -331,24 +355,35 @@ int run(const InvariantsArgs& a) {
             }
         const Dataset paired = two_pass ? pairTwoPass(raw, &unpaired) : Dataset{};
         const Dataset& log = two_pass ? paired : raw;
-        sink.compute(log.samples, values);
+        sink.compute(log.samples, ranges[0]);
     } else {
-        values = sink.takeValues();
+        ranges = sink.takeValues();
     }
-    std::vector<double>&t = values.t, &ct = values.ct, &i1 = values.i1, &i2 = values.i2;
-    if (ct.empty()) {
+    Pieces t, ct, i1, i2;
+    for (const Values& v : ranges) {
+        t.emplace_back(v.t);
+        ct.emplace_back(v.ct);
+        i1.emplace_back(v.i1);
+        i2.emplace_back(v.i2);
+    }
+    const std::size_t samples = totalSize(ct);
+    if (samples == 0) {
         std::cerr << "invariants: " << a.log << ": no sample has every sensor measured"
                   << (two_pass ? " (no step appears in both passes)" : "") << "\n";
         return kBadInput;
     }
     // Never print inf or NaN as a statistic: say where the invariants overflowed instead.
-    for (std::size_t k = 0; k < ct.size(); ++k)
-        if (!std::isfinite(ct[k]) || !std::isfinite(i1[k]) || !std::isfinite(i2[k])) {
-            std::cerr << "invariants: " << a.log << ": the invariants of sample " << k + 1
-                      << " (t = " << t[k] << " s) are not finite"
+    std::size_t before = 0;
+    for (const Values& v : ranges) {
+        if (v.first_bad >= 0) {
+            std::cerr << "invariants: " << a.log << ": the invariants of sample "
+                      << before + static_cast<std::size_t>(v.first_bad) + 1
+                      << " (t = " << v.first_bad_t << " s) are not finite"
                       << (a.cal.empty() ? "" : " with " + a.cal) << "\n";
             return kBadInput;
         }
+        before += v.ct.size();
+    }
     // The statistics leave the values in order (JSON prints them per sample afterwards).
     Stats sct, si1, si2;
     runInTwo(3, [&](std::size_t begin, std::size_t end) {
@@ -362,7 +397,7 @@ int run(const InvariantsArgs& a) {
         std::string out = "{\n  \"log\": " + jsonString(a.log) +
                           ",\n  \"calibration\": " + (a.cal.empty() ? "null" : jsonString(a.cal)) +
                           ",\n  \"rows\": " + std::to_string(rows) +
-                          ",\n  \"samples\": " + std::to_string(ct.size()) +
+                          ",\n  \"samples\": " + std::to_string(samples) +
                           ",\n  \"two_pass\": " + (two_pass ? "true" : "false") +
                           ",\n  \"unpaired_steps\": " + std::to_string(unpaired) +
                           ",\n  \"skipped_rows\": " + std::to_string(r.skipped_rows) +
@@ -385,7 +420,7 @@ int run(const InvariantsArgs& a) {
         std::fwrite(out.data(), 1, out.size(), stdout);
         return kOk;
     }
-    std::printf("log: %s, %zu rows, %zu complete samples%s\n", a.log.c_str(), rows, ct.size(),
+    std::printf("log: %s, %zu rows, %zu complete samples%s\n", a.log.c_str(), rows, samples,
                 two_pass ? " (two-pass, paired by step)" : "");
     std::printf("calibration: %s\n", a.cal.empty() ? "none (raw readings)" : a.cal.c_str());
     std::printf("%-14s %12s %12s %12s %12s %12s %12s\n", "", "mean", "sd", "min", "max", "p50",

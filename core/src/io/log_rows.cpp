@@ -21,6 +21,8 @@
 namespace tensorcal::logrows {
 namespace {
 
+const Sample kBlankSample{};
+
 // Rows in [chunk.begin, chunk.end): no state shared with other chunks but the column layout.
 class RowParser {
   public:
@@ -344,7 +346,9 @@ void RowParser::run() {
         } else {
             if (samples.size() == samples.capacity())  // the estimate was short
                 reserveRows(samples, samples.size() + samples.size() / 2 + 1024);
-            s = &samples.emplace_back();  // every sensor not measured until its cells say so
+            // Every sensor not measured until its cells say so. Copied from a blank sample:
+            // emplace_back() would zero the ~200 bytes before the constructor writes them.
+            s = &samples.emplace_back(kBlankSample);
         }
         s->line = out_.line_base + out_.lines;
         if (!(plain_ && plainRow(line, *s)) && !row(line, unterminated, *s)) {

@@ -241,6 +241,9 @@ class InvariantsSink final : public LogRowSink {
         return true;
     }
 
+    // Only the kept samples of a two-pass log might need their lines.
+    bool needsLines() const override { return keep_; }
+
     bool rows(const LogRowBlock& block) override {
         const auto k = static_cast<std::size_t>(block.range);
         rows_[k] += block.samples.size();

@@ -108,6 +108,7 @@ class SumSink final : public LogRowSink {
         for (const Sample& s : block.samples) sum += s.t_s + s.b_nT[3].z();
         return true;
     }
+    bool needsLines() const override { return false; }  // as invariants: lines unread
     std::vector<double> sums;
 };
 

@@ -81,10 +81,16 @@ class LogRowSink {
     // A block of rows (never empty). Ranges run at the same time on threads of their own; one
     // range's blocks come in order on one thread. false cancels the read.
     virtual bool rows(const LogRowBlock& block) = 0;
+    // Asked after begin(). false: the sink never reads Sample::line, so the rows carry line 0
+    // and ranges after the first start at once instead of counting the lines before them
+    // first (a second read of those bytes); messages still name the file's line, counted
+    // only when one is needed.
+    virtual bool needsLines() const { return true; }
 };
 
 // readLog/parseLog with the rows handed to `sink` instead of kept: the same checks, messages,
-// skipped rows and Status, the same Sample values and lines. LogReadResult::log holds the
+// skipped rows and Status, the same Sample values and lines (unless the sink declines them:
+// LogRowSink::needsLines). LogReadResult::log holds the
 // header only (no samples, extra cells or segment names). After an error the rows already
 // handed over are to be discarded: a later range may have delivered rows past it.
 LogReadResult readLogRows(const std::string& path, const LogReadOptions& options, LogRowSink& sink);

@@ -402,18 +402,32 @@ Status Parser::rows() {
 // kBlockRows rows: samples that stay in cache, reused for every block.
 void Parser::sinkRows(std::vector<RowChunk>& chunks) {
     constexpr std::size_t kBlockRows = 2048;
-    std::vector<std::int64_t> lines(chunks.size());
-    logrows::forEachChunk(chunks.size() - 1, [&](std::size_t k) {
-        lines[k] = logrows::countLines(text_, chunks[k].begin, chunks[k].end);
-    });
     std::vector<std::size_t> estimates(chunks.size());
-    for (std::size_t k = 0; k < chunks.size(); ++k) {
-        if (k > 0) chunks[k].line_base = chunks[k - 1].line_base + lines[k - 1];
+    for (std::size_t k = 0; k < chunks.size(); ++k)
         estimates[k] = logrows::estimateRows(text_, chunks[k].begin, chunks[k].end);
-    }
     if (!sink_->begin(out_.log, estimates)) {
         chunks[0].status = Status::error(StatusCode::Cancelled, name_ + ": reading cancelled");
         return;
+    }
+    if (sink_->needsLines()) {
+        std::vector<std::int64_t> lines(chunks.size());
+        logrows::forEachChunk(chunks.size() - 1, [&](std::size_t k) {
+            lines[k] = logrows::countLines(text_, chunks[k].begin, chunks[k].end);
+        });
+        for (std::size_t k = 1; k < chunks.size(); ++k)
+            chunks[k].line_base = chunks[k - 1].line_base + lines[k - 1];
+    } else {  // lines counted only for a message (LogRowSink::needsLines)
+        const std::int64_t first = chunks[0].line_base;
+        const std::size_t begin = chunks[0].begin;
+        for (std::size_t k = 0; k < chunks.size(); ++k) {
+            chunks[k].sample_lines = false;
+            if (k == 0) continue;
+            const std::size_t at = chunks[k].begin;
+            chunks[k].line_base_of = [this, first, begin, at](Status*) {
+                // Every range but the last ends with a '\n': no unterminated line to add.
+                return first + logrows::countLines(text_, begin, at) - (text_[at - 1] != '\n');
+            };
+        }
     }
     for (std::size_t k = 0; k < chunks.size(); ++k) {
         chunks[k].block_rows = kBlockRows;

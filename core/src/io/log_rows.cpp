@@ -57,6 +57,8 @@ class RowParser {
     bool plainRow(std::string_view line, Sample& s);
     bool number(std::string_view cell, const Column& c, std::size_t col, double* value);
     bool fail(std::size_t col, std::string message);
+    // The file line of the current line (out_.line_base resolved first when deferred).
+    std::int64_t lineNo();
     // The last column's cell ended at a comma; `start` is past it.
     bool tooManyCells(std::string_view line, std::size_t start, std::size_t n);
     int segmentIndex(std::string_view name);
@@ -79,6 +81,7 @@ class RowParser {
     int plain_misses_ = 0;  // rows plainRow() declined, less those it took
     double bounds_[rowcells::kMaxCells] = {};
     std::string error_;
+    Status base_status_;  // a deferred line base that could not be counted: this wins
 };
 
 bool RowParser::nextLine(std::string_view* line, bool* unterminated) {
@@ -99,10 +102,20 @@ bool RowParser::nextLine(std::string_view* line, bool* unterminated) {
     return true;
 }
 
+std::int64_t RowParser::lineNo() {
+    if (out_.line_base_of) {
+        Status counted;
+        out_.line_base = out_.line_base_of(&counted);
+        out_.line_base_of = nullptr;
+        if (!counted.ok()) base_status_ = counted;
+    }
+    return out_.line_base + out_.lines;
+}
+
 bool RowParser::fail(std::size_t col, std::string message) {
     error_ = name_;
     error_ += ':';
-    error_ += std::to_string(out_.line_base + out_.lines);
+    error_ += std::to_string(lineNo());
     if (col) {
         error_ += ':';
         error_ += std::to_string(col);
@@ -330,7 +343,8 @@ void RowParser::run() {
         if (line_too_long_) {
             fail(0, "line longer than " + std::to_string(kMaxLineBytes) +
                         " bytes (a log line is at most 1 MiB)");
-            out_.status = Status::error(StatusCode::BadInput, error_);
+            out_.status =
+                base_status_.ok() ? Status::error(StatusCode::BadInput, error_) : base_status_;
             return;
         }
         if (line.empty() || line[0] == '#') continue;
@@ -350,19 +364,23 @@ void RowParser::run() {
             // emplace_back() would zero the ~200 bytes before the constructor writes them.
             s = &samples.emplace_back(kBlankSample);
         }
-        s->line = out_.line_base + out_.lines;
+        s->line = out_.sample_lines ? out_.line_base + out_.lines : 0;
         if (!(plain_ && plainRow(line, *s)) && !row(line, unterminated, *s)) {
             if (out_.slots)
                 *s = Sample();
             else
                 samples.pop_back();
+            if (!base_status_.ok()) {
+                out_.status = base_status_;
+                return;
+            }
             if (!skip_bad_rows_) {
                 out_.status = Status::error(StatusCode::BadInput, error_);
                 return;
             }
             if (out_.skipped++ == 0) out_.first_skipped = error_;
             if (out_.skipped_lines.size() < kListedSkippedRows)
-                out_.skipped_lines.push_back(out_.line_base + out_.lines);
+                out_.skipped_lines.push_back(lineNo());
             continue;
         }
         out_.used += out_.slots != nullptr;

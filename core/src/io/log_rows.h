@@ -37,6 +37,10 @@ struct RowChunk {
     std::size_t begin = 0, end = 0;
     std::int64_t line_base = 0;  // lines before `begin`
     std::int64_t lines = 0;      // lines consumed
+    // When set, line_base is not known yet: called (once) when a message needs a line, it
+    // returns the lines before the range, or sets *status (the file could not be recounted).
+    std::function<std::int64_t(Status* status)> line_base_of;
+    bool sample_lines = true;  // Sample::line set (else 0: LogRowSink::needsLines)
     // Rows go to `slots` (slot_count default-constructed samples, one per line of the range)
     // when set, else appended to `samples`. `used`: rows in slots.
     Sample* slots = nullptr;

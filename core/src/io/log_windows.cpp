@@ -161,6 +161,24 @@ int rangeCount(const LogReadOptions& options, std::uint64_t bytes) {
     return static_cast<int>(std::max<std::uint64_t>(n, 1));
 }
 
+// The ranges' outcome into `result`: the first error, skipped rows, a file that shrank, none.
+LogReadResult finish(int fd, const std::string& path, std::uint64_t size,
+                     const LogReadOptions& options, const std::vector<RowChunk>& chunks,
+                     LogReadResult& result) {
+    if (Status s = collectChunks(chunks, result); !s.ok()) {
+        result.status = s;
+        return std::move(result);
+    }
+    std::size_t rows = 0;
+    for (const RowChunk& c : chunks) rows += c.delivered;
+    struct stat after {};
+    if (::fstat(fd, &after) == 0 && static_cast<std::uint64_t>(after.st_size) < size)
+        result.status = changed(path, size, static_cast<std::uint64_t>(after.st_size));
+    else if (rows == 0 && !options.allow_empty)
+        result.status = noDataRows(path, result.skipped_rows);
+    return std::move(result);
+}
+
 }  // namespace
 
 std::optional<LogReadResult> readRowsInWindows(const std::string& path,
@@ -226,6 +244,30 @@ std::optional<LogReadResult> readRowsInWindows(const std::string& path,
     // Range k's first line: range k - 1's first plus its lines, counted on range k's thread
     // while the others count theirs (-1: a count failed). Range 0's is known before any thread
     // starts, so ranges run here one after another (no thread to be had) wait for nothing.
+    // A sink that reads no lines lets every range start at once: range k's first line is
+    // counted only if a message needs it, on its own reader (its window holds the text).
+    if (!sink.needsLines()) {
+        for (std::size_t k = 0; k < n; ++k) {
+            chunks[k].sample_lines = false;
+            if (k == 0) continue;
+            chunks[k].line_base_of = [&file, &path, size, &starts, line_no, k](Status* status) {
+                RangeReader counter(file.fd, path, size);
+                std::int64_t base = line_no;
+                for (std::size_t j = 0; j < k && status->ok(); ++j) {
+                    std::int64_t lines = 0;
+                    *status = counter.countLines(starts[j], starts[j + 1], &lines);
+                    base += lines;
+                }
+                return base;
+            };
+        }
+        chunks[0].line_base = line_no;
+        forEachChunk(n, [&](std::size_t k) {
+            RangeReader reader(file.fd, path, size);
+            reader.parse(starts[k], starts[k + 1], path, layout, options, chunks[k]);
+        });
+        return finish(file.fd, path, size, options, chunks, result);
+    }
     std::vector<std::promise<std::int64_t>> based(n);
     std::vector<std::shared_future<std::int64_t>> bases(n);
     for (std::size_t k = 0; k < n; ++k) bases[k] = based[k].get_future().share();
@@ -255,18 +297,7 @@ std::optional<LogReadResult> readRowsInWindows(const std::string& path,
         c.line_base = base;
         reader->parse(starts[k], starts[k + 1], path, layout, options, c);
     });
-    if (Status s = collectChunks(chunks, result); !s.ok()) {
-        result.status = s;
-        return result;
-    }
-    std::size_t rows = 0;
-    for (const RowChunk& c : chunks) rows += c.delivered;
-    struct stat after {};
-    if (::fstat(file.fd, &after) == 0 && static_cast<std::uint64_t>(after.st_size) < size)
-        result.status = changed(path, size, static_cast<std::uint64_t>(after.st_size));
-    else if (rows == 0 && !options.allow_empty)
-        result.status = noDataRows(path, result.skipped_rows);
-    return result;
+    return finish(file.fd, path, size, options, chunks, result);
 }
 
 }  // namespace tensorcal::logrows

@@ -43,6 +43,7 @@ class Collect final : public LogRowSink {
         }
         return ++blocks != cancel_after;
     }
+    bool needsLines() const override { return needs_lines; }
     std::vector<Sample> all() const {
         std::vector<Sample> out;
         for (const auto& r : ranges) out.insert(out.end(), r.begin(), r.end());
@@ -54,7 +55,7 @@ class Collect final : public LogRowSink {
         return out;
     }
 
-    bool begin_ok = true;
+    bool begin_ok = true, needs_lines = true;
     int begun = 0, sensors = 0;
     std::size_t blocks = 0, largest = 0, cancel_after = 0;
     std::vector<std::vector<Sample>> ranges;
@@ -93,7 +94,7 @@ void expectSame(const LogReadResult& ref, const LogReadResult& got, const Collec
                 ASSERT_TRUE(sameBits(x.b_nT[s](c), y.b_nT[s](c))) << what << " row " << i;
         ASSERT_EQ(x.step, y.step) << what << " row " << i;
         ASSERT_EQ(x.pass, y.pass) << what << " row " << i;
-        ASSERT_EQ(x.line, y.line) << what << " row " << i;
+        ASSERT_EQ(x.line, sink.needs_lines ? y.line : 0) << what << " row " << i;
         const std::string want =
             y.segment < 0 ? "-" : ref.log.segment_names[static_cast<std::size_t>(y.segment)];
         ASSERT_EQ(names[i], want) << what << " row " << i;
@@ -101,16 +102,17 @@ void expectSame(const LogReadResult& ref, const LogReadResult& got, const Collec
 }
 
 // parseLogRows(text) against parseLog(text) with the same options.
-void expectSameAsParseLog(const std::string& text, int threads, bool skip,
-                          const std::string& what) {
+void expectSameAsParseLog(const std::string& text, int threads, bool skip, const std::string& what,
+                          bool lines = true) {
     const LogReadResult ref = parseLog(text, "big.csv", optionsFor(threads, skip));
     Collect sink;
+    sink.needs_lines = lines;
     expectSame(ref, parseLogRows(text, "big.csv", optionsFor(threads, skip), sink), sink, what);
 }
 
 // readLogRows(file) against readLog(file): over 16 MiB, the file is read window by window.
 void expectFileSameAsReadLog(const std::string& text, int threads, bool skip,
-                             const std::string& what) {
+                             const std::string& what, bool lines = true) {
     const std::string path = testing::TempDir() + "/tensorcal_row_sink.csv";
     {
         std::ofstream out(path, std::ios::binary);
@@ -118,6 +120,7 @@ void expectFileSameAsReadLog(const std::string& text, int threads, bool skip,
     }
     const LogReadResult ref = readLog(path, optionsFor(threads, skip));
     Collect sink;
+    sink.needs_lines = lines;
     expectSame(ref, readLogRows(path, optionsFor(threads, skip), sink), sink, what);
     std::remove(path.c_str());
 }
@@ -236,4 +239,59 @@ TEST(LogRowSink, LargeFilesReadInWindowsGiveReadLogsResult) {
     std::string low = good;
     low.insert(header, std::string(std::size_t(5) << 20, '\n'));
     expectFileSameAsReadLog(low, 2, false, "header far down");
+}
+
+// Device logs: t and the twelve components only, short decimals (the plain-row path), with
+// CRLF rows, zeros, integers and a spaced cell among them (the general path).
+std::string plainLog(int rows) {
+    std::string text =
+        "# tensorcal-log v1\n# layout=cross\nt,b1x,b1y,b1z,b2x,b2y,b2z,b3x,b3y,b3z,b4x,b4y,b4z\n";
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> n(0.0, 30000.0);
+    char buf[64];
+    for (int r = 0; r < rows; ++r) {
+        std::snprintf(buf, sizeof buf, "%.1f", r * 0.1);
+        text += buf;
+        for (int c = 0; c < 12; ++c) {
+            if (r % 997 == 5 && c == 3)
+                std::snprintf(buf, sizeof buf, ",0.0000");
+            else if (r % 991 == 7 && c == 4)
+                std::snprintf(buf, sizeof buf, ", %.4f", n(rng));
+            else if (r % 983 == 9 && c == 5)
+                std::snprintf(buf, sizeof buf, ",%d", static_cast<int>(n(rng)));
+            else
+                std::snprintf(buf, sizeof buf, ",%.4f", n(rng));
+            text += buf;
+        }
+        text += r % 7 == 3 ? "\r\n" : "\n";
+    }
+    return text;
+}
+
+TEST(LogRowSink, SinkWithoutLinesGetsTheSameRowsAndMessages) {
+    // Ranges after the first start without counting the lines before them: rows carry line
+    // 0, yet every message and skipped line names the file's line, as readLog's do.
+    const std::string good = plainLog(150000);
+    ASSERT_GT(good.size(), std::size_t(17) << 20);
+    std::string bad = good;
+    for (std::size_t at : {bad.size() - 5000, bad.size() * 2 / 3, bad.size() / 3}) {
+        at = bad.find('\n', at) + 1;
+        bad.insert(at, "1,2,3\n");
+    }
+    for (int threads : {1, 2, 3}) {
+        expectFileSameAsReadLog(good, threads, false, "good", false);
+        expectSameAsParseLog(good, threads, false, "good in memory", false);
+        for (bool skip : {false, true}) {
+            expectFileSameAsReadLog(bad, threads, skip, "bad rows", false);
+            expectSameAsParseLog(bad, threads, skip, "bad rows in memory", false);
+        }
+    }
+    std::string long_line = good;
+    long_line.insert(long_line.find('\n', long_line.size() * 3 / 4) + 1,
+                     std::string(std::size_t(3) << 19, '7') + "\n");
+    expectFileSameAsReadLog(long_line, 2, true, "long line", false);
+    const std::string mixed = bigLog(190000);  // every optional column: the general path
+    std::string mixed_bad = mixed;
+    mixed_bad.insert(mixed_bad.find('\n', mixed_bad.size() * 3 / 4) + 1, "1,2,3\n");
+    for (bool skip : {false, true}) expectFileSameAsReadLog(mixed_bad, 2, skip, "mixed", false);
 }

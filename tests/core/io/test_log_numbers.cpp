@@ -13,6 +13,7 @@
 #include <string>
 
 #include "io/number_cell.h"
+#include "io/row_cells.h"
 #include "tensorcal/log_io.h"
 
 using namespace tensorcal;
@@ -246,4 +247,115 @@ TEST(LogNumbers, BoundIsDecidedExactly) {
         numbers::numberCell(at.data(), at.data() + 10, at.data() + at.size(), kMaxLogValue, v),
         at.data() + 10);
     EXPECT_EQ(v, 1e9);
+}
+
+namespace {
+
+// A cell the plain-row path must take: [-]digits[.digits], not zero, within the bound, at
+// most 19 digits, no fraction-less point.
+bool mustTake(const std::string& cell, double bound) {
+    if (cell.empty() || cell.find_first_not_of("-0123456789.") != std::string::npos) return false;
+    const std::size_t digits_from = cell[0] == '-' ? 1 : 0;
+    const std::string body = cell.substr(digits_from);
+    if (body.empty() || body.find('-') != std::string::npos) return false;
+    const std::size_t dot = body.find('.');
+    if (dot == 0 || dot + 1 == body.size()) return false;
+    if (dot != std::string::npos && body.find('.', dot + 1) != std::string::npos) return false;
+    if (body.size() - (dot != std::string::npos) > 19) return false;
+    const double v = std::strtod(cell.c_str(), nullptr);
+    return v != 0.0 && (bound <= 0.0 || std::fabs(v) <= bound);
+}
+
+std::string randomCell(std::mt19937_64& rng) {
+    std::uniform_int_distribution<int> kind(0, 19);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::uniform_int_distribution<int> ex(-3, 10);
+    const double v = u(rng) * std::pow(10.0, ex(rng));
+    char buf[64];
+    switch (kind(rng)) {
+        case 0:
+            return formatNumber(v);
+        case 1:
+            return "0.0000";
+        case 2:
+            return "-0";
+        case 3: {
+            std::string spaced = " ";  // appended: GCC 12 warns on " " + std::string
+            spaced += formatNumber(v);
+            return spaced;
+        }
+        case 4:
+            return "+1.5";
+        case 5:
+            return "1e5";
+        case 6:
+            return ".5";
+        case 7:
+            return "5.";
+        case 8:
+            return "";
+        case 9:
+            return "1.2.3";
+        case 10:
+            return "--1";
+        case 11:
+            return "12345678901234567890.5";
+        case 12:
+            return "1000000000.5";
+        case 13:
+            return "1000000000";
+        case 14:
+            return "x";
+        default:
+            std::snprintf(buf, sizeof buf, "%.*f", kind(rng) % 9, v);
+            return buf;
+    }
+}
+
+}  // namespace
+
+TEST(LogNumbers, PlainRowsAreTheCellsBitForBit) {
+    // Rows of 13 cells (t unbounded, 12 within +-1e9 nT), most of them plain, a few cells of
+    // every other kind: plainRow() takes a row exactly when every cell is plain (strtod's
+    // bits in every cell), and declines any other row whole, for the general path.
+    std::mt19937_64 rng(37);
+    std::uniform_int_distribution<int> odd(0, 3);
+    double bounds[13] = {0.0};
+    for (int k = 1; k < 13; ++k) bounds[k] = kMaxLogValue;
+    int failures = 0, taken = 0;
+    for (int r = 0; r < 200000 && failures < 10; ++r) {
+        std::vector<std::string> cells;
+        const int n = r % 50 == 0 ? 12 + 2 * (r % 100 == 0) : 13;  // wrong cell counts too
+        for (int k = 0; k < n; ++k) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "%.4f", 30000.0 * std::sin(r * 13.0 + k));
+            cells.push_back(odd(rng) == 0 ? randomCell(rng) : std::string(buf));
+        }
+        std::string line;
+        bool take = n == 13;
+        for (int k = 0; k < n; ++k) {
+            if (k) line += ',';
+            line += cells[static_cast<std::size_t>(k)];
+            take = take && k < 13 && mustTake(cells[static_cast<std::size_t>(k)], bounds[k]);
+        }
+        // At the end of the text (the padded copy) or with a next row to load past.
+        const std::string text = r % 3 ? line + "\n12345,678\n" : line;
+        double values[32];
+        const bool got = rowcells::plainRow(text.data(), line.size(), text.data() + text.size(),
+                                            bounds, 13, values);
+        taken += got;
+        if (got != take) {
+            ADD_FAILURE() << (got ? "took " : "declined ") << line;
+            ++failures;
+            continue;
+        }
+        for (int k = 0; got && k < 13; ++k) {
+            const double s = std::strtod(cells[static_cast<std::size_t>(k)].c_str(), nullptr);
+            if (std::bit_cast<std::uint64_t>(values[k]) != std::bit_cast<std::uint64_t>(s)) {
+                ADD_FAILURE() << "cell " << k << " of " << line << " differs from strtod";
+                ++failures;
+            }
+        }
+    }
+    EXPECT_GT(taken, 1000);  // the plain rows were taken, not all declined
 }

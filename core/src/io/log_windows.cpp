@@ -26,6 +26,7 @@ namespace {
 constexpr std::size_t kMinWindowedBytes = std::size_t(16) << 20;  // below: one buffer is cheap
 // The header is within the first 2.1 MiB (line and metadata limits); read a little more.
 constexpr std::size_t kHeadBytes = std::size_t(4) << 20;
+constexpr std::size_t kSmallHeadBytes = std::size_t(64) << 10;
 // A window holds any line the parser accepts (kMaxLineBytes + CR LF) and then some.
 constexpr std::size_t kWindowBytes = kMaxLineBytes + (std::size_t(1) << 20);
 constexpr std::size_t kCountBytes = std::size_t(256) << 10;
@@ -196,18 +197,30 @@ std::optional<LogReadResult> readRowsInWindows(const std::string& path,
     std::size_t rows_begin = 0;
     std::int64_t line_no = 0;
     double rows_per_byte = 0.0;  // from the rows in the first bytes
-    {
-        const std::unique_ptr<char[]> head(new char[kHeadBytes]);  // not zero-filled
-        const ssize_t n = readAt(file.fd, head.get(), kHeadBytes, 0);
-        if (n != static_cast<ssize_t>(kHeadBytes)) return std::nullopt;
-        const std::string_view text(head.get(), kHeadBytes);
-        if (!parseHeader(text, path, options, result, layout, &rows_begin, &line_no).ok())
-            return std::nullopt;
-        // The header row must have ended inside these bytes, not been cut by their end.
-        if (rows_begin == 0 || rows_begin >= text.size() || text[rows_begin - 1] != '\n')
-            return std::nullopt;
+    // The first 64 KiB hold nearly every header (and rows enough for the estimate); fresh
+    // pages cost: 4 MiB of them took ~35 ms here, all of it before any range could start.
+    for (const std::size_t head_bytes : {kSmallHeadBytes, kHeadBytes}) {
+        const std::unique_ptr<char[]> head(new char[head_bytes]);  // not zero-filled
+        const ssize_t n = readAt(file.fd, head.get(), head_bytes, 0);
+        if (n != static_cast<ssize_t>(head_bytes)) return std::nullopt;
+        const std::string_view text(head.get(), head_bytes);
+        result = LogReadResult{};
+        layout = ColumnLayout{};
+        const bool last = head_bytes == kHeadBytes;
+        if (!parseHeader(text, path, options, result, layout, &rows_begin, &line_no).ok()) {
+            if (last) return std::nullopt;
+            continue;  // perhaps cut by the end of the small head
+        }
+        // The header row must have ended inside these bytes, not been cut by their end, and
+        // rows enough must follow for the estimate.
+        if (rows_begin == 0 || rows_begin >= text.size() || text[rows_begin - 1] != '\n' ||
+            (!last && text.size() - rows_begin < kSmallHeadBytes / 4)) {
+            if (last) return std::nullopt;
+            continue;
+        }
         rows_per_byte = static_cast<double>(estimateRows(text, rows_begin, text.size())) /
                         static_cast<double>(text.size() - rows_begin);
+        break;
     }
 
     // Ranges split at line starts, as parseLog splits a text.

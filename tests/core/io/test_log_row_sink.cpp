@@ -294,4 +294,13 @@ TEST(LogRowSink, SinkWithoutLinesGetsTheSameRowsAndMessages) {
     std::string mixed_bad = mixed;
     mixed_bad.insert(mixed_bad.find('\n', mixed_bad.size() * 3 / 4) + 1, "1,2,3\n");
     for (bool skip : {false, true}) expectFileSameAsReadLog(mixed_bad, 2, skip, "mixed", false);
+    // The header read from the first 64 KiB, or, when 60 KiB of comments push the header row
+    // past them, from the first 4 MiB: the same answer either way.
+    std::string commented = good;
+    std::string comments;
+    while (comments.size() < (std::size_t(60) << 10))
+        comments += "# a comment line of about a hundred bytes, repeated to push the header on\n";
+    commented.insert(commented.find("t,b1x"), comments);
+    for (bool lines : {false, true})
+        expectFileSameAsReadLog(commented, 2, false, "commented", lines);
 }

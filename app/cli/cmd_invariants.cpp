@@ -180,19 +180,20 @@ void appendArray(std::string& out, const char* name, const Pieces& v) {
     out += "]";
 }
 
-// f(begin, end) over [0, n) split in two, the second half on a thread of its own when one
-// can be had (else here).
+// f(0) .. f(n - 1), f(k) for k > 0 each on a thread of its own when one can be had (else
+// here), f(0) here: three statistics on two cores end after 1.5 of them, not 2.
 template <typename F>
-void runInTwo(std::size_t n, F f) {
-    const std::size_t half = n / 2;
-    std::thread other;
-    try {
-        other = std::thread([&] { f(half, n); });
-    } catch (const std::system_error&) {
-        f(half, n);
+void runEach(std::size_t n, F f) {
+    std::vector<std::thread> others;
+    for (std::size_t k = 1; k < n; ++k) {
+        try {
+            others.emplace_back([&f, k] { f(k); });
+        } catch (const std::system_error&) {
+            f(k);
+        }
     }
-    f(0, half);
-    if (other.joinable()) other.join();
+    f(0);
+    for (std::thread& t : others) t.join();
 }
 
 // Per-sample values of the complete samples, in order; t only when printed (--json).
@@ -389,12 +390,10 @@ int run(const InvariantsArgs& a) {
     }
     // The statistics leave the values in order (JSON prints them per sample afterwards).
     Stats sct, si1, si2;
-    runInTwo(3, [&](std::size_t begin, std::size_t end) {
-        for (std::size_t k = begin; k < end; ++k) {
-            if (k == 0) sct = stats(ct);
-            if (k == 1) si1 = stats(i1);
-            if (k == 2) si2 = stats(i2);
-        }
+    runEach(3, [&](std::size_t k) {
+        if (k == 0) sct = stats(ct);
+        if (k == 1) si1 = stats(i1);
+        if (k == 2) si2 = stats(i2);
     });
     if (a.json) {
         std::string out = "{\n  \"log\": " + jsonString(a.log) +

@@ -15,10 +15,13 @@
 
 #include "io/log_text.h"
 #include "io/number_cell.h"
+#include "io/row_cells.h"
 #include "tensorcal/huge_pages.h"
 
 namespace tensorcal::logrows {
 namespace {
+
+const Sample kBlankSample{};
 
 // Rows in [chunk.begin, chunk.end): no state shared with other chunks but the column layout.
 class RowParser {
@@ -33,15 +36,29 @@ class RowParser {
           out_(out),
           pos_(out.begin),
           end_(out.end),
-          limit_(text.data() + text.size()) {}
+          limit_(text.data() + text.size()) {
+        // Rows of numbers only (time, field components, f_ref) try rowcells::plainRow first.
+        const std::vector<Column>& columns = layout_.columns;
+        plain_ = !columns.empty() && columns.size() <= rowcells::kMaxCells;
+        for (std::size_t k = 0; plain_ && k < columns.size(); ++k) {
+            const Kind kind = columns[k].kind;
+            plain_ = kind == Kind::Time || kind == Kind::B || kind == Kind::FRef;
+            bounds_[k] = kind == Kind::Time ? 0.0 : kMaxLogValue;
+        }
+    }
 
     void run();
 
   private:
     // Parses one data row into `s`; false with `error_` set on a bad row.
     bool row(std::string_view line, bool last_unterminated, Sample& s);
+    // The row when every cell is a plain decimal (rowcells::plainRow); false leaves `s` as
+    // it was, for row().
+    bool plainRow(std::string_view line, Sample& s);
     bool number(std::string_view cell, const Column& c, std::size_t col, double* value);
     bool fail(std::size_t col, std::string message);
+    // The file line of the current line (out_.line_base resolved first when deferred).
+    std::int64_t lineNo();
     // The last column's cell ended at a comma; `start` is past it.
     bool tooManyCells(std::string_view line, std::size_t start, std::size_t n);
     int segmentIndex(std::string_view name);
@@ -60,7 +77,11 @@ class RowParser {
     const char* limit_;  // number cells may load bytes up to here (the end of the text)
     std::vector<std::string_view> extra_cells_;
     bool line_too_long_ = false;
+    bool plain_ = false;    // every column a number column: plainRow() is tried first
+    int plain_misses_ = 0;  // rows plainRow() declined, less those it took
+    double bounds_[rowcells::kMaxCells] = {};
     std::string error_;
+    Status base_status_;  // a deferred line base that could not be counted: this wins
 };
 
 bool RowParser::nextLine(std::string_view* line, bool* unterminated) {
@@ -81,10 +102,20 @@ bool RowParser::nextLine(std::string_view* line, bool* unterminated) {
     return true;
 }
 
+std::int64_t RowParser::lineNo() {
+    if (out_.line_base_of) {
+        Status counted;
+        out_.line_base = out_.line_base_of(&counted);
+        out_.line_base_of = nullptr;
+        if (!counted.ok()) base_status_ = counted;
+    }
+    return out_.line_base + out_.lines;
+}
+
 bool RowParser::fail(std::size_t col, std::string message) {
     error_ = name_;
     error_ += ':';
-    error_ += std::to_string(out_.line_base + out_.lines);
+    error_ += std::to_string(lineNo());
     if (col) {
         error_ += ':';
         error_ += std::to_string(col);
@@ -264,6 +295,27 @@ bool RowParser::row(std::string_view line, bool last_unterminated, Sample& s) {
     return true;
 }
 
+bool RowParser::plainRow(std::string_view line, Sample& s) {
+    double values[rowcells::kMaxCells];
+    const std::vector<Column>& columns = layout_.columns;
+    if (!rowcells::plainRow(line.data(), line.size(), limit_, bounds_, columns.size(), values)) {
+        // A log whose rows are not of this kind stops trying after a few hundred.
+        if (++plain_misses_ > 256) plain_ = false;
+        return false;
+    }
+    if (plain_misses_ > 0) --plain_misses_;
+    for (std::size_t k = 0; k < columns.size(); ++k) {
+        const Column& c = columns[k];
+        if (c.kind == Kind::B)
+            s.b_nT[c.sensor](c.axis) = values[k];
+        else if (c.kind == Kind::Time)
+            s.t_s = values[k];
+        else
+            s.f_ref_nT = values[k];
+    }
+    return true;
+}
+
 bool RowParser::flush() {
     std::vector<Sample>& samples = out_.samples;
     if (samples.empty()) return true;
@@ -291,7 +343,8 @@ void RowParser::run() {
         if (line_too_long_) {
             fail(0, "line longer than " + std::to_string(kMaxLineBytes) +
                         " bytes (a log line is at most 1 MiB)");
-            out_.status = Status::error(StatusCode::BadInput, error_);
+            out_.status =
+                base_status_.ok() ? Status::error(StatusCode::BadInput, error_) : base_status_;
             return;
         }
         if (line.empty() || line[0] == '#') continue;
@@ -307,21 +360,27 @@ void RowParser::run() {
         } else {
             if (samples.size() == samples.capacity())  // the estimate was short
                 reserveRows(samples, samples.size() + samples.size() / 2 + 1024);
-            s = &samples.emplace_back();  // every sensor not measured until its cells say so
+            // Every sensor not measured until its cells say so. Copied from a blank sample:
+            // emplace_back() would zero the ~200 bytes before the constructor writes them.
+            s = &samples.emplace_back(kBlankSample);
         }
-        s->line = out_.line_base + out_.lines;
-        if (!row(line, unterminated, *s)) {
+        s->line = out_.sample_lines ? out_.line_base + out_.lines : 0;
+        if (!(plain_ && plainRow(line, *s)) && !row(line, unterminated, *s)) {
             if (out_.slots)
                 *s = Sample();
             else
                 samples.pop_back();
+            if (!base_status_.ok()) {
+                out_.status = base_status_;
+                return;
+            }
             if (!skip_bad_rows_) {
                 out_.status = Status::error(StatusCode::BadInput, error_);
                 return;
             }
             if (out_.skipped++ == 0) out_.first_skipped = error_;
             if (out_.skipped_lines.size() < kListedSkippedRows)
-                out_.skipped_lines.push_back(out_.line_base + out_.lines);
+                out_.skipped_lines.push_back(lineNo());
             continue;
         }
         out_.used += out_.slots != nullptr;

@@ -514,6 +514,42 @@
         <source>Temperature span so far {span_C} degC ({low_C} to {high_C} degC): the temperature term needs at least {min_C} degC, else its coefficients are not identifiable. Repeat the rotation at another temperature.</source>
         <translation>Temperature span so far {span_C} degC ({low_C} to {high_C} degC): the temperature term needs at least {min_C} degC, else its coefficients are not identifiable. Repeat the rotation at another temperature.</translation>
     </message>
+    <message>
+        <source>Enough data: {n} orientations, coverage {coverage} %. One sensor: no gradient tensor, so no quick C_T check.</source>
+        <translation>Enough data: {n} orientations, coverage {coverage} %. One sensor: no gradient tensor, so no quick C_T check.</translation>
+    </message>
+    <message>
+        <source>stopped: the cost no longer decreased (relative change below {tolerance})</source>
+        <translation>stopped: the cost no longer decreased (relative change below {tolerance})</translation>
+    </message>
+    <message>
+        <source>stopped: steps became negligibly small (relative step below {tolerance})</source>
+        <translation>stopped: steps became negligibly small (relative step below {tolerance})</translation>
+    </message>
+    <message>
+        <source>stopped: the slope of the cost became negligibly small (below {tolerance})</source>
+        <translation>stopped: the slope of the cost became negligibly small (below {tolerance})</translation>
+    </message>
+    <message>
+        <source>stopped: no step could decrease the cost further</source>
+        <translation>stopped: no step could decrease the cost further</translation>
+    </message>
+    <message>
+        <source>stopped: the robust weights settled (largest change below {tolerance})</source>
+        <translation>stopped: the robust weights settled (largest change below {tolerance})</translation>
+    </message>
+    <message>
+        <source>stopped at the iteration limit ({max}) before converging</source>
+        <translation>stopped at the iteration limit ({max}) before converging</translation>
+    </message>
+    <message>
+        <source>stopped: the solver failed (its own reason is in the stage details)</source>
+        <translation>stopped: the solver failed (its own reason is in the stage details)</translation>
+    </message>
+    <message>
+        <source>stopped: converged</source>
+        <translation>stopped: converged</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>
@@ -699,22 +735,6 @@
         <translation>%1: %2</translation>
     </message>
     <message>
-        <source>DA-LM, C_T entries (ours)</source>
-        <translation>DA-LM, C_T entries (ours)</translation>
-    </message>
-    <message>
-        <source>DA-LM, I1 (the paper&apos;s alternative)</source>
-        <translation>DA-LM, I1 (the paper&apos;s alternative)</translation>
-    </message>
-    <message>
-        <source>DA-LM, per-sample C_T (the paper)</source>
-        <translation>DA-LM, per-sample C_T (the paper)</translation>
-    </message>
-    <message>
-        <source>Default (ours)</source>
-        <translation>Default (ours)</translation>
-    </message>
-    <message>
         <source>| Ctrl+1, Ctrl+2, Ctrl+3 | Acquire, Calibrate, Positioning tab |</source>
         <translation>| Ctrl+1, Ctrl+2, Ctrl+3 | Acquire, Calibrate, Positioning tab |</translation>
     </message>
@@ -737,22 +757,6 @@
     <message>
         <source>%1: the device stopped answering (unplugged or hung up).</source>
         <translation>%1: the device stopped answering (unplugged or hung up).</translation>
-    </message>
-    <message>
-        <source>Default with the site terms (as Calibrate)</source>
-        <translation>Default with the site terms (as Calibrate)</translation>
-    </message>
-    <message>
-        <source>Default, no site terms</source>
-        <translation>Default, no site terms</translation>
-    </message>
-    <message>
-        <source>The invariant objectives cannot carry the site terms (a constant gradient has a constant C_T): this case runs without them.</source>
-        <translation>The invariant objectives cannot carry the site terms (a constant gradient has a constant C_T): this case runs without them.</translation>
-    </message>
-    <message>
-        <source>The default pipeline without Calibrate&apos;s site terms, for what they buy.</source>
-        <translation>The default pipeline without Calibrate&apos;s site terms, for what they buy.</translation>
     </message>
     <message>
         <source>gradient (attitudes: %1)</source>
@@ -1050,10 +1054,6 @@
         <translation>scalar (one sensor)</translation>
     </message>
     <message>
-        <source>default</source>
-        <translation>default</translation>
-    </message>
-    <message>
         <source>linear</source>
         <translation>linear</translation>
     </message>
@@ -1118,10 +1118,6 @@
         <translation>Model: %1; objective: %2; pipeline: %3</translation>
     </message>
     <message>
-        <source>per-sample C_T, the paper&apos;s</source>
-        <translation>per-sample C_T, the paper&apos;s</translation>
-    </message>
-    <message>
         <source>tensor entries</source>
         <translation>tensor entries</translation>
     </message>
@@ -1166,22 +1162,6 @@
         <translation>Stage %1: %2, %3, cost %4 -&gt; %5, %6</translation>
     </message>
     <message>
-        <source>1 iteration</source>
-        <translation>1 iteration</translation>
-    </message>
-    <message>
-        <source>%1 iterations</source>
-        <translation>%1 iterations</translation>
-    </message>
-    <message>
-        <source>1 evaluation</source>
-        <translation>1 evaluation</translation>
-    </message>
-    <message>
-        <source>%1 evaluations</source>
-        <translation>%1 evaluations</translation>
-    </message>
-    <message>
         <source>under 0.1 ms</source>
         <translation>under 0.1 ms</translation>
     </message>
@@ -1224,6 +1204,28 @@
     <message>
         <source>Cauchy</source>
         <translation>Cauchy</translation>
+    </message>
+    <message>
+        <source>recommended</source>
+        <translation>recommended</translation>
+    </message>
+    <message>
+        <source>per-sample C_T, as in the paper</source>
+        <translation>per-sample C_T, as in the paper</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n iteration(s)</source>
+        <translation>
+            <numerusform>%n iteration</numerusform>
+            <numerusform>%n iterations</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n evaluation(s)</source>
+        <translation>
+            <numerusform>%n evaluation</numerusform>
+            <numerusform>%n evaluations</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1395,10 +1397,6 @@
         <translation>stopped</translation>
     </message>
     <message>
-        <source>%L1 samples</source>
-        <translation>%L1 samples</translation>
-    </message>
-    <message>
         <source>%1 checksum errors</source>
         <translation>%1 checksum errors</translation>
     </message>
@@ -1411,20 +1409,12 @@
         <translation>journal: %L1 rows on disk</translation>
     </message>
     <message>
-        <source>%1 unreadable lines</source>
-        <translation>%1 unreadable lines</translation>
-    </message>
-    <message>
         <source>1 checksum error</source>
         <translation>1 checksum error</translation>
     </message>
     <message>
         <source>1 sequence gap (%1 missing)</source>
         <translation>1 sequence gap (%1 missing)</translation>
-    </message>
-    <message>
-        <source>1 unreadable line</source>
-        <translation>1 unreadable line</translation>
     </message>
     <message>
         <source>ending the session</source>
@@ -1447,20 +1437,36 @@
         <translation>recovering the journal</translation>
     </message>
     <message>
-        <source>journal %1: %L2 rows on disk</source>
-        <translation>journal %1: %L2 rows on disk</translation>
-    </message>
-    <message>
         <source>Session journal: %1</source>
         <translation>Session journal: %1</translation>
     </message>
-    <message>
-        <source>1 sample not saved</source>
-        <translation>1 sample not saved</translation>
+    <message numerus="yes">
+        <source>%Ln sample(s)</source>
+        <translation>
+            <numerusform>%Ln sample</numerusform>
+            <numerusform>%Ln samples</numerusform>
+        </translation>
     </message>
-    <message>
-        <source>%L1 samples not saved</source>
-        <translation>%L1 samples not saved</translation>
+    <message numerus="yes">
+        <source>%n unreadable line(s)</source>
+        <translation>
+            <numerusform>%n unreadable line</numerusform>
+            <numerusform>%n unreadable lines</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>journal %1: %Ln row(s) on disk</source>
+        <translation>
+            <numerusform>journal %1: %Ln row on disk</numerusform>
+            <numerusform>journal %1: %Ln rows on disk</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln sample(s) not saved</source>
+        <translation>
+            <numerusform>%Ln sample not saved</numerusform>
+            <numerusform>%Ln samples not saved</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1559,24 +1565,8 @@ Full: calibrates sensor 1 against the total field (|B| = F) and aligns sensors 2
         <translation>C_T - c</translation>
     </message>
     <message>
-        <source>I1 - c (the paper&apos;s)</source>
-        <translation>I1 - c (the paper&apos;s)</translation>
-    </message>
-    <message>
         <source>Total field |B| - F</source>
         <translation>Total field |B| - F</translation>
-    </message>
-    <message>
-        <source>What the solver drives to zero for every sample.
-Components: every tensor entry (uniform field only; smooth, reaches machine precision).
-C_T - c: the tensor norm.
-I1 - c: the paper&apos;s invariant; it has spurious minima and often stalls.
-Total field: the scalar reference sensor against F.</source>
-        <translation>What the solver drives to zero for every sample.
-Components: every tensor entry (uniform field only; smooth, reaches machine precision).
-C_T - c: the tensor norm.
-I1 - c: the paper&apos;s invariant; it has spurious minima and often stalls.
-Total field: the scalar reference sensor against F.</translation>
     </message>
     <message>
         <source>Objective</source>
@@ -1597,30 +1587,12 @@ Unchecked: the invariant constant c is estimated too, which is much harder to id
         <translation>Solver</translation>
     </message>
     <message>
-        <source>Default (most robust for the data)</source>
-        <translation>Default (most robust for the data)</translation>
-    </message>
-    <message>
         <source>Linear (closed form)</source>
         <translation>Linear (closed form)</translation>
     </message>
     <message>
         <source>Levenberg-Marquardt from identity</source>
         <translation>Levenberg-Marquardt from identity</translation>
-    </message>
-    <message>
-        <source>DA-LM (Dragonfly, then LM: the paper)</source>
-        <translation>DA-LM (Dragonfly, then LM: the paper)</translation>
-    </message>
-    <message>
-        <source>Default picks the most robust pipeline for the data and reports what it picked.
-Linear: closed-form least squares (uniform field, components objective).
-LM: local search from the identity.
-DA-LM: a Dragonfly global search seeds LM, as in the paper; slower.</source>
-        <translation>Default picks the most robust pipeline for the data and reports what it picked.
-Linear: closed-form least squares (uniform field, components objective).
-LM: local search from the identity.
-DA-LM: a Dragonfly global search seeds LM, as in the paper; slower.</translation>
     </message>
     <message>
         <source>Pipeline</source>
@@ -1701,20 +1673,12 @@ Per sample C_T: the paper&apos;s literal residual, one C_T per sample, solved by
 With the invariant constant c estimated (field not uniform) the residual is always per sample.</translation>
     </message>
     <message>
-        <source>Per sample C_T (the paper&apos;s)</source>
-        <translation>Per sample C_T (the paper&apos;s)</translation>
-    </message>
-    <message>
         <source>Tensor entries (same cost, faster)</source>
         <translation>Tensor entries (same cost, faster)</translation>
     </message>
     <message>
         <source>C_T</source>
         <translation>C_T</translation>
-    </message>
-    <message>
-        <source>I1 (the paper&apos;s)</source>
-        <translation>I1 (the paper&apos;s)</translation>
     </message>
     <message>
         <source>Huber (default)</source>
@@ -1753,6 +1717,48 @@ Off: no validation (faster on very long logs).</translation>
     <message>
         <source>Validation folds</source>
         <translation>Validation folds</translation>
+    </message>
+    <message>
+        <source>I1 - c (second invariant)</source>
+        <translation>I1 - c (second invariant)</translation>
+    </message>
+    <message>
+        <source>I1 (second invariant)</source>
+        <translation>I1 (second invariant)</translation>
+    </message>
+    <message>
+        <source>Per-sample C_T (as in the paper; slower)</source>
+        <translation>Per-sample C_T (as in the paper; slower)</translation>
+    </message>
+    <message>
+        <source>Recommended (most robust for the data)</source>
+        <translation>Recommended (most robust for the data)</translation>
+    </message>
+    <message>
+        <source>DA-LM (Dragonfly search, then LM)</source>
+        <translation>DA-LM (Dragonfly search, then LM)</translation>
+    </message>
+    <message>
+        <source>What the solver drives to zero for every sample.
+Components: every tensor entry (uniform field only; smooth, reaches machine precision).
+C_T - c: the tensor norm.
+I1 - c: the second invariant, the paper&apos;s alternative; it has spurious minima and often stalls.
+Total field: the scalar reference sensor against F.</source>
+        <translation>What the solver drives to zero for every sample.
+Components: every tensor entry (uniform field only; smooth, reaches machine precision).
+C_T - c: the tensor norm.
+I1 - c: the second invariant, the paper&apos;s alternative; it has spurious minima and often stalls.
+Total field: the scalar reference sensor against F.</translation>
+    </message>
+    <message>
+        <source>Recommended picks the most robust pipeline for the data and reports what it picked.
+Linear: closed-form least squares (uniform field, components objective).
+LM: local search from the identity.
+DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings: with the per-sample C_T residual); slower.</source>
+        <translation>Recommended picks the most robust pipeline for the data and reports what it picked.
+Linear: closed-form least squares (uniform field, components objective).
+LM: local search from the identity.
+DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings: with the per-sample C_T residual); slower.</translation>
     </message>
 </context>
 <context>
@@ -1838,10 +1844,6 @@ Off: no validation (faster on very long logs).</translation>
         <translation>Invalid settings: %1</translation>
     </message>
     <message>
-        <source>Starting on %1 samples ...</source>
-        <translation>Starting on %1 samples ...</translation>
-    </message>
-    <message>
         <source>Cancelling ...</source>
         <translation>Cancelling ...</translation>
     </message>
@@ -1880,10 +1882,6 @@ Off: no validation (faster on very long logs).</translation>
     <message>
         <source>&lt;b&gt;No data.&lt;/b&gt;</source>
         <translation>&lt;b&gt;No data.&lt;/b&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;%1 samples&lt;/b&gt; from %2</source>
-        <translation>&lt;b&gt;%1 samples&lt;/b&gt; from %2</translation>
     </message>
     <message>
         <source>the live session</source>
@@ -1969,6 +1967,20 @@ Off: no validation (faster on very long logs).</translation>
         <source>New data since the last calibration (%L1 more samples): press Calibrate to include them.</source>
         <translation>New data since the last calibration (%L1 more samples): press Calibrate to include them.</translation>
     </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;%Ln sample(s)&lt;/b&gt; from %1</source>
+        <translation>
+            <numerusform>&lt;b&gt;%Ln sample&lt;/b&gt; from %1</numerusform>
+            <numerusform>&lt;b&gt;%Ln samples&lt;/b&gt; from %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Starting on %Ln sample(s) ...</source>
+        <translation>
+            <numerusform>Starting on %Ln sample ...</numerusform>
+            <numerusform>Starting on %Ln samples ...</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CompareView</name>
@@ -2009,10 +2021,6 @@ Off: no validation (faster on very long logs).</translation>
         <translation>Comparison cancelled.</translation>
     </message>
     <message>
-        <source>Done: %1 pipelines on %2 samples.</source>
-        <translation>Done: %1 pipelines on %2 samples.</translation>
-    </message>
-    <message>
         <source>Running %1 of %2: %3 ...</source>
         <translation>Running %1 of %2: %3 ...</translation>
     </message>
@@ -2033,10 +2041,6 @@ after (nT/m)</translation>
 after (nT/m)</source>
         <translation>C_T max
 after (nT/m)</translation>
-    </message>
-    <message>
-        <source>Calibrate the same data with the paper&apos;s DA-LM (per-sample C_T, then I1), DA-LM on our C_T entries residual, and the default pipeline, one after another. The Dragonfly and LM settings are the Calibrate tab&apos;s.</source>
-        <translation>Calibrate the same data with the paper&apos;s DA-LM (per-sample C_T, then I1), DA-LM on our C_T entries residual, and the default pipeline, one after another. The Dragonfly and LM settings are the Calibrate tab&apos;s.</translation>
     </message>
     <message>
         <source>Final cost %1 (%2)</source>
@@ -2101,6 +2105,56 @@ terms</translation>
     <message>
         <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</source>
         <translation>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</translation>
+    </message>
+    <message>
+        <source>Paper, Table 1 settings: DA-LM on per-sample C_T</source>
+        <translation>Paper, Table 1 settings: DA-LM on per-sample C_T</translation>
+    </message>
+    <message>
+        <source>DA-LM on I1 (second invariant)</source>
+        <translation>DA-LM on I1 (second invariant)</translation>
+    </message>
+    <message>
+        <source>DA-LM on C_T tensor entries (same cost, faster)</source>
+        <translation>DA-LM on C_T tensor entries (same cost, faster)</translation>
+    </message>
+    <message>
+        <source>Recommended (most robust for the data)</source>
+        <translation>Recommended (most robust for the data)</translation>
+    </message>
+    <message>
+        <source>The invariant objectives cannot carry the site terms (a constant gradient has a constant C_T): this case runs without them.</source>
+        <translation>The invariant objectives cannot carry the site terms (a constant gradient has a constant C_T): this case runs without them.</translation>
+    </message>
+    <message>
+        <source>Recommended, without the site terms</source>
+        <translation>Recommended, without the site terms</translation>
+    </message>
+    <message>
+        <source>The recommended pipeline without Calibrate&apos;s site terms, for what they buy.</source>
+        <translation>The recommended pipeline without Calibrate&apos;s site terms, for what they buy.</translation>
+    </message>
+    <message>
+        <source>Recommended, with the site terms (as Calibrate)</source>
+        <translation>Recommended, with the site terms (as Calibrate)</translation>
+    </message>
+    <message>
+        <source>Calibrate the same data four ways, one after another: the paper&apos;s Table 1 settings (DA-LM on per-sample C_T), DA-LM on I1, DA-LM on the C_T tensor entries, and the recommended pipeline. The Dragonfly and LM settings are the Calibrate tab&apos;s.</source>
+        <translation>Calibrate the same data four ways, one after another: the paper&apos;s Table 1 settings (DA-LM on per-sample C_T), DA-LM on I1, DA-LM on the C_T tensor entries, and the recommended pipeline. The Dragonfly and LM settings are the Calibrate tab&apos;s.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Done: %n pipeline(s)</source>
+        <translation>
+            <numerusform>Done: %n pipeline</numerusform>
+            <numerusform>Done: %n pipelines</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>on %n sample(s).</source>
+        <translation>
+            <numerusform>on %n sample.</numerusform>
+            <numerusform>on %n samples.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2179,10 +2233,6 @@ terms</translation>
         <translation>Pass A: %1, pass B: %2 orientations (%3 paired).</translation>
     </message>
     <message>
-        <source>%1 orientations: %2 held still, %3 swept while turning.</source>
-        <translation>%1 orientations: %2 held still, %3 swept while turning.</translation>
-    </message>
-    <message>
         <source>Reached by turning about x: %1, y: %2, z: %3.</source>
         <translation>Reached by turning about x: %1, y: %2, z: %3.</translation>
     </message>
@@ -2215,14 +2265,6 @@ terms</translation>
         <translation>Plan files (*.plan *.txt);;All files (*)</translation>
     </message>
     <message>
-        <source>Plan: the default turntable plan, %1 steps.</source>
-        <translation>Plan: the default turntable plan, %1 steps.</translation>
-    </message>
-    <message>
-        <source>Plan: %1, %2 steps.</source>
-        <translation>Plan: %1, %2 steps.</translation>
-    </message>
-    <message>
         <source>No hold yet: orientations are counted as the array turns.</source>
         <translation>No hold yet: orientations are counted as the array turns.</translation>
     </message>
@@ -2241,6 +2283,27 @@ terms</translation>
     <message>
         <source>Follow the plan once more after the array has warmed or cooled: with both rotations the temperature term (Calibrate &gt; Site) can tell the offsets&apos; drift from the offsets.</source>
         <translation>Follow the plan once more after the array has warmed or cooled: with both rotations the temperature term (Calibrate &gt; Site) can tell the offsets&apos; drift from the offsets.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan: the default turntable plan, %n step(s).</source>
+        <translation>
+            <numerusform>Plan: the default turntable plan, %n step.</numerusform>
+            <numerusform>Plan: the default turntable plan, %n steps.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan: %1, %n step(s).</source>
+        <translation>
+            <numerusform>Plan: %1, %n step.</numerusform>
+            <numerusform>Plan: %1, %n steps.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n orientation(s): %1 held still, %2 swept while turning.</source>
+        <translation>
+            <numerusform>%n orientation: %1 held still, %2 swept while turning.</numerusform>
+            <numerusform>%n orientations: %1 held still, %2 swept while turning.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2824,16 +2887,19 @@ terms</translation>
         <translation>Warnings</translation>
     </message>
     <message>
-        <source>1 sample</source>
-        <translation>1 sample</translation>
-    </message>
-    <message>
-        <source>%L1 samples</source>
-        <translation>%L1 samples</translation>
-    </message>
-    <message>
         <source>| |B| - F | (total field error, nT)</source>
         <translation>| |B| - F | (total field error, nT)</translation>
+    </message>
+    <message>
+        <source>Stage details (solver&apos;s own text):</source>
+        <translation>Stage details (solver&apos;s own text):</translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln sample(s)</source>
+        <translation>
+            <numerusform>%Ln sample</numerusform>
+            <numerusform>%Ln samples</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2889,13 +2955,12 @@ terms</translation>
         <source>No serial port chosen: pick one from the list or type a path.</source>
         <translation>No serial port chosen: pick one from the list or type a path.</translation>
     </message>
-    <message>
-        <source>%1 The port was closed; all %2 samples acquired are kept.</source>
-        <translation>%1 The port was closed; all %2 samples acquired are kept.</translation>
-    </message>
-    <message>
-        <source>%1 The port was closed; the 1 sample acquired is kept.</source>
-        <translation>%1 The port was closed; the 1 sample acquired is kept.</translation>
+    <message numerus="yes">
+        <source>%1 The port was closed; %n sample(s) acquired kept.</source>
+        <translation>
+            <numerusform>%1 The port was closed; the %n sample acquired is kept.</numerusform>
+            <numerusform>%1 The port was closed; all %n samples acquired are kept.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3013,20 +3078,26 @@ terms</translation>
         <translation>No outliers flagged (a robust fit marks them here).</translation>
     </message>
     <message>
-        <source>%1 outliers flagged by the last fit (red crosses); %2 excluded as outliers.</source>
-        <translation>%1 outliers flagged by the last fit (red crosses); %2 excluded as outliers.</translation>
-    </message>
-    <message>
-        <source>The calibration uses %1 of %2 samples.</source>
-        <translation>The calibration uses %1 of %2 samples.</translation>
-    </message>
-    <message>
         <source>C_T raw (nT/m)</source>
         <translation>C_T raw (nT/m)</translation>
     </message>
     <message>
         <source>C_T</source>
         <translation>C_T</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n outlier(s) flagged by the last fit (red crosses); outliers excluded: %1.</source>
+        <translation>
+            <numerusform>%n outlier flagged by the last fit (red crosses); outliers excluded: %1.</numerusform>
+            <numerusform>%n outliers flagged by the last fit (red crosses); outliers excluded: %1.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The calibration uses %1 of %n sample(s).</source>
+        <translation>
+            <numerusform>The calibration uses %1 of %n sample.</numerusform>
+            <numerusform>The calibration uses %1 of %n samples.</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3130,28 +3201,26 @@ terms</translation>
         <translation>Could not save the session log %1: %2</translation>
     </message>
     <message>
-        <source>Saved 1 sample to %1.</source>
-        <translation>Saved 1 sample to %1.</translation>
-    </message>
-    <message>
-        <source>Saved %L1 samples to %2.</source>
-        <translation>Saved %L1 samples to %2.</translation>
-    </message>
-    <message>
         <source>Unsaved samples</source>
         <translation>Unsaved samples</translation>
     </message>
     <message>
-        <source>The session has 1 sample not saved in a log.</source>
-        <translation>The session has 1 sample not saved in a log.</translation>
-    </message>
-    <message>
-        <source>The session has %L1 samples not saved in a log.</source>
-        <translation>The session has %L1 samples not saved in a log.</translation>
-    </message>
-    <message>
         <source>Save them before %1?</source>
         <translation>Save them before %1?</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %Ln sample(s) to %1.</source>
+        <translation>
+            <numerusform>Saved %Ln sample to %1.</numerusform>
+            <numerusform>Saved %Ln samples to %1.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The session has %Ln sample(s) not saved in a log.</source>
+        <translation>
+            <numerusform>The session has %Ln sample not saved in a log.</numerusform>
+            <numerusform>The session has %Ln samples not saved in a log.</numerusform>
+        </translation>
     </message>
 </context>
 <context>

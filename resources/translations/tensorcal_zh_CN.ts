@@ -514,6 +514,42 @@
         <source>Temperature span so far {span_C} degC ({low_C} to {high_C} degC): the temperature term needs at least {min_C} degC, else its coefficients are not identifiable. Repeat the rotation at another temperature.</source>
         <translation>目前温度跨度 {span_C} °C（{low_C} 至 {high_C} °C）：温度项至少需要 {min_C} °C，否则其系数不可辨识。请在另一温度下重复旋转。</translation>
     </message>
+    <message>
+        <source>Enough data: {n} orientations, coverage {coverage} %. One sensor: no gradient tensor, so no quick C_T check.</source>
+        <translation>数据已足够：{n} 个朝向，覆盖率 {coverage} %。单个传感器：没有梯度张量，因此不做快速 C_T 检查。</translation>
+    </message>
+    <message>
+        <source>stopped: the cost no longer decreased (relative change below {tolerance})</source>
+        <translation>已停止：代价不再下降（相对变化低于 {tolerance}）</translation>
+    </message>
+    <message>
+        <source>stopped: steps became negligibly small (relative step below {tolerance})</source>
+        <translation>已停止：步长已小到可忽略（相对步长低于 {tolerance}）</translation>
+    </message>
+    <message>
+        <source>stopped: the slope of the cost became negligibly small (below {tolerance})</source>
+        <translation>已停止：代价的斜率已小到可忽略（低于 {tolerance}）</translation>
+    </message>
+    <message>
+        <source>stopped: no step could decrease the cost further</source>
+        <translation>已停止：没有任何步长能进一步降低代价</translation>
+    </message>
+    <message>
+        <source>stopped: the robust weights settled (largest change below {tolerance})</source>
+        <translation>已停止：稳健权重已稳定（最大变化低于 {tolerance}）</translation>
+    </message>
+    <message>
+        <source>stopped at the iteration limit ({max}) before converging</source>
+        <translation>在迭代上限（{max}）处停止，尚未收敛</translation>
+    </message>
+    <message>
+        <source>stopped: the solver failed (its own reason is in the stage details)</source>
+        <translation>已停止：求解器失败（其原因见阶段详情）</translation>
+    </message>
+    <message>
+        <source>stopped: converged</source>
+        <translation>已停止：已收敛</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>
@@ -703,22 +739,6 @@
         <translation>%1：%2</translation>
     </message>
     <message>
-        <source>DA-LM, C_T entries (ours)</source>
-        <translation>DA-LM，C_T 张量分量残差（本软件）</translation>
-    </message>
-    <message>
-        <source>DA-LM, I1 (the paper&apos;s alternative)</source>
-        <translation>DA-LM，I1（论文的另一目标）</translation>
-    </message>
-    <message>
-        <source>DA-LM, per-sample C_T (the paper)</source>
-        <translation>DA-LM，逐样本 C_T（论文）</translation>
-    </message>
-    <message>
-        <source>Default (ours)</source>
-        <translation>默认（本软件）</translation>
-    </message>
-    <message>
         <source>| Ctrl+1, Ctrl+2, Ctrl+3 | Acquire, Calibrate, Positioning tab |</source>
         <translation>| Ctrl+1, Ctrl+2, Ctrl+3 | 采集、校正、定位选项卡 |</translation>
     </message>
@@ -741,22 +761,6 @@
     <message>
         <source>%1: the device stopped answering (unplugged or hung up).</source>
         <translation>%1：设备停止响应（已拔出或已挂断）。</translation>
-    </message>
-    <message>
-        <source>Default with the site terms (as Calibrate)</source>
-        <translation>默认（含场地项，同“校正”）</translation>
-    </message>
-    <message>
-        <source>Default, no site terms</source>
-        <translation>默认，不含场地项</translation>
-    </message>
-    <message>
-        <source>The invariant objectives cannot carry the site terms (a constant gradient has a constant C_T): this case runs without them.</source>
-        <translation>不变量目标函数无法包含场地项（恒定梯度的 C_T 为常数）：此情形不含场地项运行。</translation>
-    </message>
-    <message>
-        <source>The default pipeline without Calibrate&apos;s site terms, for what they buy.</source>
-        <translation>不含“校正”场地项的默认流程，用于对比场地项的作用。</translation>
     </message>
     <message>
         <source>gradient (attitudes: %1)</source>
@@ -1082,10 +1086,6 @@
         <translation>标量模型（单传感器）</translation>
     </message>
     <message>
-        <source>default</source>
-        <translation>默认</translation>
-    </message>
-    <message>
         <source>linear</source>
         <translation>线性</translation>
     </message>
@@ -1150,10 +1150,6 @@
         <translation>模型：%1；目标函数：%2；流程：%3</translation>
     </message>
     <message>
-        <source>per-sample C_T, the paper&apos;s</source>
-        <translation>逐样本 C_T，论文的</translation>
-    </message>
-    <message>
         <source>tensor entries</source>
         <translation>张量分量</translation>
     </message>
@@ -1198,22 +1194,6 @@
         <translation>阶段 %1：%2，%3，代价 %4 -&gt; %5，%6</translation>
     </message>
     <message>
-        <source>1 iteration</source>
-        <translation>1 次迭代</translation>
-    </message>
-    <message>
-        <source>%1 iterations</source>
-        <translation>%1 次迭代</translation>
-    </message>
-    <message>
-        <source>1 evaluation</source>
-        <translation>1 次求值</translation>
-    </message>
-    <message>
-        <source>%1 evaluations</source>
-        <translation>%1 次求值</translation>
-    </message>
-    <message>
         <source>under 0.1 ms</source>
         <translation>不到 0.1 毫秒</translation>
     </message>
@@ -1256,6 +1236,26 @@
     <message>
         <source>Cauchy</source>
         <translation>Cauchy</translation>
+    </message>
+    <message>
+        <source>recommended</source>
+        <translation>推荐</translation>
+    </message>
+    <message>
+        <source>per-sample C_T, as in the paper</source>
+        <translation>逐样本 C_T，同论文</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n iteration(s)</source>
+        <translation>
+            <numerusform>%n 次迭代</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n evaluation(s)</source>
+        <translation>
+            <numerusform>%n 次求值</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1427,10 +1427,6 @@
         <translation>已停止</translation>
     </message>
     <message>
-        <source>%L1 samples</source>
-        <translation>%L1 个样本</translation>
-    </message>
-    <message>
         <source>%1 checksum errors</source>
         <translation>%1 个校验和错误</translation>
     </message>
@@ -1443,20 +1439,12 @@
         <translation>日志：磁盘上 %L1 行</translation>
     </message>
     <message>
-        <source>%1 unreadable lines</source>
-        <translation>%1 行无法读取</translation>
-    </message>
-    <message>
         <source>1 checksum error</source>
         <translation>1 个校验和错误</translation>
     </message>
     <message>
         <source>1 sequence gap (%1 missing)</source>
         <translation>1 处序号间断（缺失 %1）</translation>
-    </message>
-    <message>
-        <source>1 unreadable line</source>
-        <translation>1 行无法读取</translation>
     </message>
     <message>
         <source>ending the session</source>
@@ -1479,20 +1467,32 @@
         <translation>恢复会话日志</translation>
     </message>
     <message>
-        <source>journal %1: %L2 rows on disk</source>
-        <translation>会话日志 %1：已写入磁盘 %L2 行</translation>
-    </message>
-    <message>
         <source>Session journal: %1</source>
         <translation>会话日志：%1</translation>
     </message>
-    <message>
-        <source>1 sample not saved</source>
-        <translation>1 个样本未保存</translation>
+    <message numerus="yes">
+        <source>%Ln sample(s)</source>
+        <translation>
+            <numerusform>%Ln 个样本</numerusform>
+        </translation>
     </message>
-    <message>
-        <source>%L1 samples not saved</source>
-        <translation>%L1 个样本未保存</translation>
+    <message numerus="yes">
+        <source>%n unreadable line(s)</source>
+        <translation>
+            <numerusform>%n 行无法读取</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>journal %1: %Ln row(s) on disk</source>
+        <translation>
+            <numerusform>会话日志 %1：已写入磁盘 %Ln 行</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln sample(s) not saved</source>
+        <translation>
+            <numerusform>%Ln 个样本未保存</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -1595,24 +1595,8 @@ Full: calibrates sensor 1 against the total field (|B| = F) and aligns sensors 2
         <translation>C_T - c</translation>
     </message>
     <message>
-        <source>I1 - c (the paper&apos;s)</source>
-        <translation>I1 - c（论文方法）</translation>
-    </message>
-    <message>
         <source>Total field |B| - F</source>
         <translation>总场 |B| - F</translation>
-    </message>
-    <message>
-        <source>What the solver drives to zero for every sample.
-Components: every tensor entry (uniform field only; smooth, reaches machine precision).
-C_T - c: the tensor norm.
-I1 - c: the paper&apos;s invariant; it has spurious minima and often stalls.
-Total field: the scalar reference sensor against F.</source>
-        <translation>求解器对每个样本要压到零的量。
-分量：张量的每个元素（仅限均匀场；光滑，可达机器精度）。
-C_T - c：张量范数。
-I1 - c：论文的不变量；存在伪极小值，常常停滞。
-总场：标量参考传感器与 F 比较。</translation>
     </message>
     <message>
         <source>Objective</source>
@@ -1633,30 +1617,12 @@ Unchecked: the invariant constant c is estimated too, which is much harder to id
         <translation>求解器</translation>
     </message>
     <message>
-        <source>Default (most robust for the data)</source>
-        <translation>默认（对数据最稳健）</translation>
-    </message>
-    <message>
         <source>Linear (closed form)</source>
         <translation>线性（闭式解）</translation>
     </message>
     <message>
         <source>Levenberg-Marquardt from identity</source>
         <translation>从单位矩阵开始的 Levenberg-Marquardt</translation>
-    </message>
-    <message>
-        <source>DA-LM (Dragonfly, then LM: the paper)</source>
-        <translation>DA-LM（蜻蜓算法后接 LM：论文方法）</translation>
-    </message>
-    <message>
-        <source>Default picks the most robust pipeline for the data and reports what it picked.
-Linear: closed-form least squares (uniform field, components objective).
-LM: local search from the identity.
-DA-LM: a Dragonfly global search seeds LM, as in the paper; slower.</source>
-        <translation>默认：为数据选择最稳健的流程并报告所选流程。
-线性：闭式最小二乘（均匀场，分量目标）。
-LM：从单位矩阵开始的局部搜索。
-DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同；较慢。</translation>
     </message>
     <message>
         <source>Pipeline</source>
@@ -1737,20 +1703,12 @@ With the invariant constant c estimated (field not uniform) the residual is alwa
 估计不变量常数 c 时（磁场不均匀），残差总是逐样本的。</translation>
     </message>
     <message>
-        <source>Per sample C_T (the paper&apos;s)</source>
-        <translation>逐样本 C_T（论文的）</translation>
-    </message>
-    <message>
         <source>Tensor entries (same cost, faster)</source>
         <translation>张量分量（代价相同，更快）</translation>
     </message>
     <message>
         <source>C_T</source>
         <translation>C_T</translation>
-    </message>
-    <message>
-        <source>I1 (the paper&apos;s)</source>
-        <translation>I1（论文方法）</translation>
     </message>
     <message>
         <source>Huber (default)</source>
@@ -1789,6 +1747,48 @@ Off: no validation (faster on very long logs).</source>
     <message>
         <source>Validation folds</source>
         <translation>验证折数</translation>
+    </message>
+    <message>
+        <source>I1 - c (second invariant)</source>
+        <translation>I1 - c（第二不变量）</translation>
+    </message>
+    <message>
+        <source>I1 (second invariant)</source>
+        <translation>I1（第二不变量）</translation>
+    </message>
+    <message>
+        <source>Per-sample C_T (as in the paper; slower)</source>
+        <translation>逐样本 C_T（同论文；较慢）</translation>
+    </message>
+    <message>
+        <source>Recommended (most robust for the data)</source>
+        <translation>推荐（对数据最稳健）</translation>
+    </message>
+    <message>
+        <source>DA-LM (Dragonfly search, then LM)</source>
+        <translation>DA-LM（先 Dragonfly 搜索，再 LM）</translation>
+    </message>
+    <message>
+        <source>What the solver drives to zero for every sample.
+Components: every tensor entry (uniform field only; smooth, reaches machine precision).
+C_T - c: the tensor norm.
+I1 - c: the second invariant, the paper&apos;s alternative; it has spurious minima and often stalls.
+Total field: the scalar reference sensor against F.</source>
+        <translation>求解器对每个样本要压到零的量。
+分量：张量的每个元素（仅限均匀场；光滑，可达机器精度）。
+C_T - c：张量范数。
+I1 - c：第二不变量，论文的备选；存在伪极小值，常常停滞。
+总场：标量参考传感器与 F 比较。</translation>
+    </message>
+    <message>
+        <source>Recommended picks the most robust pipeline for the data and reports what it picked.
+Linear: closed-form least squares (uniform field, components objective).
+LM: local search from the identity.
+DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings: with the per-sample C_T residual); slower.</source>
+        <translation>推荐：为数据选择最稳健的流程并报告所选流程。
+线性：闭式最小二乘（均匀场，分量目标）。
+LM：从单位矩阵开始的局部搜索。
+DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同（论文表 1 设置：配合逐样本 C_T 残差）；较慢。</translation>
     </message>
 </context>
 <context>
@@ -1874,10 +1874,6 @@ Off: no validation (faster on very long logs).</source>
         <translation>设置无效：%1</translation>
     </message>
     <message>
-        <source>Starting on %1 samples ...</source>
-        <translation>开始处理 %1 个样本 ...</translation>
-    </message>
-    <message>
         <source>Cancelling ...</source>
         <translation>正在取消 ...</translation>
     </message>
@@ -1916,10 +1912,6 @@ Off: no validation (faster on very long logs).</source>
     <message>
         <source>&lt;b&gt;No data.&lt;/b&gt;</source>
         <translation>&lt;b&gt;无数据。&lt;/b&gt;</translation>
-    </message>
-    <message>
-        <source>&lt;b&gt;%1 samples&lt;/b&gt; from %2</source>
-        <translation>&lt;b&gt;%1 个样本&lt;/b&gt;，来自 %2</translation>
     </message>
     <message>
         <source>the live session</source>
@@ -2017,6 +2009,18 @@ Off: no validation (faster on very long logs).</source>
         <source>New data since the last calibration (%L1 more samples): press Calibrate to include them.</source>
         <translation>自上次校正以来有新数据（多 %L1 个样本）：按“校正”将其纳入。</translation>
     </message>
+    <message numerus="yes">
+        <source>&lt;b&gt;%Ln sample(s)&lt;/b&gt; from %1</source>
+        <translation>
+            <numerusform>&lt;b&gt;%Ln 个样本&lt;/b&gt;，来自 %1</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Starting on %Ln sample(s) ...</source>
+        <translation>
+            <numerusform>开始处理 %Ln 个样本 ...</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CompareView</name>
@@ -2057,10 +2061,6 @@ Off: no validation (faster on very long logs).</source>
         <translation>比较已取消。</translation>
     </message>
     <message>
-        <source>Done: %1 pipelines on %2 samples.</source>
-        <translation>完成：%1 个流程，%2 个样本。</translation>
-    </message>
-    <message>
         <source>Running %1 of %2: %3 ...</source>
         <translation>正在运行第 %1/%2 个：%3 ...</translation>
     </message>
@@ -2081,10 +2081,6 @@ RMS (nT/m)</translation>
 after (nT/m)</source>
         <translation>校正后 C_T
 最大值 (nT/m)</translation>
-    </message>
-    <message>
-        <source>Calibrate the same data with the paper&apos;s DA-LM (per-sample C_T, then I1), DA-LM on our C_T entries residual, and the default pipeline, one after another. The Dragonfly and LM settings are the Calibrate tab&apos;s.</source>
-        <translation>依次用论文的 DA-LM（逐样本 C_T，然后 I1）、采用本软件 C_T 张量分量残差的 DA-LM 和默认流程标定同一组数据。蜻蜓算法和 LM 的设置取自“标定”页。</translation>
     </message>
     <message>
         <source>Final cost %1 (%2)</source>
@@ -2149,6 +2145,54 @@ terms</source>
     <message>
         <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</source>
         <translation>场地项同“校正”：%1；不变量目标函数的情形不含场地项运行（见“场地项”列）。</translation>
+    </message>
+    <message>
+        <source>Paper, Table 1 settings: DA-LM on per-sample C_T</source>
+        <translation>论文表 1 设置：DA-LM，逐样本 C_T</translation>
+    </message>
+    <message>
+        <source>DA-LM on I1 (second invariant)</source>
+        <translation>DA-LM，I1（第二不变量）</translation>
+    </message>
+    <message>
+        <source>DA-LM on C_T tensor entries (same cost, faster)</source>
+        <translation>DA-LM，C_T 张量元素（代价相同，更快）</translation>
+    </message>
+    <message>
+        <source>Recommended (most robust for the data)</source>
+        <translation>推荐（对数据最稳健）</translation>
+    </message>
+    <message>
+        <source>The invariant objectives cannot carry the site terms (a constant gradient has a constant C_T): this case runs without them.</source>
+        <translation>不变量目标函数无法包含场地项（恒定梯度的 C_T 为常数）：此情形不含场地项运行。</translation>
+    </message>
+    <message>
+        <source>Recommended, without the site terms</source>
+        <translation>推荐，不含场地项</translation>
+    </message>
+    <message>
+        <source>The recommended pipeline without Calibrate&apos;s site terms, for what they buy.</source>
+        <translation>不含“校正”页场地项的推荐流程，用于看出场地项的作用。</translation>
+    </message>
+    <message>
+        <source>Recommended, with the site terms (as Calibrate)</source>
+        <translation>推荐，含场地项（同“校正”页）</translation>
+    </message>
+    <message>
+        <source>Calibrate the same data four ways, one after another: the paper&apos;s Table 1 settings (DA-LM on per-sample C_T), DA-LM on I1, DA-LM on the C_T tensor entries, and the recommended pipeline. The Dragonfly and LM settings are the Calibrate tab&apos;s.</source>
+        <translation>依次用四种方式校正同一数据：论文表 1 设置（DA-LM，逐样本 C_T）、DA-LM 于 I1、DA-LM 于 C_T 张量元素，以及推荐流程。Dragonfly 和 LM 设置取自“校正”页。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Done: %n pipeline(s)</source>
+        <translation>
+            <numerusform>完成：%n 个流程</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>on %n sample(s).</source>
+        <translation>
+            <numerusform>共 %n 个样本。</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2227,10 +2271,6 @@ terms</source>
         <translation>A 次：%1，B 次：%2 个姿态（%3 个配对）。</translation>
     </message>
     <message>
-        <source>%1 orientations: %2 held still, %3 swept while turning.</source>
-        <translation>%1 个姿态：%2 个静止保持，%3 个转动中扫过。</translation>
-    </message>
-    <message>
         <source>Reached by turning about x: %1, y: %2, z: %3.</source>
         <translation>绕 x 轴：%1，绕 y 轴：%2，绕 z 轴：%3。</translation>
     </message>
@@ -2263,14 +2303,6 @@ terms</source>
         <translation>计划文件 (*.plan *.txt);;所有文件 (*)</translation>
     </message>
     <message>
-        <source>Plan: the default turntable plan, %1 steps.</source>
-        <translation>计划：默认转台计划，共 %1 步。</translation>
-    </message>
-    <message>
-        <source>Plan: %1, %2 steps.</source>
-        <translation>计划：%1，共 %2 步。</translation>
-    </message>
-    <message>
         <source>No hold yet: orientations are counted as the array turns.</source>
         <translation>尚无静止保持：姿态在阵列转动时计数。</translation>
     </message>
@@ -2289,6 +2321,24 @@ terms</source>
     <message>
         <source>Follow the plan once more after the array has warmed or cooled: with both rotations the temperature term (Calibrate &gt; Site) can tell the offsets&apos; drift from the offsets.</source>
         <translation>待阵列升温或降温后再按计划旋转一次：有了两次旋转，温度项（校正 &gt; 场地）才能把零偏的漂移与零偏本身区分开。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan: the default turntable plan, %n step(s).</source>
+        <translation>
+            <numerusform>计划：默认转台计划，共 %n 步。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan: %1, %n step(s).</source>
+        <translation>
+            <numerusform>计划：%1，共 %n 步。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>%n orientation(s): %1 held still, %2 swept while turning.</source>
+        <translation>
+            <numerusform>%n 个姿态：%1 个静止保持，%2 个转动中扫过。</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2887,16 +2937,18 @@ terms</source>
         <translation>每个样本的 C_T 随其温度的变化（适用于含 temp_C 或 temp1_C..temp4_C 的日志）。</translation>
     </message>
     <message>
-        <source>1 sample</source>
-        <translation>1 个样本</translation>
-    </message>
-    <message>
-        <source>%L1 samples</source>
-        <translation>%L1 个样本</translation>
-    </message>
-    <message>
         <source>| |B| - F | (total field error, nT)</source>
         <translation>| |B| - F |（总场误差，nT）</translation>
+    </message>
+    <message>
+        <source>Stage details (solver&apos;s own text):</source>
+        <translation>各阶段详情（求解器原文）：</translation>
+    </message>
+    <message numerus="yes">
+        <source>%Ln sample(s)</source>
+        <translation>
+            <numerusform>%Ln 个样本</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -2952,13 +3004,11 @@ terms</source>
         <source>No serial port chosen: pick one from the list or type a path.</source>
         <translation>未选择串口：请从列表中选择或输入路径。</translation>
     </message>
-    <message>
-        <source>%1 The port was closed; all %2 samples acquired are kept.</source>
-        <translation>%1 端口已关闭；已采集的全部 %2 个样本均保留。</translation>
-    </message>
-    <message>
-        <source>%1 The port was closed; the 1 sample acquired is kept.</source>
-        <translation>%1 端口已关闭；已采集的 1 个样本保留。</translation>
+    <message numerus="yes">
+        <source>%1 The port was closed; %n sample(s) acquired kept.</source>
+        <translation>
+            <numerusform>%1 端口已关闭；已采集的 %n 个样本均保留。</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3076,20 +3126,24 @@ terms</source>
         <translation>没有标出离群点（稳健拟合会在此标出）。</translation>
     </message>
     <message>
-        <source>%1 outliers flagged by the last fit (red crosses); %2 excluded as outliers.</source>
-        <translation>上次拟合标出 %1 个离群点（红叉）；%2 个已作为离群点排除。</translation>
-    </message>
-    <message>
-        <source>The calibration uses %1 of %2 samples.</source>
-        <translation>标定使用 %2 个样本中的 %1 个。</translation>
-    </message>
-    <message>
         <source>C_T raw (nT/m)</source>
         <translation>C_T 原始值 (nT/m)</translation>
     </message>
     <message>
         <source>C_T</source>
         <translation>C_T</translation>
+    </message>
+    <message numerus="yes">
+        <source>%n outlier(s) flagged by the last fit (red crosses); outliers excluded: %1.</source>
+        <translation>
+            <numerusform>上次拟合标记了 %n 个离群点（红色叉号）；已作为离群点排除：%1。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The calibration uses %1 of %n sample(s).</source>
+        <translation>
+            <numerusform>校正使用 %n 个样本中的 %1 个。</numerusform>
+        </translation>
     </message>
 </context>
 <context>
@@ -3328,28 +3382,24 @@ Needs a temp_C (or temp1_C..temp4_C) column and a span of at least 2 °C (a warm
         <translation>无法保存会话记录 %1：%2</translation>
     </message>
     <message>
-        <source>Saved 1 sample to %1.</source>
-        <translation>已将 1 个样本保存到 %1。</translation>
-    </message>
-    <message>
-        <source>Saved %L1 samples to %2.</source>
-        <translation>已将 %L1 个样本保存到 %2。</translation>
-    </message>
-    <message>
         <source>Unsaved samples</source>
         <translation>未保存的样本</translation>
     </message>
     <message>
-        <source>The session has 1 sample not saved in a log.</source>
-        <translation>会话中有 1 个样本尚未保存到日志。</translation>
-    </message>
-    <message>
-        <source>The session has %L1 samples not saved in a log.</source>
-        <translation>会话中有 %L1 个样本尚未保存到日志。</translation>
-    </message>
-    <message>
         <source>Save them before %1?</source>
         <translation>在%1之前保存它们吗？</translation>
+    </message>
+    <message numerus="yes">
+        <source>Saved %Ln sample(s) to %1.</source>
+        <translation>
+            <numerusform>已将 %Ln 个样本保存到 %1。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>The session has %Ln sample(s) not saved in a log.</source>
+        <translation>
+            <numerusform>会话中有 %Ln 个样本尚未保存到日志。</numerusform>
+        </translation>
     </message>
 </context>
 <context>

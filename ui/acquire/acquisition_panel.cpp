@@ -18,6 +18,7 @@
 #include <QStatusBar>
 #include <QTimer>
 #include <QVBoxLayout>
+#include <limits>
 
 #include "acquire/acq_banner.h"
 #include "acquire/acq_pipeline.h"
@@ -36,8 +37,14 @@
 
 namespace tensorcal::ui {
 namespace {
-enum SourceKind { kDemo = 0, kSerial = 1, kLog = 2 };
+// A count for tr()'s plural form (an int), saturated rather than wrapped.
+template <typename T>
+int countOf(T n) {
+    return n > T(std::numeric_limits<int>::max()) ? std::numeric_limits<int>::max() : int(n);
 }
+
+enum SourceKind { kDemo = 0, kSerial = 1, kLog = 2 };
+}  // namespace
 
 AcquisitionPanel::AcquisitionPanel(SessionStore* session, QWidget* parent)
     : QWidget(parent), session_(session) {
@@ -96,6 +103,7 @@ AcquisitionPanel::AcquisitionPanel(SessionStore* session, QWidget* parent)
                 ring_->push(log->samples, log->geometry, ArrayCorrection{});
                 pipeline_->setGeometry(log->geometry);
                 plot_->setTensorAvailable(log->geometry.hasTensor());
+                plot_->setSensorCount(log->geometry.sensorCount());
                 guide_->setTwoPass(log->has_pass);
                 session_->replace(std::move(*log), path, path);  // the file holds them
                 session_->setSkippedRows(loader_->lastSkippedRows(), loader_->lastSkippedLines());
@@ -300,6 +308,7 @@ bool AcquisitionPanel::beginSession(const Dataset& header, const QString& source
     ring_->clear(std::size_t(1) << 19);  // 8.7 min at 1 kHz: the 5 min window is full
     pipeline_->setGeometry(header.geometry);
     plot_->setTensorAvailable(header.geometry.hasTensor());
+    plot_->setSensorCount(header.geometry.sensorCount());
     plot_->setWindowSeconds(30.0);
     QString error;
     if (!journal_->begin(header, &error)) {
@@ -546,7 +555,7 @@ void AcquisitionPanel::updateStatus() {
         parts << tr("%1 samples/s").arg(last_status_.rate_Hz, 0, 'f', 0);
     else if (source_name_)
         parts << tr("stopped");
-    parts << tr("%L1 samples").arg(session_->size());
+    parts << tr("%Ln sample(s)", nullptr, countOf(session_->size()));
     if (dynamic_cast<SerialSource*>(source_.get()) || last_status_.checksum_errors ||
         last_status_.seq_gaps)
         parts << (last_status_.checksum_errors == 1
@@ -558,20 +567,18 @@ void AcquisitionPanel::updateStatus() {
                             .arg(last_status_.seq_gaps)
                             .arg(last_status_.seq_missing));
     // CSV mode has no checksum or sequence: a broken row shows here or nowhere.
-    if (last_status_.malformed == 1) parts << tr("1 unreadable line");
-    if (last_status_.malformed > 1) parts << tr("%1 unreadable lines").arg(last_status_.malformed);
+    if (last_status_.malformed > 0)
+        parts << tr("%n unreadable line(s)", nullptr, countOf(last_status_.malformed));
     // Where the journal is, so the operator can find it (the folder is in the tooltip).
     if (JournalWriter* j = journal_->writer()) {
-        parts << tr("journal %1: %L2 rows on disk")
-                     .arg(QFileInfo(journal_->currentPath()).fileName())
-                     .arg(j->written());
+        parts << tr("journal %1: %Ln row(s) on disk", nullptr, countOf(j->written()))
+                     .arg(QFileInfo(journal_->currentPath()).fileName());
         status_->setToolTip(tr("Session journal: %1").arg(journal_->currentPath()));
     } else {
         status_->setToolTip(QString());
     }
     if (const std::size_t unsaved = session_->unsavedSamples())
-        parts << (unsaved == 1 ? tr("1 sample not saved")
-                               : tr("%L1 samples not saved").arg(unsaved));
+        parts << tr("%Ln sample(s) not saved", nullptr, countOf(unsaved));
     status_->setText(parts.join(QStringLiteral("  \u00b7  ")));
 }
 

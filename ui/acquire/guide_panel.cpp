@@ -164,10 +164,9 @@ void GuidePanel::choosePlanFile() {
 void GuidePanel::showPlanName() {
     plan_label_->setText(
         plan_path_.isEmpty()
-            ? tr("Plan: the default turntable plan, %1 steps.").arg(plan_.totalSteps())
-            : tr("Plan: %1, %2 steps.")
-                  .arg(QFileInfo(plan_path_).fileName())
-                  .arg(plan_.totalSteps()));
+            ? tr("Plan: the default turntable plan, %n step(s).", nullptr, plan_.totalSteps())
+            : tr("Plan: %1, %n step(s).", nullptr, plan_.totalSteps())
+                  .arg(QFileInfo(plan_path_).fileName()));
     plan_label_->setToolTip(plan_path_);
 }
 
@@ -289,8 +288,9 @@ void GuidePanel::assess() {
                                           .arg(a.pass_a)
                                           .arg(a.pass_b)
                                           .arg(a.orientations)
-                                    : tr("%1 orientations: %2 held still, %3 swept while turning.")
-                                          .arg(a.orientations)
+                                    : tr("%n orientation(s): %1 held still, %2 swept while "
+                                         "turning.",
+                                         nullptr, a.orientations)
                                           .arg(a.held)
                                           .arg(a.swept);
     counts += QLatin1Char(' ') + tr("Reached by turning about x: %1, y: %2, z: %3.")

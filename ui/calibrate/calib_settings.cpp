@@ -53,19 +53,21 @@ CalibSettingsWidget::CalibSettingsWidget(QWidget* parent) : QWidget(parent) {
     objective_->addItem(tr("Automatic (best for model and data)"), kAuto);
     objective_->addItem(tr("Tensor components (uniform field)"), int(Objective::Components));
     objective_->addItem(tr("C_T - c"), int(Objective::CT));
-    objective_->addItem(tr("I1 - c (the paper's)"), int(Objective::I1));
+    objective_->addItem(tr("I1 - c (second invariant)"), int(Objective::I1));
     objective_->addItem(tr("Total field |B| - F"), int(Objective::Scalar));
     objective_->setToolTip(
         tr("What the solver drives to zero for every sample.\nComponents: every tensor entry "
            "(uniform field only; smooth, reaches machine precision).\nC_T - c: the tensor "
-           "norm.\nI1 - c: the paper's invariant; it has spurious minima and often stalls.\n"
+           "norm.\nI1 - c: the second invariant, the paper's alternative; it has spurious "
+           "minima and often stalls.\n"
            "Total field: the scalar reference sensor against F."));
     model_form->addRow(tr("Objective"), objective_);
 
     ct_residual_ = new QComboBox(model_box);
     ct_residual_->setObjectName("ct_residual");
     ct_residual_->addItem(tr("Tensor entries (same cost, faster)"), int(CtResidual::Entries));
-    ct_residual_->addItem(tr("Per sample C_T (the paper's)"), int(CtResidual::PerSample));
+    ct_residual_->addItem(tr("Per-sample C_T (as in the paper; slower)"),
+                          int(CtResidual::PerSample));
     ct_residual_->setToolTip(
         tr("How the C_T objective is posed to Levenberg-Marquardt (C_T or automatic "
            "objective only).\nTensor entries: 7 squared tensor entries per sample; the same "
@@ -91,15 +93,15 @@ CalibSettingsWidget::CalibSettingsWidget(QWidget* parent) : QWidget(parent) {
     auto* solver_form = new QFormLayout(solver_box);
     pipeline_ = new QComboBox(solver_box);
     pipeline_->setObjectName("pipeline");
-    pipeline_->addItem(tr("Default (most robust for the data)"), int(Pipeline::Default));
+    pipeline_->addItem(tr("Recommended (most robust for the data)"), int(Pipeline::Default));
     pipeline_->addItem(tr("Linear (closed form)"), int(Pipeline::Linear));
     pipeline_->addItem(tr("Levenberg-Marquardt from identity"), int(Pipeline::LM));
-    pipeline_->addItem(tr("DA-LM (Dragonfly, then LM: the paper)"), int(Pipeline::DALM));
+    pipeline_->addItem(tr("DA-LM (Dragonfly search, then LM)"), int(Pipeline::DALM));
     pipeline_->setToolTip(
-        tr("Default picks the most robust pipeline for the data and reports what it picked.\n"
-           "Linear: closed-form least squares (uniform field, components objective).\nLM: "
-           "local search from the identity.\nDA-LM: a Dragonfly global search seeds LM, as "
-           "in the paper; slower."));
+        tr("Recommended picks the most robust pipeline for the data and reports what it "
+           "picked.\nLinear: closed-form least squares (uniform field, components objective).\n"
+           "LM: local search from the identity.\nDA-LM: a Dragonfly global search seeds LM, as "
+           "in the paper (its Table 1 settings: with the per-sample C_T residual); slower."));
     solver_form->addRow(tr("Pipeline"), pipeline_);
 
     population_ = new QSpinBox(solver_box);
@@ -258,8 +260,9 @@ void CalibSettingsWidget::updateEnabled() {
     const bool uniform = uniform_->isChecked();
     objective_->setItemText(objective_->findData(int(Objective::CT)),
                             uniform ? tr("C_T") : tr("C_T - c"));
-    objective_->setItemText(objective_->findData(int(Objective::I1)),
-                            uniform ? tr("I1 (the paper's)") : tr("I1 - c (the paper's)"));
+    objective_->setItemText(
+        objective_->findData(int(Objective::I1)),
+        uniform ? tr("I1 (second invariant)") : tr("I1 - c (second invariant)"));
 }
 
 void CalibSettingsWidget::load(QSettings& s) {
@@ -341,11 +344,12 @@ void CalibSettingsWidget::retranslateUi() {
     objective_->setToolTip(
         tr("What the solver drives to zero for every sample.\nComponents: every tensor entry "
            "(uniform field only; smooth, reaches machine precision).\nC_T - c: the tensor "
-           "norm.\nI1 - c: the paper's invariant; it has spurious minima and often stalls.\n"
+           "norm.\nI1 - c: the second invariant, the paper's alternative; it has spurious "
+           "minima and often stalls.\n"
            "Total field: the scalar reference sensor against F."));
     label(objective_, tr("Objective"));
     ct_residual_->setItemText(0, tr("Tensor entries (same cost, faster)"));
-    ct_residual_->setItemText(1, tr("Per sample C_T (the paper's)"));
+    ct_residual_->setItemText(1, tr("Per-sample C_T (as in the paper; slower)"));
     ct_residual_->setToolTip(
         tr("How the C_T objective is posed to Levenberg-Marquardt (C_T or automatic "
            "objective only).\nTensor entries: 7 squared tensor entries per sample; the same "
@@ -359,15 +363,15 @@ void CalibSettingsWidget::retranslateUi() {
         tr("Checked: the invariants are 0 at every attitude (rotation far from magnetic "
            "objects).\nUnchecked: the invariant constant c is estimated too, which is much "
            "harder to identify; the verdict will say so."));
-    pipeline_->setItemText(0, tr("Default (most robust for the data)"));
+    pipeline_->setItemText(0, tr("Recommended (most robust for the data)"));
     pipeline_->setItemText(1, tr("Linear (closed form)"));
     pipeline_->setItemText(2, tr("Levenberg-Marquardt from identity"));
-    pipeline_->setItemText(3, tr("DA-LM (Dragonfly, then LM: the paper)"));
+    pipeline_->setItemText(3, tr("DA-LM (Dragonfly search, then LM)"));
     pipeline_->setToolTip(
-        tr("Default picks the most robust pipeline for the data and reports what it picked.\n"
-           "Linear: closed-form least squares (uniform field, components objective).\nLM: "
-           "local search from the identity.\nDA-LM: a Dragonfly global search seeds LM, as "
-           "in the paper; slower."));
+        tr("Recommended picks the most robust pipeline for the data and reports what it "
+           "picked.\nLinear: closed-form least squares (uniform field, components objective).\n"
+           "LM: local search from the identity.\nDA-LM: a Dragonfly global search seeds LM, as "
+           "in the paper (its Table 1 settings: with the per-sample C_T residual); slower."));
     label(pipeline_, tr("Pipeline"));
     population_->setToolTip(
         tr("Dragonflies per iteration (DA-LM only). More explores better "

@@ -347,7 +347,7 @@ bool CalibrationPanel::startCalibration() {
     convergence_->reset();
     progress_->setValue(0);
     const std::size_t n = data.base.measured_nT.size();
-    setStage([n] { return tr("Starting on %1 samples ...").arg(n); });
+    setStage([n] { return tr("Starting on %Ln sample(s) ...", nullptr, int(n)); });
     run_revision_ = session_->revision();
     run_samples_ = session_->size();
     run_times_ = calibrationSampleTimes(log);
@@ -486,8 +486,7 @@ void CalibrationPanel::updateDataState() {
     }
     const QString source = session_->source();
     data_label_->setText(n == 0 ? tr("<b>No data.</b>")
-                                : tr("<b>%1 samples</b> from %2")
-                                      .arg(n)
+                                : tr("<b>%Ln sample(s)</b> from %1", nullptr, int(n))
                                       .arg(source.isEmpty() ? tr("the live session")
                                                             : QFileInfo(source).fileName()));
     // Results stay visible while a new acquisition starts; the empty state only without both.

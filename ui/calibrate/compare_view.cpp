@@ -16,6 +16,7 @@
 #include "calibrate/param_rows.h"
 #include "calibrate/results_plots.h"
 #include "calibrate/results_text.h"
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -67,33 +68,48 @@ std::vector<CompareCase> defaultCompareCases(const CalibrationOptions& base,
     paper.pipeline = Pipeline::DALM;
     paper.objective = Objective::CT;
     paper.ct_residual = CtResidual::PerSample;
-    cases.push_back({QObject::tr("DA-LM, per-sample C_T (the paper)"), paper, {}, {}});
-    // The paper's other invariant.
+    cases.push_back(
+        {[] { return CompareView::tr("Paper, Table 1 settings: DA-LM on per-sample C_T"); },
+         paper,
+         {},
+         {}});
+    // The paper's other invariant, named by its objective.
     CalibrationOptions i1 = paper;
     i1.objective = Objective::I1;
-    cases.push_back({QObject::tr("DA-LM, I1 (the paper's alternative)"), i1, {}, {}});
-    // Same search and cost, our residual: what the entries form buys in time alone.
+    cases.push_back({[] { return CompareView::tr("DA-LM on I1 (second invariant)"); }, i1, {}, {}});
+    // Same search and cost, the entries residual: what that form buys in time alone.
     CalibrationOptions entries = paper;
     entries.ct_residual = CtResidual::Entries;
-    cases.push_back({QObject::tr("DA-LM, C_T entries (ours)"), entries, {}, {}});
+    cases.push_back(
+        {[] { return CompareView::tr("DA-LM on C_T tensor entries (same cost, faster)"); },
+         entries,
+         {},
+         {}});
     CalibrationOptions def = base;
     def.pipeline = Pipeline::Default;
     def.objective.reset();
     def.ct_residual = CtResidual::Entries;
-    cases.push_back({QObject::tr("Default (ours)"), def, {}, {}});
+    cases.push_back(
+        {[] { return CompareView::tr("Recommended (most robust for the data)"); }, def, {}, {}});
     if (!hasSiteTerms(site)) return cases;
     // The site terms live on the tensor components: the invariant cases cannot carry them.
     for (std::size_t i = 0; i + 1 < cases.size(); ++i)
-        cases[i].site_note = QObject::tr(
-            "The invariant objectives cannot carry the site terms "
-            "(a constant gradient has a constant C_T): this case "
-            "runs without them.");
+        cases[i].site_note = [] {
+            return CompareView::tr(
+                "The invariant objectives cannot carry the site terms "
+                "(a constant gradient has a constant C_T): this case "
+                "runs without them.");
+        };
     CompareCase plain = cases.back();
-    plain.name = QObject::tr("Default, no site terms");
-    plain.site_note = QObject::tr(
-        "The default pipeline without Calibrate's site terms, for "
-        "what they buy.");
-    cases.back().name = QObject::tr("Default with the site terms (as Calibrate)");
+    plain.name = [] { return CompareView::tr("Recommended, without the site terms"); };
+    plain.site_note = [] {
+        return CompareView::tr(
+            "The recommended pipeline without Calibrate's site terms, for "
+            "what they buy.");
+    };
+    cases.back().name = [] {
+        return CompareView::tr("Recommended, with the site terms (as Calibrate)");
+    };
     cases.back().site = site;
     cases.push_back(plain);
     return cases;
@@ -117,16 +133,14 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
     setObjectName("CompareView");
     auto* layout = new QVBoxLayout(this);
     auto* row = new QHBoxLayout;
-    run_ = new QPushButton(tr("Run comparison"), this);
+    run_ = new QPushButton(this);
     run_->setObjectName("runComparison");
-    run_->setToolTip(
-        tr("Calibrate the same data with the paper's DA-LM (per-sample C_T, then I1), DA-LM "
-           "on our C_T entries residual, and the default pipeline, one after another. "
-           "The Dragonfly and LM settings are the Calibrate tab's."));
-    cancel_ = new QPushButton(tr("Cancel"), this);
+    cancel_ = new QPushButton(this);
     cancel_->setEnabled(false);
-    status_ = new QLabel(tr("Compare what each pipeline buys on the current data."), this);
+    status_ = new QLabel(this);
+    status_->setObjectName("compareStatus");
     status_->setWordWrap(true);
+    status_text_ = [] { return tr("Compare what each pipeline buys on the current data."); };
     row->addWidget(run_);
     row->addWidget(cancel_);
     row->addWidget(status_, 1);
@@ -135,24 +149,12 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
     auto* split = new QSplitter(Qt::Vertical, this);
     table_ = new QTableWidget(0, kColumns, split);
     table_->setObjectName("compareTable");
-    // Two-line headers keep all ten columns on screen at 1280 px.
-    table_->setHorizontalHeaderLabels(
-        {tr("Case"), tr("Pipeline\nused"), tr("Objective"), tr("C_T\nresidual"), tr("Outcome"),
-         tr("C_T max\nafter (nT/m)"), tr("C_T RMS\nafter (nT/m)"), tr("Largest sd\nof P"),
-         tr("Largest sd\nof Q (nT)"), tr("Time (ms)"), tr("Site\nterms")});
-    table_->horizontalHeaderItem(kSite)->setToolTip(
-        tr("The site gradient and temperature terms the case ran with. The cases take "
-           "Calibrate's site settings where their objective can carry them."));
-    table_->horizontalHeaderItem(kSdP)->setToolTip(
-        tr("Largest standard deviation of an estimated P entry (dimensionless)."));
-    table_->horizontalHeaderItem(kSdQ)->setToolTip(
-        tr("Largest standard deviation of an estimated offset Q, in nT."));
     table_->verticalHeader()->setVisible(false);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    // Numbers fit their text; the case names wrap in what is left, so Time stays on screen.
+    // Every column fits its text: the case names break after their colon, so the Case
+    // column is as wide as its longest line and never squeezed by the numbers.
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    table_->horizontalHeader()->setSectionResizeMode(kCase, QHeaderView::Stretch);
-    table_->horizontalHeader()->setStretchLastSection(false);
+    table_->horizontalHeader()->setStretchLastSection(true);
     table_->setWordWrap(true);
     table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
@@ -167,6 +169,53 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
     connect(runner_, &CalibRunner::finished, this, &CompareView::onFinished);
     connect(run_, &QPushButton::clicked, this, [this] { start(); });
     connect(cancel_, &QPushButton::clicked, this, &CompareView::cancel);
+    onLanguageChange(this, [this] { retranslateUi(); });
+}
+
+// The fixed words, then the status, the rows and the curves from what they were made of.
+void CompareView::retranslateUi() {
+    run_->setText(tr("Run comparison"));
+    run_->setToolTip(
+        tr("Calibrate the same data four ways, one after another: the paper's Table 1 "
+           "settings (DA-LM on per-sample C_T), DA-LM on I1, DA-LM on the C_T tensor entries, "
+           "and the recommended pipeline. The Dragonfly and LM settings are the Calibrate "
+           "tab's."));
+    cancel_->setText(tr("Cancel"));
+    // Two-line headers keep the numbers' columns narrow.
+    table_->setHorizontalHeaderLabels(
+        {tr("Case"), tr("Pipeline\nused"), tr("Objective"), tr("C_T\nresidual"), tr("Outcome"),
+         tr("C_T max\nafter (nT/m)"), tr("C_T RMS\nafter (nT/m)"), tr("Largest sd\nof P"),
+         tr("Largest sd\nof Q (nT)"), tr("Time (ms)"), tr("Site\nterms")});
+    table_->horizontalHeaderItem(kSite)->setToolTip(
+        tr("The site gradient and temperature terms the case ran with. The cases take "
+           "Calibrate's site settings where their objective can carry them."));
+    table_->horizontalHeaderItem(kSdP)->setToolTip(
+        tr("Largest standard deviation of an estimated P entry (dimensionless)."));
+    table_->horizontalHeaderItem(kSdQ)->setToolTip(
+        tr("Largest standard deviation of an estimated offset Q, in nT."));
+    status_->setText(status_text_ ? status_text_() : QString());
+    redraw();
+}
+
+void CompareView::redraw() {
+    table_->setRowCount(0);
+    plot_->clearCurves();
+    if (cases_.empty()) return;
+    const CalibrationData& base = data_.base;
+    const ArrayCorrection identity = ArrayCorrection::identity(base.geometry.sensorCount());
+    plot_->addCurve(tr("before"),
+                    invariantColumn(invariantSeries(base.geometry, identity, base.measured_nT),
+                                    InvariantKind::CT),
+                    beforeColour());
+    // Cases on the same minimum coincide: later ones dashed and dotted so each shows.
+    static const Qt::PenStyle styles[] = {Qt::SolidLine, Qt::SolidLine, Qt::DashLine, Qt::DotLine,
+                                          Qt::DashDotLine};
+    for (std::size_t k = 0; k < results_.size(); ++k) {
+        const std::size_t c = result_cases_[k];
+        addRow(cases_[c], *results_[k]);
+        plot_->addCurve(cases_[c].name(), invariantColumn(results_[k]->after, InvariantKind::CT),
+                        caseColour(c), styles[c % 5]);
+    }
 }
 
 void CompareView::setSources(std::function<CalibrationData()> data,
@@ -194,30 +243,30 @@ bool CompareView::start() {
     if (runner_->running() || !input_source_ || !options_source_) return false;
     CompareInput in = input_source_();
     if (!in.error.isEmpty()) {
-        status_->setText(
-            QString("<span style='color:#b3261e'>%1</span>").arg(in.error.toHtmlEscaped()));
+        status_text_ = [error = in.error] {
+            return QString("<span style='color:#b3261e'>%1</span>").arg(error.toHtmlEscaped());
+        };
+        status_->setText(status_text_());
         return false;
     }
     data_ = std::move(in.data);
     site_ = in.site;
     const CalibrationData& base = data_.base;
     if (base.measured_nT.empty()) {
-        status_->setText(
-            tr("<span style='color:#b3261e'>No complete samples: acquire or open a "
-               "log first.</span>"));
+        status_text_ = [] {
+            return tr(
+                "<span style='color:#b3261e'>No complete samples: acquire or open a "
+                "log first.</span>");
+        };
+        status_->setText(status_text_());
         return false;
     }
     cases_ = defaultCompareCases(options_source_(), site_);
     results_.clear();
+    result_cases_.clear();
     next_ = 0;
     cancelled_ = false;
-    table_->setRowCount(0);
-    plot_->clearCurves();
-    const ArrayCorrection identity = ArrayCorrection::identity(base.geometry.sensorCount());
-    plot_->addCurve(tr("before"),
-                    invariantColumn(invariantSeries(base.geometry, identity, base.measured_nT),
-                                    InvariantKind::CT),
-                    beforeColour());
+    redraw();
     run_->setEnabled(false);
     cancel_->setEnabled(true);
     runNext();
@@ -233,14 +282,6 @@ void CompareView::runNext() {
     if (next_ >= cases_.size() || cancelled_) {
         run_->setEnabled(true);
         cancel_->setEnabled(false);
-        QString text = cancelled_ ? tr("Comparison cancelled.")
-                                  : tr("Done: %1 pipelines on %2 samples.")
-                                        .arg(results_.size())
-                                        .arg(data_.base.measured_nT.size());
-        if (hasSiteTerms(site_) && !cancelled_)
-            text += ' ' + tr("Site terms as in Calibrate: %1; the invariant-objective cases "
-                             "ran without them (see the Site terms column).")
-                              .arg(siteTermsText(site_, data_.attitude_used));
         // Identical after-curves draw on top of each other: say so rather than hide one.
         bool same = false;
         auto close = [](double a, double b) { return std::abs(a - b) <= 1e-6 * std::abs(b); };
@@ -248,28 +289,37 @@ void CompareView::runNext() {
             for (std::size_t k = i + 1; k < results_.size(); ++k)
                 same = same || (close(results_[i]->ct_after.max, results_[k]->ct_after.max) &&
                                 close(results_[i]->ct_after.rms, results_[k]->ct_after.rms));
-        if (same)
-            text += ' ' + tr("Cases with the same C_T statistics reached the same minimum; "
-                             "their curves coincide (dashed and dotted on top).");
-        status_->setText(text);
+        status_text_ = [this, cancelled = cancelled_, same, pipelines = int(results_.size()),
+                        samples = int(data_.base.measured_nT.size())] {
+            if (cancelled) return tr("Comparison cancelled.");
+            QString text = tr("Done: %n pipeline(s)", nullptr, pipelines) + ' ' +
+                           tr("on %n sample(s).", nullptr, samples);
+            if (hasSiteTerms(site_))
+                text += ' ' + tr("Site terms as in Calibrate: %1; the invariant-objective cases "
+                                 "ran without them (see the Site terms column).")
+                                  .arg(siteTermsText(site_, data_.attitude_used));
+            if (same)
+                text += ' ' + tr("Cases with the same C_T statistics reached the same minimum; "
+                                 "their curves coincide (dashed and dotted on top).");
+            return text;
+        };
+        status_->setText(status_text_());
         emit allFinished();
         return;
     }
-    status_->setText(
-        tr("Running %1 of %2: %3 ...").arg(next_ + 1).arg(cases_.size()).arg(cases_[next_].name));
+    status_text_ = [this, k = next_] {
+        return tr("Running %1 of %2: %3 ...").arg(k + 1).arg(cases_.size()).arg(cases_[k].name());
+    };
+    status_->setText(status_text_());
     runner_->start(data_, cases_[next_].options, cases_[next_].site);
 }
 
 void CompareView::onFinished(std::shared_ptr<const CalibrationResult> result) {
     runner_->takeProgress();
     if (result->status.code != StatusCode::Cancelled) {
-        addRow(cases_[next_], *result);
-        // Cases on the same minimum coincide: later ones dashed and dotted so each shows.
-        static const Qt::PenStyle styles[] = {Qt::SolidLine, Qt::SolidLine, Qt::DashLine,
-                                              Qt::DotLine, Qt::DashDotLine};
-        plot_->addCurve(cases_[next_].name, invariantColumn(result->after, InvariantKind::CT),
-                        caseColour(next_), styles[next_ % 5]);
         results_.push_back(result);
+        result_cases_.push_back(next_);
+        redraw();
     }
     ++next_;
     runNext();
@@ -286,8 +336,14 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
     auto sd = [usable](double v) {
         return !usable ? QString("-") : std::isnan(v) ? tr("n/d") : num(v);
     };
+    // The name breaks after its colon ("Paper, Table 1 settings:" over what it runs): the
+    // column is as wide as the longer half, not the whole sentence.
+    QString name = c.name();
+    for (const QString& colon : {QStringLiteral(": "), QString::fromUtf8("\uff1a")})
+        if (const int at = name.indexOf(colon); at > 0)
+            name = name.left(at + 1).trimmed() + '\n' + name.mid(at + colon.size()).trimmed();
     const QStringList cells = {
-        c.name, pipelineName(r.pipeline_used), objectiveName(r), residual,
+        name, pipelineName(r.pipeline_used), objectiveName(r), residual,
         outcomeTitle(outcomeOf(r)).section(':', 0, 0), usable ? num(r.ct_after.max) : "-",
         usable ? num(r.ct_after.rms) : "-", sd(sd_p), sd(sd_q),
         // ms to 3 digits: the closed form takes well under 10 ms.
@@ -304,7 +360,7 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
         QString tip = tr("Final cost %1 (%2)").arg(num(r.final_cost), objectiveName(r));
         if (!r.status.ok() || !r.warnings.empty()) tip += '\n' + verdictText(r);
         for (const QString& w : warningLines(r)) tip += '\n' + w;
-        if (!c.site_note.isEmpty()) tip += '\n' + c.site_note;
+        if (c.site_note) tip += '\n' + c.site_note();
         item->setToolTip(tip);
         table_->setItem(i, k, item);
     }

@@ -25,11 +25,12 @@ namespace tensorcal::ui {
 class CalibRunner;
 class OverlayPlot;
 
+// Names and notes are functions: the table is worded again on a language change.
 struct CompareCase {
-    QString name;
+    std::function<QString()> name;  // what the case does, in the operator's words
     CalibrationOptions options;
-    SiteFitOptions site;  // the site terms this case runs with (none: calibrate())
-    QString site_note;    // why a case runs without Calibrate's site terms, else empty
+    SiteFitOptions site;                 // the site terms this case runs with (none: calibrate())
+    std::function<QString()> site_note;  // why a case runs without Calibrate's site terms
 };
 
 // The four cases, with the Dragonfly and LM settings taken from `base`; with site terms in
@@ -68,6 +69,8 @@ class CompareView : public QWidget {
     void allFinished();
 
   private:
+    void retranslateUi();
+    void redraw();  // the table and the curves again, from the results so far
     void runNext();
     void onFinished(std::shared_ptr<const CalibrationResult> result);
     void addRow(const CompareCase& c, const CalibrationResult& r);
@@ -78,6 +81,8 @@ class CompareView : public QWidget {
     SiteFitOptions site_;
     std::vector<CompareCase> cases_;
     std::vector<std::shared_ptr<const CalibrationResult>> results_;
+    std::vector<std::size_t> result_cases_;  // the case of each result
+    std::function<QString()> status_text_;
     std::size_t next_ = 0;
     bool cancelled_ = false;
     CalibRunner* runner_ = nullptr;

@@ -134,7 +134,7 @@ QString modelName(ModelKind k) {
 QString pipelineName(Pipeline p) {
     switch (p) {
         case Pipeline::Default:
-            return QCoreApplication::translate("Results", "default");
+            return QCoreApplication::translate("Results", "recommended");
         case Pipeline::Linear:
             return QCoreApplication::translate("Results", "linear");
         case Pipeline::LM:
@@ -197,7 +197,7 @@ QString ctResidualName(CtResidual r) {
         case CtResidual::Entries:
             return QCoreApplication::translate("Results", "tensor entries");
         case CtResidual::PerSample:
-            return QCoreApplication::translate("Results", "per-sample C_T, the paper's");
+            return QCoreApplication::translate("Results", "per-sample C_T, as in the paper");
     }
     return {};
 }
@@ -215,13 +215,11 @@ QString fitDescription(const CalibrationResult& r) {
 
 namespace {
 QString iterationsText(int n) {
-    if (n == 1) return QCoreApplication::translate("Results", "1 iteration");
-    return QCoreApplication::translate("Results", "%1 iterations").arg(n);
+    return QCoreApplication::translate("Results", "%n iteration(s)", nullptr, n);
 }
 
 QString evaluationsText(int n) {
-    if (n == 1) return QCoreApplication::translate("Results", "1 evaluation");
-    return QCoreApplication::translate("Results", "%1 evaluations").arg(n);
+    return QCoreApplication::translate("Results", "%n evaluation(s)", nullptr, n);
 }
 }  // namespace
 
@@ -284,13 +282,13 @@ QStringList solverSummaryLines(const CalibrationResult& r) {
                 : QCoreApplication::translate("Results", "Stage %1: %2, %3, cost %4 -> %5")
                       .arg(stageName(s.stage), iterationsText(s.iterations),
                            evaluationsText(s.evaluations), num(s.initial_cost), num(s.final_cost));
-        line += s.converged ? QCoreApplication::translate("Results", "; finished")
-                            : QCoreApplication::translate("Results", "; stopped before converging");
-        // The stage's detail is the solver library's (or core's) English free text: shown in
-        // English; another language has the translated status above (the CLI and the
-        // calibration file keep the detail).
-        if (!s.message.empty() && currentLanguage() == QLatin1String("en"))
-            line += " (" + QString::fromStdString(s.message) + ")";
+        // Why it stopped, in words; the solver library's own text is in solverDetailLines().
+        if (s.stop)
+            line += "; " + messageText(*s.stop);
+        else
+            line += s.converged
+                        ? QCoreApplication::translate("Results", "; finished")
+                        : QCoreApplication::translate("Results", "; stopped before converging");
         out << line;
     }
     out << QCoreApplication::translate(
@@ -300,6 +298,17 @@ QStringList solverSummaryLines(const CalibrationResult& r) {
     if (r.invariant_constant)
         out << QCoreApplication::translate("Results", "Estimated invariant constant c = %1")
                    .arg(num(*r.invariant_constant));
+    return out;
+}
+
+// The stages' own texts (the solver library's termination text, core's notes), as the CLI
+// and the calibration file keep them: details for a tooltip, in English.
+QStringList solverDetailLines(const CalibrationResult& r) {
+    QStringList out;
+    for (const StageSummary& s : r.stages)
+        if (!s.message.empty())
+            out << QStringLiteral("%1: %2").arg(QString::fromStdString(s.stage),
+                                                QString::fromStdString(s.message));
     return out;
 }
 

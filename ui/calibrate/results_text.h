@@ -29,6 +29,7 @@ QString durationText(double seconds);
 
 // One line per stage plus the pipeline, objective, model and diagnostics.
 QStringList solverSummaryLines(const CalibrationResult& result);
+QStringList solverDetailLines(const CalibrationResult& result);  // the stages' own texts
 
 QString modelName(ModelKind kind);
 QString pipelineName(Pipeline pipeline);

@@ -155,6 +155,7 @@ void ResultsView::refresh() {
         stats_->clear();
         warnings_->clear();
         summary_->clear();
+        summary_->setToolTip(QString());
         return;
     }
     const CalibrationResult& r = *result_;
@@ -204,7 +205,7 @@ void ResultsView::refresh() {
                        "<b>%1</b> (%2), %3<table cellspacing='6'>"
                        "<tr><th></th><th>%4</th><th>%5</th></tr>")
                        .arg(name, unit)
-                       .arg(shown == 1 ? tr("1 sample") : tr("%L1 samples").arg(shown))
+                       .arg(tr("%Ln sample(s)", nullptr, int(shown)))
                        .arg(tr("before"), tr("after"));
     html += row(tr("max"), sb.max, sa.max) + row(tr("RMS"), sb.rms, sa.rms) +
             row(tr("median"), sb.p50, sa.p50) + row(tr("95th percentile"), sb.p95, sa.p95) +
@@ -233,6 +234,11 @@ void ResultsView::refresh() {
         warnings_->setText(w + "</ul>");
     }
     summary_->setPlainText(solverSummaryLines(r).join('\n'));
+    // The solver library's own words, for whoever wants them: a tooltip, never the summary.
+    const QStringList details = solverDetailLines(r);
+    summary_->setToolTip(details.isEmpty() ? QString()
+                                           : tr("Stage details (solver's own text):") + '\n' +
+                                                 details.join('\n'));
 }
 
 }  // namespace tensorcal::ui

@@ -4,7 +4,10 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QFormLayout>
+#include <QLabel>
 #include <QSettings>
+
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -14,38 +17,53 @@ int indexOf(QComboBox* box, int value) {
 }
 }  // namespace
 
-SiteSettingsBox::SiteSettingsBox(QWidget* parent) : QGroupBox(tr("Site"), parent) {
+SiteSettingsBox::SiteSettingsBox(QWidget* parent) : QGroupBox(parent) {
     setObjectName("SiteSettings");
     auto* form = new QFormLayout(this);
-    gradient_ = new QCheckBox(tr("Site gradient: estimate"), this);
+    gradient_ = new QCheckBox(this);
     gradient_->setObjectName("siteGradient");
-    gradient_->setToolTip(
-        tr("Estimates the gradient of the rotation site itself (constant in the lab frame) with "
-           "the sensors, so that it no longer biases the offsets of sensors 3 and 4.\nNeeds the "
-           "array's attitude for every sample: qw,qx,qy,qz columns from a turntable encoder or "
-           "an IMU, or the guided plan's nominal attitudes.\nC_T after is then of the measured "
-           "tensor minus the modelled site gradient."));
     form->addRow(gradient_);
     attitude_ = new QComboBox(this);
     attitude_->setObjectName("attitude");
-    attitude_->addItem(tr("Automatic (the log's qw,qx,qy,qz columns)"), int(AttitudeSource::Auto));
-    attitude_->addItem(tr("The log's qw,qx,qy,qz columns"), int(AttitudeSource::Columns));
-    attitude_->addItem(tr("The guided turntable plan (each row's step)"),
-                       int(AttitudeSource::Plan));
-    attitude_->setToolTip(
-        tr("Where the attitude of each sample comes from (site gradient only). The guided "
-           "plan's nominal attitudes need a log with the step column."));
-    form->addRow(tr("Attitudes"), attitude_);
+    attitude_->addItem(QString(), int(AttitudeSource::Auto));
+    attitude_->addItem(QString(), int(AttitudeSource::Columns));
+    attitude_->addItem(QString(), int(AttitudeSource::Plan));
+    auto* attitude_label = new QLabel(this);
+    form->addRow(attitude_label, attitude_);
     temperature_ = new QComboBox(this);
     temperature_->setObjectName("temperatureModel");
-    temperature_->addItem(tr("None"), int(TemperatureModel::None));
-    temperature_->addItem(tr("Offset drift (nT/°C)"), int(TemperatureModel::Offset));
-    temperature_->addItem(tr("Offset and scale drift"), int(TemperatureModel::OffsetScale));
-    temperature_->setToolTip(
-        tr("Linear temperature terms of sensors 3 and 4 about the log's mean temperature T_ref: "
-           "Q(T) = Q + K (T - T_ref).\nNeeds a temp_C (or temp1_C..temp4_C) column and a span of "
-           "at least 2 °C (a warm-up, or a second rotation at another temperature)."));
-    form->addRow(tr("Temperature term"), temperature_);
+    temperature_->addItem(QString(), int(TemperatureModel::None));
+    temperature_->addItem(QString(), int(TemperatureModel::Offset));
+    temperature_->addItem(QString(), int(TemperatureModel::OffsetScale));
+    auto* temperature_label = new QLabel(this);
+    form->addRow(temperature_label, temperature_);
+    // Every word here, now and again on a language change.
+    onLanguageChange(this, [this, attitude_label, temperature_label] {
+        setTitle(tr("Site"));
+        gradient_->setText(tr("Site gradient: estimate"));
+        gradient_->setToolTip(
+            tr("Estimates the gradient of the rotation site itself (constant in the lab frame) "
+               "with the sensors, so that it no longer biases the offsets of sensors 3 and 4.\n"
+               "Needs the array's attitude for every sample: qw,qx,qy,qz columns from a turntable "
+               "encoder or an IMU, or the guided plan's nominal attitudes.\nC_T after is then of "
+               "the measured tensor minus the modelled site gradient."));
+        attitude_->setItemText(0, tr("Automatic (the log's qw,qx,qy,qz columns)"));
+        attitude_->setItemText(1, tr("The log's qw,qx,qy,qz columns"));
+        attitude_->setItemText(2, tr("The guided turntable plan (each row's step)"));
+        attitude_->setToolTip(
+            tr("Where the attitude of each sample comes from (site gradient only). The guided "
+               "plan's nominal attitudes need a log with the step column."));
+        attitude_label->setText(tr("Attitudes"));
+        temperature_->setItemText(0, tr("None"));
+        temperature_->setItemText(1, tr("Offset drift (nT/°C)"));
+        temperature_->setItemText(2, tr("Offset and scale drift"));
+        temperature_->setToolTip(
+            tr("Linear temperature terms of sensors 3 and 4 about the log's mean temperature "
+               "T_ref: Q(T) = Q + K (T - T_ref).\nNeeds a temp_C (or temp1_C..temp4_C) column and "
+               "a span of at least 2 °C (a warm-up, or a second rotation at another "
+               "temperature)."));
+        temperature_label->setText(tr("Temperature term"));
+    });
 
     setOptions(SiteFitOptions{});
     connect(gradient_, &QCheckBox::toggled, this, [this] {

@@ -50,10 +50,13 @@ PositioningPanel::PositioningPanel(SessionStore* session, QWidget* parent)
     bar->addWidget(background_);
     bar->addStretch(1);
     layout->addLayout(bar);
-    message_ = new QLabel(tr("Simulate the Table 2 target, or locate a target in the session's "
-                             "log (array static)."),
-                          this);
+    message_ = new QLabel(this);
     message_->setWordWrap(true);
+    message_text_ = [] {
+        return tr(
+            "Simulate the Table 2 target, or locate a target in the session's "
+            "log (array static).");
+    };
     layout->addWidget(message_);
 
     auto* split = new QSplitter(Qt::Horizontal, this);
@@ -80,6 +83,8 @@ PositioningPanel::PositioningPanel(SessionStore* session, QWidget* parent)
         background_->setItemText(1, tr("Background: ignore the log, fit a uniform field"));
         method_label->setText(tr("Method:"));
         numbers_->setHorizontalHeaderLabels({tr("Quantity"), tr("Value")});
+        if (summary_) showSummary(*summary_);  // the numbers' labels and the warnings
+        message_->setText(message_text_ ? message_text_() : QString());
     });
     numbers_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     numbers_->horizontalHeader()->setStretchLastSection(true);
@@ -104,8 +109,10 @@ PositioningPanel::PositioningPanel(SessionStore* session, QWidget* parent)
     connect(simulate_, &QPushButton::clicked, this, [this] { simulateTable2(); });
     connect(locate_, &QPushButton::clicked, this, [this] { locateSession(); });
     connect(session_, &SessionStore::calibrationChanged, this, [this] {
-        if (summary_ && source_ != tr("simulation"))
-            showMessage(tr("The calibration changed: locate again to see its effect."), false);
+        if (summary_ && !simulated_)
+            showMessage(
+                [] { return tr("The calibration changed: locate again to see its effect."); },
+                false);
     });
 }
 
@@ -146,24 +153,26 @@ bool PositioningPanel::simulateTable2(int samples, double noise_nT, std::uint64_
     LocateInput in;
     const Status st = makeLocateInput(sim.log, nullptr, &in);
     if (!st.ok()) {
-        showMessage(statusText(st), true);
+        showMessage([st] { return statusText(st); }, true);
         return false;
     }
     LocateOptions o = optionsFromControls();
     o.correction = sim.truth;  // the simulator's truth plays the calibration
-    return start(std::move(in), o, paperTable2Target(), tr("simulation"));
+    return start(std::move(in), o, paperTable2Target(), {});
 }
 
 bool PositioningPanel::locateSession() {
     const Dataset ds = session_->snapshot();
     if (ds.samples.empty()) {
-        showMessage(tr("The session holds no samples: open a target log or simulate."), true);
+        showMessage(
+            [] { return tr("The session holds no samples: open a target log or simulate."); },
+            true);
         return false;
     }
     LocateInput in;
     const Status st = makeLocateInput(ds, nullptr, &in);
     if (!st.ok()) {
-        showMessage(statusText(st), true);
+        showMessage([st] { return statusText(st); }, true);
         return false;
     }
     LocateOptions o = optionsFromControls();
@@ -174,7 +183,7 @@ bool PositioningPanel::locateSession() {
 bool PositioningPanel::start(LocateInput input, LocateOptions options,
                              std::optional<DipoleTarget> truth, const QString& source) {
     if (isRunning()) {
-        showMessage(tr("A positioning job is running."), true);
+        showMessage([] { return tr("A positioning job is running."); }, true);
         return false;
     }
     if (background_->currentData().toInt() == 1) {
@@ -183,12 +192,13 @@ bool PositioningPanel::start(LocateInput input, LocateOptions options,
     }
     input_ = input;
     options_ = options;
+    simulated_ = source.isEmpty();
     source_ = source;
     cancel_ = std::make_shared<std::atomic<bool>>(false);
     options.cancel = cancel_.get();
     simulate_->setEnabled(false);
     locate_->setEnabled(false);
-    showMessage(tr("Locating (%1)...").arg(source), false);
+    showMessage([this] { return tr("Locating (%1)...").arg(sourceName()); }, false);
     auto cancel = cancel_;  // kept alive by the job
     watcher_->setFuture(QtConcurrent::run([input = std::move(input), options, truth, cancel] {
         return summarizePositioning(input, options, truth);
@@ -219,13 +229,16 @@ void PositioningPanel::onFinished() {
         view_->clear();
         numbers_->setRowCount(0);
         warnings_->clear();
-        showMessage(tr("No target found in %1: the data hold no magnetic anomaly above the "
-                       "noise (the fit puts it %2 m away, give or take %3 m). Record with the "
-                       "target near the array, or mark target and background segments.")
-                        .arg(source_)
-                        .arg(distance_m, 0, 'f', 3)
-                        .arg(sd_m, 0, 'g', 2),
-                    true);
+        showMessage(
+            [this, distance_m, sd_m] {
+                return tr("No target found in %1: the data hold no magnetic anomaly above the "
+                          "noise (the fit puts it %2 m away, give or take %3 m). Record with the "
+                          "target near the array, or mark target and background segments.")
+                    .arg(sourceName())
+                    .arg(distance_m, 0, 'f', 3)
+                    .arg(sd_m, 0, 'g', 2);
+            },
+            true);
         emit locateFinished();
         return;
     }
@@ -233,13 +246,17 @@ void PositioningPanel::onFinished() {
     showSummary(s);
     const Status& st = s.corrected.status;
     if (!st.ok())
-        showMessage(statusText(st), true);
+        showMessage([st] { return statusText(st); }, true);
     else
-        showMessage(tr("Located (%1): %2 target and %3 background samples.")
-                        .arg(source_)
-                        .arg(s.corrected.target_samples)
-                        .arg(s.corrected.background_samples),
-                    false);
+        showMessage(
+            [this, target = s.corrected.target_samples,
+             background = s.corrected.background_samples] {
+                return tr("Located (%1): %2 target and %3 background samples.")
+                    .arg(sourceName())
+                    .arg(target)
+                    .arg(background);
+            },
+            false);
     emit locateFinished();
 }
 
@@ -259,8 +276,14 @@ void PositioningPanel::showSummary(const PositioningSummary& s) {
     warnings_->setText(w.join("\n"));
 }
 
-void PositioningPanel::showMessage(const QString& text, bool error) {
-    message_->setText(text);
+QString PositioningPanel::sourceName() const {
+    return simulated_ ? tr("simulation") : source_;
+}
+
+// A function, not a text: the message is worded again on a language change.
+void PositioningPanel::showMessage(std::function<QString()> text, bool error) {
+    message_text_ = std::move(text);
+    message_->setText(message_text_());
     message_->setStyleSheet(error ? "color: #b00020;" : "");
 }
 

@@ -5,6 +5,7 @@
 #include <QFutureWatcher>
 #include <QWidget>
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <optional>
 
@@ -52,7 +53,8 @@ class PositioningPanel : public QWidget {
                const QString& source);
     void onFinished();
     void showSummary(const PositioningSummary& s);
-    void showMessage(const QString& text, bool error);
+    void showMessage(std::function<QString()> text, bool error);
+    QString sourceName() const;  // the session's source, or "simulation"
     LocateOptions optionsFromControls() const;
 
     SessionStore* session_;
@@ -69,7 +71,9 @@ class PositioningPanel : public QWidget {
     LocateInput input_;
     LocateOptions options_;
     std::optional<PositioningSummary> summary_;
-    QString source_;
+    QString source_;  // empty for the simulation
+    bool simulated_ = false;
+    std::function<QString()> message_text_;
 };
 
 }  // namespace tensorcal::ui

@@ -5,6 +5,8 @@
 #include <QPainterPath>
 #include <cmath>
 
+#include "text/retranslate.h"
+
 namespace tensorcal::ui {
 namespace {
 
@@ -44,6 +46,8 @@ PositioningView::PositioningView(QWidget* parent) : QWidget(parent) {
     QPalette pal = palette();
     pal.setColor(QPalette::Window, Qt::white);
     setPalette(pal);
+    // Every word of the picture is painted: a language change paints it again.
+    onLanguageChange(this, [this] { update(); });
 }
 
 void PositioningView::setSummary(const PositioningSummary& summary, const ArrayGeometry& g) {
@@ -265,22 +269,26 @@ void PositioningView::renderProjection(QPainter& p, const QRectF& rect, int ah, 
             tr("uncorrected: (%1, %2) off scale").arg(x(ah), 0, 'f', 2).arg(x(av), 0, 'f', 2));
     }
 
-    // Legend.
-    QStringList labels;
-    QList<QColor> colors;
-    auto add = [&](const QString& label, const QColor& color) {
-        labels << label;
-        colors << color;
-    };
-    if (before) add(s.has_correction ? tr("x  before correction") : tr("x  uncorrected"), kBefore);
-    if (after) add(tr("o  after correction"), kAfter);
-    if (s.truth) add(tr("<> true position"), kTruth);
-    add(tr("shaded: 95 % ellipse"), QColor(110, 110, 110));
     double y = plot.top() + 4;
-    for (int k = 0; k < labels.size(); ++k, y += line) {
-        p.setPen(colors[k]);
-        p.drawText(QRectF(plot.left() + 6, y, plot.width() - 12, line), Qt::AlignLeft, labels[k]);
+    for (const auto& [label, colour] : legend()) {
+        p.setPen(colour);
+        p.drawText(QRectF(plot.left() + 6, y, plot.width() - 12, line), Qt::AlignLeft, label);
+        y += line;
     }
+}
+
+std::vector<std::pair<QString, QColor>> PositioningView::legend() const {
+    std::vector<std::pair<QString, QColor>> out;
+    if (!summary_) return out;
+    const PositioningSummary& s = *summary_;
+    if (usable(s.uncorrected))
+        out.emplace_back(s.has_correction ? tr("x  before correction") : tr("x  uncorrected"),
+                         kBefore);
+    if (s.has_correction && usable(s.corrected))
+        out.emplace_back(tr("o  after correction"), kAfter);
+    if (s.truth) out.emplace_back(tr("<> true position"), kTruth);
+    out.emplace_back(tr("shaded: 95 % ellipse"), QColor(110, 110, 110));
+    return out;
 }
 
 }  // namespace tensorcal::ui

@@ -3,8 +3,11 @@
 // Plan (x-y) and elevation (x-z) of a positioning result, drawn to scale with QPainter: the
 // array, the estimates before and after correction with their 95 % ellipses, and the true
 // position when known. renderTo() paints the same picture into any QPainter (PDF report).
+#include <QColor>
 #include <QWidget>
 #include <optional>
+#include <utility>
+#include <vector>
 
 #include "tensorcal/positioning.h"
 
@@ -22,6 +25,9 @@ class PositioningView : public QWidget {
 
     // Paints both views side by side into `rect` (device units of `painter`).
     void renderTo(QPainter& painter, const QRectF& rect) const;
+
+    // The legend of each projection, as painted (empty without a result).
+    std::vector<std::pair<QString, QColor>> legend() const;
 
     QSize sizeHint() const override { return {900, 420}; }
     QSize minimumSizeHint() const override { return {420, 220}; }

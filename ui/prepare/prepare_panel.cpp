@@ -26,6 +26,7 @@
 #include "session/session_store.h"
 #include "sources/log_loader.h"
 #include "tensorcal/tensor.h"
+#include "text/retranslate.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -76,34 +77,32 @@ PreparePanel::PreparePanel(SessionStore* session, PrepareModel* model, QWidget* 
     auto* layout = new QVBoxLayout(this);
 
     auto* top = new QHBoxLayout;
-    top->addWidget(new QLabel(tr("Drag on the plot to"), this));
+    drag_label_ = new QLabel(this);
+    top->addWidget(drag_label_);
     mode_ = new QComboBox(this);
     mode_->setObjectName("dragMode");
-    mode_->addItem(tr("exclude a time range"));
-    mode_->addItem(tr("set the time window"));
+    mode_->addItem(QString());
+    mode_->addItem(QString());
     top->addWidget(mode_);
     window_label_ = new QLabel(this);
     window_label_->setObjectName("windowLabel");
     top->addWidget(window_label_, 1);
-    clear_window_ = new QPushButton(tr("Use all times"), this);
+    clear_window_ = new QPushButton(this);
     clear_window_->setObjectName("clearWindow");
-    clear_window_->setToolTip(tr("Remove the time window: every time is used again."));
     top->addWidget(clear_window_);
     layout->addLayout(top);
 
     plot_ = new QwtPlot(this);
     plot_->setObjectName("preparePlot");
-    plot_->setAxisTitle(QwtPlot::xBottom, tr("time (s)"));
-    plot_->setAxisTitle(QwtPlot::yLeft, tr("|B| raw (nT)"));
     plot_->setMinimumHeight(160);
     auto* grid = new QwtPlotGrid;
     grid->setPen(QColor(0, 0, 0, 30));
     grid->attach(plot_);
-    curve_ = new QwtPlotCurve(tr("|B|"));
+    curve_ = new QwtPlotCurve;
     curve_->setPen(QColor(31, 119, 180), 1.0);
     curve_->setPaintAttribute(QwtPlotCurve::FilterPoints, true);
     curve_->attach(plot_);
-    outliers_ = new QwtPlotCurve(tr("outliers"));
+    outliers_ = new QwtPlotCurve;
     outliers_->setStyle(QwtPlotCurve::NoCurve);
     outliers_->setSymbol(
         new QwtSymbol(QwtSymbol::XCross, QBrush(), QPen(QColor(214, 39, 40), 1.5), QSize(7, 7)));
@@ -116,18 +115,11 @@ PreparePanel::PreparePanel(SessionStore* session, PrepareModel* model, QWidget* 
     layout->addWidget(plot_, 2);
 
     auto* options = new QVBoxLayout;  // one above the other: narrow screens keep both whole
-    moving_ = new QCheckBox(tr("Exclude moving segments"), this);
+    moving_ = new QCheckBox(this);
     moving_->setObjectName("excludeMoving");
-    moving_->setToolTip(
-        tr("Leave out the samples taken while the array was turning (found with "
-           "a stillness threshold from the noise), refreshed before each "
-           "calibration."));
     options->addWidget(moving_);
-    skip_rows_ = new QCheckBox(tr("Skip unreadable rows when opening a log"), this);
+    skip_rows_ = new QCheckBox(this);
     skip_rows_->setObjectName("skipBadRows");
-    skip_rows_->setToolTip(
-        tr("A malformed row is skipped and counted (its file and line are "
-           "named) instead of refusing the log."));
     skip_rows_->setChecked(QSettings().value(LogLoader::kSkipBadRowsKey, false).toBool());
     options->addWidget(skip_rows_);
     layout->addLayout(options);
@@ -137,12 +129,9 @@ PreparePanel::PreparePanel(SessionStore* session, PrepareModel* model, QWidget* 
     outlier_label_->setObjectName("outlierLabel");
     outlier_label_->setWordWrap(true);
     out_row->addWidget(outlier_label_, 1);
-    exclude_outliers_ = new QPushButton(tr("Exclude outliers"), this);
+    exclude_outliers_ = new QPushButton(this);
     exclude_outliers_->setObjectName("excludeOutliers");
-    exclude_outliers_->setToolTip(
-        tr("Exclude the samples the last robust fit flagged, then "
-           "calibrate again."));
-    include_outliers_ = new QPushButton(tr("Re-include outliers"), this);
+    include_outliers_ = new QPushButton(this);
     include_outliers_->setObjectName("includeOutliers");
     out_row->addWidget(exclude_outliers_);
     out_row->addWidget(include_outliers_);
@@ -150,7 +139,6 @@ PreparePanel::PreparePanel(SessionStore* session, PrepareModel* model, QWidget* 
 
     table_ = new QTableWidget(0, 4, this);
     table_->setObjectName("exclusionTable");
-    table_->setHorizontalHeaderLabels({tr("From (s)"), tr("To (s)"), tr("Why"), tr("Samples")});
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     table_->verticalHeader()->setVisible(false);
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -161,9 +149,9 @@ PreparePanel::PreparePanel(SessionStore* session, PrepareModel* model, QWidget* 
     summary_->setObjectName("prepareSummary");
     summary_->setWordWrap(true);
     list_row->addWidget(summary_, 1);
-    remove_ = new QPushButton(tr("Remove selected"), this);
+    remove_ = new QPushButton(this);
     remove_->setObjectName("removeExclusion");
-    remove_all_ = new QPushButton(tr("Remove all"), this);
+    remove_all_ = new QPushButton(this);
     remove_all_->setObjectName("removeAllExclusions");
     list_row->addWidget(remove_);
     list_row->addWidget(remove_all_);
@@ -193,7 +181,36 @@ PreparePanel::PreparePanel(SessionStore* session, PrepareModel* model, QWidget* 
     timer_->setInterval(500);  // follows a live session while visible
     connect(timer_, &QTimer::timeout, this, &PreparePanel::poll);
     timer_->start();
-    refresh();
+    onLanguageChange(this, [this] { retranslateUi(); });
+}
+
+// The fixed words, then everything made from the data again (refresh()).
+void PreparePanel::retranslateUi() {
+    drag_label_->setText(tr("Drag on the plot to"));
+    mode_->setItemText(0, tr("exclude a time range"));
+    mode_->setItemText(1, tr("set the time window"));
+    clear_window_->setText(tr("Use all times"));
+    clear_window_->setToolTip(tr("Remove the time window: every time is used again."));
+    plot_->setAxisTitle(QwtPlot::xBottom, tr("time (s)"));
+    outliers_->setTitle(tr("outliers"));
+    moving_->setText(tr("Exclude moving segments"));
+    moving_->setToolTip(
+        tr("Leave out the samples taken while the array was turning (found with "
+           "a stillness threshold from the noise), refreshed before each "
+           "calibration."));
+    skip_rows_->setText(tr("Skip unreadable rows when opening a log"));
+    skip_rows_->setToolTip(
+        tr("A malformed row is skipped and counted (its file and line are "
+           "named) instead of refusing the log."));
+    exclude_outliers_->setText(tr("Exclude outliers"));
+    exclude_outliers_->setToolTip(
+        tr("Exclude the samples the last robust fit flagged, then "
+           "calibrate again."));
+    include_outliers_->setText(tr("Re-include outliers"));
+    table_->setHorizontalHeaderLabels({tr("From (s)"), tr("To (s)"), tr("Why"), tr("Samples")});
+    remove_->setText(tr("Remove selected"));
+    remove_all_->setText(tr("Remove all"));
+    refresh();  // the axis, the window, the counts and the reasons
 }
 
 void PreparePanel::setDragMode(DragMode mode) {
@@ -252,14 +269,14 @@ void PreparePanel::refresh() {
     outlier_label_->setText(
         flagged == 0 && excluded == 0
             ? tr("No outliers flagged (a robust fit marks them here).")
-            : tr("%1 outliers flagged by the last fit (red crosses); %2 excluded as outliers.")
-                  .arg(flagged)
+            : tr("%n outlier(s) flagged by the last fit (red crosses); outliers excluded: %1.",
+                 nullptr, flagged)
                   .arg(excluded));
     exclude_outliers_->setEnabled(flagged > 0);
     include_outliers_->setEnabled(excluded > 0);
-    summary_->setText(tr("The calibration uses %1 of %2 samples.")
-                          .arg(p.summary.samples_kept)
-                          .arg(p.summary.samples_total));
+    summary_->setText(tr("The calibration uses %1 of %n sample(s).", nullptr,
+                         static_cast<int>(p.summary.samples_total))
+                          .arg(p.summary.samples_kept));
     table_->setRowCount(static_cast<int>(p.summary.exclusions.size()));
     for (int i = 0; i < table_->rowCount(); ++i) {
         const ExcludedRange& e = p.summary.exclusions[static_cast<std::size_t>(i)];

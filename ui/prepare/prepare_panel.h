@@ -47,6 +47,7 @@ class PreparePanel : public QWidget {
     int outlierMarkers() const;  // points drawn as outliers
 
   private:
+    void retranslateUi();
     void onDragged(const QRectF& rect);
     void rebuildShading();
     void poll();
@@ -58,6 +59,7 @@ class PreparePanel : public QWidget {
     QwtPlotCurve* outliers_ = nullptr;
     QwtPlotPicker* picker_ = nullptr;
     std::vector<QwtPlotItem*> zones_;  // the shading, rebuilt with the exclusions
+    QLabel* drag_label_ = nullptr;
     QComboBox* mode_ = nullptr;
     QPushButton* clear_window_ = nullptr;
     QLabel* window_label_ = nullptr;

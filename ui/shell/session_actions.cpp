@@ -128,10 +128,8 @@ Status SessionActions::saveTo(const QString& path) {
     own_log_ = path;
     QSettings().setValue("folders/log", QFileInfo(path).absolutePath());
     if (auto* bar = window_->findChild<QStatusBar*>())
-        bar->showMessage(log.samples.size() == 1
-                             ? tr("Saved 1 sample to %1.").arg(path)
-                             : tr("Saved %L1 samples to %2.").arg(log.samples.size()).arg(path),
-                         10000);
+        bar->showMessage(
+            tr("Saved %Ln sample(s) to %1.", nullptr, int(log.samples.size())).arg(path), 10000);
     emit saved(path, log.samples.size());
     return st;
 }
@@ -140,9 +138,7 @@ bool SessionActions::confirmDiscard(const QString& what) {
     const std::size_t unsaved = session_->unsavedSamples();
     if (unsaved == 0) return true;
     QMessageBox box(QMessageBox::Warning, tr("Unsaved samples"),
-                    unsaved == 1
-                        ? tr("The session has 1 sample not saved in a log.")
-                        : tr("The session has %L1 samples not saved in a log.").arg(unsaved),
+                    tr("The session has %Ln sample(s) not saved in a log.", nullptr, int(unsaved)),
                     QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, window_);
     box.setObjectName("unsavedSamplesBox");
     box.setInformativeText(tr("Save them before %1?").arg(what));

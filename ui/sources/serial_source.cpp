@@ -142,9 +142,7 @@ void SerialSource::portError(QSerialPort::SerialPortError error) {
     emitStatus();
     const quint64 n = parser_.counters().samples;
     emit finished(
-        n == 1 ? tr("%1 The port was closed; the 1 sample acquired is kept.").arg(why)
-               : tr("%1 The port was closed; all %2 samples acquired are kept.").arg(why).arg(n),
-        true);
+        tr("%1 The port was closed; %n sample(s) acquired kept.", nullptr, int(n)).arg(why), true);
 }
 
 void SerialSource::closePort() {

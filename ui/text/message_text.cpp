@@ -3,6 +3,8 @@
 
 #include <QCoreApplication>
 
+#include "text/retranslate.h"
+
 namespace tensorcal::ui {
 namespace {
 
@@ -56,6 +58,26 @@ const Entry kTable[] = {
     {MessageCode::CalLmFailed, QT_TRANSLATE_NOOP("Messages", "LM failed: {reason}")},
     {MessageCode::CalCancelled, QT_TRANSLATE_NOOP("Messages", "calibration cancelled")},
     {MessageCode::CalDaCancelled, QT_TRANSLATE_NOOP("Messages", "dragonfly cancelled")},
+    {MessageCode::CalStopCostSettled,
+     QT_TRANSLATE_NOOP(
+         "Messages", "stopped: the cost no longer decreased (relative change below {tolerance})")},
+    {MessageCode::CalStopStepsSmall,
+     QT_TRANSLATE_NOOP("Messages",
+                       "stopped: steps became negligibly small (relative step below {tolerance})")},
+    {MessageCode::CalStopGradientSmall,
+     QT_TRANSLATE_NOOP(
+         "Messages", "stopped: the slope of the cost became negligibly small (below {tolerance})")},
+    {MessageCode::CalStopNoBetterStep,
+     QT_TRANSLATE_NOOP("Messages", "stopped: no step could decrease the cost further")},
+    {MessageCode::CalStopWeightsSettled,
+     QT_TRANSLATE_NOOP("Messages",
+                       "stopped: the robust weights settled (largest change below {tolerance})")},
+    {MessageCode::CalStopIterationLimit,
+     QT_TRANSLATE_NOOP("Messages", "stopped at the iteration limit ({max}) before converging")},
+    {MessageCode::CalStopSolverFailed,
+     QT_TRANSLATE_NOOP("Messages",
+                       "stopped: the solver failed (its own reason is in the stage details)")},
+    {MessageCode::CalStopConverged, QT_TRANSLATE_NOOP("Messages", "stopped: converged")},
     {MessageCode::CalAllDetermined,
      QT_TRANSLATE_NOOP("Messages",
                        "all {p} parameters determined (rank {rank} of {p}, condition "
@@ -229,6 +251,10 @@ const Entry kTable[] = {
                        "Enough data: {n} orientations, coverage {coverage} %, quick "
                        "calibration identifiable (max C_T {ct_before} -> {ct_after} "
                        "nT/m).")},
+    {MessageCode::GuideEnoughOneSensor,
+     QT_TRANSLATE_NOOP("Messages",
+                       "Enough data: {n} orientations, coverage {coverage} %. One sensor: no "
+                       "gradient tensor, so no quick C_T check.")},
     {MessageCode::GuideNotEnough, QT_TRANSLATE_NOOP("Messages", "Not enough data yet: {missing}.")},
     {MessageCode::GuideQuickNotIdentifiable,
      QT_TRANSLATE_NOOP("Messages",
@@ -483,3 +509,12 @@ QString statusText(const Status& status) {
 }
 
 }  // namespace tensorcal::ui
+
+// English plural forms ("1 iteration", "2 iterations") come from the en translation, so it is
+// installed as soon as a QCoreApplication of a program of this library starts (the GUI's main,
+// or View > Language, puts the chosen language over it): tests and tensorcal-report too.
+static void installEnglishByDefault() {
+    if (!tensorcal::ui::setLanguage(QStringLiteral("en"), false))
+        qWarning("tensorcal: no English translation: plural forms read \"(s)\"");
+}
+Q_COREAPP_STARTUP_FUNCTION(installEnglishByDefault)

@@ -19,6 +19,7 @@
 #include <QLabel>
 #include <QPen>
 #include <QSplitter>
+#include <QStandardItemModel>
 #include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -329,6 +330,24 @@ const ExclusionShading* LivePlot::shading(int plot) const {
 
 void LivePlot::setTensorAvailable(bool available) {
     plots_[2]->setVisible(available);
+}
+
+// The sensors the data have: the |B| plot draws and lists only those, and the component
+// plot offers only those (a one-sensor log has no |B2|..|B4|).
+void LivePlot::setSensorCount(int sensors) {
+    sensors_ = std::clamp(sensors, 1, 4);
+    for (Curve& c : curves_) {
+        if (c.plot != 1) continue;
+        const bool present = c.channel - channel::total(0) < sensors_;
+        c.curve->setVisible(present);
+        c.curve->setItemAttribute(QwtPlotItem::Legend, present);
+    }
+    if (auto* model = qobject_cast<QStandardItemModel*>(sensor_box_->model()))
+        for (int k = 0; k < model->rowCount(); ++k)
+            if (QStandardItem* item = model->item(k)) item->setEnabled(k < sensors_);
+    if (sensor_box_->currentData().toInt() >= sensors_) setSensor(0);
+    dirty_ = true;
+    refreshNow(true);
 }
 
 void LivePlot::autoscale() {

@@ -38,6 +38,8 @@ class LivePlot : public QWidget {
     void setRightInvariant(int which);  // 0 none, 1 I1, 2 I2
     void autoscale();
     void setTensorAvailable(bool available);  // false: single sensor, no C_T plot
+    void setSensorCount(int sensors);         // the |B| curves and sensor choices shown
+    int sensorCount() const { return sensors_; }
     // Prepare data's window and exclusions, shaded on the three plots.
     void setPreparation(const DataPreparation& prep);
     const ExclusionShading* shading(int plot) const;  // null before setPreparation()
@@ -82,6 +84,7 @@ class LivePlot : public QWidget {
     QComboBox* right_box_ = nullptr;
     QComboBox* values_box_ = nullptr;
     bool corrected_ = false;
+    int sensors_ = 4;
     QToolButton* pause_ = nullptr;
     QToolButton* scale_ = nullptr;
     QLabel* window_label_ = nullptr;

@@ -168,7 +168,10 @@ struct StageSummary {
     int evaluations = 0;
     double initial_cost = 0.0, final_cost = 0.0;
     double seconds = 0.0;
-    std::string message;  // e.g. Ceres' termination reason
+    std::string message;  // e.g. Ceres' termination reason: details for the log and the file
+    // Why an iterative stage stopped, coded (a CalStop* message, or CalCancelled); none for
+    // closed forms and searches.
+    std::optional<Message> stop;
     // False when the stage stopped at its iteration limit or failed without meeting its
     // tolerances (an LM stage); closed forms and searches always count as converged.
     bool converged = true;

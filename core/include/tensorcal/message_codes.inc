@@ -37,6 +37,23 @@ TENSORCAL_MESSAGE(CalLmResidualNotFinite, "cal_lm_residual_not_finite", Severity
 TENSORCAL_MESSAGE(CalLmFailed, "cal_lm_failed", Severity::Warning, "LM failed: {reason}")
 TENSORCAL_MESSAGE(CalCancelled, "cal_cancelled", Severity::Info, "calibration cancelled")
 TENSORCAL_MESSAGE(CalDaCancelled, "cal_da_cancelled", Severity::Info, "dragonfly cancelled")
+// Why an iterative stage stopped (StageSummary::stop), in the operator's words; the solver
+// library's own text stays in the stage's message (log, calibration file, tooltip).
+TENSORCAL_MESSAGE(CalStopCostSettled, "cal_stop_cost_settled", Severity::Info,
+                  "stopped: the cost no longer decreased (relative change below {tolerance})")
+TENSORCAL_MESSAGE(CalStopStepsSmall, "cal_stop_steps_small", Severity::Info,
+                  "stopped: steps became negligibly small (relative step below {tolerance})")
+TENSORCAL_MESSAGE(CalStopGradientSmall, "cal_stop_gradient_small", Severity::Info,
+                  "stopped: the slope of the cost became negligibly small (below {tolerance})")
+TENSORCAL_MESSAGE(CalStopNoBetterStep, "cal_stop_no_better_step", Severity::Info,
+                  "stopped: no step could decrease the cost further")
+TENSORCAL_MESSAGE(CalStopWeightsSettled, "cal_stop_weights_settled", Severity::Info,
+                  "stopped: the robust weights settled (largest change below {tolerance})")
+TENSORCAL_MESSAGE(CalStopIterationLimit, "cal_stop_iteration_limit", Severity::Warning,
+                  "stopped at the iteration limit ({max}) before converging")
+TENSORCAL_MESSAGE(CalStopSolverFailed, "cal_stop_solver_failed", Severity::Warning,
+                  "stopped: the solver failed (its own reason is in the stage details)")
+TENSORCAL_MESSAGE(CalStopConverged, "cal_stop_converged", Severity::Info, "stopped: converged")
 // Verdict clauses, joined by joinEnglish(). {names}: parameter names ("P3[0][1], Q3[2]").
 TENSORCAL_MESSAGE(CalAllDetermined, "cal_all_determined", Severity::Info,
                   "all {p} parameters determined (rank {rank} of {p}, condition number "
@@ -217,6 +234,10 @@ TENSORCAL_MESSAGE(GuideTempSpanTooSmall, "guide_temp_span_too_small", Severity::
 TENSORCAL_MESSAGE(GuideEnough, "guide_enough", Severity::Info,
                   "Enough data: {n} orientations, coverage {coverage} %, quick calibration "
                   "identifiable (max C_T {ct_before} -> {ct_after} nT/m).")
+// One sensor: no gradient tensor, so no quick C_T calibration to quote.
+TENSORCAL_MESSAGE(GuideEnoughOneSensor, "guide_enough_one_sensor", Severity::Info,
+                  "Enough data: {n} orientations, coverage {coverage} %. One sensor: no gradient "
+                  "tensor, so no quick C_T check.")
 TENSORCAL_MESSAGE(GuideNotEnough, "guide_not_enough", Severity::Warning,
                   "Not enough data yet: {missing}.")
 TENSORCAL_MESSAGE(GuideQuickNotIdentifiable, "guide_quick_not_identifiable", Severity::Warning,

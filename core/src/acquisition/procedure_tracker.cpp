@@ -128,7 +128,11 @@ ProcedureAssessment assessProcedure(const std::vector<StaticSegment>& segments,
             MessageCode::GuideCoverageNeeded,
             {percent("coverage", a.coverage.fraction()), percent("min", options.min_coverage)}));
     a.enough = missing.empty();
-    if (a.enough)
+    if (a.enough && !options.geometry.hasTensor())  // no quick calibration: nothing to quote
+        a.verdict = makeMessage(
+            MessageCode::GuideEnoughOneSensor,
+            {MessageArg::count("n", a.orientations), percent("coverage", a.coverage.fraction())});
+    else if (a.enough)
         a.verdict = makeMessage(
             MessageCode::GuideEnough,
             {MessageArg::count("n", a.orientations), percent("coverage", a.coverage.fraction()),

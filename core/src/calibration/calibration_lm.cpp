@@ -7,6 +7,36 @@
 
 namespace tensorcal::detail {
 namespace {
+// Ceres says which tolerance ended a converged run only in its text (the termination type is
+// CONVERGENCE for all three): its message's fixed opening names it.
+Message stopMessage(const ceres::Solver::Summary& summary, const LmOptions& lm, bool cancelled) {
+    auto starts = [&](const char* prefix) { return summary.message.rfind(prefix, 0) == 0; };
+    if (cancelled || summary.termination_type == ceres::USER_FAILURE)
+        return makeMessage(MessageCode::CalCancelled);
+    switch (summary.termination_type) {
+        case ceres::NO_CONVERGENCE:
+            return makeMessage(MessageCode::CalStopIterationLimit,
+                               {MessageArg::count("max", lm.max_iterations)});
+        case ceres::FAILURE:
+            return makeMessage(MessageCode::CalStopSolverFailed);
+        default:
+            break;
+    }
+    if (starts("Function tolerance"))
+        return makeMessage(MessageCode::CalStopCostSettled,
+                           {MessageArg::num("tolerance", lm.function_tolerance)});
+    if (starts("Parameter tolerance"))
+        return makeMessage(MessageCode::CalStopStepsSmall,
+                           {MessageArg::num("tolerance", lm.parameter_tolerance)});
+    if (starts("Gradient tolerance"))
+        return makeMessage(MessageCode::CalStopGradientSmall,
+                           {MessageArg::num("tolerance", lm.gradient_tolerance)});
+    if (starts("Minimum trust region radius")) return makeMessage(MessageCode::CalStopNoBetterStep);
+    return makeMessage(MessageCode::CalStopConverged);
+}
+}  // namespace
+
+namespace {
 constexpr int kInvariantChunk = 64;
 constexpr int kComponentsChunk = 256;
 
@@ -184,6 +214,7 @@ LmOutcome runLm(LsProblem& ls, const CalibrationOptions& o, ProgressSink& sink) 
                              std::to_string(target->NumResiduals()) + ")";
     out.stage.converged = summary.termination_type == ceres::CONVERGENCE ||
                           summary.termination_type == ceres::USER_SUCCESS;
+    out.stage.stop = stopMessage(summary, o.lm, sink.stopped());
     if (summary.termination_type == ceres::USER_FAILURE || sink.stopped())
         out.status = Status::error(StatusCode::Cancelled, makeMessage(MessageCode::CalCancelled));
     else if (summary.termination_type == ceres::FAILURE)

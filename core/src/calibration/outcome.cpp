@@ -135,7 +135,10 @@ void finishOutcome(CalibrationResult& r) {
             if (s.converged) continue;
             const Message m = makeMessage(
                 MessageCode::CalNotConverged,
-                {MessageArg::str("stage", s.stage), MessageArg::str("reason", s.message)});
+                {MessageArg::str("stage", s.stage),
+                 // The coded reason where the stage has one: the library's text is details.
+                 s.stop ? MessageArg::nested("reason", {*s.stop})
+                        : MessageArg::str("reason", s.message)});
             if (r.status.ok()) r.status = Status::error(StatusCode::NotConverged, m);
             addWarning(r, m);
             break;

@@ -92,6 +92,7 @@ InvariantRefit robustInvariantRefit(const PaperData& d, Objective objective, boo
         out.stage.final_cost = lm.stage.final_cost;
         out.stage.converged = lm.stage.converged;
         out.stage.message = lm.stage.message;
+        out.stage.stop = lm.stage.stop;
         ++runs;
         if (lm.status.code == StatusCode::Cancelled || lm.status.code == StatusCode::BadInput)
             return out;

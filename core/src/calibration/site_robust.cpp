@@ -114,6 +114,10 @@ SiteRobust robustSiteRefit(const SiteProblem& prob, RobustLoss loss, Eigen::Vect
         << " steps; last step " << step << " (scaled nT)"
         << (out.stage.converged ? "" : ": iteration limit");
     out.stage.message = msg.str();
+    out.stage.stop = out.stage.converged ? makeMessage(MessageCode::CalStopWeightsSettled,
+                                                       {MessageArg::num("tolerance", 1e-6)})
+                                         : makeMessage(MessageCode::CalStopIterationLimit,
+                                                       {MessageArg::count("max", max_iterations)});
     out.stage.seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;

@@ -234,6 +234,21 @@ LmOutcome runTrustRegionLm(LsProblem& ls, const CalibrationOptions& o, ProgressS
     out.stage.message = std::string(converged ? "CONVERGENCE" : "NO_CONVERGENCE") + ": " + why +
                         " (exact trust-region LM, More 1978)";
     if (sink.stopped())
+        out.stage.stop = makeMessage(MessageCode::CalCancelled);
+    else if (why == "function tolerance reached")
+        out.stage.stop = makeMessage(MessageCode::CalStopCostSettled,
+                                     {MessageArg::num("tolerance", o.lm.function_tolerance)});
+    else if (why == "parameter tolerance reached")
+        out.stage.stop = makeMessage(MessageCode::CalStopStepsSmall,
+                                     {MessageArg::num("tolerance", o.lm.parameter_tolerance)});
+    else if (converged)
+        out.stage.stop = makeMessage(MessageCode::CalStopConverged);
+    else if (why.rfind("no decrease", 0) == 0)
+        out.stage.stop = makeMessage(MessageCode::CalStopNoBetterStep);
+    else
+        out.stage.stop = makeMessage(MessageCode::CalStopIterationLimit,
+                                     {MessageArg::count("max", o.lm.max_iterations)});
+    if (sink.stopped())
         out.status = Status::error(StatusCode::Cancelled, makeMessage(MessageCode::CalCancelled));
     else if (!converged)
         out.status = Status::error(StatusCode::NotConverged,

@@ -5,19 +5,24 @@
 #include <cmath>
 #include <limits>
 
+#include "io/message_json.h"
+
 namespace tensorcal::calfile {
 
 json stagesJson(const std::vector<StageSummary>& stages) {
     json out = json::array();
-    for (const StageSummary& st : stages)
-        out.push_back({{"stage", st.stage},
-                       {"iterations", st.iterations},
-                       {"evaluations", st.evaluations},
-                       {"initial_cost", num(st.initial_cost)},
-                       {"final_cost", num(st.final_cost)},
-                       {"seconds", num(st.seconds)},
-                       {"converged", st.converged},
-                       {"message", st.message}});
+    for (const StageSummary& st : stages) {
+        json e = {{"stage", st.stage},
+                  {"iterations", st.iterations},
+                  {"evaluations", st.evaluations},
+                  {"initial_cost", num(st.initial_cost)},
+                  {"final_cost", num(st.final_cost)},
+                  {"seconds", num(st.seconds)},
+                  {"converged", st.converged},
+                  {"message", st.message}};
+        if (st.stop) e["stop"] = detail::messageJson(*st.stop);  // why it stopped, coded
+        out.push_back(std::move(e));
+    }
     return out;
 }
 
@@ -47,6 +52,12 @@ std::vector<StageSummary> readStages(const json& j) {
         st.final_cost = getNum(field(e, "final_cost", path + "."), path + ".final_cost", true);
         st.seconds = getNum(field(e, "seconds", path + "."), path + ".seconds", true);
         st.message = getString(e, "message");
+        if (e.contains("stop") && !e["stop"].is_null()) {  // older files have none
+            Message stop;
+            std::string why;
+            if (!detail::messageFromJson(e["stop"], path + ".stop", &stop, &why)) throw Bad(why);
+            st.stop = std::move(stop);
+        }
         if (e.contains("converged")) {
             if (!e["converged"].is_boolean()) throw Bad(path + ".converged must be true or false");
             st.converged = e["converged"].get<bool>();

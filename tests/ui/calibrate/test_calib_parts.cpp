@@ -279,7 +279,7 @@ class TestCalibParts : public QObject {
         r.ct_residual = CtResidual::PerSample;
         r.invariant_constant = 289.8;  // c estimated: a non-uniform field
         const QString lines = solverSummaryLines(r).join('\n');
-        QVERIFY2(lines.contains("objective: C_T - c (residual: per-sample C_T, the paper's)"),
+        QVERIFY2(lines.contains("objective: C_T - c (residual: per-sample C_T, as in the paper)"),
                  qPrintable(lines));
         r.ct_residual = CtResidual::Entries;
         r.invariant_constant.reset();  // a uniform field: c = 0 is no term of the residual
@@ -337,10 +337,10 @@ class TestCalibParts : public QObject {
         const int i1 = objective->findData(int(Objective::I1));
         QVERIFY(uniform->isChecked());  // the default
         QCOMPARE(objective->itemText(ct), QString("C_T"));
-        QCOMPARE(objective->itemText(i1), QString("I1 (the paper's)"));
+        QCOMPARE(objective->itemText(i1), QString("I1 (second invariant)"));
         uniform->setChecked(false);
         QCOMPARE(objective->itemText(ct), QString("C_T - c"));
-        QCOMPARE(objective->itemText(i1), QString("I1 - c (the paper's)"));
+        QCOMPARE(objective->itemText(i1), QString("I1 - c (second invariant)"));
     }
 
     void stageNamesInEnglishAndChinese() {
@@ -401,7 +401,7 @@ class TestCalibParts : public QObject {
         QTemporaryDir dir;
         const QString text = reportText(in, dir.filePath("r.pdf"));
         if (qEnvironmentVariableIsSet("KEEP_PDF")) writeReportPdf("/tmp/r-prov.pdf", in);
-        QVERIFY2(text.contains("residual: per-sample C_T, the paper's"), qPrintable(text));
+        QVERIFY2(text.contains("residual: per-sample C_T, as in the paper"), qPrintable(text));
         QVERIFY(text.contains("DA-LM"));
         // The physical errors named as on screen and in the method notes: P = (T L A)^-1.
         QVERIFY2(text.contains("From P = (T L A)^-1, Q = -P B0"), qPrintable(text));

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Live language switching with real widgets: View > Language > 中文 re-renders the menus, the
 // tabs, the buttons, a banner made from core's Messages (a recovered journal) and the solver
-// summary at once, and English comes back word for word; the choice is remembered. A
-// screenshot pair at 1024x700 goes to $TENSORCAL_LAYOUT_DIR (default /tmp/tensorcal-layout).
+// summary at once, and English comes back word for word; the choice is remembered. The
+// panels made of results follow too: Prepare data, Compare pipelines (its rows and status),
+// the positioning legend, numbers and message, the Site box of the settings and the site rows
+// of the results. Screenshots at 1024x700 go to $TENSORCAL_LAYOUT_DIR (default
+// /tmp/tensorcal-layout).
 #include <qwt_plot.h>
 #include <qwt_text.h>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QLabel>
@@ -14,6 +18,7 @@
 #include <QPushButton>
 #include <QSettings>
 #include <QTabWidget>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -21,14 +26,21 @@
 #include "acquire/acquisition_panel.h"
 #include "acquire/guide_panel.h"
 #include "calibrate/calib_apply_view.h"
+#include "calibrate/calib_settings.h"
 #include "calibrate/calibration_panel.h"
+#include "calibrate/compare_view.h"
+#include "calibrate/param_table.h"
 #include "calibrate/results_plots.h"
 #include "calibrate/results_view.h"
+#include "calibrate/site_settings.h"
 #include "positioning/positioning_panel.h"
+#include "positioning/positioning_view.h"
+#include "prepare/prepare_panel.h"
 #include "session/session_store.h"
 #include "shell/main_window.h"
 #include "tensorcal/journal.h"
 #include "tensorcal/simulation.h"
+#include "tensorcal/site_model.h"
 #include "text/retranslate.h"
 #include "ui/calib_test_support.h"
 #include "ui/chinese_text.h"
@@ -71,6 +83,40 @@ Texts read(MainWindow& w) {
     const auto buttons = w.positioning()->findChildren<QPushButton*>();
     t.locate_button = buttons.size() >= 2 ? buttons.at(1)->text() : QString();
     t.apply_title = w.calibration()->applyView()->findChild<InvariantPlot*>()->title().text();
+    return t;
+}
+
+// The words of the panels made from results, by name.
+std::vector<std::pair<QString, QString>> panelTexts(MainWindow& w) {
+    std::vector<std::pair<QString, QString>> t;
+    auto add = [&t](const char* name, const QString& text) { t.emplace_back(name, text); };
+    PreparePanel* prep = w.calibration()->preparePanel();
+    add("Prepare drag mode", prep->findChild<QComboBox*>("dragMode")->currentText());
+    add("Prepare moving box", prep->excludeMovingBox()->text());
+    add("Prepare summary", prep->summaryLabel()->text());
+    add("Prepare outliers", prep->outlierLabel()->text());
+    add("Prepare table header", prep->table()->horizontalHeaderItem(3)->text());
+    add("Prepare axis", prep->plot()->axisTitle(QwtPlot::xBottom).text());
+    CompareView* cmp = w.calibration()->compare();
+    add("Compare run button", cmp->findChild<QPushButton*>("runComparison")->text());
+    add("Compare status", cmp->findChild<QLabel*>("compareStatus")->text());
+    add("Compare header", cmp->table()->horizontalHeaderItem(0)->text());
+    for (int r = 0; r < cmp->table()->rowCount(); ++r) {
+        add("Compare case", cmp->table()->item(r, 0)->text());
+        add("Compare outcome", cmp->table()->item(r, 4)->text());
+    }
+    PositioningPanel* pos = w.positioning();
+    for (const auto& [label, colour] : pos->view()->legend()) add("positioning legend", label);
+    add("positioning message", pos->messageLabel()->text());
+    add("positioning number", pos->numbers()->item(0, 0)->text());
+    auto* site = w.calibration()->settings()->findChild<SiteSettingsBox*>();
+    add("Site box title", site->title());
+    add("Site gradient box", site->siteGradient()->text());
+    add("Site temperature item", site->temperature()->itemText(1));
+    ParamTable* params = w.calibration()->parameters();
+    for (int r = 0; r < std::min(3, params->siteTable()->rowCount()); ++r)  // G_lab rows x, y, z
+        add("site row", params->siteTable()->item(r, 1)->text());
+    add("site note", params->siteNote()->text());
     return t;
 }
 
@@ -172,6 +218,77 @@ class TestLanguageSwitch : public QObject {
         QCOMPARE(back.stage, en.stage);
         QCOMPARE(back.c_t_axis, en.c_t_axis);
         QVERIFY(back == en);
+    }
+
+    // The panels made of results: each word changes into Chinese and comes back.
+    void panelsFollowTheSwitch() {
+        MainWindow window;
+        window.resize(1024, 700);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        window.session()->replace(simulate(paperScenario()).log, "simulation");
+        // A quick comparison: a small Dragonfly search keeps the four cases to seconds.
+        CalibrationOptions quick = window.calibration()->settings()->options();
+        quick.da.population = 10;
+        quick.da.iterations = 20;
+        window.calibration()->settings()->setOptions(quick);
+        QVERIFY(window.calibration()->startCalibration());
+        QTRY_VERIFY_WITH_TIMEOUT(!window.calibration()->isRunning(), 60000);
+        // The site rows: the result as if fitted with a site gradient and temperature terms.
+        CalibrationResult site = *window.session()->calibration();
+        site.site_gradient =
+            SiteGradient{Eigen::Matrix3d::Identity() * 10.0, Eigen::Matrix3d::Constant(0.1), 17.3};
+        TemperatureTerms t;
+        t.ref_C = 25.0;
+        t.span_C = 1.0;
+        t.identifiable = false;
+        t.estimated.assign(4, false);
+        t.Q_temp_nT_per_C.assign(4, Eigen::Vector3d::Zero());
+        t.Q_temp_sd_nT_per_C.assign(4, Eigen::Vector3d::Zero());
+        site.temperature = t;
+        window.session()->setCalibration(std::make_shared<const CalibrationResult>(site));
+        QCoreApplication::processEvents();
+        QVERIFY(window.calibration()->parameters()->siteTable()->rowCount() >= 3);
+
+        CompareView* compare = window.calibration()->compare();
+        QSignalSpy compared(compare, &CompareView::allFinished);
+        QVERIFY(compare->start());
+        QTRY_VERIFY_WITH_TIMEOUT(compared.count() == 1, 120000);
+        QCOMPARE(compare->table()->rowCount(), 4);
+        QVERIFY(window.positioning()->simulateTable2());
+        QTRY_VERIFY_WITH_TIMEOUT(!window.positioning()->isRunning(), 30000);
+        QTRY_VERIFY(window.positioning()->lastSummary().has_value());
+
+        const auto en = panelTexts(window);
+        // English first, in the operator's words: no developer names, the case says what runs.
+        QCOMPARE(compare->table()->item(0, 0)->text(),
+                 QString("Paper, Table 1 settings:\nDA-LM on per-sample C_T"));
+        QCOMPARE(compare->table()->item(3, 0)->text(),
+                 QString("Recommended (most robust for the data)"));
+        for (const auto& [name, text] : en)
+            QVERIFY2(!text.contains("(ours)") && !text.contains("the paper)"),
+                     qPrintable(name + ": " + text));
+        window.tabs()->setCurrentIndex(1);
+        window.calibration()->resultTabs()->setCurrentWidget(compare);
+        QCoreApplication::processEvents();
+        QVERIFY(window.grab().save(shotDir() + "/language-compare-en-1024x700.png"));
+
+        choose(window, "zh_CN");
+        const auto zh = panelTexts(window);
+        QCOMPARE(zh.size(), en.size());
+        for (std::size_t k = 0; k < en.size(); ++k) {
+            const auto& [name, before] = en[k];
+            const QString& after = zh[k].second;
+            QVERIFY2(before != after,
+                     qPrintable(QString("%1 did not change: %2").arg(name, after)));
+            QVERIFY2(hasChinese(after) && !hasEnglishSentence(after),
+                     qPrintable(QString("%1 is not Chinese: %2").arg(name, after)));
+        }
+        QVERIFY(window.grab().save(shotDir() + "/language-compare-zh_CN-1024x700.png"));
+
+        choose(window, "en");
+        const auto back = panelTexts(window);
+        for (std::size_t k = 0; k < en.size(); ++k) QCOMPARE(back[k].second, en[k].second);
     }
 };
 

@@ -1,19 +1,28 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Opening another program's CSV in the GUI: the BROAD capture as its producer wrote it loads
 // (its unit is in the column names), the ck-explorer board's (no unit, no time) is refused
-// with what to name, and a real tensorcal log still goes to the log reader.
+// with what to name, and a real tensorcal log still goes to the log reader. In the window, the
+// one-sensor capture gets no tensor words: the guide says there is no quick C_T check, and the
+// |B| plot lists only |B1|.
+#include <qwt_plot.h>
+#include <qwt_plot_curve.h>
+#include <qwt_text.h>
 #include <QLabel>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 
+#include "acquire/acquisition_panel.h"
+#include "acquire/guide_panel.h"
 #include "calibrate/calib_settings.h"
 #include "calibrate/calibration_panel.h"
 #include "session/session_store.h"
+#include "shell/main_window.h"
 #include "sources/log_loader.h"
 #include "tensorcal/log_io.h"
 #include "tensorcal/simulation.h"
 #include "ui/calib_test_support.h"
+#include "widgets/live_plot.h"
 
 using namespace tensorcal;
 using namespace tensorcal::ui;
@@ -91,6 +100,33 @@ class TestLogImport : public QObject {
         for (QLabel* l : panel.findChildren<QLabel*>())
             said = said || l->text().contains("the error model is set to scalar");
         QVERIFY(said);
+    }
+
+    // File > Open of the one-sensor capture, as the operator does it.
+    void oneSensorLogHasNoTensorWords() {
+        MainWindow window;
+        window.resize(1280, 820);
+        window.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&window));
+        QSignalSpy loaded(window.acquisition(), &AcquisitionPanel::logLoaded);
+        window.acquisition()->openLog(QString(TENSORCAL_TEST_DATA) +
+                                      "/broad/02_undisturbed_slow_rotation_B_every20.csv");
+        QVERIFY(loaded.wait(20000));
+        QCOMPARE(window.session()->geometry().sensorCount(), 1);
+        // The guide's verdict: no quick calibration ran, so no "max C_T 0 -> 0.00 nT/m".
+        QTRY_VERIFY(!window.acquisition()->guide()->verdictText().isEmpty());
+        const QString verdict = window.acquisition()->guide()->verdictText();
+        QVERIFY2(!verdict.contains("C_T 0") && !verdict.contains("-> 0.00"), qPrintable(verdict));
+        QVERIFY2(verdict.contains("One sensor: no gradient tensor, so no quick C_T check"),
+                 qPrintable(verdict));
+        // The |B| plot: one curve drawn and listed, |B1|.
+        QStringList listed;
+        for (QwtPlotItem* item :
+             window.acquisition()->livePlot()->plot(1)->itemList(QwtPlotItem::Rtti_PlotCurve))
+            if (item->isVisible() && item->testItemAttribute(QwtPlotItem::Legend))
+                listed << item->title().text();
+        QCOMPARE(listed, QStringList{"|B1|"});
+        QCOMPARE(window.acquisition()->livePlot()->sensorCount(), 1);
     }
 
     void boardWithoutUnitSaysWhatToName() {

@@ -1227,6 +1227,10 @@
             <numerusform>%n evaluations</numerusform>
         </translation>
     </message>
+    <message>
+        <source>robust refit</source>
+        <translation>robust refit</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

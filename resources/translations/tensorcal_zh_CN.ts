@@ -1257,6 +1257,10 @@
             <numerusform>%n 次求值</numerusform>
         </translation>
     </message>
+    <message>
+        <source>robust refit</source>
+        <translation>稳健重拟合</translation>
+    </message>
 </context>
 <context>
     <name>main</name>

@@ -28,6 +28,8 @@ ConvergencePlot::ConvergencePlot(QWidget* parent) : QwtPlot(parent) {
         setPlotTitle(this, tr("Convergence"));
         setAxisTitle(QwtPlot::xBottom, tr("solver step"));
         setAxisTitle(QwtPlot::yLeft, tr("cost"));
+        for (auto& [stage, s] : series_)  // the legend names each stage in the new language
+            if (s.curve) s.curve->setTitle(stageName(stage));
         replot();
     });
 }

@@ -177,6 +177,7 @@ QString stageName(const std::string& stage) {
     if (stage == "levenberg-marquardt")
         return QCoreApplication::translate("Results", "Levenberg-Marquardt");
     if (stage == "covariance") return QCoreApplication::translate("Results", "covariance");
+    if (stage == "robust-refit") return QCoreApplication::translate("Results", "robust refit");
     return QString::fromStdString(stage);
 }
 

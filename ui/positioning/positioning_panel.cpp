@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include <QAction>
 #include <QComboBox>
 #include <QHBoxLayout>
 #include <QHeaderView>
@@ -123,13 +124,18 @@ PositioningPanel::~PositioningPanel() {
 void PositioningPanel::installActions(MainWindow* window) {
     QMenu* tools = window->toolsMenu();
     tools->addSeparator();
-    tools->addAction(tr("Simulate Table 2 &target"), this, [this, window] {
+    QAction* simulate = tools->addAction(QString(), this, [this, window] {
         window->showPanel(this);
         simulateTable2();
     });
-    tools->addAction(tr("&Locate target"), this, [this, window] {
+    QAction* locate = tools->addAction(QString(), this, [this, window] {
         window->showPanel(this);
         locateSession();
+    });
+    // The menu's own words follow a language change like the panel's.
+    onLanguageChange(this, [simulate, locate] {
+        simulate->setText(tr("Simulate Table 2 &target"));
+        locate->setText(tr("&Locate target"));
     });
 }
 

@@ -171,7 +171,7 @@ struct StageSummary {
     std::string message;  // e.g. Ceres' termination reason: details for the log and the file
     // Why an iterative stage stopped, coded (a CalStop* message, or CalCancelled); none for
     // closed forms and searches.
-    std::optional<Message> stop;
+    std::optional<Message> stop = std::nullopt;
     // False when the stage stopped at its iteration limit or failed without meeting its
     // tolerances (an LM stage); closed forms and searches always count as converged.
     bool converged = true;

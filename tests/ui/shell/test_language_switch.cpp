@@ -105,6 +105,8 @@ std::vector<std::pair<QString, QString>> panelTexts(MainWindow& w) {
         add("Compare case", cmp->table()->item(r, 0)->text());
         add("Compare outcome", cmp->table()->item(r, 4)->text());
     }
+    for (QAction* a : w.toolsMenu()->actions())  // the panels' own menu entries
+        if (!a->isSeparator()) add("Tools menu", a->text());
     PositioningPanel* pos = w.positioning();
     for (const auto& [label, colour] : pos->view()->legend()) add("positioning legend", label);
     add("positioning message", pos->messageLabel()->text());
@@ -264,7 +266,7 @@ class TestLanguageSwitch : public QObject {
         QCOMPARE(compare->table()->item(0, 0)->text(),
                  QString("Paper, Table 1 settings:\nDA-LM on per-sample C_T"));
         QCOMPARE(compare->table()->item(3, 0)->text(),
-                 QString("Recommended (most robust for the data)"));
+                 QString("Recommended\n(most robust for the data)"));
         for (const auto& [name, text] : en)
             QVERIFY2(!text.contains("(ours)") && !text.contains("the paper)"),
                      qPrintable(name + ": " + text));

@@ -336,15 +336,13 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
     auto sd = [usable](double v) {
         return !usable ? QString("-") : std::isnan(v) ? tr("n/d") : num(v);
     };
-    // The name breaks after its colon and before its parenthesis ("Paper, Table 1 settings:"
-    // over what it runs): the column is as wide as the longest part, not the whole sentence.
+    // The name breaks after its colon ("Paper, Table 1 settings:" over what it runs): the
+    // column is as wide as the longer half. One line otherwise, so that at 700 px high the
+    // four rows stay in view above the plot.
     QString name = c.name();
     for (const QString& colon : {QStringLiteral(": "), QString::fromUtf8("\uff1a")})
         if (const int at = name.indexOf(colon); at > 0)
             name = name.left(at + 1).trimmed() + '\n' + name.mid(at + colon.size()).trimmed();
-    for (const QString& paren : {QStringLiteral(" ("), QString::fromUtf8("\uff08")})
-        if (const int at = name.indexOf(paren); at > 0)
-            name = name.left(at) + '\n' + name.mid(at).trimmed();
     const QStringList cells = {
         name, pipelineName(r.pipeline_used), objectiveName(r), residual,
         outcomeTitle(outcomeOf(r)).section(':', 0, 0), usable ? num(r.ct_after.max) : "-",

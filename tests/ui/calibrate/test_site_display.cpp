@@ -182,8 +182,9 @@ class TestSiteDisplay : public QObject {
             if (h.startsWith("C_T RMS")) rms_col = c;
         }
         QVERIFY(site_col >= 0 && rms_col >= 0);
-        // The default with the site terms: the same fit as Calibrate's.
-        QCOMPARE(table->item(3, 0)->text(), QString("Default with the site terms (as Calibrate)"));
+        // The recommended pipeline with the site terms: the same fit as Calibrate's.
+        QCOMPARE(table->item(3, 0)->text(),
+                 QString("Recommended, with the site terms (as Calibrate)"));
         QCOMPARE(table->item(3, site_col)->text(),
                  QString("gradient (attitudes: columns), temperature: offset"));
         const auto& results = compare->results();
@@ -203,7 +204,7 @@ class TestSiteDisplay : public QObject {
         }
         QVERIFY2(table->item(0, 0)->toolTip().contains("cannot carry the site terms"),
                  qPrintable(table->item(0, 0)->toolTip()));
-        QCOMPARE(table->item(4, 0)->text(), QString("Default, no site terms"));
+        QCOMPARE(table->item(4, 0)->text(), QString("Recommended, without the site terms"));
         QVERIFY2(results[4]->ct_after.rms > 10.0 * results[3]->ct_after.rms,
                  qPrintable(table->item(4, rms_col)->text()));
         QVERIFY2(compare->findChild<QLabel*>() != nullptr, "no status line");

@@ -266,7 +266,7 @@ class TestLanguageSwitch : public QObject {
         QCOMPARE(compare->table()->item(0, 0)->text(),
                  QString("Paper, Table 1 settings:\nDA-LM on per-sample C_T"));
         QCOMPARE(compare->table()->item(3, 0)->text(),
-                 QString("Recommended\n(most robust for the data)"));
+                 QString("Recommended (most robust for the data)"));
         for (const auto& [name, text] : en)
             QVERIFY2(!text.contains("(ours)") && !text.contains("the paper)"),
                      qPrintable(name + ": " + text));

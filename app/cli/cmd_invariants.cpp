@@ -50,21 +50,29 @@ std::size_t totalSize(const Pieces& v) {
     return n;
 }
 
-// The values of ranks ka <= kb (0-based, ascending) by one counting pass over 2^16 buckets of
-// the key range and nth_element on the two buckets holding them: a few per cent of the
-// values, not all of them twice. A finite non-zero value equals only itself bit for bit, so
-// this is nth_element's answer; a zero (nth_element may pick -0 or +0) returns false.
-bool selectRanks(const Pieces& v, double lo, double hi, std::size_t ka, std::size_t kb, double* a,
-                 double* b) {
-    constexpr int kBits = 16;
-    // The extremes' keys; a zero extreme may be either zero.
-    const std::uint64_t base = orderKey(lo == 0.0 ? -0.0 : lo);
-    const std::uint64_t span = orderKey(hi == 0.0 ? 0.0 : hi) - base;
+// Values bucketed by the top bits of their order keys over [lo, hi]: 2^16 buckets at most.
+struct Buckets {
+    std::uint64_t base = 0;
     int shift = 0;
-    while ((span >> shift) >= (std::uint64_t(1) << kBits)) ++shift;
-    std::vector<std::size_t> count((span >> shift) + 1, 0);
-    for (std::span<const double> p : v)
-        for (double x : p) ++count[(orderKey(x) - base) >> shift];
+    std::vector<std::size_t> count;
+    Buckets(double lo, double hi) {
+        constexpr int kBits = 16;
+        // The extremes' keys; a zero extreme may be either zero.
+        base = orderKey(lo == 0.0 ? -0.0 : lo);
+        const std::uint64_t span = orderKey(hi == 0.0 ? 0.0 : hi) - base;
+        while ((span >> shift) >= (std::uint64_t(1) << kBits)) ++shift;
+        count.assign((span >> shift) + 1, 0);
+    }
+    std::size_t of(double x) const { return (orderKey(x) - base) >> shift; }
+};
+
+// The values of ranks ka <= kb (0-based, ascending) from the bucket counts and nth_element on
+// the two buckets holding them: a few per cent of the values, not all of them twice. A finite
+// non-zero value equals only itself bit for bit, so this is nth_element's answer; a zero
+// (nth_element may pick -0 or +0) returns false.
+bool selectRanks(const Pieces& v, const Buckets& buckets, std::size_t ka, std::size_t kb, double* a,
+                 double* b) {
+    const std::vector<std::size_t>& count = buckets.count;
     auto bucketOf = [&](std::size_t k, std::size_t* below) {
         std::size_t seen = 0, bucket = 0;
         while (seen + count[bucket] <= k) seen += count[bucket++];
@@ -78,7 +86,7 @@ bool selectRanks(const Pieces& v, double lo, double hi, std::size_t ka, std::siz
     if (bb != ba) in_b.reserve(count[bb]);
     for (std::span<const double> p : v)
         for (double x : p) {
-            const std::size_t bucket = (orderKey(x) - base) >> shift;
+            const std::size_t bucket = buckets.of(x);
             if (bucket == ba) in_a.push_back(x);
             if (bucket == bb && bb != ba) in_b.push_back(x);
         }
@@ -90,8 +98,9 @@ bool selectRanks(const Pieces& v, double lo, double hi, std::size_t ka, std::siz
     return *a != 0.0 && *b != 0.0;
 }
 
-// Sum, spread and extremes in one pass each; percentiles by selectRanks, else (a zero) by
-// nth_element on a copy, p95 only in the part above p50.
+// Sum and extremes in one pass, then the spread and the bucket counts in one more (both need
+// only the first pass's results); percentiles by selectRanks, else (a zero) by nth_element on
+// a copy, p95 only in the part above p50.
 Stats stats(const Pieces& v) {
     Stats s;
     const std::size_t n = totalSize(v);
@@ -106,15 +115,19 @@ Stats stats(const Pieces& v) {
             s.max = std::max(s.max, x);
         }
     s.mean = sum / double(n);
+    Buckets buckets(s.min, s.max);
     double sq = 0;
     for (std::span<const double> p : v)
-        for (double x : p) sq += (x - s.mean) * (x - s.mean);
+        for (double x : p) {
+            sq += (x - s.mean) * (x - s.mean);
+            ++buckets.count[buckets.of(x)];
+        }
     s.sd = n > 1 ? std::sqrt(sq / double(n - 1)) : 0.0;
     auto rank = [&](double q) {
         return static_cast<std::ptrdiff_t>(std::llround(q * double(n - 1)));
     };
     const std::ptrdiff_t k50 = rank(0.5), k95 = rank(0.95);
-    if (selectRanks(v, s.min, s.max, std::size_t(k50), std::size_t(k95), &s.p50, &s.p95)) return s;
+    if (selectRanks(v, buckets, std::size_t(k50), std::size_t(k95), &s.p50, &s.p95)) return s;
     std::vector<double> w;
     w.reserve(n);
     for (std::span<const double> p : v) w.insert(w.end(), p.begin(), p.end());

@@ -39,6 +39,26 @@
         <source>offset+scale</source>
         <translation>offset+scale</translation>
     </message>
+    <message>
+        <source>linear</source>
+        <translation>linear</translation>
+    </message>
+    <message>
+        <source>dragonfly</source>
+        <translation>dragonfly</translation>
+    </message>
+    <message>
+        <source>levenberg-marquardt</source>
+        <translation>levenberg-marquardt</translation>
+    </message>
+    <message>
+        <source>covariance</source>
+        <translation>covariance</translation>
+    </message>
+    <message>
+        <source>robust-refit</source>
+        <translation>robust-refit</translation>
+    </message>
 </context>
 <context>
     <name>Messages</name>

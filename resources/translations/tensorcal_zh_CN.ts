@@ -39,6 +39,26 @@
         <source>offset+scale</source>
         <translation>零偏和标度</translation>
     </message>
+    <message>
+        <source>linear</source>
+        <translation>线性</translation>
+    </message>
+    <message>
+        <source>dragonfly</source>
+        <translation>蜻蜓算法</translation>
+    </message>
+    <message>
+        <source>levenberg-marquardt</source>
+        <translation>Levenberg-Marquardt</translation>
+    </message>
+    <message>
+        <source>covariance</source>
+        <translation>协方差</translation>
+    </message>
+    <message>
+        <source>robust-refit</source>
+        <translation>稳健重拟合</translation>
+    </message>
 </context>
 <context>
     <name>Messages</name>

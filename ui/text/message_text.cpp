@@ -424,7 +424,8 @@ const Entry kTable[] = {
 // Text arguments that are ids of core's enums ("ct", "da-lm"): English keeps the id, a
 // translation names the thing.
 bool isId(const std::string& name) {
-    return name == "objective" || name == "pipeline" || name == "attitude" || name == "model";
+    return name == "objective" || name == "pipeline" || name == "attitude" || name == "model" ||
+           name == "stage";
 }
 
 QString argText(const MessageArg& a) {

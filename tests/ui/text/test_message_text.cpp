@@ -255,6 +255,17 @@ class TestMessageText : public QObject {
         const Message reason =
             makeMessage(MessageCode::CalReasonRequested, {MessageArg::str("pipeline", "lm")});
         QCOMPARE(messageText(reason), QString::fromUtf8("按指定：Levenberg-Marquardt"));
+        // A stage is an id too: the did-not-converge warning names it in words, not "dragonfly".
+        for (const char* stage :
+             {"linear", "dragonfly", "levenberg-marquardt", "covariance", "robust-refit"}) {
+            const QString text = messageText(
+                makeMessage(MessageCode::CalNotConverged,
+                            {MessageArg::str("stage", stage), MessageArg::str("reason", "x")}));
+            QVERIFY2(!text.contains(stage) || QString(stage) == "levenberg-marquardt",
+                     qPrintable(text));
+            if (QString(stage) == "dragonfly")
+                QVERIFY2(text.contains(QString::fromUtf8("蜻蜓算法")), qPrintable(text));
+        }
     }
 
     // Ceres' own reason stays as Ceres wrote it; the sentence around it is translated.

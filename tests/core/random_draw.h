@@ -3,6 +3,7 @@
 // The random-draw scenario the calibration tests share: the paper's field, random attitudes,
 // random sensor errors (issue 3's ranges: scale +-2 %, angles +-1 deg, offsets +-500 nT) and
 // 0.1 nT noise, with the data the solvers take.
+#include <Eigen/QR>
 #include <cstdint>
 
 #include "tensorcal/calibration.h"
@@ -29,6 +30,23 @@ inline CalibrationData calibrationData(const SimulationResult& sim) {
     d.geometry = sim.log.geometry;
     d.measured_nT = completeReadings(sim.log);
     return d;
+}
+
+// The full model reports sensor 1 upper triangular (its own x axis and x-y plane), so its true
+// frame is R^T with P1_true = R U (U upper triangular, positive diagonal): the true corrections
+// of sensors 2-4 in that frame are R^T P and R^T Q.
+inline ArrayCorrection truthInSensor1Frame(const ArrayCorrection& truth) {
+    const Eigen::HouseholderQR<Eigen::Matrix3d> qr(truth.sensors[0].P);
+    Eigen::Matrix3d R = qr.householderQ();
+    const Eigen::Matrix3d U = qr.matrixQR().triangularView<Eigen::Upper>();
+    for (int k = 0; k < 3; ++k)
+        if (U(k, k) < 0) R.col(k) = -R.col(k);
+    ArrayCorrection out = truth;
+    for (auto& s : out.sensors) {
+        s.P = R.transpose() * s.P;
+        s.Q_nT = R.transpose() * s.Q_nT;
+    }
+    return out;
 }
 
 }  // namespace tensorcal::testing

@@ -4,7 +4,6 @@
 // samples are counted as outliers.
 #include <gtest/gtest.h>
 
-#include <Eigen/QR>
 #include <algorithm>
 #include <cstdio>
 #include <set>
@@ -15,22 +14,6 @@
 
 namespace tensorcal {
 namespace {
-
-// Sensor 1 is reported upper triangular: the truth of sensors 2-4 in its frame (as in
-// test_calibration_full_sd.cpp).
-ArrayCorrection truthInSensor1Frame(const ArrayCorrection& truth) {
-    const Eigen::HouseholderQR<Eigen::Matrix3d> qr(truth.sensors[0].P);
-    Eigen::Matrix3d R = qr.householderQ();
-    const Eigen::Matrix3d U = qr.matrixQR().triangularView<Eigen::Upper>();
-    for (int k = 0; k < 3; ++k)
-        if (U(k, k) < 0) R.col(k) = -R.col(k);
-    ArrayCorrection out = truth;
-    for (auto& s : out.sensors) {
-        s.P = R.transpose() * s.P;
-        s.Q_nT = R.transpose() * s.Q_nT;
-    }
-    return out;
-}
 
 // Largest error of sensors 2-4 against the truth, in nT at the field (P entries times F).
 double alignmentError_nT(const CalibrationResult& r, const ArrayCorrection& t) {
@@ -64,7 +47,7 @@ CalibrationOptions fullOptions(RobustLoss loss) {
 
 TEST(CalibrationFullRobust, SpikesDoNotMoveTheAlignment) {
     const SimulationResult sim = testing::simulateRandomDraw(2000, 31, 32);
-    const ArrayCorrection truth = truthInSensor1Frame(sim.truth);
+    const ArrayCorrection truth = testing::truthInSensor1Frame(sim.truth);
     const CalibrationData clean = testing::calibrationData(sim);
     CalibrationData spiked = clean;
     const std::set<int> spikes = addSpikes(spiked);

@@ -3,7 +3,6 @@
 // sensor 1 (scalar-calibrated first, the others aligned to it), checked against the simulator.
 #include <gtest/gtest.h>
 
-#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -14,23 +13,6 @@
 
 namespace tensorcal {
 namespace {
-
-// The full model reports sensor 1 upper triangular (its own x axis and x-y plane), so its true
-// frame is R^T with P1_true = R U (U upper triangular, positive diagonal): the true corrections
-// of sensors 2-4 in that frame are R^T P and R^T Q.
-ArrayCorrection truthInSensor1Frame(const ArrayCorrection& truth) {
-    const Eigen::HouseholderQR<Eigen::Matrix3d> qr(truth.sensors[0].P);
-    Eigen::Matrix3d R = qr.householderQ();
-    const Eigen::Matrix3d U = qr.matrixQR().triangularView<Eigen::Upper>();
-    for (int k = 0; k < 3; ++k)
-        if (U(k, k) < 0) R.col(k) = -R.col(k);
-    ArrayCorrection out = truth;
-    for (auto& s : out.sensors) {
-        s.P = R.transpose() * s.P;
-        s.Q_nT = R.transpose() * s.Q_nT;
-    }
-    return out;
-}
 
 // Over 100 random draws (errors +-2 %, +-1 deg, +-500 nT; noise 0.1 nT; 400 random attitudes),
 // the true P and Q of sensors 2-4 lie within 3 reported sd in >= 95 % of the draws, entry by
@@ -58,7 +40,7 @@ void checkCoverage(RobustLoss loss) {
         o.loss = loss;
         const CalibrationResult r = calibrate(d, o);
         ASSERT_TRUE(r.status.ok()) << "draw " << draw << ": " << r.status.message;
-        const ArrayCorrection t = truthInSensor1Frame(sim.truth);
+        const ArrayCorrection t = testing::truthInSensor1Frame(sim.truth);
         ASSERT_LT((r.correction.sensors[0].P - t.sensors[0].P).cwiseAbs().maxCoeff(), 1e-4);
         for (int s = 1; s < 4; ++s) {
             const SensorCorrection& c = r.correction.sensors[s];

@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "tensorcal/log_io.h"
 
 using namespace tensorcal;
@@ -113,7 +115,10 @@ void expectSameAsParseLog(const std::string& text, int threads, bool skip, const
 // readLogRows(file) against readLog(file): over 16 MiB, the file is read window by window.
 void expectFileSameAsReadLog(const std::string& text, int threads, bool skip,
                              const std::string& what, bool lines = true) {
-    const std::string path = testing::TempDir() + "/tensorcal_row_sink.csv";
+    // ctest runs each test as its own process, side by side: one file per test and process.
+    const std::string path = testing::TempDir() + "/tensorcal_row_sink_" +
+                             std::to_string(::getpid()) + "_" +
+                             testing::UnitTest::GetInstance()->current_test_info()->name() + ".csv";
     {
         std::ofstream out(path, std::ios::binary);
         out << text;

@@ -298,7 +298,8 @@ bool RowParser::row(std::string_view line, bool last_unterminated, Sample& s) {
 bool RowParser::plainRow(std::string_view line, Sample& s) {
     double values[rowcells::kMaxCells];
     const std::vector<Column>& columns = layout_.columns;
-    if (!rowcells::plainRow(line.data(), line.size(), limit_, bounds_, columns.size(), values)) {
+    if (!rowcells::plainRowFast(line.data(), line.size(), limit_, bounds_, columns.size(),
+                                values)) {
         // A log whose rows are not of this kind stops trying after a few hundred.
         if (++plain_misses_ > 256) plain_ = false;
         return false;

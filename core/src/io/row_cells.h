@@ -7,6 +7,8 @@
 // A row this cannot settle (another form, a zero, a bound it cannot decide, a cell count that
 // differs) is declined as a whole, for the row parser's general path and its messages. The
 // values are numberCell's, so from_chars' bit for bit (tests/core/io/test_log_numbers).
+// plainRow() is portable; plainRowSsse3() (row_cells_ssse3.cpp) converts a cell of up to 16
+// bytes with a few vector steps, and plainRowFast() picks it when the processor has SSSE3.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -176,6 +178,20 @@ inline bool plainRow(const char* line, std::size_t len, const char* limit, const
     }
     if (k + 1 != n) return false;  // too few cells
     return detail::cell(line + start, static_cast<unsigned>(len - start), bounds[k], values[k]);
+}
+
+// plainRow() with SSSE3 steps for cells of up to 16 bytes: the same rows taken, the same bits.
+// Only to be called when ssse3Available().
+bool plainRowSsse3(const char* line, std::size_t len, const char* limit, const double* bounds,
+                   std::size_t n, double* values);
+bool ssse3Available();
+
+// plainRowSsse3() where the processor has SSSE3, else plainRow().
+inline bool plainRowFast(const char* line, std::size_t len, const char* limit, const double* bounds,
+                         std::size_t n, double* values) {
+    static const bool simd = ssse3Available();
+    return simd ? plainRowSsse3(line, len, limit, bounds, n, values)
+                : plainRow(line, len, limit, bounds, n, values);
 }
 
 }  // namespace tensorcal::rowcells

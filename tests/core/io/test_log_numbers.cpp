@@ -9,8 +9,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <iterator>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "io/number_cell.h"
 #include "io/row_cells.h"
@@ -312,14 +314,40 @@ std::string randomCell(std::mt19937_64& rng) {
     }
 }
 
-}  // namespace
+using PlainRowFn = bool (*)(const char*, std::size_t, const char*, const double*, std::size_t,
+                            double*);
 
-TEST(LogNumbers, PlainRowsAreTheCellsBitForBit) {
-    // Rows of 13 cells (t unbounded, 12 within +-1e9 nT), most of them plain, a few cells of
-    // every other kind: plainRow() takes a row exactly when every cell is plain (strtod's
-    // bits in every cell), and declines any other row whole, for the general path.
+// Around the SSSE3 path's limits: 1 to 17 bytes a cell, 15 to 17 digits, 2^53 = 9007199254740992.
+std::string edgeCell(std::mt19937_64& rng) {
+    static const char* const fixed[] = {"9007199254740992",
+                                        "9007199254740993",
+                                        "-9007199254740993",
+                                        "1234567890123456",
+                                        "123456789012345.6",
+                                        "-123456789012345.6",
+                                        "99999999999999.99",
+                                        "0.000000000000001",
+                                        "4\xff.5",
+                                        "1.5\x80",
+                                        "-0.0000",
+                                        "00012.50",
+                                        "7"};
+    std::uniform_int_distribution<int> pick(0, 2 * static_cast<int>(std::size(fixed)));
+    const int k = pick(rng);
+    if (k < static_cast<int>(std::size(fixed))) return fixed[k];
+    std::uniform_int_distribution<int> decimals(0, 12), magnitude(0, 16);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.*f", decimals(rng), u(rng) * std::pow(10.0, magnitude(rng)));
+    return buf;
+}
+
+// Rows of 13 cells (t unbounded, 12 within +-1e9 nT), most of them plain, a few cells of
+// every other kind: `plain_row` takes a row exactly when every cell is plain (strtod's
+// bits in every cell), and declines any other row whole, for the general path.
+void expectPlainRowsAreTheCells(PlainRowFn plain_row) {
     std::mt19937_64 rng(37);
-    std::uniform_int_distribution<int> odd(0, 3);
+    std::uniform_int_distribution<int> odd(0, 5);
     double bounds[13] = {0.0};
     for (int k = 1; k < 13; ++k) bounds[k] = kMaxLogValue;
     int failures = 0, taken = 0;
@@ -329,7 +357,10 @@ TEST(LogNumbers, PlainRowsAreTheCellsBitForBit) {
         for (int k = 0; k < n; ++k) {
             char buf[64];
             std::snprintf(buf, sizeof buf, "%.4f", 30000.0 * std::sin(r * 13.0 + k));
-            cells.push_back(odd(rng) == 0 ? randomCell(rng) : std::string(buf));
+            const int kind = odd(rng);
+            cells.push_back(kind == 0   ? randomCell(rng)
+                            : kind == 1 ? edgeCell(rng)
+                                        : std::string(buf));
         }
         std::string line;
         bool take = n == 13;
@@ -341,8 +372,8 @@ TEST(LogNumbers, PlainRowsAreTheCellsBitForBit) {
         // At the end of the text (the padded copy) or with a next row to load past.
         const std::string text = r % 3 ? line + "\n12345,678\n" : line;
         double values[32];
-        const bool got = rowcells::plainRow(text.data(), line.size(), text.data() + text.size(),
-                                            bounds, 13, values);
+        const bool got =
+            plain_row(text.data(), line.size(), text.data() + text.size(), bounds, 13, values);
         taken += got;
         if (got != take) {
             ADD_FAILURE() << (got ? "took " : "declined ") << line;
@@ -358,4 +389,15 @@ TEST(LogNumbers, PlainRowsAreTheCellsBitForBit) {
         }
     }
     EXPECT_GT(taken, 1000);  // the plain rows were taken, not all declined
+}
+
+}  // namespace
+
+TEST(LogNumbers, PlainRowsAreTheCellsBitForBit) {
+    expectPlainRowsAreTheCells(rowcells::plainRow);
+}
+
+TEST(LogNumbers, Ssse3PlainRowsAreThePortableOnes) {
+    if (!rowcells::ssse3Available()) GTEST_SKIP() << "this processor has no SSSE3";
+    expectPlainRowsAreTheCells(rowcells::plainRowSsse3);
 }

@@ -62,7 +62,7 @@ if(benchmark_FOUND)
       continue()
     endif()
     add_executable(${name} ${b})
-    target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # core/random_draw.h
+    target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/core/src ${CMAKE_CURRENT_SOURCE_DIR})  # io/row_cells.h, core/random_draw.h
     target_link_libraries(${name} PRIVATE tensorcal_core benchmark::benchmark Threads::Threads)
     if(TENSORCAL_BUILD_UI AND name MATCHES "^bench_ui_")
       target_link_libraries(${name} PRIVATE tensorcal_ui)

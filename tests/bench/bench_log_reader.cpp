@@ -18,6 +18,7 @@
 #include <span>
 #include <vector>
 
+#include "io/row_cells.h"
 #include "tensorcal/log_io.h"
 
 using namespace tensorcal;
@@ -163,6 +164,48 @@ void BM_FromCharsCells(benchmark::State& state) {
 BENCHMARK(BM_FromCharsCells)
     ->ArgsProduct({{1000000}, {0, 4}})
     ->ArgNames({"rows", "digits"})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// The row converter alone, the portable steps (impl 0) against the SSSE3 ones (impl 1) on the
+// same rows in one run: their ratio is what the vector steps buy.
+void BM_PlainRows(benchmark::State& state) {
+    const std::string& text =
+        bigLog(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
+    const bool simd = state.range(2) == 1;
+    if (simd && !rowcells::ssse3Available()) {
+        state.SkipWithError("this processor has no SSSE3");
+        return;
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> rows;  // offset, length
+    for (std::size_t at = text.find("b4z\n") + 4; at < text.size();) {
+        const std::size_t end = text.find('\n', at);
+        rows.emplace_back(at, end - at);
+        at = end + 1;
+    }
+    double bounds[13] = {0.0};
+    for (int k = 1; k < 13; ++k) bounds[k] = kMaxLogValue;
+    const char* const limit = text.data() + text.size();
+    double cpu_s = 0.0;
+    for (auto _ : state) {
+        const double c0 = processCpu_s();
+        double sum = 0.0, values[rowcells::kMaxCells];
+        for (const auto& [at, len] : rows) {
+            const bool ok =
+                simd ? rowcells::plainRowSsse3(text.data() + at, len, limit, bounds, 13, values)
+                     : rowcells::plainRow(text.data() + at, len, limit, bounds, 13, values);
+            sum += ok ? values[12] : 0.0;
+        }
+        benchmark::DoNotOptimize(sum);
+        cpu_s += processCpu_s() - c0;
+    }
+    state.SetBytesProcessed(static_cast<std::int64_t>(state.iterations() * text.size()));
+    setCpuRate(state, static_cast<double>(state.iterations() * text.size()), cpu_s);
+}
+BENCHMARK(BM_PlainRows)
+    ->ArgsProduct({{1000000}, {0, 4}, {0, 1}})
+    ->ArgNames({"rows", "digits", "impl"})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

@@ -399,9 +399,8 @@ Status Parser::rows() {
 }
 
 // Each chunk needs only the lines before it (the last one's are never counted), and blocks of
-// kBlockRows rows: samples that stay in cache, reused for every block.
+// logrows::kSinkBlockRows rows: samples that stay in cache, reused for every block.
 void Parser::sinkRows(std::vector<RowChunk>& chunks) {
-    constexpr std::size_t kBlockRows = 2048;
     std::vector<std::size_t> estimates(chunks.size());
     for (std::size_t k = 0; k < chunks.size(); ++k)
         estimates[k] = logrows::estimateRows(text_, chunks[k].begin, chunks[k].end);
@@ -430,7 +429,7 @@ void Parser::sinkRows(std::vector<RowChunk>& chunks) {
         }
     }
     for (std::size_t k = 0; k < chunks.size(); ++k) {
-        chunks[k].block_rows = kBlockRows;
+        chunks[k].block_rows = logrows::kSinkBlockRows;
         chunks[k].block = [this, k](RowChunk& c) {
             return sink_->rows(LogRowBlock{static_cast<int>(k), c.samples, c.segment_names});
         };

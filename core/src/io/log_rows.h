@@ -63,6 +63,10 @@ struct RowChunk {
     std::function<bool(RowChunk&)> block;
 };
 
+// Rows per block handed to a LogRowSink: 256 samples (~53 KB) stay in cache beside the read
+// window while the sink uses them; 2048 (~430 KB) did not (~5 % more CPU in `invariants`).
+inline constexpr std::size_t kSinkBlockRows = 256;
+
 // Rows from the mean length of a few lines: memory stays proportional to the samples.
 std::size_t estimateRows(std::string_view text, std::size_t begin, std::size_t end);
 

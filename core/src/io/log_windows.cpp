@@ -247,9 +247,8 @@ std::optional<LogReadResult> readRowsInWindows(const std::string& path,
         result.status = Status::error(StatusCode::Cancelled, path + ": reading cancelled");
         return result;
     }
-    constexpr std::size_t kBlockRows = 2048;
     for (std::size_t k = 0; k < n; ++k) {
-        chunks[k].block_rows = kBlockRows;
+        chunks[k].block_rows = kSinkBlockRows;
         chunks[k].block = [&sink, k](RowChunk& c) {
             return sink.rows(LogRowBlock{static_cast<int>(k), c.samples, c.segment_names});
         };

@@ -162,7 +162,7 @@ TEST(LogRowSink, BlocksAreParseLogsRowsInAnyThreadCount) {
     const std::string text = bigLog(20000);
     for (int threads : {1, 2, 3, 0})
         expectSameAsParseLog(text, threads, false, std::to_string(threads) + " threads");
-    // 20 000 rows in blocks of at most 2048: memory per range O(block), not O(rows).
+    // 20 000 rows in blocks of at most 2048 (256 today): memory per range O(block), not O(rows).
     Collect sink;
     ASSERT_TRUE(parseLogRows(text, "big.csv", optionsFor(2, false), sink).status.ok());
     EXPECT_EQ(sink.begun, 1);

@@ -50,13 +50,15 @@ std::size_t totalSize(const Pieces& v) {
     return n;
 }
 
-// Values bucketed by the top bits of their order keys over [lo, hi]: 2^16 buckets at most.
+// Values bucketed by the top bits of their order keys over [lo, hi]: 2^12 buckets at most, so
+// the counts (32 KiB) stay in the L1 cache; 2^16 took 2-3x as long over 1M values, and the
+// two buckets selectRanks sorts still hold only a few hundred of them.
 struct Buckets {
     std::uint64_t base = 0;
     int shift = 0;
     std::vector<std::size_t> count;
     Buckets(double lo, double hi) {
-        constexpr int kBits = 16;
+        constexpr int kBits = 12;
         // The extremes' keys; a zero extreme may be either zero.
         base = orderKey(lo == 0.0 ? -0.0 : lo);
         const std::uint64_t span = orderKey(hi == 0.0 ? 0.0 : hi) - base;

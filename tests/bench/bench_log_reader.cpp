@@ -168,13 +168,13 @@ BENCHMARK(BM_FromCharsCells)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
 
-// The row converter alone, the portable steps (impl 0) against the SSSE3 ones (impl 1) on the
-// same rows in one run: their ratio is what the vector steps buy.
+// The row converter alone on the same rows in one run: the portable steps (impl 0), the
+// SSSE3 ones (impl 1) and the reader's choice between them per row (impl 2, plainRowFast).
 void BM_PlainRows(benchmark::State& state) {
     const std::string& text =
         bigLog(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
-    const bool simd = state.range(2) == 1;
-    if (simd && !rowcells::ssse3Available()) {
+    const auto impl = state.range(2);
+    if (impl == 1 && !rowcells::ssse3Available()) {
         state.SkipWithError("this processor has no SSSE3");
         return;
     }
@@ -192,9 +192,11 @@ void BM_PlainRows(benchmark::State& state) {
         const double c0 = processCpu_s();
         double sum = 0.0, values[rowcells::kMaxCells];
         for (const auto& [at, len] : rows) {
-            const bool ok =
-                simd ? rowcells::plainRowSsse3(text.data() + at, len, limit, bounds, 13, values)
-                     : rowcells::plainRow(text.data() + at, len, limit, bounds, 13, values);
+            const char* const row = text.data() + at;
+            const bool ok = impl == 0 ? rowcells::plainRow(row, len, limit, bounds, 13, values)
+                            : impl == 1
+                                ? rowcells::plainRowSsse3(row, len, limit, bounds, 13, values)
+                                : rowcells::plainRowFast(row, len, limit, bounds, 13, values);
             sum += ok ? values[12] : 0.0;
         }
         benchmark::DoNotOptimize(sum);
@@ -204,7 +206,7 @@ void BM_PlainRows(benchmark::State& state) {
     setCpuRate(state, static_cast<double>(state.iterations() * text.size()), cpu_s);
 }
 BENCHMARK(BM_PlainRows)
-    ->ArgsProduct({{1000000}, {0, 4}, {0, 1}})
+    ->ArgsProduct({{1000000}, {0, 4}, {0, 1, 2}})
     ->ArgNames({"rows", "digits", "impl"})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()

@@ -8,7 +8,8 @@
 // differs) is declined as a whole, for the row parser's general path and its messages. The
 // values are numberCell's, so from_chars' bit for bit (tests/core/io/test_log_numbers).
 // plainRow() is portable; plainRowSsse3() (row_cells_ssse3.cpp) converts a cell of up to 16
-// bytes with a few vector steps, and plainRowFast() picks it when the processor has SSSE3.
+// bytes with a few vector steps, and plainRowFast() picks it for rows of short cells when the
+// processor has SSSE3.
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -186,12 +187,15 @@ bool plainRowSsse3(const char* line, std::size_t len, const char* limit, const d
                    std::size_t n, double* values);
 bool ssse3Available();
 
-// plainRowSsse3() where the processor has SSSE3, else plainRow().
+// plainRowSsse3() where the processor has SSSE3 and the row's cells are short on average,
+// else plainRow(). Full-precision cells (17-20 bytes) take the portable steps in either, and
+// where lengths straddle 16 the choice per cell is a branch the processor cannot predict:
+// the full-precision rows of bench_log_reader's BM_PlainRows ran 5-20 % slower that way.
 inline bool plainRowFast(const char* line, std::size_t len, const char* limit, const double* bounds,
                          std::size_t n, double* values) {
     static const bool simd = ssse3Available();
-    return simd ? plainRowSsse3(line, len, limit, bounds, n, values)
-                : plainRow(line, len, limit, bounds, n, values);
+    return simd && len <= 15 * n ? plainRowSsse3(line, len, limit, bounds, n, values)
+                                 : plainRow(line, len, limit, bounds, n, values);
 }
 
 }  // namespace tensorcal::rowcells

@@ -401,3 +401,7 @@ TEST(LogNumbers, Ssse3PlainRowsAreThePortableOnes) {
     if (!rowcells::ssse3Available()) GTEST_SKIP() << "this processor has no SSSE3";
     expectPlainRowsAreTheCells(rowcells::plainRowSsse3);
 }
+
+TEST(LogNumbers, TheReadersChoicePerRowIsThePortableOne) {
+    expectPlainRowsAreTheCells(rowcells::plainRowFast);
+}

@@ -2329,6 +2329,21 @@ terms</translation>
             <numerusform>%n orientations: %1 held still, %2 swept while turning.</numerusform>
         </translation>
     </message>
+    <message>
+        <source>One sensor: attitudes over the whole sphere</source>
+        <translation>One sensor: attitudes over the whole sphere</translation>
+    </message>
+    <message>
+        <source>A one-sensor log has no gradient tensor: only the scalar calibration (|B| = F) applies, one pass.</source>
+        <translation>A one-sensor log has no gradient tensor: only the scalar calibration (|B| = F) applies, one pass.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan: the one-sensor plan, the field over the whole sphere for the scalar calibration, %n step(s).</source>
+        <translation>
+            <numerusform>Plan: the one-sensor plan, the field over the whole sphere for the scalar calibration, %n step.</numerusform>
+            <numerusform>Plan: the one-sensor plan, the field over the whole sphere for the scalar calibration, %n steps.</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::HistogramPlot</name>

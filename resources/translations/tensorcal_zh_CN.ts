@@ -2364,6 +2364,20 @@ terms</source>
             <numerusform>%n 个姿态：%1 个静止保持，%2 个转动中扫过。</numerusform>
         </translation>
     </message>
+    <message>
+        <source>One sensor: attitudes over the whole sphere</source>
+        <translation>单传感器：姿态遍及整个球面</translation>
+    </message>
+    <message>
+        <source>A one-sensor log has no gradient tensor: only the scalar calibration (|B| = F) applies, one pass.</source>
+        <translation>单传感器日志没有梯度张量：只适用标量校准（|B| = F），一遍完成。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan: the one-sensor plan, the field over the whole sphere for the scalar calibration, %n step(s).</source>
+        <translation>
+            <numerusform>计划：单传感器计划，标量校准所需的磁场方向遍及整个球面，共 %n 步。</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::HistogramPlot</name>

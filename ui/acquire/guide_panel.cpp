@@ -22,13 +22,23 @@
 
 namespace tensorcal::ui {
 
+ProcedurePlan oneSensorPlan() {
+    PlanOptions o;
+    o.tilts_x_deg.clear();
+    for (int k = 0; k < 12; ++k) o.tilts_x_deg.push_back(k <= 6 ? 30.0 * k : 30.0 * k - 360.0);
+    o.tilts_y_deg.clear();
+    o.heading_step_deg = 60.0;
+    return turntablePlan(o);
+}
+
 GuidePanel::GuidePanel(SessionStore* store, QWidget* parent) : QWidget(parent), store_(store) {
     setObjectName("GuidePanel");
     plan_ = turntablePlan();
     mode_ = new QComboBox(this);
     mode_->setObjectName("guideMode");
-    mode_->addItem(tr("One pass: four sensors"), false);
-    mode_->addItem(tr("Two-pass rig: 1 & 3, then 2 & 4"), true);
+    mode_->addItem(QString(), false);
+    mode_->addItem(QString(), true);
+    nameModes();
     instruction_ = new QLabel(this);
     instruction_->setObjectName("guideInstruction");
     instruction_->setWordWrap(true);
@@ -149,7 +159,36 @@ void GuidePanel::useDefaultPlan() {
     PlanOptions o;
     o.two_pass = plan_.two_pass;
     plan_path_.clear();
-    setPlan(turntablePlan(o));
+    setPlan(one_sensor_ ? oneSensorPlan() : turntablePlan(o));
+}
+
+// The mode's words: one sensor has no pass to choose, so the choice is shown but disabled.
+void GuidePanel::nameModes() {
+    mode_->setItemText(0, one_sensor_ ? tr("One sensor: attitudes over the whole sphere")
+                                      : tr("One pass: four sensors"));
+    mode_->setItemText(1, tr("Two-pass rig: 1 & 3, then 2 & 4"));
+    mode_->setEnabled(!one_sensor_);
+    mode_->setToolTip(one_sensor_ ? tr("A one-sensor log has no gradient tensor: only the "
+                                       "scalar calibration (|B| = F) applies, one pass.")
+                                  : QString());
+}
+
+// A log with one sensor, or back to four: the built-in plan that suits it (a plan file the
+// operator chose stays).
+void GuidePanel::followSensorCount() {
+    const bool one = store_->geometry().sensorCount() == 1;
+    if (one == one_sensor_) return;
+    one_sensor_ = one;
+    if (one) plan_.two_pass = false;
+    if (plan_path_.isEmpty()) {
+        PlanOptions o;
+        o.two_pass = plan_.two_pass;
+        plan_ = one ? oneSensorPlan() : turntablePlan(o);
+    }
+    const QSignalBlocker block(mode_);
+    mode_->setCurrentIndex(plan_.two_pass ? 1 : 0);
+    nameModes();
+    fillSteps();
 }
 
 void GuidePanel::choosePlanFile() {
@@ -163,10 +202,13 @@ void GuidePanel::choosePlanFile() {
 
 void GuidePanel::showPlanName() {
     plan_label_->setText(
-        plan_path_.isEmpty()
-            ? tr("Plan: the default turntable plan, %n step(s).", nullptr, plan_.totalSteps())
-            : tr("Plan: %1, %n step(s).", nullptr, plan_.totalSteps())
-                  .arg(QFileInfo(plan_path_).fileName()));
+        !plan_path_.isEmpty() ? tr("Plan: %1, %n step(s).", nullptr, plan_.totalSteps())
+                                    .arg(QFileInfo(plan_path_).fileName())
+        : one_sensor_
+            ? tr("Plan: the one-sensor plan, the field over the whole sphere for the scalar "
+                 "calibration, %n step(s).",
+                 nullptr, plan_.totalSteps())
+            : tr("Plan: the default turntable plan, %n step(s).", nullptr, plan_.totalSteps()));
     plan_label_->setToolTip(plan_path_);
 }
 
@@ -195,6 +237,7 @@ QString GuidePanel::temperatureText() const {
 }
 
 void GuidePanel::restart() {
+    followSensorCount();
     rotation_ = GuideRotation{};
     tracker_.reset();
     consumed_ = 0;
@@ -319,8 +362,7 @@ void GuidePanel::assess() {
 // A language change: the fixed texts again, then the plan, the steps, the instruction and the
 // counts rendered again from the guide's state (nothing is re-read from the data).
 void GuidePanel::retranslateUi() {
-    mode_->setItemText(0, tr("One pass: four sensors"));
-    mode_->setItemText(1, tr("Two-pass rig: 1 & 3, then 2 & 4"));
+    nameModes();
     steps_bar_->setFormat(tr("%v of %m steps"));
     if (auto* load = findChild<QPushButton*>("guideLoadPlan")) {
         load->setText(tr("Load plan..."));

@@ -22,6 +22,14 @@ namespace tensorcal::ui {
 class SessionStore;
 class CoverageMapView;
 
+// The plan for a one-sensor log: no tensor, so the scalar calibration (|B| = F) is all there
+// is, and it needs the field's direction over the whole sphere of the sensor frame, not the
+// four-sensor plan's part of it. Tilts about x every 30 deg through a full turn (the field
+// sweeps every elevation, z = sin(elevation) in all six rows of the coverage map even at the
+// equator), and at each the table in 60 deg steps (the azimuths): 72 steps, as many as the
+// four-sensor plan.
+ProcedurePlan oneSensorPlan();
+
 class GuidePanel : public QWidget {
     Q_OBJECT
   public:
@@ -62,6 +70,8 @@ class GuidePanel : public QWidget {
     void showPlanName();
     void fillSteps();
     void retranslateUi();
+    void followSensorCount();
+    void nameModes();
 
     SessionStore* store_;
     ProcedurePlan plan_;
@@ -76,7 +86,8 @@ class GuidePanel : public QWidget {
     int shown_step_ = -1;
     QComboBox* mode_ = nullptr;
     QLabel* plan_label_ = nullptr;
-    QString plan_path_;  // empty: the built-in turntable plan
+    QString plan_path_;        // empty: the built-in turntable plan
+    bool one_sensor_ = false;  // the store's log has one sensor: the one-sensor plan, one pass
     QLabel* instruction_ = nullptr;
     QLabel* motion_ = nullptr;
     QProgressBar* steps_bar_ = nullptr;

@@ -328,8 +328,10 @@ const ExclusionShading* LivePlot::shading(int plot) const {
     return shading_[static_cast<std::size_t>(plot)].get();
 }
 
+// No tensor: no C_T plot, and no choice of what it shows beside C_T.
 void LivePlot::setTensorAvailable(bool available) {
     plots_[2]->setVisible(available);
+    right_box_->setVisible(available);
 }
 
 // The sensors the data have: the |B| plot draws and lists only those, and the component

@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The guide on real widgets, offscreen: a loaded log shows its coverage (the paper's log,
 // no hold in it), an emulator's short steps count, and a custom plan file is followed or
-// refused with its file and line, and the rotation is repeated at another temperature.
+// refused with its file and line, the rotation is repeated at another temperature, and a
+// one-sensor log gets the one-sensor plan.
+#include <QComboBox>
 #include <QFile>
 #include <QLabel>
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <algorithm>
 #include <cmath>
 
 #include "acquire/guide_panel.h"
@@ -19,6 +22,17 @@ using namespace tensorcal;
 using namespace tensorcal::ui;
 
 namespace {
+
+// The same turntable positions, in the same order.
+bool sameSteps(const ProcedurePlan& a, const ProcedurePlan& b) {
+    if (a.steps.size() != b.steps.size()) return false;
+    for (std::size_t k = 0; k < a.steps.size(); ++k)
+        if (a.steps[k].tilt_axis != b.steps[k].tilt_axis ||
+            a.steps[k].tilt_deg != b.steps[k].tilt_deg ||
+            a.steps[k].heading_deg != b.steps[k].heading_deg)
+            return false;
+    return true;
+}
 
 QString labelText(const GuidePanel& guide, const char* contains) {
     for (const QLabel* l : guide.findChildren<QLabel*>())
@@ -96,6 +110,107 @@ class TestGuidePanel : public QObject {
         QVERIFY2(labelText(guide, "No hold yet").contains("counted as the array turns"),
                  qPrintable(labelText(guide, "Array")));
         QVERIFY(labelText(guide, "Still means").isEmpty());
+    }
+
+    // A one-sensor log: the one-sensor plan (one pass, the mode not offered), and its steps
+    // put the field over the whole sphere of the sensor frame, which the four-sensor plan does
+    // not: the field in the array frame is stepAttitude^-1 B (procedure.h), counted on the
+    // guide's own equal-area map. Then a simulated sensor following it is "enough".
+    void oneSensorGetsTheOneSensorPlan() {
+        SessionStore store;
+        GuidePanel guide(&store);
+        guide.resize(420, 700);
+        guide.show();
+        Dataset one;
+        one.geometry = singleGeometry();
+        store.replace(one, "one sensor");
+        QVERIFY(sameSteps(guide.plan(), oneSensorPlan()));
+        QVERIFY(!guide.twoPass());
+        QVERIFY2(guide.planText().contains("one-sensor plan, the field over the whole sphere"),
+                 qPrintable(guide.planText()));
+        auto* mode = guide.findChild<QComboBox*>("guideMode");
+        QVERIFY(mode && !mode->isEnabled());
+        QVERIFY2(mode->currentText().startsWith("One sensor"), qPrintable(mode->currentText()));
+
+        // Every elevation row (z = sin(elevation) in sixths, row 0 at z = -1) holds directions,
+        // at the equator, at mid latitudes north and south; the four-sensor plan leaves a row
+        // empty.
+        struct Reach {
+            std::array<int, 6> rows{};
+            double fraction = 0.0;
+        };
+        auto reach = [](const ProcedurePlan& plan, double inclination_deg) {
+            const Eigen::Vector3d b = earthField_nT(50000.0, inclination_deg, 0.0).normalized();
+            std::vector<Eigen::Vector3d> dirs;
+            for (const TurntableStep& s : plan.steps) dirs.push_back(stepAttitude(s).inverse() * b);
+            const CoverageMap map = coverageMap(dirs);
+            Reach out;
+            for (int r = 0; r < map.rows; ++r)
+                for (int c = 0; c < map.columns; ++c)
+                    out.rows[std::size_t(r)] += map.counts[std::size_t(r * map.columns + c)] > 0;
+            out.fraction = map.fraction();
+            return out;
+        };
+        for (double inclination : {0.0, 55.0, -30.0}) {
+            const Reach single = reach(oneSensorPlan(), inclination);
+            const Reach four = reach(turntablePlan(), inclination);
+            const QString what = QString("I %1: one-sensor plan %2 of the cells, four-sensor %3")
+                                     .arg(inclination)
+                                     .arg(single.fraction)
+                                     .arg(four.fraction);
+            for (int r = 0; r < 6; ++r)
+                QVERIFY2(single.rows[std::size_t(r)] > 0,
+                         qPrintable(what + QString(", row %1 empty").arg(r)));
+            QVERIFY2(std::count(four.rows.begin(), four.rows.end(), 0) > 0, qPrintable(what));
+        }
+        QCOMPARE(oneSensorPlan().totalSteps(), 72);
+
+        // Back to four sensors: the turntable plan again, the mode offered.
+        store.replace(simulate(paperScenario()).log, "paper.csv");
+        QVERIFY(sameSteps(guide.plan(), turntablePlan()));
+        QVERIFY(mode->isEnabled());
+        QVERIFY2(guide.planText().contains("default turntable plan"), qPrintable(guide.planText()));
+    }
+
+    void oneSensorFollowingItsPlanIsEnough() {
+        SessionStore store;
+        GuidePanel guide(&store);
+        guide.resize(420, 700);
+        guide.show();
+        Dataset one;
+        one.geometry = singleGeometry();
+        store.replace(one, "one sensor");
+        ProcedurePlan plan = guide.plan();
+        plan.hold_s = 1.0;
+        plan.move_s = 0.5;
+        SimulationOptions o = paperScenario();
+        o.geometry = singleGeometry();
+        o.errors = randomErrors(1, {}, 7);
+        o.noise_nT = 0.3;
+        o.inclination_deg = 50.0;
+        ProcedureSimulator sim(o, plan);
+        std::vector<Sample> chunk;
+        for (std::size_t i = 0; static_cast<double>(i) / 10.0 <= sim.duration_s(); ++i) {
+            chunk.push_back(sim.sampleAt(static_cast<double>(i) / 10.0));
+            if (chunk.size() == 7) {
+                store.append(chunk);
+                chunk.clear();
+                guide.poll();
+            }
+        }
+        store.append(chunk);
+        guide.refresh();
+        QVERIFY2(guide.assessment().enough, qPrintable(guide.verdictText()));
+        QVERIFY2(guide.verdictText().contains("One sensor: no gradient tensor"),
+                 qPrintable(guide.verdictText()));
+        // Every elevation row of the map holds a direction the sensor saw.
+        const CoverageMap& map = guide.assessment().coverage;
+        for (int r = 0; r < map.rows; ++r) {
+            int cells = 0;
+            for (int c = 0; c < map.columns; ++c)
+                cells += map.counts[std::size_t(r * map.columns + c)] > 0;
+            QVERIFY2(cells > 0, qPrintable(QString("row %1 empty").arg(r)));
+        }
     }
 
     // An emulator's 0.5 s steps at 10 Hz: each step is a hold of 5-6 samples.

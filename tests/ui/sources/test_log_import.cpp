@@ -2,11 +2,12 @@
 // Opening another program's CSV in the GUI: the BROAD capture as its producer wrote it loads
 // (its unit is in the column names), the ck-explorer board's (no unit, no time) is refused
 // with what to name, and a real tensorcal log still goes to the log reader. In the window, the
-// one-sensor capture gets no tensor words: the guide says there is no quick C_T check, and the
-// |B| plot lists only |B1|.
+// one-sensor capture gets no tensor words: the guide says there is no quick C_T check and
+// offers the one-sensor plan, the |B| plot lists only |B1|, and no C_T view is offered.
 #include <qwt_plot.h>
 #include <qwt_plot_curve.h>
 #include <qwt_text.h>
+#include <QComboBox>
 #include <QLabel>
 #include <QSignalSpy>
 #include <QTemporaryDir>
@@ -26,6 +27,19 @@
 
 using namespace tensorcal;
 using namespace tensorcal::ui;
+
+namespace {
+// The same turntable positions, in the same order.
+bool sameSteps(const ProcedurePlan& a, const ProcedurePlan& b) {
+    if (a.steps.size() != b.steps.size()) return false;
+    for (std::size_t k = 0; k < a.steps.size(); ++k)
+        if (a.steps[k].tilt_axis != b.steps[k].tilt_axis ||
+            a.steps[k].tilt_deg != b.steps[k].tilt_deg ||
+            a.steps[k].heading_deg != b.steps[k].heading_deg)
+            return false;
+    return true;
+}
+}  // namespace
 
 class TestLogImport : public QObject {
     Q_OBJECT
@@ -127,6 +141,17 @@ class TestLogImport : public QObject {
                 listed << item->title().text();
         QCOMPARE(listed, QStringList{"|B1|"});
         QCOMPARE(window.acquisition()->livePlot()->sensorCount(), 1);
+        // No "C_T only" choice for a plot that is not there, and the guide's plan is the
+        // one-sensor plan (one pass, no turntable-for-four words).
+        auto* right = window.acquisition()->livePlot()->findChild<QComboBox*>("plotRight");
+        QVERIFY(right && !right->isVisible());
+        QVERIFY(!window.acquisition()->livePlot()->plot(2)->isVisible());
+        GuidePanel* guide = window.acquisition()->guide();
+        QVERIFY(sameSteps(guide->plan(), oneSensorPlan()));
+        QVERIFY2(!guide->planText().contains("turntable"), qPrintable(guide->planText()));
+        auto* mode = guide->findChild<QComboBox*>("guideMode");
+        QVERIFY(mode && !mode->isEnabled());
+        QVERIFY2(!mode->currentText().contains("four sensors"), qPrintable(mode->currentText()));
     }
 
     void boardWithoutUnitSaysWhatToName() {

@@ -349,11 +349,12 @@ void AcquisitionPanel::startDemo() {
     header.has_pass = o.two_pass;
     guide_->setPlan(demo->plan());
     beginSession(header, demo->name());
-    // The status line names the demo in the current language (the session keeps the name
-    // it started with).
+    // The status line and the Calibrate panel name the demo in the current language (the
+    // session's source, which files record, keeps the name it started with).
     source_name_ = [rate = o.rate_Hz] {
         return DemoSource::tr("Demo: simulated array, paper Table 1 errors, %1 Hz").arg(rate);
     };
+    session_->setSourceLabel(source_name_);
     device_session_ = false;
     QString error;
     DemoSource* raw = demo.get();

@@ -484,11 +484,10 @@ void CalibrationPanel::updateDataState() {
             });
         }
     }
-    const QString source = session_->source();
+    const QString source = session_->sourceLabel();  // in the current language
     data_label_->setText(n == 0 ? tr("<b>No data.</b>")
                                 : tr("<b>%Ln sample(s)</b> from %1", nullptr, int(n))
-                                      .arg(source.isEmpty() ? tr("the live session")
-                                                            : QFileInfo(source).fileName()));
+                                      .arg(source.isEmpty() ? tr("the live session") : source));
     // Results stay visible while a new acquisition starts; the empty state only without both.
     stack_->setCurrentIndex(n == 0 && !session_->calibration() ? 0 : 1);
 }

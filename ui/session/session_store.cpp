@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "session/session_store.h"
 
+#include <QFileInfo>
+
 #include <cmath>
 
 namespace tensorcal::ui {
@@ -26,6 +28,7 @@ void SessionStore::replace(Dataset dataset, const QString& source, const QString
         dataset.samples = {};
         dataset_ = std::move(dataset);
         source_ = source;
+        source_label_ = nullptr;
         calibration_.reset();
         skipped_rows_ = 0;
         skipped_lines_.clear();
@@ -50,6 +53,23 @@ QString SessionStore::source() const {
     std::lock_guard lock(mutex_);
     if (!saved_path_.isEmpty() && saved_samples_ == samples_.size()) return saved_path_;
     return source_;
+}
+
+void SessionStore::setSourceLabel(std::function<QString()> label) {
+    std::lock_guard lock(mutex_);
+    source_label_ = std::move(label);
+}
+
+QString SessionStore::sourceLabel() const {
+    std::function<QString()> label;
+    QString path;
+    {
+        std::lock_guard lock(mutex_);
+        const bool saved = !saved_path_.isEmpty() && saved_samples_ == samples_.size();
+        if (!saved) label = source_label_;
+        path = saved ? saved_path_ : source_;
+    }
+    return label ? label() : QFileInfo(path).fileName();  // the label outside the lock
 }
 
 QString SessionStore::liveSource() const {

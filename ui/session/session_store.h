@@ -5,6 +5,7 @@
 #include <QObject>
 #include <QString>
 #include <deque>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <span>
@@ -33,6 +34,11 @@ class SessionStore : public QObject {
     // name (calibration files and reports name and fingerprint this).
     QString source() const;
     QString liveSource() const;
+    // What the panels show for source(): the saved log's file name, else the live source's
+    // name in the interface language (the label, rendered at each call, so a language switch
+    // renames the demo), else source()'s file name. Reset by replace().
+    void setSourceLabel(std::function<QString()> label);
+    QString sourceLabel() const;
 
     // The session's log file: set when the samples were saved (or loaded) there.
     void markSaved(const QString& path, std::size_t samples);
@@ -71,6 +77,7 @@ class SessionStore : public QObject {
     // has no reallocation stalls (copying 10 minutes at 1 kHz holds the lock for ~40 ms).
     std::deque<Sample> samples_;
     QString source_;
+    std::function<QString()> source_label_;
     QString saved_path_;
     std::size_t saved_samples_ = 0;
     std::int64_t skipped_rows_ = 0;

@@ -291,6 +291,26 @@ class TestLanguageSwitch : public QObject {
         choose(window, "en");
         const auto back = panelTexts(window);
         for (std::size_t k = 0; k < en.size(); ++k) QCOMPARE(back[k].second, en[k].second);
+
+        // The demo, started in English: Calibrate's data label names it in each language
+        // chosen after (the session's source, which files record, keeps the English name).
+        QTemporaryDir journal;
+        window.acquisition()->setJournalDirectory(journal.path());
+        window.acquisition()->setReplaceGuard([](const QString&) { return true; });
+        window.acquisition()->startDemo();
+        auto* data = window.calibration()->findChild<QLabel*>("dataLabel");
+        QVERIFY(data);
+        const QString demo_en = "from Demo: simulated array, paper Table 1 errors";
+        QTRY_VERIFY2(data->text().contains(demo_en), qPrintable(data->text()));
+        choose(window, "zh_CN");
+        QTRY_VERIFY2(data->text().contains(QString::fromUtf8("演示：模拟阵列，论文表 1 误差")),
+                     qPrintable(data->text()));
+        QVERIFY2(!data->text().contains("Demo") && !data->text().contains("from"),
+                 qPrintable(data->text()));
+        QVERIFY(window.session()->source().startsWith("Demo: simulated array"));
+        choose(window, "en");
+        QTRY_VERIFY2(data->text().contains(demo_en), qPrintable(data->text()));
+        window.acquisition()->stopSource();
     }
 };
 

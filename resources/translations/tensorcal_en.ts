@@ -63,12 +63,12 @@
 <context>
     <name>Messages</name>
     <message>
-        <source>{n} complete samples for {p} parameters: at least {min} needed</source>
-        <translation>{n} complete samples for {p} parameters: at least {min} needed</translation>
+        <source>{n} complete {n|sample|samples} for {p} parameters: at least {min} needed</source>
+        <translation>{n} complete {n|sample|samples} for {p} parameters: at least {min} needed</translation>
     </message>
     <message>
-        <source>{n} samples for {p} parameters: at least {min} needed</source>
-        <translation>{n} samples for {p} parameters: at least {min} needed</translation>
+        <source>{n} {n|sample|samples} for {p} parameters: at least {min} needed</source>
+        <translation>{n} {n|sample|samples} for {p} parameters: at least {min} needed</translation>
     </message>
     <message>
         <source>objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the tensor is not 0; LM often stalls in these spurious minima (ct converges)</source>
@@ -1860,10 +1860,6 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
         <translation>No samples: connect a device, open a log, or start the demo.</translation>
     </message>
     <message>
-        <source>None of the %1 samples has every sensor measured: nothing to calibrate.</source>
-        <translation>None of the %1 samples has every sensor measured: nothing to calibrate.</translation>
-    </message>
-    <message>
         <source>Invalid settings: %1</source>
         <translation>Invalid settings: %1</translation>
     </message>
@@ -1956,10 +1952,6 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
         <translation>Load calibration</translation>
     </message>
     <message>
-        <source>New data since the last calibration (%1 more samples): press Calibrate to include them.</source>
-        <translation>New data since the last calibration (%1 more samples): press Calibrate to include them.</translation>
-    </message>
-    <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -1983,14 +1975,6 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
         <source>Finished in %1: %2</source>
         <translation>Finished in %1: %2</translation>
     </message>
-    <message>
-        <source>New data since the last calibration (1 more sample): press Calibrate to include it.</source>
-        <translation>New data since the last calibration (1 more sample): press Calibrate to include it.</translation>
-    </message>
-    <message>
-        <source>New data since the last calibration (%L1 more samples): press Calibrate to include them.</source>
-        <translation>New data since the last calibration (%L1 more samples): press Calibrate to include them.</translation>
-    </message>
     <message numerus="yes">
         <source>&lt;b&gt;%Ln sample(s)&lt;/b&gt; from %1</source>
         <translation>
@@ -2003,6 +1987,20 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
         <translation>
             <numerusform>Starting on %Ln sample ...</numerusform>
             <numerusform>Starting on %Ln samples ...</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>New data since the last calibration (%Ln more sample(s)): press Calibrate to include them.</source>
+        <translation>
+            <numerusform>New data since the last calibration (%Ln more sample): press Calibrate to include it.</numerusform>
+            <numerusform>New data since the last calibration (%Ln more samples): press Calibrate to include them.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>None of the %Ln sample(s) has every sensor measured: nothing to calibrate.</source>
+        <translation>
+            <numerusform>The %Ln sample does not have every sensor measured: nothing to calibrate.</numerusform>
+            <numerusform>None of the %Ln samples has every sensor measured: nothing to calibrate.</numerusform>
         </translation>
     </message>
 </context>

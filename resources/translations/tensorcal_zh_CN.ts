@@ -63,12 +63,12 @@
 <context>
     <name>Messages</name>
     <message>
-        <source>{n} complete samples for {p} parameters: at least {min} needed</source>
-        <translation>完整样本 {n} 个，待估参数 {p} 个：至少需要 {min} 个样本</translation>
+        <source>{n} complete {n|sample|samples} for {p} parameters: at least {min} needed</source>
+        <translation>完整样本 {n} 个{n||}，待估参数 {p} 个：至少需要 {min} 个样本</translation>
     </message>
     <message>
-        <source>{n} samples for {p} parameters: at least {min} needed</source>
-        <translation>样本 {n} 个，待估参数 {p} 个：至少需要 {min} 个样本</translation>
+        <source>{n} {n|sample|samples} for {p} parameters: at least {min} needed</source>
+        <translation>样本 {n} 个{n||}，待估参数 {p} 个：至少需要 {min} 个样本</translation>
     </message>
     <message>
         <source>objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the tensor is not 0; LM often stalls in these spurious minima (ct converges)</source>
@@ -1890,10 +1890,6 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同（论文�
         <translation>没有样本：请连接设备、打开日志或启动演示。</translation>
     </message>
     <message>
-        <source>None of the %1 samples has every sensor measured: nothing to calibrate.</source>
-        <translation>%1 个样本中没有一个测量了所有传感器：无法校正。</translation>
-    </message>
-    <message>
         <source>Invalid settings: %1</source>
         <translation>设置无效：%1</translation>
     </message>
@@ -1986,10 +1982,6 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同（论文�
         <translation>加载校正</translation>
     </message>
     <message>
-        <source>New data since the last calibration (%1 more samples): press Calibrate to include them.</source>
-        <translation>上次标定后有新数据（新增 %1 个样本）：按“标定”以纳入这些数据。</translation>
-    </message>
-    <message>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
@@ -2025,14 +2017,6 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同（论文�
         <source>Finished in %1: %2</source>
         <translation>用时 %1 完成：%2</translation>
     </message>
-    <message>
-        <source>New data since the last calibration (1 more sample): press Calibrate to include it.</source>
-        <translation>自上次校正以来有新数据（多 1 个样本）：按“校正”将其纳入。</translation>
-    </message>
-    <message>
-        <source>New data since the last calibration (%L1 more samples): press Calibrate to include them.</source>
-        <translation>自上次校正以来有新数据（多 %L1 个样本）：按“校正”将其纳入。</translation>
-    </message>
     <message numerus="yes">
         <source>&lt;b&gt;%Ln sample(s)&lt;/b&gt; from %1</source>
         <translation>
@@ -2043,6 +2027,18 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同（论文�
         <source>Starting on %Ln sample(s) ...</source>
         <translation>
             <numerusform>开始处理 %Ln 个样本 ...</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>New data since the last calibration (%Ln more sample(s)): press Calibrate to include them.</source>
+        <translation>
+            <numerusform>自上次校正以来有新数据（多 %Ln 个样本）：按“校正”将其纳入。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>None of the %Ln sample(s) has every sensor measured: nothing to calibrate.</source>
+        <translation>
+            <numerusform>%Ln 个样本中没有一个测量了所有传感器：无法校正。</numerusform>
         </translation>
     </message>
 </context>

@@ -19,6 +19,7 @@
 #include <QTimer>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <climits>
 
 #include "calibrate/calib_apply_view.h"
 #include "calibrate/calib_convergence_plot.h"
@@ -330,9 +331,9 @@ bool CalibrationPanel::startCalibration() {
         showMessage(
             [n] {
                 return n == 0 ? tr("No samples: connect a device, open a log, or start the demo.")
-                              : tr("None of the %1 samples has every sensor measured: nothing to "
-                                   "calibrate.")
-                                    .arg(n);
+                              : tr("None of the %Ln sample(s) has every sensor measured: "
+                                   "nothing to calibrate.",
+                                   nullptr, int(std::min<std::size_t>(n, INT_MAX)));
             },
             true);
         return false;
@@ -476,11 +477,10 @@ void CalibrationPanel::updateDataState() {
             const std::size_t added = n > run_samples_ ? n - run_samples_ : 0;
             stage_shows_new_data_ = true;  // counts on as samples keep arriving
             setStage([added] {
-                return added == 1 ? tr("New data since the last calibration (1 more "
-                                       "sample): press Calibrate to include it.")
-                                  : tr("New data since the last calibration (%L1 more "
-                                       "samples): press Calibrate to include them.")
-                                        .arg(added);
+                return tr(
+                    "New data since the last calibration (%Ln more sample(s)): press "
+                    "Calibrate to include them.",
+                    nullptr, int(std::min<std::size_t>(added, INT_MAX)));
             });
         }
     }

@@ -18,10 +18,11 @@ struct Entry {
 // placeholders).
 const Entry kTable[] = {
     {MessageCode::CalTooFewSamples,
-     QT_TRANSLATE_NOOP("Messages",
-                       "{n} complete samples for {p} parameters: at least {min} needed")},
+     QT_TRANSLATE_NOOP(
+         "Messages", "{n} complete {n|sample|samples} for {p} parameters: at least {min} needed")},
     {MessageCode::CalTooFewScalarSamples,
-     QT_TRANSLATE_NOOP("Messages", "{n} samples for {p} parameters: at least {min} needed")},
+     QT_TRANSLATE_NOOP("Messages",
+                       "{n} {n|sample|samples} for {p} parameters: at least {min} needed")},
     {MessageCode::CalI1SpuriousMinima,
      QT_TRANSLATE_NOOP("Messages",
                        "objective i1: I1 of the measured, non-symmetric tensor is 0 on "

@@ -5,9 +5,9 @@
 
 // --- calibration ---------------------------------------------------------------------------
 TENSORCAL_MESSAGE(CalTooFewSamples, "cal_too_few_samples", Severity::Error,
-                  "{n} complete samples for {p} parameters: at least {min} needed")
+                  "{n} complete {n|sample|samples} for {p} parameters: at least {min} needed")
 TENSORCAL_MESSAGE(CalTooFewScalarSamples, "cal_too_few_scalar_samples", Severity::Error,
-                  "{n} samples for {p} parameters: at least {min} needed")
+                  "{n} {n|sample|samples} for {p} parameters: at least {min} needed")
 TENSORCAL_MESSAGE(CalI1SpuriousMinima, "cal_i1_spurious_minima", Severity::Warning,
                   "objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set "
                   "where the tensor is not 0; LM often stalls in these spurious minima (ct "

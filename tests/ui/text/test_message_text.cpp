@@ -287,6 +287,47 @@ class TestMessageText : public QObject {
                  QString::fromUtf8("位置确定精度差：距离 {distance} m 处标准差 {sd} m"));
     }
 
+    // A count of one is singular, in core's English and in the GUI's: a one-sample log
+    // calibrated with the scalar model (9 parameters, 18 samples needed) says "1 sample",
+    // two say "2 samples"; the GUI's own counts use tr() with %n and the .ts plural forms.
+    void aCountOfOneIsSingular() {
+        for (int n : {1, 2}) {
+            SimulationOptions o;
+            o.geometry = singleGeometry();
+            o.orientations = n;
+            o.schedule = AttitudeSchedule::Random;
+            CalibrationOptions scalar;
+            scalar.model = ModelKind::Scalar;
+            const CalibrationResult r = calibrate(calibrationData(simulate(o).log), scalar);
+            QVERIFY(r.status.detail);
+            QCOMPARE(r.status.detail->code, MessageCode::CalTooFewScalarSamples);
+            const QString want = QString("%1 %2 for 9 parameters: at least 18 needed")
+                                     .arg(n)
+                                     .arg(n == 1 ? "sample" : "samples");
+            QCOMPARE(QString::fromStdString(renderEnglish(*r.status.detail)), want);
+            QCOMPARE(messageText(*r.status.detail), want);
+        }
+        const Message paper = makeMessage(
+            MessageCode::CalTooFewSamples,
+            {MessageArg::count("n", 1), MessageArg::count("p", 24), MessageArg::count("min", 24)});
+        QCOMPARE(QString::fromStdString(renderEnglish(paper)),
+                 QString("1 complete sample for 24 parameters: at least 24 needed"));
+        const char* more =
+            "New data since the last calibration (%Ln more sample(s)): press "
+            "Calibrate to include them.";
+        QCOMPARE(QCoreApplication::translate("tensorcal::ui::CalibrationPanel", more, nullptr, 1),
+                 QString("New data since the last calibration (1 more sample): press Calibrate "
+                         "to include it."));
+        QCOMPARE(QCoreApplication::translate("tensorcal::ui::CalibrationPanel", more, nullptr, 3),
+                 QString("New data since the last calibration (3 more samples): press Calibrate "
+                         "to include them."));
+        ZhTranslation zh;
+        QCOMPARE(QCoreApplication::translate("tensorcal::ui::CalibrationPanel", more, nullptr, 1),
+                 QString::fromUtf8("自上次校正以来有新数据（多 1 个样本）：按“校正”将其纳入。"));
+        QCOMPARE(messageText(paper),
+                 QString::fromUtf8("完整样本 1 个，待估参数 24 个：至少需要 24 个样本"));
+    }
+
   private:
     // The placeholder names of a template, sorted ("{n|sample|samples}" counts as "n").
     static QStringList placeholders(const QString& text) {

@@ -2023,10 +2023,6 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
         <translation>Case</translation>
     </message>
     <message>
-        <source>Objective</source>
-        <translation>Objective</translation>
-    </message>
-    <message>
         <source>Outcome</source>
         <translation>Outcome</translation>
     </message>
@@ -2047,52 +2043,8 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
         <translation>Running %1 of %2: %3 ...</translation>
     </message>
     <message>
-        <source>C_T
-residual</source>
-        <translation>C_T
-residual</translation>
-    </message>
-    <message>
-        <source>C_T RMS
-after (nT/m)</source>
-        <translation>C_T RMS
-after (nT/m)</translation>
-    </message>
-    <message>
-        <source>C_T max
-after (nT/m)</source>
-        <translation>C_T max
-after (nT/m)</translation>
-    </message>
-    <message>
         <source>Final cost %1 (%2)</source>
         <translation>Final cost %1 (%2)</translation>
-    </message>
-    <message>
-        <source>Largest sd
-of P</source>
-        <translation>Largest sd
-of P</translation>
-    </message>
-    <message>
-        <source>Largest sd
-of Q (nT)</source>
-        <translation>Largest sd
-of Q (nT)</translation>
-    </message>
-    <message>
-        <source>Largest standard deviation of an estimated P entry (dimensionless).</source>
-        <translation>Largest standard deviation of an estimated P entry (dimensionless).</translation>
-    </message>
-    <message>
-        <source>Largest standard deviation of an estimated offset Q, in nT.</source>
-        <translation>Largest standard deviation of an estimated offset Q, in nT.</translation>
-    </message>
-    <message>
-        <source>Pipeline
-used</source>
-        <translation>Pipeline
-used</translation>
     </message>
     <message>
         <source>n/d</source>
@@ -2103,10 +2055,6 @@ used</translation>
         <translation>Cases with the same C_T statistics reached the same minimum; their curves coincide (dashed and dotted on top).</translation>
     </message>
     <message>
-        <source>Time (ms)</source>
-        <translation>Time (ms)</translation>
-    </message>
-    <message>
         <source>per sample</source>
         <translation>per sample</translation>
     </message>
@@ -2115,18 +2063,8 @@ used</translation>
         <translation>entries</translation>
     </message>
     <message>
-        <source>Site
-terms</source>
-        <translation>Site
-terms</translation>
-    </message>
-    <message>
         <source>The site gradient and temperature terms the case ran with. The cases take Calibrate&apos;s site settings where their objective can carry them.</source>
         <translation>The site gradient and temperature terms the case ran with. The cases take Calibrate&apos;s site settings where their objective can carry them.</translation>
-    </message>
-    <message>
-        <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</source>
-        <translation>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</translation>
     </message>
     <message>
         <source>Paper, Table 1 settings: DA-LM on per-sample C_T</source>
@@ -2177,6 +2115,58 @@ terms</translation>
             <numerusform>on %n sample.</numerusform>
             <numerusform>on %n samples.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Pipeline</source>
+        <translation>Pipeline</translation>
+    </message>
+    <message>
+        <source>C_T max,
+RMS (nT/m)</source>
+        <translation>C_T max,
+RMS (nT/m)</translation>
+    </message>
+    <message>
+        <source>Largest sd
+P, Q (nT)</source>
+        <translation>Largest sd
+P, Q (nT)</translation>
+    </message>
+    <message>
+        <source>ms</source>
+        <translation>ms</translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation>Site</translation>
+    </message>
+    <message>
+        <source>What the case runs; the cost it reached is in each row's tooltip.</source>
+        <translation>What the case runs; the cost it reached is in each row's tooltip.</translation>
+    </message>
+    <message>
+        <source>The pipeline used, over the objective and the C_T residual (per sample, or the tensor's entries).</source>
+        <translation>The pipeline used, over the objective and the C_T residual (per sample, or the tensor's entries).</translation>
+    </message>
+    <message>
+        <source>Whether the fit is a calibration: a red row is not, whatever its numbers.</source>
+        <translation>Whether the fit is a calibration: a red row is not, whatever its numbers.</translation>
+    </message>
+    <message>
+        <source>C_T after the case's calibration, nT/m: the largest over the samples, and the RMS.</source>
+        <translation>C_T after the case's calibration, nT/m: the largest over the samples, and the RMS.</translation>
+    </message>
+    <message>
+        <source>Largest standard deviation of an estimated P entry (dimensionless), and of an offset Q (nT).</source>
+        <translation>Largest standard deviation of an estimated P entry (dimensionless), and of an offset Q (nT).</translation>
+    </message>
+    <message>
+        <source>Wall time of the case, in ms.</source>
+        <translation>Wall time of the case, in ms.</translation>
+    </message>
+    <message>
+        <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site column).</source>
+        <translation>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site column).</translation>
     </message>
 </context>
 <context>

@@ -2061,10 +2061,6 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同（论文�
         <translation>方案</translation>
     </message>
     <message>
-        <source>Objective</source>
-        <translation>目标函数</translation>
-    </message>
-    <message>
         <source>Outcome</source>
         <translation>结果</translation>
     </message>
@@ -2085,52 +2081,8 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同（论文�
         <translation>正在运行第 %1/%2 个：%3 ...</translation>
     </message>
     <message>
-        <source>C_T
-residual</source>
-        <translation>C_T
-残差</translation>
-    </message>
-    <message>
-        <source>C_T RMS
-after (nT/m)</source>
-        <translation>校正后 C_T
-RMS (nT/m)</translation>
-    </message>
-    <message>
-        <source>C_T max
-after (nT/m)</source>
-        <translation>校正后 C_T
-最大值 (nT/m)</translation>
-    </message>
-    <message>
         <source>Final cost %1 (%2)</source>
         <translation>最终代价 %1（%2）</translation>
-    </message>
-    <message>
-        <source>Largest sd
-of P</source>
-        <translation>P 的
-最大标准差</translation>
-    </message>
-    <message>
-        <source>Largest sd
-of Q (nT)</source>
-        <translation>Q 的最大
-标准差 (nT)</translation>
-    </message>
-    <message>
-        <source>Largest standard deviation of an estimated P entry (dimensionless).</source>
-        <translation>估计的 P 元素中最大的标准差（无量纲）。</translation>
-    </message>
-    <message>
-        <source>Largest standard deviation of an estimated offset Q, in nT.</source>
-        <translation>估计的零偏 Q 中最大的标准差，单位 nT。</translation>
-    </message>
-    <message>
-        <source>Pipeline
-used</source>
-        <translation>所用
-流程</translation>
     </message>
     <message>
         <source>n/d</source>
@@ -2141,10 +2093,6 @@ used</source>
         <translation>C_T 统计相同的方案达到了同一极小点；它们的曲线重合（虚线和点线在上层）。</translation>
     </message>
     <message>
-        <source>Time (ms)</source>
-        <translation>耗时 (ms)</translation>
-    </message>
-    <message>
         <source>per sample</source>
         <translation>逐样本</translation>
     </message>
@@ -2153,18 +2101,8 @@ used</source>
         <translation>张量分量</translation>
     </message>
     <message>
-        <source>Site
-terms</source>
-        <translation>场地
-项</translation>
-    </message>
-    <message>
         <source>The site gradient and temperature terms the case ran with. The cases take Calibrate&apos;s site settings where their objective can carry them.</source>
         <translation>此情形运行时所用的场地梯度与温度项。目标函数能包含场地项的情形沿用“校正”的场地设置。</translation>
-    </message>
-    <message>
-        <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</source>
-        <translation>场地项同“校正”：%1；不变量目标函数的情形不含场地项运行（见“场地项”列）。</translation>
     </message>
     <message>
         <source>Paper, Table 1 settings: DA-LM on per-sample C_T</source>
@@ -2213,6 +2151,58 @@ terms</source>
         <translation>
             <numerusform>共 %n 个样本。</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Pipeline</source>
+        <translation>流程</translation>
+    </message>
+    <message>
+        <source>C_T max,
+RMS (nT/m)</source>
+        <translation>C_T 最大值、
+RMS (nT/m)</translation>
+    </message>
+    <message>
+        <source>Largest sd
+P, Q (nT)</source>
+        <translation>最大标准差
+P、Q (nT)</translation>
+    </message>
+    <message>
+        <source>ms</source>
+        <translation>ms</translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation>场地</translation>
+    </message>
+    <message>
+        <source>What the case runs; the cost it reached is in each row's tooltip.</source>
+        <translation>方案所运行的内容；其达到的代价见各行的提示。</translation>
+    </message>
+    <message>
+        <source>The pipeline used, over the objective and the C_T residual (per sample, or the tensor's entries).</source>
+        <translation>所用流程，其下为目标函数与 C_T 残差（逐样本或张量元素）。</translation>
+    </message>
+    <message>
+        <source>Whether the fit is a calibration: a red row is not, whatever its numbers.</source>
+        <translation>拟合是否构成一次校正：红色行不是，无论其数值如何。</translation>
+    </message>
+    <message>
+        <source>C_T after the case's calibration, nT/m: the largest over the samples, and the RMS.</source>
+        <translation>该方案校正后的 C_T（nT/m）：样本中的最大值与 RMS。</translation>
+    </message>
+    <message>
+        <source>Largest standard deviation of an estimated P entry (dimensionless), and of an offset Q (nT).</source>
+        <translation>估计的 P 元素的最大标准差（无量纲），以及零偏 Q 的最大标准差（nT）。</translation>
+    </message>
+    <message>
+        <source>Wall time of the case, in ms.</source>
+        <translation>该方案的耗时，单位 ms。</translation>
+    </message>
+    <message>
+        <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site column).</source>
+        <translation>场地项同“校正”：%1；不变量目标函数的情形不含场地项运行（见“场地”列）。</translation>
     </message>
 </context>
 <context>

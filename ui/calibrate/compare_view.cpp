@@ -5,7 +5,9 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QSplitter>
+#include <QStyle>
 #include <QTableWidget>
 #include <QVBoxLayout>
 
@@ -20,33 +22,22 @@
 
 namespace tensorcal::ui {
 namespace {
-enum Column {
-    kCase,
-    kPipeline,
-    kObjective,
-    kResidual,
-    kOutcome,
-    kCtMax,
-    kCtRms,
-    kSdP,
-    kSdQ,
-    kTime,
-    kSite,
-    kColumns
-};
+// Seven columns, the numbers two to a cell: eleven side by side need ~1100 px, and at
+// 1024x700 the table has ~520 (its case names wrap in what the others leave).
+enum Column { kCase, kPipeline, kOutcome, kCt, kSd, kTime, kSite, kColumns };
 
 bool hasSiteTerms(const SiteFitOptions& s) {
     return s.site_gradient || s.temperature != TemperatureModel::None;
 }
 
-// "gradient (attitudes: columns), temperature: offset", or "none".
-QString siteTermsText(const SiteFitOptions& s, AttitudeSource used) {
+// "gradient (attitudes: columns), temperature: offset", or "none"; in a cell, one to a line.
+QString siteTermsText(const SiteFitOptions& s, AttitudeSource used, bool cell = false) {
     QStringList parts;
     if (s.site_gradient)
         parts << QObject::tr("gradient (attitudes: %1)").arg(QString::fromLatin1(toString(used)));
     if (s.temperature != TemperatureModel::None)
         parts << QObject::tr("temperature: %1").arg(QString::fromLatin1(toString(s.temperature)));
-    return parts.isEmpty() ? QObject::tr("none") : parts.join(", ");
+    return parts.isEmpty() ? QObject::tr("none") : parts.join(cell ? ",\n" : ", ");
 }
 
 QColor caseColour(std::size_t i) {
@@ -146,23 +137,29 @@ CompareView::CompareView(QWidget* parent) : QWidget(parent) {
     row->addWidget(status_, 1);
     layout->addLayout(row);
 
-    auto* split = new QSplitter(Qt::Vertical, this);
+    auto* split = split_ = new QSplitter(Qt::Vertical, this);
     table_ = new QTableWidget(0, kColumns, split);
     table_->setObjectName("compareTable");
     table_->verticalHeader()->setVisible(false);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    // Every column fits its text: the case names break after their colon, so the Case
-    // column is as wide as its longest line and never squeezed by the numbers.
-    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
-    table_->horizontalHeader()->setStretchLastSection(true);
+    // Every column but the case as wide as its longest word (fitColumns), the words wrapped;
+    // the case takes the rest and wraps in it.
+    QHeaderView* header = table_->horizontalHeader();
+    header->setSectionResizeMode(QHeaderView::Interactive);
+    header->setSectionResizeMode(kCase, QHeaderView::Stretch);
+    header->setStretchLastSection(false);
+    header->setMinimumSectionSize(40);
     table_->setWordWrap(true);
+    table_->setTextElideMode(Qt::ElideNone);
     table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
     table_->setVerticalScrollBarPolicy(Qt::ScrollBarAsNeeded);
     split->addWidget(table_);
     plot_ = new OverlayPlot(split);
     split->addWidget(plot_);
-    split->setStretchFactor(1, 2);
+    // The rows wrap to three or four lines: the table gets as much height as the plot.
+    split->setStretchFactor(0, 1);
+    split->setStretchFactor(1, 1);
     layout->addWidget(split, 1);
 
     runner_ = new CalibRunner(this);
@@ -181,18 +178,26 @@ void CompareView::retranslateUi() {
            "and the recommended pipeline. The Dragonfly and LM settings are the Calibrate "
            "tab's."));
     cancel_->setText(tr("Cancel"));
-    // Two-line headers keep the numbers' columns narrow.
-    table_->setHorizontalHeaderLabels(
-        {tr("Case"), tr("Pipeline\nused"), tr("Objective"), tr("C_T\nresidual"), tr("Outcome"),
-         tr("C_T max\nafter (nT/m)"), tr("C_T RMS\nafter (nT/m)"), tr("Largest sd\nof P"),
-         tr("Largest sd\nof Q (nT)"), tr("Time (ms)"), tr("Site\nterms")});
+    // Short headers; what each column holds, its tooltip says.
+    table_->setHorizontalHeaderLabels({tr("Case"), tr("Pipeline"), tr("Outcome"),
+                                       tr("C_T max,\nRMS (nT/m)"), tr("Largest sd\nP, Q (nT)"),
+                                       tr("ms"), tr("Site")});
+    table_->horizontalHeaderItem(kCase)->setToolTip(
+        tr("What the case runs; the cost it reached is in each row's tooltip."));
+    table_->horizontalHeaderItem(kPipeline)->setToolTip(
+        tr("The pipeline used, over the objective and the C_T residual (per sample, or the "
+           "tensor's entries)."));
+    table_->horizontalHeaderItem(kOutcome)->setToolTip(
+        tr("Whether the fit is a calibration: a red row is not, whatever its numbers."));
+    table_->horizontalHeaderItem(kCt)->setToolTip(
+        tr("C_T after the case's calibration, nT/m: the largest over the samples, and the RMS."));
+    table_->horizontalHeaderItem(kSd)->setToolTip(
+        tr("Largest standard deviation of an estimated P entry (dimensionless), and of an "
+           "offset Q (nT)."));
+    table_->horizontalHeaderItem(kTime)->setToolTip(tr("Wall time of the case, in ms."));
     table_->horizontalHeaderItem(kSite)->setToolTip(
         tr("The site gradient and temperature terms the case ran with. The cases take "
            "Calibrate's site settings where their objective can carry them."));
-    table_->horizontalHeaderItem(kSdP)->setToolTip(
-        tr("Largest standard deviation of an estimated P entry (dimensionless)."));
-    table_->horizontalHeaderItem(kSdQ)->setToolTip(
-        tr("Largest standard deviation of an estimated offset Q, in nT."));
     status_->setText(status_text_ ? status_text_() : QString());
     redraw();
 }
@@ -215,6 +220,61 @@ void CompareView::redraw() {
         addRow(cases_[c], *results_[k]);
         plot_->addCurve(cases_[c].name(), invariantColumn(results_[k]->after, InvariantKind::CT),
                         caseColour(c), styles[c % 5]);
+    }
+    fitColumns();
+    fitSplit();
+}
+
+void CompareView::fitColumns() {
+    const QFontMetrics fm(table_->font());
+    const int pad =
+        2 * table_->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, table_) + 8;
+    std::vector<int> lines(kColumns, 0), words(kColumns, 0);
+    int sum_lines = 0, sum_words = 0;
+    for (int c = 0; c < kColumns; ++c) {
+        if (c == kCase) continue;
+        lines[c] = words[c] = table_->horizontalHeader()->sectionSizeHint(c);
+        for (int r = 0; r < table_->rowCount(); ++r) {
+            const QTableWidgetItem* item = table_->item(r, c);
+            if (!item) continue;
+            for (const QString& line : item->text().split('\n'))
+                lines[c] = std::max(lines[c], fm.horizontalAdvance(line) + pad);
+            for (const QString& word :
+                 item->text().split(QRegularExpression(QStringLiteral("\\s+")), Qt::SkipEmptyParts))
+                words[c] = std::max(words[c], fm.horizontalAdvance(word) + pad);
+        }
+        sum_lines += lines[c];
+        sum_words += words[c];
+    }
+    // The case keeps room for about 24 characters before the others' lines wrap.
+    const bool roomy = sum_lines + 24 * fm.averageCharWidth() <= table_->viewport()->width() ||
+                       sum_lines == sum_words;
+    for (int c = 0; c < kColumns; ++c)
+        if (c != kCase) table_->horizontalHeader()->resizeSection(c, roomy ? lines[c] : words[c]);
+}
+
+// The rows' height, up to half the page: the plot (and its legend) would take more. Again
+// when shown: a comparison run on another tab had no height to share.
+void CompareView::resizeEvent(QResizeEvent* event) {
+    QWidget::resizeEvent(event);
+    fitColumns();
+}
+
+void CompareView::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    fitColumns();
+    fitSplit();
+}
+
+void CompareView::fitSplit() {
+    table_->resizeRowsToContents();
+    int rows_px = table_->horizontalHeader()->height() + 2 * table_->frameWidth();
+    for (int r = 0; r < table_->rowCount(); ++r) rows_px += table_->rowHeight(r);
+    const QList<int> sizes = split_->sizes();
+    const int total = sizes.value(0) + sizes.value(1);
+    if (total > 0 && sizes.value(0) < std::min(rows_px, total / 2)) {
+        const int table_px = std::min(rows_px, total / 2);
+        split_->setSizes({table_px, total - table_px});
     }
 }
 
@@ -296,7 +356,7 @@ void CompareView::runNext() {
                            tr("on %n sample(s).", nullptr, samples);
             if (hasSiteTerms(site_))
                 text += ' ' + tr("Site terms as in Calibrate: %1; the invariant-objective cases "
-                                 "ran without them (see the Site terms column).")
+                                 "ran without them (see the Site column).")
                                   .arg(siteTermsText(site_, data_.attitude_used));
             if (same)
                 text += ' ' + tr("Cases with the same C_T statistics reached the same minimum; "
@@ -336,22 +396,24 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
     auto sd = [usable](double v) {
         return !usable ? QString("-") : std::isnan(v) ? tr("n/d") : num(v);
     };
-    // The name breaks after its colon ("Paper, Table 1 settings:" over what it runs): the
-    // column is as wide as the longer half. One line otherwise, so that at 700 px high the
-    // four rows stay in view above the plot.
+    // The name breaks after its colon ("Paper, Table 1 settings:" over what it runs), and
+    // wraps further where the column is narrower than a half.
     QString name = c.name();
     for (const QString& colon : {QStringLiteral(": "), QString::fromUtf8("\uff1a")})
         if (const int at = name.indexOf(colon); at > 0)
             name = name.left(at + 1).trimmed() + '\n' + name.mid(at + colon.size()).trimmed();
-    const QStringList cells = {
-        name, pipelineName(r.pipeline_used), objectiveName(r), residual,
-        outcomeTitle(outcomeOf(r)).section(':', 0, 0), usable ? num(r.ct_after.max) : "-",
-        usable ? num(r.ct_after.rms) : "-", sd(sd_p), sd(sd_q),
-        // ms to 3 digits: the closed form takes well under 10 ms.
-        QString::number(r.wall_seconds * 1e3, 'g', 3), siteTermsText(c.site, data_.attitude_used)};
+    const QString how = residual == "-" ? objectiveName(r) : objectiveName(r) + ",\n" + residual;
+    const QStringList cells = {name, pipelineName(r.pipeline_used) + '\n' + how,
+                               outcomeTitle(outcomeOf(r)).section(':', 0, 0),
+                               usable ? num(r.ct_after.max) + '\n' + num(r.ct_after.rms) : "-",
+                               sd(sd_p) + '\n' + sd(sd_q),
+                               // ms to 3 digits: the closed form takes well under 10 ms.
+                               QString::number(r.wall_seconds * 1e3, 'g', 3),
+                               siteTermsText(c.site, data_.attitude_used, true)};
     for (int k = 0; k < cells.size(); ++k) {
         auto* item = new QTableWidgetItem(cells[k]);
-        if (k >= kCtMax) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+        if (k == kCt || k == kSd || k == kTime)
+            item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
         if (k == kOutcome) item->setForeground(QColor(outcomeColour(outcomeOf(r))));
         // A fit that is not a calibration is a red row, whatever its numbers look like.
         const Outcome outcome = outcomeOf(r);

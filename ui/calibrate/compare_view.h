@@ -18,6 +18,7 @@
 
 class QLabel;
 class QPushButton;
+class QSplitter;
 class QTableWidget;
 
 namespace tensorcal::ui {
@@ -74,6 +75,12 @@ class CompareView : public QWidget {
     void runNext();
     void onFinished(std::shared_ptr<const CalibrationResult> result);
     void addRow(const CompareCase& c, const CalibrationResult& r);
+    // Each column but the case as wide as its longest line, or, when that leaves the case
+    // too little, as its longest word (wrapped).
+    void fitColumns();
+    void resizeEvent(QResizeEvent* event) override;
+    void fitSplit();  // the table as tall as its rows, up to half the page
+    void showEvent(QShowEvent* event) override;
 
     std::function<CompareInput()> input_source_;
     std::function<CalibrationOptions()> options_source_;
@@ -90,6 +97,7 @@ class CompareView : public QWidget {
     QPushButton* cancel_ = nullptr;
     QLabel* status_ = nullptr;
     QTableWidget* table_ = nullptr;
+    QSplitter* split_ = nullptr;
     OverlayPlot* plot_ = nullptr;
 };
 

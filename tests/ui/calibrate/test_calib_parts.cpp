@@ -263,7 +263,7 @@ class TestCalibParts : public QObject {
         QVERIFY(view.start());
         QTRY_VERIFY_WITH_TIMEOUT(done.count() == 1, 120000);
         QCOMPARE(view.table()->rowCount(), 4);
-        const int outcome_column = 4;
+        const int outcome_column = 2;
         const QColor red_row(249, 222, 220);
         QTableWidgetItem* i1 = view.table()->item(1, outcome_column);
         QVERIFY2(!i1->text().contains("Calibrated"), qPrintable(i1->text()));

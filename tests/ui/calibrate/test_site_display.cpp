@@ -179,14 +179,14 @@ class TestSiteDisplay : public QObject {
         for (int c = 0; c < table->columnCount(); ++c) {
             const QString h = table->horizontalHeaderItem(c)->text();
             if (h.startsWith("Site")) site_col = c;
-            if (h.startsWith("C_T RMS")) rms_col = c;
+            if (h.startsWith("C_T max")) rms_col = c;
         }
         QVERIFY(site_col >= 0 && rms_col >= 0);
         // The recommended pipeline with the site terms: the same fit as Calibrate's.
         QCOMPARE(table->item(3, 0)->text(),
                  QString("Recommended, with the site terms (as Calibrate)"));
         QCOMPARE(table->item(3, site_col)->text(),
-                 QString("gradient (attitudes: columns), temperature: offset"));
+                 QString("gradient (attitudes: columns),\ntemperature: offset"));
         const auto& results = compare->results();
         QCOMPARE(int(results.size()), 5);
         QVERIFY(results[3]->site_gradient && results[3]->temperature);

@@ -103,7 +103,7 @@ std::vector<std::pair<QString, QString>> panelTexts(MainWindow& w) {
     add("Compare header", cmp->table()->horizontalHeaderItem(0)->text());
     for (int r = 0; r < cmp->table()->rowCount(); ++r) {
         add("Compare case", cmp->table()->item(r, 0)->text());
-        add("Compare outcome", cmp->table()->item(r, 4)->text());
+        add("Compare outcome", cmp->table()->item(r, 2)->text());
     }
     for (QAction* a : w.toolsMenu()->actions())  // the panels' own menu entries
         if (!a->isSeparator()) add("Tools menu", a->text());

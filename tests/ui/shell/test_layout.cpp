@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // The main window's layout at 1024x700, 1920x1080 and at 200 % scale (QT_SCALE_FACTOR=2,
 // run as a child process of this test): on every tab, with data and a calibration shown,
-// no two visible widgets overlap and no label, button or combo box text is cut. Screenshots
+// no two visible widgets overlap and no label, button or combo box text is cut, and the
+// Compare pipelines table fits across without a horizontal scrollbar. Screenshots
 // go to $TENSORCAL_LAYOUT_DIR (default /tmp/tensorcal-layout) to be looked at.
 #include <qwt_plot.h>
 #include <QAbstractButton>
@@ -9,20 +10,25 @@
 #include <QAbstractSpinBox>
 #include <QComboBox>
 #include <QDir>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QProcess>
 #include <QProgressBar>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QStyleOptionComboBox>
 #include <QTabBar>
 #include <QTabWidget>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QtTest>
 
 #include "acquire/acquisition_panel.h"
+#include "calibrate/calib_settings.h"
 #include "calibrate/calibration_panel.h"
+#include "calibrate/compare_view.h"
 #include "session/session_store.h"
 #include "shell/main_window.h"
 #include "tensorcal/log_io.h"
@@ -199,6 +205,57 @@ QStringList checkAt(const QSize& size, const QString& name) {
     return problems;
 }
 
+// Calibrate > Compare pipelines after a comparison at `size`: its table shows every column
+// without a horizontal scrollbar (and no text of the page is cut). Shot as compare-NAME.png.
+QStringList compareAt(const QSize& size, const QString& name) {
+    MainWindow window;
+    window.resize(size);
+    window.setMaximumSize(size);
+    window.show();
+    if (!QTest::qWaitForWindowExposed(&window)) return {"window not exposed"};
+    window.session()->replace(simulate(paperScenario()).log, "simulation");
+    // A small Dragonfly search keeps the four cases to seconds; the table's words are the same.
+    CalibrationOptions quick = window.calibration()->settings()->options();
+    quick.da.population = 10;
+    quick.da.iterations = 20;
+    window.calibration()->settings()->setOptions(quick);
+    QSignalSpy done(window.calibration(), &CalibrationPanel::calibrationFinished);
+    if (!window.calibration()->startCalibration() || !done.wait(60000))
+        return {"calibration did not finish"};
+    CompareView* compare = window.calibration()->compare();
+    QSignalSpy compared(compare, &CompareView::allFinished);
+    if (!compare->start() || !compared.wait(120000)) return {"the comparison did not finish"};
+    window.tabs()->setCurrentIndex(1);
+    window.calibration()->resultTabs()->setCurrentWidget(compare);
+    QTest::qWait(150);
+    QDir().mkpath(shotDir());
+    window.grab().save(QString("%1/compare-%2.png").arg(shotDir(), name));
+    QStringList problems;
+    QTableWidget* table = compare->table();
+    if (table->rowCount() != 4) problems << QString("%1 rows, not 4").arg(table->rowCount());
+    // The header's length, not the scrollbar's range: that counts columns (scroll per item).
+    if (table->horizontalHeader()->length() > table->viewport()->width() ||
+        table->horizontalScrollBar()->isVisible()) {
+        QString widths;
+        for (int c = 0; c < table->columnCount(); ++c)
+            widths += QString(" %1=%2")
+                          .arg(table->horizontalHeaderItem(c)->text().replace('\n', ' '))
+                          .arg(table->columnWidth(c));
+        problems << QString("%1: the compare table scrolls sideways (%2 px for its %3 px):%4")
+                        .arg(name)
+                        .arg(table->horizontalHeader()->length())
+                        .arg(table->viewport()->width())
+                        .arg(widths);
+    }
+    // What a short header leaves out, its tooltip says.
+    for (int c = 1; c < table->columnCount(); ++c)
+        if (table->horizontalHeaderItem(c)->toolTip().isEmpty())
+            problems << QString("%1: no tooltip on header '%2'")
+                            .arg(name, table->horizontalHeaderItem(c)->text());
+    for (const QString& p : layoutProblems(&window)) problems << name + " compare: " + p;
+    return problems;
+}
+
 }  // namespace
 
 class TestLayout : public QObject {
@@ -238,6 +295,13 @@ class TestLayout : public QObject {
         problems << layoutProblems(&window);
         window.acquisition()->stopSource();
         QVERIFY2(problems.isEmpty(), qPrintable(problems.join('\n')));
+    }
+
+    // Compare pipelines at 1024x700 and 1920x1080: the table fits across, nothing is cut.
+    void compareTableFits() {
+        QStringList p = compareAt(QSize(1024, 700), "1024x700");
+        p << compareAt(QSize(1920, 1080), "1920x1080");
+        QVERIFY2(p.isEmpty(), qPrintable(p.join('\n')));
     }
 
     // TENSORCAL_LAYOUT_SIZE=WxH: one more size, e.g. to see what a smaller screen breaks.

@@ -11,6 +11,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+# Build-tree programs get their build RPATH exactly: the built-in chrpath pads it with empty
+# entries (room for the install RPATH), which the loader reads as the current directory.
+# Installing then relinks (the preinstall target; cpack runs it, `cmake --install` needs it
+# built first). tests/scripts/test_runpath.sh checks.
+set(CMAKE_NO_BUILTIN_CHRPATH ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/packaging/cmake)
 
 option(TENSORCAL_BUILD_UI "Build the Qt GUI and its tests" ON)

@@ -229,6 +229,7 @@ void CompareView::fitColumns() {
     const QFontMetrics fm(table_->font());
     const int pad =
         2 * table_->style()->pixelMetric(QStyle::PM_FocusFrameHMargin, nullptr, table_) + 8;
+    const int cap = std::max(table_->viewport()->width() / 6, 10 * fm.averageCharWidth());
     std::vector<int> lines(kColumns, 0), words(kColumns, 0);
     int sum_lines = 0, sum_words = 0;
     for (int c = 0; c < kColumns; ++c) {
@@ -241,7 +242,8 @@ void CompareView::fitColumns() {
                 lines[c] = std::max(lines[c], fm.horizontalAdvance(line) + pad);
             for (const QString& word :
                  item->text().split(QRegularExpression(QStringLiteral("\\s+")), Qt::SkipEmptyParts))
-                words[c] = std::max(words[c], fm.horizontalAdvance(word) + pad);
+                // Chinese has no spaces: a "word" is the line, which wraps anywhere.
+                words[c] = std::max(words[c], std::min(fm.horizontalAdvance(word) + pad, cap));
         }
         sum_lines += lines[c];
         sum_words += words[c];
@@ -251,6 +253,7 @@ void CompareView::fitColumns() {
                        sum_lines == sum_words;
     for (int c = 0; c < kColumns; ++c)
         if (c != kCase) table_->horizontalHeader()->resizeSection(c, roomy ? lines[c] : words[c]);
+    table_->resizeRowsToContents();
 }
 
 // The rows' height, up to half the page: the plot (and its legend) would take more. Again
@@ -403,13 +406,13 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
         if (const int at = name.indexOf(colon); at > 0)
             name = name.left(at + 1).trimmed() + '\n' + name.mid(at + colon.size()).trimmed();
     const QString how = residual == "-" ? objectiveName(r) : objectiveName(r) + ",\n" + residual;
-    const QStringList cells = {name, pipelineName(r.pipeline_used) + '\n' + how,
-                               outcomeTitle(outcomeOf(r)).section(':', 0, 0),
-                               usable ? num(r.ct_after.max) + '\n' + num(r.ct_after.rms) : "-",
-                               sd(sd_p) + '\n' + sd(sd_q),
-                               // ms to 3 digits: the closed form takes well under 10 ms.
-                               QString::number(r.wall_seconds * 1e3, 'g', 3),
-                               siteTermsText(c.site, data_.attitude_used, true)};
+    const QStringList cells = {
+        name, pipelineName(r.pipeline_used) + '\n' + how,
+        outcomeTitle(outcomeOf(r)).section(QRegularExpression(QStringLiteral("[:\uff1a]")), 0, 0),
+        usable ? num(r.ct_after.max) + '\n' + num(r.ct_after.rms) : "-", sd(sd_p) + '\n' + sd(sd_q),
+        // ms to 3 digits: the closed form takes well under 10 ms.
+        QString::number(r.wall_seconds * 1e3, 'g', 3),
+        siteTermsText(c.site, data_.attitude_used, true)};
     for (int k = 0; k < cells.size(); ++k) {
         auto* item = new QTableWidgetItem(cells[k]);
         if (k == kCt || k == kSd || k == kTime)

@@ -11,6 +11,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QHeaderView>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
@@ -287,6 +288,15 @@ class TestLanguageSwitch : public QObject {
                      qPrintable(QString("%1 is not Chinese: %2").arg(name, after)));
         }
         QVERIFY(window.grab().save(shotDir() + "/language-compare-zh_CN-1024x700.png"));
+        // In Chinese too the table fits across at 1024 px (its outcome cut at the colon).
+        QVERIFY2(
+            compare->table()->horizontalHeader()->length() <= compare->table()->viewport()->width(),
+            qPrintable(QString("%1 px in %2")
+                           .arg(compare->table()->horizontalHeader()->length())
+                           .arg(compare->table()->viewport()->width())));
+        for (int r = 0; r < compare->table()->rowCount(); ++r)
+            QVERIFY2(!compare->table()->item(r, 2)->text().contains(QChar(0xff1a)),
+                     qPrintable(compare->table()->item(r, 2)->text()));
 
         choose(window, "en");
         const auto back = panelTexts(window);

@@ -323,8 +323,8 @@
         <translation>Hold still: {held} of {hold} s. {next}</translation>
     </message>
     <message>
-        <source>All {n} steps recorded: open the Calibrate tab.</source>
-        <translation>All {n} steps recorded: open the Calibrate tab.</translation>
+        <source>{n|The one step|All {n} steps} recorded: open the Calibrate tab.</source>
+        <translation>{n|The one step|All {n} steps} recorded: open the Calibrate tab.</translation>
     </message>
     <message>
         <source>Enough data: {n} orientations, coverage {coverage} %, quick calibration identifiable (max C_T {ct_before} -&gt; {ct_after} nT/m).</source>

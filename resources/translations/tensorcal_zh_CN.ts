@@ -323,8 +323,8 @@
         <translation>保持静止：{held} / {hold} 秒。{next}</translation>
     </message>
     <message>
-        <source>All {n} steps recorded: open the Calibrate tab.</source>
-        <translation>{n} 步已全部记录，请打开“校正”页。</translation>
+        <source>{n|The one step|All {n} steps} recorded: open the Calibrate tab.</source>
+        <translation>{n||}{n} 步已全部记录，请打开“校正”页。</translation>
     </message>
     <message>
         <source>Enough data: {n} orientations, coverage {coverage} %, quick calibration identifiable (max C_T {ct_before} -&gt; {ct_after} nT/m).</source>

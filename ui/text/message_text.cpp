@@ -235,7 +235,8 @@ const Entry kTable[] = {
     {MessageCode::GuideHoldStill,
      QT_TRANSLATE_NOOP("Messages", "Hold still: {held} of {hold} s. {next}")},
     {MessageCode::GuideAllRecorded,
-     QT_TRANSLATE_NOOP("Messages", "All {n} steps recorded: open the Calibrate tab.")},
+     QT_TRANSLATE_NOOP("Messages",
+                       "{n|The one step|All {n} steps} recorded: open the Calibrate tab.")},
     {MessageCode::GuideRotationRepeat,
      QT_TRANSLATE_NOOP("Messages", "Rotation {rotation}, at another temperature: {next}")},
     {MessageCode::GuideTempSpan,
@@ -447,7 +448,11 @@ QString fill(const QString& text, const Message& m) {
     int i = 0;
     while (i < text.size()) {
         const int open = text.indexOf(QLatin1Char('{'), i);
-        const int close = open < 0 ? -1 : text.indexOf(QLatin1Char('}'), open);
+        int close = -1;  // the '}' closing it, past any {..} nested in a plural form
+        for (int k = open, depth = 0; open >= 0 && k < text.size() && close < 0; ++k) {
+            if (text[k] == QLatin1Char('{')) ++depth;
+            if (text[k] == QLatin1Char('}') && --depth == 0) close = k;
+        }
         if (close < 0) {
             out += text.mid(i);
             break;
@@ -460,10 +465,10 @@ QString fill(const QString& text, const Message& m) {
             out += text.mid(open, close - open + 1);  // a missing argument stays visible
         } else if (forms.size() == 1) {
             out += argText(*a);
-        } else {  // {n|singular|plural}
+        } else {  // {n|singular|plural}, a form may hold placeholders
             const bool one =
                 a->kind == MessageArg::Kind::Integer ? a->integer == 1 : a->number == 1;
-            out += one || forms.size() < 3 ? forms[1] : forms[2];
+            out += fill(one || forms.size() < 3 ? forms[1] : forms[2], m);
         }
         i = close + 1;
     }

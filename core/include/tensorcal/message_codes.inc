@@ -219,7 +219,7 @@ TENSORCAL_MESSAGE(GuideChangeSensors, "guide_change_sensors", Severity::Info,
 TENSORCAL_MESSAGE(GuideHoldStill, "guide_hold_still", Severity::Info,
                   "Hold still: {held} of {hold} s. {next}")
 TENSORCAL_MESSAGE(GuideAllRecorded, "guide_all_recorded", Severity::Info,
-                  "All {n} steps recorded: open the Calibrate tab.")
+                  "{n|The one step|All {n} steps} recorded: open the Calibrate tab.")
 // A second rotation at another temperature (issue 14); {next} holds the instruction.
 TENSORCAL_MESSAGE(GuideRotationRepeat, "guide_rotation_repeat", Severity::Info,
                   "Rotation {rotation}, at another temperature: {next}")

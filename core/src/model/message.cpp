@@ -124,12 +124,24 @@ Message genericMessage(std::string text, Severity severity) {
     return {MessageCode::Generic, severity, {MessageArg::str("text", std::move(text))}};
 }
 
+namespace {
+// The '}' that closes the '{' at `open`, past any {..} nested in a plural form.
+std::size_t closingBrace(std::string_view text, std::size_t open) {
+    int depth = 0;
+    for (std::size_t k = open; k < text.size(); ++k) {
+        if (text[k] == '{') ++depth;
+        if (text[k] == '}' && --depth == 0) return k;
+    }
+    return std::string_view::npos;
+}
+}  // namespace
+
 std::string renderTemplate(std::string_view text, const Message& m) {
     std::string out;
     out.reserve(text.size() + 32);
     for (std::size_t i = 0; i < text.size();) {
         const std::size_t open = text.find('{', i);
-        const std::size_t close = open == std::string_view::npos ? open : text.find('}', open);
+        const std::size_t close = open == std::string_view::npos ? open : closingBrace(text, open);
         if (close == std::string_view::npos) {
             out.append(text.substr(i));
             break;
@@ -142,13 +154,14 @@ std::string renderTemplate(std::string_view text, const Message& m) {
             out.append(text.substr(open, close - open + 1));
         } else if (bar == std::string_view::npos) {
             out += formatArg(*a);
-        } else {  // {n|singular|plural}
+        } else {  // {n|singular|plural}, a form may hold placeholders: "{n|one step|all {n} steps}"
             const std::string_view forms = field.substr(bar + 1);
             const std::size_t bar2 = forms.find('|');
             const bool one =
                 a->kind == MessageArg::Kind::Integer ? a->integer == 1 : a->number == 1;
-            out.append(one || bar2 == std::string_view::npos ? forms.substr(0, bar2)
-                                                             : forms.substr(bar2 + 1));
+            out += renderTemplate(one || bar2 == std::string_view::npos ? forms.substr(0, bar2)
+                                                                        : forms.substr(bar2 + 1),
+                                  m);
         }
         i = close + 1;
     }

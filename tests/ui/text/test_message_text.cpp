@@ -289,7 +289,8 @@ class TestMessageText : public QObject {
 
     // A count of one is singular, in core's English and in the GUI's: a one-sample log
     // calibrated with the scalar model (9 parameters, 18 samples needed) says "1 sample",
-    // two say "2 samples"; the GUI's own counts use tr() with %n and the .ts plural forms.
+    // two say "2 samples", and a form may hold the count ("All {n} steps"); the GUI's own
+    // counts use tr() with %n and the .ts plural forms.
     void aCountOfOneIsSingular() {
         for (int n : {1, 2}) {
             SimulationOptions o;
@@ -326,6 +327,9 @@ class TestMessageText : public QObject {
                  QString::fromUtf8("自上次校正以来有新数据（多 1 个样本）：按“校正”将其纳入。"));
         QCOMPARE(messageText(paper),
                  QString::fromUtf8("完整样本 1 个，待估参数 24 个：至少需要 24 个样本"));
+        QCOMPARE(
+            messageText(makeMessage(MessageCode::GuideAllRecorded, {MessageArg::count("n", 1)})),
+            QString::fromUtf8("1 步已全部记录，请打开“校正”页。"));
     }
 
   private:

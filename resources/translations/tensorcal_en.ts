@@ -63,12 +63,12 @@
 <context>
     <name>Messages</name>
     <message>
-        <source>{n} complete samples for {p} parameters: at least {min} needed</source>
-        <translation>{n} complete samples for {p} parameters: at least {min} needed</translation>
+        <source>{n} complete {n|sample|samples} for {p} parameters: at least {min} needed</source>
+        <translation>{n} complete {n|sample|samples} for {p} parameters: at least {min} needed</translation>
     </message>
     <message>
-        <source>{n} samples for {p} parameters: at least {min} needed</source>
-        <translation>{n} samples for {p} parameters: at least {min} needed</translation>
+        <source>{n} {n|sample|samples} for {p} parameters: at least {min} needed</source>
+        <translation>{n} {n|sample|samples} for {p} parameters: at least {min} needed</translation>
     </message>
     <message>
         <source>objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the tensor is not 0; LM often stalls in these spurious minima (ct converges)</source>
@@ -323,8 +323,8 @@
         <translation>Hold still: {held} of {hold} s. {next}</translation>
     </message>
     <message>
-        <source>All {n} steps recorded: open the Calibrate tab.</source>
-        <translation>All {n} steps recorded: open the Calibrate tab.</translation>
+        <source>{n|The one step|All {n} steps} recorded: open the Calibrate tab.</source>
+        <translation>{n|The one step|All {n} steps} recorded: open the Calibrate tab.</translation>
     </message>
     <message>
         <source>Enough data: {n} orientations, coverage {coverage} %, quick calibration identifiable (max C_T {ct_before} -&gt; {ct_after} nT/m).</source>
@@ -1860,10 +1860,6 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
         <translation>No samples: connect a device, open a log, or start the demo.</translation>
     </message>
     <message>
-        <source>None of the %1 samples has every sensor measured: nothing to calibrate.</source>
-        <translation>None of the %1 samples has every sensor measured: nothing to calibrate.</translation>
-    </message>
-    <message>
         <source>Invalid settings: %1</source>
         <translation>Invalid settings: %1</translation>
     </message>
@@ -1956,10 +1952,6 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
         <translation>Load calibration</translation>
     </message>
     <message>
-        <source>New data since the last calibration (%1 more samples): press Calibrate to include them.</source>
-        <translation>New data since the last calibration (%1 more samples): press Calibrate to include them.</translation>
-    </message>
-    <message>
         <source>%1: %2</source>
         <translation>%1: %2</translation>
     </message>
@@ -1983,14 +1975,6 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
         <source>Finished in %1: %2</source>
         <translation>Finished in %1: %2</translation>
     </message>
-    <message>
-        <source>New data since the last calibration (1 more sample): press Calibrate to include it.</source>
-        <translation>New data since the last calibration (1 more sample): press Calibrate to include it.</translation>
-    </message>
-    <message>
-        <source>New data since the last calibration (%L1 more samples): press Calibrate to include them.</source>
-        <translation>New data since the last calibration (%L1 more samples): press Calibrate to include them.</translation>
-    </message>
     <message numerus="yes">
         <source>&lt;b&gt;%Ln sample(s)&lt;/b&gt; from %1</source>
         <translation>
@@ -2003,6 +1987,20 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
         <translation>
             <numerusform>Starting on %Ln sample ...</numerusform>
             <numerusform>Starting on %Ln samples ...</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>New data since the last calibration (%Ln more sample(s)): press Calibrate to include them.</source>
+        <translation>
+            <numerusform>New data since the last calibration (%Ln more sample): press Calibrate to include it.</numerusform>
+            <numerusform>New data since the last calibration (%Ln more samples): press Calibrate to include them.</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>None of the %Ln sample(s) has every sensor measured: nothing to calibrate.</source>
+        <translation>
+            <numerusform>The %Ln sample does not have every sensor measured: nothing to calibrate.</numerusform>
+            <numerusform>None of the %Ln samples has every sensor measured: nothing to calibrate.</numerusform>
         </translation>
     </message>
 </context>
@@ -2025,10 +2023,6 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
         <translation>Case</translation>
     </message>
     <message>
-        <source>Objective</source>
-        <translation>Objective</translation>
-    </message>
-    <message>
         <source>Outcome</source>
         <translation>Outcome</translation>
     </message>
@@ -2049,52 +2043,8 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
         <translation>Running %1 of %2: %3 ...</translation>
     </message>
     <message>
-        <source>C_T
-residual</source>
-        <translation>C_T
-residual</translation>
-    </message>
-    <message>
-        <source>C_T RMS
-after (nT/m)</source>
-        <translation>C_T RMS
-after (nT/m)</translation>
-    </message>
-    <message>
-        <source>C_T max
-after (nT/m)</source>
-        <translation>C_T max
-after (nT/m)</translation>
-    </message>
-    <message>
         <source>Final cost %1 (%2)</source>
         <translation>Final cost %1 (%2)</translation>
-    </message>
-    <message>
-        <source>Largest sd
-of P</source>
-        <translation>Largest sd
-of P</translation>
-    </message>
-    <message>
-        <source>Largest sd
-of Q (nT)</source>
-        <translation>Largest sd
-of Q (nT)</translation>
-    </message>
-    <message>
-        <source>Largest standard deviation of an estimated P entry (dimensionless).</source>
-        <translation>Largest standard deviation of an estimated P entry (dimensionless).</translation>
-    </message>
-    <message>
-        <source>Largest standard deviation of an estimated offset Q, in nT.</source>
-        <translation>Largest standard deviation of an estimated offset Q, in nT.</translation>
-    </message>
-    <message>
-        <source>Pipeline
-used</source>
-        <translation>Pipeline
-used</translation>
     </message>
     <message>
         <source>n/d</source>
@@ -2105,10 +2055,6 @@ used</translation>
         <translation>Cases with the same C_T statistics reached the same minimum; their curves coincide (dashed and dotted on top).</translation>
     </message>
     <message>
-        <source>Time (ms)</source>
-        <translation>Time (ms)</translation>
-    </message>
-    <message>
         <source>per sample</source>
         <translation>per sample</translation>
     </message>
@@ -2117,18 +2063,8 @@ used</translation>
         <translation>entries</translation>
     </message>
     <message>
-        <source>Site
-terms</source>
-        <translation>Site
-terms</translation>
-    </message>
-    <message>
         <source>The site gradient and temperature terms the case ran with. The cases take Calibrate&apos;s site settings where their objective can carry them.</source>
         <translation>The site gradient and temperature terms the case ran with. The cases take Calibrate&apos;s site settings where their objective can carry them.</translation>
-    </message>
-    <message>
-        <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</source>
-        <translation>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</translation>
     </message>
     <message>
         <source>Paper, Table 1 settings: DA-LM on per-sample C_T</source>
@@ -2179,6 +2115,58 @@ terms</translation>
             <numerusform>on %n sample.</numerusform>
             <numerusform>on %n samples.</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Pipeline</source>
+        <translation>Pipeline</translation>
+    </message>
+    <message>
+        <source>C_T max,
+RMS (nT/m)</source>
+        <translation>C_T max,
+RMS (nT/m)</translation>
+    </message>
+    <message>
+        <source>Largest sd
+P, Q (nT)</source>
+        <translation>Largest sd
+P, Q (nT)</translation>
+    </message>
+    <message>
+        <source>ms</source>
+        <translation>ms</translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation>Site</translation>
+    </message>
+    <message>
+        <source>What the case runs; the cost it reached is in each row's tooltip.</source>
+        <translation>What the case runs; the cost it reached is in each row's tooltip.</translation>
+    </message>
+    <message>
+        <source>The pipeline used, over the objective and the C_T residual (per sample, or the tensor's entries).</source>
+        <translation>The pipeline used, over the objective and the C_T residual (per sample, or the tensor's entries).</translation>
+    </message>
+    <message>
+        <source>Whether the fit is a calibration: a red row is not, whatever its numbers.</source>
+        <translation>Whether the fit is a calibration: a red row is not, whatever its numbers.</translation>
+    </message>
+    <message>
+        <source>C_T after the case's calibration, nT/m: the largest over the samples, and the RMS.</source>
+        <translation>C_T after the case's calibration, nT/m: the largest over the samples, and the RMS.</translation>
+    </message>
+    <message>
+        <source>Largest standard deviation of an estimated P entry (dimensionless), and of an offset Q (nT).</source>
+        <translation>Largest standard deviation of an estimated P entry (dimensionless), and of an offset Q (nT).</translation>
+    </message>
+    <message>
+        <source>Wall time of the case, in ms.</source>
+        <translation>Wall time of the case, in ms.</translation>
+    </message>
+    <message>
+        <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site column).</source>
+        <translation>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site column).</translation>
     </message>
 </context>
 <context>
@@ -2327,6 +2315,21 @@ terms</translation>
         <translation>
             <numerusform>%n orientation: %1 held still, %2 swept while turning.</numerusform>
             <numerusform>%n orientations: %1 held still, %2 swept while turning.</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>One sensor: attitudes over the whole sphere</source>
+        <translation>One sensor: attitudes over the whole sphere</translation>
+    </message>
+    <message>
+        <source>A one-sensor log has no gradient tensor: only the scalar calibration (|B| = F) applies, one pass.</source>
+        <translation>A one-sensor log has no gradient tensor: only the scalar calibration (|B| = F) applies, one pass.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan: the one-sensor plan, the field over the whole sphere for the scalar calibration, %n step(s).</source>
+        <translation>
+            <numerusform>Plan: the one-sensor plan, the field over the whole sphere for the scalar calibration, %n step.</numerusform>
+            <numerusform>Plan: the one-sensor plan, the field over the whole sphere for the scalar calibration, %n steps.</numerusform>
         </translation>
     </message>
 </context>

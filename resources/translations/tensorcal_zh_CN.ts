@@ -63,12 +63,12 @@
 <context>
     <name>Messages</name>
     <message>
-        <source>{n} complete samples for {p} parameters: at least {min} needed</source>
-        <translation>完整样本 {n} 个，待估参数 {p} 个：至少需要 {min} 个样本</translation>
+        <source>{n} complete {n|sample|samples} for {p} parameters: at least {min} needed</source>
+        <translation>完整样本 {n} 个{n||}，待估参数 {p} 个：至少需要 {min} 个样本</translation>
     </message>
     <message>
-        <source>{n} samples for {p} parameters: at least {min} needed</source>
-        <translation>样本 {n} 个，待估参数 {p} 个：至少需要 {min} 个样本</translation>
+        <source>{n} {n|sample|samples} for {p} parameters: at least {min} needed</source>
+        <translation>样本 {n} 个{n||}，待估参数 {p} 个：至少需要 {min} 个样本</translation>
     </message>
     <message>
         <source>objective i1: I1 of the measured, non-symmetric tensor is 0 on a large set where the tensor is not 0; LM often stalls in these spurious minima (ct converges)</source>
@@ -323,8 +323,8 @@
         <translation>保持静止：{held} / {hold} 秒。{next}</translation>
     </message>
     <message>
-        <source>All {n} steps recorded: open the Calibrate tab.</source>
-        <translation>{n} 步已全部记录，请打开“校正”页。</translation>
+        <source>{n|The one step|All {n} steps} recorded: open the Calibrate tab.</source>
+        <translation>{n||}{n} 步已全部记录，请打开“校正”页。</translation>
     </message>
     <message>
         <source>Enough data: {n} orientations, coverage {coverage} %, quick calibration identifiable (max C_T {ct_before} -&gt; {ct_after} nT/m).</source>
@@ -1890,10 +1890,6 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同（论文�
         <translation>没有样本：请连接设备、打开日志或启动演示。</translation>
     </message>
     <message>
-        <source>None of the %1 samples has every sensor measured: nothing to calibrate.</source>
-        <translation>%1 个样本中没有一个测量了所有传感器：无法校正。</translation>
-    </message>
-    <message>
         <source>Invalid settings: %1</source>
         <translation>设置无效：%1</translation>
     </message>
@@ -1986,10 +1982,6 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同（论文�
         <translation>加载校正</translation>
     </message>
     <message>
-        <source>New data since the last calibration (%1 more samples): press Calibrate to include them.</source>
-        <translation>上次标定后有新数据（新增 %1 个样本）：按“标定”以纳入这些数据。</translation>
-    </message>
-    <message>
         <source>%1: %2</source>
         <translation>%1：%2</translation>
     </message>
@@ -2025,14 +2017,6 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同（论文�
         <source>Finished in %1: %2</source>
         <translation>用时 %1 完成：%2</translation>
     </message>
-    <message>
-        <source>New data since the last calibration (1 more sample): press Calibrate to include it.</source>
-        <translation>自上次校正以来有新数据（多 1 个样本）：按“校正”将其纳入。</translation>
-    </message>
-    <message>
-        <source>New data since the last calibration (%L1 more samples): press Calibrate to include them.</source>
-        <translation>自上次校正以来有新数据（多 %L1 个样本）：按“校正”将其纳入。</translation>
-    </message>
     <message numerus="yes">
         <source>&lt;b&gt;%Ln sample(s)&lt;/b&gt; from %1</source>
         <translation>
@@ -2043,6 +2027,18 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同（论文�
         <source>Starting on %Ln sample(s) ...</source>
         <translation>
             <numerusform>开始处理 %Ln 个样本 ...</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>New data since the last calibration (%Ln more sample(s)): press Calibrate to include them.</source>
+        <translation>
+            <numerusform>自上次校正以来有新数据（多 %Ln 个样本）：按“校正”将其纳入。</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>None of the %Ln sample(s) has every sensor measured: nothing to calibrate.</source>
+        <translation>
+            <numerusform>%Ln 个样本中没有一个测量了所有传感器：无法校正。</numerusform>
         </translation>
     </message>
 </context>
@@ -2065,10 +2061,6 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同（论文�
         <translation>方案</translation>
     </message>
     <message>
-        <source>Objective</source>
-        <translation>目标函数</translation>
-    </message>
-    <message>
         <source>Outcome</source>
         <translation>结果</translation>
     </message>
@@ -2089,52 +2081,8 @@ DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同（论文�
         <translation>正在运行第 %1/%2 个：%3 ...</translation>
     </message>
     <message>
-        <source>C_T
-residual</source>
-        <translation>C_T
-残差</translation>
-    </message>
-    <message>
-        <source>C_T RMS
-after (nT/m)</source>
-        <translation>校正后 C_T
-RMS (nT/m)</translation>
-    </message>
-    <message>
-        <source>C_T max
-after (nT/m)</source>
-        <translation>校正后 C_T
-最大值 (nT/m)</translation>
-    </message>
-    <message>
         <source>Final cost %1 (%2)</source>
         <translation>最终代价 %1（%2）</translation>
-    </message>
-    <message>
-        <source>Largest sd
-of P</source>
-        <translation>P 的
-最大标准差</translation>
-    </message>
-    <message>
-        <source>Largest sd
-of Q (nT)</source>
-        <translation>Q 的最大
-标准差 (nT)</translation>
-    </message>
-    <message>
-        <source>Largest standard deviation of an estimated P entry (dimensionless).</source>
-        <translation>估计的 P 元素中最大的标准差（无量纲）。</translation>
-    </message>
-    <message>
-        <source>Largest standard deviation of an estimated offset Q, in nT.</source>
-        <translation>估计的零偏 Q 中最大的标准差，单位 nT。</translation>
-    </message>
-    <message>
-        <source>Pipeline
-used</source>
-        <translation>所用
-流程</translation>
     </message>
     <message>
         <source>n/d</source>
@@ -2145,10 +2093,6 @@ used</source>
         <translation>C_T 统计相同的方案达到了同一极小点；它们的曲线重合（虚线和点线在上层）。</translation>
     </message>
     <message>
-        <source>Time (ms)</source>
-        <translation>耗时 (ms)</translation>
-    </message>
-    <message>
         <source>per sample</source>
         <translation>逐样本</translation>
     </message>
@@ -2157,18 +2101,8 @@ used</source>
         <translation>张量分量</translation>
     </message>
     <message>
-        <source>Site
-terms</source>
-        <translation>场地
-项</translation>
-    </message>
-    <message>
         <source>The site gradient and temperature terms the case ran with. The cases take Calibrate&apos;s site settings where their objective can carry them.</source>
         <translation>此情形运行时所用的场地梯度与温度项。目标函数能包含场地项的情形沿用“校正”的场地设置。</translation>
-    </message>
-    <message>
-        <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site terms column).</source>
-        <translation>场地项同“校正”：%1；不变量目标函数的情形不含场地项运行（见“场地项”列）。</translation>
     </message>
     <message>
         <source>Paper, Table 1 settings: DA-LM on per-sample C_T</source>
@@ -2217,6 +2151,58 @@ terms</source>
         <translation>
             <numerusform>共 %n 个样本。</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>Pipeline</source>
+        <translation>流程</translation>
+    </message>
+    <message>
+        <source>C_T max,
+RMS (nT/m)</source>
+        <translation>C_T 最大值、
+RMS (nT/m)</translation>
+    </message>
+    <message>
+        <source>Largest sd
+P, Q (nT)</source>
+        <translation>最大标准差
+P、Q (nT)</translation>
+    </message>
+    <message>
+        <source>ms</source>
+        <translation>ms</translation>
+    </message>
+    <message>
+        <source>Site</source>
+        <translation>场地</translation>
+    </message>
+    <message>
+        <source>What the case runs; the cost it reached is in each row's tooltip.</source>
+        <translation>方案所运行的内容；其达到的代价见各行的提示。</translation>
+    </message>
+    <message>
+        <source>The pipeline used, over the objective and the C_T residual (per sample, or the tensor's entries).</source>
+        <translation>所用流程，其下为目标函数与 C_T 残差（逐样本或张量元素）。</translation>
+    </message>
+    <message>
+        <source>Whether the fit is a calibration: a red row is not, whatever its numbers.</source>
+        <translation>拟合是否构成一次校正：红色行不是，无论其数值如何。</translation>
+    </message>
+    <message>
+        <source>C_T after the case's calibration, nT/m: the largest over the samples, and the RMS.</source>
+        <translation>该方案校正后的 C_T（nT/m）：样本中的最大值与 RMS。</translation>
+    </message>
+    <message>
+        <source>Largest standard deviation of an estimated P entry (dimensionless), and of an offset Q (nT).</source>
+        <translation>估计的 P 元素的最大标准差（无量纲），以及零偏 Q 的最大标准差（nT）。</translation>
+    </message>
+    <message>
+        <source>Wall time of the case, in ms.</source>
+        <translation>该方案的耗时，单位 ms。</translation>
+    </message>
+    <message>
+        <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site column).</source>
+        <translation>场地项同“校正”：%1；不变量目标函数的情形不含场地项运行（见“场地”列）。</translation>
     </message>
 </context>
 <context>
@@ -2362,6 +2348,20 @@ terms</source>
         <source>%n orientation(s): %1 held still, %2 swept while turning.</source>
         <translation>
             <numerusform>%n 个姿态：%1 个静止保持，%2 个转动中扫过。</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>One sensor: attitudes over the whole sphere</source>
+        <translation>单传感器：姿态遍及整个球面</translation>
+    </message>
+    <message>
+        <source>A one-sensor log has no gradient tensor: only the scalar calibration (|B| = F) applies, one pass.</source>
+        <translation>单传感器日志没有梯度张量：只适用标量校准（|B| = F），一遍完成。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan: the one-sensor plan, the field over the whole sphere for the scalar calibration, %n step(s).</source>
+        <translation>
+            <numerusform>计划：单传感器计划，标量校准所需的磁场方向遍及整个球面，共 %n 步。</numerusform>
         </translation>
     </message>
 </context>

@@ -11,6 +11,7 @@
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
+#include <QHeaderView>
 #include <QLabel>
 #include <QMenu>
 #include <QMenuBar>
@@ -103,7 +104,7 @@ std::vector<std::pair<QString, QString>> panelTexts(MainWindow& w) {
     add("Compare header", cmp->table()->horizontalHeaderItem(0)->text());
     for (int r = 0; r < cmp->table()->rowCount(); ++r) {
         add("Compare case", cmp->table()->item(r, 0)->text());
-        add("Compare outcome", cmp->table()->item(r, 4)->text());
+        add("Compare outcome", cmp->table()->item(r, 2)->text());
     }
     for (QAction* a : w.toolsMenu()->actions())  // the panels' own menu entries
         if (!a->isSeparator()) add("Tools menu", a->text());
@@ -287,10 +288,39 @@ class TestLanguageSwitch : public QObject {
                      qPrintable(QString("%1 is not Chinese: %2").arg(name, after)));
         }
         QVERIFY(window.grab().save(shotDir() + "/language-compare-zh_CN-1024x700.png"));
+        // In Chinese too the table fits across at 1024 px (its outcome cut at the colon).
+        QVERIFY2(
+            compare->table()->horizontalHeader()->length() <= compare->table()->viewport()->width(),
+            qPrintable(QString("%1 px in %2")
+                           .arg(compare->table()->horizontalHeader()->length())
+                           .arg(compare->table()->viewport()->width())));
+        for (int r = 0; r < compare->table()->rowCount(); ++r)
+            QVERIFY2(!compare->table()->item(r, 2)->text().contains(QChar(0xff1a)),
+                     qPrintable(compare->table()->item(r, 2)->text()));
 
         choose(window, "en");
         const auto back = panelTexts(window);
         for (std::size_t k = 0; k < en.size(); ++k) QCOMPARE(back[k].second, en[k].second);
+
+        // The demo, started in English: Calibrate's data label names it in each language
+        // chosen after (the session's source, which files record, keeps the English name).
+        QTemporaryDir journal;
+        window.acquisition()->setJournalDirectory(journal.path());
+        window.acquisition()->setReplaceGuard([](const QString&) { return true; });
+        window.acquisition()->startDemo();
+        auto* data = window.calibration()->findChild<QLabel*>("dataLabel");
+        QVERIFY(data);
+        const QString demo_en = "from Demo: simulated array, paper Table 1 errors";
+        QTRY_VERIFY2(data->text().contains(demo_en), qPrintable(data->text()));
+        choose(window, "zh_CN");
+        QTRY_VERIFY2(data->text().contains(QString::fromUtf8("演示：模拟阵列，论文表 1 误差")),
+                     qPrintable(data->text()));
+        QVERIFY2(!data->text().contains("Demo") && !data->text().contains("from"),
+                 qPrintable(data->text()));
+        QVERIFY(window.session()->source().startsWith("Demo: simulated array"));
+        choose(window, "en");
+        QTRY_VERIFY2(data->text().contains(demo_en), qPrintable(data->text()));
+        window.acquisition()->stopSource();
     }
 };
 

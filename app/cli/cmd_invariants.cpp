@@ -437,7 +437,8 @@ int run(const InvariantsArgs& a) {
         std::fwrite(out.data(), 1, out.size(), stdout);
         return kOk;
     }
-    std::printf("log: %s, %zu rows, %zu complete samples%s\n", a.log.c_str(), rows, samples,
+    std::printf("log: %s, %zu %s, %zu complete %s%s\n", a.log.c_str(), rows,
+                rows == 1 ? "row" : "rows", samples, samples == 1 ? "sample" : "samples",
                 two_pass ? " (two-pass, paired by step)" : "");
     std::printf("calibration: %s\n", a.cal.empty() ? "none (raw readings)" : a.cal.c_str());
     std::printf("%-14s %12s %12s %12s %12s %12s %12s\n", "", "mean", "sd", "min", "max", "p50",

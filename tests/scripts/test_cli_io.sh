@@ -44,6 +44,12 @@ expect 0 "$bin" invariants "$work/r.csv" --cal "$work/rt.json"
 contains "two-pass, paired by step"
 contains "720 rows, 360 complete samples"
 le "$(ct 4)" 5 "two-pass corrected max C_T (noise 0.05 nT over 0.2 m)"
+# One row: counted in the singular.
+head -n "$(grep -n '^t,' "$work/p.csv" | cut -d: -f1)" "$work/p.csv" >"$work/one.csv"
+grep -v '^#' "$work/p.csv" | sed -n 2p >>"$work/one.csv"
+expect 0 "$bin" invariants "$work/one.csv"
+contains "1 row, 1 complete sample"
+grep -q "complete samples" "$work/out" && fail "one sample counted as 'samples'"
 
 # Bad input: exit 2 and the reader's message naming file and line.
 while IFS=$'\t' read -r file message; do

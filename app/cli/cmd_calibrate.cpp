@@ -10,6 +10,7 @@
 #include "tensorcal/calibration.h"
 #include "tensorcal/calibration_file.h"
 #include "tensorcal/data_preparation.h"
+#include "tensorcal/geomag.h"
 #include "tensorcal/log_io.h"
 #include "tensorcal/message.h"
 #include "tensorcal/site_gradient.h"
@@ -30,7 +31,7 @@ struct CalibrateArgs {
     bool site_gradient = false;
     std::string attitude = "auto", temperature = "none";
     double min_temp_span_C = SiteFitOptions{}.min_temp_span_C;
-    std::string window;
+    std::string window, igrf;
     std::vector<std::string> exclude;
     bool exclude_moving = false, skip_bad_rows = false;
 };
@@ -150,12 +151,21 @@ void printSummary(const CalibrationResult& r) {
     }
     if (r.field) {
         // The F the fit used, as data (also "field" in the calibration file).
-        const char* why = r.field->source == FieldSource::Given       ? "given by --field"
-                          : r.field->source == FieldSource::Reference ? "mean of the f_ref column"
-                                                                      : "fitted ellipsoid's "
-                                                                        "geometric-mean radius";
+        const char* why =
+            r.field->source == FieldSource::Given       ? "given by --field"
+            : r.field->source == FieldSource::Reference ? "mean of the f_ref column"
+            : r.field->source == FieldSource::Igrf
+                ? "IGRF-14, the main field only: local and crustal fields are not in it"
+                : "fitted ellipsoid's geometric-mean radius";
         std::cout << "  field F = " << std::setprecision(8) << r.field->F_nT << " nT (source "
                   << toString(r.field->source) << ": " << why << ")\n";
+        if (const auto& q = r.field->igrf) {
+            const IgrfResult g = igrfField(*q);
+            std::cout << "  IGRF-14 at " << std::setprecision(10) << q->lat_deg << " deg, "
+                      << q->lon_deg << " deg, " << q->alt_m << " m (WGS84) on " << igrfDateText(*q)
+                      << ": north " << std::setprecision(7) << g.north_nT << ", east " << g.east_nT
+                      << ", down " << g.down_nT << " nT\n";
+        }
     }
     std::cout << "  parameter          value            sd\n";
     for (const Parameter& p : r.parameters)
@@ -232,6 +242,15 @@ int run(const CalibrateArgs& a) {
             return kUsage;
         }
         o.field_nT = a.field_nT;
+    }
+    if (!a.igrf.empty()) {
+        IgrfQuery q;
+        std::string why;
+        if (!parseIgrfQuery(a.igrf, &q, &why)) {
+            std::cerr << "calibrate: --igrf '" << a.igrf << "': " << why << "\n";
+            return kBadInput;
+        }
+        o.field_igrf = q;
     }
     std::string why;
     if (!o.isValid(&why)) {
@@ -368,7 +387,12 @@ const CommandRegistration kCalibrate(20, [](CLI::App& root, int& exit_code) {
         ->capture_default_str();
     cmd->add_option("--lm-iterations", args->lm_iterations, "LM iteration limit")
         ->capture_default_str();
-    cmd->add_option("--field", args->field_nT, "total field F in nT (scalar/full models)");
+    auto* field =
+        cmd->add_option("--field", args->field_nT, "total field F in nT (scalar/full models)");
+    cmd->add_option("--igrf", args->igrf,
+                    "LAT,LON,ALT_M,YYYY-MM-DD: F = |B| of IGRF-14 at that place (geodetic WGS84 "
+                    "degrees, metres above the ellipsoid) and date (scalar/full models)")
+        ->excludes(field);
     cmd->add_option("--sensor", args->sensor, "scalar model: sensor to calibrate (1-based)")
         ->capture_default_str();
     cmd->add_option("--threads", args->threads, "DA threads, 0 = all cores (same result)")

@@ -570,6 +570,18 @@
         <source>stopped: converged</source>
         <translation>stopped: converged</translation>
     </message>
+    <message>
+        <source>the date {date} is outside IGRF-14 ({first} to {last}): the model is not extrapolated</source>
+        <translation>the date {date} is outside IGRF-14 ({first} to {last}): the model is not extrapolated</translation>
+    </message>
+    <message>
+        <source>latitude {lat} is outside -90 to 90 degrees</source>
+        <translation>latitude {lat} is outside -90 to 90 degrees</translation>
+    </message>
+    <message>
+        <source>height {alt} is outside -100 km to 1000 km above the WGS84 ellipsoid</source>
+        <translation>height {alt} is outside -100 km to 1000 km above the WGS84 ellipsoid</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>
@@ -3306,6 +3318,14 @@ P, Q (nT)</translation>
     <message>
         <source>Total field F = %1 nT, source: %2</source>
         <translation>Total field F = %1 nT, source: %2</translation>
+    </message>
+    <message>
+        <source>IGRF-14 at the place and date given (--igrf)</source>
+        <translation>IGRF-14 at the place and date given (--igrf)</translation>
+    </message>
+    <message>
+        <source>Total field F = %1 nT, source: IGRF-14 at %2 deg, %3 deg, %4 m above the WGS84 ellipsoid on %5 (the main field only)</source>
+        <translation>Total field F = %1 nT, source: IGRF-14 at %2 deg, %3 deg, %4 m above the WGS84 ellipsoid on %5 (the main field only)</translation>
     </message>
 </context>
 </TS>

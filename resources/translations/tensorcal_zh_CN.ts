@@ -570,6 +570,18 @@
         <source>stopped: converged</source>
         <translation>已停止：已收敛</translation>
     </message>
+    <message>
+        <source>the date {date} is outside IGRF-14 ({first} to {last}): the model is not extrapolated</source>
+        <translation>日期 {date} 超出 IGRF-14 的范围（{first} 至 {last}）：模型不外推</translation>
+    </message>
+    <message>
+        <source>latitude {lat} is outside -90 to 90 degrees</source>
+        <translation>纬度 {lat} 超出 -90 至 90 度</translation>
+    </message>
+    <message>
+        <source>height {alt} is outside -100 km to 1000 km above the WGS84 ellipsoid</source>
+        <translation>高度 {alt} 超出 WGS84 椭球面以上 -100 km 至 1000 km 的范围</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>
@@ -3482,6 +3494,14 @@ Needs a temp_C (or temp1_C..temp4_C) column and a span of at least 2 °C (a warm
     <message>
         <source>Total field F = %1 nT, source: %2</source>
         <translation>总场 F = %1 nT，来源：%2</translation>
+    </message>
+    <message>
+        <source>IGRF-14 at the place and date given (--igrf)</source>
+        <translation>给定地点和日期的 IGRF-14（--igrf）</translation>
+    </message>
+    <message>
+        <source>Total field F = %1 nT, source: IGRF-14 at %2 deg, %3 deg, %4 m above the WGS84 ellipsoid on %5 (the main field only)</source>
+        <translation>总场 F = %1 nT，来源：IGRF-14，位置 %2 度、%3 度，WGS84 椭球面以上 %4 m，日期 %5（仅主磁场）</translation>
     </message>
 </context>
 </TS>

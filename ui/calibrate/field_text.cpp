@@ -36,12 +36,23 @@ QString fieldSourceText(FieldSource source) {
                 "FieldText",
                 "the fitted ellipsoid's geometric-mean radius (no field given: the absolute "
                 "scale is not determined)");
+        case FieldSource::Igrf:
+            return QCoreApplication::translate("FieldText",
+                                               "IGRF-14 at the place and date given (--igrf)");
     }
     return {};
 }
 
 QString fieldUsedText(const CalibrationResult& r) {
     if (!r.field) return {};
+    if (const auto& q = r.field->igrf)
+        return QCoreApplication::translate(
+                   "FieldText",
+                   "Total field F = %1 nT, source: IGRF-14 at %2 deg, %3 deg, %4 m "
+                   "above the WGS84 ellipsoid on %5 (the main field only)")
+            .arg(QString::number(r.field->F_nT, 'f', 1), QString::number(q->lat_deg, 'g', 8),
+                 QString::number(q->lon_deg, 'g', 8), QString::number(q->alt_m, 'g', 8),
+                 QString::fromStdString(igrfDateText(*q)));
     return QCoreApplication::translate("FieldText", "Total field F = %1 nT, source: %2")
         .arg(QString::number(r.field->F_nT, 'f', 1), fieldSourceText(r.field->source));
 }

@@ -410,6 +410,15 @@ const Entry kTable[] = {
      QT_TRANSLATE_NOOP("Messages",
                        "the calibration has a site gradient but this log has no attitudes: C_T "
                        "after includes the site's own gradient")},
+    {MessageCode::GeomagDateOutOfRange,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the date {date} is outside IGRF-14 ({first} to {last}): the model is "
+                       "not extrapolated")},
+    {MessageCode::GeomagLatitudeOutOfRange,
+     QT_TRANSLATE_NOOP("Messages", "latitude {lat} is outside -90 to 90 degrees")},
+    {MessageCode::GeomagAltitudeOutOfRange,
+     QT_TRANSLATE_NOOP("Messages",
+                       "height {alt} is outside -100 km to 1000 km above the WGS84 ellipsoid")},
     {MessageCode::ExportNotIdentifiable,
      QT_TRANSLATE_NOOP("Messages",
                        "{file} is marked not identifiable: the data did not determine this "

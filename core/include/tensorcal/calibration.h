@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tensorcal/dataset.h"
+#include "tensorcal/geomag.h"
 #include "tensorcal/geometry.h"
 #include "tensorcal/message.h"
 #include "tensorcal/model.h"
@@ -109,6 +110,9 @@ struct CalibrationOptions {
     // Total field for the scalar and full models; unset = per-sample f_ref when given, else
     // the median of |B| of the reference sensor (absolute scale then not determined).
     std::optional<double> field_nT;
+    // Or F = |B| of IGRF-14 at a place and date (geomag.h); exclusive with field_nT. A query
+    // outside the model fails the calibration with BadInput.
+    std::optional<IgrfQuery> field_igrf;
     DragonflyOptions da;
     LmOptions lm;
     int threads = 0;  // 0 = hardware concurrency; results do not depend on it
@@ -139,14 +143,16 @@ enum class FieldSource {
     Given,      // CalibrationOptions::field_nT (the CLI's --field)
     Reference,  // the log's per-sample f_ref column
     Ellipsoid,  // the fitted ellipsoid's geometric-mean radius (det P = 1; no absolute scale)
+    Igrf,       // IGRF-14 at CalibrationOptions::field_igrf (the CLI's --igrf)
 };
-const char* toString(FieldSource s);  // "given", "f_ref", "ellipsoid"
+const char* toString(FieldSource s);  // "given", "f_ref", "ellipsoid", "igrf"
 bool parseFieldSource(const std::string& text, FieldSource* out);
 
 // The F a scalar fit used: the value given, the f_ref column's mean, or the fitted radius.
 struct FieldUsed {
     FieldSource source = FieldSource::Given;
     double F_nT = 0.0;
+    std::optional<IgrfQuery> igrf = std::nullopt;  // the place and date, source Igrf only
 };
 
 struct ResidualStats {

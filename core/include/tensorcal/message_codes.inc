@@ -335,6 +335,15 @@ TENSORCAL_MESSAGE(SiteGradientNotRemoved, "site_gradient_not_removed", Severity:
                   "the calibration has a site gradient but this log has no attitudes: C_T after "
                   "includes the site's own gradient")
 
+// --- geomagnetic reference field (IGRF-14, core/include/tensorcal/geomag.h) ----------------
+TENSORCAL_MESSAGE(GeomagDateOutOfRange, "geomag_date_out_of_range", Severity::Error,
+                  "the date {date} is outside IGRF-14 ({first} to {last}): the model is not "
+                  "extrapolated")
+TENSORCAL_MESSAGE(GeomagLatitudeOutOfRange, "geomag_latitude_out_of_range", Severity::Error,
+                  "latitude {lat} is outside -90 to 90 degrees")
+TENSORCAL_MESSAGE(GeomagAltitudeOutOfRange, "geomag_altitude_out_of_range", Severity::Error,
+                  "height {alt} is outside -100 km to 1000 km above the WGS84 ellipsoid")
+
 // --- exports (calibration export, Geosoft XYZ) ---------------------------------------------
 TENSORCAL_MESSAGE(ExportNotIdentifiable, "export_not_identifiable", Severity::Warning,
                   "{file} is marked not identifiable: the data did not determine this "

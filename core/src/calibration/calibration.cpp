@@ -150,6 +150,7 @@ bool CalibrationOptions::isValid(std::string* why) const {
         if (!std::isfinite(t) || t < 0.0) return fail("LM tolerances must be finite and >= 0");
     if (threads < 0 || threads > 1024) return fail("threads must be in [0, 1024]");
     if (field_nT && !finitePositive(*field_nT)) return fail("field_nT must be > 0");
+    if (field_nT && field_igrf) return fail("the total field comes from field_nT or field_igrf");
     if (model == ModelKind::Paper && objective == Objective::Scalar)
         return fail("objective 'scalar' needs the scalar or full model");
     if (model != ModelKind::Paper && objective && *objective != Objective::Scalar)
@@ -205,12 +206,15 @@ const char* toString(FieldSource s) {
             return "f_ref";
         case FieldSource::Ellipsoid:
             return "ellipsoid";
+        case FieldSource::Igrf:
+            return "igrf";
     }
     return "?";
 }
 
 bool parseFieldSource(const std::string& text, FieldSource* out) {
-    for (FieldSource s : {FieldSource::Given, FieldSource::Reference, FieldSource::Ellipsoid})
+    for (FieldSource s :
+         {FieldSource::Given, FieldSource::Reference, FieldSource::Ellipsoid, FieldSource::Igrf})
         if (text == toString(s)) {
             *out = s;
             return true;
@@ -275,6 +279,14 @@ CalibrationResult calibrate(const CalibrationData& data, const CalibrationOption
             st = Status::error(StatusCode::BadInput, "options: " + why);
         else
             st = validateData(data, options);
+        // --igrf: F from the model, then the fit runs as with a given F and says where F came from.
+        CalibrationOptions o = options;
+        const bool igrf = o.field_igrf && o.model != ModelKind::Paper;
+        if (st.ok() && igrf) {
+            const IgrfResult g = igrfField(*o.field_igrf);
+            st = g.status;
+            o.field_nT = g.total_nT;
+        }
         if (!st.ok()) {
             res.status = st;
             res.outcome = CalibrationOutcome::Failed;
@@ -282,16 +294,20 @@ CalibrationResult calibrate(const CalibrationData& data, const CalibrationOption
             res.pipeline_requested = options.pipeline;
             return res;
         }
-        switch (options.model) {
+        switch (o.model) {
             case ModelKind::Paper:
-                res = detail::calibratePaper(data, options);
+                res = detail::calibratePaper(data, o);
                 break;
             case ModelKind::Scalar:
-                res = detail::calibrateScalar(data, options);
+                res = detail::calibrateScalar(data, o);
                 break;
             case ModelKind::Full:
-                res = detail::calibrateFull(data, options);
+                res = detail::calibrateFull(data, o);
                 break;
+        }
+        if (igrf && res.field) {
+            res.field->source = FieldSource::Igrf;
+            res.field->igrf = options.field_igrf;
         }
         res.samples = static_cast<int>(data.measured_nT.size());
         if (options.model != ModelKind::Scalar) fillInvariantStats(data, res);

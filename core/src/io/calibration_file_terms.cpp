@@ -121,7 +121,15 @@ void writeSensorTemperature(json& o, const CalibrationFile& f, std::size_t i) {
 }
 
 void writeSiteAndTemperature(json& j, const CalibrationFile& f) {
-    if (f.field) j["field"] = {{"source", toString(f.field->source)}, {"F_nT", num(f.field->F_nT)}};
+    if (f.field) {
+        j["field"] = {{"source", toString(f.field->source)}, {"F_nT", num(f.field->F_nT)}};
+        if (const auto& q = f.field->igrf)
+            j["field"]["igrf"] = {{"model", "IGRF-14"},
+                                  {"lat_deg", num(q->lat_deg)},
+                                  {"lon_deg", num(q->lon_deg)},
+                                  {"alt_m", num(q->alt_m)},
+                                  {"date", igrfDateText(*q)}};
+    }
     if (f.site_gradient) {
         j["site_gradient_nT_m"] = mat(f.site_gradient->G_lab_nT_m);
         j["site_gradient_sd_nT_m"] = mat(f.site_gradient->sd_nT_m);
@@ -137,6 +145,28 @@ void writeSiteAndTemperature(json& j, const CalibrationFile& f) {
     }
 }
 
+namespace {
+
+// field.igrf of a field whose source is igrf: the place and date IGRF-14 was evaluated at.
+IgrfQuery readIgrfPlace(const json& fj) {
+    const json& g = field(fj, "igrf", "field.");
+    if (!g.is_object())
+        throw Bad("field.igrf must be an object with lat_deg, lon_deg, alt_m, date");
+    IgrfQuery q;
+    q.lat_deg = getNum(field(g, "lat_deg", "field.igrf."), "field.igrf.lat_deg", false);
+    q.lon_deg = getNum(field(g, "lon_deg", "field.igrf."), "field.igrf.lon_deg", false);
+    q.alt_m = getNum(field(g, "alt_m", "field.igrf."), "field.igrf.alt_m", false);
+    if (q.lat_deg < -90.0 || q.lat_deg > 90.0)
+        throw Bad("field.igrf.lat_deg must be in -90..90 degrees");
+    const json& date = field(g, "date", "field.igrf.");
+    std::string why;
+    if (!date.is_string() || !parseIgrfDate(date.get<std::string>(), &q, &why))
+        throw Bad("field.igrf.date: " + (date.is_string() ? why : "must be a YYYY-MM-DD string"));
+    return q;
+}
+
+}  // namespace
+
 void readSiteAndTemperature(const json& j, const json& sensors, CalibrationFile& f) {
     const int n = f.geometry.sensorCount();
     if (j.contains("field") && !j["field"].is_null()) {
@@ -145,9 +175,10 @@ void readSiteAndTemperature(const json& j, const json& sensors, CalibrationFile&
         FieldUsed used;
         const std::string source = getString(fj, "source");
         if (!parseFieldSource(source, &used.source))
-            throw Bad("field.source '" + source + "' is not given, f_ref or ellipsoid");
+            throw Bad("field.source '" + source + "' is not given, f_ref, ellipsoid or igrf");
         used.F_nT = getNum(field(fj, "F_nT", "field."), "field.F_nT", false);
         if (!(used.F_nT > 0.0)) throw Bad("field.F_nT must be positive");
+        if (used.source == FieldSource::Igrf) used.igrf = readIgrfPlace(fj);
         f.field = used;
     }
     if (j.contains("site_gradient_nT_m") && !j["site_gradient_nT_m"].is_null()) {

@@ -95,3 +95,62 @@ TEST(CalibrationFileField, BadFieldIsRefusedNamingTheKey) {
     EXPECT_NE(negative.status.message.find("field.F_nT must be positive"), std::string::npos)
         << negative.status.message;
 }
+
+TEST(CalibrationFileField, IgrfPlaceAndDateRoundTrip) {
+    CalibrationResult r = scalarResult(FieldSource::Igrf, 49876.25);
+    IgrfQuery q;
+    q.lat_deg = 52.5163;
+    q.lon_deg = -13.3238;
+    q.alt_m = 40.5;
+    q.year = 2026;
+    q.month = 2;
+    q.day = 28;
+    r.field->igrf = q;
+    const std::string path = fileName("igrf.json");
+    ASSERT_TRUE(writeCalibrationFile(path, r, singleProvenance()).ok());
+    const CalibrationFileResult back = readCalibrationFile(path);
+    ASSERT_TRUE(back.status.ok()) << back.status.message;
+    ASSERT_TRUE(back.file.field.has_value());
+    EXPECT_EQ(back.file.field->source, FieldSource::Igrf);
+    EXPECT_DOUBLE_EQ(back.file.field->F_nT, 49876.25);
+    ASSERT_TRUE(back.file.field->igrf.has_value());
+    EXPECT_EQ(*back.file.field->igrf, q);
+    const std::string text = calibrationFileText(makeCalibrationFile(r, singleProvenance()));
+    EXPECT_NE(text.find("\"source\": \"igrf\""), std::string::npos) << text;
+    EXPECT_NE(text.find("\"date\": \"2026-02-28\""), std::string::npos) << text;
+    EXPECT_NE(text.find("\"model\": \"IGRF-14\""), std::string::npos) << text;
+}
+
+TEST(CalibrationFileField, BadIgrfPlaceIsRefusedNamingTheKey) {
+    CalibrationResult r = scalarResult(FieldSource::Igrf, 49876.25);
+    IgrfQuery q;
+    q.lat_deg = 52.5;
+    q.year = 2026;
+    r.field->igrf = q;
+    const std::string good = calibrationFileText(makeCalibrationFile(r, singleProvenance()));
+    const auto refused = [&](const std::string& from, const std::string& to) {
+        std::string t = good;
+        const auto at = t.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        if (at != std::string::npos) t.replace(at, from.size(), to);
+        return parseCalibrationFile(t, "c.json").status;
+    };
+    Status s = refused("\"date\": \"2026-01-01\"", "\"date\": \"2026-02-30\"");
+    EXPECT_EQ(s.code, StatusCode::BadInput);
+    EXPECT_NE(s.message.find("c.json: field.igrf.date: date '2026-02-30' does not exist"),
+              std::string::npos)
+        << s.message;
+    s = refused("\"lat_deg\": 52.5", "\"lat_deg\": 152.5");
+    EXPECT_NE(s.message.find("field.igrf.lat_deg must be in -90..90"), std::string::npos)
+        << s.message;
+    s = refused("\"date\": \"2026-01-01\"", "\"date\": 2026");
+    EXPECT_NE(s.message.find("field.igrf.date: must be a YYYY-MM-DD string"), std::string::npos)
+        << s.message;
+    // A source igrf without its place is refused: the file would not say where F came from.
+    const auto at = good.find("\"igrf\": {");
+    ASSERT_NE(at, std::string::npos);
+    std::string t = good;
+    t.replace(at, 6, "\"place\"");
+    s = parseCalibrationFile(t, "d.json").status;
+    EXPECT_NE(s.message.find("missing field field.igrf"), std::string::npos) << s.message;
+}

@@ -99,6 +99,53 @@ TEST(CalibrationField, EllipsoidRadiusIsFZeroOverTheCubeRootOfDetP) {
     expectSeries(r, d, kF0_nT / k);
 }
 
+// --igrf: F is IGRF-14's |B| at the place and date (igrfField, tested against NOAA in
+// test_igrf), and |P b + Q| = F scales: P = P_true F / F0, Q = Q_true F / F0.
+TEST(CalibrationField, IgrfFieldIsTheModelsTotalAndScalesTheFit) {
+    const CalibrationData d = sphereData(300);
+    CalibrationOptions o = scalarOptions();
+    IgrfQuery q;
+    q.lat_deg = -33.87;
+    q.lon_deg = 151.21;
+    q.alt_m = 30.0;
+    q.year = 2027;
+    q.month = 7;
+    q.day = 1;
+    o.field_igrf = q;
+    const double F = igrfField(q).total_nT;
+    ASSERT_GT(F, 50000.0);  // Sydney: about 57 000 nT
+    const CalibrationResult r = calibrate(d, o);
+    ASSERT_TRUE(r.field.has_value()) << r.status.message;
+    EXPECT_EQ(r.field->source, FieldSource::Igrf);
+    EXPECT_DOUBLE_EQ(r.field->F_nT, F);
+    ASSERT_TRUE(r.field->igrf.has_value());
+    EXPECT_EQ(*r.field->igrf, q);
+    EXPECT_EQ(r.outcome, CalibrationOutcome::Calibrated);
+    EXPECT_LT((r.correction.sensors[0].P - trueP() * (F / kF0_nT)).cwiseAbs().maxCoeff(), 1e-8);
+    EXPECT_LT((r.correction.sensors[0].Q_nT - kTrueQ_nT * (F / kF0_nT)).cwiseAbs().maxCoeff(),
+              1e-4);
+}
+
+TEST(CalibrationField, IgrfOutsideTheModelOrWithAGivenFieldFails) {
+    const CalibrationData d = sphereData(300);
+    CalibrationOptions o = scalarOptions();
+    IgrfQuery q;
+    q.year = 2031;
+    o.field_igrf = q;
+    CalibrationResult r = calibrate(d, o);
+    EXPECT_EQ(r.outcome, CalibrationOutcome::Failed);
+    EXPECT_EQ(r.status.code, StatusCode::BadInput);
+    ASSERT_TRUE(r.status.detail.has_value());
+    EXPECT_EQ(r.status.detail->code, MessageCode::GeomagDateOutOfRange);
+    EXPECT_TRUE(r.parameters.empty());
+    o.field_igrf->year = 2026;
+    o.field_nT = 50000.0;
+    r = calibrate(d, o);
+    EXPECT_EQ(r.status.code, StatusCode::BadInput);
+    EXPECT_NE(r.status.message.find("field_nT or field_igrf"), std::string::npos)
+        << r.status.message;
+}
+
 TEST(CalibrationField, FullModelHasTheReferenceSensorsSeries) {
     const SimulationResult sim = testing::simulateRandomDraw(300, 9);
     const CalibrationData d = testing::calibrationData(sim);
@@ -115,7 +162,8 @@ TEST(CalibrationField, FullModelHasTheReferenceSensorsSeries) {
 }
 
 TEST(CalibrationField, SourceNamesParseBack) {
-    for (FieldSource s : {FieldSource::Given, FieldSource::Reference, FieldSource::Ellipsoid}) {
+    for (FieldSource s :
+         {FieldSource::Given, FieldSource::Reference, FieldSource::Ellipsoid, FieldSource::Igrf}) {
         FieldSource back = FieldSource::Given;
         EXPECT_TRUE(parseFieldSource(toString(s), &back));
         EXPECT_EQ(back, s);

@@ -3218,6 +3218,57 @@ P、Q (nT)</translation>
     </message>
 </context>
 <context>
+    <name>tensorcal::ui::FieldSettingsBox</name>
+    <message>
+        <source>Total field F (scalar and full models)</source>
+        <translation>总场 F（标量与完整模型）</translation>
+    </message>
+    <message>
+        <source>From the data (f_ref column, else the ellipsoid)</source>
+        <translation>来自数据（f_ref 列，否则取椭球）</translation>
+    </message>
+    <message>
+        <source>Given</source>
+        <translation>给定</translation>
+    </message>
+    <message>
+        <source>IGRF-14 at a place and date</source>
+        <translation>指定地点和日期的 IGRF-14</translation>
+    </message>
+    <message>
+        <source>The total field |P B + Q| = F the scalar fit aims at.
+From the data: the log&apos;s f_ref column, else the fitted ellipsoid&apos;s mean radius (no absolute scale).
+IGRF-14: the main field at the place and date (WGS84); steel and crustal fields indoors can differ from it by hundreds of nT.</source>
+        <translation>标量拟合的目标总场 |P B + Q| = F。
+来自数据：日志的 f_ref 列，否则取拟合椭球的平均半径（无绝对标度）。
+IGRF-14：该地点和日期的主磁场（WGS84）；室内钢材与地壳磁场可与之相差数百 nT。</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>来源</translation>
+    </message>
+    <message>
+        <source>F (nT)</source>
+        <translation>F（nT）</translation>
+    </message>
+    <message>
+        <source>Latitude (°, north +)</source>
+        <translation>纬度（°，北为正）</translation>
+    </message>
+    <message>
+        <source>Longitude (°, east +)</source>
+        <translation>经度（°，东为正）</translation>
+    </message>
+    <message>
+        <source>Height above the WGS84 ellipsoid (m)</source>
+        <translation>WGS84 椭球面以上高度（m）</translation>
+    </message>
+    <message>
+        <source>Date (UTC)</source>
+        <translation>日期（UTC）</translation>
+    </message>
+</context>
+<context>
     <name>tensorcal::ui::SiteSettingsBox</name>
     <message>
         <source>Site</source>

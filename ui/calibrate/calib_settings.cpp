@@ -13,6 +13,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "calibrate/field_settings.h"
 #include "calibrate/site_settings.h"
 #include "text/retranslate.h"
 
@@ -85,6 +86,9 @@ CalibSettingsWidget::CalibSettingsWidget(QWidget* parent) : QWidget(parent) {
            "harder to identify; the verdict will say so."));
     model_form->addRow(uniform_);
     layout->addWidget(model_box);
+    field_ = new FieldSettingsBox(this);
+    layout->addWidget(field_);
+    connect(field_, &FieldSettingsBox::changed, this, &CalibSettingsWidget::changed);
     site_ = new SiteSettingsBox(this);
     layout->addWidget(site_);
     connect(site_, &SiteSettingsBox::changed, this, &CalibSettingsWidget::changed);
@@ -216,6 +220,7 @@ CalibrationOptions CalibSettingsWidget::options() const {
     o.lm.max_iterations = lm_iterations_->value();
     o.loss = static_cast<RobustLoss>(loss_->currentData().toInt());
     o.validation_folds = folds_->value() < 2 ? 0 : folds_->value();
+    field_->apply(&o);
     return o;
 }
 
@@ -233,6 +238,7 @@ void CalibSettingsWidget::setOptions(const CalibrationOptions& o) {
     lm_iterations_->setValue(o.lm.max_iterations);
     loss_->setCurrentIndex(comboIndexOf(loss_, int(o.loss)));
     folds_->setValue(o.validation_folds < 2 ? 1 : std::min(o.validation_folds, folds_->maximum()));
+    if (field_) field_->setOptions(o);
     updateEnabled();
 }
 
@@ -294,6 +300,7 @@ void CalibSettingsWidget::load(QSettings& s) {
         o.loss = loss;
     o.validation_folds = s.value("solver/validation_folds", o.validation_folds).toInt();
     setOptions(o);
+    field_->load(s);
     site_->load(s);
 }
 
@@ -312,6 +319,7 @@ void CalibSettingsWidget::save(QSettings& s) const {
     s.setValue("solver/lm_iterations", o.lm.max_iterations);
     s.setValue("solver/loss", toString(o.loss));
     s.setValue("solver/validation_folds", o.validation_folds);
+    field_->save(s);
     site_->save(s);
 }
 

@@ -15,6 +15,7 @@ class QSettings;
 
 namespace tensorcal::ui {
 
+class FieldSettingsBox;
 class SiteSettingsBox;
 
 class CalibSettingsWidget : public QWidget {
@@ -29,6 +30,7 @@ class CalibSettingsWidget : public QWidget {
     // The site terms (site_settings.h): the site gradient, attitudes, temperature term.
     SiteFitOptions siteOptions() const;
     SiteSettingsBox* site() const { return site_; }
+    FieldSettingsBox* field() const { return field_; }
 
     void load(QSettings& settings);  // group "solver/"
     void save(QSettings& settings) const;
@@ -53,6 +55,7 @@ class CalibSettingsWidget : public QWidget {
     QSpinBox* lm_iterations_ = nullptr;
     QComboBox* loss_ = nullptr;
     QSpinBox* folds_ = nullptr;  // 1 shows "Off" (no validation)
+    FieldSettingsBox* field_ = nullptr;
     SiteSettingsBox* site_ = nullptr;
 };
 

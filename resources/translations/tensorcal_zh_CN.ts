@@ -3224,15 +3224,15 @@ P、Q (nT)</translation>
         <translation>总场 F（标量与完整模型）</translation>
     </message>
     <message>
-        <source>From the data (f_ref column, else the ellipsoid)</source>
-        <translation>来自数据（f_ref 列，否则取椭球）</translation>
+        <source>From the data (f_ref, else the ellipsoid)</source>
+        <translation>来自数据（f_ref，否则取椭球）</translation>
     </message>
     <message>
         <source>Given</source>
         <translation>给定</translation>
     </message>
     <message>
-        <source>IGRF-14 at a place and date</source>
+        <source>IGRF-14 (place, date)</source>
         <translation>指定地点和日期的 IGRF-14</translation>
     </message>
     <message>
@@ -3252,16 +3252,16 @@ IGRF-14：该地点和日期的主磁场（WGS84）；室内钢材与地壳磁�
         <translation>F（nT）</translation>
     </message>
     <message>
-        <source>Latitude (°, north +)</source>
-        <translation>纬度（°，北为正）</translation>
+        <source>Latitude (°N)</source>
+        <translation>纬度（°N）</translation>
     </message>
     <message>
-        <source>Longitude (°, east +)</source>
-        <translation>经度（°，东为正）</translation>
+        <source>Longitude (°E)</source>
+        <translation>经度（°E）</translation>
     </message>
     <message>
-        <source>Height above the WGS84 ellipsoid (m)</source>
-        <translation>WGS84 椭球面以上高度（m）</translation>
+        <source>Height (m, WGS84)</source>
+        <translation>高度（m，WGS84）</translation>
     </message>
     <message>
         <source>Date (UTC)</source>

@@ -54,9 +54,9 @@ FieldSettingsBox::FieldSettingsBox(QWidget* parent) : QGroupBox(parent) {
     form->addRow(date_label, date_);
     onLanguageChange(this, [=, this] {
         setTitle(tr("Total field F (scalar and full models)"));
-        source_->setItemText(FromData, tr("From the data (f_ref column, else the ellipsoid)"));
+        source_->setItemText(FromData, tr("From the data (f_ref, else the ellipsoid)"));
         source_->setItemText(Given, tr("Given"));
-        source_->setItemText(Igrf, tr("IGRF-14 at a place and date"));
+        source_->setItemText(Igrf, tr("IGRF-14 (place, date)"));
         source_->setToolTip(
             tr("The total field |P B + Q| = F the scalar fit aims at.\nFrom the data: the log's "
                "f_ref column, else the fitted ellipsoid's mean radius (no absolute scale).\n"
@@ -64,9 +64,9 @@ FieldSettingsBox::FieldSettingsBox(QWidget* parent) : QGroupBox(parent) {
                "indoors can differ from it by hundreds of nT."));
         source_label->setText(tr("Source"));
         field_label->setText(tr("F (nT)"));
-        lat_label->setText(tr("Latitude (°, north +)"));
-        lon_label->setText(tr("Longitude (°, east +)"));
-        alt_label->setText(tr("Height above the WGS84 ellipsoid (m)"));
+        lat_label->setText(tr("Latitude (°N)"));
+        lon_label->setText(tr("Longitude (°E)"));
+        alt_label->setText(tr("Height (m, WGS84)"));
         date_label->setText(tr("Date (UTC)"));
     });
     updateEnabled();

@@ -570,6 +570,18 @@
         <source>stopped: converged</source>
         <translation>已停止：已收敛</translation>
     </message>
+    <message>
+        <source>the date {date} is outside IGRF-14 ({first} to {last}): the model is not extrapolated</source>
+        <translation>日期 {date} 超出 IGRF-14 的范围（{first} 至 {last}）：模型不外推</translation>
+    </message>
+    <message>
+        <source>latitude {lat} is outside -90 to 90 degrees</source>
+        <translation>纬度 {lat} 超出 -90 至 90 度</translation>
+    </message>
+    <message>
+        <source>height {alt} is outside -100 km to 1000 km above the WGS84 ellipsoid</source>
+        <translation>高度 {alt} 超出 WGS84 椭球面以上 -100 km 至 1000 km 的范围</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>
@@ -3206,6 +3218,57 @@ P、Q (nT)</translation>
     </message>
 </context>
 <context>
+    <name>tensorcal::ui::FieldSettingsBox</name>
+    <message>
+        <source>Total field F (scalar and full models)</source>
+        <translation>总场 F（标量与完整模型）</translation>
+    </message>
+    <message>
+        <source>From the data (f_ref, else the ellipsoid)</source>
+        <translation>来自数据（f_ref，否则取椭球）</translation>
+    </message>
+    <message>
+        <source>Given</source>
+        <translation>给定</translation>
+    </message>
+    <message>
+        <source>IGRF-14 (place, date)</source>
+        <translation>指定地点和日期的 IGRF-14</translation>
+    </message>
+    <message>
+        <source>The total field |P B + Q| = F the scalar fit aims at.
+From the data: the log&apos;s f_ref column, else the fitted ellipsoid&apos;s mean radius (no absolute scale).
+IGRF-14: the main field at the place and date (WGS84); steel and crustal fields indoors can differ from it by hundreds of nT.</source>
+        <translation>标量拟合的目标总场 |P B + Q| = F。
+来自数据：日志的 f_ref 列，否则取拟合椭球的平均半径（无绝对标度）。
+IGRF-14：该地点和日期的主磁场（WGS84）；室内钢材与地壳磁场可与之相差数百 nT。</translation>
+    </message>
+    <message>
+        <source>Source</source>
+        <translation>来源</translation>
+    </message>
+    <message>
+        <source>F (nT)</source>
+        <translation>F（nT）</translation>
+    </message>
+    <message>
+        <source>Latitude (°N)</source>
+        <translation>纬度（°N）</translation>
+    </message>
+    <message>
+        <source>Longitude (°E)</source>
+        <translation>经度（°E）</translation>
+    </message>
+    <message>
+        <source>Height (m, WGS84)</source>
+        <translation>高度（m，WGS84）</translation>
+    </message>
+    <message>
+        <source>Date (UTC)</source>
+        <translation>日期（UTC）</translation>
+    </message>
+</context>
+<context>
     <name>tensorcal::ui::SiteSettingsBox</name>
     <message>
         <source>Site</source>
@@ -3482,6 +3545,14 @@ Needs a temp_C (or temp1_C..temp4_C) column and a span of at least 2 °C (a warm
     <message>
         <source>Total field F = %1 nT, source: %2</source>
         <translation>总场 F = %1 nT，来源：%2</translation>
+    </message>
+    <message>
+        <source>IGRF-14 at the place and date given (--igrf)</source>
+        <translation>给定地点和日期的 IGRF-14（--igrf）</translation>
+    </message>
+    <message>
+        <source>Total field F = %1 nT, source: IGRF-14 at %2 deg, %3 deg, %4 m above the WGS84 ellipsoid on %5 (the main field only)</source>
+        <translation>总场 F = %1 nT，来源：IGRF-14，位置 %2 度、%3 度，WGS84 椭球面以上 %4 m，日期 %5（仅主磁场）</translation>
     </message>
 </context>
 </TS>

@@ -21,6 +21,7 @@ struct CalibrateArgs {
     std::string log, out, model = "paper", objective, pipeline = "default", ct_residual = "entries";
     std::string loss = toString(CalibrationOptions{}.loss);
     int folds = CalibrationOptions{}.validation_folds;
+    std::string balance = toString(CalibrationOptions{}.balance);
     std::uint64_t seed = 1;
     int population = DragonflyOptions{}.population, iterations = DragonflyOptions{}.iterations;
     double p_bound = DragonflyOptions{}.p_bound, q_bound = DragonflyOptions{}.q_bound_nT;
@@ -170,6 +171,10 @@ void printSummary(const CalibrationResult& r) {
         std::cout << "  robust: " << toString(r.loss) << " loss, MAD scale " << r.robust_scale
                   << ' ' << (r.model == ModelKind::Paper ? "nT/m" : "nT") << ", "
                   << r.outliers.size() << " outliers\n";
+    std::cout << "  balance: " << toString(r.balance);
+    if (r.balance == Balance::Cells)
+        std::cout << " (" << r.balance_cells << " attitude cells, each weighted equally)";
+    std::cout << "\n";
     if (r.validation) {
         const ValidationSummary& v = *r.validation;
         std::cout << "  validation: " << v.method << ", " << v.folds << " folds: in-sample RMS "
@@ -214,6 +219,10 @@ int run(const CalibrateArgs& a) {
         return kUsage;
     }
     o.validation_folds = a.folds;
+    if (!parseBalance(a.balance, &o.balance)) {
+        std::cerr << "calibrate: --balance must be cells or none, got '" << a.balance << "'\n";
+        return kUsage;
+    }
     o.uniform_field = !a.non_uniform;
     o.da.seed = a.seed;
     o.da.population = a.population;
@@ -236,7 +245,11 @@ int run(const CalibrateArgs& a) {
     std::string why;
     if (!o.isValid(&why)) {
         std::cerr << "calibrate: " << why << "\n";
-        return kUsage;
+        // Valid options that --balance cells cannot honour conflict (exit 2, like the site
+        // terms with --objective ct); anything else is a usage error.
+        CalibrationOptions unbalanced = o;
+        unbalanced.balance = Balance::None;
+        return o.balance != Balance::None && unbalanced.isValid(nullptr) ? kBadInput : kUsage;
     }
     DataPreparation ranges;
     if (!parseRanges(a, &ranges)) return kUsage;
@@ -395,6 +408,10 @@ const CommandRegistration kCalibrate(20, [](CLI::App& root, int& exit_code) {
         ->capture_default_str();
     cmd->add_option("--folds", args->folds,
                     "held-out validation: K folds of attitude cells (0 = off)")
+        ->capture_default_str();
+    cmd->add_option("--balance", args->balance,
+                    "cells: weigh each sample by 1 / (samples in its ~15 deg attitude cell), so a "
+                    "long dwell at one attitude does not outweigh the rotation | none")
         ->capture_default_str();
     cmd->add_option("--window", args->window,
                     "T0:T1: calibrate only the samples with T0 <= t <= T1 (seconds of the t "

@@ -570,6 +570,10 @@
         <source>stopped: converged</source>
         <translation>stopped: converged</translation>
     </message>
+    <message>
+        <source>attitude balance (cells) is not available with the site gradient and temperature terms: their fit is not weighted (use balance none)</source>
+        <translation>attitude balance (cells) is not available with the site gradient and temperature terms: their fit is not weighted (use balance none)</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>

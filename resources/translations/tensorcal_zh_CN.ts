@@ -570,6 +570,10 @@
         <source>stopped: converged</source>
         <translation>已停止：已收敛</translation>
     </message>
+    <message>
+        <source>attitude balance (cells) is not available with the site gradient and temperature terms: their fit is not weighted (use balance none)</source>
+        <translation>姿态均衡（cells）不能与场地梯度和温度项同用：其拟合未加权（请用 balance none）</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>

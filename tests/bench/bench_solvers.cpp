@@ -30,8 +30,11 @@ const CalibrationData& bigData() {
 
 void runPipeline(benchmark::State& state, const CalibrationData& d, Pipeline p,
                  std::optional<Objective> obj, CtResidual residual = CtResidual::Entries,
-                 bool plain = false) {
+                 bool plain = false, Balance balance = Balance::None,
+                 ModelKind model = ModelKind::Paper) {
     CalibrationOptions o;
+    o.balance = balance;
+    o.model = model;
     if (plain) {  // the pipeline as it was before issue 13: least squares, no validation
         o.loss = RobustLoss::None;
         o.validation_folds = 0;
@@ -77,6 +80,22 @@ void BM_100kDefault(benchmark::State& s) {
 void BM_100kDefaultPlain(benchmark::State& s) {
     runPipeline(s, bigData(), Pipeline::Default, {}, CtResidual::Entries, true);
 }
+// --balance cells against the default, same run (issue 13 item 5): attitude cells, the
+// weighted median of the MAD, the sandwich covariance; no LM polish (the weighted closed form
+// is the minimum).
+void BM_100kDefaultBalanced(benchmark::State& s) {
+    runPipeline(s, bigData(), Pipeline::Default, {}, CtResidual::Entries, false, Balance::Cells);
+}
+// The scalar model: balanced, every LM stage runs one residual block per sample (the weight
+// in a ScaledLoss) instead of blocks of 256.
+void BM_100kScalar(benchmark::State& s) {
+    runPipeline(s, bigData(), Pipeline::Default, {}, CtResidual::Entries, false, Balance::None,
+                ModelKind::Scalar);
+}
+void BM_100kScalarBalanced(benchmark::State& s) {
+    runPipeline(s, bigData(), Pipeline::Default, {}, CtResidual::Entries, false, Balance::Cells,
+                ModelKind::Scalar);
+}
 void BM_100kLinear(benchmark::State& s) {
     runPipeline(s, bigData(), Pipeline::Linear, {});
 }
@@ -113,6 +132,9 @@ BENCHMARK(BM_PaperDaLmCt)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PaperDaLmCtPerSample)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_100kDefault)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_100kDefaultPlain)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_100kDefaultBalanced)->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK(BM_100kScalar)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_100kScalarBalanced)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_100kLinear)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_100kLmCt)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_100kLmCtPerSample)->Unit(benchmark::kMillisecond)->Iterations(1);

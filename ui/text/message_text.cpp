@@ -406,6 +406,10 @@ const Entry kTable[] = {
          "Messages",
          "the site gradient and temperature terms are fitted on the tensor components; objective "
          "{objective} would not see them (leave the objective automatic)")},
+    {MessageCode::SiteNoBalance,
+     QT_TRANSLATE_NOOP("Messages",
+                       "attitude balance (cells) is not available with the site gradient and "
+                       "temperature terms: their fit is not weighted (use balance none)")},
     {MessageCode::SiteGradientNotRemoved,
      QT_TRANSLATE_NOOP("Messages",
                        "the calibration has a site gradient but this log has no attitudes: C_T "

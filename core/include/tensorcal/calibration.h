@@ -57,10 +57,17 @@ enum class CalibrationOutcome {
 // closed form), scaled by a MAD noise estimate: see robust.h.
 enum class RobustLoss { None, Huber, Cauchy };
 
+// Attitude balance: Cells weighs each sample by 1 / (samples in its attitude cell, the ~15 deg
+// cells of held-out validation), normalised to sum to the sample count, so a long dwell at one
+// attitude (a warm-up) counts as much as one cell of the rotation. None: every sample 1.
+enum class Balance { None, Cells };
+
 const char* toString(CalibrationOutcome o);  // "calibrated", "not_identifiable", ...
 bool parseOutcome(const std::string& text, CalibrationOutcome* out);
 const char* toString(RobustLoss l);  // "none", "huber", "cauchy"
 bool parseRobustLoss(const std::string& text, RobustLoss* out);
+const char* toString(Balance b);  // "none", "cells"
+bool parseBalance(const std::string& text, Balance* out);
 const char* toString(Objective o);
 const char* toString(Pipeline p);
 const char* toString(CtResidual r);  // "entries", "per-sample"
@@ -116,6 +123,9 @@ struct CalibrationOptions {
     RobustLoss loss = RobustLoss::Huber;
     // Held-out validation: K folds of attitude cells (validation.h); 0 = off, else >= 2.
     int validation_folds = 5;
+    // Cells: the components objective (default and linear pipelines), the scalar and the full
+    // model; other combinations are refused (isValid), never run unweighted.
+    Balance balance = Balance::None;
     ProgressCallback progress;
     const std::atomic<bool>* cancel = nullptr;
 
@@ -249,6 +259,8 @@ struct CalibrationResult {
     RobustLoss loss = RobustLoss::None;
     double robust_scale = 0.0;
     std::vector<int> outliers;
+    Balance balance = Balance::None;
+    int balance_cells = 0;  // attitude cells the weights were taken over (0 without balance)
     std::optional<ValidationSummary> validation;
     std::vector<StageSummary> stages;
     // Set by calibrateSite() (site_gradient.h). With a site gradient, after and ct_after are

@@ -80,6 +80,9 @@ struct CalibrationFile {
     RobustLoss loss = RobustLoss::None;
     double robust_scale = 0.0;
     int outliers = 0;
+    // "fit": {"balance": "cells" | "none"}: the attitude balance of the fit's weights (absent in
+    // older files: none).
+    Balance balance = Balance::None;
     std::optional<ValidationSummary> validation;
     // "preparation": the time window, the excluded ranges and why, the skipped rows.
     std::optional<PreparationSummary> preparation;

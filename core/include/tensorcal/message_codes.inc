@@ -331,6 +331,9 @@ TENSORCAL_MESSAGE(SiteNeedsPaper, "site_needs_paper", Severity::Error,
 TENSORCAL_MESSAGE(SiteNeedsComponents, "site_needs_components", Severity::Error,
                   "the site gradient and temperature terms are fitted on the tensor components; "
                   "objective {objective} would not see them (leave the objective automatic)")
+TENSORCAL_MESSAGE(SiteNoBalance, "site_no_balance", Severity::Error,
+                  "attitude balance (cells) is not available with the site gradient and "
+                  "temperature terms: their fit is not weighted (use balance none)")
 TENSORCAL_MESSAGE(SiteGradientNotRemoved, "site_gradient_not_removed", Severity::Warning,
                   "the calibration has a site gradient but this log has no attitudes: C_T after "
                   "includes the site's own gradient")

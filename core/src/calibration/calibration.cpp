@@ -129,6 +129,20 @@ bool parsePipeline(const std::string& t, Pipeline* out) {
     return true;
 }
 
+const char* toString(Balance b) {
+    return b == Balance::Cells ? "cells" : "none";
+}
+
+bool parseBalance(const std::string& t, Balance* out) {
+    if (t == "cells")
+        *out = Balance::Cells;
+    else if (t == "none")
+        *out = Balance::None;
+    else
+        return false;
+    return true;
+}
+
 bool CalibrationOptions::isValid(std::string* why) const {
     auto fail = [why](const std::string& m) {
         if (why) *why = m;
@@ -159,6 +173,16 @@ bool CalibrationOptions::isValid(std::string* why) const {
         return fail("validation folds must be 0 (off) or in [2, 100]");
     if (model == ModelKind::Full && !uniform_field)
         return fail("the full model aligns sensors in a uniform field (--uniform)");
+    // The paper model's weighted stages are the closed form, its reweighted refit and their
+    // covariance; the LM and DA stages of the invariant objectives are not weighted, so those
+    // combinations are refused rather than run unbalanced.
+    if (balance == Balance::Cells && model == ModelKind::Paper &&
+        (!uniform_field || (objective && *objective != Objective::Components) ||
+         (pipeline != Pipeline::Default && pipeline != Pipeline::Linear)))
+        return fail(
+            "balance 'cells' with the paper model needs the components objective in a uniform "
+            "field (pipeline default or linear); the lm and da-lm pipelines and the ct and i1 "
+            "objectives are not weighted: use balance 'none' for them");
     return true;
 }
 

@@ -203,6 +203,15 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
     if (plan.objective == Objective::CT)
         res.ct_residual = per_sample ? CtResidual::PerSample : CtResidual::Entries;
     const PaperData d = makePaperData(data);
+    // --balance cells (isValid admits the components objective only: closed form, reweighted
+    // refit, covariance, validation); the weighted closed form is the weighted minimum itself,
+    // so the default pipeline's LM polish (unweighted) is left out.
+    std::vector<double> balance;
+    if (o.balance == Balance::Cells) {
+        balance = balanceWeights(data, 0, &res.balance_cells);
+        res.balance = Balance::Cells;
+        plan.polish = false;
+    }
     PaperProblem prob(d, plan.objective, with_c, o.lm.analytic,
                       per_sample ? CtResidual::PerSample : CtResidual::Entries);
     ProgressSink sink(o);
@@ -217,11 +226,16 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         StageSummary st;
         st.stage = "linear";
         st.initial_cost = paperCost(d, Objective::Components, prob.x, false);
-        const bool full_rank = solveComponentsLinear(d, prob.x);
+        const bool full_rank =
+            balance.empty() ? solveComponentsLinear(d, prob.x)
+                            : solveComponentsWeighted(d, PairWeights{{balance, balance}}, prob.x);
         st.final_cost = paperCost(d, Objective::Components, prob.x, false);
         st.iterations = 1;
         st.evaluations = 2;
         st.message = full_rank ? "closed form (QR)" : "closed form: design matrix rank deficient";
+        if (!balance.empty())
+            st.message += "; weighted by attitude balance (" + std::to_string(res.balance_cells) +
+                          " cells of sensor 1's field direction, costs unweighted)";
         st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         res.stages.push_back(st);
         sink.report("linear", 1, 1, st.final_cost, 1.0);
@@ -335,7 +349,7 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
     RobustRefit robust;
     const bool robust_fit = o.loss != RobustLoss::None && plan.objective == Objective::Components;
     if (robust_fit) {
-        robust = robustComponentsRefit(d, o.loss, prob.x);
+        robust = robustComponentsRefit(d, o.loss, prob.x, balance);
         res.stages.push_back(robust.stage);
         res.loss = o.loss;
         res.robust_scale = robust.sigma;
@@ -347,7 +361,8 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         addWarning(res, makeMessage(MessageCode::CalRobustNotApplied,
                                     {MessageArg::str("objective", toString(plan.objective))}));
     }
-    const bool weighted = robust_fit || !inv.weights.empty();
+    if (!robust_fit && !balance.empty()) robust.weights.w[0] = robust.weights.w[1] = balance;
+    const bool weighted = robust_fit || !inv.weights.empty() || !balance.empty();
 
     // Covariance and identifiability at the solution.
     sink.setSpan(0.95, 1.0);
@@ -376,7 +391,15 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
     }
     CovarianceLimits limits;
     limits.field_scale_nT = d.field_scale_nT;
-    const CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals, limits);
+    CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals, limits);
+    if (!balance.empty() && o.uniform_field) {  // the sandwich (covariance.h)
+        PairWeights middle = robust.weights;
+        for (int pair = 0; pair < 2; ++pair)
+            for (std::size_t i = 0; i < balance.size(); ++i) middle.w[pair][i] *= balance[i];
+        RFactor rm(p);
+        componentsRFactor(d, &rm, &middle);
+        sandwichSd(rf, rm, ev.residuals, limits, &cov);
+    }
     res.noise_sigma = cov.sigma;
     res.condition_number = cov.condition_number;
     res.rank = cov.rank;
@@ -429,7 +452,7 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
     warnOutliers(res, data, robust.sigma, "nT/m");
     if (o.validation_folds >= 2 && plan.objective == Objective::Components && res.identifiable) {
         ValidationSummary v = validatePaperComponents(data, d, robust.weights, prob.x, res.outliers,
-                                                      o.validation_folds);
+                                                      o.validation_folds, balance);
         if (v.folds >= 2) res.validation = std::move(v);
         warnValidation(res);
     }

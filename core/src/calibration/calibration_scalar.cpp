@@ -28,6 +28,7 @@ struct ScalarData {
     Eigen::Matrix3d P0 = Eigen::Matrix3d::Identity();
     Eigen::Vector3d Q0 = Eigen::Vector3d::Zero();
     double scale = 50000.0, inv_scale = 1.0 / 50000.0;
+    std::vector<double> w;  // --balance cells: per-sample weight (empty = all 1)
 };
 
 // | (P0 + dP / Fs) b + Q0 + dQ | - F for the samples of one chunk.
@@ -64,19 +65,27 @@ class ScalarProblem : public LsProblem {
         blocks = {x};
         sizes = {kScalarParams};
         const int n = static_cast<int>(d.b.size());
-        const int chunk = loss || train ? 1 : 256;
+        const bool weighted = !d.w.empty();
+        const int chunk = loss || train || weighted ? 1 : 256;
         for (int b = 0; b < n; b += chunk) {
             if (train && !(*train)[std::size_t(b)]) continue;
             const int e = std::min(n, b + chunk);
+            ceres::LossFunction* block_loss = loss;
+            if (weighted) {  // w_i rho(r_i^2): the balance weight outside the robust loss
+                scaled_.push_back(std::make_unique<ceres::ScaledLoss>(
+                    loss, d.w[std::size_t(b)], ceres::DO_NOT_TAKE_OWNERSHIP));
+                block_loss = scaled_.back().get();
+            }
             problem.AddResidualBlock(
                 new ceres::AutoDiffCostFunction<ScalarChunkCost, ceres::DYNAMIC, kScalarParams>(
                     new ScalarChunkCost{&d, b, e}, e - b),
-                loss, x);
+                block_loss, x);
         }
     }
     double x[kScalarParams] = {};
 
   private:
+    std::vector<std::unique_ptr<ceres::LossFunction>> scaled_;
     static ceres::Problem::Options lossOptions() {
         ceres::Problem::Options po;
         po.loss_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;  // one loss, shared
@@ -101,6 +110,7 @@ bool ellipsoidGuess(ScalarData& d, double F) {
         const Eigen::Vector3d u = d.b[i] * d.inv_scale;
         D.row(i) << u.x() * u.x(), u.y() * u.y(), u.z() * u.z(), 2 * u.x() * u.y(),
             2 * u.x() * u.z(), 2 * u.y() * u.z(), 2 * u.x(), 2 * u.y(), 2 * u.z(), 1.0;
+        if (!d.w.empty()) D.row(i) *= std::sqrt(d.w[std::size_t(i)]);
     }
     Eigen::JacobiSVD<Eigen::MatrixXd> svd(D, Eigen::ComputeThinV);
     Eigen::VectorXd v = svd.matrixV().col(9);
@@ -146,6 +156,7 @@ struct ScalarFit {
     double robust_scale = 0.0;
     std::vector<int> outliers;
     std::optional<ValidationSummary> validation;
+    int balance_cells = 0;
 };
 
 // K-fold by attitude: each fold refit by LM (the same loss) from the full solution.
@@ -169,7 +180,7 @@ std::optional<ValidationSummary> validateScalar(const CalibrationData& data, con
             if (!train[i]) e2[i] = r[i] * r[i];
         return true;
     };
-    ValidationSummary v = kFold(plan, in_e2, 1, outliers, fit);
+    ValidationSummary v = kFold(plan, in_e2, 1, outliers, fit, d.w.empty() ? nullptr : &d.w);
     if (v.folds < 2) return std::nullopt;
     v.method = "k-fold by attitude cell (" + std::to_string(plan.cells) + " cells of sensor " +
                std::to_string(sensor + 1) + "'s field direction), LM per fold";
@@ -187,6 +198,8 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
     ScalarFit fit;
     ScalarData d;
     const int n = static_cast<int>(data.measured_nT.size());
+    if (o.balance == Balance::Cells) d.w = balanceWeights(data, sensor, &fit.balance_cells);
+    const std::vector<double>* bw = d.w.empty() ? nullptr : &d.w;
     for (const Readings& r : data.measured_nT) d.b.push_back(r[sensor]);
     std::vector<double> mags;
     for (const auto& b : d.b) mags.push_back(b.norm());
@@ -241,7 +254,7 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
         for (int run = 0; run < 5; ++run) {
             std::vector<double> r2 = scalarResiduals(d, from);
             for (double& v : r2) v *= v;
-            const double next = lossScale(o.loss, madScale(r2, 1), 1);
+            const double next = lossScale(o.loss, madScale(r2, 1, bw), 1);
             if (run > 0 && std::abs(next - a) <= 0.05 * a) break;
             a = next;
             loss = makeLoss(o.loss, a);
@@ -295,34 +308,47 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
         if (loss) w[i] = robustWeight(o.loss, r2[i], a);
     }
     if (loss) {
-        fit.robust_scale = madScale(r2, 1);
+        fit.robust_scale = madScale(r2, 1, bw);
         fit.outliers = outlierSamples(r2, fit.robust_scale, 1);
     }
     // Covariance from the weighted Jacobian (rows in sample order, see ScalarProblem).
-    RFactor rf(kScalarParams);
+    // With balance b the fit's weight is w b, and the sandwich's middle rows take w b^2
+    // (covariance.h).
+    RFactor rf(kScalarParams), middle(kScalarParams);
     Evaluation ev;
     {
-        ScalarProblem jac(d);
+        ScalarData plain = d;  // the plain Jacobian, weighted here
+        plain.w.clear();
+        ScalarProblem jac(plain);
         std::copy(x, x + kScalarParams, jac.x);
         ceres::Problem::EvaluateOptions eo;
         eo.num_threads = 1;
         ceres::CRSMatrix J;
         jac.problem.Evaluate(eo, nullptr, nullptr, nullptr, &J);
-        for (int i = 0; i < J.num_rows; ++i)
-            for (int k = J.rows[i]; k < J.rows[i + 1]; ++k) J.values[k] *= std::sqrt(w[i]);
+        ceres::CRSMatrix Jm = J;
+        for (int i = 0; i < J.num_rows; ++i) {
+            const double b = bw ? (*bw)[std::size_t(i)] : 1.0;
+            for (int k = J.rows[i]; k < J.rows[i + 1]; ++k) {
+                J.values[k] *= std::sqrt(w[i] * b);
+                Jm.values[k] *= std::sqrt(w[i]) * b;
+            }
+        }
         rf.addCrs(J);
+        if (bw) middle.addCrs(Jm);
     }
     ev.ssr = 0.0;
-    for (std::size_t i = 0; i < r.size(); ++i) ev.ssr += w[i] * r2[i];
+    for (std::size_t i = 0; i < r.size(); ++i) ev.ssr += w[i] * (bw ? (*bw)[i] : 1.0) * r2[i];
     ev.residuals = long(r.size());
     fit.final_cost = 0.5 * ev.ssr;
     CovarianceLimits limits;
     limits.field_scale_nT = d.scale;
-    const CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals, limits);
+    CovarianceReport cov = analyseCovariance(rf, ev.ssr, ev.residuals, limits);
+    if (bw) sandwichSd(rf, middle, ev.residuals, limits, &cov);
     fit.imprecise = cov.imprecise;
     fit.sigma = cov.sigma;
     fit.condition = cov.condition_number;
-    fit.covariance = covarianceMatrix(rf, cov.sigma, ev.residuals, limits);
+    fit.covariance = bw ? sandwichCovariance(rf, middle, cov.sigma, ev.residuals, limits)
+                        : covarianceMatrix(rf, cov.sigma, ev.residuals, limits);
     fit.scale = d.scale;
     fit.correction.P = d.P0;
     fit.correction.Q_nT = d.Q0;
@@ -369,6 +395,10 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
 void addScalarExtras(CalibrationResult& res, ScalarFit& fit, const CalibrationData& data,
                      const CalibrationOptions& o, bool warn_outliers = true) {
     if (fit.robust_stage) res.stages.push_back(*fit.robust_stage);
+    if (o.balance == Balance::Cells) {
+        res.balance = Balance::Cells;
+        res.balance_cells = fit.balance_cells;
+    }
     res.field = fit.field;
     res.field_error_before_nT = fit.field_before;
     res.field_error_after_nT = fit.field_after;
@@ -463,11 +493,13 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
     for (int i : res.outliers) outlier[std::size_t(i)] = 1;
     std::ostringstream robust_note;
     bool all_converged = true;
+    const std::vector<double> balance =
+        o.balance == Balance::Cells ? balanceWeights(data, 0, nullptr) : std::vector<double>{};
     for (int s = 1; s < 4; ++s) {
         std::vector<Eigen::Vector3d> b(data.measured_nT.size());
         for (int i = 0; i < n; ++i) b[std::size_t(i)] = data.measured_nT[i][s];
         // A closed form, reweighted with the loss so spikes on sensors 2-4 do not move it.
-        const AlignmentFit al = alignSensor(ref, b, scale, o.loss);
+        const AlignmentFit al = alignSensor(ref, b, scale, o.loss, balance);
         all_converged = all_converged && al.converged;
         for (int i : al.outliers) outlier[std::size_t(i)] = 1;
         if (o.loss != RobustLoss::None)
@@ -476,8 +508,13 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
                         << ", " << al.outliers.size() << " outliers)";
         const Eigen::MatrixXd A = weightedDesign(b, scale, al.weights);
         Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod(A);
-        RFactor rf(4);
+        RFactor rf(4), middle(4);
         rf.addRows(A);
+        if (!balance.empty()) {  // the sandwich's middle rows: weight w b (covariance.h)
+            std::vector<double> wm = al.weights;
+            for (std::size_t i = 0; i < wm.size(); ++i) wm[i] *= balance[i];
+            middle.addRows(weightedDesign(b, scale, wm));
+        }
         const std::vector<std::string> names = sensorParamNames(s);
         std::vector<std::string> sensor_names;
         std::vector<bool> sensor_determined;
@@ -493,7 +530,8 @@ CalibrationResult calibrateFull(const CalibrationData& data, const CalibrationOp
             st.initial_cost += 0.5 * rhs.squaredNorm();
             CovarianceLimits limits;
             limits.field_scale_nT = scale;
-            const CovarianceReport cov = analyseCovariance(rf, ssr, n, limits);
+            CovarianceReport cov = analyseCovariance(rf, ssr, n, limits);
+            if (!balance.empty()) sandwichSd(rf, middle, n, limits, &cov);
             // Sensor 1's own uncertainty, to first order: x depends on its 9 parameters
             // through the target ref(k) = sum_b P1(k, b) b1(b) + Q1(k), so
             // cov(x) += (A^+ G) C1 (A^+ G)^T with G = d ref(k) / d theta1 (rows weighted as A).

@@ -114,6 +114,43 @@ Eigen::MatrixXd covarianceMatrix(const RFactor& rf, double sigma, long rows,
     return C;
 }
 
+namespace {
+// (J^T W J)^+ over the directions that are not null at noise sigma.
+Eigen::MatrixXd innerInverse(const RFactor& rf, double sigma, long rows,
+                             const CovarianceLimits& limits) {
+    const int p = rf.params();
+    Eigen::JacobiSVD<Eigen::MatrixXd> svd(rf.R(), Eigen::ComputeFullV);
+    const Eigen::VectorXd s = svd.singularValues();
+    const Eigen::MatrixXd& V = svd.matrixV();
+    const double noise_null = nullThreshold(limits, sigma, rows);
+    Eigen::MatrixXd inner = Eigen::MatrixXd::Zero(p, p);
+    for (int k = 0; k < p; ++k)
+        if (!isNull(s(k), s(0), noise_null, limits))
+            inner += V.col(k) * V.col(k).transpose() / (s(k) * s(k));
+    return inner;
+}
+}  // namespace
+
+Eigen::MatrixXd sandwichCovariance(const RFactor& rf, const RFactor& middle, double sigma,
+                                   long rows, const CovarianceLimits& limits) {
+    const int p = rf.params();
+    if (p == 0 || !std::isfinite(sigma)) return Eigen::MatrixXd::Zero(p, p);
+    const Eigen::MatrixXd B = middle.R() * innerInverse(rf, sigma, rows, limits);
+    return sigma * sigma * (B.transpose() * B);  // B^T B = (J^T W J)^+ J^T M J (J^T W J)^+
+}
+
+void sandwichSd(const RFactor& rf, const RFactor& middle, long rows, const CovarianceLimits& limits,
+                CovarianceReport* rep) {
+    if (rf.params() == 0 || !std::isfinite(rep->sigma)) return;
+    const Eigen::MatrixXd B = middle.R() * innerInverse(rf, rep->sigma, rows, limits);
+    for (int j = 0; j < rf.params(); ++j) {
+        const std::size_t u = std::size_t(j);
+        if (!rep->determined[u]) continue;
+        rep->sd[u] = rep->sigma * B.col(j).norm();
+        rep->imprecise[u] = !(rep->sd[u] <= limits.imprecise_sd);
+    }
+}
+
 std::vector<Message> describeUndetermined(const std::vector<std::string>& names,
                                           const std::vector<bool>& determined) {
     std::vector<Message> out;

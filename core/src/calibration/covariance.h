@@ -64,6 +64,19 @@ CovarianceReport analyseCovariance(const RFactor& R, double ssr, long residual_c
 Eigen::MatrixXd covarianceMatrix(const RFactor& R, double sigma, long residual_count,
                                  const CovarianceLimits& limits = {});
 
+// Balanced fits (--balance cells): weights that say how much a sample counts, not how precise it
+// is. With the noise the same in every sample, sigma^2 (J^T W J)^-1 then overstates the
+// precision (a cell of 10 samples at weight 11 is counted as 110 samples); the sandwich
+//   cov = sigma^2 (J^T W J)^+ (J^T M J) (J^T W J)^+,   M = diag(b_i w_i)
+// (W = diag(w_i), the fit's weights: robust times balance b_i) does not, and equals the
+// plain sigma^2 (J^T W J)^+ without balance (M = W). `R` is the R factor of sqrt(W) J (as
+// given to analyseCovariance), `middle` that of sqrt(M) J; the null directions are R's.
+// Replaces rep->sd (and imprecise) of the determined parameters.
+void sandwichSd(const RFactor& R, const RFactor& middle, long rows, const CovarianceLimits& limits,
+                CovarianceReport* rep);
+Eigen::MatrixXd sandwichCovariance(const RFactor& R, const RFactor& middle, double sigma, long rows,
+                                   const CovarianceLimits& limits = {});
+
 // The verdict's clauses for the undetermined parameters (names in the same order as sd).
 std::vector<Message> describeUndetermined(const std::vector<std::string>& names,
                                           const std::vector<bool>& determined);

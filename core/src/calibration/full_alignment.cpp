@@ -52,19 +52,24 @@ Eigen::MatrixXd weightedDesign(const std::vector<Eigen::Vector3d>& b, double sca
 }
 
 AlignmentFit alignSensor(const std::vector<Eigen::Vector3d>& ref,
-                         const std::vector<Eigen::Vector3d>& b, double scale, RobustLoss loss) {
+                         const std::vector<Eigen::Vector3d>& b, double scale, RobustLoss loss,
+                         const std::vector<double>& balance) {
     AlignmentFit fit;
-    fit.weights.assign(b.size(), 1.0);
+    const std::vector<double>* bw = balance.empty() ? nullptr : &balance;
+    if (bw)
+        fit.weights = balance;
+    else
+        fit.weights.assign(b.size(), 1.0);
     fit.full_rank = solveWeighted(ref, b, scale, fit.weights, &fit.X);
     residuals(ref, b, scale, fit.X, &fit.e2);
     if (loss == RobustLoss::None) return fit;
     double step = 0.0;
     int it = 0;
     for (; it < kMaxIterations; ++it) {
-        fit.sigma_nT = madScale(fit.e2, 3);
+        fit.sigma_nT = madScale(fit.e2, 3, bw);
         const double a = lossScale(loss, fit.sigma_nT, 3);
         for (std::size_t i = 0; i < b.size(); ++i)
-            fit.weights[i] = robustWeight(loss, fit.e2[i], a);
+            fit.weights[i] = robustWeight(loss, fit.e2[i], a) * (bw ? balance[i] : 1.0);
         Eigen::Matrix<double, 4, 3> next;
         fit.full_rank = solveWeighted(ref, b, scale, fit.weights, &next);
         step = (next - fit.X).cwiseAbs().maxCoeff();  // every entry acts in nT
@@ -75,9 +80,10 @@ AlignmentFit alignSensor(const std::vector<Eigen::Vector3d>& ref,
     fit.iterations = std::min(it + 1, kMaxIterations) + 1;
     fit.converged = step < kStep_nT;
     // The weights and scale at the solution.
-    fit.sigma_nT = madScale(fit.e2, 3);
+    fit.sigma_nT = madScale(fit.e2, 3, bw);
     const double a = lossScale(loss, fit.sigma_nT, 3);
-    for (std::size_t i = 0; i < b.size(); ++i) fit.weights[i] = robustWeight(loss, fit.e2[i], a);
+    for (std::size_t i = 0; i < b.size(); ++i)
+        fit.weights[i] = robustWeight(loss, fit.e2[i], a) * (bw ? balance[i] : 1.0);
     fit.outliers = outlierSamples(fit.e2, fit.sigma_nT, 3);
     return fit;
 }

@@ -16,7 +16,7 @@ namespace tensorcal::detail {
 
 struct AlignmentFit {
     Eigen::Matrix<double, 4, 3> X = Eigen::Matrix<double, 4, 3>::Zero();
-    std::vector<double> weights;  // per sample (all 1 without a loss)
+    std::vector<double> weights;  // per sample (all 1 without a loss or balance)
     std::vector<double> e2;       // squared residual norm per sample at X (nT^2)
     double sigma_nT = 0.0;        // MAD noise scale per component (0 without a loss)
     std::vector<int> outliers;    // samples past the outlier threshold (robust.h)
@@ -25,9 +25,11 @@ struct AlignmentFit {
     bool full_rank = true;
 };
 
-// ref, b: per sample (nT); scale: Fs of the design (nT).
+// ref, b: per sample (nT); scale: Fs of the design (nT). balance: per-sample balance weights
+// (empty = none), multiplied into the weights (and the MAD's median, robust.h).
 AlignmentFit alignSensor(const std::vector<Eigen::Vector3d>& ref,
-                         const std::vector<Eigen::Vector3d>& b, double scale, RobustLoss loss);
+                         const std::vector<Eigen::Vector3d>& b, double scale, RobustLoss loss,
+                         const std::vector<double>& balance = {});
 
 // The weighted design sqrt(w_i) (b_i / Fs, 1), n x 4.
 Eigen::MatrixXd weightedDesign(const std::vector<Eigen::Vector3d>& b, double scale,

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 namespace tensorcal::detail {
 namespace {
@@ -102,8 +103,23 @@ double chi2Quantile9999(int p) {
     }
 }
 
-double madScale(std::span<const double> e2, int p) {
+double madScale(std::span<const double> e2, int p, const std::vector<double>* weights) {
     if (e2.empty()) return 0.0;
+    if (weights && weights->size() == e2.size()) {
+        std::vector<std::pair<double, double>> v(e2.size());
+        double total = 0.0;
+        for (std::size_t i = 0; i < e2.size(); ++i) {
+            v[i] = {e2[i], (*weights)[i]};
+            total += (*weights)[i];
+        }
+        std::sort(v.begin(), v.end());
+        double below = 0.0;
+        for (const auto& [value, w] : v) {
+            below += w;
+            if (below >= 0.5 * total) return std::sqrt(std::max(0.0, value) / chi2Median(p));
+        }
+        return std::sqrt(std::max(0.0, v.back().first) / chi2Median(p));
+    }
     std::vector<double> v(e2.begin(), e2.end());
     const auto mid = v.begin() + long(v.size() / 2);
     std::nth_element(v.begin(), mid, v.end());
@@ -127,13 +143,14 @@ std::unique_ptr<ceres::LossFunction> makeLoss(RobustLoss loss, double a) {
     return nullptr;
 }
 
-double robustCost(RobustLoss loss, std::span<const double> e2, double sigma, int p) {
+double robustCost(RobustLoss loss, std::span<const double> e2, double sigma, int p,
+                  const std::vector<double>* weights) {
     const auto rho = makeLoss(loss, lossScale(loss, sigma, p));
     double c = 0.0;
-    for (double s : e2) {
-        double r[3] = {s, 1.0, 0.0};
-        if (rho) rho->Evaluate(s, r);
-        c += 0.5 * r[0];
+    for (std::size_t i = 0; i < e2.size(); ++i) {
+        double r[3] = {e2[i], 1.0, 0.0};
+        if (rho) rho->Evaluate(e2[i], r);
+        c += 0.5 * r[0] * (weights ? (*weights)[i] : 1.0);
     }
     return c;
 }
@@ -189,7 +206,9 @@ bool solveComponentsWeighted(const PaperData& d, const PairWeights& w, double x[
     return full_rank;
 }
 
-RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[kPaperParams]) {
+RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[kPaperParams],
+                                  const std::vector<double>& balance) {
+    const std::vector<double>* bw = balance.empty() ? nullptr : &balance;
     const auto t0 = std::chrono::steady_clock::now();
     RobustRefit out;
     out.stage.stage = "robust-refit";
@@ -198,13 +217,13 @@ RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[
     auto measure = [&] {
         for (int pair = 0; pair < 2; ++pair) {
             e2[pair] = componentsResidual2(d, x, pair);
-            out.sigma_pair[pair] = madScale(e2[pair], 3);
+            out.sigma_pair[pair] = madScale(e2[pair], 3, bw);
         }
     };
     auto cost = [&] {  // the robust cost at the current weights' scale
         double c = 0.0;
         for (int pair = 0; pair < 2; ++pair) {
-            c += robustCost(loss, e2[pair], out.sigma_pair[pair], 3);
+            c += robustCost(loss, e2[pair], out.sigma_pair[pair], 3, bw);
         }
         return c;
     };
@@ -218,7 +237,8 @@ RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[
             const double a = lossScale(loss, out.sigma_pair[pair], 3);
             out.weights.w[pair].resize(n);
             for (std::size_t i = 0; i < n; ++i)
-                out.weights.w[pair][i] = robustWeight(loss, e2[pair][i], a);
+                out.weights.w[pair][i] =
+                    robustWeight(loss, e2[pair][i], a) * (bw ? balance[i] : 1.0);
         }
         double next[kPaperParams];
         std::copy(x, x + kPaperParams, next);
@@ -236,7 +256,7 @@ RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[
     for (int pair = 0; pair < 2; ++pair) {  // the weights at the solution
         const double a = lossScale(loss, out.sigma_pair[pair], 3);
         for (std::size_t i = 0; i < n; ++i)
-            out.weights.w[pair][i] = robustWeight(loss, e2[pair][i], a);
+            out.weights.w[pair][i] = robustWeight(loss, e2[pair][i], a) * (bw ? balance[i] : 1.0);
     }
     out.sigma = std::sqrt(
         0.5 * (out.sigma_pair[0] * out.sigma_pair[0] + out.sigma_pair[1] * out.sigma_pair[1]));

@@ -27,10 +27,16 @@ double chi2Median(int p);
 double chi2Quantile9999(int p);
 
 // The robust cost sum 0.5 rho(e2_i), rho scaled by lossScale(loss, sigma, p); 0.5 sum e2 for None.
-double robustCost(RobustLoss loss, std::span<const double> e2, double sigma, int p);
+// With weights (balance), sum 0.5 w_i rho(e2_i).
+double robustCost(RobustLoss loss, std::span<const double> e2, double sigma, int p,
+                  const std::vector<double>* weights = nullptr);
 
-// sigma from per-sample squared residual norms of p components (0 when empty).
-double madScale(std::span<const double> e2, int p);
+// sigma from per-sample squared residual norms of p components (0 when empty). With balance
+// weights the median is the weighted one: the scale describes the population the balanced fit
+// targets (each attitude cell equally), not a long dwell that holds most of the samples; the
+// weights say how much a sample counts, not how noisy it is, so the outlier threshold below
+// compares each sample's own, unweighted residual with that scale.
+double madScale(std::span<const double> e2, int p, const std::vector<double>* weights = nullptr);
 double lossScale(RobustLoss loss, double sigma, int p);
 double robustWeight(RobustLoss loss, double s, double a);
 // Ceres' loss of the same rho, or nullptr for None. Owned by the caller.
@@ -69,7 +75,9 @@ struct RobustRefit {
 };
 
 // IRLS from x: reweight, re-solve, until the parameters move less than 1e-6 (scaled nT) or
-// 100 iterations (then stage.converged is false). x is updated.
-RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[kPaperParams]);
+// 100 iterations (then stage.converged is false). x is updated. With balance weights (one per
+// sample, empty = none) each weight is the loss's times the balance weight.
+RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[kPaperParams],
+                                  const std::vector<double>& balance = {});
 
 }  // namespace tensorcal::detail

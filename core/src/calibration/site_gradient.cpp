@@ -76,6 +76,10 @@ CalibrationResult calibrateSite(const SiteData& data, const CalibrationOptions& 
                         {MessageArg::str("objective", toString(*options.objective))}));
         return res;
     }
+    if (options.balance != Balance::None) {  // refused rather than run unbalanced
+        res.status = Status::error(StatusCode::BadInput, makeMessage(MessageCode::SiteNoBalance));
+        return res;
+    }
     if (site.site_gradient && data.R_array_to_lab.size() != base.measured_nT.size()) {
         res.status =
             Status::error(StatusCode::BadInput, "the site gradient needs one attitude per sample");

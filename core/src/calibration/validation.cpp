@@ -24,8 +24,7 @@ std::vector<char> excluded(std::size_t n, const std::vector<int>& outliers) {
 }
 }  // namespace
 
-FoldPlan attitudeFolds(const CalibrationData& data, int sensor, int K) {
-    FoldPlan plan;
+std::vector<int> attitudeCells(const CalibrationData& data, int sensor, int* cells) {
     const std::size_t n = data.measured_nT.size();
     std::map<long, int> cell_of;  // quantised direction -> cell, in order of first appearance
     std::vector<int> cell(n, 0);
@@ -39,12 +38,32 @@ FoldPlan attitudeFolds(const CalibrationData& data, int sensor, int K) {
         const auto [it, added] = cell_of.emplace(key, int(cell_of.size()));
         cell[i] = it->second;
     }
-    plan.cells = int(cell_of.size());
+    if (cells) *cells = int(cell_of.size());
+    return cell;
+}
+
+FoldPlan attitudeFolds(const CalibrationData& data, int sensor, int K) {
+    FoldPlan plan;
+    const std::size_t n = data.measured_nT.size();
+    const std::vector<int> cell = attitudeCells(data, sensor, &plan.cells);
     if (plan.cells < 2 || K < 2) return plan;
     plan.folds = std::min(K, plan.cells);
     plan.fold.resize(n);
     for (std::size_t i = 0; i < n; ++i) plan.fold[i] = cell[i] % plan.folds;
     return plan;
+}
+
+std::vector<double> balanceWeights(const CalibrationData& data, int sensor, int* cells) {
+    int c = 0;
+    const std::vector<int> cell = attitudeCells(data, sensor, &c);
+    if (cells) *cells = c;
+    std::vector<double> count(std::size_t(c), 0.0), w(cell.size());
+    for (int k : cell) count[std::size_t(k)] += 1.0;
+    // sum_i n / (C count(cell_i)) = n: the weights average 1 (noise scales keep their units).
+    const double n = double(cell.size());
+    for (std::size_t i = 0; i < cell.size(); ++i)
+        w[i] = n / (double(c) * count[std::size_t(cell[i])]);
+    return w;
 }
 
 namespace {
@@ -143,7 +162,8 @@ double readingNoise(const CalibrationData& data, int sensor) {
 }
 
 ValidationSummary kFold(const FoldPlan& plan, const std::vector<double>& in_e2, int p,
-                        const std::vector<int>& outliers, const FoldFit& fit_and_predict) {
+                        const std::vector<int>& outliers, const FoldFit& fit_and_predict,
+                        const std::vector<double>* weights) {
     ValidationSummary v;
     const std::size_t n = in_e2.size();
     v.folds = plan.folds;
@@ -156,23 +176,24 @@ ValidationSummary kFold(const FoldPlan& plan, const std::vector<double>& in_e2, 
         for (std::size_t i = 0; i < n; ++i) train[i] = plan.fold[i] != f;
         if (!fit_and_predict(train, held)) return ValidationSummary{};
     }
-    double in_sum = 0.0, held_sum = 0.0;
-    long count = 0;
+    double in_sum = 0.0, held_sum = 0.0, count = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
         if (skip[i] || !std::isfinite(held[i])) continue;
-        in_sum += in_e2[i];
-        held_sum += held[i];
-        ++count;
+        const double w = weights ? (*weights)[i] : 1.0;
+        in_sum += w * in_e2[i];
+        held_sum += w * held[i];
+        count += w;
     }
-    if (count == 0) return ValidationSummary{};
-    v.in_sample_rms = std::sqrt(in_sum / double(count * p));
-    v.held_out_rms = std::sqrt(held_sum / double(count * p));
+    if (!(count > 0.0)) return ValidationSummary{};
+    v.in_sample_rms = std::sqrt(in_sum / (count * p));
+    v.held_out_rms = std::sqrt(held_sum / (count * p));
     return v;
 }
 
 ValidationSummary validatePaperComponents(const CalibrationData& data, const PaperData& d,
                                           const PairWeights& w, const double* x,
-                                          const std::vector<int>& outliers, int K) {
+                                          const std::vector<int>& outliers, int K,
+                                          const std::vector<double>& balance) {
     const FoldPlan plan = attitudeFolds(data, 0, K);
     const std::size_t n = d.samples.size();
     std::vector<double> in_e2 = componentsResidual2(d, x, 0);
@@ -221,7 +242,8 @@ ValidationSummary validatePaperComponents(const CalibrationData& data, const Pap
         }
         return true;
     };
-    ValidationSummary v = kFold(plan, in_e2, 6, outliers, fit);
+    const std::vector<double>* bw = balance.empty() ? nullptr : &balance;
+    ValidationSummary v = kFold(plan, in_e2, 6, outliers, fit, bw);
     if (v.folds < 2) return v;
     v.method = "k-fold by attitude cell (" + std::to_string(plan.cells) +
                " cells of sensor 1's field direction), weighted closed form per fold";
@@ -229,11 +251,12 @@ ValidationSummary validatePaperComponents(const CalibrationData& data, const Pap
     v.quantity = "C_T";
     v.quantity_unit = "nT/m";
     const std::vector<char> skip = excluded(n, outliers);
-    double ct2 = 0.0;
-    long count = 0;
-    for (std::size_t i = 0; i < n; ++i)
-        if (!skip[i]) ct2 += held_ct[i] * held_ct[i], ++count;
-    v.held_out_quantity_rms = count ? std::sqrt(ct2 / double(count)) : 0.0;
+    double ct2 = 0.0, count = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double wi = bw ? (*bw)[i] : 1.0;
+        if (!skip[i]) ct2 += wi * held_ct[i] * held_ct[i], count += wi;
+    }
+    v.held_out_quantity_rms = count > 0.0 ? std::sqrt(ct2 / count) : 0.0;
     v.noise_floor = paperNoiseFloor(data, d.inv_Lx, d.inv_Ly, v.in_sample_rms);
     return v;
 }

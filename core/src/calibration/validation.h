@@ -30,8 +30,15 @@ struct FoldPlan {
     int cells = 0;
 };
 
+// The attitude cell of each sample (numbered in order of first appearance) and their count.
+std::vector<int> attitudeCells(const CalibrationData& data, int sensor, int* cells);
+
 // Folds of attitude cells of `sensor`; folds = min(K, cells), 0 when fewer than 2 cells.
 FoldPlan attitudeFolds(const CalibrationData& data, int sensor, int K);
+
+// --balance cells: w_i = n / (C count(cell_i)) over the C attitude cells of `sensor`, so each
+// cell weighs the same and the weights sum to n.
+std::vector<double> balanceWeights(const CalibrationData& data, int sensor, int* cells);
 
 // Reading noise of a sensor (nT per component, RMS over its 3 components) from the MAD of
 // k-th differences of consecutive samples, k = 1..6, each scaled by sqrt(C(2k, k)) (the
@@ -49,9 +56,11 @@ double readingNoise(const CalibrationData& data, int sensor);
 
 // The paper model's components fit: each fold refit by the weighted closed form (the final
 // robust weights, the fold's samples left out). Samples in `outliers` are left out of the RMS.
+// `balance`: the balance weights (empty: none) for the weighted RMS; w already includes them.
 ValidationSummary validatePaperComponents(const CalibrationData& data, const PaperData& d,
                                           const PairWeights& w, const double* x,
-                                          const std::vector<int>& outliers, int K);
+                                          const std::vector<int>& outliers, int K,
+                                          const std::vector<double>& balance = {});
 
 // The held-out C_T a perfect correction would still show (see above): the smaller of the
 // reading-noise and the in-sample estimates, NaN when the reading noise is unknown.
@@ -62,9 +71,11 @@ double paperNoiseFloor(const CalibrationData& data, double inv_Lx, double inv_Ly
 // Generic K-fold bookkeeping for a model with p residual components per sample.
 // fit_and_predict(train, e2) fits on the samples with train[i] != 0 and writes the squared
 // residual norm of every other sample into e2[i]; false = the fold could not be fitted.
+// With `weights` (balance), the RMS are weighted means over the samples.
 using FoldFit = std::function<bool(const std::vector<char>& train, std::vector<double>& e2)>;
 ValidationSummary kFold(const FoldPlan& plan, const std::vector<double>& in_sample_e2, int p,
-                        const std::vector<int>& outliers, const FoldFit& fit_and_predict);
+                        const std::vector<int>& outliers, const FoldFit& fit_and_predict,
+                        const std::vector<double>* weights = nullptr);
 
 // The overfitting warning (held-out > 1.3 x in-sample) and, when held out above the floor, the
 // model-error warning.

@@ -185,6 +185,7 @@ CalibrationFile makeCalibrationFile(const CalibrationResult& r, const Calibratio
     f.loss = r.loss;
     f.robust_scale = r.robust_scale;
     f.outliers = int(r.outliers.size());
+    f.balance = r.balance;
     f.validation = r.validation;
     f.stages = r.stages;
     f.invariant_constant = r.invariant_constant;
@@ -325,6 +326,7 @@ std::string calibrationFileText(const CalibrationFile& f) {
           {"condition_number", num(f.condition_number)},
           {"samples", f.samples},
           {"loss", toString(f.loss)},
+          {"balance", toString(f.balance)},
           {"robust_scale", num(f.robust_scale)},
           {"outliers", f.outliers}}},
         {"validation", validationJson(f.validation)},
@@ -486,6 +488,10 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
             if (fit.contains("loss")) {
                 const std::string loss = getString(fit, "loss");
                 if (!parseRobustLoss(loss, &f.loss)) throw Bad("unknown fit.loss '" + loss + "'");
+            }
+            if (fit.contains("balance")) {
+                const std::string b = getString(fit, "balance");
+                if (!parseBalance(b, &f.balance)) throw Bad("unknown fit.balance '" + b + "'");
             }
         }
         if (j.contains("preparation") && !j["preparation"].is_null()) {

@@ -254,3 +254,26 @@ TEST(CalibrationFile, OlderFilesWithTextOnlyAndNewerCodesStillRead) {
     EXPECT_EQ(joinEnglish(r.file.verdict),
               "simulation truth: the corrections that undo the simulated sensor errors");
 }
+
+// "fit": {"balance": ...} survives the round trip; a file without it (written before
+// --balance) reads as none, and an unknown value is refused by name.
+TEST(CalibrationFile, BalanceRoundTrips) {
+    CalibrationResult r = paperResult();
+    r.balance = Balance::Cells;
+    const std::string text = calibrationFileText(makeCalibrationFile(r, CalibrationProvenance{}));
+    EXPECT_NE(text.find("\"balance\": \"cells\""), std::string::npos);
+    CalibrationFileResult back = parseCalibrationFile(text, "c.json");
+    ASSERT_TRUE(back.status.ok()) << back.status.message;
+    EXPECT_EQ(back.file.balance, Balance::Cells);
+    std::string old = text;
+    old.erase(old.find("\"balance\": \"cells\","), std::string("\"balance\": \"cells\",").size());
+    back = parseCalibrationFile(old, "c.json");
+    ASSERT_TRUE(back.status.ok()) << back.status.message;
+    EXPECT_EQ(back.file.balance, Balance::None);
+    std::string bad = text;
+    bad.replace(bad.find("\"cells\""), 7, "\"rows\"");
+    back = parseCalibrationFile(bad, "c.json");
+    EXPECT_EQ(back.status.code, StatusCode::BadInput);
+    EXPECT_NE(back.status.message.find("unknown fit.balance 'rows'"), std::string::npos)
+        << back.status.message;
+}

@@ -34,4 +34,18 @@ grep -q 'bad.csv:' "$TMP/err.txt" || fail "bad log: message does not name the fi
 
 "$CLI" calibrate "$TMP/paper.csv" -o "$TMP/x.json" --pipeline nonsense 2>/dev/null
 rc=$?; [ $rc -eq 1 ] || fail "bad option: exit $rc, expected 1"
+
+# --balance: recorded in the file and the summary; what it cannot weigh is refused (exit 2).
+"$CLI" calibrate "$TMP/paper.csv" -o "$TMP/bal.json" --balance cells >"$TMP/out.txt"
+rc=$?; [ $rc -eq 0 ] || fail "balance cells: exit $rc"
+grep -q '"balance": "cells"' "$TMP/bal.json" || fail "balance cells: not in the file"
+grep -q 'balance: cells ([0-9]* attitude cells' "$TMP/out.txt" || fail "balance: no summary line"
+grep -q '"balance": "none"' "$TMP/paper.json" || fail "balance none: not in the file"
+"$CLI" calibrate "$TMP/paper.csv" -o "$TMP/x.json" --balance cells --pipeline da-lm \
+    2>"$TMP/err.txt" >/dev/null
+rc=$?; [ $rc -eq 2 ] || fail "balance cells with da-lm: exit $rc, expected 2"
+grep -q "balance 'cells'" "$TMP/err.txt" || fail "balance with da-lm: no clear message"
+[ ! -f "$TMP/x.json" ] || fail "balance with da-lm: file written"
+"$CLI" calibrate "$TMP/paper.csv" -o "$TMP/x.json" --balance rows 2>/dev/null
+rc=$?; [ $rc -eq 1 ] || fail "balance rows: exit $rc, expected 1"
 echo "ok"

@@ -12,6 +12,7 @@
 #include "../random_draw.h"
 #include "tensorcal/calibration.h"
 #include "tensorcal/simulation.h"
+#include "tensorcal/site_gradient.h"
 
 using namespace tensorcal;
 
@@ -200,4 +201,15 @@ TEST(CalibrationBalance, RefusesWhatItCannotWeigh) {
     EXPECT_EQ(b, Balance::Cells);
     EXPECT_FALSE(parseBalance("cell", &b));
     EXPECT_STREQ(toString(Balance::None), "none");
+    // The site terms' fit is not weighted: refused by code, with the samples untouched.
+    SiteData site;
+    site.base = scenario(true, 3, 2, 0.0).data;
+    SiteFitOptions so;
+    so.site_gradient = true;
+    CalibrationOptions co;
+    co.balance = Balance::Cells;
+    const CalibrationResult r = calibrateSite(site, co, so);
+    EXPECT_EQ(r.status.code, StatusCode::BadInput);
+    ASSERT_TRUE(r.status.detail.has_value());
+    EXPECT_EQ(r.status.detail->code, MessageCode::SiteNoBalance);
 }

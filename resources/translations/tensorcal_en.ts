@@ -1255,6 +1255,14 @@
         <source>robust refit</source>
         <translation>robust refit</translation>
     </message>
+    <message>
+        <source>Balance attitudes: equal attitude cells</source>
+        <translation>Balance attitudes: equal attitude cells</translation>
+    </message>
+    <message>
+        <source>Balance attitudes: none</source>
+        <translation>Balance attitudes: none</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -1787,6 +1795,24 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
 Linear: closed-form least squares (uniform field, components objective).
 LM: local search from the identity.
 DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings: with the per-sample C_T residual); slower.</translation>
+    </message>
+    <message>
+        <source>None (default)</source>
+        <translation>None (default)</translation>
+    </message>
+    <message>
+        <source>Equal attitude cells</source>
+        <translation>Equal attitude cells</translation>
+    </message>
+    <message>
+        <source>Balance attitudes</source>
+        <translation>Balance attitudes</translation>
+    </message>
+    <message>
+        <source>Weigh each sample by 1 / (samples in its ~15 deg attitude cell), so a long dwell at one attitude (a warm-up) counts as much as one cell of the rotation.
+None: every sample weighs the same. Cells applies to the components objective (default and linear pipelines), the scalar and the full model.</source>
+        <translation>Weigh each sample by 1 / (samples in its ~15 deg attitude cell), so a long dwell at one attitude (a warm-up) counts as much as one cell of the rotation.
+None: every sample weighs the same. Cells applies to the components objective (default and linear pipelines), the scalar and the full model.</translation>
     </message>
 </context>
 <context>

@@ -1285,6 +1285,14 @@
         <source>robust refit</source>
         <translation>稳健重拟合</translation>
     </message>
+    <message>
+        <source>Balance attitudes: equal attitude cells</source>
+        <translation>姿态均衡：姿态单元等权</translation>
+    </message>
+    <message>
+        <source>Balance attitudes: none</source>
+        <translation>姿态均衡：无</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -1817,6 +1825,24 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
 线性：闭式最小二乘（均匀场，分量目标）。
 LM：从单位矩阵开始的局部搜索。
 DA-LM：蜻蜓算法全局搜索为 LM 提供初值，与论文相同（论文表 1 设置：配合逐样本 C_T 残差）；较慢。</translation>
+    </message>
+    <message>
+        <source>None (default)</source>
+        <translation>无（默认）</translation>
+    </message>
+    <message>
+        <source>Equal attitude cells</source>
+        <translation>姿态单元等权</translation>
+    </message>
+    <message>
+        <source>Balance attitudes</source>
+        <translation>姿态均衡</translation>
+    </message>
+    <message>
+        <source>Weigh each sample by 1 / (samples in its ~15 deg attitude cell), so a long dwell at one attitude (a warm-up) counts as much as one cell of the rotation.
+None: every sample weighs the same. Cells applies to the components objective (default and linear pipelines), the scalar and the full model.</source>
+        <translation>每个样本按 1 /（其约 15° 姿态单元内的样本数）加权，使在同一姿态的长时间停留（如预热）只相当于旋转中的一个单元。
+无：每个样本权重相同。单元均衡适用于分量目标（默认和线性流程）、标量模型和完整模型。</translation>
     </message>
 </context>
 <context>

@@ -165,6 +165,17 @@ CalibSettingsWidget::CalibSettingsWidget(QWidget* parent) : QWidget(parent) {
            "every sample weighs fully. The I1 objective is always least squares."));
     solver_form->addRow(tr("Robust loss"), loss_);
 
+    balance_ = new QComboBox(solver_box);
+    balance_->setObjectName("balance");
+    balance_->addItem(tr("None (default)"), int(Balance::None));
+    balance_->addItem(tr("Equal attitude cells"), int(Balance::Cells));
+    balance_->setToolTip(
+        tr("Weigh each sample by 1 / (samples in its ~15 deg attitude cell), so a long dwell "
+           "at one attitude (a warm-up) counts as much as one cell of the rotation.\nNone: "
+           "every sample weighs the same. Cells applies to the components objective (default "
+           "and linear pipelines), the scalar and the full model."));
+    solver_form->addRow(tr("Balance attitudes"), balance_);
+
     folds_ = new QSpinBox(solver_box);
     folds_->setObjectName("validation_folds");
     folds_->setRange(1, 10);
@@ -184,7 +195,7 @@ CalibSettingsWidget::CalibSettingsWidget(QWidget* parent) : QWidget(parent) {
     layout->addStretch(1);
 
     restoreDefaults();
-    for (QComboBox* box : {model_, objective_, ct_residual_, pipeline_, loss_})
+    for (QComboBox* box : {model_, objective_, ct_residual_, pipeline_, loss_, balance_})
         connect(box, &QComboBox::currentIndexChanged, this, [this] {
             updateEnabled();
             emit changed();
@@ -216,6 +227,7 @@ CalibrationOptions CalibSettingsWidget::options() const {
     o.lm.max_iterations = lm_iterations_->value();
     o.loss = static_cast<RobustLoss>(loss_->currentData().toInt());
     o.validation_folds = folds_->value() < 2 ? 0 : folds_->value();
+    o.balance = static_cast<Balance>(balance_->currentData().toInt());
     return o;
 }
 
@@ -232,6 +244,7 @@ void CalibSettingsWidget::setOptions(const CalibrationOptions& o) {
     seed_->setValue(static_cast<int>(o.da.seed));
     lm_iterations_->setValue(o.lm.max_iterations);
     loss_->setCurrentIndex(comboIndexOf(loss_, int(o.loss)));
+    balance_->setCurrentIndex(comboIndexOf(balance_, int(o.balance)));
     folds_->setValue(o.validation_folds < 2 ? 1 : std::min(o.validation_folds, folds_->maximum()));
     updateEnabled();
 }
@@ -293,6 +306,10 @@ void CalibSettingsWidget::load(QSettings& s) {
     if (parseRobustLoss(s.value("solver/loss", toString(o.loss)).toString().toStdString(), &loss))
         o.loss = loss;
     o.validation_folds = s.value("solver/validation_folds", o.validation_folds).toInt();
+    Balance balance{};
+    if (parseBalance(s.value("solver/balance", toString(o.balance)).toString().toStdString(),
+                     &balance))
+        o.balance = balance;
     setOptions(o);
     site_->load(s);
 }
@@ -312,6 +329,7 @@ void CalibSettingsWidget::save(QSettings& s) const {
     s.setValue("solver/lm_iterations", o.lm.max_iterations);
     s.setValue("solver/loss", toString(o.loss));
     s.setValue("solver/validation_folds", o.validation_folds);
+    s.setValue("solver/balance", toString(o.balance));
     site_->save(s);
 }
 
@@ -403,6 +421,14 @@ void CalibSettingsWidget::retranslateUi() {
            "Huber: down-weights gently. Cauchy: more strongly.\nNone: plain least squares, "
            "every sample weighs fully. The I1 objective is always least squares."));
     label(loss_, tr("Robust loss"));
+    balance_->setItemText(0, tr("None (default)"));
+    balance_->setItemText(1, tr("Equal attitude cells"));
+    balance_->setToolTip(
+        tr("Weigh each sample by 1 / (samples in its ~15 deg attitude cell), so a long dwell "
+           "at one attitude (a warm-up) counts as much as one cell of the rotation.\nNone: "
+           "every sample weighs the same. Cells applies to the components objective (default "
+           "and linear pipelines), the scalar and the full model."));
+    label(balance_, tr("Balance attitudes"));
     folds_->setSpecialValueText(tr("Off"));
     folds_->setToolTip(
         tr("Held-out validation: the attitudes are split into this many folds, each refit "

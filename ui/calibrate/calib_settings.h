@@ -52,7 +52,8 @@ class CalibSettingsWidget : public QWidget {
     QSpinBox* seed_ = nullptr;
     QSpinBox* lm_iterations_ = nullptr;
     QComboBox* loss_ = nullptr;
-    QSpinBox* folds_ = nullptr;  // 1 shows "Off" (no validation)
+    QComboBox* balance_ = nullptr;  // --balance none | cells
+    QSpinBox* folds_ = nullptr;     // 1 shows "Off" (no validation)
     SiteSettingsBox* site_ = nullptr;
 };
 

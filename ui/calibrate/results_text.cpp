@@ -254,6 +254,9 @@ QStringList solverSummaryLines(const CalibrationResult& r) {
                    .arg(lossName(r.loss), num(r.robust_scale), unit);
     else
         out << QCoreApplication::translate("Results", "Robust loss: none (least squares)");
+    out << (r.balance == Balance::Cells
+                ? QCoreApplication::translate("Results", "Balance attitudes: equal attitude cells")
+                : QCoreApplication::translate("Results", "Balance attitudes: none"));
     if (r.validation && r.validation->folds >= 2)
         out << QCoreApplication::translate(
                    "Results",

@@ -336,6 +336,7 @@ CalibrationResult resultFromFile(const CalibrationFile& file, const Dataset& log
     r.seed = file.seed;
     r.outcome = file.outcome;
     r.loss = file.loss;
+    r.balance = file.balance;
     r.robust_scale = file.robust_scale;
     r.validation = file.validation;
     if (!file.identifiable)

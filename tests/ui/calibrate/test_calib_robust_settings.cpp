@@ -83,6 +83,32 @@ class TestCalibRobustSettings : public QObject {
         QCOMPARE(b.options().validation_folds, 5);
     }
 
+    // "Balance attitudes" beside "Robust loss": none by default (core's), persisted as
+    // solver/balance, named in the solver summary.
+    void balanceReachesTheOptionsPersistsAndIsNamed() {
+        CalibSettingsWidget w;
+        auto* balance = w.findChild<QComboBox*>("balance");
+        QVERIFY(balance);
+        QCOMPARE(w.options().balance, Balance::None);
+        balance->setCurrentIndex(balance->findData(int(Balance::Cells)));
+        QCOMPARE(w.options().balance, Balance::Cells);
+        QVERIFY(w.options().isValid(nullptr));
+        QTemporaryDir dir;
+        QSettings store(dir.filePath("s.ini"), QSettings::IniFormat);
+        w.save(store);
+        QCOMPARE(store.value("solver/balance").toString(), QString("cells"));
+        CalibSettingsWidget b;
+        b.load(store);
+        QCOMPARE(b.options().balance, Balance::Cells);
+        const CalibrationResult r = calibrate(spikedPaperData(), b.options());
+        QCOMPARE(r.balance, Balance::Cells);
+        QVERIFY(r.status.ok());
+        const QString lines = solverSummaryLines(r).join('\n');
+        QVERIFY2(lines.contains("Balance attitudes: equal attitude cells"), qPrintable(lines));
+        b.restoreDefaults();
+        QCOMPARE(b.options().balance, Balance::None);
+    }
+
     void settingsReachCoreAndTheSummary() {
         const CalibrationData d = spikedPaperData();
         CalibSettingsWidget w;

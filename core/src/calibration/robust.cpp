@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iterator>
 #include <sstream>
 #include <utility>
 
@@ -106,19 +107,32 @@ double chi2Quantile9999(int p) {
 double madScale(std::span<const double> e2, int p, const std::vector<double>* weights) {
     if (e2.empty()) return 0.0;
     if (weights && weights->size() == e2.size()) {
+        // The weighted median: the smallest e2 at which the weight at or below reaches half,
+        // by selection (O(n); a sort was most of a balanced 100 000-sample fit's extra cost).
         std::vector<std::pair<double, double>> v(e2.size());
-        double total = 0.0;
+        double need = 0.0;
         for (std::size_t i = 0; i < e2.size(); ++i) {
             v[i] = {e2[i], (*weights)[i]};
-            total += (*weights)[i];
+            need += 0.5 * (*weights)[i];
         }
-        std::sort(v.begin(), v.end());
-        double below = 0.0;
-        for (const auto& [value, w] : v) {
-            below += w;
-            if (below >= 0.5 * total) return std::sqrt(std::max(0.0, value) / chi2Median(p));
+        auto first = v.begin(), last = v.end();
+        while (last - first > 1) {
+            const auto mid = first + (last - first) / 2;
+            std::nth_element(first, mid, last);
+            double below = 0.0;
+            for (auto it = first; it != mid; ++it) below += it->second;
+            if (below >= need) {
+                last = mid;
+            } else if (below + mid->second >= need) {
+                return std::sqrt(std::max(0.0, mid->first) / chi2Median(p));
+            } else {
+                need -= below + mid->second;
+                first = mid + 1;
+            }
         }
-        return std::sqrt(std::max(0.0, v.back().first) / chi2Median(p));
+        // One element left (or none, by rounding of the weight sums: the last one passed).
+        const double value = (first != last ? first : std::prev(first))->first;
+        return std::sqrt(std::max(0.0, value) / chi2Median(p));
     }
     std::vector<double> v(e2.begin(), e2.end());
     const auto mid = v.begin() + long(v.size() / 2);

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "../random_draw.h"
+#include "calibration/robust.h"
 #include "tensorcal/calibration.h"
 #include "tensorcal/simulation.h"
 #include "tensorcal/site_gradient.h"
@@ -212,4 +213,33 @@ TEST(CalibrationBalance, RefusesWhatItCannotWeigh) {
     EXPECT_EQ(r.status.code, StatusCode::BadInput);
     ASSERT_TRUE(r.status.detail.has_value());
     EXPECT_EQ(r.status.detail->code, MessageCode::SiteNoBalance);
+}
+
+// The weighted median of the MAD (a selection) against its definition on a sorted copy: the
+// smallest e2 at which the weight at or below reaches half the total.
+TEST(CalibrationBalance, WeightedMedianMatchesItsDefinition) {
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int n : {1, 2, 3, 10, 1001}) {
+        std::vector<double> e2(static_cast<std::size_t>(n)), w(static_cast<std::size_t>(n));
+        for (int i = 0; i < n; ++i) {
+            e2[std::size_t(i)] = std::floor(20.0 * u(rng));  // ties too
+            w[std::size_t(i)] = i % 7 == 0 ? 50.0 * u(rng) : u(rng);
+        }
+        std::vector<std::pair<double, double>> sorted;
+        double total = 0.0;
+        for (int i = 0; i < n; ++i) sorted.push_back({e2[std::size_t(i)], w[std::size_t(i)]});
+        for (double v : w) total += v;
+        std::sort(sorted.begin(), sorted.end());
+        double below = 0.0, want = sorted.back().first;
+        for (const auto& [value, weight] : sorted)
+            if ((below += weight) >= 0.5 * total) {
+                want = value;
+                break;
+            }
+        EXPECT_DOUBLE_EQ(detail::madScale(e2, 1, &w), std::sqrt(want / detail::chi2Median(1))) << n;
+    }
+    // Equal weights: the plain median's scale.
+    const std::vector<double> e2 = {4.0, 1.0, 9.0}, ones(3, 1.0);
+    EXPECT_DOUBLE_EQ(detail::madScale(e2, 1, &ones), detail::madScale(e2, 1));
 }

@@ -582,6 +582,10 @@
         <source>height {alt} is outside -100 km to 1000 km above the WGS84 ellipsoid</source>
         <translation>height {alt} is outside -100 km to 1000 km above the WGS84 ellipsoid</translation>
     </message>
+    <message>
+        <source>attitude balance (cells) is not available with the site gradient and temperature terms: their fit is not weighted (use balance none)</source>
+        <translation>attitude balance (cells) is not available with the site gradient and temperature terms: their fit is not weighted (use balance none)</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>
@@ -1263,6 +1267,14 @@
         <source>robust refit</source>
         <translation>robust refit</translation>
     </message>
+    <message>
+        <source>Balance attitudes: equal attitude cells</source>
+        <translation>Balance attitudes: equal attitude cells</translation>
+    </message>
+    <message>
+        <source>Balance attitudes: none</source>
+        <translation>Balance attitudes: none</translation>
+    </message>
 </context>
 <context>
     <name>main</name>
@@ -1795,6 +1807,24 @@ DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings
 Linear: closed-form least squares (uniform field, components objective).
 LM: local search from the identity.
 DA-LM: a Dragonfly global search seeds LM, as in the paper (its Table 1 settings: with the per-sample C_T residual); slower.</translation>
+    </message>
+    <message>
+        <source>None (default)</source>
+        <translation>None (default)</translation>
+    </message>
+    <message>
+        <source>Equal attitude cells</source>
+        <translation>Equal attitude cells</translation>
+    </message>
+    <message>
+        <source>Balance attitudes</source>
+        <translation>Balance attitudes</translation>
+    </message>
+    <message>
+        <source>Weigh each sample by 1 / (samples in its ~15 deg attitude cell), so a long dwell at one attitude (a warm-up) counts as much as one cell of the rotation.
+None: every sample weighs the same. Cells applies to the components objective (default and linear pipelines), the scalar and the full model.</source>
+        <translation>Weigh each sample by 1 / (samples in its ~15 deg attitude cell), so a long dwell at one attitude (a warm-up) counts as much as one cell of the rotation.
+None: every sample weighs the same. Cells applies to the components objective (default and linear pipelines), the scalar and the full model.</translation>
     </message>
 </context>
 <context>

@@ -243,6 +243,13 @@ int run(const CalibrateArgs& a) {
     o.lm.max_iterations = a.lm_iterations;
     o.threads = a.threads;
     o.sensor = a.sensor - 1;
+    // The paper model fits no total field: a field given to it would be quietly unused.
+    if ((a.field_given || !a.igrf.empty()) && o.model == ModelKind::Paper) {
+        std::cerr << "calibrate: " << (a.field_given ? "--field" : "--igrf")
+                  << " sets the total field of the scalar and full models; the paper model fits "
+                     "no total field (add --model scalar or --model full)\n";
+        return kUsage;
+    }
     if (a.field_given) {
         if (!(a.field_nT > 0.0 && a.field_nT <= kMaxLogValue)) {
             std::cerr << "calibrate: --field must be the total field in nT, > 0 and at most 1e9, "

@@ -73,4 +73,12 @@ check_bad "52.5,13.3,2026-01-01" "4 comma-separated fields"
     >"$TMP/bad.txt" 2>&1
 rc=$?
 [ $rc -eq 1 ] && grep -q -- '--igrf' "$TMP/bad.txt" || { cat "$TMP/bad.txt"; fail "--igrf with --field: exit $rc"; }
+# The paper model fits no F: --field or --igrf given to it is a usage error, not ignored.
+for opt in "--igrf $place" "--field 50000"; do
+    # shellcheck disable=SC2086
+    "$CLI" calibrate "$TMP/broad.csv" $opt -o "$TMP/bad.json" >"$TMP/bad.txt" 2>&1
+    rc=$?
+    [ $rc -eq 1 ] && grep -q -- 'paper model fits no total field' "$TMP/bad.txt" ||
+        { cat "$TMP/bad.txt"; fail "$opt with the paper model: exit $rc"; }
+done
 echo "ok: --igrf"

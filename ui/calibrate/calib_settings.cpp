@@ -265,6 +265,8 @@ SiteFitOptions CalibSettingsWidget::siteOptions() const {
 }
 
 void CalibSettingsWidget::updateEnabled() {
+    // The paper model fits no total field F.
+    field_->setEnabled(static_cast<ModelKind>(model_->currentData().toInt()) != ModelKind::Paper);
     const auto pipeline = static_cast<Pipeline>(pipeline_->currentData().toInt());
     // Default may pick DA-LM, so its settings stay editable there.
     const bool da = pipeline == Pipeline::DALM || pipeline == Pipeline::Default;

@@ -34,8 +34,15 @@ class TestFieldSettings : public QObject {
         auto* alt = w.findChild<QDoubleSpinBox*>("igrfAltitude");
         auto* date = w.findChild<QDateEdit*>("igrfDate");
         QVERIFY(source && field && lat && lon && alt && date);
-        // Default: from the data, as core's default options.
+        // Default: from the data, as core's default options. The default paper model fits no
+        // F: the box is off until a scalar or full model is chosen.
         QVERIFY(!w.options().field_nT && !w.options().field_igrf);
+        auto* model = w.findChild<QComboBox*>("model");
+        QVERIFY(model);
+        QCOMPARE(model->currentData().toInt(), int(ModelKind::Paper));
+        QVERIFY(!source->isEnabled());
+        model->setCurrentIndex(model->findData(int(ModelKind::Scalar)));
+        QVERIFY(source->isEnabled());
         QVERIFY(!lat->isEnabled() && !field->isEnabled());
         source->setCurrentIndex(FieldSettingsBox::Given);
         field->setValue(48250.5);

@@ -44,6 +44,7 @@
 #include "tensorcal/site_gradient.h"
 #include "text/message_text.h"
 #include "text/retranslate.h"
+#include "widgets/wheel_guard.h"
 
 namespace tensorcal::ui {
 namespace {
@@ -90,6 +91,7 @@ CalibrationPanel::CalibrationPanel(SessionStore* session, QWidget* parent)
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     settings_ = new CalibSettingsWidget(scroll);
     scroll->setWidget(settings_);
+    scrollWheelPassesUnfocusedFields(settings_);
     // The whole form when the screen allows (no scroll bar hiding "Restore defaults"); the
     // convergence plot takes the rest. On a short screen (700 px) the form scrolls instead of
     // pushing the window past the screen.

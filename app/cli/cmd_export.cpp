@@ -54,17 +54,24 @@ int run(const ExportArgs& a) {
               << cal.file.correction.sensors.size() << " sensors)\n";
     // Written, but not a success: the file says so, and so does the exit code.
     const CalibrationFile& f = cal.file;
-    if (!f.identifiable) {
-        warn(makeMessage(MessageCode::ExportNotIdentifiable, {MessageArg::str("file", a.cal)}));
-        return kNotIdentifiable;
+    switch (exportedOutcome(f)) {
+        case CalibrationOutcome::Calibrated:
+            return kOk;
+        case CalibrationOutcome::NotIdentifiable:
+            warn(makeMessage(MessageCode::ExportNotIdentifiable, {MessageArg::str("file", a.cal)}));
+            return kNotIdentifiable;
+        case CalibrationOutcome::MadeWorse:
+            warn(makeMessage(
+                MessageCode::ExportMadeWorse,
+                {MessageArg::str("file", a.cal), MessageArg::num("before", f.ct_before.rms),
+                 MessageArg::num("after", f.ct_after.rms)}));
+            return kNotIdentifiable;
+        default:
+            warn(makeMessage(MessageCode::ExportNotCalibrated,
+                             {MessageArg::str("file", a.cal),
+                              MessageArg::str("outcome", toString(exportedOutcome(f)))}));
+            return kNotIdentifiable;
     }
-    if (f.samples > 0 && f.ct_after.rms > f.ct_before.rms) {
-        warn(makeMessage(MessageCode::ExportMadeWorse, {MessageArg::str("file", a.cal),
-                                                        MessageArg::num("before", f.ct_before.rms),
-                                                        MessageArg::num("after", f.ct_after.rms)}));
-        return kNotIdentifiable;
-    }
-    return kOk;
 }
 
 const CommandRegistration kExport(45, [](CLI::App& root, int& exit_code) {
@@ -73,13 +80,17 @@ const CommandRegistration kExport(45, [](CLI::App& root, int& exit_code) {
         "export", "Export a calibration file as a C header, a CSV or a compact JSON.");
     cmd->footer(
         "c-header: C99 arrays tensorcal_P[N][3][3] and tensorcal_Q[N][3] (nT), float twins\n"
-        "  tensorcal_P_f, tensorcal_Q_f, tensorcal_sensor_count and tensorcal_identifiable,\n"
-        "  for firmware applying corrected = P * measured + Q on the device; the comment at\n"
-        "  the top gives the source log's SHA-256, dates, software version and outcome.\n"
-        "csv: one row per sensor (P, Q, their standard deviations, the physical errors).\n"
-        "json: {\"format\": \"tensorcal-correction\", provenance, sensors with P and Q_nT}.\n"
-        "Exit code 3: the file is written but the calibration is marked not identifiable or\n"
-        "made C_T worse.\n"
+        "  tensorcal_P_f, tensorcal_Q_f, tensorcal_sensor_count, tensorcal_identifiable,\n"
+        "  tensorcal_calibrated, tensorcal_outcome and the temperature terms\n"
+        "  tensorcal_temp_ref_C, tensorcal_Q_temp, tensorcal_P_temp (zero where absent), for\n"
+        "  firmware applying corrected = (P + P_temp dT) measured + Q + Q_temp dT on the\n"
+        "  device; the comment at the top gives the source log's SHA-256, dates, software\n"
+        "  version and outcome.\n"
+        "csv: one row per sensor (P, Q, their standard deviations, the physical errors, the\n"
+        "  temperature terms, the outcome).\n"
+        "json: {\"format\": \"tensorcal-correction\", provenance, temperature_terms, sensors}.\n"
+        "Exit code 3: the file is written but its outcome is not \"calibrated\" (not\n"
+        "identifiable, not converged, made worse, cancelled or failed); the export says so.\n"
         "Examples:\n"
         "  tensorcal-cli export cal.json --format c-header -o tensorcal_cal.h\n"
         "  tensorcal-cli export cal.json --format csv -o sensors.csv");

@@ -35,7 +35,7 @@ h=$work/tensorcal_cal.h
 contains "SHA-256 $(sha256sum "$work/p.csv" | cut -d' ' -f1)" "$h"           # source log
 contains "SHA-256 $(sha256sum "$work/cal.json" | cut -d' ' -f1)" "$h"         # the file itself
 contains "$("$bin" --version | sed 's/tensorcal-cli /TensorCal /')" "$h"       # software version
-contains "Outcome: identifiable; C_T RMS" "$h"
+contains "Outcome: calibrated; C_T RMS" "$h"
 contains "Temperature terms:" "$h"
 contains "Sensor 1: identity." "$h"   # the paper model's references
 contains "static const double tensorcal_P[4][3][3]" "$h"
@@ -46,7 +46,7 @@ if ! "$cc" -std=c99 -Wall -Wextra -Werror -pedantic -I"$work" -o "$work/apply_he
   sed 's/^/  | /' "$work/cc.out" | head -20
 else
   expect 0 "$work/apply_header" "$work/p.csv" "$work/c.csv"
-  contains "sensors 4 identifiable 1 compared 4320 "   # 360 samples x 4 sensors x 3
+  contains "sensors 4 identifiable 1 temperature 0 compared 4320 "   # 360 samples x 4 sensors x 3
   sed 's/^/  /' "$work/out"
 fi
 # The header on its own, in a translation unit of its own.
@@ -113,7 +113,7 @@ assert all(len(d) == len(names) for d in data)
 text = "\n".join(comments)
 cal_sha = __import__("hashlib").sha256(open(sys.argv[4], "rb").read()).hexdigest()
 assert "calibration_sha256=" + cal_sha in text, "no calibration SHA-256 in the header"
-assert "source_log_sha256=" in text and "calibration_outcome=identifiable" in text
+assert "source_log_sha256=" in text and "calibration_outcome=calibrated" in text
 csv_rows = [l.split(",") for l in open(sys.argv[2]).read().splitlines() if l and not l.startswith("#")]
 head, csv_rows = csv_rows[0], csv_rows[1:]
 assert len(csv_rows) == len(data) == 360, (len(csv_rows), len(data))

@@ -430,6 +430,10 @@ const Entry kTable[] = {
     {MessageCode::ExportMadeWorse,
      QT_TRANSLATE_NOOP("Messages",
                        "{file}: this calibration made C_T worse (RMS {before} -> {after} nT/m)")},
+    {MessageCode::ExportNotCalibrated,
+     QT_TRANSLATE_NOOP("Messages",
+                       "{file}: the calibration's outcome is {outcome}, not calibrated: do not use "
+                       "it; the export says so")},
     {MessageCode::XyzNoTensorRows,
      QT_TRANSLATE_NOOP("Messages",
                        "no row of {file} has every sensor measured: the tensor and C_T columns are "

@@ -353,6 +353,9 @@ TENSORCAL_MESSAGE(ExportNotIdentifiable, "export_not_identifiable", Severity::Wa
                   "calibration; the export says so")
 TENSORCAL_MESSAGE(ExportMadeWorse, "export_made_worse", Severity::Warning,
                   "{file}: this calibration made C_T worse (RMS {before} -> {after} nT/m)")
+TENSORCAL_MESSAGE(ExportNotCalibrated, "export_not_calibrated", Severity::Warning,
+                  "{file}: the calibration's outcome is {outcome}, not calibrated: do not use it; "
+                  "the export says so")
 TENSORCAL_MESSAGE(XyzNoTensorRows, "xyz_no_tensor_rows", Severity::Warning,
                   "no row of {file} has every sensor measured: the tensor and C_T columns are "
                   "all dummies (*)")

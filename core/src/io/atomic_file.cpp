@@ -99,6 +99,42 @@ void removeStaleTemporaries(const std::string& path) {
     ::closedir(dir);
 }
 
+bool startsWith(const std::string& s, const char* prefix) {
+    return s.rfind(prefix, 0) == 0;
+}
+
+// An output path that is a symbolic link is written through, at the file it names, so the
+// link stays a link. A link into /proc or /dev/fd (a file descriptor, as /dev/stdout is)
+// names no file to replace: refused, as is a chain that ends nowhere.
+Status resolveOutputLink(const std::string& path, std::string* resolved) {
+    *resolved = path;
+    struct stat st {};
+    if (::lstat(path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return Status::success();
+    std::string hop = path;
+    for (int depth = 0; depth < 40; ++depth) {
+        if (::lstat(hop.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) break;
+        std::array<char, 4096> buf{};
+        const ssize_t n = ::readlink(hop.c_str(), buf.data(), buf.size() - 1);
+        if (n < 0) break;
+        std::string target(buf.data(), static_cast<std::size_t>(n));
+        if (target.empty() || target[0] != '/') target = folderOf(hop) + "/" + target;
+        if (startsWith(target, "/proc/") || startsWith(target, "/dev/fd") ||
+            startsWith(hop, "/proc/") || startsWith(hop, "/dev/fd"))
+            return Status::error(StatusCode::BadInput,
+                                 path + ": is a link to a file descriptor (" + target +
+                                     "); refusing to replace it: name a regular file");
+        hop = target;
+    }
+    char* real = ::realpath(path.c_str(), nullptr);
+    if (!real)
+        return Status::error(StatusCode::BadInput,
+                             path + ": is a symbolic link to a file that cannot be reached (" +
+                                 std::strerror(errno) + "): name a regular file");
+    *resolved = real;
+    std::free(real);
+    return Status::success();
+}
+
 std::string randomSuffix() {
     static const char kChars[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789";
     thread_local std::mt19937_64 rng{std::random_device{}()};
@@ -126,6 +162,10 @@ AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
         status_ = Status::error(StatusCode::BadInput, "no output file name given");
         return;
     }
+    if (std::string target; (status_ = resolveOutputLink(path_, &target)).ok())
+        path_ = target;
+    else
+        return;
     // rename() would replace a device node or FIFO with a regular file (as root: /dev/null).
     struct stat st {};
     if (::stat(path_.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {

@@ -138,18 +138,18 @@ Status findColumn(const std::vector<std::string>& header, const std::string& wan
 Status autoField(const std::vector<std::string>& header, const std::string& name, Plan* plan) {
     // prefix -> (axis columns, unit); in header order of first appearance.
     std::vector<std::string> order;
-    std::map<std::string, std::pair<std::array<int, 3>, std::string>> triples;
+    std::map<std::string, std::array<int, 3>> triples;
     for (std::size_t i = 0; i < header.size(); ++i) {
         const NamedColumn c = splitUnit(header[i]);
         const auto comp = fieldComponent(c.base);
         if (!comp) continue;
-        auto [it, fresh] = triples.try_emplace(comp->first, std::array<int, 3>{-1, -1, -1}, c.unit);
+        auto [it, fresh] = triples.try_emplace(comp->first, std::array<int, 3>{-1, -1, -1});
         if (fresh) order.push_back(comp->first);
-        it->second.first[comp->second] = static_cast<int>(i);
+        it->second[comp->second] = static_cast<int>(i);
     }
     std::vector<std::string> complete;
     for (const std::string& p : order) {
-        const auto& cols = triples[p].first;
+        const auto& cols = triples[p];
         if (cols[0] >= 0 && cols[1] >= 0 && cols[2] >= 0) complete.push_back(p);
     }
     if (complete.size() != 1 && complete.size() != 4)
@@ -157,14 +157,55 @@ Status autoField(const std::vector<std::string>& header, const std::string& name
                                " x,y,z field column triples (one or four are needed): name them "
                                "with --field X,Y,Z (columns: " +
                                columnList(header) + ")");
-    for (const std::string& p : complete) {
-        plan->field.push_back(triples[p].first);
-        const std::string& unit = triples[p].second;
-        if (!unit.empty() && !plan->unit.empty() && unit != plan->unit)
-            return usage(name, "the field columns are in different units (" + plan->unit + " and " +
-                                   unit + ")");
-        if (!unit.empty()) plan->unit = unit;
+    for (const std::string& p : complete) plan->field.push_back(triples[p]);
+    return Status::success();
+}
+
+// Every field column's unit suffix must say the same (uT and µT do), and a --unit must not
+// contradict one: a file in mixed units is refused, never scaled as one.
+Status fieldUnit(const std::vector<std::string>& header, const CsvImportOptions& o,
+                 const std::string& name, Plan* plan) {
+    std::string first, first_column;
+    for (const auto& cols : plan->field)
+        for (int c : cols) {
+            const std::string unit = splitUnit(header[static_cast<std::size_t>(c)]).unit;
+            const bool same = first_column.empty() || unit == first ||
+                              (!unit.empty() && !first.empty() &&
+                               nanoteslaPerUnit(unit) == nanoteslaPerUnit(first));
+            if (!same)
+                return usage(name, "the field columns are in different units ('" + first_column +
+                                       "' in " + (first.empty() ? "no unit" : first) + ", '" +
+                                       header[static_cast<std::size_t>(c)] + "' in " +
+                                       (unit.empty() ? "no unit" : unit) +
+                                       "): convert them to one unit first");
+            if (first_column.empty()) {
+                first = unit;
+                first_column = header[static_cast<std::size_t>(c)];
+            }
+        }
+    plan->unit = first;
+    if (!o.field_unit.empty()) {
+        if (!first.empty() && nanoteslaPerUnit(o.field_unit) != nanoteslaPerUnit(first))
+            return usage(name, "--unit " + o.field_unit + " contradicts the column '" +
+                                   first_column + "', which says " + first +
+                                   ": leave --unit out, or name columns without a unit");
+        plan->unit = o.field_unit;
     }
+    return Status::success();
+}
+
+// --field naming one column twice (mx,mx,mx) would read one axis as three.
+Status distinctFieldColumns(const Plan& plan, const std::vector<std::string>& header,
+                            const std::string& name) {
+    std::vector<int> seen;
+    for (const auto& cols : plan.field)
+        for (int c : cols) {
+            if (std::find(seen.begin(), seen.end(), c) != seen.end())
+                return usage(name, "--field names the column '" +
+                                       header[static_cast<std::size_t>(c)] +
+                                       "' more than once: give each axis its own column");
+            seen.push_back(c);
+        }
     return Status::success();
 }
 
@@ -176,17 +217,15 @@ Status makePlan(const std::vector<std::string>& header, const CsvImportOptions& 
                                    std::to_string(o.field_columns.size()));
         for (const auto& triple : o.field_columns) {
             std::array<int, 3> cols{};
-            for (int a = 0; a < 3; ++a) {
+            for (int a = 0; a < 3; ++a)
                 if (Status s = findColumn(header, triple[a], name, &cols[a]); !s.ok()) return s;
-                const std::string unit = splitUnit(triple[a]).unit;
-                if (!unit.empty()) plan->unit = unit;
-            }
             plan->field.push_back(cols);
         }
+        if (Status s = distinctFieldColumns(*plan, header, name); !s.ok()) return s;
     } else if (Status s = autoField(header, name, plan); !s.ok()) {
         return s;
     }
-    if (!o.field_unit.empty()) plan->unit = o.field_unit;
+    if (Status s = fieldUnit(header, o, name, plan); !s.ok()) return s;
     plan->scale = nanoteslaPerUnit(plan->unit);
     plan->scale_pow10 =
         plan->scale > 0.0 ? static_cast<int>(std::lround(std::log10(plan->scale))) : 0;

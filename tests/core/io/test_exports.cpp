@@ -220,14 +220,24 @@ TEST(CalibrationExport, CHeaderNumbersReadBackBitIdentical) {
 
 TEST(CalibrationExport, FailuresAreNotShownAsSuccess) {
     CalibrationFile f = sampleCalibration();
-    EXPECT_EQ(calibrationOutcome(f).rfind("identifiable; C_T RMS 2.1e+03 -> 0.5 nT/m", 0), 0u)
+    EXPECT_EQ(calibrationOutcome(f).rfind("calibrated; C_T RMS 2.1e+03 -> 0.5 nT/m", 0), 0u)
         << calibrationOutcome(f);
-    f.ct_after.rms = 3000;
-    EXPECT_EQ(calibrationOutcome(f).rfind("made C_T worse", 0), 0u);
+    // The file's own outcome decides, whatever its statistics look like.
+    f.outcome = CalibrationOutcome::NotConverged;
+    EXPECT_EQ(calibrationOutcome(f).rfind("NOT converged", 0), 0u) << calibrationOutcome(f);
+    EXPECT_NE(calibrationCHeader(f, {}).text.find("tensorcal_outcome[] = \"not_converged\""),
+              std::string::npos);
+    EXPECT_NE(calibrationCsv(f).text.find(",not_converged\n"), std::string::npos);
+    f.outcome = CalibrationOutcome::MadeWorse;
+    EXPECT_EQ(calibrationOutcome(f).rfind("MADE WORSE", 0), 0u);
+    // A file older than "outcome" reads as calibrated: its identifiable flag still counts.
+    f.outcome = CalibrationOutcome::Calibrated;
     f.identifiable = false;
+    EXPECT_EQ(exportedOutcome(f), CalibrationOutcome::NotIdentifiable);
     EXPECT_EQ(calibrationOutcome(f).rfind("NOT identifiable", 0), 0u);
     const CalibrationExportText h = calibrationCHeader(f, {});
     EXPECT_NE(h.text.find("static const int tensorcal_identifiable = 0;"), std::string::npos);
+    EXPECT_NE(h.text.find("static const int tensorcal_calibrated = 0;"), std::string::npos);
     // A value no float can hold is refused, not written as inf.
     f.correction.sensors[3].Q_nT(0) = 1e300;
     const CalibrationExportText bad = calibrationCHeader(f, {});

@@ -6,6 +6,9 @@ add_library(tensorcal_core STATIC ${TENSORCAL_CORE_SOURCES})
 target_include_directories(tensorcal_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
                                           PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tensorcal_core PUBLIC Eigen3::Eigen PRIVATE Ceres::ceres nlohmann_json::nlohmann_json Threads::Threads)
+# Boost.Math (headers only): the chi-square quantiles of the outlier test.
+find_package(Boost 1.71 REQUIRED)
+target_link_libraries(tensorcal_core PRIVATE Boost::headers)
 target_compile_definitions(tensorcal_core PRIVATE TENSORCAL_VERSION="${PROJECT_VERSION}")
 set_target_properties(tensorcal_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 find_package(PkgConfig REQUIRED)

@@ -176,15 +176,22 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
     const bool with_c = !o.uniform_field && plan.objective != Objective::Components;
     const int p = kPaperParams + (with_c ? 1 : 0);
     const int n = static_cast<int>(data.measured_nT.size());
-    if (n < p) {
+    // The rule counts equations: each pair's 12 parameters see 3 per sample in the components
+    // (and 6 tensor entries per sample bind all 24 in ct's entries form); a per-sample C_T or
+    // I1 is one equation per sample.
+    const bool one_per_sample =
+        plan.objective == Objective::I1 ||
+        (plan.objective == Objective::CT && (with_c || o.ct_residual == CtResidual::PerSample));
+    const int min_samples = one_per_sample ? p : (kSensorParams + 2) / 3;
+    if (n < min_samples) {
         res.status =
             Status::error(StatusCode::NotIdentifiable,
                           makeMessage(MessageCode::CalTooFewSamples,
                                       {MessageArg::count("n", n), MessageArg::count("p", p),
-                                       MessageArg::count("min", p)}));
+                                       MessageArg::count("min", min_samples)}));
         res.identifiable = false;
         res.verdict = {*res.status.detail};
-        res.too_few_samples = SampleShortfall{n, p, p};
+        res.too_few_samples = SampleShortfall{n, p, min_samples};
         res.correction = ArrayCorrection::identity(4);
         res.correction_sd = ArrayCorrection::identity(4);
         for (int s = 2; s < 4; ++s) {

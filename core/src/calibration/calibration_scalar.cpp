@@ -14,6 +14,7 @@
 
 #include "calibration/calibration_internal.h"
 #include "calibration/full_alignment.h"
+#include "calibration/noise_floor.h"
 #include "calibration/validation.h"
 
 namespace tensorcal::detail {
@@ -245,6 +246,7 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
     // MAD of the least-squares residuals (robust.h).
     std::unique_ptr<ceres::LossFunction> loss;
     double a = 0.0;
+    const double floor_nT = readingFloorSigma_nT(readingQuantum_nT(d.b), d.scale);
     ScalarProblem* prob = &first;
     std::unique_ptr<ScalarProblem> robust_prob;
     if (o.loss != RobustLoss::None) {
@@ -254,7 +256,7 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
         for (int run = 0; run < 5; ++run) {
             std::vector<double> r2 = scalarResiduals(d, from);
             for (double& v : r2) v *= v;
-            const double next = lossScale(o.loss, madScale(r2, 1, bw), 1);
+            const double next = lossScale(o.loss, flooredScale(madScale(r2, 1, bw), floor_nT), 1);
             if (run > 0 && std::abs(next - a) <= 0.05 * a) break;
             a = next;
             loss = makeLoss(o.loss, a);
@@ -308,7 +310,7 @@ ScalarFit scalarFit(const CalibrationData& data, const CalibrationOptions& o, in
         if (loss) w[i] = robustWeight(o.loss, r2[i], a);
     }
     if (loss) {
-        fit.robust_scale = madScale(r2, 1, bw);
+        fit.robust_scale = flooredScale(madScale(r2, 1, bw), floor_nT);
         fit.outliers = outlierSamples(r2, fit.robust_scale, 1);
     }
     // Covariance from the weighted Jacobian (rows in sample order, see ScalarProblem).

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "calibration/noise_floor.h"
 #include "calibration/robust.h"
 
 namespace tensorcal::detail {
@@ -63,10 +64,12 @@ AlignmentFit alignSensor(const std::vector<Eigen::Vector3d>& ref,
     fit.full_rank = solveWeighted(ref, b, scale, fit.weights, &fit.X);
     residuals(ref, b, scale, fit.X, &fit.e2);
     if (loss == RobustLoss::None) return fit;
+    // Two readings' rounding per component: the scale's floor (noise_floor.h).
+    const double floor_nT = std::sqrt(2.0) * readingFloorSigma_nT(readingQuantum_nT(b), scale);
     double step = 0.0;
     int it = 0;
     for (; it < kMaxIterations; ++it) {
-        fit.sigma_nT = madScale(fit.e2, 3, bw);
+        fit.sigma_nT = flooredScale(madScale(fit.e2, 3, bw), floor_nT);
         const double a = lossScale(loss, fit.sigma_nT, 3);
         for (std::size_t i = 0; i < b.size(); ++i)
             fit.weights[i] = robustWeight(loss, fit.e2[i], a) * (bw ? balance[i] : 1.0);
@@ -80,7 +83,7 @@ AlignmentFit alignSensor(const std::vector<Eigen::Vector3d>& ref,
     fit.iterations = std::min(it + 1, kMaxIterations) + 1;
     fit.converged = step < kStep_nT;
     // The weights and scale at the solution.
-    fit.sigma_nT = madScale(fit.e2, 3, bw);
+    fit.sigma_nT = flooredScale(madScale(fit.e2, 3, bw), floor_nT);
     const double a = lossScale(loss, fit.sigma_nT, 3);
     for (std::size_t i = 0; i < b.size(); ++i)
         fit.weights[i] = robustWeight(loss, fit.e2[i], a) * (bw ? balance[i] : 1.0);

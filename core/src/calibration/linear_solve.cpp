@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "calibration/calibration_internal.h"
+#include "calibration/noise_floor.h"
 
 namespace tensorcal::detail {
 
@@ -30,6 +31,9 @@ PaperData makePaperData(const CalibrationData& data) {
         if (p.axis == 0) d.inv_Lx = 1.0 / p.distance_m;
         if (p.axis == 1) d.inv_Ly = 1.0 / p.distance_m;
     }
+    const double reading =
+        readingFloorSigma_nT(readingQuantum_nT(data.measured_nT, kMaxSensors), d.field_scale_nT);
+    d.noise_floor_nT_m = std::sqrt(2.0) * reading * std::max(d.inv_Lx, d.inv_Ly);
     return d;
 }
 

@@ -60,7 +60,8 @@ bool CtPerSampleAnalyticCost::Evaluate(double const* const* parameters, double* 
     return true;
 }
 
-Eigen::MatrixXd paperLinearGram(const PaperData& d, bool entries, const double* x, long* rows) {
+Eigen::MatrixXd paperLinearGram(const PaperData& d, bool entries, const double* x, long* rows,
+                                const std::vector<double>* weights) {
     // M = W^T W over g = (gx0, gx1, gx2, gy0, gy1, gy2).
     Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Identity();
     if (entries) {
@@ -74,7 +75,10 @@ Eigen::MatrixXd paperLinearGram(const PaperData& d, bool entries, const double* 
     Eigen::Matrix4d S33 = Eigen::Matrix4d::Zero(), S44 = S33, S34 = S33;
     Eigen::Matrix<double, 4, 6> T = Eigen::Matrix<double, 4, 6>::Zero();  // sums of u (M g)_a
     double rr = 0.0;
-    for (const PaperSample& s : d.samples) {
+    for (std::size_t i = 0; i < d.samples.size(); ++i) {
+        const PaperSample& s = d.samples[i];
+        const double w = weights ? (*weights)[i] : 1.0;
+        if (w == 0.0) continue;
         Eigen::Matrix<double, 6, 1> g;
         tensorColumn(x, s.d13, s.b3, d.inv_scale, d.inv_Lx, g.data());
         tensorColumn(x + kSensorParams, s.d24, s.b4, d.inv_scale, d.inv_Ly, g.data() + 3);
@@ -82,11 +86,12 @@ Eigen::MatrixXd paperLinearGram(const PaperData& d, bool entries, const double* 
                                  s.b3[2] * d.inv_scale * d.inv_Lx, d.inv_Lx);
         const Eigen::Vector4d u4(s.b4[0] * d.inv_scale * d.inv_Ly, s.b4[1] * d.inv_scale * d.inv_Ly,
                                  s.b4[2] * d.inv_scale * d.inv_Ly, d.inv_Ly);
-        const Eigen::Matrix<double, 6, 1> h = M * g;
+        const Eigen::Matrix<double, 6, 1> h = w * (M * g);
+        const Eigen::Vector4d wu3 = w * u3;
         rr += g.dot(h);
-        S33.noalias() += u3 * u3.transpose();
-        S44.noalias() += u4 * u4.transpose();
-        S34.noalias() += u3 * u4.transpose();
+        S33.noalias() += wu3 * u3.transpose();
+        S44.noalias() += (w * u4) * u4.transpose();
+        S34.noalias() += wu3 * u4.transpose();
         T.leftCols<3>().noalias() += u3 * h.head<3>().transpose();
         T.rightCols<3>().noalias() += u4 * h.tail<3>().transpose();
     }

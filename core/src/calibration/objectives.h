@@ -29,6 +29,9 @@ struct PaperData {
     double field_scale_nT = 55000.0;  // Fs of the scaled parameterisation
     double inv_scale = 1.0 / 55000.0;
     double inv_Lx = 5.0, inv_Ly = 5.0;  // 1 / pair distance (1/m)
+    // The smallest sd of one tensor component the data can show (noise_floor.h): two
+    // readings' rounding over the shorter pair distance, nT/m. Robust scales never go below it.
+    double noise_floor_nT_m = 0.0;
 };
 
 // (B_ref - corrected B_est) / L for one sensor pair: one measured tensor column (nT/m).
@@ -186,7 +189,10 @@ class CtPerSampleAnalyticCost : public ceres::CostFunction {
 // W of -u3 = -(b3 / Fs, 1) / Lx in one 4-block of x3 or -u4 in one of x4, so J^T J is
 // assembled from the 4 x 4 sums of u3 u3^T, u4 u4^T, u3 u4^T weighted by M = W^T W:
 // O(16 n) work instead of the O(625 n) of a generic Gram matrix. `rows` gets the row count.
-Eigen::MatrixXd paperLinearGram(const PaperData& data, bool entries, const double* x, long* rows);
+// With `weights` (one per sample), each sample's rows count w_i times: the Gram of the
+// reweighted problem (IRLS).
+Eigen::MatrixXd paperLinearGram(const PaperData& data, bool entries, const double* x, long* rows,
+                                const std::vector<double>* weights = nullptr);
 
 // 0.5 * sum of squared residuals at x (24 values, plus c when with_c), plain doubles.
 double paperCost(const PaperData& data, Objective objective, const double* x, bool with_c);

@@ -62,10 +62,12 @@ bool parseRobustLoss(const std::string& text, RobustLoss* out) {
 
 namespace {
 // Worse in RMS and in median: one large-but-honest outlier left by a robust fit, or rounding
-// on data that needed no correction, does not make a good fit "made worse".
+// on data that needed no correction, does not make a good fit "made worse". The absolute
+// margin (nT or nT/m) is far below any digitiser's step and far above double rounding
+// (noise-free data: 5e-12 -> 7e-12 nT is rounding, not a worse fit).
 bool worse(const ResidualStats& before, const ResidualStats& after) {
-    const double tol = 1e-9;
-    return after.rms > before.rms * (1.0 + tol) && after.p50 > before.p50 * (1.0 + tol);
+    const double rel = 1e-9, abs = 1e-9;
+    return after.rms > before.rms * (1.0 + rel) + abs && after.p50 > before.p50 * (1.0 + rel) + abs;
 }
 }  // namespace
 

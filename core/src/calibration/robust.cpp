@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <chrono>
 #include <cmath>
 #include <iterator>
@@ -87,21 +88,13 @@ double chi2Median(int p) {
     }
 }
 
-double chi2Quantile9999(int p) {
-    switch (p) {
-        case 1:
-            return 15.136705;
-        case 2:
-            return 18.420681;
-        case 3:
-            return 21.107549;
-        case 6:
-            return 27.856198;
-        default: {
-            const double z = 3.719016, h = 2.0 / (9.0 * p);  // Wilson-Hilferty
-            return p * std::pow(1.0 - h + z * std::sqrt(h), 3.0);
-        }
-    }
+double chi2UpperQuantile(int p, double tail) {
+    const boost::math::chi_squared_distribution<double> chi2(std::max(p, 1));
+    return boost::math::quantile(boost::math::complement(chi2, std::clamp(tail, 1e-300, 0.5)));
+}
+
+double outlierThreshold(int p, std::size_t n) {
+    return chi2UpperQuantile(p, kOutlierFamilyAlpha / double(std::max<std::size_t>(n, 1)));
 }
 
 double madScale(std::span<const double> e2, int p, const std::vector<double>* weights) {
@@ -171,7 +164,7 @@ double robustCost(RobustLoss loss, std::span<const double> e2, double sigma, int
 
 std::vector<int> outlierSamples(std::span<const double> e2, double sigma, int p) {
     std::vector<int> out;
-    const double limit = sigma * sigma * chi2Quantile9999(p);
+    const double limit = sigma * sigma * outlierThreshold(p, e2.size());
     if (!(sigma > 0.0)) return out;
     for (std::size_t i = 0; i < e2.size(); ++i)
         if (e2[i] > limit) out.push_back(int(i));
@@ -220,6 +213,36 @@ bool solveComponentsWeighted(const PaperData& d, const PairWeights& w, double x[
     return full_rank;
 }
 
+namespace {
+
+constexpr int kTrimSteps = 4;       // concentration steps: each can only lower the trimmed sum
+constexpr double kTrimKeep = 0.75;  // of the samples, the best-fitting; breakdown 25 %
+
+// A start no wild cell can pull: concentration steps of least trimmed squares (Rousseeuw and
+// Van Driessen), per pair a least-squares fit to the 75 % of samples that fit the previous
+// one best. From the plain closed form one reading of 1e8 nT among 360 swamps every
+// residual, and the MAD scale with it (6.5e4 nT/m against 0.7): the loss then never bites.
+void trimmedStart(const PaperData& d, double x[kPaperParams], const std::vector<double>* bw) {
+    const std::size_t n = d.samples.size();
+    if (n < 4 * kSensorParams) return;  // too few to leave a quarter out
+    PairWeights w;
+    std::vector<double> sorted;
+    for (int step = 0; step < kTrimSteps; ++step) {
+        for (int pair = 0; pair < 2; ++pair) {
+            const std::vector<double> e2 = componentsResidual2(d, x, pair);
+            sorted = e2;
+            const auto keep = sorted.begin() + long(kTrimKeep * double(n));
+            std::nth_element(sorted.begin(), keep, sorted.end());
+            w.w[pair].resize(n);
+            for (std::size_t i = 0; i < n; ++i)
+                w.w[pair][i] = (e2[i] <= *keep ? 1.0 : 0.0) * (bw ? (*bw)[i] : 1.0);
+        }
+        solveComponentsWeighted(d, w, x);
+    }
+}
+
+}  // namespace
+
 RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[kPaperParams],
                                   const std::vector<double>& balance) {
     const std::vector<double>* bw = balance.empty() ? nullptr : &balance;
@@ -231,7 +254,7 @@ RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[
     auto measure = [&] {
         for (int pair = 0; pair < 2; ++pair) {
             e2[pair] = componentsResidual2(d, x, pair);
-            out.sigma_pair[pair] = madScale(e2[pair], 3, bw);
+            out.sigma_pair[pair] = flooredScale(madScale(e2[pair], 3, bw), d.noise_floor_nT_m);
         }
     };
     auto cost = [&] {  // the robust cost at the current weights' scale
@@ -241,6 +264,7 @@ RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[
         }
         return c;
     };
+    trimmedStart(d, x, bw);
     measure();
     out.stage.initial_cost = cost();
     double step = 0.0;

@@ -10,8 +10,10 @@
 //                                                       about zero of a zero-mean residual)
 // Loss scale a (Ceres' parameter): Huber 1.345 sigma sqrt(p), Cauchy 2.385 sigma sqrt(p), the
 // usual 95 %-efficiency constants. Weight of e^2 = s: Huber min(1, a / sqrt(s)), Cauchy
-// 1 / (1 + s / a^2). Outlier: e^2 > sigma^2 chi^2_p(0.9999), which a Gaussian sample exceeds
-// with probability 1e-4 (3.9 sigma for p = 1, 4.6 sigma for p = 3).
+// 1 / (1 + s / a^2). Outlier: e^2 > sigma^2 chi^2_p(1 - alpha / n), alpha = 0.01, so that a
+// whole clean Gaussian log of n samples raises a false alarm with probability about 1 %
+// (a per-sample 1e-4 quantile flagged 1e-4 of every log: 100 on a million samples). For
+// n = 360, p = 3: 5.0 sigma; for n = 1e6, p = 3: 6.3 sigma.
 #include <ceres/loss_function.h>
 
 #include <memory>
@@ -24,7 +26,9 @@
 namespace tensorcal::detail {
 
 double chi2Median(int p);
-double chi2Quantile9999(int p);
+// The upper quantile of chi^2_p at tail probability `tail` (in (0, 1)).
+double chi2UpperQuantile(int p, double tail);
+inline constexpr double kOutlierFamilyAlpha = 0.01;  // false alarm over a whole clean log
 
 // The robust cost sum 0.5 rho(e2_i), rho scaled by lossScale(loss, sigma, p); 0.5 sum e2 for None.
 // With weights (balance), sum 0.5 w_i rho(e2_i).
@@ -41,8 +45,15 @@ double lossScale(RobustLoss loss, double sigma, int p);
 double robustWeight(RobustLoss loss, double s, double a);
 // Ceres' loss of the same rho, or nullptr for None. Owned by the caller.
 std::unique_ptr<ceres::LossFunction> makeLoss(RobustLoss loss, double a);
-// Samples whose e^2 exceeds the outlier threshold for sigma (indices in order).
+// e^2 / sigma^2 above which one of n samples is an outlier: chi^2_p(1 - alpha / n).
+double outlierThreshold(int p, std::size_t n);
+// Samples whose e^2 exceeds the outlier threshold for sigma and n = e2.size() (indices in
+// order).
 std::vector<int> outlierSamples(std::span<const double> e2, double sigma, int p);
+// The MAD scale, never below `floor` (the data's rounding: noise_floor.h).
+inline double flooredScale(double mad, double floor) {
+    return mad > floor ? mad : floor;
+}
 
 // Per-sample weights of the paper model's two sensor pairs (empty = all 1).
 struct PairWeights {

@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "calibration/robust_invariant.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/QR>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <numeric>
 #include <sstream>
 
 namespace tensorcal::detail {
@@ -67,10 +71,106 @@ std::vector<double> sampleE2(const PaperData& d, Objective obj, bool with_c, con
     return e2;
 }
 
+constexpr int kIrlsIterations = 100;
+constexpr double kIrlsStep = 1e-6;  // scaled parameters (nT at the field), as the components'
+
+// One weighted Gauss-Newton step of the entries residual, exact since it is linear in x.
+bool entriesStep(const PaperData& d, const std::vector<double>& w, double* x, double* step) {
+    long rows = 0;
+    const Eigen::MatrixXd G = paperLinearGram(d, true, x, &rows, &w);
+    constexpr int p = kPaperParams;
+    const Eigen::LDLT<Eigen::MatrixXd> ldlt(G.topLeftCorner(p, p));
+    Eigen::VectorXd dx = -ldlt.solve(G.col(p).head(p));
+    if (ldlt.info() != Eigen::Success || !dx.allFinite())
+        dx = -G.topLeftCorner(p, p).completeOrthogonalDecomposition().solve(G.col(p).head(p));
+    if (!dx.allFinite()) return false;
+    for (int k = 0; k < p; ++k) x[k] += dx(k);
+    *step = dx.cwiseAbs().maxCoeff();
+    return true;
+}
+
+// The 75 % of samples with the smallest e2 at x, then a fit to them: four concentration steps
+// of least trimmed squares, so one wild reading cannot set the scale (robust.cpp does the
+// same for the components).
+void trimmedEntriesStart(const PaperData& d, double* x) {
+    const std::size_t n = d.samples.size();
+    if (n < 4 * kSensorParams) return;
+    std::vector<double> w(n), sorted;
+    for (int k = 0; k < 4; ++k) {
+        const std::vector<double> e2 = sampleE2(d, Objective::CT, false, x);
+        sorted = e2;
+        const auto keep = sorted.begin() + long(0.75 * double(n));
+        std::nth_element(sorted.begin(), keep, sorted.end());
+        for (std::size_t i = 0; i < n; ++i) w[i] = e2[i] <= *keep ? 1.0 : 0.0;
+        double step = 0.0;
+        if (!entriesStep(d, w, x, &step)) return;
+    }
+}
+
+// c = 0: C_T^2 is the sum of squared tensor entries, linear in P and Q, so each reweighted
+// fit is one weighted solve on the structured Gram (objectives.h), O(n) per iteration: the
+// same rho(C_T^2) minimum as a Ceres problem with one residual block per sample, at a small
+// fraction of its cost. The MAD scale is re-estimated at every iteration.
+InvariantRefit entriesIrls(const PaperData& d, double* x, const CalibrationOptions& o,
+                           ProgressSink& sink) {
+    const auto t0 = std::chrono::steady_clock::now();
+    InvariantRefit out;
+    constexpr int p = 6;
+    trimmedEntriesStart(d, x);
+    std::vector<double> e2 = sampleE2(d, Objective::CT, false, x), w(e2.size());
+    double step = 0.0, a = 0.0;
+    int it = 0;
+    for (; it < kIrlsIterations; ++it) {
+        out.sigma = flooredScale(madScale(e2, p), d.noise_floor_nT_m);
+        a = lossScale(o.loss, out.sigma, p);
+        for (std::size_t i = 0; i < e2.size(); ++i) w[i] = robustWeight(o.loss, e2[i], a);
+        if (it == 0) out.stage.initial_cost = robustCost(o.loss, e2, out.sigma, p);
+        if (sink.stopped() || !entriesStep(d, w, x, &step)) break;
+        e2 = sampleE2(d, Objective::CT, false, x);
+        if (!sink.report("robust-refit", it + 1, kIrlsIterations,
+                         0.5 * std::accumulate(e2.begin(), e2.end(), 0.0),
+                         double(it + 1) / kIrlsIterations))
+            break;
+        if (step < kIrlsStep) break;
+    }
+    if (sink.stopped()) {
+        out.status = Status::error(StatusCode::Cancelled, makeMessage(MessageCode::CalCancelled));
+        return out;
+    }
+    out.sigma = flooredScale(madScale(e2, p), d.noise_floor_nT_m);
+    a = lossScale(o.loss, out.sigma, p);
+    out.weights.resize(e2.size());
+    for (std::size_t i = 0; i < e2.size(); ++i) out.weights[i] = robustWeight(o.loss, e2[i], a);
+    out.outliers = outlierSamples(e2, out.sigma, p);
+    out.stage.stage = "robust-refit";
+    out.stage.iterations = std::min(it + 1, kIrlsIterations);
+    out.stage.evaluations = out.stage.iterations;
+    out.stage.converged = step < kIrlsStep;
+    out.stage.final_cost = robustCost(o.loss, e2, out.sigma, p);
+    out.stage.stop = out.stage.converged ? makeMessage(MessageCode::CalStopWeightsSettled,
+                                                       {MessageArg::num("tolerance", kIrlsStep)})
+                                         : makeMessage(MessageCode::CalStopIterationLimit,
+                                                       {MessageArg::count("max", kIrlsIterations)});
+    if (!out.stage.converged)
+        out.status = Status::error(StatusCode::NotConverged,
+                                   makeMessage(MessageCode::CalLmIterationLimit,
+                                               {MessageArg::count("max", kIrlsIterations)}));
+    std::ostringstream msg;
+    msg << toString(o.loss) << " loss on ct per sample, scale " << a
+        << " (MAD, re-estimated each iteration, from a trimmed start), reweighted closed form of "
+           "the tensor entries; last step "
+        << step << " (scaled nT)";
+    out.stage.message = msg.str();
+    out.stage.seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
+}
+
 }  // namespace
 
 InvariantRefit robustInvariantRefit(const PaperData& d, Objective objective, bool with_c, double* x,
                                     const CalibrationOptions& o, ProgressSink& sink) {
+    if (ctSquares(objective, with_c) && o.uniform_field) return entriesIrls(d, x, o, sink);
     InvariantRefit out;
     const int np = kPaperParams + (with_c ? 1 : 0);
     const int p = ctSquares(objective, with_c) ? 6 : 1;
@@ -78,7 +178,9 @@ InvariantRefit robustInvariantRefit(const PaperData& d, Objective objective, boo
     int runs = 0;
     double seconds = 0.0;
     for (int run = 0; run < kRuns; ++run) {
-        const double next = lossScale(o.loss, madScale(sampleE2(d, objective, with_c, x), p), p);
+        const double next = lossScale(
+            o.loss,
+            flooredScale(madScale(sampleE2(d, objective, with_c, x), p), d.noise_floor_nT_m), p);
         if (run > 0 && std::abs(next - a) <= 0.05 * a) break;
         a = next;
         const std::unique_ptr<ceres::LossFunction> loss = makeLoss(o.loss, a);
@@ -99,7 +201,7 @@ InvariantRefit robustInvariantRefit(const PaperData& d, Objective objective, boo
         std::copy(prob.x, prob.x + np, x);
     }
     const std::vector<double> e2 = sampleE2(d, objective, with_c, x);
-    out.sigma = madScale(e2, p);
+    out.sigma = flooredScale(madScale(e2, p), d.noise_floor_nT_m);
     const double scale = lossScale(o.loss, out.sigma, p);
     out.weights.resize(e2.size());
     for (std::size_t i = 0; i < e2.size(); ++i) out.weights[i] = robustWeight(o.loss, e2[i], scale);

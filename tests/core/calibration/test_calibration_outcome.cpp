@@ -60,9 +60,10 @@ TEST(CalibrationOutcome, ZOnlyRotationIsNotIdentifiable) {
     EXPECT_EQ(r.outcome, CalibrationOutcome::NotIdentifiable);
 }
 
+// Each sample gives each pair 3 equations for its 12 parameters: 3 attitudes are too few.
 TEST(CalibrationOutcome, TooFewSamplesIsNotIdentifiable) {
     SimulationOptions so = paperScenario();
-    so.orientations = 12;
+    so.orientations = 3;
     so.schedule = AttitudeSchedule::Random;
     const CalibrationResult r = calibrate(tensorcal::testing::calibrationData(simulate(so)), {});
     EXPECT_EQ(r.outcome, CalibrationOutcome::NotIdentifiable);

@@ -50,6 +50,11 @@ void runPipeline(benchmark::State& state, const CalibrationData& d, Pipeline p,
     state.counters["samples"] = double(d.measured_nT.size());
     state.counters["max_ct_nT_m"] = r.ct_after.max;
     state.counters["lm_iterations"] = r.stages.empty() ? 0.0 : double(r.stages.back().iterations);
+    // Stage times of the last run: the robust stage's cost against the plain stage it refits.
+    for (const StageSummary& st : r.stages) {
+        if (st.stage == "levenberg-marquardt") state.counters["lm_ms"] = 1e3 * st.seconds;
+        if (st.stage == "robust-refit") state.counters["robust_ms"] = 1e3 * st.seconds;
+    }
 }
 
 void BM_PaperDefault(benchmark::State& s) {
@@ -102,6 +107,11 @@ void BM_100kLinear(benchmark::State& s) {
 void BM_100kLmCt(benchmark::State& s) {
     runPipeline(s, bigData(), Pipeline::LM, Objective::CT);
 }
+// The robust stage of ct against the plain one, same run: the Huber refit (IRLS on the
+// weighted structured Gram) should cost at most 3x the least-squares LM it starts from.
+void BM_100kLmCtPlain(benchmark::State& s) {
+    runPipeline(s, bigData(), Pipeline::LM, Objective::CT, CtResidual::Entries, true);
+}
 void BM_100kLmCtPerSample(benchmark::State& s) {
     runPipeline(s, bigData(), Pipeline::LM, Objective::CT, CtResidual::PerSample);
 }
@@ -137,6 +147,7 @@ BENCHMARK(BM_100kScalar)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_100kScalarBalanced)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_100kLinear)->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK(BM_100kLmCt)->Unit(benchmark::kMillisecond)->Iterations(2);
+BENCHMARK(BM_100kLmCtPlain)->Unit(benchmark::kMillisecond)->Iterations(2);
 BENCHMARK(BM_100kLmCtPerSample)->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK(BM_DragonflyEvaluations)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 

@@ -65,7 +65,13 @@ assert cal["temperature_model"] == "offset+scale"
 assert exp["temperature_terms"]["kind"] == "offset+scale", exp["temperature_terms"]
 assert exp["temperature_terms"]["ref_C"] == cal["temp_ref_C"]
 assert len(rows) == len(exp["sensors"]) == len(cal["sensors"]) == 4
+zero3, zero33 = [0.0] * 3, [[0.0] * 3 for _ in range(3)]
+estimated = 0
 for s, e, row in zip(cal["sensors"], exp["sensors"], rows):
+    # A sensor without temperature terms (a reference) has null in the file, zeros in exports.
+    s["Q_temp_nT_per_C"] = s["Q_temp_nT_per_C"] or zero3
+    s["P_temp_per_C"] = s["P_temp_per_C"] or zero33
+    estimated += s["Q_temp_nT_per_C"] != zero3
     assert e["Q_temp_nT_per_C"] == s["Q_temp_nT_per_C"], (e, s)
     assert e["P_temp_per_C"] == s["P_temp_per_C"]
     assert row["temperature_terms"] == "offset+scale" and float(row["temp_ref_C"]) == cal["temp_ref_C"]
@@ -74,6 +80,7 @@ for s, e, row in zip(cal["sensors"], exp["sensors"], rows):
         for k in range(3):
             assert float(row["P_temp_" + "xyz"[r] + "xyz"[k] + "_per_C"]) == s["P_temp_per_C"][r][k]
     assert row["outcome"] == "calibrated"
+assert estimated >= 2, estimated  # the estimated sensors carry non-zero terms
 print("ok")
 PY
 
@@ -83,13 +90,13 @@ expect 3 "$bin" calibrate "$work/r.csv" -o "$work/nc.json" -q --pipeline lm --ob
   --lm-iterations 1 --loss none
 contains '"outcome": "not_converged"' "$work/nc.json"
 for fmt in c-header json csv; do
-  expect 3 "$bin" export "$work/nc.json" --format $fmt -o "$work/nc.$fmt"
+  expect 3 "$bin" export "$work/nc.json" --format $fmt -o "$work/nc-out.$fmt"
   contains "outcome is not_converged"
-  contains "not_converged" "$work/nc.$fmt"
-  lacks "Outcome: calibrated" "$work/nc.$fmt"
+  contains "not_converged" "$work/nc-out.$fmt"
+  lacks "Outcome: calibrated" "$work/nc-out.$fmt"
 done
-contains "static const int tensorcal_calibrated = 0;" "$work/nc.c-header"
-contains "Outcome: NOT converged" "$work/nc.c-header"
+contains "static const int tensorcal_calibrated = 0;" "$work/nc-out.c-header"
+contains "Outcome: NOT converged" "$work/nc-out.c-header"
 
 # --- import: one unit for every field column ----------------------------------------------
 printf 't,mag_x_uT,mag_y_nT,mag_z_G\n0,20,20000,0.2\n0.1,20,20000,0.2\n' >"$work/mixed.csv"

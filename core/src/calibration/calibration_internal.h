@@ -107,7 +107,9 @@ void warnOutliers(CalibrationResult& r, const CalibrationData& data, double sigm
 // Uniform field: the fraction of 0.5 sum C_T^2 that one Gauss-Newton step from x would remove
 // (C_T^2 is linear least squares in the 7 tensor entries). Near 0 at a minimum of the C_T cost;
 // near 1 where an invariant objective stalled in a spurious minimum (I1 = 0, C_T large).
-double ctGaussNewtonReduction(const PaperData& d, const double* x);
+// With the robust stage's weights, of the weighted sum its minimum is of.
+double ctGaussNewtonReduction(const PaperData& d, const double* x,
+                              const std::vector<double>* weights = nullptr);
 
 // Parameter names for sensor s (0-based): "P3[0][1]" ... "Q3[2]".
 std::vector<std::string> sensorParamNames(int sensor);

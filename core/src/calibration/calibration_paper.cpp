@@ -334,7 +334,8 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         // An invariant objective can converge in its own terms where C_T, the quantity the
         // user sees, is far from its minimum (I1 = 0 on a large set): that is not converged.
         if (o.uniform_field && !with_c && plan.objective != Objective::Components) {
-            const double reduction = ctGaussNewtonReduction(d, prob.x);
+            const double reduction =
+                ctGaussNewtonReduction(d, prob.x, inv.weights.empty() ? nullptr : &inv.weights);
             const double zero[kPaperParams] = {};
             const double raw = paperCost(d, Objective::CT, zero, false);
             const double now = paperCost(d, Objective::CT, prob.x, false);
@@ -384,10 +385,17 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         // information smoothly.
         componentsRFactor(d, &rf, weighted ? &robust.weights : nullptr);
         ev.ssr = 0.0;
+        // psi^2 = (loss weight x residual)^2 per sample, bounded for an outlier (a^2 for
+        // Huber): one wild reading cannot inflate the noise the sds and the identifiability
+        // test take. A clean sample (weight 1) counts its e^2 as least squares does.
         for (int pair = 0; pair < 2; ++pair) {
             const std::vector<double> e2 = componentsResidual2(d, prob.x, pair);
-            for (std::size_t i = 0; i < e2.size(); ++i)
-                ev.ssr += (weighted ? robust.weights.w[pair][i] : 1.0) * e2[i];
+            for (std::size_t i = 0; i < e2.size(); ++i) {
+                const double w = weighted ? robust.weights.w[pair][i] : 1.0;
+                const double loss_w =
+                    balance.empty() ? w : (balance[i] > 0.0 ? w / balance[i] : 0.0);
+                ev.ssr += w * loss_w * e2[i];
+            }
         }
         ev.residuals = 6L * static_cast<long>(d.samples.size());
     } else {

@@ -177,9 +177,10 @@ void warnOutliers(CalibrationResult& r, const CalibrationData& data, double sigm
 
 namespace tensorcal::detail {
 
-double ctGaussNewtonReduction(const PaperData& d, const double* x) {
+double ctGaussNewtonReduction(const PaperData& d, const double* x,
+                              const std::vector<double>* weights) {
     long rows = 0;
-    const Eigen::MatrixXd G = paperLinearGram(d, true, x, &rows);
+    const Eigen::MatrixXd G = paperLinearGram(d, true, x, &rows, weights);
     const int p = kPaperParams;
     const double rr = G(p, p);
     if (!(rr > 0.0)) return 0.0;

@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
 #include <algorithm>
+#include <array>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <chrono>
 #include <cmath>
@@ -213,6 +214,30 @@ bool solveComponentsWeighted(const PaperData& d, const PairWeights& w, double x[
     return full_rank;
 }
 
+std::vector<double> plausibleReadings(const PaperData& d) {
+    const std::size_t n = d.samples.size();
+    std::vector<double> keep(n, 1.0);
+    std::array<std::vector<double>, 4> mag;
+    for (auto& m : mag) m.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        const PaperSample& s = d.samples[i];
+        mag[0][i] = (s.d13 + s.b3).norm(), mag[1][i] = (s.d24 + s.b4).norm();
+        mag[2][i] = s.b3.norm(), mag[3][i] = s.b4.norm();
+    }
+    std::vector<double> tmp;
+    for (const auto& m : mag) {
+        tmp = m;
+        std::nth_element(tmp.begin(), tmp.begin() + long(n / 2), tmp.end());
+        const double median = tmp[n / 2];
+        for (double& v : tmp) v = std::abs(v - median);
+        std::nth_element(tmp.begin(), tmp.begin() + long(n / 2), tmp.end());
+        const double mad = std::max(1.4826 * tmp[n / 2], kMinMagnitudeSpread * median);
+        for (std::size_t i = 0; i < n; ++i)
+            if (!(std::abs(m[i] - median) <= kGrossMagnitudeMads * mad)) keep[i] = 0.0;
+    }
+    return keep;
+}
+
 namespace {
 
 constexpr int kTrimSteps = 4;       // concentration steps: each can only lower the trimmed sum
@@ -222,10 +247,17 @@ constexpr double kTrimKeep = 0.75;  // of the samples, the best-fitting; breakdo
 // Van Driessen), per pair a least-squares fit to the 75 % of samples that fit the previous
 // one best. From the plain closed form one reading of 1e8 nT among 360 swamps every
 // residual, and the MAD scale with it (6.5e4 nT/m against 0.7): the loss then never bites.
-void trimmedStart(const PaperData& d, double x[kPaperParams], const std::vector<double>* bw) {
+void trimmedStart(const PaperData& d, double x[kPaperParams], const std::vector<double>* bw,
+                  const std::vector<double>& sane) {
     const std::size_t n = d.samples.size();
     if (n < 4 * kSensorParams) return;  // too few to leave a quarter out
     PairWeights w;
+    for (int pair = 0; pair < 2; ++pair) {
+        w.w[pair] = sane;
+        if (bw)
+            for (std::size_t i = 0; i < n; ++i) w.w[pair][i] *= (*bw)[i];
+    }
+    solveComponentsWeighted(d, w, x);
     std::vector<double> sorted;
     for (int step = 0; step < kTrimSteps; ++step) {
         for (int pair = 0; pair < 2; ++pair) {
@@ -235,7 +267,7 @@ void trimmedStart(const PaperData& d, double x[kPaperParams], const std::vector<
             std::nth_element(sorted.begin(), keep, sorted.end());
             w.w[pair].resize(n);
             for (std::size_t i = 0; i < n; ++i)
-                w.w[pair][i] = (e2[i] <= *keep ? 1.0 : 0.0) * (bw ? (*bw)[i] : 1.0);
+                w.w[pair][i] = (e2[i] <= *keep ? sane[i] : 0.0) * (bw ? (*bw)[i] : 1.0);
         }
         solveComponentsWeighted(d, w, x);
     }
@@ -264,7 +296,10 @@ RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[
         }
         return c;
     };
-    trimmedStart(d, x, bw);
+    // Implausible readings stay out (weight 0): Huber bounds a residual's pull, not a
+    // leverage point's, and a 1e8 nT reading is one.
+    const std::vector<double> sane = plausibleReadings(d);
+    trimmedStart(d, x, bw, sane);
     measure();
     out.stage.initial_cost = cost();
     double step = 0.0;
@@ -276,7 +311,7 @@ RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[
             out.weights.w[pair].resize(n);
             for (std::size_t i = 0; i < n; ++i)
                 out.weights.w[pair][i] =
-                    robustWeight(loss, e2[pair][i], a) * (bw ? balance[i] : 1.0);
+                    robustWeight(loss, e2[pair][i], a) * (bw ? balance[i] : 1.0) * sane[i];
         }
         double next[kPaperParams];
         std::copy(x, x + kPaperParams, next);
@@ -294,11 +329,13 @@ RobustRefit robustComponentsRefit(const PaperData& d, RobustLoss loss, double x[
     for (int pair = 0; pair < 2; ++pair) {  // the weights at the solution
         const double a = lossScale(loss, out.sigma_pair[pair], 3);
         for (std::size_t i = 0; i < n; ++i)
-            out.weights.w[pair][i] = robustWeight(loss, e2[pair][i], a) * (bw ? balance[i] : 1.0);
+            out.weights.w[pair][i] =
+                robustWeight(loss, e2[pair][i], a) * (bw ? balance[i] : 1.0) * sane[i];
     }
     out.sigma = std::sqrt(
         0.5 * (out.sigma_pair[0] * out.sigma_pair[0] + out.sigma_pair[1] * out.sigma_pair[1]));
     std::vector<char> flagged(n, 0);
+    for (std::size_t i = 0; i < n; ++i) flagged[i] = sane[i] == 0.0;
     for (int pair = 0; pair < 2; ++pair)
         for (int i : outlierSamples(e2[pair], out.sigma_pair[pair], 3)) flagged[std::size_t(i)] = 1;
     for (std::size_t i = 0; i < n; ++i)

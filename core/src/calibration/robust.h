@@ -55,6 +55,16 @@ inline double flooredScale(double mad, double floor) {
     return mad > floor ? mad : floor;
 }
 
+// 1 for a sample whose four field magnitudes lie within kGrossMagnitudeMads robust sds (MAD,
+// at least kMinMagnitudeSpread of the median) of each sensor's median |B|, else 0: a reading
+// no sensor error explains. A wild reading (1e8 nT) is a leverage point that a least-squares
+// fit follows so closely that its own residual looks small, and whose pull a bounded loss
+// does not bound; its magnitude gives it away. The robust fits leave such samples out and
+// count them as outliers.
+inline constexpr double kGrossMagnitudeMads = 10.0;
+inline constexpr double kMinMagnitudeSpread = 0.01;  // so never closer than 10 % of |B|
+std::vector<double> plausibleReadings(const PaperData& d);
+
 // Per-sample weights of the paper model's two sensor pairs (empty = all 1).
 struct PairWeights {
     std::vector<double> w[2];

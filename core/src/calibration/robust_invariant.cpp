@@ -92,17 +92,18 @@ bool entriesStep(const PaperData& d, const std::vector<double>& w, double* x, do
 // The 75 % of samples with the smallest e2 at x, then a fit to them: four concentration steps
 // of least trimmed squares, so one wild reading cannot set the scale (robust.cpp does the
 // same for the components).
-void trimmedEntriesStart(const PaperData& d, double* x) {
+void trimmedEntriesStart(const PaperData& d, double* x, const std::vector<double>& sane) {
     const std::size_t n = d.samples.size();
     if (n < 4 * kSensorParams) return;
+    double step = 0.0;
+    if (!entriesStep(d, sane, x, &step)) return;
     std::vector<double> w(n), sorted;
     for (int k = 0; k < 4; ++k) {
         const std::vector<double> e2 = sampleE2(d, Objective::CT, false, x);
         sorted = e2;
         const auto keep = sorted.begin() + long(0.75 * double(n));
         std::nth_element(sorted.begin(), keep, sorted.end());
-        for (std::size_t i = 0; i < n; ++i) w[i] = e2[i] <= *keep ? 1.0 : 0.0;
-        double step = 0.0;
+        for (std::size_t i = 0; i < n; ++i) w[i] = e2[i] <= *keep ? sane[i] : 0.0;
         if (!entriesStep(d, w, x, &step)) return;
     }
 }
@@ -116,14 +117,15 @@ InvariantRefit entriesIrls(const PaperData& d, double* x, const CalibrationOptio
     const auto t0 = std::chrono::steady_clock::now();
     InvariantRefit out;
     constexpr int p = 6;
-    trimmedEntriesStart(d, x);
+    const std::vector<double> sane = plausibleReadings(d);
+    trimmedEntriesStart(d, x, sane);
     std::vector<double> e2 = sampleE2(d, Objective::CT, false, x), w(e2.size());
     double step = 0.0, a = 0.0;
     int it = 0;
     for (; it < kIrlsIterations; ++it) {
         out.sigma = flooredScale(madScale(e2, p), d.noise_floor_nT_m);
         a = lossScale(o.loss, out.sigma, p);
-        for (std::size_t i = 0; i < e2.size(); ++i) w[i] = robustWeight(o.loss, e2[i], a);
+        for (std::size_t i = 0; i < e2.size(); ++i) w[i] = robustWeight(o.loss, e2[i], a) * sane[i];
         if (it == 0) out.stage.initial_cost = robustCost(o.loss, e2, out.sigma, p);
         if (sink.stopped() || !entriesStep(d, w, x, &step)) break;
         e2 = sampleE2(d, Objective::CT, false, x);
@@ -140,8 +142,13 @@ InvariantRefit entriesIrls(const PaperData& d, double* x, const CalibrationOptio
     out.sigma = flooredScale(madScale(e2, p), d.noise_floor_nT_m);
     a = lossScale(o.loss, out.sigma, p);
     out.weights.resize(e2.size());
-    for (std::size_t i = 0; i < e2.size(); ++i) out.weights[i] = robustWeight(o.loss, e2[i], a);
+    for (std::size_t i = 0; i < e2.size(); ++i)
+        out.weights[i] = robustWeight(o.loss, e2[i], a) * sane[i];
     out.outliers = outlierSamples(e2, out.sigma, p);
+    for (std::size_t i = 0; i < e2.size(); ++i)  // implausible readings are outliers too
+        if (sane[i] == 0.0 && !std::binary_search(out.outliers.begin(), out.outliers.end(), int(i)))
+            out.outliers.insert(std::lower_bound(out.outliers.begin(), out.outliers.end(), int(i)),
+                                int(i));
     out.stage.stage = "robust-refit";
     out.stage.iterations = std::min(it + 1, kIrlsIterations);
     out.stage.evaluations = out.stage.iterations;

@@ -118,7 +118,8 @@ TEST(RobustStart, OneWildCellDoesNotCollapseTheFit) {
     CalibrationData d = tensorcal::testing::calibrationData(sim);
     d.measured_nT[123][2](1) = 1e8;
     const CalibrationResult r = calibrate(d, CalibrationOptions{});
-    ASSERT_EQ(r.outcome, CalibrationOutcome::Calibrated) << r.status.message;
+    ASSERT_EQ(r.outcome, CalibrationOutcome::Calibrated)
+        << r.status.message << englishVerdict(r) << " sigma " << r.robust_scale;
     EXPECT_LT(offsetError(r, truth), 0.5);
     ASSERT_FALSE(r.outliers.empty());
     EXPECT_NE(std::find(r.outliers.begin(), r.outliers.end(), 123), r.outliers.end());

@@ -99,11 +99,16 @@ CalibrationFile sampleCalibration() {
 // Every number of the initializer of `declaration` ("double tensorcal_P") in a C header.
 std::vector<std::string> cNumbers(const std::string& header, const std::string& name) {
     const std::size_t at = header.find(name + "[");
+    if (at == std::string::npos) return {};
     const std::size_t begin = header.find('{', at), end = header.find("};", at);
+    if (begin == std::string::npos || end == std::string::npos || end < begin) return {};
     std::string body = header.substr(begin, end - begin);
     // Drop comments, then split on everything that cannot be part of a number literal.
-    for (std::size_t c = body.find("/*"); c != std::string::npos; c = body.find("/*", c))
-        body.replace(c, body.find("*/", c) + 2 - c, " ");
+    for (std::size_t c = body.find("/*"); c != std::string::npos; c = body.find("/*", c)) {
+        const std::size_t close = body.find("*/", c);
+        if (close == std::string::npos) break;
+        body.replace(c, close + 2 - c, " ");
+    }
     std::vector<std::string> out;
     std::string token;
     for (const char ch : body + " ") {

@@ -55,7 +55,7 @@ static int find_columns(FILE* f, int column[][3], int* temp, int sensors) {
     n = split(buf, cells);
     for (s = 0; s < sensors; ++s)
         for (a = 0; a < 3; ++a) {
-            char name[16];
+            char name[24];
             snprintf(name, sizeof name, "b%d%c", s + 1, "xyz"[a]);
             column[s][a] = -1;
             for (k = 0; k < n; ++k)
@@ -63,7 +63,7 @@ static int find_columns(FILE* f, int column[][3], int* temp, int sensors) {
             if (column[s][a] < 0) return 0;
         }
     for (s = 0; temp && s < sensors; ++s) {
-        char name[16];
+        char name[24];
         snprintf(name, sizeof name, "temp%d_C", s + 1);
         temp[s] = find_cell(cells, n, name);
         if (temp[s] < 0) temp[s] = find_cell(cells, n, "temp_C");

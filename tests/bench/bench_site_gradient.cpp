@@ -2,7 +2,7 @@
 // The site-gradient fit (sensors + G_lab, closed form, robust refit, covariance, 5-fold
 // validation, C_T after) on 100 000 samples, without the robust loss and the folds, and with
 // the temperature term, beside the plain default pipeline on the same samples as its peer.
-// Run: build/bin/bench_site_gradient (Release). Target (issue 14): <= 0.2 s.
+// Run: build/bin/bench_site_gradient (Release). Target: <= 0.2 s on 100 000 samples.
 #include <benchmark/benchmark.h>
 
 #include "tensorcal/calibration.h"

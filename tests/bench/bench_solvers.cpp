@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Calibration pipelines on the paper scenario and on 100 000 samples; DA evaluations per second.
-// Run: build/bin/bench_solvers (Release). Targets (issue 3, 2 cores): default <= 50 ms on the
+// Run: build/bin/bench_solvers (Release). Targets (2 cores): default <= 50 ms on the
 // paper scenario, DA-LM <= 1 s, 100 000 samples <= 2 s.
 #include <benchmark/benchmark.h>
 
@@ -35,7 +35,7 @@ void runPipeline(benchmark::State& state, const CalibrationData& d, Pipeline p,
     CalibrationOptions o;
     o.balance = balance;
     o.model = model;
-    if (plain) {  // the pipeline as it was before issue 13: least squares, no validation
+    if (plain) {  // plain least squares, no validation: the peer
         o.loss = RobustLoss::None;
         o.validation_folds = 0;
     }
@@ -76,11 +76,11 @@ void BM_PaperDaLmCtPerSample(benchmark::State& s) {
 void BM_100kDefault(benchmark::State& s) {
     runPipeline(s, bigData(), Pipeline::Default, {});
 }
-// Issue 13's budget: robust loss plus 5-fold validation <= 3x the plain default, same run.
+// Budget: robust loss plus 5-fold validation <= 3x the plain default, same run.
 void BM_100kDefaultPlain(benchmark::State& s) {
     runPipeline(s, bigData(), Pipeline::Default, {}, CtResidual::Entries, true);
 }
-// --balance cells against the default, same run (issue 13 item 5): attitude cells, the
+// --balance cells against the default, same run: attitude cells, the
 // weighted median of the MAD, the sandwich covariance; no LM polish (the weighted closed form
 // is the minimum).
 void BM_100kDefaultBalanced(benchmark::State& s) {

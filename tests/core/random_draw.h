@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The random-draw scenario the calibration tests share: the paper's field, random attitudes,
-// random sensor errors (issue 3's ranges: scale +-2 %, angles +-1 deg, offsets +-500 nT) and
+// random sensor errors (the test ranges: scale +-2 %, angles +-1 deg, offsets +-500 nT) and
 // 0.1 nT noise, with the data the solvers take.
 #include <Eigen/QR>
 #include <cstdint>

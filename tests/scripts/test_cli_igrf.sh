@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# `calibrate --igrf LAT,LON,ALT_M,YYYY-MM-DD` (issue 13 item 4): a scalar calibration of a real
+# `calibrate --igrf LAT,LON,ALT_M,YYYY-MM-DD`: a scalar calibration of a real
 # capture (tests/data/broad, recorded at TU Berlin) takes F from IGRF-14 at that place. What
 # the user sees: exit 0, "field": {"source": "igrf", "F_nT": ..., "igrf": {...}}, and P scaled
 # by F_igrf / F_ellipsoid against the same fit with no field (|P B + Q| = F is homogeneous in

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
 # calibrate --window, --exclude, --exclude-moving, --skip-bad-rows and a saved session's
-# exclusions metadata (issue 15): the sample count, a spike burst that no longer moves the
+# exclusions metadata: the sample count, a spike burst that no longer moves the
 # offsets against the simulator's truth, the file's "preparation" record, and exit codes.
 set -u
 BIN="$1"

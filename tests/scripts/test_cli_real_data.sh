@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# What a user sees on real captures and corrupted logs (issue 13, issue 18's two logs):
+# What a user sees on real captures and two corrupted logs:
 # - hand-rotated magnetometers (tests/data/broad, tests/data/ck-explorer): the scalar model
 #   calibrates (exit 0, "outcome": "calibrated") and the |B| spread falls (BROAD's vendor-scaled
 #   IMU in a disturbed lab: 1033 -> 839 nT RMS; the raw ck-explorer board: 40x);
@@ -55,7 +55,7 @@ grep -Eq '"outcome": "(not_converged|made_worse)"' "$TMP/i1.json" || fail "i1 da
 rc=$?; [ $rc -eq 0 ] || fail "default: exit $rc"
 grep -q '"outcome": "calibrated"' "$TMP/default.json" || fail "default: outcome"
 
-# Issue 18: one corrupted b3x cell in data row 10 (+10 000 nT), then a 47 000 nT error, in a
+# A corrupted log: one corrupted b3x cell in data row 10 (+10 000 nT), then a 47 000 nT error, in a
 # log with 0.1 nT noise.
 "$CLI" simulate --scenario paper --noise 0.1 -o "$TMP/noisy.csv" >/dev/null || fail "simulate"
 "$CLI" calibrate "$TMP/noisy.csv" -o "$TMP/clean.json" -q >/dev/null 2>&1 || fail "clean"

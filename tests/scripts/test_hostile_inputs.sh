@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Hostile inputs (issue 18): large cases generated here at run time (never stored), each
+# Hostile inputs: large cases generated here at run time (never stored), each
 # must end with its clear error within 10 s and 1 GB of address space. The time limit is a
 # hang guard, not a benchmark: the quadratic parsing it caught took 19-26 s, a correct run
 # well under 1 s on an idle machine. Args: BIN_DIR TESTS_DIR

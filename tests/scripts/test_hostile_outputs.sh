@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-3.0-or-later
-# Output safety (issue 18): no output may destroy an input, a device or a FIFO; the report and
+# Output safety: no output may destroy an input, a device or a FIFO; the report and
 # the simulator's --link write only what they own; temporaries never outlive a run; a FIFO log
 # is read once and hashed as read; a log shrinking under the reader is an error, not SIGBUS.
 # Args: BIN_DIR TESTS_DIR

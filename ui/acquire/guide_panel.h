@@ -54,7 +54,7 @@ class GuidePanel : public QWidget {
     QString instructionText() const;
     QString verdictText() const;
     QStringList stepTexts() const;  // the step list as shown
-    // The rotation repeated at another temperature (issue 14): offered when the first is
+    // The rotation repeated at another temperature: offered when the first is
     // done and the log has temperatures; the guide then counts the plan's steps afresh.
     void repeatRotation();
     int rotation() const { return rotation_.rotation; }

@@ -220,7 +220,7 @@ TENSORCAL_MESSAGE(GuideHoldStill, "guide_hold_still", Severity::Info,
                   "Hold still: {held} of {hold} s. {next}")
 TENSORCAL_MESSAGE(GuideAllRecorded, "guide_all_recorded", Severity::Info,
                   "{n|The one step|All {n} steps} recorded: open the Calibrate tab.")
-// A second rotation at another temperature (issue 14); {next} holds the instruction.
+// A second rotation at another temperature; {next} holds the instruction.
 TENSORCAL_MESSAGE(GuideRotationRepeat, "guide_rotation_repeat", Severity::Info,
                   "Rotation {rotation}, at another temperature: {next}")
 TENSORCAL_MESSAGE(GuideTempSpan, "guide_temp_span", Severity::Info,

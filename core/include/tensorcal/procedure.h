@@ -292,7 +292,7 @@ struct GuideState {
     bool change_sensors = false;  // two-pass: pass A done, B not begun: move the sensors
     bool finished = false;
     Message instruction;  // what to do next
-    // The rotation repeated at another temperature (issue 14): which rotation this is, and,
+    // The rotation repeated at another temperature: which rotation this is, and,
     // when the first is finished and the log has temperatures, the offer of a second.
     int rotation = 1;
     bool offer_repeat = false;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The guide's second rotation at another temperature (issue 14), against the simulator's
+// The guide's second rotation at another temperature, against the simulator's
 // truth: an operator follows the turntable plan at 20 degC, then repeats it at 30 degC while
 // the offsets of sensors 3 and 4 drift by 1-3 nT/degC. The guide offers the repeat after the
 // first rotation, counts the repeat's steps afresh and reports the span against the site fit's

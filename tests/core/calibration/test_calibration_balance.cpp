@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// --balance cells (issue 13, item 5): a long dwell at one attitude (a warm-up) must not
+// --balance cells: a long dwell at one attitude (a warm-up) must not
 // outweigh the rotation. Simulated: 2000 random attitudes, then 20 000 samples at one attitude
 // during which one sensor's offset drifts (unmodelled), checked against the simulator's truth.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The ct objective's two residuals (issue 3): 'entries' (7 squared tensor entries per sample)
+// The ct objective's two residuals: 'entries' (7 squared tensor entries per sample)
 // and the paper's literal 'per-sample' C_T,i. Same cost 0.5 sum C_T^2, different LM problems.
 #include <gtest/gtest.h>
 

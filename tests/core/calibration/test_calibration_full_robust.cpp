@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The full model's alignment of sensors 2-4 is reweighted with the robust loss (issue 13):
+// The full model's alignment of sensors 2-4 is reweighted with the robust loss:
 // spikes of 3000 nT on 1 % of the samples leave it within 3x the clean error, and the spiked
 // samples are counted as outliers.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// One outcome per calibration (issue 13): calibrated only when converged, structurally
+// One outcome per calibration: calibrated only when converged, structurally
 // identifiable and better than before; noise-limited parameters are a warning, not a verdict.
 #include <gtest/gtest.h>
 
@@ -89,7 +89,7 @@ TEST(CalibrationOutcome, DecideOutcomeNamesMadeWorse) {
 }
 
 // Noise-limited is not "not identifiable": 24 static attitudes of a noisy sensor (the
-// handheld survey instruments of issue 13) spread over a quarter of the sphere give
+// handheld survey instruments) spread over a quarter of the sphere give
 // parameters with large sds, which are named in a warning, and the outcome is calibrated.
 TEST(CalibrationOutcome, ImpreciseParametersAreAWarningNotAVerdict) {
     SimulationOptions so = paperScenario();

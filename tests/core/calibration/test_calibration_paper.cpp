@@ -71,7 +71,7 @@ TEST(CalibrationPaper, DefaultPipelineReachesTable1) {
     ASSERT_EQ(r.stages.size(), 3u);
     EXPECT_EQ(r.stages[0].stage, "linear");
     EXPECT_EQ(r.stages[1].stage, "levenberg-marquardt");
-    EXPECT_EQ(r.stages[2].stage, "robust-refit");  // the Huber loss by default (issue 13)
+    EXPECT_EQ(r.stages[2].stage, "robust-refit");  // the Huber loss by default
     EXPECT_TRUE(r.identifiable) << englishVerdict(r);
     ASSERT_EQ(r.verdict.size(), 1u);
     EXPECT_EQ(r.verdict[0].code, MessageCode::CalAllDetermined);

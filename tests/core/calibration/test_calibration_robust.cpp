@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Robust fitting and held-out validation (issue 13): spikes do not move the offsets, they are
+// Robust fitting and held-out validation: spikes do not move the offsets, they are
 // counted, and K-fold validation by attitude tells a well-posed fit from an overfitted one.
 #include <gtest/gtest.h>
 
@@ -156,7 +156,7 @@ TEST(CalibrationValidation, WellPosedDataHeldOutMatchesInSample) {
     EXPECT_EQ(noiseFloorMessage(*r.validation).code, MessageCode::CalNoiseFloorUnknown);
 }
 
-// The noise floor comes from the readings, not from the fit (issue 13): the paper's schedule
+// The noise floor comes from the readings, not from the fit: the paper's schedule
 // (3 deg per sample), Table 1 errors, 0.1 nT noise.
 SimulationOptions paperNoisy() {
     SimulationOptions so = paperScenario();

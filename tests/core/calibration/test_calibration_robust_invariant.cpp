@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The ct objective's LM stage takes the robust loss too (issue 13): with 1 % of the samples
+// The ct objective's LM stage takes the robust loss too: with 1 % of the samples
 // spiked by 3000 nT, --objective ct lands near the clean error, least squares does not, and the
 // spikes are counted. i1 keeps least squares and says so (robust_invariant.h: not sound).
 #include <gtest/gtest.h>

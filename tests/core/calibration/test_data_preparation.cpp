@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Preparing data before calibrating (issue 15): a time window and excluded ranges make a
+// Preparing data before calibrating: a time window and excluded ranges make a
 // sample mask, the calibration sees only the kept samples, moving segments are found with a
 // noise-derived threshold, outliers map back to their samples, and the calibration file
 // records it all. Skipped rows name their lines, whatever the reader's thread count.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // Site gradient and temperature terms estimated with the sensors, against simulator truth
-// (paper schedule and Table 1 errors, 0.1 nT noise): the numbers issue 14 asks for, and the
+// (paper schedule and Table 1 errors, 0.1 nT noise): the accuracy the fit must reach, and the
 // bias of the plain uniform-field calibration they remove.
 #include <gtest/gtest.h>
 

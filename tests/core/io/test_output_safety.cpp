@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Output safety and reader limits (issue 18): outputs never destroy inputs, devices or FIFOs;
+// Output safety and reader limits: outputs never destroy inputs, devices or FIFOs;
 // temporaries never outlive a writer; what TensorCal writes its own readers take back; the
 // reader reads regular files and pipes once, within documented limits.
 #include <fcntl.h>

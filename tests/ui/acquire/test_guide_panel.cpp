@@ -237,7 +237,7 @@ class TestGuidePanel : public QObject {
                  qPrintable(guide.instructionText()));
     }
 
-    // Issue 14: after the first rotation the guide offers a second at another temperature,
+    // After the first rotation the guide offers a second at another temperature,
     // says the span is too small for the temperature term, and once the operator repeats the
     // plan at 30 degC counts its steps afresh and says the 10 degC span is enough.
     void repeatsTheRotationAtAnotherTemperature() {

@@ -244,7 +244,7 @@ class TestCalibParts : public QObject {
         QCOMPARE(cases[3].options.ct_residual, CtResidual::Entries);
     }
 
-    // Issue 13: the paper's I1 DA-LM stalls; its Compare row is red and never "Calibrated",
+    // The paper's I1 DA-LM stalls; its Compare row is red and never "Calibrated",
     // while the default on the same data is.
     void compareRowIsRedUnlessCalibrated() {
         const SimulationResult sim = simulate(paperScenario());

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The calibrate settings' robust loss and validation folds (issue 13): real widgets, persisted
+// The calibrate settings' robust loss and validation folds: real widgets, persisted
 // through QSettings, passed to core (the result carries them) and shown in the solver summary
 // and the PDF report.
 #include <QComboBox>

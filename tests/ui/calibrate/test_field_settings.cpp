@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// The settings' total field (issue 13 item 4): "From the data", "Given" or "IGRF-14 at a place
+// The settings' total field: "From the data", "Given" or "IGRF-14 at a place
 // and date" reach CalibrationOptions (field_nT, field_igrf), persist through QSettings, and a
 // scalar calibration with the IGRF choice records source igrf with F = IGRF-14's |B| there,
 // which the results' field line shows with the place.

@@ -153,7 +153,7 @@ class TestSiteDisplay : public QObject {
         QVERIFY(!f.panel.isRunning());
     }
 
-    // Compare pipelines runs with Calibrate's site terms (issue 14): the default case carries
+    // Compare pipelines runs with Calibrate's site terms: the default case carries
     // them and reaches Calibrate's own C_T (the noise floor, ~2.2 nT/m), the invariant cases
     // and the default without them are marked "none" and keep the gradient's C_T, and the
     // table's Site terms column says which is which.

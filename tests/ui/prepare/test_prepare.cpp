@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Calibrate > Prepare data with real widgets (issues 15 and 13): a drag on the time plot
+// Calibrate > Prepare data with real widgets: a drag on the time plot
 // excludes a range, the calibration leaves those samples out (the count, and a spike burst in
 // the range no longer moves the offsets against the simulator's truth), the robust fit's
 // outliers are marked and can be excluded and re-included, skip-bad-rows counts exactly the

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 cmake_minimum_required(VERSION 3.22)
-project(TensorCal VERSION 0.1.0 LANGUAGES CXX
+project(TensorCal VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Calibration of cross-shaped magnetic gradient tensor arrays")
 
 set(CMAKE_CXX_STANDARD 20)

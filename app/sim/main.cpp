@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // tensorcal-sim: a simulated $TCS instrument on a pseudo-terminal. The first stdout line is
-// the slave path; the stream starts when a reader opens it. See README "Simulated instrument".
+// the slave path; the stream starts when a reader opens it. See docs/cli.md "tensorcal-sim".
 #include <sys/stat.h>
 #include <unistd.h>
 

@@ -36,7 +36,12 @@
   </provides>
   <content_rating type="oars-1.1"/>
   <releases>
-    <release version="0.1.0" date="2026-12-14">
+    <release version="0.2.0" date="2026-12-24">
+      <description>
+        <p>Temperature terms and the outcome in every export, a manual in the program and man pages, stricter import and output checks, and a more robust outlier test.</p>
+      </description>
+    </release>
+    <release version="0.1.0" date="2026-12-17">
       <description>
         <p>First release: acquisition, calibration, export, positioning and packages.</p>
       </description>

@@ -38,7 +38,7 @@ class GuidePanel : public QWidget {
     void setTwoPass(bool two_pass);
     bool twoPass() const { return plan_.two_pass; }
     void setPlan(const ProcedurePlan& plan);
-    // A custom plan from a plan file (README "Plan file"); false, with the reason in the
+    // A custom plan from a plan file (docs/formats.md "Plan file"); false, with the reason in the
     // interface language, when the file is not a plan. The guide keeps its plan then.
     bool loadPlan(const QString& path, QString* error = nullptr);
     void useDefaultPlan();

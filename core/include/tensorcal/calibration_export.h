@@ -2,7 +2,7 @@
 #pragma once
 // A calibration file exported for other programs: a C header for firmware that applies the
 // correction on the device, a CSV with one row per sensor, and a compact JSON of the
-// corrections. Each carries the calibration's provenance. See README "Exports".
+// corrections. Each carries the calibration's provenance. See docs/formats.md "Exports".
 #include <string>
 
 #include "tensorcal/calibration_file.h"

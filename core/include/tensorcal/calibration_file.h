@@ -2,7 +2,7 @@
 #pragma once
 // Calibration file, JSON v1: {"format": "tensorcal-calibration", "version": 1, ...}.
 // Written from a CalibrationResult plus provenance; read back into a CalibrationFile whose
-// `correction` is ready for applyCorrection(). See README "Calibration file".
+// `correction` is ready for applyCorrection(). See docs/formats.md "Calibration file".
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -19,7 +19,7 @@ namespace tensorcal {
 
 inline constexpr int kCalibrationFileVersion = 1;
 
-// Limits of what a calibration file may hold (README "Limits"). A real file is a few kB, with
+// Limits of what a calibration file may hold (docs/formats.md). A real file is a few kB, with
 // a handful of warnings and stages; P is near the identity, Q well under 1e6 nT (the
 // Earth's field is ~5e4 nT).
 inline constexpr std::size_t kMaxCalibrationFileBytes = std::size_t(16) << 20;

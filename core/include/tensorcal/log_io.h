@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // tensorcal log v1: UTF-8 CSV with `# key=value` metadata, a header row, one row per sample.
-// See README "Log format". Errors name file:line:column and what was expected.
+// See docs/formats.md "Log". Errors name file:line:column and what was expected.
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -26,7 +26,7 @@ inline constexpr double kMinLogTemp_C = -273.15, kMaxLogTemp_C = 1000.0;
 // Attitude cells qw,qx,qy,qz: all four or none; a unit quaternion to kUnitQuaternionTolerance.
 
 // Limits that keep hostile input from hanging the reader or exhausting memory; each is
-// refused with a FILE[:LINE] message (README "Limits").
+// refused with a FILE[:LINE] message (docs/formats.md "Limits").
 inline constexpr std::size_t kMaxLogBytes = std::size_t(2) << 30;   // whole file or stream
 inline constexpr std::size_t kMaxLineBytes = std::size_t(1) << 20;  // any one line
 inline constexpr std::size_t kMaxMetadataBytes = 64 * 1024;  // the `#` lines before the header

@@ -247,7 +247,7 @@ TENSORCAL_MESSAGE(GuideOrientationsNeeded, "guide_orientations_needed", Severity
 TENSORCAL_MESSAGE(GuideCoverageNeeded, "guide_coverage_needed", Severity::Warning,
                   "coverage {coverage} % of the {min} % needed")
 
-// A custom plan file (README "Plan file"): {reason} holds one of the clauses after it.
+// A custom plan file (docs/formats.md "Plan file"): {reason} holds one of the clauses after it.
 TENSORCAL_MESSAGE(PlanBadLine, "plan_bad_line", Severity::Error,
                   "{file}, line {line}: {reason}")
 TENSORCAL_MESSAGE(PlanUnknownKeyword, "plan_unknown_keyword", Severity::Error,

@@ -57,7 +57,7 @@ struct PlanOptions {
 // Tilts about x, then about y; at each tilt the full turn of the table in heading steps.
 ProcedurePlan turntablePlan(const PlanOptions& options = {});
 
-// A custom plan from a plan file's text (README "Plan file": hold_s, move_s, two_pass and
+// A custom plan from a plan file's text (docs/formats.md "Plan file": hold_s, move_s, two_pass and
 // one "step x|y TILT HEADING" line per step, # comments). `name` names the file in messages,
 // which give the line. *out is untouched on error.
 Status parsePlan(std::string_view text, const std::string& name, ProcedurePlan* out);

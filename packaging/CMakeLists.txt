@@ -42,10 +42,38 @@ if(TENSORCAL_BUILD_UI)
           DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps COMPONENT runtime)
 endif()
 
+# Man pages: help2man reads each program's --help and --version at build time
+# (packaging/man/make-man.sh; tensorcal-cli's page has a section per command), gzipped as
+# Debian installs them. Part of ALL, so tests/scripts/test_man_pages.sh finds them.
+set(TENSORCAL_MAN_DIR ${CMAKE_BINARY_DIR}/man)
+set(_man_pages)
+set(_man_tensorcal "calibrate cross-shaped magnetic gradient tensor arrays (desktop application)")
+set(_man_tensorcal-cli "calibrate magnetic gradient tensor arrays from the command line")
+set(_man_tensorcal-sim "a simulated magnetic gradient tensor array on a pseudo-terminal")
+set(_man_tensorcal-report "write a TensorCal calibration report as PDF")
+foreach(program tensorcal tensorcal-cli tensorcal-sim tensorcal-report)
+  if(TARGET ${program})
+    set(_page ${TENSORCAL_MAN_DIR}/${program}.1.gz)
+    add_custom_command(OUTPUT ${_page}
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${TENSORCAL_MAN_DIR}
+      COMMAND bash ${TENSORCAL_PACKAGING_DIR}/man/make-man.sh $<TARGET_FILE:${program}> ${program}
+              "${_man_${program}}" ${_page}
+      DEPENDS ${program} ${TENSORCAL_PACKAGING_DIR}/man/make-man.sh
+      COMMENT "Man page ${program}.1 (help2man)" VERBATIM)
+    list(APPEND _man_pages ${_page})
+  endif()
+endforeach()
+add_custom_target(tensorcal_man ALL DEPENDS ${_man_pages})
+install(FILES ${_man_pages} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1 COMPONENT runtime)
+
 # Debian keeps a package's docs under its package name (GNUInstallDirs' DOCDIR is the project's).
 set(TENSORCAL_DOC_DIR ${CMAKE_INSTALL_DATAROOTDIR}/doc/tensorcal)
-install(FILES ${TENSORCAL_REPO_DIR}/README.md ${TENSORCAL_REPO_DIR}/LICENSE
-        DESTINATION ${TENSORCAL_DOC_DIR} COMPONENT runtime)
+install(FILES ${TENSORCAL_REPO_DIR}/README.md ${TENSORCAL_REPO_DIR}/CHANGELOG.md
+        ${TENSORCAL_REPO_DIR}/LICENSE DESTINATION ${TENSORCAL_DOC_DIR} COMPONENT runtime)
+# The manual as files too (the programs carry it compiled in); the README's links into docs/
+# resolve beside it.
+file(GLOB TENSORCAL_DOC_PAGES CONFIGURE_DEPENDS ${TENSORCAL_REPO_DIR}/docs/*.md)
+install(FILES ${TENSORCAL_DOC_PAGES} DESTINATION ${TENSORCAL_DOC_DIR}/docs COMPONENT runtime)
 # Debian's place for the licence statement (machine-readable copyright format).
 install(FILES ${TENSORCAL_PACKAGING_DIR}/linux/copyright DESTINATION ${TENSORCAL_DOC_DIR}
         COMPONENT runtime)

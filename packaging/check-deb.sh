@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # Builds the .deb and .tar.gz with CPack from an existing build directory, unpacks both into a
 # temporary folder and runs the programs from there (the bundled Qwt must be found through the
-# RPATH, nothing from the build tree). With --install it also installs the .deb with dpkg -i,
-# runs /usr/bin/tensorcal-cli --version and removes the package again (needs root).
+# RPATH, nothing from the build tree), and lists and renders the man pages it ships. With
+# --install it also installs the .deb with dpkg -i, runs /usr/bin/tensorcal-cli --version and
+# removes the package again (needs root).
 #
 #   packaging/check-deb.sh [BUILD_DIR] [--install]     BUILD_DIR defaults to build/
 set -euo pipefail
@@ -15,7 +16,7 @@ install=0
 for arg in "$@"; do
     case "$arg" in
         --install) install=1 ;;
-        -h|--help) sed -n '2,7p' "$0"; exit 0 ;;
+        -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
         *) build="$arg" ;;
     esac
 done
@@ -32,8 +33,8 @@ grep -q '^TENSORCAL_BUILD_UI:BOOL=ON' "$build/CMakeCache.txt" ||
     fail "$build was configured with TENSORCAL_BUILD_UI=OFF: the package must contain the GUI"
 
 programs=(tensorcal tensorcal-cli tensorcal-sim tensorcal-report)
-note "building ${programs[*]} in $build (no-op when up to date)"
-cmake --build "$build" -j2 --target "${programs[@]}" >"$build/check-deb-build.log" 2>&1 ||
+note "building ${programs[*]} and their man pages in $build (no-op when up to date)"
+cmake --build "$build" -j2 --target "${programs[@]}" tensorcal_man >"$build/check-deb-build.log" 2>&1 ||
     { tail -20 "$build/check-deb-build.log" >&2; fail "building the programs failed (log: $build/check-deb-build.log)"; }
 
 out="$build/packages"
@@ -69,6 +70,19 @@ for f in bin/tensorcal bin/tensorcal-cli bin/tensorcal-sim bin/tensorcal-report 
          share/applications/tensorcal.desktop share/metainfo/io.tensorcal.TensorCal.metainfo.xml \
          share/icons/hicolor/48x48/apps/tensorcal.png share/icons/hicolor/256x256/apps/tensorcal.png \
          share/icons/hicolor/scalable/apps/tensorcal.svg share/doc/tensorcal/copyright share/doc/tensorcal/LICENSE; do
+    [ -e "$root/$f" ] || fail "the .deb lacks /usr/$f"
+done
+# Man pages: one per program, listed, and each must render (man -l, Debian package man-db).
+command -v man >/dev/null || fail "man not found (Debian package man-db)"
+for p in "${programs[@]}"; do
+    page="$root/share/man/man1/$p.1.gz"
+    [ -s "$page" ] || fail "the .deb lacks /usr/share/man/man1/$p.1.gz"
+    text="$(MANWIDTH=80 man -l "$page" 2>&1)" || fail "man -l $p.1.gz failed: $text"
+    grep -q "^NAME" <<<"$text" || fail "man -l $p.1.gz shows no NAME section: $(echo "$text" | head -3)"
+    grep -q "$p" <<<"$text" || fail "man -l $p.1.gz does not name $p"
+done
+note "man pages: $(cd "$root/share/man/man1" && ls | tr '\n' ' ')"
+for f in share/doc/tensorcal/README.md share/doc/tensorcal/CHANGELOG.md share/doc/tensorcal/docs/gui.md; do
     [ -e "$root/$f" ] || fail "the .deb lacks /usr/$f"
 done
 if command -v desktop-file-validate >/dev/null; then

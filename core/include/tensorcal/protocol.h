@@ -3,7 +3,7 @@
 // Serial line protocol, pure code: `$TCS,<seq>,<t_s>,<b1x>,...,<b4z>*XX\r\n` (XX = XOR of the
 // bytes between '$' and '*', two upper-case hex digits), optional `$TCF,<seq>,<t_s>,<f_nT>*XX`,
 // `$TCA,<seq>,<t_s>,<qw>,<qx>,<qy>,<qz>*XX` (attitude), `$TCT,<seq>,<t_s>,<T1>[,<T2>,<T3>,<T4>]*XX`
-// (temperatures), or plain CSV lines with the log's columns. See docs/formats.md "Serial line protocol".
+// (temperatures), or plain CSV lines with the log's columns. See docs/formats.md.
 #include <array>
 #include <cstdint>
 #include <span>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Custom turntable plans from a small text file (docs/formats.md "Plan file"): one keyword per line,
+// Custom turntable plans from a small text file (docs/formats.md): one keyword per line,
 // the steps in the order the operator turns the table.
 #include <cerrno>
 #include <cmath>

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #pragma once
 // The calibration file's "preparation" object: the time window, each excluded range with its
-// reason and sample count, the totals, and the rows the reader skipped (docs/formats.md "Calibration
-// file").
+// reason and sample count, the totals, and the rows the reader skipped (docs/formats.md,
+// "Calibration file").
 #include <nlohmann/json.hpp>
 #include <string>
 

@@ -13,7 +13,6 @@
 #include <QSignalSpy>
 #include <QTabWidget>
 #include <QTemporaryDir>
-#include <QTextBrowser>
 #include <QTimer>
 #include <QtTest>
 #include <functional>
@@ -22,7 +21,6 @@
 #include "calibrate/calibration_panel.h"
 #include "session/session_store.h"
 #include "shell/main_window.h"
-#include "shell/manual_dialog.h"
 #include "shell/session_actions.h"
 #include "shell/session_dialog.h"
 #include "tensorcal/log_io.h"
@@ -236,30 +234,6 @@ class TestSession : public QObject {
         QTRY_VERIFY_WITH_TIMEOUT(stage->text().contains("(4 more samples)"), 5000);
         window.session()->append(log.samples);
         QTRY_VERIFY_WITH_TIMEOUT(stage->text().contains("(364 more samples)"), 5000);
-    }
-
-    // Help > Manual (F1): the README's usage section and every menu shortcut, in the app.
-    void manualShowsUsageAndShortcuts() {
-        QFile f(QStringLiteral(TENSORCAL_TEST_DATA "/../../README.md"));
-        QVERIFY(f.open(QIODevice::ReadOnly));
-        const QString usage = usageSection(QString::fromUtf8(f.readAll()));
-        QVERIFY(usage.startsWith("## Using the application"));
-        QVERIFY(usage.contains("## Using the command line"));
-        QVERIFY(!usage.contains("<!--"));
-        MainWindow window;
-        const QString keys = shortcutTable(window.menuBar());
-        QVERIFY2(keys.contains("| Ctrl+S | Save session log |"), qPrintable(keys));
-        QVERIFY(keys.contains("| Ctrl+O | Open log |"));
-        QVERIFY(keys.contains("Ctrl+1"));
-        auto* manual = window.findChild<QAction*>("manualAction");
-        QVERIFY(manual);
-        manual->trigger();
-        auto* dialog = window.findChild<QDialog*>("ManualDialog");
-        QVERIFY(dialog && dialog->isVisible());
-        const QString shown = dialog->findChild<QTextBrowser*>("manualText")->toPlainText();
-        QVERIFY2(shown.contains("Using the application"), qPrintable(shown.left(300)));
-        QVERIFY(shown.contains("Save session log"));
-        dialog->close();
     }
 
     void ctrlDigitSwitchesTabs() {

@@ -5,7 +5,8 @@
 # CHANGELOG.md and docs/*.md resolves (files and #anchors, as GitHub makes them from
 # headings), every page and image of docs/ is compiled into the programs (Help > Manual),
 # the programs, benchmarks, scripts and benchmark filters docs/performance.md names exist,
-# and no file of the tree speaks of the work's history ("issue 13", "session 7", "stop 2").
+# and no file of the tree speaks of the work's history (the words issue, session or stop
+# followed by a number).
 #   tests/scripts/test_docs.sh BIN_DIR TESTS_DIR
 set -euo pipefail
 root="$(cd "${2:?usage: test_docs.sh BIN_DIR TESTS_DIR}/.." && pwd)"

@@ -3,7 +3,7 @@
 // and from a file, in one thread and in two (threads; 0 = the reader's default), for two kinds
 // of file side by side: full-precision numbers as the simulator writes them (digits 0) and
 // short numbers as devices send them (digits 4: "47450.1234").
-// Targets (README "Performance"): <= 1.5 s per million rows; >= 600 MB/s per core on the
+// Targets (docs/performance.md): <= 1.5 s per million rows; >= 600 MB/s per core on the
 // short-number file. bytes_per_second is per wall second; cpu_MB_per_s is per second of
 // process CPU time (all threads), the per-core figure, and the one that still means something
 // on a loaded machine, where wall time is mostly waiting for a core.

@@ -131,7 +131,7 @@ std::string gitBlobSha1(const std::string& bytes) {
 
 TEST(Igrf, MatchesNoaaCalculatorAtThreeCitiesFrom1900To2026) {
     // NOAA prints 0.1 nT; its dates count as ours (day of the year / days in it). The worst
-    // difference outside 1995-2000 is printed and quoted in the README.
+    // difference outside 1995-2000 is printed and quoted in docs/method.md.
     double worst = 0.0;
     int compared = 0;
     for (const NoaaPlace& p : noaaPlaces())

@@ -21,6 +21,8 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/make-man.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
 # The GUI and the report writer need a Qt platform even for --help.
 export QT_QPA_PLATFORM=offscreen
+# A sanitizer build's leak report at exit would fail --help; the page needs only the text.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
 
 # Text as roff that is shown as it is: backslashes escaped, no line read as a request.
 verbatim() { sed -e 's/\\/\\e/g' -e "s/^\\([.']\\)/\\\\\\&\\1/"; }
@@ -55,7 +57,7 @@ include="$work/include.h2m"
 # name the GUI's page TensorCal).
 version="$("$program" --version 2>/dev/null | grep -oE '[0-9]+\.[0-9]+\.[0-9]+' | sed -n 1p || true)"
 [ -n "$version" ] || { echo "make-man: $program --version prints no version" >&2; exit 1; }
-help2man --no-info --no-discard-stderr --section 1 --name "$description" --version-string "$version" \
+help2man --no-info --section 1 --name "$description" --version-string "$version" \
     --include "$include" --output "$work/$name.1" "$program" ||
     { echo "make-man: help2man failed on $program" >&2; exit 1; }
 grep -q '^\.SH DESCRIPTION\|^\.SH SYNOPSIS\|^\.SH OPTIONS\|^\.TP' "$work/$name.1" ||

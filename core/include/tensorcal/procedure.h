@@ -57,7 +57,7 @@ struct PlanOptions {
 // Tilts about x, then about y; at each tilt the full turn of the table in heading steps.
 ProcedurePlan turntablePlan(const PlanOptions& options = {});
 
-// A custom plan from a plan file's text (README "Plan file": hold_s, move_s, two_pass and
+// A custom plan from a plan file's text (docs/formats.md "Plan file": hold_s, move_s, two_pass and
 // one "step x|y TILT HEADING" line per step, # comments). `name` names the file in messages,
 // which give the line. *out is untouched on error.
 Status parsePlan(std::string_view text, const std::string& name, ProcedurePlan* out);
@@ -292,7 +292,7 @@ struct GuideState {
     bool change_sensors = false;  // two-pass: pass A done, B not begun: move the sensors
     bool finished = false;
     Message instruction;  // what to do next
-    // The rotation repeated at another temperature (issue 14): which rotation this is, and,
+    // The rotation repeated at another temperature: which rotation this is, and,
     // when the first is finished and the log has temperatures, the offer of a second.
     int rotation = 1;
     bool offer_repeat = false;

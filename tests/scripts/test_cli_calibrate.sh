@@ -41,11 +41,15 @@ rc=$?; [ $rc -eq 0 ] || fail "balance cells: exit $rc"
 grep -q '"balance": "cells"' "$TMP/bal.json" || fail "balance cells: not in the file"
 grep -q 'balance: cells ([0-9]* attitude cells' "$TMP/out.txt" || fail "balance: no summary line"
 grep -q '"balance": "none"' "$TMP/paper.json" || fail "balance none: not in the file"
-"$CLI" calibrate "$TMP/paper.csv" -o "$TMP/x.json" --balance cells --pipeline da-lm \
+"$CLI" calibrate "$TMP/paper.csv" -o "$TMP/dalm.json" --balance cells --pipeline da-lm \
+    --objective ct --da-population 20 --da-iterations 50 >/dev/null 2>"$TMP/err.txt"
+rc=$?; [ $rc -eq 0 ] || fail "balance cells with da-lm: exit $rc: $(cat "$TMP/err.txt")"
+grep -q '"balance": "cells"' "$TMP/dalm.json" || fail "balance with da-lm: not in the file"
+"$CLI" calibrate "$TMP/paper.csv" -o "$TMP/x.json" --balance cells --non-uniform \
     2>"$TMP/err.txt" >/dev/null
-rc=$?; [ $rc -eq 2 ] || fail "balance cells with da-lm: exit $rc, expected 2"
-grep -q "balance 'cells'" "$TMP/err.txt" || fail "balance with da-lm: no clear message"
-[ ! -f "$TMP/x.json" ] || fail "balance with da-lm: file written"
+rc=$?; [ $rc -eq 2 ] || fail "balance cells with --non-uniform: exit $rc, expected 2"
+grep -q "balance 'cells'" "$TMP/err.txt" || fail "balance with --non-uniform: no clear message"
+[ ! -f "$TMP/x.json" ] || fail "balance with --non-uniform: file written"
 "$CLI" calibrate "$TMP/paper.csv" -o "$TMP/x.json" --balance rows 2>/dev/null
 rc=$?; [ $rc -eq 1 ] || fail "balance rows: exit $rc, expected 1"
 echo "ok"

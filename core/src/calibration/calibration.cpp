@@ -174,16 +174,14 @@ bool CalibrationOptions::isValid(std::string* why) const {
         return fail("validation folds must be 0 (off) or in [2, 100]");
     if (model == ModelKind::Full && !uniform_field)
         return fail("the full model aligns sensors in a uniform field (--uniform)");
-    // The paper model's weighted stages are the closed form, its reweighted refit and their
-    // covariance; the LM and DA stages of the invariant objectives are not weighted, so those
-    // combinations are refused rather than run unbalanced.
-    if (balance == Balance::Cells && model == ModelKind::Paper &&
-        (!uniform_field || (objective && *objective != Objective::Components) ||
-         (pipeline != Pipeline::Default && pipeline != Pipeline::Linear)))
+    // In a uniform field every paper-model stage is weighted (the data's costs carry the
+    // weights) and the sandwich covariance comes from the components Jacobian. With c free
+    // (non-uniform) the covariance is the invariant residual's, for which no sandwich is
+    // built: refused rather than given sds that ignore the balance.
+    if (balance == Balance::Cells && model == ModelKind::Paper && !uniform_field)
         return fail(
-            "balance 'cells' with the paper model needs the components objective in a uniform "
-            "field (pipeline default or linear); the lm and da-lm pipelines and the ct and i1 "
-            "objectives are not weighted: use balance 'none' for them");
+            "balance 'cells' with the paper model needs a uniform field: the non-uniform fit's "
+            "sds have no balanced (sandwich) form; use balance 'none' with --non-uniform");
     return true;
 }
 

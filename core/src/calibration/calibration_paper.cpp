@@ -209,16 +209,18 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         plan.objective == Objective::CT && (with_c || o.ct_residual == CtResidual::PerSample);
     if (plan.objective == Objective::CT)
         res.ct_residual = per_sample ? CtResidual::PerSample : CtResidual::Entries;
-    const PaperData d = makePaperData(data);
-    // --balance cells (isValid admits the components objective only: closed form, reweighted
-    // refit, covariance, validation); the weighted closed form is the weighted minimum itself,
-    // so the default pipeline's LM polish (unweighted) is left out.
+    PaperData weighted_data = makePaperData(data);
+    // --balance cells: every cost of the paper data carries the weights (objectives.h), so
+    // each solver minimises the balanced sum; the weighted closed form is the weighted minimum
+    // itself, so the default pipeline's LM polish is left out.
     std::vector<double> balance;
     if (o.balance == Balance::Cells) {
         balance = balanceWeights(data, 0, &res.balance_cells);
         res.balance = Balance::Cells;
         plan.polish = false;
+        weighted_data.setWeights(balance);
     }
+    const PaperData& d = weighted_data;
     PaperProblem prob(d, plan.objective, with_c, o.lm.analytic,
                       per_sample ? CtResidual::PerSample : CtResidual::Entries);
     ProgressSink sink(o);
@@ -334,8 +336,8 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         // An invariant objective can converge in its own terms where C_T, the quantity the
         // user sees, is far from its minimum (I1 = 0 on a large set): that is not converged.
         if (o.uniform_field && !with_c && plan.objective != Objective::Components) {
-            const double reduction =
-                ctGaussNewtonReduction(d, prob.x, inv.weights.empty() ? nullptr : &inv.weights);
+            const double reduction = ctGaussNewtonReduction(
+                d, prob.x, inv.fit_weights.empty() ? nullptr : &inv.fit_weights);
             const double zero[kPaperParams] = {};
             const double raw = paperCost(d, Objective::CT, zero, false);
             const double now = paperCost(d, Objective::CT, prob.x, false);
@@ -369,7 +371,8 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         addWarning(res, makeMessage(MessageCode::CalRobustNotApplied,
                                     {MessageArg::str("objective", toString(plan.objective))}));
     }
-    if (!robust_fit && !balance.empty()) robust.weights.w[0] = robust.weights.w[1] = balance;
+    if (!robust_fit && inv.weights.empty() && !balance.empty())
+        robust.weights.w[0] = robust.weights.w[1] = balance;
     const bool weighted = robust_fit || !inv.weights.empty() || !balance.empty();
 
     // Covariance and identifiability at the solution.
@@ -385,17 +388,17 @@ CalibrationResult calibratePaper(const CalibrationData& data, const CalibrationO
         // information smoothly.
         componentsRFactor(d, &rf, weighted ? &robust.weights : nullptr);
         ev.ssr = 0.0;
-        // psi^2 = (loss weight x residual)^2 per sample, bounded for an outlier (a^2 for
-        // Huber): one wild reading cannot inflate the noise the sds and the identifiability
-        // test take. A clean sample (weight 1) counts its e^2 as least squares does.
+        // A sample past the outlier threshold counts as one at it: a few spikes the loss
+        // already holds down cannot inflate the noise the sds and the identifiability test
+        // take (with a loss; least squares keeps every e^2). Below the threshold (every
+        // sample of a clean log) w e^2 as before.
         for (int pair = 0; pair < 2; ++pair) {
             const std::vector<double> e2 = componentsResidual2(d, prob.x, pair);
-            for (std::size_t i = 0; i < e2.size(); ++i) {
-                const double w = weighted ? robust.weights.w[pair][i] : 1.0;
-                const double loss_w =
-                    balance.empty() ? w : (balance[i] > 0.0 ? w / balance[i] : 0.0);
-                ev.ssr += w * loss_w * e2[i];
-            }
+            const double sigma = flooredScale(madScale(e2, 3), d.noise_floor_nT_m);
+            const double cap = sigma * sigma * outlierThreshold(3, e2.size());
+            for (std::size_t i = 0; i < e2.size(); ++i)
+                ev.ssr += (weighted ? robust.weights.w[pair][i] : 1.0) *
+                          (o.loss == RobustLoss::None ? e2[i] : std::min(e2[i], cap));
         }
         ev.residuals = 6L * static_cast<long>(d.samples.size());
     } else {

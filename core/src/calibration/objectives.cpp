@@ -15,10 +15,11 @@ bool ComponentsAnalyticCost::Evaluate(double const* const* parameters, double* r
     for (int i = functor_.begin; i < functor_.end; ++i) {
         const PaperSample& s = d.samples[i];
         const Eigen::Vector3d& b = functor_.pair == 0 ? s.b3 : s.b4;
+        const double a = inv_L * d.rootWeight(std::size_t(i));
         for (int k = 0; k < 3; ++k) {
             double* row = J + (3 * (i - functor_.begin) + k) * kSensorParams;
-            for (int j = 0; j < 3; ++j) row[3 * k + j] = -b[j] * d.inv_scale * inv_L;
-            row[9 + k] = -inv_L;
+            for (int j = 0; j < 3; ++j) row[3 * k + j] = -b[j] * d.inv_scale * a;
+            row[9 + k] = -a;
         }
     }
     return true;
@@ -40,13 +41,14 @@ bool CtPerSampleAnalyticCost::Evaluate(double const* const* parameters, double* 
         tensorColumn(x4, s.d24, s.b4, d.inv_scale, d.inv_Ly, gy);
         const double ct = ctOf(gx, gy);
         const int row = i - begin_;
-        residuals[row] = ct - c;
-        if (Jc) Jc[row] = -1.0;
+        const double rw = d.rootWeight(std::size_t(i));
+        residuals[row] = (ct - c) * rw;
+        if (Jc) Jc[row] = -rw;
         if (!J3 && !J4) continue;
         // dC/dgx and dC/dgy, then dg/dx = -(b / Fs, 1) / L per column entry.
         const double zz = gx[0] + gy[1];
-        const double wx[3] = {(gx[0] + zz) / ct, gx[1] / ct, 2.0 * gx[2] / ct};
-        const double wy[3] = {gy[0] / ct, (gy[1] + zz) / ct, 2.0 * gy[2] / ct};
+        const double wx[3] = {rw * (gx[0] + zz) / ct, rw * gx[1] / ct, rw * 2.0 * gx[2] / ct};
+        const double wy[3] = {rw * gy[0] / ct, rw * (gy[1] + zz) / ct, rw * 2.0 * gy[2] / ct};
         auto fill = [&d](double* out, const double w[3], const Eigen::Vector3d& b, double inv_L) {
             for (int k = 0; k < 3; ++k) {
                 const double a = -w[k] * inv_L;
@@ -77,7 +79,7 @@ Eigen::MatrixXd paperLinearGram(const PaperData& d, bool entries, const double* 
     double rr = 0.0;
     for (std::size_t i = 0; i < d.samples.size(); ++i) {
         const PaperSample& s = d.samples[i];
-        const double w = weights ? (*weights)[i] : 1.0;
+        const double w = (weights ? (*weights)[i] : 1.0) * d.sampleWeight(i);
         if (w == 0.0) continue;
         Eigen::Matrix<double, 6, 1> g;
         tensorColumn(x, s.d13, s.b3, d.inv_scale, d.inv_Lx, g.data());
@@ -122,21 +124,28 @@ Eigen::MatrixXd paperLinearGram(const PaperData& d, bool entries, const double* 
 
 double paperCost(const PaperData& data, Objective objective, const double* x, bool with_c) {
     double sum = 0.0;
-    if (objective == Objective::Components) {
-        for (const PaperSample& s : data.samples) {
+    const double c = with_c ? x[kPaperParams] : 0.0;
+    for (std::size_t i = 0; i < data.samples.size(); ++i) {
+        const PaperSample& s = data.samples[i];
+        double e2 = 0.0;
+        if (objective == Objective::Components) {
             double gx[3], gy[3];
             tensorColumn(x, s.d13, s.b3, data.inv_scale, data.inv_Lx, gx);
             tensorColumn(x + kSensorParams, s.d24, s.b4, data.inv_scale, data.inv_Ly, gy);
-            for (int k = 0; k < 3; ++k) sum += gx[k] * gx[k] + gy[k] * gy[k];
+            for (int k = 0; k < 3; ++k) e2 += gx[k] * gx[k] + gy[k] * gy[k];
+        } else {
+            const double r = invariantResidual(data, s, objective, x, x + kSensorParams, c);
+            e2 = r * r;
         }
-        return 0.5 * sum;
-    }
-    const double c = with_c ? x[kPaperParams] : 0.0;
-    for (const PaperSample& s : data.samples) {
-        const double r = invariantResidual(data, s, objective, x, x + kSensorParams, c);
-        sum += r * r;
+        sum += data.sampleWeight(i) * e2;
     }
     return 0.5 * sum;
+}
+
+void PaperData::setWeights(std::vector<double> w) {
+    weight = std::move(w);
+    root_w.resize(weight.size());
+    for (std::size_t i = 0; i < weight.size(); ++i) root_w[i] = std::sqrt(weight[i]);
 }
 
 }  // namespace tensorcal::detail

@@ -32,6 +32,13 @@ struct PaperData {
     // The smallest sd of one tensor component the data can show (noise_floor.h): two
     // readings' rounding over the shorter pair distance, nT/m. Robust scales never go below it.
     double noise_floor_nT_m = 0.0;
+    // Per-sample weight of every cost below (attitude balance; empty = all 1): sample i's
+    // residuals are multiplied by root_w[i] = sqrt(w_i), so every solver (closed form, LM, the
+    // exact trust region, DA's fitness) minimises the same weighted sum.
+    std::vector<double> weight, root_w;
+    double rootWeight(std::size_t i) const { return root_w.empty() ? 1.0 : root_w[i]; }
+    double sampleWeight(std::size_t i) const { return weight.empty() ? 1.0 : weight[i]; }
+    void setWeights(std::vector<double> w);
 };
 
 // (B_ref - corrected B_est) / L for one sensor pair: one measured tensor column (nT/m).
@@ -85,14 +92,16 @@ struct InvariantChunkCost {
     bool operator()(const T* x3, const T* x4, T* residuals) const {
         for (int i = begin; i < end; ++i)
             residuals[i - begin] =
-                invariantResidual(*data, data->samples[i], objective, x3, x4, T(0.0));
+                invariantResidual(*data, data->samples[i], objective, x3, x4, T(0.0)) *
+                data->rootWeight(std::size_t(i));
         return true;
     }
     template <typename T>
     bool operator()(const T* x3, const T* x4, const T* c, T* residuals) const {
         for (int i = begin; i < end; ++i)
             residuals[i - begin] =
-                invariantResidual(*data, data->samples[i], objective, x3, x4, c[0]);
+                invariantResidual(*data, data->samples[i], objective, x3, x4, c[0]) *
+                data->rootWeight(std::size_t(i));
         return true;
     }
 };
@@ -123,6 +132,9 @@ struct CtSquaresChunkCost {
             o[4] = gy[1];
             o[5] = root2 * gy[2];
             o[6] = gx[0] + gy[1];
+            const double rw = data->rootWeight(std::size_t(i));
+            if (rw != 1.0)
+                for (int k = 0; k < 7; ++k) o[k] *= rw;
         }
         return true;
     }
@@ -143,6 +155,9 @@ struct ComponentsChunkCost {
             else
                 tensorColumn(x, s.d24, s.b4, data->inv_scale, data->inv_Ly,
                              residuals + 3 * (i - begin));
+            const double rw = data->rootWeight(std::size_t(i));
+            if (rw != 1.0)
+                for (int k = 0; k < 3; ++k) residuals[3 * (i - begin) + k] *= rw;
         }
         return true;
     }
@@ -189,12 +204,12 @@ class CtPerSampleAnalyticCost : public ceres::CostFunction {
 // W of -u3 = -(b3 / Fs, 1) / Lx in one 4-block of x3 or -u4 in one of x4, so J^T J is
 // assembled from the 4 x 4 sums of u3 u3^T, u4 u4^T, u3 u4^T weighted by M = W^T W:
 // O(16 n) work instead of the O(625 n) of a generic Gram matrix. `rows` gets the row count.
-// With `weights` (one per sample), each sample's rows count w_i times: the Gram of the
-// reweighted problem (IRLS).
+// Each sample's rows count w_i times, w_i its sampleWeight() times `weights`[i] when given
+// (the reweighted problem of IRLS).
 Eigen::MatrixXd paperLinearGram(const PaperData& data, bool entries, const double* x, long* rows,
                                 const std::vector<double>* weights = nullptr);
 
-// 0.5 * sum of squared residuals at x (24 values, plus c when with_c), plain doubles.
+// 0.5 * sum of w_i times sample i's squared residuals at x (24 values, plus c when with_c).
 double paperCost(const PaperData& data, Objective objective, const double* x, bool with_c);
 
 }  // namespace tensorcal::detail

@@ -118,15 +118,16 @@ InvariantRefit entriesIrls(const PaperData& d, double* x, const CalibrationOptio
     InvariantRefit out;
     constexpr int p = 6;
     const std::vector<double> sane = plausibleReadings(d);
+    const std::vector<double>* bw = d.weight.empty() ? nullptr : &d.weight;  // balance
     trimmedEntriesStart(d, x, sane);
     std::vector<double> e2 = sampleE2(d, Objective::CT, false, x), w(e2.size());
     double step = 0.0, a = 0.0;
     int it = 0;
     for (; it < kIrlsIterations; ++it) {
-        out.sigma = flooredScale(madScale(e2, p), d.noise_floor_nT_m);
+        out.sigma = flooredScale(madScale(e2, p, bw), d.noise_floor_nT_m);
         a = lossScale(o.loss, out.sigma, p);
         for (std::size_t i = 0; i < e2.size(); ++i) w[i] = robustWeight(o.loss, e2[i], a) * sane[i];
-        if (it == 0) out.stage.initial_cost = robustCost(o.loss, e2, out.sigma, p);
+        if (it == 0) out.stage.initial_cost = robustCost(o.loss, e2, out.sigma, p, bw);
         if (sink.stopped() || !entriesStep(d, w, x, &step)) break;
         e2 = sampleE2(d, Objective::CT, false, x);
         if (!sink.report("robust-refit", it + 1, kIrlsIterations,
@@ -139,11 +140,13 @@ InvariantRefit entriesIrls(const PaperData& d, double* x, const CalibrationOptio
         out.status = Status::error(StatusCode::Cancelled, makeMessage(MessageCode::CalCancelled));
         return out;
     }
-    out.sigma = flooredScale(madScale(e2, p), d.noise_floor_nT_m);
+    out.sigma = flooredScale(madScale(e2, p, bw), d.noise_floor_nT_m);
     a = lossScale(o.loss, out.sigma, p);
-    out.weights.resize(e2.size());
+    out.fit_weights.resize(e2.size());
     for (std::size_t i = 0; i < e2.size(); ++i)
-        out.weights[i] = robustWeight(o.loss, e2[i], a) * sane[i];
+        out.fit_weights[i] = robustWeight(o.loss, e2[i], a) * sane[i];
+    out.weights = out.fit_weights;
+    for (std::size_t i = 0; bw && i < e2.size(); ++i) out.weights[i] *= (*bw)[i];
     out.outliers = outlierSamples(e2, out.sigma, p);
     for (std::size_t i = 0; i < e2.size(); ++i)  // implausible readings are outliers too
         if (sane[i] == 0.0 && !std::binary_search(out.outliers.begin(), out.outliers.end(), int(i)))
@@ -153,7 +156,7 @@ InvariantRefit entriesIrls(const PaperData& d, double* x, const CalibrationOptio
     out.stage.iterations = std::min(it + 1, kIrlsIterations);
     out.stage.evaluations = out.stage.iterations;
     out.stage.converged = step < kIrlsStep;
-    out.stage.final_cost = robustCost(o.loss, e2, out.sigma, p);
+    out.stage.final_cost = robustCost(o.loss, e2, out.sigma, p, bw);
     out.stage.stop = out.stage.converged ? makeMessage(MessageCode::CalStopWeightsSettled,
                                                        {MessageArg::num("tolerance", kIrlsStep)})
                                          : makeMessage(MessageCode::CalStopIterationLimit,
@@ -212,6 +215,7 @@ InvariantRefit robustInvariantRefit(const PaperData& d, Objective objective, boo
     const double scale = lossScale(o.loss, out.sigma, p);
     out.weights.resize(e2.size());
     for (std::size_t i = 0; i < e2.size(); ++i) out.weights[i] = robustWeight(o.loss, e2[i], scale);
+    out.fit_weights = out.weights;
     out.outliers = outlierSamples(e2, out.sigma, p);
     out.stage.stage = "robust-refit";
     out.stage.seconds = seconds;

@@ -28,9 +28,10 @@ namespace tensorcal::detail {
 struct InvariantRefit {
     Status status;  // Ok, Cancelled or NotConverged (the last run's)
     StageSummary stage;
-    double sigma = 0.0;           // MAD scale of e (nT/m; (nT/m)^2 for i1)
-    std::vector<double> weights;  // the loss's weight per sample at the solution
-    std::vector<int> outliers;    // samples past the outlier threshold
+    double sigma = 0.0;               // MAD scale of e (nT/m; (nT/m)^2 for i1)
+    std::vector<double> weights;      // per sample at the solution: the loss's times balance
+    std::vector<double> fit_weights;  // the loss's alone (the data's costs add the balance)
+    std::vector<int> outliers;        // samples past the outlier threshold
 };
 
 // objective: ct. x: kPaperParams values (+ c when with_c), updated to the robust solution.

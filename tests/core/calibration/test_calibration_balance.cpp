@@ -179,21 +179,54 @@ TEST(CalibrationBalance, FullSdsStayHonest) {
     checkHonestSds(ModelKind::Full, RobustLoss::Huber);
 }
 
-// What cannot be weighted is refused, never run unbalanced.
+// Every solver of the paper model takes the balance: LM and DA-LM on C_T, LM on the
+// components. The same drift as above: unbalanced, the ct fit is pulled as the closed form is;
+// balanced, each stays within a few sd of the truth.
+TEST(CalibrationBalance, EverySolverTakesTheBalance) {
+    const Scenario s = scenario(true, 3, 2, 2.0);
+    struct Case {
+        Pipeline pipeline;
+        Objective objective;
+    };
+    for (const Case c :
+         {Case{Pipeline::LM, Objective::CT}, Case{Pipeline::LM, Objective::Components},
+          Case{Pipeline::DALM, Objective::CT}}) {
+        CalibrationOptions o;
+        o.pipeline = c.pipeline;
+        o.objective = c.objective;
+        o.da.population = 20;
+        o.da.iterations = 50;
+        o.balance = Balance::None;
+        const CalibrationResult none = calibrate(s.data, o);
+        o.balance = Balance::Cells;
+        const CalibrationResult cells = calibrate(s.data, o);
+        ASSERT_EQ(cells.outcome, CalibrationOutcome::Calibrated) << cells.status.message;
+        EXPECT_EQ(cells.balance, Balance::Cells);
+        const Errors en = errors(none, s.truth, {2, 3}), ec = errors(cells, s.truth, {2, 3});
+        std::printf("%s %s: none worst %.3g nT (%.3g sd), cells worst %.3g nT (%.3g sd)\n",
+                    toString(c.pipeline), toString(c.objective), en.worst_q_nT, en.worst_z,
+                    ec.worst_q_nT, ec.worst_z);
+        EXPECT_GT(en.worst_z, 10.0);
+        EXPECT_LT(ec.worst_z, 4.0);
+        EXPECT_LT(ec.worst_q_nT, 0.1 * en.worst_q_nT);
+    }
+}
+
+// Refused only where the balanced fit has no honest sds: the non-uniform paper fit.
 TEST(CalibrationBalance, RefusesWhatItCannotWeigh) {
     CalibrationOptions o;
     o.balance = Balance::Cells;
     std::string why;
     EXPECT_TRUE(o.isValid(&why)) << why;
     o.pipeline = Pipeline::DALM;
-    EXPECT_FALSE(o.isValid(&why));
-    EXPECT_NE(why.find("balance 'cells'"), std::string::npos) << why;
+    EXPECT_TRUE(o.isValid(&why)) << why;
     o.pipeline = Pipeline::Default;
     o.objective = Objective::I1;
-    EXPECT_FALSE(o.isValid(nullptr));
+    EXPECT_TRUE(o.isValid(&why)) << why;
     o.objective.reset();
     o.uniform_field = false;
-    EXPECT_FALSE(o.isValid(nullptr));
+    EXPECT_FALSE(o.isValid(&why));
+    EXPECT_NE(why.find("balance 'cells'"), std::string::npos) << why;
     o.uniform_field = true;
     o.model = ModelKind::Scalar;
     EXPECT_TRUE(o.isValid(nullptr));

@@ -190,10 +190,11 @@ TEST(CalibrationPaper, RotationAboutOneAxisIsNotIdentifiable) {
     EXPECT_NEAR(r.correction.sensors[2].P(0, 0), truth.sensors[2].P(0, 0), 1e-4);
 }
 
-// Must-show 4b: fewer samples than parameters is refused before solving.
+// Fewer samples than the equations need is refused before solving: each sample gives each
+// pair 3 equations for its 12 parameters, so 3 samples are too few and 4 the least.
 TEST(CalibrationPaper, TooFewSamplesIsNotIdentifiable) {
     SimulationOptions so = paperScenario();
-    so.orientations = 12;
+    so.orientations = 3;
     const CalibrationResult r =
         calibrate(testing::calibrationData(simulate(so)), CalibrationOptions{});
     EXPECT_EQ(r.status.code, StatusCode::NotIdentifiable);
@@ -201,9 +202,9 @@ TEST(CalibrationPaper, TooFewSamplesIsNotIdentifiable) {
     EXPECT_NE(r.status.message.find("24 parameters"), std::string::npos) << r.status.message;
     EXPECT_TRUE(r.stages.empty());
     ASSERT_TRUE(r.too_few_samples);
-    EXPECT_EQ(r.too_few_samples->samples, 12);
+    EXPECT_EQ(r.too_few_samples->samples, 3);
     EXPECT_EQ(r.too_few_samples->parameters, 24);
-    EXPECT_EQ(r.too_few_samples->needed, 24);
+    EXPECT_EQ(r.too_few_samples->needed, 4);
 }
 
 TEST(CalibrationPaper, BadDataAndOptionsAreReportedNotThrown) {

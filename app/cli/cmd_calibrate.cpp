@@ -61,7 +61,8 @@ bool parseRanges(const CalibrateArgs& a, DataPreparation* out) {
     return true;
 }
 
-bool prepare(const CalibrateArgs& a, const DataPreparation& options, const LogReadResult& lr,
+// Takes lr's samples (moved, not copied, when nothing is excluded).
+bool prepare(const CalibrateArgs& a, const DataPreparation& options, LogReadResult& lr,
              PreparedLog* out) {
     DataPreparation prep;
     std::string why;
@@ -83,7 +84,7 @@ bool prepare(const CalibrateArgs& a, const DataPreparation& options, const LogRe
                       << "\n";
         prep.exclusions.insert(prep.exclusions.end(), m.moving.begin(), m.moving.end());
     }
-    *out = prepareLog(lr.log, prep);
+    *out = prepareLog(std::move(lr.log), prep);
     PreparationSummary& s = out->summary;
     s.moving_threshold_nT = threshold;
     s.skipped_rows = lr.skipped_rows;
@@ -288,7 +289,7 @@ int run(const CalibrateArgs& a) {
     LogReadOptions read_options;
     read_options.sha256 = true;
     read_options.skip_bad_rows = a.skip_bad_rows;
-    const LogReadResult lr = readLog(a.log, read_options);
+    LogReadResult lr = readLog(a.log, read_options);
     if (!lr.status.ok()) {
         std::cerr << "calibrate: " << lr.status.message << "\n";
         return kBadInput;
@@ -337,6 +338,7 @@ int run(const CalibrateArgs& a) {
     } else {
         site_data.base = calibrationData(prepared.log);
     }
+    prepared.log = Dataset{};  // its samples live on in site_data: free the rows
     const CalibrationData& data = site_data.base;
     if (data.measured_nT.empty()) {
         std::cerr << "calibrate: " << a.log << ": no sample with every sensor measured\n";

@@ -73,6 +73,9 @@ struct PreparedLog {
     PreparationSummary summary;
 };
 PreparedLog prepareLog(const Dataset& log, const DataPreparation& prep);
+// The same, taking the log: with no window and no exclusion its samples move into the result
+// instead of being copied (a million rows are ~200 MB).
+PreparedLog prepareLog(Dataset&& log, const DataPreparation& prep);
 
 // Moving segments from the static-segment detector (ProcedureTracker, procedure.h). Its
 // threshold comes from the noise: sigma = 1.4826 MAD / sqrt(2) of consecutive differences of

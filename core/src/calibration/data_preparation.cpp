@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <utility>
 
 #include "tensorcal/calibration.h"
 #include "tensorcal/log_io.h"
@@ -133,6 +134,16 @@ PreparedLog prepareLog(const Dataset& log, const DataPreparation& prep) {
                 i < log.extra_values[c].size() ? log.extra_values[c][i] : std::string());
     }
     s.samples_kept = static_cast<std::int64_t>(out.log.samples.size());
+    return out;
+}
+
+PreparedLog prepareLog(Dataset&& log, const DataPreparation& prep) {
+    if (prep.window || !prep.exclusions.empty()) return prepareLog(std::as_const(log), prep);
+    PreparedLog out;
+    out.summary.samples_total = out.summary.samples_kept =
+        static_cast<std::int64_t>(log.samples.size());
+    out.keep.assign(log.samples.size(), 1);
+    out.log = std::move(log);
     return out;
 }
 

@@ -32,6 +32,11 @@ inline constexpr std::size_t kMaxLineBytes = std::size_t(1) << 20;  // any one l
 inline constexpr std::size_t kMaxMetadataBytes = 64 * 1024;  // the `#` lines before the header
 inline constexpr std::size_t kMaxColumns = 4096;             // header columns
 inline constexpr double kMinBaseline_m = 1e-3, kMaxBaseline_m = 1e3;  // metadata baseline_m
+inline constexpr const char* kBaselineRangeText = "0.001..1000 m";
+// The one rule for a cross's baseline, shared by every reader and writer (log metadata,
+// calibration-file geometry, import): finite and within kMinBaseline_m..kMaxBaseline_m (a
+// denormal or astronomic baseline passes as a number but wrecks every gradient).
+bool baselineInRange(double baseline_m);
 
 inline constexpr std::size_t kListedSkippedRows = 5;  // skipped rows whose lines are kept
 
@@ -104,8 +109,15 @@ std::string formatNumber(double value);
 std::string logHeaderText(const Dataset& log);
 std::string logRowText(const Dataset& log, const Sample& sample, std::size_t row);
 
+// The reader's rules for one row of `log` (the 0-based `row`), for every writer of readings
+// (the log, Geosoft XYZ): finite time, each sensor all or nothing and |b| <= kMaxLogValue,
+// |f_ref| <= kMaxLogValue, temperatures in range, unit attitudes. BadInput "row N (t = T s):
+// WHY".
+Status checkLogRow(const Dataset& log, const Sample& sample, std::size_t row);
+
 // Writes the whole log atomically (temporary file + rename). Refuses (BadInput, nothing
-// written) a value the reader would refuse: NaN or infinite time, |b| or |f_ref| > kMaxLogValue.
+// written) a value the reader would refuse: NaN or infinite time, |b| or |f_ref| > kMaxLogValue,
+// and a header (baseline, metadata, columns) parseLog() refuses.
 Status writeLog(const std::string& path, const Dataset& log);
 
 // Incremental atomic writer: data goes to a temporary file in the target's folder; commit()

@@ -23,6 +23,7 @@
 
 #include "io/log_rows.h"
 #include "io/log_text.h"
+#include "tensorcal/data_preparation.h"
 #include "tensorcal/huge_pages.h"
 #include "tensorcal/log_io.h"
 
@@ -49,6 +50,7 @@ class Parser {
 
   private:
     Status metadata();
+    Status preparationLine(std::string_view key, std::string_view value) const;
     Status header(std::string_view line);
     Status rows();
     // The chunks' rows handed to sink_ in blocks; the chunks know their first lines.
@@ -123,6 +125,17 @@ Status Parser::head() {
     return metadata();
 }
 
+// A saved session's window= and exclusions= lines, checked where they are (FILE:LINE).
+Status Parser::preparationLine(std::string_view key, std::string_view value) const {
+    if (key != kWindowMetaKey && key != kExclusionsMetaKey) return Status::success();
+    Dataset one;
+    one.metadata.emplace_back(std::string(key), std::string(value));
+    DataPreparation unused;
+    std::string why;
+    if (!preparationFromMetadata(one, &unused, &why)) return bad(0, why);
+    return Status::success();
+}
+
 Status Parser::metadata() {
     std::string_view line;
     bool unterminated = false;
@@ -169,11 +182,21 @@ Status Parser::metadata() {
         const std::string_view key = logtext::trim(body.substr(0, eq));
         const std::string_view value = logtext::trim(body.substr(eq + 1));
         if (key.empty()) continue;
+        if (Status s = preparationLine(key, value); !s.ok()) return s;
         const auto [it, added] = index.emplace(key, metadata.size());
-        if (added)
+        if (added) {
             metadata.emplace_back(std::string(key), std::string(value));
-        else
+        } else if (key == kExclusionsMetaKey && !value.empty()) {
+            // Every exclusions line applies: their ranges are joined, none dropped.
+            std::string& all = metadata[it->second].second;
+            all.append(all.empty() ? "" : ";").append(value);
+        } else if (key == kWindowMetaKey && metadata[it->second].second != value) {
+            return bad(0, "a second metadata window='" + logtext::quote(value) +
+                              "' after window='" + logtext::quote(metadata[it->second].second) +
+                              "': a log has one time window");
+        } else {
             metadata[it->second].second = std::string(value);
+        }
     }
     if (layout_.columns.empty())
         return Status::error(StatusCode::BadInput,
@@ -199,11 +222,10 @@ Status Parser::header(std::string_view line) {
             return Status::error(StatusCode::BadInput, name_ + ": metadata baseline_m='" +
                                                            logtext::quote(*b) +
                                                            "' is not a positive number of metres");
-        // A denormal or astronomic baseline passes as a number but wrecks every gradient.
-        if (baseline_m < kMinBaseline_m || baseline_m > kMaxBaseline_m)
+        if (!baselineInRange(baseline_m))
             return Status::error(StatusCode::BadInput, name_ + ": metadata baseline_m='" +
-                                                           logtext::quote(*b) +
-                                                           "' is outside 0.001..1000 m");
+                                                           logtext::quote(*b) + "' is outside " +
+                                                           kBaselineRangeText);
     }
     log.geometry = layout == Layout::Cross ? crossGeometry(baseline_m) : singleGeometry();
     layout_.sensors = log.geometry.sensorCount();
@@ -488,6 +510,11 @@ void Parser::mergeChunks(std::vector<RowChunk>& chunks) {
 }
 
 }  // namespace
+
+bool baselineInRange(double baseline_m) {
+    return std::isfinite(baseline_m) && baseline_m >= kMinBaseline_m &&
+           baseline_m <= kMaxBaseline_m;
+}
 
 LogReadResult parseLog(std::string_view text, const std::string& name,
                        const LogReadOptions& options) {

@@ -81,7 +81,9 @@ Status rowError(std::size_t row, const Sample& s, std::string_view what) {
     return Status::error(StatusCode::BadInput, std::move(m));
 }
 
-Status checkRow(const Dataset& log, const Sample& s, std::size_t row) {
+}  // namespace
+
+Status checkLogRow(const Dataset& log, const Sample& s, std::size_t row) {
     if (!std::isfinite(s.t_s)) return rowError(row, s, "the time is not finite");
     static const char* kAxis = "xyz";
     for (int i = 0; i < log.geometry.sensorCount(); ++i) {
@@ -126,8 +128,6 @@ Status checkRow(const Dataset& log, const Sample& s, std::size_t row) {
     }
     return Status::success();
 }
-
-}  // namespace
 
 std::string formatNumber(double value) {
     std::string out;
@@ -177,8 +177,23 @@ std::string logRowText(const Dataset& log, const Sample& sample, std::size_t row
 }
 
 Status writeLog(const std::string& path, const Dataset& log) {
+    // The header through the reader's own rules (baseline, metadata and column limits): what
+    // TensorCal writes reads back. The rows: checkLogRow, the reader's row rules.
+    std::string chunk = logHeaderText(log);
+    LogReadOptions header_only;
+    header_only.allow_empty = true;
+    header_only.threads = 1;
+    if (const LogReadResult back = parseLog(chunk, path, header_only); !back.status.ok()) {
+        std::string why = back.status.message;
+        if (why.rfind(path + ": ", 0) == 0)
+            why.erase(0, path.size() + 2);
+        else if (why.rfind(path + ":", 0) == 0)
+            why = "line " + why.substr(path.size() + 1);
+        return Status::error(StatusCode::BadInput,
+                             path + ": not written: no reader would take it back: " + why);
+    }
     for (std::size_t row = 0; row < log.samples.size(); ++row)
-        if (Status s = checkRow(log, log.samples[row], row); !s.ok()) {
+        if (Status s = checkLogRow(log, log.samples[row], row); !s.ok()) {
             std::string m = path;
             m += ": not written: ";
             m += s.message;
@@ -186,7 +201,6 @@ Status writeLog(const std::string& path, const Dataset& log) {
             return s;
         }
     AtomicFileWriter writer(path);
-    std::string chunk = logHeaderText(log);
     chunk.reserve(1 << 20);
     for (std::size_t row = 0; row < log.samples.size(); ++row) {
         appendRow(chunk, log, log.samples[row], row);

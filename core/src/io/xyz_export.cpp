@@ -104,6 +104,14 @@ XyzWriteResult writeGeosoftXyz(const std::string& path, const Dataset& log,
         result.status = Status::error(StatusCode::BadInput, "the log has no samples");
         return result;
     }
+    // The log's own rules, checked before anything is written: a value the tensorcal log
+    // refuses (1.9e9 nT, an overflow to -inf) is refused here too, never written as the dummy.
+    for (std::size_t row = 0; row < log.samples.size(); ++row)
+        if (Status s = checkLogRow(log, log.samples[row], row); !s.ok()) {
+            result.status =
+                Status::error(StatusCode::BadInput, path + ": not written: " + s.message);
+            return result;
+        }
     AtomicFileWriter writer(path);
     std::string buffer = headerText(log, provenance);
     constexpr std::size_t kFlush = std::size_t(1) << 20;

@@ -29,6 +29,15 @@ inline constexpr double kMinCorrectionDet = 0.5, kMaxCorrectionDet = 2.0;  // de
 inline constexpr double kMaxCorrectionCondition = 10.0;                    // of P (2-norm)
 inline constexpr double kMaxCorrectionOffset_nT = 1e6;                     // |Q|
 inline constexpr double kMaxCorrectionEntry = 100.0;                       // |P_ij|
+// A fit the data cannot determine: its undetermined directions may be anything, bounded only
+// so that every reading the log reader accepts (|b| <= 1e9 nT) stays finite through it.
+inline constexpr double kMaxUndeterminedEntry = 1e100;  // |P_ij| and |Q| (nT)
+
+// Temperature coefficients (README "Limits"): a fluxgate's offset drifts well under 1 nT/degC
+// and its scale ~1e-5/degC; beyond these no sensor drifts (P_temp = identity per degC would
+// double the field every degree).
+inline constexpr double kMaxTempOffsetDrift_nT_per_C = 1e3;  // |Q_temp|
+inline constexpr double kMaxTempScaleDrift_per_C = 1e-2;     // |P_temp_ij|
 
 // Where a calibration came from. Empty strings are filled in by the writer:
 // log_sha256 from log_path (when the file exists), software_version from versionString(),
@@ -96,14 +105,23 @@ struct CalibrationFileResult {
     std::string sha256;  // readCalibrationFile: of the bytes read (hex)
 };
 
-// Physical sanity of a correction, whoever made it: P and Q finite, |P entries| <=
-// kMaxCorrectionEntry, |Q| <= kMaxCorrectionOffset_nT, so that any reading the log reader
-// accepts stays finite through it; and for an identifiable correction also det P in
-// [kMinCorrectionDet, kMaxCorrectionDet] and cond P <= kMaxCorrectionCondition. (A fit the
-// data cannot determine is still written, marked "identifiable": false, and its undetermined
-// directions may be anything: only the first rule holds for it.) BadInput naming the sensor
-// ("sensors[2].P: ...").
+// Physical sanity of a correction, whoever made it (the writers and the reader share it):
+// P and Q finite always. An identifiable correction also has |P entries| <=
+// kMaxCorrectionEntry, |Q| <= kMaxCorrectionOffset_nT, P not singular, det P in
+// [kMinCorrectionDet, kMaxCorrectionDet] and cond P <= kMaxCorrectionCondition. A fit the
+// data cannot determine is still written, marked "identifiable": false: its undetermined
+// directions may be anything (singular, det P negative, entries of 137), bounded only by
+// kMaxUndeterminedEntry so every reading the log reader accepts stays finite. BadInput naming
+// the sensor ("sensors[2].P: ...").
 Status validateCorrection(const ArrayCorrection& correction, bool identifiable = true);
+
+// Physical sanity of temperature terms, in validateCorrection's style: temp_ref_C within the
+// log reader's temperatures (kMinLogTemp_C..kMaxLogTemp_C), and for every estimated sensor
+// Q_temp and P_temp finite, |Q_temp| <= kMaxTempOffsetDrift_nT_per_C and |P_temp entries| <=
+// kMaxTempScaleDrift_per_C. Terms marked not identifiable need only be finite (they are never
+// applied). BadInput naming the sensor ("sensors[2].P_temp_per_C: ..."). The reader applies
+// it, and so every writer (which parses its text back).
+Status validateTemperatureTerms(const TemperatureTerms& terms);
 
 // The file's content for a result (fills provenance defaults, decomposes each sensor).
 CalibrationFile makeCalibrationFile(const CalibrationResult& result,
@@ -115,7 +133,8 @@ CalibrationFile makeTruthCalibrationFile(const ArrayCorrection& truth,
 std::string calibrationFileText(const CalibrationFile& file);  // pretty JSON, '\n' at end
 
 // Both write atomically (writeFileAtomically in log_io.h), and refuse (BadInput, nothing
-// written) a correction validateCorrection() refuses: the reader would not take it back. A
+// written) a correction validateCorrection() refuses and any text parseCalibrationFile()
+// refuses: the reader's own rules, so every file written reads back. A
 // log path that is not UTF-8 is kept losslessly: "path" shows it with U+FFFD for the bad
 // bytes, "path_bytes" holds its bytes in hex (read back into log_path).
 Status writeCalibrationFile(const std::string& path, const CalibrationResult& result,

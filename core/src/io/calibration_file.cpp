@@ -221,43 +221,62 @@ CalibrationFile makeTruthCalibrationFile(const ArrayCorrection& truth,
     return f;
 }
 
+namespace {
+
+Status checkEntries(const SensorCorrection& c, const std::string& p, double max_entry,
+                    double max_offset_nT, const char* what) {
+    auto bad = [&](const std::string& m) { return Status::error(StatusCode::BadInput, p + m); };
+    if (!c.P.allFinite()) return bad("P must be finite");
+    if (!c.Q_nT.allFinite()) return bad("Q must be finite");
+    if (const double big = c.P.cwiseAbs().maxCoeff(); !(big <= max_entry)) {
+        std::ostringstream m;
+        m << "P has an entry of magnitude " << big << ", over " << max_entry << what;
+        return bad(m.str());
+    }
+    if (!(c.Q_nT.norm() <= max_offset_nT)) {
+        std::ostringstream m;
+        m << "Q has norm " << c.Q_nT.norm() << " nT, over " << max_offset_nT << " nT"
+          << (max_offset_nT == kMaxCorrectionOffset_nT ? ": not a sensor offset" : what);
+        return bad(m.str());
+    }
+    return Status::success();
+}
+
+Status checkIdentifiable(const SensorCorrection& c, const std::string& p) {
+    auto bad = [&](const std::string& m) { return Status::error(StatusCode::BadInput, p + m); };
+    const double det = c.P.determinant();
+    if (std::fabs(det) < 1e-12) return bad("P is singular");
+    if (!(det >= kMinCorrectionDet && det <= kMaxCorrectionDet)) {
+        std::ostringstream m;
+        m << "P has determinant " << det << ", outside [" << kMinCorrectionDet << ", "
+          << kMaxCorrectionDet << "]: not a sensor correction";
+        return bad(m.str());
+    }
+    const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(c.P).singularValues();
+    const double cond = sv(2) > 0 ? sv(0) / sv(2) : std::numeric_limits<double>::infinity();
+    if (!(cond <= kMaxCorrectionCondition)) {
+        std::ostringstream m;
+        m << "P has condition number " << cond << ", over " << kMaxCorrectionCondition
+          << ": not a sensor correction";
+        return bad(m.str());
+    }
+    return Status::success();
+}
+
+}  // namespace
+
 Status validateCorrection(const ArrayCorrection& correction, bool identifiable) {
     for (std::size_t k = 0; k < correction.sensors.size(); ++k) {
         const SensorCorrection& c = correction.sensors[k];
         const std::string p = "sensors[" + std::to_string(k) + "].";
-        auto bad = [&](const std::string& what) {
-            return Status::error(StatusCode::BadInput, p + what);
-        };
-        if (!c.P.allFinite()) return bad("P must be finite");
-        if (!c.Q_nT.allFinite()) return bad("Q must be finite");
-        if (const double big = c.P.cwiseAbs().maxCoeff(); !(big <= kMaxCorrectionEntry)) {
-            std::ostringstream m;
-            m << "P has an entry of magnitude " << big << ", over " << kMaxCorrectionEntry
-              << ": not a sensor correction";
-            return bad(m.str());
-        }
-        if (!(c.Q_nT.norm() <= kMaxCorrectionOffset_nT)) {
-            std::ostringstream m;
-            m << "Q has norm " << c.Q_nT.norm() << " nT, over " << kMaxCorrectionOffset_nT
-              << " nT: not a sensor offset";
-            return bad(m.str());
-        }
-        if (!identifiable) continue;
-        const double det = c.P.determinant();
-        if (!(det >= kMinCorrectionDet && det <= kMaxCorrectionDet)) {
-            std::ostringstream m;
-            m << "P has determinant " << det << ", outside [" << kMinCorrectionDet << ", "
-              << kMaxCorrectionDet << "]: not a sensor correction";
-            return bad(m.str());
-        }
-        const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(c.P).singularValues();
-        const double cond = sv(2) > 0 ? sv(0) / sv(2) : std::numeric_limits<double>::infinity();
-        if (!(cond <= kMaxCorrectionCondition)) {
-            std::ostringstream m;
-            m << "P has condition number " << cond << ", over " << kMaxCorrectionCondition
-              << ": not a sensor correction";
-            return bad(m.str());
-        }
+        const Status s = identifiable
+                             ? checkEntries(c, p, kMaxCorrectionEntry, kMaxCorrectionOffset_nT,
+                                            ": not a sensor correction")
+                             : checkEntries(c, p, kMaxUndeterminedEntry, kMaxUndeterminedEntry,
+                                            ", even for a fit marked not identifiable");
+        if (!s.ok()) return s;
+        if (identifiable)
+            if (Status i = checkIdentifiable(c, p); !i.ok()) return i;
     }
     return Status::success();
 }
@@ -344,7 +363,15 @@ Status writeCalibrationFile(const std::string& path, const CalibrationFile& file
         s.message = path + ": not written: " + s.message;
         return s;
     }
-    return writeFileAtomically(path, calibrationFileText(file));
+    // The reader's own rules on the very text (a few kB): what TensorCal writes reads back.
+    const std::string text = calibrationFileText(file);
+    if (CalibrationFileResult back = parseCalibrationFile(text, path); !back.status.ok()) {
+        std::string why = back.status.message;
+        if (why.rfind(path + ": ", 0) == 0) why.erase(0, path.size() + 2);
+        return Status::error(StatusCode::BadInput,
+                             path + ": not written: no reader would take it back: " + why);
+    }
+    return writeFileAtomically(path, text);
 }
 
 Status writeCalibrationFile(const std::string& path, const CalibrationResult& result,
@@ -408,8 +435,8 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
             const double b =
                 getNum(field(g, "baseline_m", "geometry."), "geometry.baseline_m", false);
             if (b <= 0.0) throw Bad("geometry.baseline_m must be positive");
-            if (b < kMinBaseline_m || b > kMaxBaseline_m)
-                throw Bad("geometry.baseline_m must be within 0.001..1000 m");
+            if (!baselineInRange(b))
+                throw Bad(std::string("geometry.baseline_m must be within ") + kBaselineRangeText);
             f.geometry = crossGeometry(b);
         } else {
             f.geometry = singleGeometry();
@@ -522,7 +549,6 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
             SensorCorrection& c = f.correction.sensors[i];
             c.P = getMat(field(s, "P", p), p + "P", false);
             c.Q_nT = getVec(field(s, "Q", p), p + "Q", false);
-            if (std::fabs(c.P.determinant()) < 1e-12) throw Bad(p + "P is singular");
             SensorCorrection& sd = f.correction_sd.sensors[i];
             sd.P = s.contains("P_sd") ? getMat(s["P_sd"], p + "P_sd", true)
                                       : Eigen::Matrix3d::Constant(std::nan(""));

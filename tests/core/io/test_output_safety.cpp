@@ -275,21 +275,48 @@ TEST(CalibrationLimits, RealisticCorrectionsPassAndAbsurdOnesAreRefused) {
 
 TEST(CalibrationLimits, ANotIdentifiableFitNeedsOnlyBoundedEntries) {
     // A rank-deficient fit (turns about z only) leaves P's undetermined directions anywhere,
-    // det P negative included; the file is written marked not identifiable, and read back.
+    // det P negative, singular or an entry of 137 included; the file is written marked not
+    // identifiable, and read back: the writer and the reader apply the same rules.
     ArrayCorrection c;
     c.sensors.resize(4);
     c.sensors[2].P << 1, 0.3, 0, 0, -0.07, 0, 0, 2, 1;
+    c.sensors[1].P << 1, 0, 0, 0, 1, 0, 0, 0, 0;  // singular
+    c.sensors[3].P(1, 1) = 137;
     EXPECT_FALSE(validateCorrection(c, true).ok());
     EXPECT_TRUE(validateCorrection(c, false).ok());
     CalibrationFile f = makeTruthCalibrationFile(c, CalibrationProvenance{});
     f.identifiable = false;
     const CalibrationFileResult back = parseCalibrationFile(calibrationFileText(f), "mem");
     EXPECT_TRUE(back.status.ok()) << back.status.message;
-    // Entries beyond 100 are refused either way: 1e9 nT readings must stay finite.
-    c.sensors[2].P(1, 1) = -101;
-    EXPECT_NE(
-        validateCorrection(c, false).message.find("sensors[2].P has an entry of magnitude 101"),
-        std::string::npos);
+    EXPECT_EQ(back.file.correction.sensors[3].P(1, 1), 137.0);
+    const std::string path = (std::filesystem::temp_directory_path() /
+                              ("undetermined-" + std::to_string(getpid()) + ".json"))
+                                 .string();
+    EXPECT_TRUE(writeCalibrationFile(path, f).ok());
+    EXPECT_TRUE(readCalibrationFile(path).status.ok());
+    std::filesystem::remove(path);
+    // The same file marked identifiable is refused by both, with the same words.
+    f.identifiable = true;
+    const Status written = writeCalibrationFile(path, f);
+    EXPECT_FALSE(std::filesystem::exists(path));
+    const CalibrationFileResult read = parseCalibrationFile(calibrationFileText(f), "mem");
+    EXPECT_NE(written.message.find("sensors[1].P is singular"), std::string::npos)
+        << written.message;
+    EXPECT_NE(read.status.message.find("sensors[1].P is singular"), std::string::npos)
+        << read.status.message;
+    // Entries beyond 1e100 are refused either way: 1e9 nT readings must stay finite.
+    c.sensors[2].P(1, 1) = -1.01e100;
+    EXPECT_NE(validateCorrection(c, false).message.find("sensors[2].P has an entry of magnitude"),
+              std::string::npos);
+    for (int corner = 0; corner < 8; ++corner) {  // at the bound, the extreme reading is finite
+        SensorCorrection edge;
+        edge.P.setConstant(kMaxUndeterminedEntry);
+        edge.Q_nT.setConstant(kMaxUndeterminedEntry / 2);
+        const Eigen::Vector3d b((corner & 1 ? 1 : -1) * kMaxLogValue,
+                                (corner & 2 ? 1 : -1) * kMaxLogValue,
+                                (corner & 4 ? 1 : -1) * kMaxLogValue);
+        EXPECT_TRUE(edge.apply(b).allFinite());
+    }
 }
 
 TEST_F(OutputSafety, ANonUtf8LogPathIsKeptByteForByte) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 // `tensorcal-cli import FOREIGN.csv -o LOG.csv`: another program's CSV as a tensorcal log.
 #include <array>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -15,10 +16,10 @@ namespace tensorcal::cli {
 namespace {
 
 struct ImportArgs {
-    std::string in, out, unit, time, time_unit = "s", attitude, temp;
+    std::string in, out, unit, time, time_unit, attitude, temp;
     std::vector<std::string> fields;
     double rate_Hz = 0.0, baseline_m = 0.2;
-    bool skip_bad_rows = false, quiet = false;
+    bool skip_bad_rows = false, quiet = false, rate_given = false;
 };
 
 // "a,b,c" -> {a, b, c}; false unless exactly `n` non-empty names.
@@ -57,7 +58,9 @@ int run(const ImportArgs& a) {
         std::cerr << "import: unknown --unit '" << a.unit << "' (nT, uT, mT, T, G or mG)\n";
         return kUsage;
     }
-    if (a.time_unit == "s")
+    if (a.time_unit.empty())
+        o.time_scale_s = 0.0;  // from the column's name (t_ms, stamp_us), else seconds
+    else if (a.time_unit == "s")
         o.time_scale_s = 1.0;
     else if (a.time_unit == "ms")
         o.time_scale_s = 1e-3;
@@ -67,8 +70,14 @@ int run(const ImportArgs& a) {
         std::cerr << "import: unknown --time-unit '" << a.time_unit << "' (s, ms or us)\n";
         return kUsage;
     }
-    if (a.rate_Hz < 0.0 || !(a.baseline_m > 0.0)) {
-        std::cerr << "import: --rate-Hz and --baseline-m must be positive\n";
+    if (a.rate_given && !(std::isfinite(a.rate_Hz) && a.rate_Hz > 0.0)) {
+        std::cerr << "import: --rate-Hz must be a finite sample rate > 0 Hz, got " << a.rate_Hz
+                  << "\n";
+        return kUsage;
+    }
+    if (!baselineInRange(a.baseline_m)) {
+        std::cerr << "import: --baseline-m " << a.baseline_m << " is outside " << kBaselineRangeText
+                  << "\n";
         return kUsage;
     }
     o.field_unit = a.unit;
@@ -117,14 +126,19 @@ const CommandRegistration kImport(15, [](CLI::App& root, int& exit_code) {
     cmd->add_option("--field", args->fields, "X,Y,Z column names of a sensor (repeat per sensor)");
     cmd->add_option("--unit", args->unit, "the field's unit: nT, uT, mT, T, G or mG");
     cmd->add_option("--time", args->time, "the time column");
-    cmd->add_option("--time-unit", args->time_unit, "the time column's unit: s, ms or us");
+    cmd->add_option("--time-unit", args->time_unit,
+                    "the time column's unit: s, ms or us (default: the column name's suffix, "
+                    "t_ms or stamp_us, else s; one that contradicts the suffix is refused)");
     cmd->add_option("--rate-Hz", args->rate_Hz, "sample rate when there is no time column");
     cmd->add_option("--attitude", args->attitude, "QW,QX,QY,QZ columns: array-to-lab quaternion");
     cmd->add_option("--temp", args->temp, "temperature column (degC)");
     cmd->add_option("--baseline-m", args->baseline_m, "four sensors: the cross's baseline (m)");
     cmd->add_flag("--skip-bad-rows", args->skip_bad_rows, "skip unparsable rows and count them");
     cmd->add_flag("-q,--quiet", args->quiet, "do not print the column mapping");
-    cmd->callback([args, &exit_code] { exit_code = run(*args); });
+    cmd->callback([args, cmd, &exit_code] {
+        args->rate_given = cmd->count("--rate-Hz") > 0;
+        exit_code = run(*args);
+    });
 });
 
 }  // namespace

@@ -19,10 +19,12 @@ struct CsvImportOptions {
     // One x,y,z column triple per sensor: 1 (layout single) or 4 (the cross, sensors 1..4).
     // Empty: found from the header (one triple per sensor, in header order).
     std::vector<std::array<std::string, 3>> field_columns;
-    std::string field_unit;     // nT, uT, mT, T, G, mG; empty: from the columns' suffix
-    std::string time_column;    // empty: t, t_s, time, time_s, timestamp when present
-    double time_scale_s = 1.0;  // seconds per unit of the time column (0.001 for ms)
-    double rate_Hz = 0.0;       // no time column: t = row / rate_Hz (required then)
+    std::string field_unit;   // nT, uT, mT, T, G, mG; empty: from the columns' suffix
+    std::string time_column;  // empty: t, t_s, time, time_s, timestamp when present
+    // Seconds per unit of the time column (0.001 for ms); 0: from the column's name (t_ms,
+    // stamp_us, time (s)), else seconds. A unit given here that contradicts the name is refused.
+    double time_scale_s = 0.0;
+    double rate_Hz = 0.0;  // no time column: t = row / rate_Hz (required then; finite, > 0)
     std::array<std::string, 4> attitude_columns;  // qw,qx,qy,qz; empty: no attitudes
     std::string temperature_column;               // degC; empty: none
     double baseline_m = 0.2;                      // four sensors: the cross's baseline

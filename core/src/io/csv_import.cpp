@@ -12,6 +12,8 @@
 #include <map>
 #include <optional>
 #include <sstream>
+#include <unordered_map>
+#include <vector>
 
 #include "tensorcal/log_io.h"
 
@@ -87,19 +89,30 @@ std::optional<std::pair<std::string, int>> fieldComponent(const std::string& bas
     return std::make_pair(prefix, axis);
 }
 
-bool isTimeName(const std::string& l, double* scale_s) {
-    static const char* const seconds[] = {"t",         "t_s",     "time", "time_s", "time (s)",
-                                          "timestamp", "seconds", "sec",  "t [s]",  "time [s]"};
-    for (const char* n : seconds)
-        if (l == n) {
-            *scale_s = 1.0;
-            return true;
-        }
-    if (l == "t_ms" || l == "time_ms" || l == "time (ms)") {
-        *scale_s = 1e-3;
-        return true;
-    }
-    return false;
+// Seconds per unit a time column's name says ("stamp_ms", "time (s)", "t_us", "seconds"); 0
+// when it names no unit.
+double timeUnitOfName(const std::string& l) {
+    if (l == "seconds" || l == "sec") return 1.0;
+    std::string s = l;
+    while (!s.empty() && (s.back() == ')' || s.back() == ']' || s.back() == ' ')) s.pop_back();
+    const std::size_t cut = s.find_last_of("_ ([");
+    if (cut == std::string::npos || cut == 0) return 0.0;
+    const std::string unit = s.substr(cut + 1);
+    if (unit == "s") return 1.0;
+    if (unit == "ms") return 1e-3;
+    if (unit == "us" || unit == "\xC2\xB5s" || unit == "\xCE\xBCs") return 1e-6;
+    return 0.0;
+}
+
+std::string timeUnitText(double scale_s) {
+    return scale_s == 1.0 ? "s" : scale_s == 1e-3 ? "ms" : "us";
+}
+
+bool isTimeName(const std::string& l) {
+    static const char* const names[] = {"t",        "t_s",       "time",     "time_s", "time (s)",
+                                        "t_ms",     "timestamp", "seconds",  "sec",    "t [s]",
+                                        "time [s]", "time_ms",   "time (ms)"};
+    return std::find(std::begin(names), std::end(names), l) != std::end(names);
 }
 
 struct Plan {
@@ -209,6 +222,18 @@ Status distinctFieldColumns(const Plan& plan, const std::vector<std::string>& he
     return Status::success();
 }
 
+// The time column's unit: its name's suffix (stamp_ms) or the options', never two that differ.
+Status timeUnit(const std::string& column, const CsvImportOptions& o, const std::string& name,
+                Plan* plan) {
+    const double named = timeUnitOfName(lower(column));
+    if (o.time_scale_s > 0.0 && named > 0.0 && o.time_scale_s != named)
+        return usage(name, "--time-unit " + timeUnitText(o.time_scale_s) +
+                               " contradicts the time column '" + column + "', which says " +
+                               timeUnitText(named) + ": leave --time-unit out");
+    plan->time_scale_s = o.time_scale_s > 0.0 ? o.time_scale_s : named > 0.0 ? named : 1.0;
+    return Status::success();
+}
+
 Status makePlan(const std::vector<std::string>& header, const CsvImportOptions& o,
                 const std::string& name, Plan* plan) {
     if (!o.field_columns.empty()) {
@@ -238,11 +263,17 @@ Status makePlan(const std::vector<std::string>& header, const CsvImportOptions& 
 
     if (!o.time_column.empty()) {
         if (Status s = findColumn(header, o.time_column, name, &plan->time); !s.ok()) return s;
-        plan->time_scale_s = o.time_scale_s;
     } else {
         for (std::size_t i = 0; i < header.size() && plan->time < 0; ++i)
-            if (isTimeName(lower(header[i]), &plan->time_scale_s)) plan->time = static_cast<int>(i);
+            if (isTimeName(lower(header[i]))) plan->time = static_cast<int>(i);
     }
+    if (plan->time >= 0)
+        if (Status s = timeUnit(header[static_cast<std::size_t>(plan->time)], o, name, plan);
+            !s.ok())
+            return s;
+    if (o.rate_Hz != 0.0 && !(std::isfinite(o.rate_Hz) && o.rate_Hz > 0.0))
+        return usage(name,
+                     "the sample rate must be finite and > 0 Hz, got " + formatNumber(o.rate_Hz));
     if (plan->time < 0 && !(o.rate_Hz > 0.0))
         return usage(name,
                      "no time column (t, t_s, time, timestamp): give --time COLUMN or the "
@@ -360,8 +391,11 @@ std::string parseRow(const std::vector<std::string_view>& cells, const Plan& pla
                 return "the quaternion's norm is " + formatNumber(norm) + ", not 1";
         }
     }
-    if (plan.temperature >= 0 && !cells[static_cast<std::size_t>(plan.temperature)].empty())
+    if (plan.temperature >= 0 && !cells[static_cast<std::size_t>(plan.temperature)].empty()) {
         if (std::string e = number(plan.temperature, &s->temp_C); !e.empty()) return e;
+        if (!(s->temp_C >= kMinLogTemp_C && s->temp_C <= kMaxLogTemp_C))  // the reader's rule
+            return "temperature " + formatNumber(s->temp_C) + " degC is outside -273.15..1000 degC";
+    }
     return {};
 }
 
@@ -389,17 +423,19 @@ CsvImportResult importCsvText(std::string_view text, const std::string& name,
     CsvImportResult r;
     std::int64_t line_no = 0;
     std::size_t pos = 0;
+    // A UTF-8 byte-order mark (spreadsheet exports) is no part of the first column's name.
+    if (text.substr(0, 3) == "\xEF\xBB\xBF") pos = 3;
+    // LF, CRLF, or a lone CR (classic Mac OS exports) ends a line.
     auto nextLine = [&](std::string_view* line) {
         if (pos >= text.size()) return false;
-        std::size_t end = text.find('\n', pos);
+        std::size_t end = text.find_first_of("\r\n", pos);
         if (end == std::string_view::npos) end = text.size();
         *line = text.substr(pos, end - pos);
-        if (!line->empty() && line->back() == '\r') line->remove_suffix(1);
-        pos = end + 1;
+        pos = end + (end + 1 < text.size() && text[end] == '\r' && text[end + 1] == '\n' ? 2 : 1);
         ++line_no;
         return true;
     };
-    if (text.substr(0, 16) == "# tensorcal-log ") {
+    if (text.substr(pos, 16) == "# tensorcal-log ") {
         r.status = usage(name, "already a tensorcal log: open it directly");
         return r;
     }
@@ -418,18 +454,26 @@ CsvImportResult importCsvText(std::string_view text, const std::string& name,
     const std::size_t semis = std::count(line.begin(), line.end(), ';');
     const std::size_t tabs = std::count(line.begin(), line.end(), '\t');
     const char delimiter = tabs > commas && tabs > semis ? '\t' : semis > commas ? ';' : ',';
+    const std::string where = name + ":" + std::to_string(line_no);
+    // The log reader's column limit, counted before anything is split.
+    if (const std::size_t columns = 1 + std::count(line.begin(), line.end(), delimiter);
+        columns > kMaxColumns) {
+        r.status = usage(where, std::to_string(columns) + " columns in the header; at most " +
+                                    std::to_string(kMaxColumns) + " are read");
+        return r;
+    }
     std::vector<std::string_view> cells;
     splitCells(line, delimiter, &cells);
     std::vector<std::string> header(cells.begin(), cells.end());
+    std::unordered_map<std::string_view, std::size_t> seen;  // one pass: linear in the width
+    seen.reserve(header.size());
     for (std::size_t i = 0; i < header.size(); ++i)
-        for (std::size_t j = i + 1; j < header.size(); ++j)
-            if (!header[i].empty() && header[i] == header[j]) {
-                r.status = usage(name + ":" + std::to_string(line_no),
-                                 "column '" + header[i] + "' appears twice");
-                return r;
-            }
+        if (!header[i].empty() && !seen.emplace(header[i], i).second) {
+            r.status = usage(where, "column '" + header[i] + "' appears twice");
+            return r;
+        }
     Plan plan;
-    if (Status s = makePlan(header, o, name + ":" + std::to_string(line_no), &plan); !s.ok()) {
+    if (Status s = makePlan(header, o, where, &plan); !s.ok()) {
         r.status = s;
         return r;
     }
@@ -449,13 +493,13 @@ CsvImportResult importCsvText(std::string_view text, const std::string& name,
         const std::string why = parseRow(cells, plan, row, o.rate_Hz, &s);
         ++row;  // a skipped row keeps its time slot: t = row / rate stays the device's clock
         if (!why.empty()) {
-            const std::string where = name + ":" + std::to_string(line_no) + ": " + why;
+            const std::string at = name + ":" + std::to_string(line_no) + ": " + why;
             if (!o.skip_bad_rows) {
-                r.status = Status::error(StatusCode::BadInput, where);
+                r.status = Status::error(StatusCode::BadInput, at);
                 r.log.samples.clear();
                 return r;
             }
-            if (r.skipped_rows++ == 0) r.first_skipped = where;
+            if (r.skipped_rows++ == 0) r.first_skipped = at;
             continue;
         }
         r.log.samples.push_back(s);
@@ -493,7 +537,18 @@ CsvImportResult importCsv(const std::string& path, const CsvImportOptions& optio
         r.status = Status::error(StatusCode::IoError, path + ": cannot open for reading");
         return r;
     }
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // Bounded like the log reader: an endless pipe stops one chunk past kMaxLogBytes.
+    std::string text;
+    std::vector<char> chunk(std::size_t(1) << 20);
+    while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0) {
+        text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+        if (text.size() > kMaxLogBytes) {
+            CsvImportResult r;
+            r.status = Status::error(StatusCode::BadInput,
+                                     path + ": more than 2 GiB; an import reads at most 2 GiB");
+            return r;
+        }
+    }
     if (in.bad()) {
         CsvImportResult r;
         r.status = Status::error(StatusCode::IoError, path + ": read error");

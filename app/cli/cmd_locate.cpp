@@ -94,6 +94,11 @@ int runLocate(const LocateArgs& a) {
         std::cerr << "error: --method must be euler, fit or star (got '" << a.method << "')\n";
         return kUsage;
     }
+    if (!(a.noise_nT >= 0.0)) {
+        std::cerr << "error: --noise must be >= 0 nT (0: from the samples' scatter), got "
+                  << a.noise_nT << "\n";
+        return kUsage;
+    }
     o.noise_nT = a.noise_nT;
     if (a.fit_background) o.fit_background = true;
     const LogReadResult target = readLog(a.target);

@@ -2,10 +2,12 @@
 // locate(): averages and corrects the readings, then runs the closed form, the fit or the
 // invariant range, and turns the noise into a position covariance.
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "calibration/noise_floor.h"
 #include "positioning/positioning_internal.h"
 #include "tensorcal/positioning.h"
 
@@ -15,6 +17,9 @@ namespace {
 struct Averaged {
     Readings mean_nT{};
     double pooled_sd_nT = 0.0;  // per component and sample; 0 with one sample
+    // The rounding of the readings' decimal step (q / sqrt(12)): no scatter is below it, so
+    // identical rows (a device's repeated reading) do not claim a noise of 1e-12 nT.
+    double floor_sd_nT = 0.0;
     int n = 0;
 };
 
@@ -23,6 +28,9 @@ Averaged average(const std::vector<Readings>& rows, const ArrayCorrection& corre
     a.n = static_cast<int>(rows.size());
     for (auto& v : a.mean_nT) v.setZero();
     if (rows.empty()) return a;
+    const double field_nT = rows.front()[0].allFinite() ? rows.front()[0].norm() : 0.0;
+    a.floor_sd_nT =
+        detail::readingFloorSigma_nT(detail::readingQuantum_nT(rows, kMaxSensors), field_nT);
     std::vector<Readings> corrected;
     corrected.reserve(rows.size());
     for (const Readings& r : rows) corrected.push_back(applyCorrection(correction, r));
@@ -33,7 +41,7 @@ Averaged average(const std::vector<Readings>& rows, const ArrayCorrection& corre
     double ss = 0.0;
     for (const Readings& r : corrected)
         for (int i = 0; i < kMaxSensors; ++i) ss += (r[i] - a.mean_nT[i]).squaredNorm();
-    a.pooled_sd_nT = std::sqrt(ss / (3.0 * kMaxSensors * (a.n - 1)));
+    a.pooled_sd_nT = std::max(std::sqrt(ss / (3.0 * kMaxSensors * (a.n - 1))), a.floor_sd_nT);
     return a;
 }
 
@@ -242,7 +250,7 @@ LocateResult locate(const LocateInput& in, const LocateOptions& o) {
     const int dof = 3 * kMaxSensors - static_cast<int>(s.jacobian.cols());
     r.residual_rms_nT = std::sqrt(2.0 * s.cost / (3.0 * kMaxSensors));
     if (!noise_known && dof > 0) {
-        sigma = std::sqrt(2.0 * s.cost / dof);
+        sigma = std::max(std::sqrt(2.0 * s.cost / dof), tgt.floor_sd_nT);
         r.noise_nT = sigma;
         r.warnings.push_back(makeMessage(MessageCode::PosOneSample));
     }

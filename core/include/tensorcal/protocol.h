@@ -22,8 +22,12 @@ struct ParserCounters {
     std::uint64_t attitude = 0, temperature = 0;       // $TCA, $TCT
     std::uint64_t checksum_errors = 0, malformed = 0, overlong = 0, garbage_bytes = 0;
     std::uint64_t seq_gaps = 0, seq_missing = 0;  // gaps seen, samples missing in them
-    std::uint64_t seq_restarts = 0;               // seq went backwards (device reset)
+    std::uint64_t seq_restarts = 0;  // seq went backwards or leapt beyond kMaxSequenceGap
 };
+
+// A sequence number this far ahead of the last (an hour at 1 kHz and more) is a restart or a
+// corrupt number, never that many missing samples.
+inline constexpr std::uint64_t kMaxSequenceGap = 10'000'000;
 
 // A $TCF reading is attached as f_ref to every following sample (a proton magnetometer is
 // slower than the fluxgates) until the next $TCF, but never to a sample more than this many

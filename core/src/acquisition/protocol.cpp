@@ -206,10 +206,13 @@ void StreamParser::malformed(const char* why, std::string_view line) {
 
 void StreamParser::sequence(std::uint64_t seq) {
     if (have_seq_) {
-        if (seq > last_seq_ + 1) {
+        // Compared without last_seq_ + 1 (which wraps at 2^64 - 1); a jump beyond any real
+        // gap is a restart (a device reset, a corrupt number), not 1.8e19 missing samples.
+        const std::uint64_t ahead = seq > last_seq_ ? seq - last_seq_ : 0;
+        if (ahead > 1 && ahead - 1 <= kMaxSequenceGap) {
             ++counters_.seq_gaps;
-            counters_.seq_missing += seq - last_seq_ - 1;
-        } else if (seq <= last_seq_) {
+            counters_.seq_missing += ahead - 1;
+        } else if (ahead != 1) {
             ++counters_.seq_restarts;
         }
     }
@@ -240,11 +243,16 @@ void StreamParser::parseTCA(const std::string_view* f, int n, std::string_view l
     std::uint64_t seq = 0;
     double t = 0.0;
     std::array<double, 4> q{};
-    if (n != 7 || !unsignedInt(f[1], &seq) || !finite(f[2], &t) || !finite(f[3], &q[0]) ||
-        !finite(f[4], &q[1]) || !finite(f[5], &q[2]) || !finite(f[6], &q[3]))
-        return malformed("expected $TCA,<seq>,<t_s>,<qw>,<qx>,<qy>,<qz>", line);
-    if (!unitQuaternion(q))
-        return malformed("$TCA attitude is not a unit quaternion (to within 1e-3)", line);
+    // A refused attitude also ends the previous one: the samples after it have none, rather
+    // than the attitude the array had before it moved.
+    const bool ok = n == 7 && unsignedInt(f[1], &seq) && finite(f[2], &t) && finite(f[3], &q[0]) &&
+                    finite(f[4], &q[1]) && finite(f[5], &q[2]) && finite(f[6], &q[3]);
+    if (!ok || !unitQuaternion(q)) {
+        pending_q_ = {kNotMeasured, kNotMeasured, kNotMeasured, kNotMeasured};
+        return malformed(ok ? "$TCA attitude is not a unit quaternion (to within 1e-3)"
+                            : "expected $TCA,<seq>,<t_s>,<qw>,<qx>,<qy>,<qz>",
+                         line);
+    }
     pending_q_ = q;
     pending_q_t_s_ = t;
     ++counters_.attitude;
@@ -254,14 +262,15 @@ void StreamParser::parseTCT(const std::string_view* f, int n, std::string_view l
     std::uint64_t seq = 0;
     double t = 0.0;
     const int values = n - 3;
+    // A refused reading ends the previous one too (as $TCA).
+    pending_temp_C_ = kNotMeasured;
+    pending_sensor_temp_C_ = {kNotMeasured, kNotMeasured, kNotMeasured, kNotMeasured};
     if ((values != 1 && values != sensors_) || !unsignedInt(f[1], &seq) || !finite(f[2], &t))
         return malformed("expected $TCT,<seq>,<t_s>,<T1>[,<T2>,<T3>,<T4>]", line);
     double temps[kMaxSensors] = {};
     for (int k = 0; k < values; ++k)
         if (!temperature(f[3 + k], &temps[k]))
             return malformed("$TCT temperature is not a number in -273.15..1000 degC", line);
-    pending_temp_C_ = kNotMeasured;
-    pending_sensor_temp_C_ = {kNotMeasured, kNotMeasured, kNotMeasured, kNotMeasured};
     if (values == 1 && sensors_ > 1)
         pending_temp_C_ = temps[0];
     else
@@ -304,8 +313,14 @@ void StreamParser::parseTCS(std::string_view line, std::vector<Sample>& out) {
     std::uint64_t seq = 0;
     if (f[0] == "TCF") {
         double t = 0.0, v = 0.0;
-        if (n != 4 || !unsignedInt(f[1], &seq) || !finite(f[2], &t) || !finite(f[3], &v))
+        if (n != 4 || !unsignedInt(f[1], &seq) || !finite(f[2], &t) || !finite(f[3], &v)) {
+            pending_f_ref_ = kNotMeasured;
             return malformed("expected $TCF,<seq>,<t_s>,<f_nT>", line);
+        }
+        if (!(v > 0.0)) {  // a total field is a magnitude
+            pending_f_ref_ = kNotMeasured;
+            return malformed("$TCF total field is not > 0 nT", line);
+        }
         pending_f_ref_ = v;
         pending_f_ref_t_s_ = t;
         ++counters_.scalar;
@@ -363,7 +378,22 @@ void StreamParser::parseCSV(std::string_view line, std::vector<Sample>& out) {
                      name[1] < '1' + sensors_ && name[2] >= 'x' && name[2] <= 'z')
                 code = kB + 3 * (name[1] - '1') + (name[2] - 'x');
             if (code < kFRef) seen |= 1 << code;
+            for (int j = 0; j < k; ++j)  // the log reader refuses a name twice
+                if (logtext::trim(f[j]) == name) {
+                    csv_columns_.clear();
+                    return malformed("CSV header names a column twice", line);
+                }
             csv_columns_[static_cast<std::size_t>(k)] = code;
+        }
+        // Per-sensor temperatures are all or none (as in the log reader).
+        int temps = 0;
+        for (int code : csv_columns_) temps += code >= kSensorTemp && code < kIgnore;
+        if (temps != 0 && temps != sensors_) {
+            csv_columns_.clear();
+            return malformed(
+                "CSV header has some per-sensor temperatures, not temp1_C.. of "
+                "every sensor",
+                line);
         }
         const int need = (1 << (1 + 3 * sensors_)) - 1;  // t and every b of the sensors
         if ((seen & need) != need) {
@@ -387,7 +417,8 @@ void StreamParser::parseCSV(std::string_view line, std::vector<Sample>& out) {
         } else if (code >= kB && code < kFRef) {
             b[code - kB] = cell;
         } else if (code == kFRef && !cell.empty()) {
-            if (!finite(cell, &s.f_ref_nT)) return malformed("f_ref is not a number", line);
+            if (!finite(cell, &s.f_ref_nT) || !(s.f_ref_nT > 0.0))
+                return malformed("f_ref is not a total field (a number > 0 nT)", line);
         } else if (code == kStep && !cell.empty()) {
             std::uint64_t step = 0;
             if (!unsignedInt(cell, &step) || step > 1u << 30)

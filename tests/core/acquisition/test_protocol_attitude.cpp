@@ -95,9 +95,13 @@ TEST(ProtocolAttitude, MalformedSentencesAreDroppedAndCounted) {
 TEST(ProtocolAttitude, CsvLinesCarryTheColumns) {
     StreamParser p(LineMode::CSV);
     std::vector<Sample> out;
-    p.feed("t,b1x,b1y,b1z,b2x,b2y,b2z,b3x,b3y,b3z,b4x,b4y,b4z,qw,qx,qy,qz,temp_C,temp2_C\n", out);
-    p.feed("0,1,2,3,4,5,6,7,8,9,10,11,12,0,1,0,0,25.5,26\n", out);
-    p.feed("1,1,2,3,4,5,6,7,8,9,10,11,12,0,0.9,0,0,25.5,\n", out);  // not unit
+    // Per-sensor temperatures are all or none in the header (as in the log reader).
+    p.feed(
+        "t,b1x,b1y,b1z,b2x,b2y,b2z,b3x,b3y,b3z,b4x,b4y,b4z,qw,qx,qy,qz,temp_C,temp1_C,temp2_C,"
+        "temp3_C,temp4_C\n",
+        out);
+    p.feed("0,1,2,3,4,5,6,7,8,9,10,11,12,0,1,0,0,25.5,,26,,\n", out);
+    p.feed("1,1,2,3,4,5,6,7,8,9,10,11,12,0,0.9,0,0,25.5,,,,\n", out);  // not unit
     ASSERT_EQ(out.size(), 1u);
     EXPECT_EQ(p.counters().malformed, 1u);
     EXPECT_EQ(out[0].q, (std::array<double, 4>{0, 1, 0, 0}));

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "command.h"
+#include "missing_temperature.h"
 #include "tensorcal/calibration_file.h"
 #include "tensorcal/log_io.h"
 #include "xyz_output.h"
@@ -64,6 +65,10 @@ int run(const ApplyArgs& a) {
         std::cerr << "apply: warning: " << a.cal << " has temperature terms but " << a.log
                   << " has no temperatures: corrected at temp_ref_C = " << terms->ref_C
                   << " degC\n";
+    MissingTemperature missing;
+    if (terms && (log.has_temp || log.has_sensor_temp))
+        for (const Sample& s : log.samples) missing.add(s, *terms, n);
+    if (terms) missing.warn("apply", a.log, *terms);
     for (Sample& s : log.samples)
         for (int i = 0; i < n; ++i)
             if (s.measured(i))

@@ -69,6 +69,14 @@ bool prepare(const CalibrateArgs& a, const DataPreparation& options, const LogRe
         std::cerr << "calibrate: " << a.log << ": " << why << "\n";
         return false;
     }
+    // A saved session's window is the one it was calibrated in: another --window is refused,
+    // not silently put in its place (the exclusions of both apply, the union).
+    if (options.window && prep.window && !(*options.window == *prep.window)) {
+        std::cerr << "calibrate: --window " << a.window << " conflicts with " << a.log
+                  << "'s window=" << *lr.log.meta(kWindowMetaKey)
+                  << " (a saved session's): give that window, or remove the line\n";
+        return false;
+    }
     if (options.window) prep.window = options.window;
     prep.exclusions.insert(prep.exclusions.end(), options.exclusions.begin(),
                            options.exclusions.end());
@@ -99,6 +107,31 @@ bool prepare(const CalibrateArgs& a, const DataPreparation& options, const LogRe
                   << "\n";
         return false;
     }
+    return true;
+}
+
+// The scalar and full models take F from the f_ref column only when every kept sample has
+// one: a bad cell is named and refused, and empty cells are said to drop the column.
+bool checkReferenceField(const std::string& name, const Dataset& log) {
+    std::size_t empty = 0, used = 0;
+    std::int64_t first_empty = 0;
+    for (const Sample& s : log.samples) {
+        if (!log.allMeasured(s)) continue;
+        ++used;
+        if (std::isnan(s.f_ref_nT)) {
+            if (empty++ == 0) first_empty = s.line;
+            continue;
+        }
+        if (!(s.f_ref_nT > 0.0)) {
+            std::cerr << "calibrate: " << name << ":" << s.line << ": f_ref = " << s.f_ref_nT
+                      << " nT is not a total field (it must be > 0): correct or empty the "
+                         "cell, or give --field\n";
+            return false;
+        }
+    }
+    if (empty > 0 && empty < used)
+        std::cout << "warning: " << name << ": f_ref is empty in " << empty << " of " << used
+                  << " samples (first: line " << first_empty << "): the f_ref column is not used\n";
     return true;
 }
 
@@ -295,12 +328,20 @@ int run(const CalibrateArgs& a) {
     }
     PreparedLog prepared;
     if (!prepare(a, ranges, lr, &prepared)) return kBadInput;
+    if (o.model != ModelKind::Paper && !o.field_nT && !o.field_igrf && prepared.log.has_f_ref &&
+        !checkReferenceField(a.log, prepared.log))
+        return kBadInput;
     SiteFitOptions site;
     site.site_gradient = a.site_gradient;
     site.min_temp_span_C = a.min_temp_span_C;
     if (!parseAttitudeSource(a.attitude, &site.attitude)) {
-        std::cerr << "calibrate: --attitude must be columns, plan or none, got '" << a.attitude
-                  << "'\n";
+        std::cerr << "calibrate: --attitude must be auto, columns, plan or none, got '"
+                  << a.attitude << "'\n";
+        return kUsage;
+    }
+    if (site.site_gradient && site.attitude == AttitudeSource::None) {
+        std::cerr << "calibrate: --site-gradient needs the array's attitude, and --attitude none "
+                     "gives none: use --attitude auto, columns or plan\n";
         return kUsage;
     }
     if (!parseTemperatureModel(a.temperature, &site.temperature)) {
@@ -328,6 +369,14 @@ int run(const CalibrateArgs& a) {
                   << ": the site terms go with the paper model (--model paper)\n";
         return kBadInput;
     }
+    if (site.site_gradient && site.attitude == AttitudeSource::Plan)
+        for (const Sample& s : prepared.log.samples)
+            if (prepared.log.allMeasured(s) && s.step < 0) {
+                std::cerr << "calibrate: " << a.log << ":" << s.line
+                          << ": the step cell is empty: --attitude plan looks each row's "
+                             "attitude up by its step\n";
+                return kBadInput;
+            }
     SiteData site_data;
     if (site_fit) {
         if (Status s = siteData(prepared.log, a.log, site, &site_data); !s.ok()) {
@@ -414,6 +463,7 @@ const CommandRegistration kCalibrate(20, [](CLI::App& root, int& exit_code) {
                     "degrees, metres above the ellipsoid) and date (scalar/full models)")
         ->excludes(field);
     cmd->add_option("--sensor", args->sensor, "scalar model: sensor to calibrate (1-based)")
+        ->check(CLI::Range(1, kMaxSensors))
         ->capture_default_str();
     cmd->add_option("--threads", args->threads, "DA threads, 0 = all cores (same result)")
         ->capture_default_str();

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "command.h"
+#include "missing_temperature.h"
 #include "tensorcal/calibration_file.h"
 #include "tensorcal/huge_pages.h"
 #include "tensorcal/log_io.h"
@@ -217,6 +218,7 @@ struct Values {
     // The first sample whose invariants are not finite (its index here), and its time.
     std::ptrdiff_t first_bad = -1;
     double first_bad_t = 0.0;
+    MissingTemperature missing;  // rows corrected at temp_ref_C for want of a temperature
     void reserve(std::size_t n, bool with_t) {
         for (std::vector<double>* v : {&t, &ct, &i1, &i2}) {
             if (v == &t && !with_t) continue;
@@ -257,8 +259,9 @@ class InvariantsSink final : public LogRowSink {
         return true;
     }
 
-    // Only the kept samples of a two-pass log might need their lines.
-    bool needsLines() const override { return keep_; }
+    // The kept samples of a two-pass log might need their lines, and rows without a
+    // temperature are named by theirs.
+    bool needsLines() const override { return keep_ || temperature_.has_value(); }
 
     bool rows(const LogRowBlock& block) override {
         const auto k = static_cast<std::size_t>(block.range);
@@ -275,6 +278,7 @@ class InvariantsSink final : public LogRowSink {
             bool complete = true;
             for (int i = 0; i < sensors_; ++i) complete = complete && s.measured(i);
             if (!complete) continue;
+            if (temperature_) out.missing.add(s, *temperature_, sensors_);
             // Raw readings need no correction: the identity returns every non-zero component
             // bit for bit (a zero may come back with the other sign, so zeros take it).
             bool raw = identity_;
@@ -302,6 +306,7 @@ class InvariantsSink final : public LogRowSink {
         return n;
     }
     bool kept() const { return keep_; }
+    const TemperatureTerms* temperature() const { return temperature_ ? &*temperature_ : nullptr; }
     // The kept samples of every range, in file order (two-pass logs).
     std::vector<Sample> takeSamples() {
         std::vector<Sample> all;
@@ -384,6 +389,11 @@ int run(const InvariantsArgs& a) {
         ct.emplace_back(v.ct);
         i1.emplace_back(v.i1);
         i2.emplace_back(v.i2);
+    }
+    if (const TemperatureTerms* terms = sink.temperature()) {
+        MissingTemperature missing;
+        for (const Values& v : ranges) missing.merge(v.missing);
+        missing.warn("invariants", a.log, *terms);
     }
     const std::size_t samples = totalSize(ct);
     if (samples == 0) {

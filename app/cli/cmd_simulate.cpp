@@ -119,9 +119,11 @@ int run(const SimulateArgs& a) {
     o.log_attitude = a.attitude;
     o.attitude_error_deg = a.attitude_error_deg;
     if (!a.temp_ramp.empty()) {
-        if (!numbers(a.temp_ramp, &v) || v.size() != 2) {
-            std::cerr << "simulate: --temp-ramp takes START,END in degC, got '" << a.temp_ramp
-                      << "'\n";
+        auto in_range = [](double t) { return t >= kMinLogTemp_C && t <= kMaxLogTemp_C; };
+        if (!numbers(a.temp_ramp, &v) || v.size() != 2 || !in_range(v[0]) || !in_range(v[1])) {
+            std::cerr << "simulate: --temp-ramp takes START,END in degC (each within "
+                         "-273.15..1000, the log's temperatures), got '"
+                      << a.temp_ramp << "'\n";
             return kUsage;
         }
         o.temp_start_C = v[0];

@@ -9,6 +9,7 @@
 #include <new>
 
 #include "command.h"
+#include "finite_options.h"
 #include "tensorcal/log_io.h"
 #include "tensorcal/version.h"
 
@@ -36,6 +37,7 @@ int runCli(int argc, char** argv) {
     std::sort(registry.begin(), registry.end(),
               [](const CommandEntry& a, const CommandEntry& b) { return a.order < b.order; });
     for (const CommandEntry& entry : registry) entry.add(app, exit_code);
+    requireFiniteFloats(app);  // nan and inf are no option's value (exit 1, the option named)
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {

@@ -11,6 +11,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "../cli/finite_options.h"
 #include "pty_stream.h"
 #include "sim_scenario.h"
 #include "tensorcal/calibration_file.h"
@@ -138,6 +139,7 @@ int runSim(int argc, char** argv) {
                    "give up when no reader opens the "
                    "port within this many seconds");
     app.add_flag("--linger", po.linger, "keep the port open after the stream until a signal");
+    tensorcal::cli::requireFiniteFloats(app);  // nan and inf are no option's value (exit 1)
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -171,8 +173,17 @@ int runSim(int argc, char** argv) {
     sim::ScenarioData data = sim::buildScenario(sc);
     if (!data.status.ok()) {
         std::cerr << "tensorcal-sim: " << data.status.message << "\n";
-        return 2;
+        // A replayed log's content is bad input; anything else is an option's value.
+        return sc.replay_path.empty() ? 1 : 2;
     }
+    // What is sent must be what a log may hold: the log reader's rules for every reading (a
+    // --target of 1e15 A m^2 gives 3.5e19 nT at the sensors).
+    for (std::size_t row = 0; row < data.log.samples.size(); ++row)
+        if (Status s = checkLogRow(data.log, data.log.samples[row], row); !s.ok()) {
+            std::cerr << "tensorcal-sim: the scenario's " << s.message
+                      << " (lower --target, --gradient or --noise)\n";
+            return sc.replay_path.empty() ? 1 : 2;
+        }
     eo.sensors = data.log.geometry.sensorCount();
     if (!truth_path.empty()) {
         if (!data.truth) {

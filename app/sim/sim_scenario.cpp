@@ -53,10 +53,11 @@ Status guidedTurntable(const ScenarioConfig& c, const SimulationOptions& o, Scen
     std::string why;
     if (!po.isValid(&why)) return bad("turntable plan: " + why);
     ProcedureSimulator operatorSim(o, turntablePlan(po));
-    const auto n =
-        static_cast<std::size_t>(std::floor((operatorSim.duration_s() + kTail_s) * c.rate_Hz));
-    if (n > 50'000'000)
-        return bad("the turntable stream would be too long: lower --rate or --dwell");
+    // Counted in double first: a --move of 1e300 s is no size_t (the cast gave 0 samples).
+    const double samples = std::floor((operatorSim.duration_s() + kTail_s) * c.rate_Hz);
+    if (!(samples <= 50'000'000.0))
+        return bad("the turntable stream would be too long: lower --rate, --dwell or --move");
+    const auto n = static_cast<std::size_t>(samples);
     Dataset& log = out->log;
     log.geometry = operatorSim.geometry();
     log.setMeta("tensorcal-log", "v1");

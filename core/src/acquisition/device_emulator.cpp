@@ -89,8 +89,9 @@ bool EmulatorOptions::isValid(std::string* why) const {
     if (!(fault_rate >= 0.0 && fault_rate <= 1.0)) return fail("fault rate must be in [0, 1]");
     if (!(stall_s >= 0.0) || !std::isfinite(stall_s)) return fail("stall time must be >= 0 s");
     if (garbage_bytes < 1 || garbage_bytes > 4096) return fail("garbage bytes must be 1..4096");
-    if (!(resolution_nT >= 0.0 && resolution_nT <= 1000.0))
-        return fail("resolution must be in [0, 1000] nT");
+    // A step below 1e-9 nT (the finest a log's readings show) overflows v / step to inf.
+    if (!(resolution_nT == 0.0 || (resolution_nT >= 1e-9 && resolution_nT <= 1000.0)))
+        return fail("resolution must be 0 (full precision) or in [1e-9, 1000] nT");
     if (fault != FaultKind::None && fault_rate == 0.0 && fault_at_s < 0.0)
         return fail("a fault needs a rate (--fault-rate) or a time (--fault-at)");
     if (fault == FaultKind::Hangup && fault_rate > 0.0 && fault_at_s < 0.0)

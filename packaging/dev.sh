@@ -70,7 +70,7 @@ case "${1:-}" in
     setup
     install_packages clang libclang-rt-14-dev
     cmake --preset fuzz >/dev/null
-    cmake --build --preset fuzz -j "$jobs" --target fuzz_log fuzz_calfile fuzz_protocol fuzz_header fuzz_calvalidate
+    cmake --build --preset fuzz -j "$jobs" --target fuzz_log fuzz_calfile fuzz_protocol fuzz_header fuzz_calvalidate fuzz_import
     secs=${2:-60}
     for f in build-fuzz/bin/fuzz_*; do
       name=$(basename "$f")

@@ -9,7 +9,7 @@ set(TENSORCAL_FUZZ_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer
                          -fno-sanitize-recover=undefined)
 # The library is instrumented for coverage; each target adds libFuzzer's main.
 target_compile_options(tensorcal_core PRIVATE -fsanitize=fuzzer-no-link ${TENSORCAL_FUZZ_FLAGS})
-foreach(name log calfile protocol header calvalidate)
+foreach(name log calfile protocol header calvalidate import)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE tensorcal_core)
   target_include_directories(fuzz_${name} PRIVATE ${CMAKE_SOURCE_DIR}/core/src)

@@ -60,6 +60,16 @@ awk -F, -v c="$col" -v l="$line" 'BEGIN{OFS=","} NR==l{$c=""} {print}' "$work/f.
 run 0 "$bin" calibrate "$work/fhole.csv" -o "$work/x.json" --model scalar -q
 contains "f_ref is empty in 1 of 360 samples (first: line $line)"
 
+# f_ref = 1e-300 nT in every row: whatever the fit makes of it, a file written reads back.
+awk -F, -v c="$col" 'BEGIN{OFS=","} /^[0-9-]/{$c="1e-300"} {print}' "$work/f.csv" >"$work/ftiny.csv"
+"$bin" calibrate "$work/ftiny.csv" -o "$work/ftiny.json" --model scalar -q >"$work/out" 2>&1
+if [ -e "$work/ftiny.json" ]; then
+  run 0 "$bin" apply "$work/ftiny.json" "$work/f.csv" -o "$work/ftiny-out.csv"
+  contains "wrote 360 corrected samples"
+else
+  contains "not written"
+fi
+
 # Temperature terms: rows without a temperature are counted and named (apply, invariants).
 "$bin" simulate --temp-ramp 15,35 --temp-drift 1,3 --noise 0.1 -o "$work/w.csv" 2>/dev/null || fail "simulate warm"
 run 0 "$bin" calibrate "$work/w.csv" --temperature offset+scale -o "$work/w.json" -q
@@ -131,6 +141,6 @@ assert abs(j["noise_nT"] - q) < 1e-9 * q, j["noise_nT"]
 assert min(j["position_sd_m"]) > 0.01, j["position_sd_m"]  # not 1.6e-10 m
 PY
 
-[ "$checks" -ge 14 ] || fail "only $checks checks ran"
+[ "$checks" -ge 15 ] || fail "only $checks checks ran"
 [ "$fails" -eq 0 ] && echo "test_hostile_calibration: all $checks checks passed"
 exit $((fails > 0))

@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "command.h"
@@ -141,8 +142,8 @@ int run(const SimulateArgs& a) {
         }
         o.temp_drift_nT_per_C = drawDrifts(v[0], v.back(), a.seed);
     }
-    const SimulationResult sim = simulate(o);
-    Dataset log = sim.log;
+    SimulationResult sim = simulate(o);
+    Dataset log = std::move(sim.log);  // not a copy: 5 M rows are over a GB
     log.setMeta("scenario", a.scenario);
     log.setMeta("noise_nT", formatNumber(a.noise_nT));
     if (Status s = writeLog(a.out, log); !s.ok()) {

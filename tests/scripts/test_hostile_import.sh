@@ -55,6 +55,12 @@ done
 run 0 "$bin" import "$work/norate.csv" -o "$work/x.csv" --rate-Hz 4 -q
 [ "$(last_t "$work/x.csv")" = 0.25 ] || fail "--rate-Hz 4: t = $(last_t "$work/x.csv")"
 
+# One clock: --rate-Hz with a time column, or --time-unit without one, is refused.
+run 2 "$bin" import "$work/t.csv" -o "$work/x.csv" --rate-Hz 100 -q
+contains "the sample rate 100 Hz and the time column 't' are two clocks"
+run 2 "$bin" import "$work/norate.csv" -o "$work/x.csv" --rate-Hz 4 --time-unit ms -q
+contains "a time unit is given but there is no time column (t = row / 4 Hz)"
+
 # A UTF-8 BOM and CR-only line ends (old spreadsheet exports) read like LF files.
 printf '\xef\xbb\xbft,mx_uT,my_uT,mz_uT\r0,40,20,5\r0.1,40,20.2166,5\r' >"$work/bomcr.csv"
 run 0 "$bin" import "$work/bomcr.csv" -o "$work/bomcr-log.csv"
@@ -91,6 +97,6 @@ run 0 "$bin" import "$work/four.csv" -o "$work/four-log.csv" --baseline-m 0.001 
 run 0 "$bin" invariants "$work/four-log.csv"
 contains "C_T"
 
-[ "$checks" -ge 22 ] || fail "only $checks checks ran"
+[ "$checks" -ge 24 ] || fail "only $checks checks ran"
 [ "$fails" -eq 0 ] && echo "test_hostile_import: all $checks checks passed"
 exit $((fails > 0))

@@ -274,6 +274,16 @@ Status makePlan(const std::vector<std::string>& header, const CsvImportOptions& 
     if (o.rate_Hz != 0.0 && !(std::isfinite(o.rate_Hz) && o.rate_Hz > 0.0))
         return usage(name,
                      "the sample rate must be finite and > 0 Hz, got " + formatNumber(o.rate_Hz));
+    // One clock: a time column and a rate, or a unit for a time column there is not, contradict.
+    if (plan->time >= 0 && o.rate_Hz > 0.0)
+        return usage(name, "the sample rate " + formatNumber(o.rate_Hz) +
+                               " Hz and the time column '" +
+                               header[static_cast<std::size_t>(plan->time)] +
+                               "' are two clocks: leave the rate out (the column's times are "
+                               "used) or name another --time");
+    if (plan->time < 0 && o.time_scale_s > 0.0 && o.rate_Hz > 0.0)
+        return usage(name, "a time unit is given but there is no time column (t = row / " +
+                               formatNumber(o.rate_Hz) + " Hz): leave --time-unit out");
     if (plan->time < 0 && !(o.rate_Hz > 0.0))
         return usage(name,
                      "no time column (t, t_s, time, timestamp): give --time COLUMN or the "

@@ -8,7 +8,6 @@
 #include <unistd.h>
 
 #include <Eigen/LU>
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -219,66 +218,6 @@ CalibrationFile makeTruthCalibrationFile(const ArrayCorrection& truth,
         sd.Q_nT.setZero();
     }
     return f;
-}
-
-namespace {
-
-Status checkEntries(const SensorCorrection& c, const std::string& p, double max_entry,
-                    double max_offset_nT, const char* what) {
-    auto bad = [&](const std::string& m) { return Status::error(StatusCode::BadInput, p + m); };
-    if (!c.P.allFinite()) return bad("P must be finite");
-    if (!c.Q_nT.allFinite()) return bad("Q must be finite");
-    if (const double big = c.P.cwiseAbs().maxCoeff(); !(big <= max_entry)) {
-        std::ostringstream m;
-        m << "P has an entry of magnitude " << big << ", over " << max_entry << what;
-        return bad(m.str());
-    }
-    if (!(c.Q_nT.norm() <= max_offset_nT)) {
-        std::ostringstream m;
-        m << "Q has norm " << c.Q_nT.norm() << " nT, over " << max_offset_nT << " nT"
-          << (max_offset_nT == kMaxCorrectionOffset_nT ? ": not a sensor offset" : what);
-        return bad(m.str());
-    }
-    return Status::success();
-}
-
-Status checkIdentifiable(const SensorCorrection& c, const std::string& p) {
-    auto bad = [&](const std::string& m) { return Status::error(StatusCode::BadInput, p + m); };
-    const double det = c.P.determinant();
-    if (std::fabs(det) < 1e-12) return bad("P is singular");
-    if (!(det >= kMinCorrectionDet && det <= kMaxCorrectionDet)) {
-        std::ostringstream m;
-        m << "P has determinant " << det << ", outside [" << kMinCorrectionDet << ", "
-          << kMaxCorrectionDet << "]: not a sensor correction";
-        return bad(m.str());
-    }
-    const Eigen::Vector3d sv = Eigen::JacobiSVD<Eigen::Matrix3d>(c.P).singularValues();
-    const double cond = sv(2) > 0 ? sv(0) / sv(2) : std::numeric_limits<double>::infinity();
-    if (!(cond <= kMaxCorrectionCondition)) {
-        std::ostringstream m;
-        m << "P has condition number " << cond << ", over " << kMaxCorrectionCondition
-          << ": not a sensor correction";
-        return bad(m.str());
-    }
-    return Status::success();
-}
-
-}  // namespace
-
-Status validateCorrection(const ArrayCorrection& correction, bool identifiable) {
-    for (std::size_t k = 0; k < correction.sensors.size(); ++k) {
-        const SensorCorrection& c = correction.sensors[k];
-        const std::string p = "sensors[" + std::to_string(k) + "].";
-        const Status s = identifiable
-                             ? checkEntries(c, p, kMaxCorrectionEntry, kMaxCorrectionOffset_nT,
-                                            ": not a sensor correction")
-                             : checkEntries(c, p, kMaxUndeterminedEntry, kMaxUndeterminedEntry,
-                                            ", even for a fit marked not identifiable");
-        if (!s.ok()) return s;
-        if (identifiable)
-            if (Status i = checkIdentifiable(c, p); !i.ok()) return i;
-    }
-    return Status::success();
 }
 
 std::string calibrationFileText(const CalibrationFile& f) {

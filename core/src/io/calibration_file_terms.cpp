@@ -4,47 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "io/message_json.h"
-#include "tensorcal/log_io.h"
-
-namespace tensorcal {
-
-Status validateTemperatureTerms(const TemperatureTerms& t) {
-    auto bad = [](const std::string& m) { return Status::error(StatusCode::BadInput, m); };
-    if (!(t.ref_C >= kMinLogTemp_C && t.ref_C <= kMaxLogTemp_C)) {
-        std::ostringstream m;
-        m << "temp_ref_C " << t.ref_C << " is outside -273.15..1000 degC";
-        return bad(m.str());
-    }
-    for (std::size_t k = 0; k < t.estimated.size(); ++k) {
-        if (!t.estimated[k]) continue;
-        const std::string p = "sensors[" + std::to_string(k) + "].";
-        const Eigen::Vector3d q =
-            k < t.Q_temp_nT_per_C.size() ? t.Q_temp_nT_per_C[k] : Eigen::Vector3d::Zero();
-        const Eigen::Matrix3d P =
-            t.scale && k < t.P_temp_per_C.size() ? t.P_temp_per_C[k] : Eigen::Matrix3d::Zero();
-        if (!q.allFinite()) return bad(p + "Q_temp_nT_per_C must be finite");
-        if (!P.allFinite()) return bad(p + "P_temp_per_C must be finite");
-        if (!t.identifiable) continue;
-        if (!(q.norm() <= kMaxTempOffsetDrift_nT_per_C)) {
-            std::ostringstream m;
-            m << p << "Q_temp_nT_per_C has norm " << q.norm() << " nT/degC, over "
-              << kMaxTempOffsetDrift_nT_per_C << " nT/degC: not a sensor's offset drift";
-            return bad(m.str());
-        }
-        if (const double big = P.cwiseAbs().maxCoeff(); !(big <= kMaxTempScaleDrift_per_C)) {
-            std::ostringstream m;
-            m << p << "P_temp_per_C has an entry of magnitude " << big << " per degC, over "
-              << kMaxTempScaleDrift_per_C << " per degC: not a sensor's scale drift";
-            return bad(m.str());
-        }
-    }
-    return Status::success();
-}
-
-}  // namespace tensorcal
 
 namespace tensorcal::calfile {
 

@@ -135,6 +135,40 @@ bool checkReferenceField(const std::string& name, const Dataset& log) {
     return true;
 }
 
+// --attitude, --temperature and --min-temp-span; false (message printed) on a usage error.
+bool siteOptions(const CalibrateArgs& a, SiteFitOptions* site) {
+    site->site_gradient = a.site_gradient;
+    site->min_temp_span_C = a.min_temp_span_C;
+    if (!parseAttitudeSource(a.attitude, &site->attitude)) {
+        std::cerr << "calibrate: --attitude must be auto, columns, plan or none, got '"
+                  << a.attitude << "'\n";
+        return false;
+    }
+    if (site->site_gradient && site->attitude == AttitudeSource::None) {
+        std::cerr << "calibrate: --site-gradient needs the array's attitude, and --attitude none "
+                     "gives none: use --attitude auto, columns or plan\n";
+        return false;
+    }
+    if (!parseTemperatureModel(a.temperature, &site->temperature)) {
+        std::cerr << "calibrate: --temperature must be offset, offset+scale or none, got '"
+                  << a.temperature << "'\n";
+        return false;
+    }
+    return true;
+}
+
+// --attitude plan looks each row's attitude up by its step: an empty step cell is named.
+bool everyStepGiven(const std::string& name, const Dataset& log) {
+    for (const Sample& s : log.samples)
+        if (log.allMeasured(s) && s.step < 0) {
+            std::cerr << "calibrate: " << name << ":" << s.line
+                      << ": the step cell is empty: --attitude plan looks each row's attitude "
+                         "up by its step\n";
+            return false;
+        }
+    return true;
+}
+
 void printSiteTerms(const CalibrationResult& r) {
     if (r.site_gradient) {
         const SiteGradient& g = *r.site_gradient;
@@ -332,23 +366,7 @@ int run(const CalibrateArgs& a) {
         !checkReferenceField(a.log, prepared.log))
         return kBadInput;
     SiteFitOptions site;
-    site.site_gradient = a.site_gradient;
-    site.min_temp_span_C = a.min_temp_span_C;
-    if (!parseAttitudeSource(a.attitude, &site.attitude)) {
-        std::cerr << "calibrate: --attitude must be auto, columns, plan or none, got '"
-                  << a.attitude << "'\n";
-        return kUsage;
-    }
-    if (site.site_gradient && site.attitude == AttitudeSource::None) {
-        std::cerr << "calibrate: --site-gradient needs the array's attitude, and --attitude none "
-                     "gives none: use --attitude auto, columns or plan\n";
-        return kUsage;
-    }
-    if (!parseTemperatureModel(a.temperature, &site.temperature)) {
-        std::cerr << "calibrate: --temperature must be offset, offset+scale or none, got '"
-                  << a.temperature << "'\n";
-        return kUsage;
-    }
+    if (!siteOptions(a, &site)) return kUsage;
     const bool site_fit = site.site_gradient || site.temperature != TemperatureModel::None;
     // Conflicting options, refused before the log is fitted with exit 2 like --objective ct
     // with the site terms: the site fit models the gradient on the tensor components, and the
@@ -369,14 +387,9 @@ int run(const CalibrateArgs& a) {
                   << ": the site terms go with the paper model (--model paper)\n";
         return kBadInput;
     }
-    if (site.site_gradient && site.attitude == AttitudeSource::Plan)
-        for (const Sample& s : prepared.log.samples)
-            if (prepared.log.allMeasured(s) && s.step < 0) {
-                std::cerr << "calibrate: " << a.log << ":" << s.line
-                          << ": the step cell is empty: --attitude plan looks each row's "
-                             "attitude up by its step\n";
-                return kBadInput;
-            }
+    if (site.site_gradient && site.attitude == AttitudeSource::Plan &&
+        !everyStepGiven(a.log, prepared.log))
+        return kBadInput;
     SiteData site_data;
     if (site_fit) {
         if (Status s = siteData(prepared.log, a.log, site, &site_data); !s.ok()) {

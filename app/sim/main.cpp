@@ -71,6 +71,18 @@ bool linkPathIsFree(const std::string& path, std::string* why) {
     return true;
 }
 
+// What is sent must be what a log may hold: the log reader's rules for every reading (a
+// --target of 1e15 A m^2 gives 3.5e19 nT at the sensors). False: message printed.
+bool sendable(const tensorcal::Dataset& log) {
+    for (std::size_t row = 0; row < log.samples.size(); ++row)
+        if (tensorcal::Status s = tensorcal::checkLogRow(log, log.samples[row], row); !s.ok()) {
+            std::cerr << "tensorcal-sim: the scenario's " << s.message
+                      << " (lower --target, --gradient or --noise)\n";
+            return false;
+        }
+    return true;
+}
+
 int runSim(int argc, char** argv) {
     using namespace tensorcal;
     CLI::App app{
@@ -176,14 +188,7 @@ int runSim(int argc, char** argv) {
         // A replayed log's content is bad input; anything else is an option's value.
         return sc.replay_path.empty() ? 1 : 2;
     }
-    // What is sent must be what a log may hold: the log reader's rules for every reading (a
-    // --target of 1e15 A m^2 gives 3.5e19 nT at the sensors).
-    for (std::size_t row = 0; row < data.log.samples.size(); ++row)
-        if (Status s = checkLogRow(data.log, data.log.samples[row], row); !s.ok()) {
-            std::cerr << "tensorcal-sim: the scenario's " << s.message
-                      << " (lower --target, --gradient or --noise)\n";
-            return sc.replay_path.empty() ? 1 : 2;
-        }
+    if (!sendable(data.log)) return sc.replay_path.empty() ? 1 : 2;
     eo.sensors = data.log.geometry.sensorCount();
     if (!truth_path.empty()) {
         if (!data.truth) {

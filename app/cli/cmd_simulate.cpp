@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "command.h"
@@ -119,9 +120,11 @@ int run(const SimulateArgs& a) {
     o.log_attitude = a.attitude;
     o.attitude_error_deg = a.attitude_error_deg;
     if (!a.temp_ramp.empty()) {
-        if (!numbers(a.temp_ramp, &v) || v.size() != 2) {
-            std::cerr << "simulate: --temp-ramp takes START,END in degC, got '" << a.temp_ramp
-                      << "'\n";
+        auto in_range = [](double t) { return t >= kMinLogTemp_C && t <= kMaxLogTemp_C; };
+        if (!numbers(a.temp_ramp, &v) || v.size() != 2 || !in_range(v[0]) || !in_range(v[1])) {
+            std::cerr << "simulate: --temp-ramp takes START,END in degC (each within "
+                         "-273.15..1000, the log's temperatures), got '"
+                      << a.temp_ramp << "'\n";
             return kUsage;
         }
         o.temp_start_C = v[0];
@@ -139,8 +142,8 @@ int run(const SimulateArgs& a) {
         }
         o.temp_drift_nT_per_C = drawDrifts(v[0], v.back(), a.seed);
     }
-    const SimulationResult sim = simulate(o);
-    Dataset log = sim.log;
+    SimulationResult sim = simulate(o);
+    Dataset log = std::move(sim.log);  // not a copy: 5 M rows are over a GB
     log.setMeta("scenario", a.scenario);
     log.setMeta("noise_nT", formatNumber(a.noise_nT));
     if (Status s = writeLog(a.out, log); !s.ok()) {

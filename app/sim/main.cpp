@@ -11,6 +11,7 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "../cli/finite_options.h"
 #include "pty_stream.h"
 #include "sim_scenario.h"
 #include "tensorcal/calibration_file.h"
@@ -67,6 +68,18 @@ bool linkPathIsFree(const std::string& path, std::string* why) {
                ", not to a pseudo-terminal; refusing to replace it";
         return false;
     }
+    return true;
+}
+
+// What is sent must be what a log may hold: the log reader's rules for every reading (a
+// --target of 1e15 A m^2 gives 3.5e19 nT at the sensors). False: message printed.
+bool sendable(const tensorcal::Dataset& log) {
+    for (std::size_t row = 0; row < log.samples.size(); ++row)
+        if (tensorcal::Status s = tensorcal::checkLogRow(log, log.samples[row], row); !s.ok()) {
+            std::cerr << "tensorcal-sim: the scenario's " << s.message
+                      << " (lower --target, --gradient or --noise)\n";
+            return false;
+        }
     return true;
 }
 
@@ -138,6 +151,7 @@ int runSim(int argc, char** argv) {
                    "give up when no reader opens the "
                    "port within this many seconds");
     app.add_flag("--linger", po.linger, "keep the port open after the stream until a signal");
+    tensorcal::cli::requireFiniteFloats(app);  // nan and inf are no option's value (exit 1)
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -171,8 +185,10 @@ int runSim(int argc, char** argv) {
     sim::ScenarioData data = sim::buildScenario(sc);
     if (!data.status.ok()) {
         std::cerr << "tensorcal-sim: " << data.status.message << "\n";
-        return 2;
+        // A replayed log's content is bad input; anything else is an option's value.
+        return sc.replay_path.empty() ? 1 : 2;
     }
+    if (!sendable(data.log)) return sc.replay_path.empty() ? 1 : 2;
     eo.sensors = data.log.geometry.sensorCount();
     if (!truth_path.empty()) {
         if (!data.truth) {

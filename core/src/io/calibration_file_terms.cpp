@@ -13,7 +13,8 @@ json stagesJson(const std::vector<StageSummary>& stages) {
     json out = json::array();
     for (const StageSummary& st : stages) {
         json e = {{"stage", st.stage},
-                  {"iterations", st.iterations},
+                  // A solver that failed before its first iteration counts -1 of them.
+                  {"iterations", std::max(0, st.iterations)},
                   {"evaluations", st.evaluations},
                   {"initial_cost", num(st.initial_cost)},
                   {"final_cost", num(st.final_cost)},
@@ -221,6 +222,7 @@ void readSiteAndTemperature(const json& j, const json& sensors, CalibrationFile&
                         getMat(s["P_temp_sd_per_C"], p + "P_temp_sd_per_C", true);
             }
         }
+        if (Status v = validateTemperatureTerms(t); !v.ok()) throw Bad(v.message);
         f.temperature = t;
     }
 }

@@ -4,7 +4,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <functional>
+#include <numeric>
+#include <queue>
 #include <utility>
+#include <vector>
 
 #include "tensorcal/calibration.h"
 #include "tensorcal/log_io.h"
@@ -101,6 +105,38 @@ std::vector<char> sampleMask(const Dataset& log, const DataPreparation& prep) {
     return keep;
 }
 
+namespace {
+
+// Each sample of `order` held by a range: kept 0, counted by the first range of the list that
+// holds it. A sweep over the samples in time order with the started ranges in a heap by list
+// index, so 20 000 ranges over a million rows cost (n + m) log, not n m.
+void markExcluded(const Dataset& log, std::vector<std::size_t> order,
+                  std::vector<ExcludedRange>* ranges, std::vector<char>* keep) {
+    if (ranges->empty()) return;
+    const auto t = [&log](std::size_t i) { return log.samples[i].t_s; };
+    std::erase_if(order, [&](std::size_t i) { return std::isnan(t(i)); });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::size_t a, std::size_t b) { return t(a) < t(b); });
+    std::vector<std::size_t> by_start(ranges->size());
+    std::iota(by_start.begin(), by_start.end(), std::size_t(0));
+    std::sort(by_start.begin(), by_start.end(), [&](std::size_t a, std::size_t b) {
+        return (*ranges)[a].range.t0_s < (*ranges)[b].range.t0_s;
+    });
+    std::priority_queue<std::size_t, std::vector<std::size_t>, std::greater<>> started;
+    std::size_t next = 0;
+    for (std::size_t i : order) {
+        while (next < by_start.size() && (*ranges)[by_start[next]].range.t0_s <= t(i))
+            started.push(by_start[next++]);
+        // A range ended before t ends before every later sample too: drop it for good.
+        while (!started.empty() && !((*ranges)[started.top()].range.t1_s >= t(i))) started.pop();
+        if (started.empty()) continue;
+        (*keep)[i] = 0;
+        ++(*ranges)[started.top()].samples;
+    }
+}
+
+}  // namespace
+
 PreparedLog prepareLog(const Dataset& log, const DataPreparation& prep) {
     PreparedLog out;
     PreparationSummary& s = out.summary;
@@ -108,20 +144,16 @@ PreparedLog prepareLog(const Dataset& log, const DataPreparation& prep) {
     s.samples_total = static_cast<std::int64_t>(log.samples.size());
     for (const Exclusion& e : prep.exclusions) s.exclusions.push_back({e.range, e.reason, 0});
     out.keep.assign(log.samples.size(), 1);
+    std::vector<std::size_t> in_window;
     for (std::size_t i = 0; i < log.samples.size(); ++i) {
-        const double t = log.samples[i].t_s;
-        if (prep.window && !prep.window->contains(t)) {
+        if (prep.window && !prep.window->contains(log.samples[i].t_s)) {
             out.keep[i] = 0;
             ++s.window_removed;
-            continue;
+        } else if (!s.exclusions.empty()) {
+            in_window.push_back(i);
         }
-        for (ExcludedRange& e : s.exclusions)
-            if (e.range.contains(t)) {
-                out.keep[i] = 0;
-                ++e.samples;  // the first range that holds it counts it
-                break;
-            }
     }
+    markExcluded(log, in_window, &s.exclusions, &out.keep);
     // A copy of everything but the samples, then the kept rows with their extra cells.
     out.log = log;
     out.log.samples.clear();

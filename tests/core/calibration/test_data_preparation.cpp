@@ -111,6 +111,39 @@ TEST(DataPreparation, WindowAndExclusionsMaskTheSamplesAndKeepExtraCellsWithThei
     EXPECT_EQ(sampleMask(log, prep), p.keep);
 }
 
+// Many overlapping ranges over unsorted times: the same mask and counts as the definition
+// (each sample counted by the first range of the list that holds it), checked by brute force.
+TEST(DataPreparation, ManyOverlappingRangesCountAsTheDefinitionSays) {
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> u(0.0, 1000.0), len(0.0, 30.0);
+    Dataset log;
+    for (int i = 0; i < 5000; ++i) {
+        Sample s;
+        s.t_s = i % 7 == 0 ? std::round(u(rng)) : u(rng);  // ties with range ends too
+        log.samples.push_back(s);
+    }
+    log.samples[17].t_s = std::nan("");
+    DataPreparation prep;
+    for (int k = 0; k < 400; ++k) {
+        const double t0 = std::round(u(rng));
+        prep.exclusions.push_back({{t0, t0 + std::round(len(rng))}, ExclusionReason::Operator});
+    }
+    const PreparedLog p = prepareLog(log, prep);
+    std::vector<std::int64_t> counts(prep.exclusions.size(), 0);
+    std::vector<char> keep(log.samples.size(), 1);
+    for (std::size_t i = 0; i < log.samples.size(); ++i)
+        for (std::size_t k = 0; k < prep.exclusions.size(); ++k)
+            if (prep.exclusions[k].range.contains(log.samples[i].t_s)) {
+                keep[i] = 0;
+                ++counts[k];
+                break;
+            }
+    EXPECT_EQ(p.keep, keep);
+    for (std::size_t k = 0; k < counts.size(); ++k)
+        EXPECT_EQ(p.summary.exclusions[k].samples, counts[k]) << "range " << k;
+    EXPECT_EQ(p.keep[17], 1);  // a NaN time is in no range
+}
+
 TEST(DataPreparation, MetadataRoundTripsAndRefusesMalformedText) {
     DataPreparation prep;
     prep.window = TimeRange{0.1, 1e5};

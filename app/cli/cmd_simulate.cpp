@@ -13,6 +13,7 @@
 #include "command.h"
 #include "tensorcal/calibration_file.h"
 #include "tensorcal/log_io.h"
+#include "tensorcal/positioning.h"
 #include "tensorcal/simulation.h"
 
 namespace tensorcal::cli {
@@ -142,7 +143,12 @@ int run(const SimulateArgs& a) {
         }
         o.temp_drift_nT_per_C = drawDrifts(v[0], v.back(), a.seed);
     }
-    SimulationResult sim = simulate(o);
+    // table2 is the paper's positioning experiment: the array still, a background stretch,
+    // then the magnet (the segment column names them), so `locate` takes it as it is.
+    SimulationResult sim =
+        a.scenario == "table2"
+            ? simulatePaperTable2(a.samples > 0 ? a.samples : 20, a.noise_nT, a.seed)
+            : simulate(o);
     Dataset log = std::move(sim.log);  // not a copy: 5 M rows are over a GB
     log.setMeta("scenario", a.scenario);
     log.setMeta("noise_nT", formatNumber(a.noise_nT));
@@ -179,8 +185,9 @@ const CommandRegistration kSimulate(20, [](CLI::App& root, int& exit_code) {
     cmd->footer(
         "Scenarios: paper (Table 1 errors on sensors 3 and 4, 120 turns about each axis),\n"
         "  random / turntable / zonly (random errors on all four sensors, random attitudes,\n"
-        "  a turntable schedule with dwell, or turns about z only), table2 (paper plus the\n"
-        "  Table 2 magnet).\n"
+        "  a turntable schedule with dwell, or turns about z only), table2 (the paper's\n"
+        "  positioning experiment: the array still, --samples rows of background then as many\n"
+        "  with the Table 2 magnet, in a segment column; for `locate`).\n"
         "Examples:\n"
         "  tensorcal-cli simulate --scenario paper -o paper.csv --truth paper-truth.json\n"
         "  tensorcal-cli simulate --scenario random --seed 7 --noise 0.5 -o r.csv\n"

@@ -198,6 +198,13 @@ const Entry kTable[] = {
     {MessageCode::PosNeedsCross,
      QT_TRANSLATE_NOOP("Messages", "positioning needs a four-sensor tensor array (layout=cross)")},
     {MessageCode::PosNoTargetSamples, QT_TRANSLATE_NOOP("Messages", "no target samples")},
+    {MessageCode::PosArrayMoves,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the array moves in the {data} data: sensor 1's field direction turns by "
+                       "up to {angle} deg between samples {first} and {last}, where the noise "
+                       "explains {limit} deg; locating needs the array and the target still: use "
+                       "a static stretch (mark the target and background while the array is "
+                       "still)")},
     {MessageCode::PosCorrectionTooSmall,
      QT_TRANSLATE_NOOP("Messages", "the correction has fewer than 4 sensors")},
     {MessageCode::PosTargetNotFinite,

@@ -195,6 +195,11 @@ TENSORCAL_MESSAGE(PosEulerNeedsAnomaly, "pos_euler_needs_anomaly", Severity::Err
                   "\"background\" segment), or use the fit")
 TENSORCAL_MESSAGE(PosTensorSingular, "pos_tensor_singular", Severity::Error,
                   "the tensor is singular: no closed-form position")
+TENSORCAL_MESSAGE(PosArrayMoves, "pos_array_moves", Severity::Error,
+                  "the array moves in the {data} data: sensor 1's field direction turns by up "
+                  "to {angle} deg between samples {first} and {last}, where the noise explains "
+                  "{limit} deg; locating needs the array and the target still: use a static "
+                  "stretch (mark the target and background while the array is still)")
 TENSORCAL_MESSAGE(PosCancelled, "pos_cancelled", Severity::Info, "cancelled")
 TENSORCAL_MESSAGE(PosFitNoSolution, "pos_fit_no_solution", Severity::Error,
                   "the dipole fit found no solution")

@@ -251,6 +251,15 @@ void trimmedStart(const PaperData& d, double x[kPaperParams], const std::vector<
                   const std::vector<double>& sane) {
     const std::size_t n = d.samples.size();
     if (n < 4 * kSensorParams) return;  // too few to leave a quarter out
+    // A clean start needs no trimming: every reading plausible and no residual past the
+    // outlier threshold (most logs; the trimming would cost five more passes over them).
+    bool clean = std::find(sane.begin(), sane.end(), 0.0) == sane.end();
+    for (int pair = 0; clean && pair < 2; ++pair) {
+        const std::vector<double> e2 = componentsResidual2(d, x, pair);
+        const double sigma = flooredScale(madScale(e2, 3, bw), d.noise_floor_nT_m);
+        clean = outlierSamples(e2, sigma, 3).empty();
+    }
+    if (clean) return;
     PairWeights w;
     for (int pair = 0; pair < 2; ++pair) {
         w.w[pair] = sane;

@@ -95,6 +95,12 @@ bool entriesStep(const PaperData& d, const std::vector<double>& w, double* x, do
 void trimmedEntriesStart(const PaperData& d, double* x, const std::vector<double>& sane) {
     const std::size_t n = d.samples.size();
     if (n < 4 * kSensorParams) return;
+    if (std::find(sane.begin(), sane.end(), 0.0) == sane.end()) {  // clean: nothing to trim
+        const std::vector<double> e2 = sampleE2(d, Objective::CT, false, x);
+        const std::vector<double>* bw = d.weight.empty() ? nullptr : &d.weight;
+        if (outlierSamples(e2, flooredScale(madScale(e2, 6, bw), d.noise_floor_nT_m), 6).empty())
+            return;
+    }
     double step = 0.0;
     if (!entriesStep(d, sane, x, &step)) return;
     std::vector<double> w(n), sorted;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "calibration/noise_floor.h"
+#include "positioning/array_motion.h"
 #include "positioning/positioning_internal.h"
 #include "tensorcal/positioning.h"
 
@@ -129,6 +130,18 @@ LocateResult locate(const LocateInput& in, const LocateOptions& o) {
             Status::error(StatusCode::BadInput, makeMessage(MessageCode::PosNoTargetSamples));
         return r;
     }
+    for (const auto& [rows, what] :
+         {std::pair{&in.target_nT, "target"}, std::pair{&in.background_nT, "background"}})
+        if (const auto m = detail::arrayMotion(*rows)) {
+            r.status = Status::error(StatusCode::NotIdentifiable,
+                                     makeMessage(MessageCode::PosArrayMoves,
+                                                 {MessageArg::str("data", what),
+                                                  MessageArg::fixed("angle", m->angle_deg, "", 2),
+                                                  MessageArg::count("first", m->first + 1),
+                                                  MessageArg::count("last", m->last + 1),
+                                                  MessageArg::num("limit", m->limit_deg)}));
+            return r;
+        }
     const ArrayCorrection correction =
         o.correction.sensors.empty() ? ArrayCorrection::identity(kMaxSensors) : o.correction;
     if (correction.sensors.size() < static_cast<std::size_t>(kMaxSensors)) {

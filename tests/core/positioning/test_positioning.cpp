@@ -321,3 +321,30 @@ TEST(Positioning, NoBackgroundWithNoiseWarnsOfTheMirrorAmbiguity) {
                               (r.position_m - image).norm());
     EXPECT_LT(e, 0.5);
 }
+
+// A log in which the array rotates (the paper's 360 orientations, with the Table 2 magnet) is
+// refused with its reason, where the dipole fit would explain the turning Earth field as a
+// target; the static Table 2 log (background, then the magnet) is located.
+TEST(Positioning, RotatingArrayIsRefused) {
+    SimulationOptions so = paperScenario();
+    so.target = paperTable2Target();
+    so.noise_nT = 0.05;
+    const SimulationResult sim = simulate(so);
+    LocateInput in;
+    ASSERT_TRUE(makeLocateInput(sim.log, nullptr, &in).ok());
+    LocateOptions o;
+    o.correction = sim.truth;
+    const LocateResult r = locate(in, o);
+    EXPECT_EQ(r.status.code, StatusCode::NotIdentifiable);
+    ASSERT_TRUE(r.status.detail.has_value());
+    EXPECT_EQ(r.status.detail->code, MessageCode::PosArrayMoves);
+    EXPECT_NE(r.status.message.find("the array moves in the target data"), std::string::npos)
+        << r.status.message;
+
+    ArrayCorrection truth;
+    const LocateInput still = table2Input(200, 0.05, 4, &truth);
+    o.correction = truth;
+    const LocateResult ok = locate(still, o);
+    EXPECT_TRUE(ok.status.ok()) << ok.status.message;
+    EXPECT_LT((ok.position_m - paperTable2Target().position_m).norm(), 0.05);
+}

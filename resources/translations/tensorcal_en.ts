@@ -351,8 +351,8 @@
         <translation>{file}, line {line}: {reason}</translation>
     </message>
     <message>
-        <source>unknown keyword &apos;{word}&apos; (a line is hold_s, move_s, two_pass or step)</source>
-        <translation>unknown keyword &apos;{word}&apos; (a line is hold_s, move_s, two_pass or step)</translation>
+        <source>unknown keyword &apos;{word}&apos; (a line is hold_s, move_s, two_pass, tolerance_deg or step)</source>
+        <translation>unknown keyword &apos;{word}&apos; (a line is hold_s, move_s, two_pass, tolerance_deg or step)</translation>
     </message>
     <message>
         <source>{key} needs one number of seconds (hold_s above 0, move_s 0 or more), got &apos;{text}&apos;</source>
@@ -585,6 +585,18 @@
     <message>
         <source>attitude balance (cells) is not available with the site gradient and temperature terms: their fit is not weighted (use balance none)</source>
         <translation>attitude balance (cells) is not available with the site gradient and temperature terms: their fit is not weighted (use balance none)</translation>
+    </message>
+    <message>
+        <source>tolerance_deg needs one angle in degrees above 0 and at most 45, got &apos;{text}&apos;</source>
+        <translation>tolerance_deg needs one angle in degrees above 0 and at most 45, got &apos;{text}&apos;</translation>
+    </message>
+    <message>
+        <source>{n|The one step|All {n} steps} recorded, but the data are not enough yet: see the box below.</source>
+        <translation>{n|The one step|All {n} steps} recorded, but the data are not enough yet: see the box below.</translation>
+    </message>
+    <message>
+        <source>This attitude matches no step of the plan within {tolerance}: it counts as an extra orientation. {next}</source>
+        <translation>This attitude matches no step of the plan within {tolerance}: it counts as an extra orientation. {next}</translation>
     </message>
 </context>
 <context>
@@ -982,8 +994,8 @@
         <translation>Positioning check</translation>
     </message>
     <message>
-        <source>The log holds %1 samples, %2 of them complete (every sensor measured) and used. The %3 model was fitted with the %4 objective by the %5 pipeline%6. In a uniform field every rotation invariant of the gradient tensor is zero at every attitude, so the invariants after correction measure what is left of the differential sensor errors.</source>
-        <translation>The log holds %1 samples, %2 of them complete (every sensor measured) and used. The %3 model was fitted with the %4 objective by the %5 pipeline%6. In a uniform field every rotation invariant of the gradient tensor is zero at every attitude, so the invariants after correction measure what is left of the differential sensor errors.</translation>
+        <source>The log holds %1 samples, %2 of them complete (every sensor measured); %3 were used after the exclusions. The %4 model was fitted with the %5 objective by the %6 pipeline%7. In a uniform field every rotation invariant of the gradient tensor is zero at every attitude, so the invariants after correction measure what is left of the differential sensor errors.</source>
+        <translation>The log holds %1 samples, %2 of them complete (every sensor measured); %3 were used after the exclusions. The %4 model was fitted with the %5 objective by the %6 pipeline%7. In a uniform field every rotation invariant of the gradient tensor is zero at every attitude, so the invariants after correction measure what is left of the differential sensor errors.</translation>
     </message>
     <message>
         <source>(date not recorded)</source>
@@ -1044,6 +1056,26 @@
     <message>
         <source>Distribution of | |B| - F |</source>
         <translation>Distribution of | |B| - F |</translation>
+    </message>
+    <message>
+        <source>Report date (UTC)</source>
+        <translation>Report date (UTC)</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>Notes</translation>
+    </message>
+    <message>
+        <source>Acquired (UTC)</source>
+        <translation>Acquired (UTC)</translation>
+    </message>
+    <message>
+        <source>%1 to %2</source>
+        <translation>%1 to %2</translation>
+    </message>
+    <message>
+        <source>Logged by</source>
+        <translation>Logged by</translation>
     </message>
 </context>
 <context>

@@ -351,8 +351,8 @@
         <translation>{file}，第 {line} 行：{reason}</translation>
     </message>
     <message>
-        <source>unknown keyword &apos;{word}&apos; (a line is hold_s, move_s, two_pass or step)</source>
-        <translation>未知关键字“{word}”（每行应为 hold_s、move_s、two_pass 或 step）</translation>
+        <source>unknown keyword &apos;{word}&apos; (a line is hold_s, move_s, two_pass, tolerance_deg or step)</source>
+        <translation>未知关键字“{word}”（每行应为 hold_s、move_s、two_pass、tolerance_deg 或 step）</translation>
     </message>
     <message>
         <source>{key} needs one number of seconds (hold_s above 0, move_s 0 or more), got &apos;{text}&apos;</source>
@@ -585,6 +585,18 @@
     <message>
         <source>attitude balance (cells) is not available with the site gradient and temperature terms: their fit is not weighted (use balance none)</source>
         <translation>姿态均衡（cells）不能与场地梯度和温度项同用：其拟合未加权（请用 balance none）</translation>
+    </message>
+    <message>
+        <source>tolerance_deg needs one angle in degrees above 0 and at most 45, got &apos;{text}&apos;</source>
+        <translation>tolerance_deg 需要一个大于 0、不超过 45 的角度（度），实际为“{text}”</translation>
+    </message>
+    <message>
+        <source>{n|The one step|All {n} steps} recorded, but the data are not enough yet: see the box below.</source>
+        <translation>{n||}{n} 步已全部记录，但数据仍不足：见下方提示框。</translation>
+    </message>
+    <message>
+        <source>This attitude matches no step of the plan within {tolerance}: it counts as an extra orientation. {next}</source>
+        <translation>该姿态在 {tolerance} 以内不符合计划中的任何一步，记为额外姿态。{next}</translation>
     </message>
 </context>
 <context>
@@ -986,8 +998,8 @@
         <translation>定位检验</translation>
     </message>
     <message>
-        <source>The log holds %1 samples, %2 of them complete (every sensor measured) and used. The %3 model was fitted with the %4 objective by the %5 pipeline%6. In a uniform field every rotation invariant of the gradient tensor is zero at every attitude, so the invariants after correction measure what is left of the differential sensor errors.</source>
-        <translation>日志包含 %1 个样本，其中 %2 个完整（所有传感器均有测量）并被使用。以 %4 目标、通过 %5 流程%6拟合了 %3 模型。在均匀场中，梯度张量的每个旋转不变量在任何姿态下都为零，因此校正后的不变量衡量的是剩余的传感器差分误差。</translation>
+        <source>The log holds %1 samples, %2 of them complete (every sensor measured); %3 were used after the exclusions. The %4 model was fitted with the %5 objective by the %6 pipeline%7. In a uniform field every rotation invariant of the gradient tensor is zero at every attitude, so the invariants after correction measure what is left of the differential sensor errors.</source>
+        <translation>日志包含 %1 个样本，其中 %2 个完整（所有传感器均有测量）；排除后使用了 %3 个。以 %5 目标、通过 %6 流程%7拟合了 %4 模型。在均匀场中，梯度张量的每个旋转不变量在任何姿态下都为零，因此校正后的不变量衡量的是剩余的传感器差分误差。</translation>
     </message>
     <message>
         <source>(date not recorded)</source>
@@ -1076,6 +1088,26 @@
     <message>
         <source>Distribution of | |B| - F |</source>
         <translation>| |B| - F | 的分布</translation>
+    </message>
+    <message>
+        <source>Report date (UTC)</source>
+        <translation>报告日期（UTC）</translation>
+    </message>
+    <message>
+        <source>Notes</source>
+        <translation>备注</translation>
+    </message>
+    <message>
+        <source>Acquired (UTC)</source>
+        <translation>采集时间（UTC）</translation>
+    </message>
+    <message>
+        <source>%1 to %2</source>
+        <translation>%1 至 %2</translation>
+    </message>
+    <message>
+        <source>Logged by</source>
+        <translation>记录软件</translation>
     </message>
 </context>
 <context>
@@ -2405,6 +2437,14 @@ P、Q (nT)</translation>
         <translation>
             <numerusform>计划：单传感器计划，标量校准所需的磁场方向遍及整个球面，共 %n 步。</numerusform>
         </translation>
+    </message>
+    <message>
+        <source>A hold records a step within %1° of its attitude.</source>
+        <translation>静止时的姿态与某一步的姿态相差 %1° 以内，即记录该步。</translation>
+    </message>
+    <message>
+        <source>Extra orientations, matching no step of the plan: %1.</source>
+        <translation>额外姿态（不符合计划中的任何一步）：%1。</translation>
     </message>
 </context>
 <context>

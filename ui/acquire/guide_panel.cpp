@@ -209,6 +209,10 @@ void GuidePanel::showPlanName() {
                  "calibration, %n step(s).",
                  nullptr, plan_.totalSteps())
             : tr("Plan: the default turntable plan, %n step(s).", nullptr, plan_.totalSteps()));
+    // The plan's own tolerance: what "matches a step" means.
+    plan_label_->setText(plan_label_->text() + QLatin1Char(' ') +
+                         tr("A hold records a step within %1\u00b0 of its attitude.")
+                             .arg(plan_.tolerance_deg, 0, 'g', 3));
     plan_label_->setToolTip(plan_path_);
 }
 
@@ -260,7 +264,7 @@ void GuidePanel::poll() {
     consumed_ += store_->copySamples(consumed_, std::size_t(1) << 22, fresh);
     tracker_.add(fresh);
     state_ = guideState(plan_, tracker_, rotation_);
-    instruction_->setText(guideInstructionText(plan_, state_));
+    showInstruction();
     temperature_->setVisible(state_.has_temperature);
     temperature_->setText(state_.has_temperature ? messageText(state_.temperature) : QString());
     temperature_->setStyleSheet(
@@ -285,22 +289,37 @@ void GuidePanel::poll() {
                                    .arg(tracker_.windowSamples() / tracker_.rate_Hz(), 0, 'g', 2)
                                    .arg(tracker_.rate_Hz(), 0, 'g', 3);
     motion_->setText(motion);
-    steps_bar_->setValue(state_.step);
-    if (state_.step != shown_step_) {
+    steps_bar_->setValue(state_.recorded);
+    if (state_.step != shown_step_ || state_.done != shown_done_) {
         shown_step_ = state_.step;
+        shown_done_ = state_.done;
         for (int k = 0; k < steps_->count(); ++k) {
+            // Ticked only when a hold matched the step's attitude (matchPlan).
+            const bool done = k < static_cast<int>(state_.done.size()) &&
+                              state_.done[static_cast<std::size_t>(k)];
             QListWidgetItem* item = steps_->item(k);
             QFont f = item->font();
             f.setBold(k == state_.step);
             item->setFont(f);
-            item->setForeground(k < state_.step ? QColor(0, 120, 0) : palette().text().color());
+            item->setForeground(done ? QColor(0, 120, 0) : palette().text().color());
             const QString text = guideStepText(plan_, k);
-            item->setText(k < state_.step ? QStringLiteral("\u2713 ") + text : text);
+            item->setText(done ? QStringLiteral("\u2713 ") + text : text);
+            item->setData(Qt::UserRole, done);
         }
         if (state_.step < steps_->count())
             steps_->scrollToItem(steps_->item(state_.step), QAbstractItemView::PositionAtCenter);
     }
     assess();
+}
+
+// All steps matched but the verdict still misses something: the instruction says so rather
+// than sending the operator to Calibrate (the bar and the verdict box never disagree).
+void GuidePanel::showInstruction() {
+    if (state_.finished && !assessment_.enough && plan_.totalSteps() > 0)
+        instruction_->setText(messageText(makeMessage(
+            MessageCode::GuideAllRecordedNotEnough, {MessageArg::count("n", plan_.totalSteps())})));
+    else
+        instruction_->setText(guideInstructionText(plan_, state_));
 }
 
 void GuidePanel::refresh() {
@@ -340,6 +359,9 @@ void GuidePanel::assess() {
                                      .arg(a.per_axis[0])
                                      .arg(a.per_axis[1])
                                      .arg(a.per_axis[2]);
+    if (state_.extra > 0)
+        counts += QLatin1Char(' ') +
+                  tr("Extra orientations, matching no step of the plan: %1.").arg(state_.extra);
     counts_->setText(counts);
     std::vector<Eigen::Vector3d> dirs;
     for (const StaticSegment& s : segments)
@@ -356,6 +378,7 @@ void GuidePanel::assess() {
                                        "border-radius:3px; font-weight:bold;"
                                      : "background:#f4f4f4; border:1px solid #cfcfcf; "
                                        "border-radius:3px;");
+    showInstruction();
     if (was != a.enough) emit enoughChanged(a.enough);
 }
 

@@ -66,6 +66,7 @@ class GuidePanel : public QWidget {
 
   private:
     void assess();
+    void showInstruction();
     void choosePlanFile();
     void showPlanName();
     void fillSteps();
@@ -84,6 +85,7 @@ class GuidePanel : public QWidget {
     std::size_t assessed_swept_ = ~std::size_t(0);
     QElapsedTimer assessed_clock_;
     int shown_step_ = -1;
+    std::vector<char> shown_done_;
     QComboBox* mode_ = nullptr;
     QLabel* plan_label_ = nullptr;
     QString plan_path_;        // empty: the built-in turntable plan

@@ -237,6 +237,14 @@ const Entry kTable[] = {
     {MessageCode::GuideAllRecorded,
      QT_TRANSLATE_NOOP("Messages",
                        "{n|The one step|All {n} steps} recorded: open the Calibrate tab.")},
+    {MessageCode::GuideAllRecordedNotEnough,
+     QT_TRANSLATE_NOOP("Messages",
+                       "{n|The one step|All {n} steps} recorded, but the data are not enough "
+                       "yet: see the box below.")},
+    {MessageCode::GuideOffPlan,
+     QT_TRANSLATE_NOOP("Messages",
+                       "This attitude matches no step of the plan within {tolerance}: it counts "
+                       "as an extra orientation. {next}")},
     {MessageCode::GuideRotationRepeat,
      QT_TRANSLATE_NOOP("Messages", "Rotation {rotation}, at another temperature: {next}")},
     {MessageCode::GuideTempSpan,
@@ -268,8 +276,14 @@ const Entry kTable[] = {
      QT_TRANSLATE_NOOP("Messages", "coverage {coverage} % of the {min} % needed")},
     {MessageCode::PlanBadLine, QT_TRANSLATE_NOOP("Messages", "{file}, line {line}: {reason}")},
     {MessageCode::PlanUnknownKeyword,
-     QT_TRANSLATE_NOOP("Messages",
-                       "unknown keyword '{word}' (a line is hold_s, move_s, two_pass or step)")},
+     QT_TRANSLATE_NOOP(
+         "Messages",
+         "unknown keyword '{word}' (a line is hold_s, move_s, two_pass, tolerance_deg or "
+         "step)")},
+    {MessageCode::PlanBadTolerance,
+     QT_TRANSLATE_NOOP(
+         "Messages",
+         "tolerance_deg needs one angle in degrees above 0 and at most 45, got '{text}'")},
     {MessageCode::PlanBadSeconds,
      QT_TRANSLATE_NOOP(
          "Messages",

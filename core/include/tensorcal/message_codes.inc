@@ -220,6 +220,14 @@ TENSORCAL_MESSAGE(GuideHoldStill, "guide_hold_still", Severity::Info,
                   "Hold still: {held} of {hold} s. {next}")
 TENSORCAL_MESSAGE(GuideAllRecorded, "guide_all_recorded", Severity::Info,
                   "{n|The one step|All {n} steps} recorded: open the Calibrate tab.")
+// Every step matched, yet the verdict still misses something: the verdict box says what.
+TENSORCAL_MESSAGE(GuideAllRecordedNotEnough, "guide_all_recorded_not_enough", Severity::Warning,
+                  "{n|The one step|All {n} steps} recorded, but the data are not enough yet: "
+                  "see the box below.")
+// A hold whose attitude is none of the plan's steps (within {tolerance}).
+TENSORCAL_MESSAGE(GuideOffPlan, "guide_off_plan", Severity::Warning,
+                  "This attitude matches no step of the plan within {tolerance}: it counts as an "
+                  "extra orientation. {next}")
 // A second rotation at another temperature (issue 14); {next} holds the instruction.
 TENSORCAL_MESSAGE(GuideRotationRepeat, "guide_rotation_repeat", Severity::Info,
                   "Rotation {rotation}, at another temperature: {next}")
@@ -251,7 +259,9 @@ TENSORCAL_MESSAGE(GuideCoverageNeeded, "guide_coverage_needed", Severity::Warnin
 TENSORCAL_MESSAGE(PlanBadLine, "plan_bad_line", Severity::Error,
                   "{file}, line {line}: {reason}")
 TENSORCAL_MESSAGE(PlanUnknownKeyword, "plan_unknown_keyword", Severity::Error,
-                  "unknown keyword '{word}' (a line is hold_s, move_s, two_pass or step)")
+                  "unknown keyword '{word}' (a line is hold_s, move_s, two_pass, tolerance_deg or step)")
+TENSORCAL_MESSAGE(PlanBadTolerance, "plan_bad_tolerance", Severity::Error,
+                  "tolerance_deg needs one angle in degrees above 0 and at most 45, got '{text}'")
 TENSORCAL_MESSAGE(PlanBadSeconds, "plan_bad_seconds", Severity::Error,
                   "{key} needs one number of seconds (hold_s above 0, move_s 0 or more), got '{text}'")
 TENSORCAL_MESSAGE(PlanBadYesNo, "plan_bad_yes_no", Severity::Error,

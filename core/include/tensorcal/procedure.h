@@ -38,6 +38,9 @@ struct ProcedurePlan {
     double hold_s = 2.0;               // hold each position at least this long
     double move_s = 1.0;               // time to reach the next position (simulation)
     bool two_pass = false;  // pass A: sensors at positions 1 & 3; pass B: 2 & 4, same steps
+    // A hold records a step when its field direction (or logged attitude) is within this of
+    // the step's: the field direction the step's attitude gives the site field (matchPlan).
+    double tolerance_deg = 3.0;
 
     int passes() const { return two_pass ? 2 : 1; }
     int totalSteps() const { return static_cast<int>(steps.size()) * passes(); }
@@ -50,6 +53,7 @@ struct PlanOptions {
     double hold_s = 2.0;
     double move_s = 1.0;
     bool two_pass = false;
+    double tolerance_deg = 3.0;
 
     bool isValid(std::string* why) const;
 };
@@ -140,6 +144,9 @@ struct StaticSegment {
     Eigen::Vector3d direction = Eigen::Vector3d::UnitX();  // unit field direction, array frame
     int axis = -1;  // rotation axis (0 x, 1 y, 2 z) from the pass's previous orientation
     bool new_orientation = true;  // false: repeats an orientation already recorded
+    // The mean logged attitude (array -> lab) when every sample of the hold had one.
+    bool has_attitude = false;
+    Eigen::Quaterniond attitude = Eigen::Quaterniond::Identity();
 
     double duration_s() const { return t_end_s - t_begin_s; }
 };
@@ -221,6 +228,8 @@ class ProcedureTracker {
     Eigen::Vector3d run_direction_ = Eigen::Vector3d::UnitX();
     std::array<Eigen::Vector3d, kMaxSensors> sum_{};
     std::array<std::size_t, kMaxSensors> n_{};
+    Eigen::Vector4d q_sum_ = Eigen::Vector4d::Zero();  // the run's attitudes, sign-aligned
+    std::size_t q_n_ = 0;
     // Swept candidates and a hash of their directions (cube cells of the orientation chord);
     // one hash per rotation axis of the candidates attributed to it.
     std::vector<SweptSample> swept_;
@@ -283,10 +292,33 @@ ProcedureAssessment assessProcedure(const std::vector<StaticSegment>& segments,
 ProcedureAssessment assessProcedure(const ProcedureTracker& tracker,
                                     const ProcedureOptions& options);
 
+// Which plan step each hold recorded. A hold records a step when its attitude matches the
+// step's within plan.tolerance_deg: the logged attitude when the hold has one, else the held
+// mean field direction at the first measured sensor against the direction the step's
+// attitude turns the site field into (array frame). The site field's direction is fixed by
+// the first hold with a logged attitude, else by the first hold, taken as the plan's first
+// step. Among the steps within the tolerance the next one of the plan wins, else the nearest
+// not yet recorded; a hold near recorded steps only repeats them; one near no step is an
+// extra orientation. Repeats of an earlier hold's orientation (new_orientation false) count
+// nothing. Pass A holds match pass A steps, B holds B steps (two-pass plans).
+struct PlanMatch {
+    std::vector<int> step_of_segment;  // per segment: the global step it recorded, else -1
+    std::vector<char> done;            // per global step (totalSteps): recorded
+    int recorded = 0;                  // steps recorded
+    int extra = 0;                     // new orientations that match no step
+    int last = -1;                     // the step the latest matching hold recorded
+    bool current_extra = false;        // the last segment is a new orientation off the plan
+};
+PlanMatch matchPlan(const ProcedurePlan& plan, const std::vector<StaticSegment>& segments);
+
 // Where the operator is in the plan.
 struct GuideState {
-    int step = 0;          // next step to record, 0 .. totalSteps (== totalSteps: finished)
-    bool holding = false;  // the array is still on a new orientation right now
+    int step = 0;            // next step to record, 0 .. totalSteps (== totalSteps: finished)
+    std::vector<char> done;  // per global step: a hold matched it (matchPlan)
+    int recorded = 0;        // steps done
+    int extra = 0;           // held orientations matching no step
+    bool off_plan = false;   // holding an orientation that matches no step
+    bool holding = false;    // the array is still on a new orientation right now
     double held_s = 0.0;
     bool hold_countdown = false;  // holding, held_s < hold_s: "hold still" leads the instruction
     bool change_sensors = false;  // two-pass: pass A done, B not begun: move the sensors

@@ -67,6 +67,13 @@ Status parsePlan(std::string_view text, const std::string& name, ProcedurePlan* 
                                            {MessageArg::str("key", key),
                                             MessageArg::str("text", trimmed(rest()))}));
             (key == "hold_s" ? plan.hold_s : plan.move_s) = v;
+        } else if (key == "tolerance_deg") {
+            double v = 0.0;
+            if (w.size() != 2 || !number(w[1], &v) || !(v > 0.0 && v <= 45.0))
+                return badLine(name, line,
+                               makeMessage(MessageCode::PlanBadTolerance,
+                                           {MessageArg::str("text", trimmed(rest()))}));
+            plan.tolerance_deg = v;
         } else if (key == "two_pass") {
             if (w.size() != 2 || (w[1] != "yes" && w[1] != "no"))
                 return badLine(name, line,

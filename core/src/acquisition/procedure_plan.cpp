@@ -27,6 +27,8 @@ bool PlanOptions::isValid(std::string* why) const {
     if (!(heading_step_deg > 0.0 && heading_step_deg <= 360.0))
         return fail("heading_step_deg must be in (0, 360]");
     if (!(hold_s > 0.0) || !(move_s >= 0.0)) return fail("hold_s must be > 0, move_s >= 0");
+    if (!(tolerance_deg > 0.0 && tolerance_deg <= 45.0))
+        return fail("tolerance_deg must be in (0, 45]");
     for (double t : tilts_x_deg)
         if (!(std::abs(t) <= 180.0)) return fail("tilts must be within +-180 deg");
     for (double t : tilts_y_deg)
@@ -39,6 +41,7 @@ ProcedurePlan turntablePlan(const PlanOptions& o) {
     plan.hold_s = o.hold_s;
     plan.move_s = o.move_s;
     plan.two_pass = o.two_pass;
+    plan.tolerance_deg = o.tolerance_deg;
     const int heads = std::max(1, static_cast<int>(std::lround(360.0 / o.heading_step_deg)));
     auto add = [&](int axis, const std::vector<double>& tilts) {
         for (double tilt : tilts)

@@ -193,25 +193,31 @@ GuideState guideState(const ProcedurePlan& plan, const ProcedureTracker& tracker
     g.rotation = std::max(1, rotation.rotation);
     temperatureNote(tracker, rotation, &g);
     const int n = static_cast<int>(plan.steps.size());
-    int count_a = 0, count_b = 0;
-    bool current_new = false;
     const std::vector<StaticSegment> segs =
         g.rotation > 1 ? rotationSegments(tracker.segments(), rotation.first_sample,
                                           tracker.options().same_orientation_deg)
                        : tracker.segments();
-    for (const StaticSegment& s : segs) {
-        if (!s.new_orientation) continue;
-        if (plan.two_pass ? s.pass == 'A' : s.pass == 0) ++count_a;
-        if (plan.two_pass && s.pass == 'B') ++count_b;
+    // A step counts only when a hold matched its attitude (matchPlan), not for coming next.
+    const PlanMatch match = matchPlan(plan, segs);
+    g.done = match.done;
+    g.recorded = match.recorded;
+    g.extra = match.extra;
+    int count_a = 0, count_b = 0;
+    for (int k = 0; k < plan.totalSteps(); ++k)
+        if (match.done[static_cast<std::size_t>(k)]) ++(k < n ? count_a : count_b);
+    // The next step: the first not recorded after the latest matched, else the first.
+    g.step = plan.totalSteps();
+    for (int j = 0; j < plan.totalSteps() && g.step == plan.totalSteps(); ++j) {
+        const int k = (match.last + 1 + j) % plan.totalSteps();
+        if (!match.done[static_cast<std::size_t>(k)]) g.step = k;
     }
-    if (!segs.empty() && segs.back().end == tracker.sampleCount())
-        current_new = segs.back().new_orientation;
-    g.step = std::min(count_a, n) + (plan.two_pass ? std::min(count_b, n) : 0);
+    const bool current = !segs.empty() && segs.back().end == tracker.sampleCount();
     g.held_s = tracker.runSeconds();
-    g.holding = current_new;
+    g.holding = current && segs.back().new_orientation && match.step_of_segment.back() >= 0;
+    g.off_plan = current && match.current_extra;
     g.hold_countdown = g.holding && g.held_s < plan.hold_s;
     g.change_sensors = plan.two_pass && count_a >= n && count_b == 0 && !g.holding;
-    g.finished = g.step >= plan.totalSteps();
+    g.finished = g.recorded >= plan.totalSteps();
     g.offer_repeat = g.finished && g.rotation == 1 && g.has_temperature && n > 0;
     if (n == 0) {
         g.instruction = makeMessage(MessageCode::GuideNoSteps);
@@ -228,6 +234,10 @@ GuideState guideState(const ProcedurePlan& plan, const ProcedureTracker& tracker
             next = makeMessage(MessageCode::GuideChangeSensors,
                                {MessageArg::nested("next", {std::move(next)})});
     }
+    if (g.off_plan)  // the operator holds an attitude the plan does not have
+        next = makeMessage(MessageCode::GuideOffPlan,
+                           {MessageArg::num("tolerance", plan.tolerance_deg, "deg", 6),
+                            MessageArg::nested("next", {std::move(next)})});
     if (g.hold_countdown)  // "Hold still: 1.2 of 3 s. " leads
         next = makeMessage(MessageCode::GuideHoldStill,
                            {MessageArg::fixed("held", g.held_s, "s", 1),

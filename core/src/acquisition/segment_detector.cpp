@@ -205,6 +205,8 @@ void ProcedureTracker::push(const Sample& s, int ref) {
         run_direction_ = direction;
         sum_.fill(Eigen::Vector3d::Zero());
         n_.fill(0);
+        q_sum_.setZero();
+        q_n_ = 0;
         for (std::size_t k = first; k < window_.size(); ++k) accumulate(window_[k]);
     } else {
         accumulate(window_.back());
@@ -271,6 +273,12 @@ void ProcedureTracker::accumulate(Pending& p) {
         if (!p.sample.measured(i)) continue;
         sum_[static_cast<std::size_t>(i)] += p.sample.b_nT[static_cast<std::size_t>(i)];
         ++n_[static_cast<std::size_t>(i)];
+    }
+    if (p.sample.hasAttitude()) {  // q and -q are one attitude: sum them on one side
+        Eigen::Vector4d q(p.sample.q[0], p.sample.q[1], p.sample.q[2], p.sample.q[3]);
+        if (q.dot(q_sum_) < 0.0) q = -q;
+        q_sum_ += q;
+        ++q_n_;
     }
     run_t1_ = p.sample.t_s;
     ++run_samples_;
@@ -396,6 +404,11 @@ StaticSegment ProcedureTracker::makeSegment() const {
     }
     s.pass = passOf(measured);
     if (sum_dir.norm() > 0.0) s.direction = sum_dir.normalized();
+    if (q_n_ == run_samples_ && q_n_ > 0 && q_sum_.norm() > 0.0) {
+        const Eigen::Vector4d q = q_sum_.normalized();
+        s.has_attitude = true;
+        s.attitude = Eigen::Quaterniond(q(0), q(1), q(2), q(3));
+    }
     return s;
 }
 

@@ -101,8 +101,11 @@ TEST(PlanFile, TwoPassAndFiles) {
 
 TEST(PlanFile, BadLinesAreNamedWithFileAndLine) {
     EXPECT_EQ(errorOf("step x 0 0\nstpe x 0 30\n"),
-              "my.plan, line 2: unknown keyword 'stpe' (a line is hold_s, move_s, two_pass or "
-              "step)");
+              "my.plan, line 2: unknown keyword 'stpe' (a line is hold_s, move_s, two_pass, "
+              "tolerance_deg or step)");
+    EXPECT_EQ(errorOf("tolerance_deg 0\nstep x 0 0\n"),
+              "my.plan, line 1: tolerance_deg needs one angle in degrees above 0 and at most 45, "
+              "got '0'");
     EXPECT_EQ(errorOf("# header\nstep z 0 0\n"),
               "my.plan, line 2: a step is 'step x|y TILT HEADING' (tilt axis, then degrees: tilt "
               "within 180, heading within 360), got 'step z 0 0'");

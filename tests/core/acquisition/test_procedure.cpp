@@ -283,3 +283,74 @@ TEST(GuideState, TwoPassRigPairsMatchedSteps) {
     EXPECT_TRUE(a.enough) << renderEnglish(a.verdict);
     EXPECT_LT(a.ct_after_max, 2.0);  // noise-limited, as in the one-pass case
 }
+
+// An operator who only turns the array about its x axis, holding every 30 deg through a full
+// turn: of the default plan, only the four x tilts at heading 0 (x 0, 30, 60, 90 deg) are
+// these attitudes (the simulator's truth); the other eight holds are off the plan. The plan
+// directions nearest to the off-plan holds are 5.1 deg away for the paper scenario's field
+// (worked out from stepAttitude and earthField_nT by hand), beyond the 3 deg tolerance.
+TEST(GuideState, TurnsAboutXOnlyTickOnlyTheXSteps) {
+    ProcedurePlan x_only;
+    for (int k = 0; k < 12; ++k) x_only.steps.push_back({0, 30.0 * k, 0.0});
+    ProcedureSimulator sim(paperNoisy(0.3), x_only);
+    ProcedureTracker tracker;
+    tracker.add(stream(sim, 100.0));
+    ASSERT_EQ(tracker.segments().size(), 12u);
+    const ProcedurePlan plan = turntablePlan();
+    const GuideState g = guideState(plan, tracker);
+    std::vector<int> ticked;
+    for (int k = 0; k < plan.totalSteps(); ++k)
+        if (g.done[static_cast<std::size_t>(k)]) ticked.push_back(k);
+    EXPECT_EQ(ticked, (std::vector<int>{0, 12, 24, 36}));
+    EXPECT_EQ(g.recorded, 4);
+    EXPECT_EQ(g.extra, 8);
+    EXPECT_FALSE(g.finished);
+    // Next: the first step after the latest one matched (x 90 deg, heading 0) not recorded.
+    EXPECT_EQ(g.step, 37);
+    EXPECT_EQ(renderEnglish(g.instruction).find("All 72"), std::string::npos);
+}
+
+// The same turns logged with attitudes: the logged attitude decides, so a plan whose site
+// field differs from the first hold's guess still ticks the right steps.
+TEST(GuideState, LoggedAttitudesMatchTheStepsAttitudes) {
+    ProcedurePlan x_only;
+    for (int k = 0; k < 4; ++k) x_only.steps.push_back({0, 30.0 * k, 0.0});
+    ProcedureSimulator sim(paperNoisy(0.3), x_only);
+    std::vector<Sample> samples = stream(sim, 100.0);
+    // Start the log at the second attitude: by direction alone the first hold would be taken
+    // as step 1; the logged attitudes say it is x 30 deg.
+    samples.erase(samples.begin(), samples.begin() + 300);
+    for (Sample& s : samples) {
+        const Eigen::Quaterniond q = sim.attitudeAt(s.t_s);
+        s.q = {q.w(), q.x(), q.y(), q.z()};
+    }
+    ProcedureTracker tracker;
+    tracker.add(samples);
+    ASSERT_EQ(tracker.segments().size(), 3u);
+    EXPECT_TRUE(tracker.segments()[0].has_attitude);
+    const GuideState g = guideState(turntablePlan(), tracker);
+    std::vector<int> ticked;
+    for (int k = 0; k < 72; ++k)
+        if (g.done[static_cast<std::size_t>(k)]) ticked.push_back(k);
+    EXPECT_EQ(ticked, (std::vector<int>{12, 24, 36}));
+    EXPECT_EQ(g.extra, 0);
+}
+
+// A plan file states its tolerance; a hold 4 deg off a step matches at 5 deg, not at 3 (the
+// table 4 deg past 30 deg turns the field 4 sin(85 deg) = 3.98 deg: the paper scenario's
+// field is 85 deg from the turn's axis, z).
+TEST(GuideState, TheToleranceIsThePlans) {
+    ProcedurePlan off;
+    off.steps = {{0, 0.0, 0.0}, {0, 0.0, 34.0}};
+    ProcedureSimulator sim(paperNoisy(0.3), off);
+    ProcedureTracker tracker;
+    tracker.add(stream(sim, 100.0));
+    ProcedurePlan plan;
+    plan.steps = {{0, 0.0, 0.0}, {0, 0.0, 30.0}};
+    EXPECT_EQ(guideState(plan, tracker).recorded, 1);
+    EXPECT_EQ(guideState(plan, tracker).extra, 1);
+    ASSERT_TRUE(parsePlan("tolerance_deg 5\nstep x 0 0\nstep x 0 30\n", "p", &plan).ok());
+    EXPECT_DOUBLE_EQ(plan.tolerance_deg, 5.0);
+    EXPECT_EQ(guideState(plan, tracker).recorded, 2);
+    EXPECT_TRUE(guideState(plan, tracker).finished);
+}

@@ -6,6 +6,7 @@
 #include <QComboBox>
 #include <QFile>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QtTest>
@@ -40,7 +41,8 @@ QString labelText(const GuidePanel& guide, const char* contains) {
     return {};
 }
 
-// Streams the simulated operator through the store at rate_Hz, as the Acquire tab does.
+// Streams the simulated operator through the store at rate_Hz, as the Acquire tab does; the
+// operator turns the table through `plan` (the guide may follow another).
 void follow(SessionStore& store, GuidePanel& guide, const ProcedurePlan& plan, double rate_Hz) {
     SimulationOptions o = paperScenario();
     o.noise_nT = 0.3;
@@ -237,6 +239,58 @@ class TestGuidePanel : public QObject {
                  qPrintable(guide.instructionText()));
     }
 
+    // An operator who only turns about x (holds every 30 deg of a full turn) while the guide
+    // shows the default plan: only the plan's x tilts at heading 0 are those attitudes, so
+    // only steps 1, 13, 25 and 37 are ticked, the bar says 4 of 72, the eight other holds
+    // are extra orientations, and nothing says all steps were recorded.
+    void turnsAboutXOnlyTickOnlyTheXSteps() {
+        SessionStore store;
+        GuidePanel guide(&store);
+        guide.resize(420, 700);
+        guide.show();
+        ProcedurePlan x_only;
+        for (int k = 0; k < 12; ++k) x_only.steps.push_back({0, 30.0 * k, 0.0});
+        follow(store, guide, x_only, 50.0);
+        const QStringList steps = guide.stepTexts();
+        QCOMPARE(steps.size(), 72);
+        QList<int> ticked;
+        for (int k = 0; k < steps.size(); ++k)
+            if (steps[k].startsWith(QStringLiteral("\u2713"))) ticked << k;
+        QCOMPARE(ticked, (QList<int>{0, 12, 24, 36}));
+        auto* bar = guide.findChild<QProgressBar*>();
+        QVERIFY(bar);
+        QCOMPARE(bar->value(), 4);
+        QCOMPARE(bar->maximum(), 72);
+        QVERIFY2(labelText(guide, "matching no step").contains("matching no step of the plan: 8."),
+                 qPrintable(labelText(guide, "held still")));
+        QVERIFY(!guide.state().finished);
+        QVERIFY2(!guide.instructionText().contains("recorded"),
+                 qPrintable(guide.instructionText()));
+        QVERIFY(!guide.assessment().enough);
+        QVERIFY2(guide.verdictText().startsWith("Not enough data"),
+                 qPrintable(guide.verdictText()));
+        QVERIFY2(guide.planText().contains(QStringLiteral("within 3\u00b0")),
+                 qPrintable(guide.planText()));
+    }
+
+    // Every step matched yet the verdict not enough (a coverage minimum the plan cannot
+    // reach): the instruction does not send the operator to Calibrate.
+    void allStepsButNotEnoughSaysSo() {
+        SessionStore store;
+        GuidePanel guide(&store);
+        ProcedurePlan plan;
+        for (int k = 0; k < 6; ++k) plan.steps.push_back({0, 0.0, 60.0 * k});
+        plan.hold_s = 0.5;
+        plan.move_s = 0.5;
+        guide.setPlan(plan);
+        follow(store, guide, plan, 20.0);
+        QVERIFY(guide.state().finished);
+        QVERIFY(!guide.assessment().enough);  // one tilt: 6 orientations, under the 12 needed
+        QVERIFY2(guide.instructionText().contains("recorded, but the data are not enough yet"),
+                 qPrintable(guide.instructionText()));
+        QVERIFY(!guide.instructionText().contains("open the Calibrate tab"));
+    }
+
     // Issue 14: after the first rotation the guide offers a second at another temperature,
     // says the span is too small for the temperature term, and once the operator repeats the
     // plan at 30 degC counts its steps afresh and says the 10 degC span is enough.
@@ -294,7 +348,7 @@ class TestGuidePanel : public QObject {
         QFile f(path);
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write(
-            "# three tilts, four headings\nhold_s 0.5\nmove_s 0.5\n"
+            "# three tilts, four headings\nhold_s 0.5\nmove_s 0.5\ntolerance_deg 4\n"
             "step x 0 0\nstep x 0 90\nstep x 0 180\nstep x 0 270\n"
             "step x 60 0\nstep x 60 90\nstep x 60 180\nstep x 60 270\n"
             "step y 45 0\nstep y 45 90\nstep y 45 180\nstep y 45 270\n");
@@ -306,7 +360,9 @@ class TestGuidePanel : public QObject {
                  qPrintable(guide.planText()));
         QString error;
         QVERIFY2(guide.loadPlan(path, &error), qPrintable(error));
-        QCOMPARE(guide.planText(), QString("Plan: three.plan, 12 steps."));
+        QCOMPARE(guide.planText(),
+                 QString("Plan: three.plan, 12 steps. A hold records a step within 4\u00b0 of "
+                         "its attitude."));
         const QStringList steps = guide.stepTexts();
         QCOMPARE(steps.size(), 12);
         QCOMPARE(steps[9],
@@ -326,7 +382,9 @@ class TestGuidePanel : public QObject {
         QVERIFY2(error.startsWith(bad + ", line 2: a step is 'step x|y TILT HEADING'"),
                  qPrintable(error));
         QCOMPARE(guide.plan().steps.size(), std::size_t(12));
-        QCOMPARE(guide.planText(), QString("Plan: three.plan, 12 steps."));
+        QCOMPARE(guide.planText(),
+                 QString("Plan: three.plan, 12 steps. A hold records a step within 4\u00b0 of "
+                         "its attitude."));
         // Back to the built-in plan.
         guide.findChild<QPushButton*>("guideDefaultPlan")->click();
         QCOMPARE(guide.stepTexts().size(), 72);

@@ -365,6 +365,7 @@ int run(const CalibrateArgs& a) {
     info.log_sha256 = lr.sha256;
     info.geometry = data.geometry;
     info.preparation = prepared.summary;
+    info.session = sessionInfoOf(lr.log);
     const Status ws = writeCalibrationFile(a.out, r, info);
     if (!ws.ok()) {
         std::cerr << "calibrate: cannot write " << a.out << ": " << ws.message << "\n";

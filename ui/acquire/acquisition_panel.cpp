@@ -31,6 +31,8 @@
 #include "sources/demo_source.h"
 #include "sources/log_loader.h"
 #include "sources/serial_controls.h"
+#include "tensorcal/calibration_file.h"
+#include "tensorcal/version.h"
 #include "text/message_text.h"
 #include "text/retranslate.h"
 #include "widgets/live_plot.h"
@@ -276,32 +278,6 @@ void AcquisitionPanel::installActions(MainWindow* window) {
     window->viewMenu()->addAction(pause);
 }
 
-void AcquisitionPanel::setReplaceGuard(std::function<bool(const QString&)> guard) {
-    replace_guard_ = std::move(guard);
-}
-
-bool AcquisitionPanel::allowReplace(const QString& what) const {
-    return !replace_guard_ || replace_guard_(what);
-}
-
-void AcquisitionPanel::setSessionMetadata(std::vector<std::pair<std::string, std::string>> meta) {
-    session_meta_ = std::move(meta);
-    // A device session in progress takes them at once; a loaded log keeps its own.
-    if (device_session_) session_->setMetadata(session_meta_);
-    // The journal's header is written: the details go beside it, for a recovery.
-    if (device_session_ && journal_->writer()) journal_->writeDetails(session_meta_);
-}
-
-bool AcquisitionPanel::endSession() {
-    if (!allowReplace(tr("ending the session"))) return false;
-    stopSource();
-    return true;
-}
-
-void AcquisitionPanel::setJournalDirectory(const QString& directory) {
-    journal_ = std::make_unique<JournalSession>(directory);
-}
-
 bool AcquisitionPanel::beginSession(const Dataset& header, const QString& source_name) {
     banner_->dismiss();
     session_->replace(header, source_name);
@@ -377,7 +353,16 @@ bool AcquisitionPanel::startSerial(const SerialSettings& settings, bool continue
         header.geometry = session_->geometry();
         header.metadata = {{"instrument", "serial " + settings.port.toStdString()},
                            {"port", settings.port.toStdString()}};
+        if (!continue_session && details_used_) {  // the last session's, not this one's
+            session_meta_.clear();
+            details_used_ = false;
+            emit sessionDetailsCleared();
+        }
         for (const auto& [key, value] : session_meta_) header.setMeta(key, value);
+        details_used_ = !session_meta_.empty();
+        // When and with what the log was recorded (the end is set when it stops).
+        if (!continue_session) header.setMeta("acquisition_start_utc", utcNowIso8601());
+        header.setMeta("software_version", versionString());
         header.has_f_ref = true;        // $TCF lines may come
         header.has_attitude = true;     // and $TCA
         header.has_temp = true;         // and $TCT with one temperature
@@ -413,6 +398,7 @@ bool AcquisitionPanel::startSerial(const SerialSettings& settings, bool continue
 }
 
 void AcquisitionPanel::stopStream() {
+    markAcquisitionEnd();
     if (source_) {
         source_->disconnect(this);
         source_->stop();
@@ -436,6 +422,7 @@ void AcquisitionPanel::onSourceFinished(const QString& reason, bool error) {
         source_->stop();
     }
     const bool serial = dynamic_cast<SerialSource*>(source_.get()) != nullptr;
+    markAcquisitionEnd();
     source_.reset();
     start_->setEnabled(true);
     stop_->setEnabled(false);

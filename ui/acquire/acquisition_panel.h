@@ -70,17 +70,22 @@ class AcquisitionPanel : public QWidget {
     QString statusText() const;
     QString bannerText() const;
     bool loading() const;
+    bool acquiring() const { return source_ != nullptr; }
     void checkForRecovery();  // offers recovery of an unfinished journal (run once at start)
 
   signals:
     void logLoaded(const QString& path);
     void sourceFinished(const QString& reason);
+    // A new device session began after one that carried the session details: it starts
+    // without them (they were that session's), and the shell shows none.
+    void sessionDetailsCleared();
 
   protected:
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
   private:
+    void markAcquisitionEnd();
     QWidget* buildSourceBar();
     void retranslateUi();
     static QString startText(int kind);
@@ -129,6 +134,7 @@ class AcquisitionPanel : public QWidget {
     bool device_session_ = false;  // the samples come from a serial device (details apply)
     std::function<bool(const QString&)> replace_guard_;
     std::vector<std::pair<std::string, std::string>> session_meta_;
+    bool details_used_ = false;  // session_meta_ went into a device session already
     MainWindow* window_ = nullptr;
 };
 

@@ -36,6 +36,7 @@ Status exportCalibrationJson(const QString& path, const CalibrationResult& resul
     info.log_sha256 = logFingerprint(log, source);
     info.geometry = log.geometry;
     if (preparation) info.preparation = *preparation;
+    info.session = sessionInfoOf(log);  // who, where, with what, when: the log's details
     return writeCalibrationFile(path.toStdString(), result, info);
 }
 

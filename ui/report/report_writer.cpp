@@ -30,18 +30,39 @@
 
 namespace tensorcal::ui {
 namespace {
-QString metaOr(const Dataset& log, const char* key, const QString& fallback) {
-    const std::string* v = log.meta(key);
-    return v && !v->empty() ? QString::fromStdString(*v) : fallback;
+// The session details, each from the log, else from the calibration file's "session".
+std::vector<std::pair<QString, QString>> sessionRows(const ReportInput& in) {
+    const SessionInfo log = sessionInfoOf(in.log);
+    auto value = [&](int k) {
+        const std::string& v = sessionField(log, k).empty()
+                                   ? sessionField(in.calibration_session, k)
+                                   : sessionField(log, k);
+        return v.empty() ? QCoreApplication::translate("Report", "not recorded")
+                         : QString::fromStdString(v);
+    };
+    auto tr = [](const char* t) { return QCoreApplication::translate("Report", t); };
+    // kSessionKeys order: operator, site, instrument, array_serials, notes, start, end, version.
+    return {{tr("Operator"), value(0)},
+            {tr("Site"), value(1)},
+            {tr("Instrument"), value(2)},
+            {tr("Array serials"), value(3)},
+            {tr("Notes"), value(4)},
+            {tr("Acquired (UTC)"), value(5) == value(6) ? value(5)  // both not recorded
+                                                        : tr("%1 to %2").arg(value(5), value(6))},
+            {tr("Logged by"),
+             value(7) == tr("not recorded") ? value(7) : QString("TensorCal %1").arg(value(7))}};
 }
 
-QString serials(const Dataset& log) {
-    QStringList out;
-    for (const auto& [key, value] : log.metadata)
-        if (QString::fromStdString(key).contains("serial", Qt::CaseInsensitive))
-            out << QString::fromStdString(key + ": " + value);
-    return out.isEmpty() ? QCoreApplication::translate("Report", "not recorded in the log")
-                         : out.join(", ");
+// Complete samples of the log: every sensor of its geometry measured.
+std::size_t completeSamples(const Dataset& log) {
+    const int n = std::min(log.geometry.sensorCount(), kMaxSensors);
+    std::size_t complete = 0;
+    for (const Sample& s : log.samples) {
+        bool all = true;
+        for (int i = 0; i < n && all; ++i) all = s.measured(i);
+        complete += all;
+    }
+    return complete;
 }
 
 void renderPlot(QwtPlot* plot, QPainter& p, const QRectF& r) {
@@ -117,20 +138,13 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
         // One sensor (or the scalar model): no tensor, so no invariant sections.
         const bool tensor = reportHasTensor(r, in.log);
         std::vector<std::pair<QString, QString>> header = {
-            {QCoreApplication::translate("Report", "Date (UTC)"), created},
-            {QCoreApplication::translate("Report", "Operator"),
-             metaOr(in.log, "operator", QCoreApplication::translate("Report", "not recorded"))},
-            {QCoreApplication::translate("Report", "Site"),
-             metaOr(in.log, "site", QCoreApplication::translate("Report", "not recorded"))},
-            {QCoreApplication::translate("Report", "Instrument"),
-             metaOr(in.log, "instrument", QCoreApplication::translate("Report", "not recorded"))},
-            {QCoreApplication::translate("Report", "Array serials"), serials(in.log)},
-            {QCoreApplication::translate("Report", "Report written by"),
-             QString("TensorCal %1").arg(versionString())},
-            {QCoreApplication::translate("Report", "Log"), in.log_name},
-            {QCoreApplication::translate("Report", "Log SHA-256"),
-             QString::fromStdString(in.log_sha256)},
-        };
+            {QCoreApplication::translate("Report", "Report date (UTC)"), created}};
+        for (auto& row : sessionRows(in)) header.push_back(std::move(row));
+        header.insert(header.end(), {{QCoreApplication::translate("Report", "Report written by"),
+                                      QString("TensorCal %1").arg(versionString())},
+                                     {QCoreApplication::translate("Report", "Log"), in.log_name},
+                                     {QCoreApplication::translate("Report", "Log SHA-256"),
+                                      QString::fromStdString(in.log_sha256)}});
         if (!in.calibration_name.isEmpty())
             header.push_back(
                 {QCoreApplication::translate("Report", "Calibration file"), in.calibration_name});
@@ -161,14 +175,14 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
             L.paragraph(
                 QCoreApplication::translate(
                     "Report",
-                    "The log holds %1 samples, %2 of them complete (every sensor measured) and "
-                    "used. "
-                    "The "
-                    "%3 model was fitted with the %4 objective by the %5 pipeline%6. In a uniform "
+                    "The log holds %1 samples, %2 of them complete (every sensor measured); %3 "
+                    "were used after the exclusions. The "
+                    "%4 model was fitted with the %5 objective by the %6 pipeline%7. In a uniform "
                     "field every rotation invariant of the gradient tensor is zero at every "
                     "attitude, so the invariants after correction measure what is left of the "
                     "differential sensor errors.")
                     .arg(in.log.samples.size())
+                    .arg(completeSamples(in.log))
                     .arg(r.samples > 0 ? r.samples : int(r.before.size()))
                     .arg(modelName(r.model), objectiveWithResidual(r),
                          pipelineName(r.pipeline_used),
@@ -412,6 +426,7 @@ void setFileProvenance(ReportInput& in, const CalibrationFile& file, const QStri
     in.calibration_software = QString::fromStdString(file.software_version);
     in.calibration_created_utc = QString::fromStdString(file.created_utc);
     in.calibration_log_sha256 = file.log_sha256;
+    in.calibration_session = file.session;
     if (file.preparation) in.preparation = preparationMessages(*file.preparation);
 }
 

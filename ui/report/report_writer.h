@@ -27,7 +27,8 @@ struct ReportInput {
     // The file's own provenance (who computed it, when, from which log), when from a file.
     QString calibration_software, calibration_created_utc;
     std::string calibration_log_sha256;
-    QString created_utc;  // empty = now
+    SessionInfo calibration_session;  // the file's "session": what the log does not say
+    QString created_utc;              // empty = now
     // Optional positioning check: a drawing and its summary lines.
     std::function<void(QPainter&, const QRectF&)> positioning;
     QStringList positioning_lines;

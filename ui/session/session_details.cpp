@@ -47,8 +47,7 @@ SessionDetails rememberedDetails(const QString& instrument) {
     d.operator_name = s.value("operator").toString();
     d.site = s.value("site").toString();
     d.array_serials = s.value("array_serials").toString();
-    d.notes = s.value("notes").toString();
-    return d;
+    return d;  // notes are the session's own: never remembered
 }
 
 SessionDetails lastDetails() {
@@ -79,7 +78,7 @@ void rememberDetails(const SessionDetails& d) {
     s.setValue("operator", d.operator_name.trimmed());
     s.setValue("site", d.site.trimmed());
     s.setValue("array_serials", d.array_serials.trimmed());
-    s.setValue("notes", d.notes.trimmed());
+    s.remove("notes");  // older versions kept them: a new session must not inherit them
 }
 
 }  // namespace tensorcal::ui

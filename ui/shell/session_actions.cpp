@@ -15,6 +15,7 @@
 #include "acquire/acquisition_panel.h"
 #include "session/session_store.h"
 #include "shell/session_dialog.h"
+#include "tensorcal/calibration_file.h"
 #include "tensorcal/log_io.h"
 #include "text/retranslate.h"
 
@@ -23,8 +24,13 @@ namespace tensorcal::ui {
 SessionActions::SessionActions(SessionStore* session, AcquisitionPanel* acquisition,
                                QWidget* window)
     : QObject(window), session_(session), acquisition_(acquisition), window_(window) {
-    details_ = lastDetails();
+    // A new session starts empty: the last session's details (its notes above all) are its
+    // own. The dialog offers the remembered instruments, whose choice fills who and where.
     acquisition_->setSessionMetadata(details_.metadata());
+    connect(acquisition_, &AcquisitionPanel::sessionDetailsCleared, this, [this] {
+        details_ = SessionDetails{};
+        updateButton();
+    });
     status_button_ = new QPushButton(window);
     status_button_->setObjectName("sessionDetailsButton");
     status_button_->setFlat(true);
@@ -119,7 +125,10 @@ bool SessionActions::saveAs() {
 }
 
 Status SessionActions::saveTo(const QString& path) {
-    const Dataset log = session_->snapshotToSave();
+    Dataset log = session_->snapshotToSave();
+    // Saved while acquiring: the log ends now (the stop sets the end once more).
+    if (acquisition_->acquiring() && log.meta("acquisition_start_utc"))
+        log.setMeta("acquisition_end_utc", utcNowIso8601());
     if (log.samples.empty())
         return Status::error(StatusCode::BadInput, "the session has no samples yet");
     const Status st = writeLog(path.toStdString(), log);

@@ -70,8 +70,7 @@ void SessionDialog::instrumentChosen(const QString& instrument) {
     if (!remembered.operator_name.isEmpty()) d.operator_name = remembered.operator_name;
     if (!remembered.site.isEmpty()) d.site = remembered.site;
     d.array_serials = remembered.array_serials;
-    d.notes = remembered.notes;
-    fill(d);
+    fill(d);  // the notes stay this session's
 }
 
 SessionDetails SessionDialog::details() const {

@@ -30,6 +30,30 @@ inline constexpr double kMaxCorrectionCondition = 10.0;                    // of
 inline constexpr double kMaxCorrectionOffset_nT = 1e6;                     // |Q|
 inline constexpr double kMaxCorrectionEntry = 100.0;                       // |P_ij|
 
+// Who recorded the log, where, with what and when: the session log's metadata (keys
+// operator, site, instrument, array_serials, notes, acquisition_start_utc,
+// acquisition_end_utc, software_version), carried into the calibration file's "session".
+struct SessionInfo {
+    std::string operator_name, site, instrument, array_serials, notes;
+    std::string acquisition_start_utc, acquisition_end_utc;  // ISO 8601 UTC, as logged
+    std::string software_version;                            // of the software that logged it
+    bool empty() const;
+    bool operator==(const SessionInfo&) const = default;
+};
+// The log metadata keys, in the order the fields above are declared.
+inline constexpr const char* kSessionKeys[] = {"operator",
+                                               "site",
+                                               "instrument",
+                                               "array_serials",
+                                               "notes",
+                                               "acquisition_start_utc",
+                                               "acquisition_end_utc",
+                                               "software_version"};
+SessionInfo sessionInfoOf(const Dataset& log);
+// The field for kSessionKeys[k] (k in 0..7).
+std::string& sessionField(SessionInfo& s, int k);
+const std::string& sessionField(const SessionInfo& s, int k);
+
 // Where a calibration came from. Empty strings are filled in by the writer:
 // log_sha256 from log_path (when the file exists), software_version from versionString(),
 // created_utc with the current time (ISO 8601, "2026-12-14T03:42:07Z").
@@ -42,6 +66,7 @@ struct CalibrationProvenance {
     ArrayGeometry geometry = crossGeometry();
     // What was excluded before calibrating (data_preparation.h); unset or trivial = nothing.
     std::optional<PreparationSummary> preparation;
+    SessionInfo session;  // sessionInfoOf(the log); empty: no "session" in the file
 };
 
 // Everything a calibration file holds, as values.
@@ -88,6 +113,7 @@ struct CalibrationFile {
     std::optional<PreparationSummary> preparation;
     // Provenance.
     std::string log_path, log_sha256, software_version, created_utc;
+    SessionInfo session;  // "session": {"operator", ...}; absent in older files (empty)
 };
 
 struct CalibrationFileResult {

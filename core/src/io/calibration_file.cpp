@@ -1,6 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Calibration file JSON v1 (nlohmann-json). Exceptions from the JSON library are caught here
-// and become a Status: none crosses the core API.
+// Calibration file JSON v1 (nlohmann-json): its exceptions become a Status, none leaves core.
 #include "tensorcal/calibration_file.h"
 
 #include <fcntl.h>
@@ -143,6 +142,7 @@ void fillProvenance(CalibrationFile& f, const CalibrationProvenance& info) {
     f.software_version = info.software_version.empty() ? versionString() : info.software_version;
     f.created_utc = info.created_utc.empty() ? utcNowIso8601() : info.created_utc;
     if (info.preparation && !info.preparation->trivial()) f.preparation = info.preparation;
+    f.session = info.session;
 }
 
 void fitToGeometry(CalibrationFile& f) {
@@ -334,8 +334,8 @@ std::string calibrationFileText(const CalibrationFile& f) {
         {"sensors", sensors},
     };
     writeSiteAndTemperature(j, f);
-    // Any other text that is not UTF-8 (a warning quoting a column name, say) is shown with
-    // U+FFFD rather than thrown on: the file is written either way.
+    writeSession(j, f);
+    // Other text not UTF-8 (a warning quoting a column, say) is written with U+FFFD.
     return j.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
@@ -399,6 +399,7 @@ CalibrationFileResult parseCalibrationFile(std::string_view text, const std::str
             if (const std::string hex = getString(j["log"], "path_bytes"); !hex.empty())
                 if (!fromHex(hex, &f.log_path)) throw Bad("log.path_bytes must be hex digits");
         }
+        readSession(j, f);
         const json& g = field(j, "geometry", "");
         Layout layout = Layout::Cross;
         const std::string layout_text = getString(g, "layout", "cross");

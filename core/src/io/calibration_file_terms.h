@@ -22,4 +22,8 @@ void writeSiteAndTemperature(json& j, const CalibrationFile& f);
 // Both, from the top level and the (already validated) `sensors` array.
 void readSiteAndTemperature(const json& j, const json& sensors, CalibrationFile& f);
 
+// "session": the log's session metadata (calibration_file_session.cpp), when not empty.
+void writeSession(json& j, const CalibrationFile& f);
+void readSession(const json& j, CalibrationFile& f);
+
 }  // namespace tensorcal::calfile

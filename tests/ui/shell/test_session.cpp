@@ -121,9 +121,9 @@ class TestSession : public QObject {
         QCOMPARE(actions->details().instrument, QString("TC-7"));
         QVERIFY(actions->statusButton()->text().contains("Ada Lovelace"));
 
-        // A new window starts from the last details (the next session of the week).
+        // A new window is a new session: it starts empty (test_session_record has more).
         MainWindow next;
-        QCOMPARE(next.sessionActions()->details().operator_name, QString("Ada Lovelace"));
+        QVERIFY(next.sessionActions()->details().empty());
 
         window.session()->replace(fieldLog(12), "Serial /dev/pts/9");
         window.session()->setMetadata(actions->details().metadata());

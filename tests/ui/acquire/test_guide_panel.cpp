@@ -4,6 +4,7 @@
 // refused with its file and line, the rotation is repeated at another temperature, and a
 // one-sensor log gets the one-sensor plan.
 #include <QComboBox>
+#include <QDir>
 #include <QFile>
 #include <QLabel>
 #include <QProgressBar>
@@ -13,8 +14,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include "acquire/acquisition_panel.h"
 #include "acquire/guide_panel.h"
 #include "session/session_store.h"
+#include "shell/main_window.h"
 #include "tensorcal/procedure.h"
 #include "tensorcal/simulation.h"
 #include "ui/calib_test_support.h"
@@ -340,6 +343,30 @@ class TestGuidePanel : public QObject {
                  qPrintable(guide.temperatureText()));
         QVERIFY2(guide.instructionText().contains("All 24 steps recorded"),
                  qPrintable(guide.instructionText()));
+    }
+
+    // Not a check: with TENSORCAL_SCREENSHOT_DIR set, the main window showing the guide on a
+    // log that turns about x, then y, then z in 30 deg holds, at 1024x700 and 1920x1080.
+    void screenshots() {
+        const QString out = qEnvironmentVariable("TENSORCAL_SCREENSHOT_DIR");
+        if (out.isEmpty()) QSKIP("set TENSORCAL_SCREENSHOT_DIR to take screenshots");
+        SimulationOptions o = paperScenario();
+        o.orientations = 36;
+        o.samples_per_orientation = 40;
+        o.noise_nT = 0.3;
+        const Dataset log = simulate(o).log;
+        for (const QSize size : {QSize(1024, 700), QSize(1920, 1080)}) {
+            MainWindow window;
+            window.resize(size);
+            window.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&window));
+            window.session()->replace(log, "xyz-holds.csv");
+            window.showPanel(window.acquisition());
+            window.acquisition()->guide()->refresh();
+            QTest::qWait(300);
+            QVERIFY(window.grab().save(QDir(out).filePath(
+                QString("guide-%1x%2.png").arg(size.width()).arg(size.height()))));
+        }
     }
 
     void customPlanFromAFile() {

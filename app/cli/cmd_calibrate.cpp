@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "tensorcal/advice.h"
 #include "tensorcal/calibration.h"
 #include "tensorcal/calibration_file.h"
 #include "tensorcal/data_preparation.h"
@@ -360,6 +361,10 @@ int run(const CalibrateArgs& a) {
     }
     printSummary(r);
     printSiteTerms(r);
+    // Above the noise floor: the likely cause and the fix the log allows (the GUI's words).
+    if (const auto advice =
+            floorAdvice(r, lr.log.has_attitude, lr.log.has_temp || lr.log.has_sensor_temp))
+        std::cout << "advice: " << renderEnglish(*advice) << "\n";
     CalibrationProvenance info;
     info.log_path = a.log;
     info.log_sha256 = lr.sha256;

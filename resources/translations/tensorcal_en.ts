@@ -598,6 +598,26 @@
         <source>This attitude matches no step of the plan within {tolerance}: it counts as an extra orientation. {next}</source>
         <translation>This attitude matches no step of the plan within {tolerance}: it counts as an extra orientation. {next}</translation>
     </message>
+    <message>
+        <source>above the noise floor: {advice}</source>
+        <translation>above the noise floor: {advice}</translation>
+    </message>
+    <message>
+        <source>the log has attitudes: estimate the site gradient</source>
+        <translation>the log has attitudes: estimate the site gradient</translation>
+    </message>
+    <message>
+        <source>the log has temperatures: add the temperature term</source>
+        <translation>the log has temperatures: add the temperature term</translation>
+    </message>
+    <message>
+        <source>the site terms the log allows are in the fit: look for iron that moved near the array, or hold each attitude longer</source>
+        <translation>the site terms the log allows are in the fit: look for iron that moved near the array, or hold each attitude longer</translation>
+    </message>
+    <message>
+        <source>the log has neither attitudes nor temperatures: log them to estimate the site gradient or the temperature term</source>
+        <translation>the log has neither attitudes nor temperatures: log them to estimate the site gradient or the temperature term</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>
@@ -1306,6 +1326,22 @@
     <message>
         <source>Balance attitudes: none</source>
         <translation>Balance attitudes: none</translation>
+    </message>
+    <message>
+        <source>Calibrated, above the noise floor</source>
+        <translation>Calibrated, above the noise floor</translation>
+    </message>
+    <message>
+        <source>Not identifiable</source>
+        <translation>Not identifiable</translation>
+    </message>
+    <message>
+        <source>Not converged</source>
+        <translation>Not converged</translation>
+    </message>
+    <message>
+        <source>Made worse</source>
+        <translation>Made worse</translation>
     </message>
 </context>
 <context>

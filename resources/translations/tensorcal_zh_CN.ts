@@ -598,6 +598,26 @@
         <source>This attitude matches no step of the plan within {tolerance}: it counts as an extra orientation. {next}</source>
         <translation>该姿态在 {tolerance} 以内不符合计划中的任何一步，记为额外姿态。{next}</translation>
     </message>
+    <message>
+        <source>above the noise floor: {advice}</source>
+        <translation>高于噪声下限：{advice}</translation>
+    </message>
+    <message>
+        <source>the log has attitudes: estimate the site gradient</source>
+        <translation>日志含有姿态：请估计场地梯度</translation>
+    </message>
+    <message>
+        <source>the log has temperatures: add the temperature term</source>
+        <translation>日志含有温度：请加入温度项</translation>
+    </message>
+    <message>
+        <source>the site terms the log allows are in the fit: look for iron that moved near the array, or hold each attitude longer</source>
+        <translation>日志允许的场地项已在拟合中：请检查阵列附近是否有移动过的铁磁物体，或让每个姿态保持更久</translation>
+    </message>
+    <message>
+        <source>the log has neither attitudes nor temperatures: log them to estimate the site gradient or the temperature term</source>
+        <translation>日志既无姿态也无温度：记录它们才能估计场地梯度或温度项</translation>
+    </message>
 </context>
 <context>
     <name>ParamRows</name>
@@ -1336,6 +1356,22 @@
     <message>
         <source>Balance attitudes: none</source>
         <translation>姿态均衡：无</translation>
+    </message>
+    <message>
+        <source>Calibrated, above the noise floor</source>
+        <translation>已校正，但高于噪声下限</translation>
+    </message>
+    <message>
+        <source>Not identifiable</source>
+        <translation>不可辨识</translation>
+    </message>
+    <message>
+        <source>Not converged</source>
+        <translation>未收敛</translation>
+    </message>
+    <message>
+        <source>Made worse</source>
+        <translation>变差</translation>
     </message>
 </context>
 <context>
@@ -2115,6 +2151,14 @@ None: every sample weighs the same. Cells applies to the components objective (d
             <numerusform>%Ln 个样本中没有一个测量了所有传感器：无法校正。</numerusform>
         </translation>
     </message>
+    <message>
+        <source>This result is not calibrated (%1). Export it anyway?</source>
+        <translation>此结果未完成校正（%1）。仍要导出吗？</translation>
+    </message>
+    <message>
+        <source>Export anyway</source>
+        <translation>仍然导出</translation>
+    </message>
 </context>
 <context>
     <name>tensorcal::ui::CompareView</name>
@@ -2277,6 +2321,10 @@ P、Q (nT)</translation>
     <message>
         <source>Site terms as in Calibrate: %1; the invariant-objective cases ran without them (see the Site column).</source>
         <translation>场地项同“校正”：%1；不变量目标函数的情形不含场地项运行（见“场地”列）。</translation>
+    </message>
+    <message>
+        <source>Time</source>
+        <translation>时间</translation>
     </message>
 </context>
 <context>

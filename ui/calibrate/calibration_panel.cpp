@@ -454,6 +454,10 @@ void CalibrationPanel::onFinished(std::shared_ptr<const CalibrationResult> resul
 
 void CalibrationPanel::onCalibrationChanged() {
     auto result = session_->calibration();
+    if (result) {  // the advice above the noise floor names what this log allows
+        const Dataset log = session_->snapshot();
+        results_->setLogTerms(log.has_attitude, log.has_temp || log.has_sensor_temp);
+    }
     results_->setResult(result);
     params_->setResult(result.get());
     if (result && result->status.code != StatusCode::BadInput &&

@@ -56,6 +56,8 @@ class CalibrationPanel : public QWidget {
     Status exportCorrectedLog(const QString& path);
     Status exportReport(const QString& path);
     Status exportPlot(const QString& path);  // the C_T plot; format from the suffix
+    // The menu's export (ExportKind): a result that is not calibrated asks first.
+    void exportWithDialog(int kind);
 
     CalibSettingsWidget* settings() const { return settings_; }
     ResultsView* results() const { return results_; }
@@ -89,7 +91,7 @@ class CalibrationPanel : public QWidget {
                      bool error);  // re-rendered on a language change
     void setStage(std::function<QString()> text);
     void retranslateUi();
-    void exportWithDialog(int kind);
+    bool confirmExportOfUncalibrated(int kind);
     void loadCalibrationWithDialog();
     std::shared_ptr<const CalibrationResult> exportableResult(QString* why) const;
 

@@ -10,6 +10,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QMenu>
+#include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScrollArea>
@@ -105,7 +106,24 @@ Status CalibrationPanel::exportPlot(const QString& path) {
     return ui::exportPlot(results_->invariantPlot(), path);
 }
 
+// A result that is not calibrated is exported only when the operator says so: the file would
+// carry a correction no one should apply.
+bool CalibrationPanel::confirmExportOfUncalibrated(int kind) {
+    const auto result = session_->calibration();
+    if (kind != kJson && kind != kCsv) return true;  // a report or plot says what it is
+    if (!result || result->outcome == CalibrationOutcome::Calibrated) return true;
+    QMessageBox box(QMessageBox::Warning, tr("Export"),
+                    tr("This result is not calibrated (%1). Export it anyway?")
+                        .arg(outcomeTitle(outcomeOf(*result))),
+                    QMessageBox::Yes | QMessageBox::No, this);
+    box.setObjectName("exportUncalibratedBox");
+    box.setDefaultButton(QMessageBox::No);
+    box.button(QMessageBox::Yes)->setText(tr("Export anyway"));
+    return box.exec() == QMessageBox::Yes;
+}
+
 void CalibrationPanel::exportWithDialog(int kind) {
+    if (!confirmExportOfUncalibrated(kind)) return;
     QSettings s;
     const QString dir = s.value("folders/export", QDir::homePath()).toString();
     static const char* names[] = {"calibration.json", "corrected.csv", "calibration-report.pdf",

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "calibrate/verdict_text.h"
+#include "tensorcal/advice.h"
 #include "text/message_text.h"
 #include "text/retranslate.h"
 
@@ -68,6 +69,19 @@ QString outcomeTitle(Outcome o) {
     return {};
 }
 
+QString outcomeShortTitle(Outcome o) {
+    switch (o) {
+        case Outcome::NotIdentifiable:
+            return QCoreApplication::translate("Results", "Not identifiable");
+        case Outcome::NotConverged:
+            return QCoreApplication::translate("Results", "Not converged");
+        case Outcome::MadeWorse:
+            return QCoreApplication::translate("Results", "Made worse");
+        default:
+            return outcomeTitle(o);  // already short
+    }
+}
+
 QString outcomeColour(Outcome o) {
     switch (o) {
         case Outcome::Success:
@@ -77,6 +91,21 @@ QString outcomeColour(Outcome o) {
         default:
             return QStringLiteral("#b3261e");
     }
+}
+
+QString resultTitle(const CalibrationResult& r) {
+    return aboveNoiseFloor(r)
+               ? QCoreApplication::translate("Results", "Calibrated, above the noise floor")
+               : outcomeTitle(outcomeOf(r));
+}
+
+QString resultColour(const CalibrationResult& r) {
+    return aboveNoiseFloor(r) ? QStringLiteral("#9a5b00") : outcomeColour(outcomeOf(r));
+}
+
+QString floorAdviceText(const CalibrationResult& r, bool attitudes, bool temperatures) {
+    const std::optional<Message> advice = floorAdvice(r, attitudes, temperatures);
+    return advice ? messageText(*advice) : QString();
 }
 
 QString verdictText(const CalibrationResult& r) {

@@ -13,9 +13,17 @@ namespace tensorcal::ui {
 enum class Outcome { Success, NotIdentifiable, NotConverged, MadeWorse, Cancelled, Failed };
 
 Outcome outcomeOf(const CalibrationResult& result);
-QString outcomeTitle(Outcome outcome);                 // "Calibrated", "Not identifiable", ...
-QString outcomeColour(Outcome outcome);                // CSS colour for the banner
+QString outcomeTitle(Outcome outcome);       // "Calibrated", "Not identifiable", ...
+QString outcomeColour(Outcome outcome);      // CSS colour for the banner
+QString outcomeShortTitle(Outcome outcome);  // a table cell's: "Not converged", "Made worse"
 QString verdictText(const CalibrationResult& result);  // the verdict sentence(s), translated
+// The banner's title and colour: calibrated above the noise floor (aboveNoiseFloor, advice.h)
+// is amber, "Calibrated, above the noise floor"; green only at the floor (or floor unknown).
+QString resultTitle(const CalibrationResult& result);
+QString resultColour(const CalibrationResult& result);
+// What to do about a fit above its floor, from what the log has; empty otherwise.
+QString floorAdviceText(const CalibrationResult& result, bool log_has_attitudes,
+                        bool log_has_temperatures);
 QStringList warningLines(const CalibrationResult& result);
 
 // "max 2.31e+03  RMS 1.78e+03  p95 ..." with the unit.

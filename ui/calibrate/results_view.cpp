@@ -136,6 +136,15 @@ void ResultsView::setInvariant(InvariantKind kind) {
     kind_->setCurrentIndex(kind_->findData(int(kind)));
 }
 
+void ResultsView::setLogTerms(bool attitudes, bool temperatures) {
+    log_attitudes_ = attitudes;
+    log_temperatures_ = temperatures;
+}
+
+QString ResultsView::bannerText() const {
+    return banner_->text();
+}
+
 void ResultsView::setResult(std::shared_ptr<const CalibrationResult> result) {
     result_ = std::move(result);
     refresh();
@@ -159,12 +168,15 @@ void ResultsView::refresh() {
         return;
     }
     const CalibrationResult& r = *result_;
-    const Outcome outcome = outcomeOf(r);
-    banner_->setText(
-        QString("<b>%1</b><br>%2")
-            .arg(outcomeTitle(outcome).toHtmlEscaped(), verdictText(r).toHtmlEscaped()));
-    banner_->setStyleSheet(QString("QLabel { padding: 8px; color: white; background: %1; }")
-                               .arg(outcomeColour(outcome)));
+    // Green only at the noise floor: above it amber, with the fix the log allows.
+    QString text = QString("<b>%1</b><br>%2")
+                       .arg(resultTitle(r).toHtmlEscaped(), verdictText(r).toHtmlEscaped());
+    if (const QString advice = floorAdviceText(r, log_attitudes_, log_temperatures_);
+        !advice.isEmpty())
+        text += QStringLiteral("<br><b>%1</b>").arg(advice.toHtmlEscaped());
+    banner_->setText(text);
+    banner_->setStyleSheet(
+        QString("QLabel { padding: 8px; color: white; background: %1; }").arg(resultColour(r)));
 
     offerAvailable(kind_, !r.before.empty(), hasFieldSeries(r));
     // The scalar model has no tensor: its plots and table are the total field error.

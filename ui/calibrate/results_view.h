@@ -22,6 +22,10 @@ class ResultsView : public QWidget {
   public:
     explicit ResultsView(QWidget* parent = nullptr);
     void setResult(std::shared_ptr<const CalibrationResult> result);
+    // What the result's log has: the advice for a fit above its noise floor names the fix
+    // these allow (the site gradient, the temperature term).
+    void setLogTerms(bool attitudes, bool temperatures);
+    QString bannerText() const;
 
     InvariantPlot* invariantPlot() const { return invariant_plot_; }
     HistogramPlot* histogramPlot() const { return histogram_; }
@@ -38,6 +42,7 @@ class ResultsView : public QWidget {
     void retranslateUi();
 
     std::shared_ptr<const CalibrationResult> result_;
+    bool log_attitudes_ = false, log_temperatures_ = false;
     QLabel* banner_ = nullptr;
     QComboBox* kind_ = nullptr;
     QLabel* kind_label_ = nullptr;

@@ -165,7 +165,12 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
         header.push_back({QCoreApplication::translate("Report", "Fit"), fitDescription(r)});
         L.keyValues(header);
         const Outcome outcome = outcomeOf(r);
-        L.banner(outcomeTitle(outcome), verdictText(r), QColor(outcomeColour(outcome)));
+        QString verdict = verdictText(r);
+        if (const QString advice =
+                floorAdviceText(r, in.log.has_attitude, in.log.has_temp || in.log.has_sensor_temp);
+            !advice.isEmpty())
+            verdict += ' ' + advice;
+        L.banner(resultTitle(r), verdict, QColor(resultColour(r)));
 
         L.heading(QCoreApplication::translate("Report", "Procedure"));
         if (!tensor) {

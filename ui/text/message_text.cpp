@@ -333,6 +333,20 @@ const Entry kTable[] = {
      QT_TRANSLATE_NOOP("Messages",
                        "held-out {quantity} RMS {held_out} {unit}: {ratio} times the noise floor "
                        "({floor} {unit} from the estimated sensor noise): model error remains")},
+    {MessageCode::CalAdviceAboveFloor,
+     QT_TRANSLATE_NOOP("Messages", "above the noise floor: {advice}")},
+    {MessageCode::CalAdviceSiteGradient,
+     QT_TRANSLATE_NOOP("Messages", "the log has attitudes: estimate the site gradient")},
+    {MessageCode::CalAdviceTemperature,
+     QT_TRANSLATE_NOOP("Messages", "the log has temperatures: add the temperature term")},
+    {MessageCode::CalAdviceTermsInFit,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the site terms the log allows are in the fit: look for iron that moved "
+                       "near the array, or hold each attitude longer")},
+    {MessageCode::CalAdviceNoSiteTerms,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the log has neither attitudes nor temperatures: log them to estimate "
+                       "the site gradient or the temperature term")},
     {MessageCode::CalNoiseFloorUnknown,
      QT_TRANSLATE_NOOP("Messages",
                        "held-out {quantity} RMS {held_out} {unit}: the noise floor is unknown "

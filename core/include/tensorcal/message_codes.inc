@@ -125,6 +125,20 @@ TENSORCAL_MESSAGE(CalNoiseFloor, "cal_noise_floor", Severity::Info,
 TENSORCAL_MESSAGE(CalAboveNoiseFloor, "cal_above_noise_floor", Severity::Warning,
                   "held-out {quantity} RMS {held_out} {unit}: {ratio} times the noise floor "
                   "({floor} {unit} from the estimated sensor noise): model error remains")
+// A calibrated fit above its noise floor: the likely cause and the fix the log allows
+// (advice.h); {advice} holds one or two of the clauses after it.
+TENSORCAL_MESSAGE(CalAdviceAboveFloor, "cal_advice_above_floor", Severity::Warning,
+                  "above the noise floor: {advice}")
+TENSORCAL_MESSAGE(CalAdviceSiteGradient, "cal_advice_site_gradient", Severity::Info,
+                  "the log has attitudes: estimate the site gradient")
+TENSORCAL_MESSAGE(CalAdviceTemperature, "cal_advice_temperature", Severity::Info,
+                  "the log has temperatures: add the temperature term")
+TENSORCAL_MESSAGE(CalAdviceTermsInFit, "cal_advice_terms_in_fit", Severity::Info,
+                  "the site terms the log allows are in the fit: look for iron that moved near "
+                  "the array, or hold each attitude longer")
+TENSORCAL_MESSAGE(CalAdviceNoSiteTerms, "cal_advice_no_site_terms", Severity::Info,
+                  "the log has neither attitudes nor temperatures: log them to estimate the site "
+                  "gradient or the temperature term")
 TENSORCAL_MESSAGE(CalNoiseFloorUnknown, "cal_noise_floor_unknown", Severity::Info,
                   "held-out {quantity} RMS {held_out} {unit}: the noise floor is unknown "
                   "(consecutive samples do not resolve the sensor noise: the attitude changes "

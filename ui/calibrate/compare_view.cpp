@@ -181,7 +181,7 @@ void CompareView::retranslateUi() {
     // Short headers; what each column holds, its tooltip says.
     table_->setHorizontalHeaderLabels({tr("Case"), tr("Pipeline"), tr("Outcome"),
                                        tr("C_T max,\nRMS (nT/m)"), tr("Largest sd\nP, Q (nT)"),
-                                       tr("ms"), tr("Site")});
+                                       tr("Time"), tr("Site")});
     table_->horizontalHeaderItem(kCase)->setToolTip(
         tr("What the case runs; the cost it reached is in each row's tooltip."));
     table_->horizontalHeaderItem(kPipeline)->setToolTip(
@@ -407,12 +407,10 @@ void CompareView::addRow(const CompareCase& c, const CalibrationResult& r) {
             name = name.left(at + 1).trimmed() + '\n' + name.mid(at + colon.size()).trimmed();
     const QString how = residual == "-" ? objectiveName(r) : objectiveName(r) + ",\n" + residual;
     const QStringList cells = {
-        name, pipelineName(r.pipeline_used) + '\n' + how,
-        outcomeTitle(outcomeOf(r)).section(QRegularExpression(QStringLiteral("[:\uff1a]")), 0, 0),
+        name, pipelineName(r.pipeline_used) + '\n' + how, outcomeShortTitle(outcomeOf(r)),
         usable ? num(r.ct_after.max) + '\n' + num(r.ct_after.rms) : "-", sd(sd_p) + '\n' + sd(sd_q),
-        // ms to 3 digits: the closed form takes well under 10 ms.
-        QString::number(r.wall_seconds * 1e3, 'g', 3),
-        siteTermsText(c.site, data_.attitude_used, true)};
+        // As people read a duration: "37 ms", "2.35 s" (not "2.35e+03 ms").
+        durationText(r.wall_seconds), siteTermsText(c.site, data_.attitude_used, true)};
     for (int k = 0; k < cells.size(); ++k) {
         auto* item = new QTableWidgetItem(cells[k]);
         if (k == kCt || k == kSd || k == kTime)

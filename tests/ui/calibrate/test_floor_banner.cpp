@@ -18,6 +18,8 @@
 #include "calibrate/results_view.h"
 #include "report/report_writer.h"
 #include "session/session_store.h"
+#include "shell/main_window.h"
+#include "tensorcal/simulation.h"
 #include "ui/calib_test_support.h"
 
 using namespace tensorcal;
@@ -114,6 +116,28 @@ class TestFloorBanner : public QObject {
         const QString t = toolOutput("pdftotext", {pdf, "-"}).simplified();
         QVERIFY2(t.contains("Calibrated, above the noise floor"), qPrintable(t.left(800)));
         QVERIFY(t.contains("the log has attitudes: estimate the site gradient"));
+    }
+
+    // Not a check: with TENSORCAL_SCREENSHOT_DIR set, the Calibrate tab with an amber banner
+    // at 1024x700 and 1920x1080.
+    void screenshots() {
+        const QString out = qEnvironmentVariable("TENSORCAL_SCREENSHOT_DIR");
+        if (out.isEmpty()) QSKIP("set TENSORCAL_SCREENSHOT_DIR to take screenshots");
+        SimulationOptions o = paperScenario();
+        o.log_attitude = true;
+        const Dataset log = simulate(o).log;
+        for (const QSize size : {QSize(1024, 700), QSize(1920, 1080)}) {
+            MainWindow window;
+            window.resize(size);
+            window.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&window));
+            window.session()->replace(log, "site.csv");
+            window.showPanel(window.calibration());
+            window.session()->setCalibration(result(2.0));
+            QTest::qWait(300);
+            QVERIFY(window.grab().save(QDir(out).filePath(
+                QString("amber-%1x%2.png").arg(size.width()).arg(size.height()))));
+        }
     }
 
     void exportingAnUncalibratedResultAsks() {

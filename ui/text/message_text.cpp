@@ -244,6 +244,14 @@ const Entry kTable[] = {
     {MessageCode::GuideAllRecorded,
      QT_TRANSLATE_NOOP("Messages",
                        "{n|The one step|All {n} steps} recorded: open the Calibrate tab.")},
+    {MessageCode::GuideAllRecordedNotEnough,
+     QT_TRANSLATE_NOOP("Messages",
+                       "{n|The one step|All {n} steps} recorded, but the data are not enough "
+                       "yet: see the box below.")},
+    {MessageCode::GuideOffPlan,
+     QT_TRANSLATE_NOOP("Messages",
+                       "This attitude matches no step of the plan within {tolerance}: it counts "
+                       "as an extra orientation. {next}")},
     {MessageCode::GuideRotationRepeat,
      QT_TRANSLATE_NOOP("Messages", "Rotation {rotation}, at another temperature: {next}")},
     {MessageCode::GuideTempSpan,
@@ -275,8 +283,14 @@ const Entry kTable[] = {
      QT_TRANSLATE_NOOP("Messages", "coverage {coverage} % of the {min} % needed")},
     {MessageCode::PlanBadLine, QT_TRANSLATE_NOOP("Messages", "{file}, line {line}: {reason}")},
     {MessageCode::PlanUnknownKeyword,
-     QT_TRANSLATE_NOOP("Messages",
-                       "unknown keyword '{word}' (a line is hold_s, move_s, two_pass or step)")},
+     QT_TRANSLATE_NOOP(
+         "Messages",
+         "unknown keyword '{word}' (a line is hold_s, move_s, two_pass, tolerance_deg or "
+         "step)")},
+    {MessageCode::PlanBadTolerance,
+     QT_TRANSLATE_NOOP(
+         "Messages",
+         "tolerance_deg needs one angle in degrees above 0 and at most 45, got '{text}'")},
     {MessageCode::PlanBadSeconds,
      QT_TRANSLATE_NOOP(
          "Messages",
@@ -326,6 +340,20 @@ const Entry kTable[] = {
      QT_TRANSLATE_NOOP("Messages",
                        "held-out {quantity} RMS {held_out} {unit}: {ratio} times the noise floor "
                        "({floor} {unit} from the estimated sensor noise): model error remains")},
+    {MessageCode::CalAdviceAboveFloor,
+     QT_TRANSLATE_NOOP("Messages", "above the noise floor: {advice}")},
+    {MessageCode::CalAdviceSiteGradient,
+     QT_TRANSLATE_NOOP("Messages", "the log has attitudes: estimate the site gradient")},
+    {MessageCode::CalAdviceTemperature,
+     QT_TRANSLATE_NOOP("Messages", "the log has temperatures: add the temperature term")},
+    {MessageCode::CalAdviceTermsInFit,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the site terms the log allows are in the fit: look for iron that moved "
+                       "near the array, or hold each attitude longer")},
+    {MessageCode::CalAdviceNoSiteTerms,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the log has neither attitudes nor temperatures: log them to estimate "
+                       "the site gradient or the temperature term")},
     {MessageCode::CalNoiseFloorUnknown,
      QT_TRANSLATE_NOOP("Messages",
                        "held-out {quantity} RMS {held_out} {unit}: the noise floor is unknown "

@@ -125,6 +125,20 @@ TENSORCAL_MESSAGE(CalNoiseFloor, "cal_noise_floor", Severity::Info,
 TENSORCAL_MESSAGE(CalAboveNoiseFloor, "cal_above_noise_floor", Severity::Warning,
                   "held-out {quantity} RMS {held_out} {unit}: {ratio} times the noise floor "
                   "({floor} {unit} from the estimated sensor noise): model error remains")
+// A calibrated fit above its noise floor: the likely cause and the fix the log allows
+// (advice.h); {advice} holds one or two of the clauses after it.
+TENSORCAL_MESSAGE(CalAdviceAboveFloor, "cal_advice_above_floor", Severity::Warning,
+                  "above the noise floor: {advice}")
+TENSORCAL_MESSAGE(CalAdviceSiteGradient, "cal_advice_site_gradient", Severity::Info,
+                  "the log has attitudes: estimate the site gradient")
+TENSORCAL_MESSAGE(CalAdviceTemperature, "cal_advice_temperature", Severity::Info,
+                  "the log has temperatures: add the temperature term")
+TENSORCAL_MESSAGE(CalAdviceTermsInFit, "cal_advice_terms_in_fit", Severity::Info,
+                  "the site terms the log allows are in the fit: look for iron that moved near "
+                  "the array, or hold each attitude longer")
+TENSORCAL_MESSAGE(CalAdviceNoSiteTerms, "cal_advice_no_site_terms", Severity::Info,
+                  "the log has neither attitudes nor temperatures: log them to estimate the site "
+                  "gradient or the temperature term")
 TENSORCAL_MESSAGE(CalNoiseFloorUnknown, "cal_noise_floor_unknown", Severity::Info,
                   "held-out {quantity} RMS {held_out} {unit}: the noise floor is unknown "
                   "(consecutive samples do not resolve the sensor noise: the attitude changes "
@@ -225,6 +239,14 @@ TENSORCAL_MESSAGE(GuideHoldStill, "guide_hold_still", Severity::Info,
                   "Hold still: {held} of {hold} s. {next}")
 TENSORCAL_MESSAGE(GuideAllRecorded, "guide_all_recorded", Severity::Info,
                   "{n|The one step|All {n} steps} recorded: open the Calibrate tab.")
+// Every step matched, yet the verdict still misses something: the verdict box says what.
+TENSORCAL_MESSAGE(GuideAllRecordedNotEnough, "guide_all_recorded_not_enough", Severity::Warning,
+                  "{n|The one step|All {n} steps} recorded, but the data are not enough yet: "
+                  "see the box below.")
+// A hold whose attitude is none of the plan's steps (within {tolerance}).
+TENSORCAL_MESSAGE(GuideOffPlan, "guide_off_plan", Severity::Warning,
+                  "This attitude matches no step of the plan within {tolerance}: it counts as an "
+                  "extra orientation. {next}")
 // A second rotation at another temperature; {next} holds the instruction.
 TENSORCAL_MESSAGE(GuideRotationRepeat, "guide_rotation_repeat", Severity::Info,
                   "Rotation {rotation}, at another temperature: {next}")
@@ -256,7 +278,9 @@ TENSORCAL_MESSAGE(GuideCoverageNeeded, "guide_coverage_needed", Severity::Warnin
 TENSORCAL_MESSAGE(PlanBadLine, "plan_bad_line", Severity::Error,
                   "{file}, line {line}: {reason}")
 TENSORCAL_MESSAGE(PlanUnknownKeyword, "plan_unknown_keyword", Severity::Error,
-                  "unknown keyword '{word}' (a line is hold_s, move_s, two_pass or step)")
+                  "unknown keyword '{word}' (a line is hold_s, move_s, two_pass, tolerance_deg or step)")
+TENSORCAL_MESSAGE(PlanBadTolerance, "plan_bad_tolerance", Severity::Error,
+                  "tolerance_deg needs one angle in degrees above 0 and at most 45, got '{text}'")
 TENSORCAL_MESSAGE(PlanBadSeconds, "plan_bad_seconds", Severity::Error,
                   "{key} needs one number of seconds (hold_s above 0, move_s 0 or more), got '{text}'")
 TENSORCAL_MESSAGE(PlanBadYesNo, "plan_bad_yes_no", Severity::Error,

@@ -4,16 +4,20 @@
 // refused with its file and line, the rotation is repeated at another temperature, and a
 // one-sensor log gets the one-sensor plan.
 #include <QComboBox>
+#include <QDir>
 #include <QFile>
 #include <QLabel>
+#include <QProgressBar>
 #include <QPushButton>
 #include <QTemporaryDir>
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
 
+#include "acquire/acquisition_panel.h"
 #include "acquire/guide_panel.h"
 #include "session/session_store.h"
+#include "shell/main_window.h"
 #include "tensorcal/procedure.h"
 #include "tensorcal/simulation.h"
 #include "ui/calib_test_support.h"
@@ -40,7 +44,8 @@ QString labelText(const GuidePanel& guide, const char* contains) {
     return {};
 }
 
-// Streams the simulated operator through the store at rate_Hz, as the Acquire tab does.
+// Streams the simulated operator through the store at rate_Hz, as the Acquire tab does; the
+// operator turns the table through `plan` (the guide may follow another).
 void follow(SessionStore& store, GuidePanel& guide, const ProcedurePlan& plan, double rate_Hz) {
     SimulationOptions o = paperScenario();
     o.noise_nT = 0.3;
@@ -237,6 +242,58 @@ class TestGuidePanel : public QObject {
                  qPrintable(guide.instructionText()));
     }
 
+    // An operator who only turns about x (holds every 30 deg of a full turn) while the guide
+    // shows the default plan: only the plan's x tilts at heading 0 are those attitudes, so
+    // only steps 1, 13, 25 and 37 are ticked, the bar says 4 of 72, the eight other holds
+    // are extra orientations, and nothing says all steps were recorded.
+    void turnsAboutXOnlyTickOnlyTheXSteps() {
+        SessionStore store;
+        GuidePanel guide(&store);
+        guide.resize(420, 700);
+        guide.show();
+        ProcedurePlan x_only;
+        for (int k = 0; k < 12; ++k) x_only.steps.push_back({0, 30.0 * k, 0.0});
+        follow(store, guide, x_only, 50.0);
+        const QStringList steps = guide.stepTexts();
+        QCOMPARE(steps.size(), 72);
+        QList<int> ticked;
+        for (int k = 0; k < steps.size(); ++k)
+            if (steps[k].startsWith(QStringLiteral("\u2713"))) ticked << k;
+        QCOMPARE(ticked, (QList<int>{0, 12, 24, 36}));
+        auto* bar = guide.findChild<QProgressBar*>();
+        QVERIFY(bar);
+        QCOMPARE(bar->value(), 4);
+        QCOMPARE(bar->maximum(), 72);
+        QVERIFY2(labelText(guide, "matching no step").contains("matching no step of the plan: 8."),
+                 qPrintable(labelText(guide, "held still")));
+        QVERIFY(!guide.state().finished);
+        QVERIFY2(!guide.instructionText().contains("recorded"),
+                 qPrintable(guide.instructionText()));
+        QVERIFY(!guide.assessment().enough);
+        QVERIFY2(guide.verdictText().startsWith("Not enough data"),
+                 qPrintable(guide.verdictText()));
+        QVERIFY2(guide.planText().contains(QStringLiteral("within 3\u00b0")),
+                 qPrintable(guide.planText()));
+    }
+
+    // Every step matched yet the verdict not enough (a coverage minimum the plan cannot
+    // reach): the instruction does not send the operator to Calibrate.
+    void allStepsButNotEnoughSaysSo() {
+        SessionStore store;
+        GuidePanel guide(&store);
+        ProcedurePlan plan;
+        for (int k = 0; k < 6; ++k) plan.steps.push_back({0, 0.0, 60.0 * k});
+        plan.hold_s = 0.5;
+        plan.move_s = 0.5;
+        guide.setPlan(plan);
+        follow(store, guide, plan, 20.0);
+        QVERIFY(guide.state().finished);
+        QVERIFY(!guide.assessment().enough);  // one tilt: 6 orientations, under the 12 needed
+        QVERIFY2(guide.instructionText().contains("recorded, but the data are not enough yet"),
+                 qPrintable(guide.instructionText()));
+        QVERIFY(!guide.instructionText().contains("open the Calibrate tab"));
+    }
+
     // After the first rotation the guide offers a second at another temperature,
     // says the span is too small for the temperature term, and once the operator repeats the
     // plan at 30 degC counts its steps afresh and says the 10 degC span is enough.
@@ -288,13 +345,37 @@ class TestGuidePanel : public QObject {
                  qPrintable(guide.instructionText()));
     }
 
+    // Not a check: with TENSORCAL_SCREENSHOT_DIR set, the main window showing the guide on a
+    // log that turns about x, then y, then z in 30 deg holds, at 1024x700 and 1920x1080.
+    void screenshots() {
+        const QString out = qEnvironmentVariable("TENSORCAL_SCREENSHOT_DIR");
+        if (out.isEmpty()) QSKIP("set TENSORCAL_SCREENSHOT_DIR to take screenshots");
+        SimulationOptions o = paperScenario();
+        o.orientations = 36;
+        o.samples_per_orientation = 40;
+        o.noise_nT = 0.3;
+        const Dataset log = simulate(o).log;
+        for (const QSize size : {QSize(1024, 700), QSize(1920, 1080)}) {
+            MainWindow window;
+            window.resize(size);
+            window.show();
+            QVERIFY(QTest::qWaitForWindowExposed(&window));
+            window.session()->replace(log, "xyz-holds.csv");
+            window.showPanel(window.acquisition());
+            window.acquisition()->guide()->refresh();
+            QTest::qWait(300);
+            QVERIFY(window.grab().save(QDir(out).filePath(
+                QString("guide-%1x%2.png").arg(size.width()).arg(size.height()))));
+        }
+    }
+
     void customPlanFromAFile() {
         QTemporaryDir dir;
         const QString path = dir.filePath("three.plan");
         QFile f(path);
         QVERIFY(f.open(QIODevice::WriteOnly));
         f.write(
-            "# three tilts, four headings\nhold_s 0.5\nmove_s 0.5\n"
+            "# three tilts, four headings\nhold_s 0.5\nmove_s 0.5\ntolerance_deg 4\n"
             "step x 0 0\nstep x 0 90\nstep x 0 180\nstep x 0 270\n"
             "step x 60 0\nstep x 60 90\nstep x 60 180\nstep x 60 270\n"
             "step y 45 0\nstep y 45 90\nstep y 45 180\nstep y 45 270\n");
@@ -306,7 +387,9 @@ class TestGuidePanel : public QObject {
                  qPrintable(guide.planText()));
         QString error;
         QVERIFY2(guide.loadPlan(path, &error), qPrintable(error));
-        QCOMPARE(guide.planText(), QString("Plan: three.plan, 12 steps."));
+        QCOMPARE(guide.planText(),
+                 QString("Plan: three.plan, 12 steps. A hold records a step within 4\u00b0 of "
+                         "its attitude."));
         const QStringList steps = guide.stepTexts();
         QCOMPARE(steps.size(), 12);
         QCOMPARE(steps[9],
@@ -326,7 +409,9 @@ class TestGuidePanel : public QObject {
         QVERIFY2(error.startsWith(bad + ", line 2: a step is 'step x|y TILT HEADING'"),
                  qPrintable(error));
         QCOMPARE(guide.plan().steps.size(), std::size_t(12));
-        QCOMPARE(guide.planText(), QString("Plan: three.plan, 12 steps."));
+        QCOMPARE(guide.planText(),
+                 QString("Plan: three.plan, 12 steps. A hold records a step within 4\u00b0 of "
+                         "its attitude."));
         // Back to the built-in plan.
         guide.findChild<QPushButton*>("guideDefaultPlan")->click();
         QCOMPARE(guide.stepTexts().size(), 72);

@@ -471,6 +471,14 @@
         <translation>{file}: this calibration made C_T worse (RMS {before} -&gt; {after} nT/m)</translation>
     </message>
     <message>
+        <source>{file}: the calibration's outcome is {outcome}, not calibrated: do not use it; the export says so</source>
+        <translation>{file}: the calibration's outcome is {outcome}, not calibrated: do not use it; the export says so</translation>
+    </message>
+    <message>
+        <source>the array moves in the {data} data: sensor 1's field direction turns by up to {angle} deg between samples {first} and {last}, where the noise explains {limit} deg; locating needs the array and the target still: use a static stretch (mark the target and background while the array is still)</source>
+        <translation>the array moves in the {data} data: sensor 1's field direction turns by up to {angle} deg between samples {first} and {last}, where the noise explains {limit} deg; locating needs the array and the target still: use a static stretch (mark the target and background while the array is still)</translation>
+    </message>
+    <message>
         <source>no row of {file} has every sensor measured: the tensor and C_T columns are all dummies (*)</source>
         <translation>no row of {file} has every sensor measured: the tensor and C_T columns are all dummies (*)</translation>
     </message>

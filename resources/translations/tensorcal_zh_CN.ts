@@ -471,6 +471,14 @@
         <translation>{file}：此校准使 C_T 变差（均方根 {before} -&gt; {after} nT/m）</translation>
     </message>
     <message>
+        <source>{file}: the calibration's outcome is {outcome}, not calibrated: do not use it; the export says so</source>
+        <translation>{file}：此校准的结果为 {outcome}，不是已校准：请勿使用；导出文件中已注明</translation>
+    </message>
+    <message>
+        <source>the array moves in the {data} data: sensor 1's field direction turns by up to {angle} deg between samples {first} and {last}, where the noise explains {limit} deg; locating needs the array and the target still: use a static stretch (mark the target and background while the array is still)</source>
+        <translation>阵列在 {data} 数据中移动：传感器 1 的磁场方向在样本 {first} 到 {last} 之间最多转动 {angle} 度，而噪声只能解释 {limit} 度；定位需要阵列和目标保持静止：请使用静止的片段（在阵列静止时标记目标和背景）</translation>
+    </message>
+    <message>
         <source>no row of {file} has every sensor measured: the tensor and C_T columns are all dummies (*)</source>
         <translation>{file} 中没有任何一行测到全部传感器：张量和 C_T 列全部为空值（*）</translation>
     </message>

@@ -100,10 +100,21 @@ CalibrationFile sampleCalibration() {
 std::vector<std::string> cNumbers(const std::string& header, const std::string& name) {
     const std::size_t at = header.find(name + "[");
     const std::size_t begin = header.find('{', at), end = header.find("};", at);
-    std::string body = header.substr(begin, end - begin);
-    // Drop comments, then split on everything that cannot be part of a number literal.
-    for (std::size_t c = body.find("/*"); c != std::string::npos; c = body.find("/*", c))
-        body.replace(c, body.find("*/", c) + 2 - c, " ");
+    const std::string raw = header.substr(begin, end - begin);
+    // Drop comments (an unterminated one runs to the end), then split on everything that
+    // cannot be part of a number literal. Copied, not replace()d in place: GCC 12's
+    // -Wrestrict misfires on string::replace here.
+    std::string body;
+    for (std::size_t i = 0; i < raw.size();) {
+        if (raw.compare(i, 2, "/*") != 0) {
+            body += raw[i++];
+            continue;
+        }
+        body += ' ';
+        const std::size_t close = raw.find("*/", i + 2);
+        if (close == std::string::npos) break;
+        i = close + 2;
+    }
     std::vector<std::string> out;
     std::string token;
     for (const char ch : body + " ") {

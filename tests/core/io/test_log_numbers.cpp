@@ -22,17 +22,33 @@ using namespace tensorcal;
 
 namespace {
 
-// Returns "" when both agree, else what differs.
-std::string compare(const std::string& text) {
+// Cells seen, cells numberCell() must take (from_chars reads them whole to a finite non-zero
+// double: the slow path is only for bad text, zeros and out-of-range values), and cells it took.
+struct Tally {
+    long cells = 0, must = 0, taken = 0;
+};
+
+// Returns "" when both agree, else what differs. A cell declined that had to be taken is a
+// difference: "" for every decline would pass even with a fast path that took nothing.
+std::string compare(const std::string& text, Tally* tally = nullptr) {
     double b = 12345.0;
     const char* first = text.data();
     const char* last = text.data() + text.size();
     const auto y = std::from_chars(first, last, b);
+    const bool one_cell = text.find(',') == std::string::npos;  // "1,5" is two cells in a row
+    const bool must =
+        one_cell && y.ec == std::errc() && y.ptr == last && std::isfinite(b) && b != 0.0;
     // In a row: numberCell() either declines or stops at the comma with from_chars' bits.
     const std::string row = text + ",7";
     double c = 0.0;
     const char* stop = numbers::numberCell(row.data(), row.data() + row.size(), c);
-    if (stop && text.find(',') == std::string::npos) {  // "1,5" is two cells in a row
+    if (tally) {
+        ++tally->cells;
+        tally->must += must;
+        tally->taken += stop != nullptr && one_cell;
+    }
+    if (!stop && must) return text + ": declined a cell from_chars reads";
+    if (stop && one_cell) {
         if (stop != row.data() + text.size()) return text + ": cell end differs";
         if (y.ec != std::errc() || y.ptr != last) return text + ": accepted a bad cell";
         if (std::bit_cast<std::uint64_t>(c) != std::bit_cast<std::uint64_t>(b))
@@ -98,7 +114,13 @@ TEST(LogNumbers, HandPickedForms) {
         "9007199254740993e-3",
         "18014398509481985e-4",
         "4503599627370497.5"};
-    for (const char* c : cases) EXPECT_EQ(compare(c), "");
+    Tally t;
+    for (const char* c : cases) EXPECT_EQ(compare(c, &t), "");
+    // 35 of these are numbers from_chars reads whole to a finite non-zero double (all but
+    // the four zeros, 1e309, 1e-400, "1.5e", "1.5e+", ".", "-", "", "12.34.56", "1,5",
+    // the four nan/inf forms and 0x1p3): each one must be taken.
+    EXPECT_EQ(t.taken, t.must);
+    EXPECT_EQ(t.must, 35);
 }
 
 TEST(LogNumbers, RandomDoublesInEveryFormat) {
@@ -106,6 +128,7 @@ TEST(LogNumbers, RandomDoublesInEveryFormat) {
     std::uniform_real_distribution<double> u(-1.0, 1.0);
     std::uniform_int_distribution<int> ex(-70, 70);
     const char* formats[] = {"%.17g", "%.16g", "%.15g", "%.18g", "%.19g", "%.6f", "%.3e", "%.12e"};
+    Tally t;
     int failures = 0;
     for (int k = 0; k < 300000 && failures < 10; ++k) {
         const double v = u(rng) * std::pow(10.0, ex(rng));
@@ -113,7 +136,7 @@ TEST(LogNumbers, RandomDoublesInEveryFormat) {
             char buf[400];
             std::snprintf(buf, sizeof buf, f, v);
             for (const std::string& text : {std::string(buf), formatNumber(v)}) {
-                const std::string d = compare(text);
+                const std::string d = compare(text, &t);
                 if (!d.empty()) {
                     ADD_FAILURE() << d;
                     ++failures;
@@ -121,12 +144,17 @@ TEST(LogNumbers, RandomDoublesInEveryFormat) {
             }
         }
     }
+    // Only "%.6f" of |v| < 5e-7 prints a zero (the slow path's): exponents -70..-7, 64 of
+    // 141, in 1 of the 16 cells per value, so about 3 % of the cells; every other must be taken.
+    EXPECT_EQ(t.taken, t.must);
+    EXPECT_GT(t.must, 0.95 * double(t.cells));
 }
 
 TEST(LogNumbers, RandomBitPatternsAndNeighbours) {
     // Any double's shortest and 17-digit forms, and the decimal halfway between two doubles
     // (the hardest rounding case), built from random bit patterns.
     std::mt19937_64 rng(23);
+    Tally t;
     int failures = 0;
     for (int k = 0; k < 300000 && failures < 10; ++k) {
         const std::uint64_t bits = rng();
@@ -138,32 +166,39 @@ TEST(LogNumbers, RandomBitPatternsAndNeighbours) {
         char mid[128];
         std::snprintf(mid, sizeof mid, "%.40Lg", (static_cast<long double>(v) + next) / 2);
         for (const std::string& text : {std::string(buf), formatNumber(v), std::string(mid)}) {
-            const std::string d = compare(text);
+            const std::string d = compare(text, &t);
             if (!d.empty()) {
                 ADD_FAILURE() << d;
                 ++failures;
             }
         }
     }
+    // Finite random bit patterns are non-zero (2 of 2^64 are zeros): every cell must be taken.
+    EXPECT_EQ(t.must, t.cells);
+    EXPECT_EQ(t.taken, t.cells);
 }
 
 TEST(LogNumbers, MagnetometerScaleValues) {
     // What the logs hold: +-1e5 nT with 10..19 significant digits, and times.
     std::mt19937_64 rng(29);
     std::uniform_real_distribution<double> u(-1e5, 1e5);
+    Tally t;
     int failures = 0;
     for (int k = 0; k < 500000 && failures < 10; ++k) {
         const double v = u(rng);
         char buf[64];
         std::snprintf(buf, sizeof buf, "%.*g", 10 + k % 10, v);
         for (const std::string& text : {std::string(buf), formatNumber(v)}) {
-            const std::string d = compare(text);
+            const std::string d = compare(text, &t);
             if (!d.empty()) {
                 ADD_FAILURE() << d;
                 ++failures;
             }
         }
     }
+    // Values of +-1e5 nT with 10 or more significant digits are never printed as zero.
+    EXPECT_EQ(t.must, t.cells);
+    EXPECT_EQ(t.taken, t.cells);
 }
 
 namespace {

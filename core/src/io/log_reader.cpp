@@ -166,7 +166,7 @@ Status Parser::metadata() {
         const std::string_view body = logtext::trim(t.substr(1));
         const auto eq = body.find('=');
         if (eq == std::string_view::npos) continue;  // a comment
-        const std::string_view key = logtext::trim(body.substr(0, eq));
+        const std::string_view key = logtext::canonicalKey(logtext::trim(body.substr(0, eq)));
         const std::string_view value = logtext::trim(body.substr(eq + 1));
         if (key.empty()) continue;
         const auto [it, added] = index.emplace(key, metadata.size());

@@ -19,6 +19,28 @@ inline std::string_view trim(std::string_view s) {
     return s;
 }
 
+// The metadata keys the reader interprets (the geometry), matched without regard to ASCII case
+// on read and on write and kept in this spelling: "# Layout=single" is the layout, not a
+// second key beside the default the writer adds (found by fuzz_header). Empty for other keys.
+inline std::string_view geometryKey(std::string_view key) {
+    for (std::string_view known : {std::string_view("layout"), std::string_view("baseline_m")}) {
+        if (key.size() != known.size()) continue;
+        bool same = true;
+        for (std::size_t i = 0; i < key.size() && same; ++i) {
+            const char c = key[i] >= 'A' && key[i] <= 'Z' ? char(key[i] - 'A' + 'a') : key[i];
+            same = c == known[i];
+        }
+        if (same) return known;
+    }
+    return {};
+}
+
+// A metadata key as the reader stores it: a geometry key in its own spelling, others as given.
+inline std::string_view canonicalKey(std::string_view key) {
+    const std::string_view g = geometryKey(key);
+    return g.empty() ? key : g;
+}
+
 // For messages: at most 40 bytes, non-printable bytes as \xNN, so binary input stays readable.
 inline std::string quote(std::string_view s) {
     static const char* kHex = "0123456789ABCDEF";

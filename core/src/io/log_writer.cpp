@@ -3,6 +3,7 @@
 #include <charconv>
 #include <cmath>
 
+#include "io/log_text.h"
 #include "tensorcal/log_io.h"
 
 namespace tensorcal {
@@ -142,16 +143,31 @@ std::string logHeaderText(const Dataset& log) {
     const std::string layout = toString(log.geometry.layout);
     const bool cross = log.geometry.layout == Layout::Cross;
     const std::string baseline = formatNumber(log.geometry.baseline_m);
-    if (!log.meta("layout")) out += "# layout=" + layout + "\n";
-    if (cross && !log.meta("baseline_m")) out += "# baseline_m=" + baseline + "\n";
+    // Keys matched as the reader matches them (logtext::geometryKey: any case), one line each,
+    // so what the reader accepted writes back with the same metadata.
+    bool has_layout = false, has_baseline = false;
+    for (const auto& kv : log.metadata) {
+        const std::string_view g = logtext::geometryKey(kv.first);
+        has_layout = has_layout || g == "layout";
+        has_baseline = has_baseline || g == "baseline_m";
+    }
+    if (!has_layout) out += "# layout=" + layout + "\n";
+    if (cross && !has_baseline) out += "# baseline_m=" + baseline + "\n";
+    bool wrote_layout = false, wrote_baseline = false;
     for (const auto& [key, value] : log.metadata) {
         if (key == "tensorcal-log" || key.empty()) continue;
-        if (key == "layout")
-            out += "# layout=" + layout + "\n";
-        else if (key == "baseline_m") {
-            if (cross) out += "# baseline_m=" + baseline + "\n";
-        } else
+        const std::string_view g = logtext::geometryKey(key);
+        if (g == "layout") {
+            if (!wrote_layout) out += "# layout=" + layout + "\n";
+            wrote_layout = true;
+        } else if (g == "baseline_m") {
+            // A single sensor has no baseline: the value read is kept as it was.
+            if (!wrote_baseline)
+                out += "# baseline_m=" + (cross ? baseline : oneLine(value)) + "\n";
+            wrote_baseline = true;
+        } else {
             out += "# " + oneLine(key) + "=" + oneLine(value) + "\n";
+        }
     }
     out += "t";
     for (int i = 0; i < log.geometry.sensorCount(); ++i)

@@ -2,6 +2,7 @@
 // Log v1 reader and writer: round trip, accepted variants, precise error messages.
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -195,6 +196,52 @@ struct BadCase {
     const char* text;
     const char* message;
 };
+
+// The geometry keys are matched in any case on read and written in one spelling: a header
+// whose layout key is "lAyout" (found by fuzz_header) is that layout, and writes back with
+// the same metadata (a case variant beside a default "layout" line made one more key).
+TEST(LogIo, GeometryKeysInAnyCaseRoundTrip) {
+    const LogReadOptions header_only = [] {
+        LogReadOptions o;
+        o.allow_empty = true;
+        return o;
+    }();
+    const LogReadResult single =
+        parseLog("# tensorcal-log v1\n# lAyout=single\n# BASELINE_M=0.5\nt,b1x,b1y,b1z\n", "s.csv",
+                 header_only);
+    ASSERT_TRUE(single.status.ok()) << single.status.message;
+    EXPECT_EQ(single.log.geometry.layout, Layout::Single);
+    ASSERT_NE(single.log.meta("layout"), nullptr);
+    EXPECT_EQ(*single.log.meta("layout"), "single");
+    const LogReadResult cross = parseLog(
+        "# tensorcal-log v1\n# Layout=cross\n# Baseline_M=0.5\n# site=lab 2\n# layout=cross\n" +
+            std::string("t,b1x,b1y,b1z,b2x,b2y,b2z,b3x,b3y,b3z,b4x,b4y,b4z\n"),
+        "c.csv", header_only);
+    ASSERT_TRUE(cross.status.ok()) << cross.status.message;
+    EXPECT_EQ(cross.log.geometry.baseline_m, 0.5);  // not the 0.2 m default
+    // tensorcal-log, layout (twice: the later one overwrites), baseline_m, site.
+    EXPECT_EQ(cross.log.metadata.size(), 4u);
+    for (const LogReadResult* r : {&single, &cross}) {
+        const LogReadResult back = parseLog(logHeaderText(r->log), "back.csv", header_only);
+        ASSERT_TRUE(back.status.ok()) << back.status.message;
+        EXPECT_EQ(back.log.metadata, r->log.metadata);
+        EXPECT_EQ(back.log.geometry.layout, r->log.geometry.layout);
+        EXPECT_EQ(back.log.geometry.baseline_m, r->log.geometry.baseline_m);
+    }
+    // A dataset made in code with a key in another case: the writer matches it as the reader
+    // does, so the header holds one layout line, not a default one beside it.
+    Dataset made;
+    made.geometry = crossGeometry(0.2);
+    made.metadata = {{"tensorcal-log", "v1"}, {"Layout", "cross"}, {"site", "x"}};
+    const std::string text = logHeaderText(made);
+    int layout_lines = 0;
+    for (std::size_t at = 0; (at = text.find("\n# ", at)) != std::string::npos; ++at) {
+        std::string key = text.substr(at + 3, 6);
+        for (char& ch : key) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+        layout_lines += key == "layout";
+    }
+    EXPECT_EQ(layout_lines, 1) << text;
+}
 
 TEST(LogIo, ErrorsNameFileLineColumn) {
     const BadCase cases[] = {

@@ -50,10 +50,12 @@ class JournalWriter {
     std::string path() const { return path_; }
     std::uint64_t appended() const { return appended_.load(); }
     std::uint64_t written() const { return written_.load(); }  // rows handed to the OS
+    std::uint64_t syncs() const { return syncs_.load(); }      // fsyncs that succeeded
     Status lastError() const;
 
   private:
     void run();
+    void sync();  // fsync the file, counted in syncs_
 
     std::string path_;
     JournalOptions options_;
@@ -69,7 +71,7 @@ class JournalWriter {
     Status error_;
     bool stop_ = false;
     std::thread thread_;
-    std::atomic<std::uint64_t> appended_{0}, written_{0};
+    std::atomic<std::uint64_t> appended_{0}, written_{0}, syncs_{0};
     double since_sync_s_ = 0.0;
 };
 

@@ -44,6 +44,8 @@ Status JournalWriter::open(const std::string& path, const Dataset& header,
     stop_ = false;
     appended_ = 0;
     written_ = 0;
+    syncs_ = 0;
+    since_sync_s_ = 0.0;
     thread_ = std::thread([this] { run(); });
     return Status::success();
 }
@@ -93,9 +95,13 @@ Status JournalWriter::flush() {
     since_sync_s_ += options_.flush_interval_s;
     if (options_.fsync && since_sync_s_ >= 1.0) {
         since_sync_s_ = 0.0;
-        ::fsync(fileno(file_));  // power loss: at most a second lost
+        sync();  // power loss: at most a second lost
     }
     return Status::success();
+}
+
+void JournalWriter::sync() {
+    if (::fsync(fileno(file_)) == 0) ++syncs_;
 }
 
 void JournalWriter::run() {
@@ -119,7 +125,7 @@ Status JournalWriter::close() {
     if (thread_.joinable()) thread_.join();
     Status s = flush();
     std::lock_guard file_lock(file_mutex_);
-    if (options_.fsync) ::fsync(fileno(file_));
+    if (options_.fsync) sync();
     if (std::fclose(file_) != 0 && s.ok())
         s = Status::error(StatusCode::IoError, "journal close failed: " + path_);
     file_ = nullptr;

@@ -67,19 +67,72 @@ TEST(Journal, RoundTripsEverySampleBitExact) {
     EXPECT_NE(r.message.find("Recovered 360 samples"), std::string::npos) << r.message;
 }
 
-TEST(Journal, WriterThreadFlushesWithoutClose) {
+// The promise (journal.h): appended rows reach the file within a second, without close or
+// flush(), and are fsynced. Defaults: a 0.25 s period, an fsync on the flush that completes
+// a second of periods (the 4th, about 1.0 s after open). Deadlines: rows handed to the OS by
+// 1.0 s (the promise itself; 4 periods of slack), the first fsync by 1.0 s plus one period
+// (the flush that completes the second may start up to a period late on a loaded machine).
+// A 2 s period misses the first, a missing fsync the second.
+TEST(Journal, WriterThreadWritesWithinASecondAndSyncs) {
     const Dataset log = simulated(30);
     const fs::path path = tempPath("flush.journal.csv");
     JournalWriter w;
     ASSERT_TRUE(w.open(path.string(), log).ok());
     const std::size_t header_lines = countLines(path);
+    using clock = std::chrono::steady_clock;
+    const auto t0 = clock::now();
     w.append(log.samples);
-    // The writer thread flushes at least once a second: wait for it (no close, no flush()).
-    for (int k = 0; k < 40 && w.written() < 30; ++k)
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    EXPECT_EQ(w.written(), 30u);
+    double written_s = -1.0, synced_s = -1.0;
+    for (;;) {
+        const double t = std::chrono::duration<double>(clock::now() - t0).count();
+        if (written_s < 0.0 && w.written() == 30u) written_s = t;
+        if (synced_s < 0.0 && w.syncs() >= 1u) synced_s = t;
+        if ((written_s >= 0.0 && synced_s >= 0.0) || t > 3.0) break;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    EXPECT_GE(written_s, 0.0) << "rows not written within 3 s";
+    EXPECT_LE(written_s, 1.0);
+    EXPECT_GE(synced_s, 0.0) << "no fsync within 3 s";
+    EXPECT_LE(synced_s, 1.25);
     EXPECT_EQ(countLines(path), header_lines + 30);
+    const std::uint64_t before_close = w.syncs();
     EXPECT_TRUE(w.close().ok());
+    EXPECT_EQ(w.syncs(), before_close + 1) << "close() fsyncs";
+}
+
+// fsync = false: the rows are written, and nothing is synced.
+TEST(Journal, NoSyncWhenFsyncIsOff) {
+    const Dataset log = simulated(10);
+    JournalWriter w;
+    JournalOptions o;
+    o.fsync = false;
+    o.flush_interval_s = 0.05;
+    ASSERT_TRUE(w.open(tempPath("nosync.journal.csv").string(), log, o).ok());
+    const std::size_t n = log.samples.size();
+    ASSERT_GT(n, 0u);
+    w.append(log.samples);
+    for (int k = 0; k < 60 && w.written() < n; ++k)
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    std::this_thread::sleep_for(std::chrono::milliseconds(1100));  // past a second of periods
+    EXPECT_TRUE(w.close().ok());
+    EXPECT_EQ(w.written(), n);
+    EXPECT_EQ(w.syncs(), 0u);
+}
+
+// The period is bounded by the promise: 1 s is accepted, anything longer refused.
+TEST(Journal, FlushIntervalAboveASecondIsRefused) {
+    const Dataset log = simulated(10);
+    JournalOptions o;
+    o.flush_interval_s = 1.0;
+    JournalWriter ok;
+    EXPECT_TRUE(ok.open(tempPath("one_s.journal.csv").string(), log, o).ok());
+    EXPECT_TRUE(ok.close().ok());
+    o.flush_interval_s = 1.01;
+    JournalWriter bad;
+    EXPECT_FALSE(bad.open(tempPath("long.journal.csv").string(), log, o).ok());
+    EXPECT_FALSE(bad.isOpen());
+    EXPECT_GE(JournalOptions{}.flush_interval_s, 0.01);
+    EXPECT_LE(JournalOptions{}.flush_interval_s, 0.5) << "the default leaves slack in a second";
 }
 
 TEST(Journal, RecoversAfterAKilledProcessAndDropsATruncatedRow) {

@@ -18,6 +18,7 @@ expect() {
   [ "$got" -eq "$want" ] || { fail "exit $got (want $want): $*"; sed 's/^/  | /' "$work/out" | head -5; }
 }
 contains() { grep -qF -- "$1" "${2:-$work/out}" || fail "${2:-output of the last command} lacks '$1'"; }
+. "$tests/scripts/lib/checks.sh"
 py=/usr/bin/python3
 [ -x $py ] || py=python3
 cc=${CC:-cc}
@@ -136,11 +137,12 @@ print("ok", len(data), "rows; worst C_T difference", worst)
 PY
 # Two-pass rows never hold every sensor: the tensor columns are dummies, and a warning says so.
 expect 0 "$bin" simulate --scenario random --seed 4 --two-pass --samples 20 -o "$work/r.csv" --truth "$work/rt.json"
-if [ -s "$work/r.csv" ]; then
-  expect 0 "$bin" apply "$work/rt.json" "$work/r.csv" --format xyz -o "$work/r.xyz"
-  contains "the tensor and C_T columns are all dummies"
-  grep -v '^/' "$work/r.xyz" | head -1 | grep -q ' \* \* \*$' || fail "two-pass XYZ rows lack dummies"
-fi
+nonempty_file "$work/r.csv" "two-pass log"
+expect 0 "$bin" apply "$work/rt.json" "$work/r.csv" --format xyz -o "$work/r.xyz"
+contains "the tensor and C_T columns are all dummies"
+first=$(grep -v '^/' "$work/r.xyz" | head -1)
+nonempty "$first" "two-pass XYZ data row"
+[[ $first == *' * * *' ]] || fail "two-pass XYZ rows lack dummies: '$first'"
 expect 1 "$bin" apply "$work/cal.json" "$work/p.csv" --format pdf -o "$work/x"
 
 [ $fails -eq 0 ] || { echo "$fails failure(s)"; exit 1; }

@@ -19,7 +19,8 @@ expect() {
 contains() { grep -qF -- "$1" "$work/out" || fail "output of the last command lacks '$1'"; }
 # C_T column N (3 = min, 4 = max ...) of `invariants` text output.
 ct() { awk '/^C_T/ { print $(2 + '"$1"') }' "$work/out"; }
-le() { awk -v a="$1" -v b="$2" 'BEGIN { exit !(a <= b) }' || fail "$3: $1 > $2"; }
+# le/ge/near/nonempty: numeric checks that fail on an empty extraction (a missing C_T line).
+. "$tests/scripts/lib/checks.sh"
 
 # Paper scenario: C_T before correction is 1799..3295 nT/m (method notes, independent model).
 expect 0 "$bin" simulate --scenario paper -o "$work/p.csv" --truth "$work/truth.json"

@@ -14,6 +14,7 @@ CLI="$BIN/tensorcal-cli"
 TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 fail() { echo "FAIL: $*"; exit 1; }
+. "$TESTS/scripts/lib/checks.sh"  # le, near, nonempty: fail on an empty extraction
 
 # "|B|-F before  max X  rms Y" -> Y
 rms_of() { awk -v key="$2" '$0 ~ key { for (i = 1; i <= NF; ++i) if ($i == "rms") print $(i + 1) }' "$1"; }
@@ -40,8 +41,8 @@ for name in broad ck; do
     grep -q 'NOT identifiable' "$TMP/$name.txt" && fail "$name: says 'NOT identifiable'"
     before=$(rms_of "$TMP/$name.txt" '\\|B\\|-F before')
     after=$(rms_of "$TMP/$name.txt" '\\|B\\|-F after')
-    awk -v b="$before" -v a="$after" 'BEGIN { exit !(a > 0 && a < b) }' ||
-        fail "$name: |B| spread $before -> $after nT"
+    le "$after" "$before" "$name: |B| spread before -> after nT"
+    ge "$after" 1e-9 "$name: |B| spread after (nT)"
     grep -q '"validation": {' "$TMP/$name.json" || fail "$name: no validation"
     echo "$name: |B|-F rms $before -> $after nT"
 done
@@ -74,7 +75,6 @@ for delta in 10000 47000; do
     # Q3 against the clean fit: the spike no longer moves it (it moved 14.8 nT).
     q_clean=$(grep -A40 '"id": 3' "$TMP/clean.json" | grep -A1 '"Q": \[' | tail -1 | tr -d ' ,')
     q_spike=$(grep -A40 '"id": 3' "$TMP/spike.json" | grep -A1 '"Q": \[' | tail -1 | tr -d ' ,')
-    awk -v a="$q_clean" -v b="$q_spike" 'BEGIN { d = a - b; if (d < 0) d = -d; exit !(d < 0.05) }' ||
-        fail "spike $delta: Q3[0] $q_clean -> $q_spike nT"
+    near "$q_clean" "$q_spike" 0.05 "spike $delta: Q3[0] clean -> spike nT"
 done
 echo "ok"

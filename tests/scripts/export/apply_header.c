@@ -63,7 +63,7 @@ static int find_columns(FILE* f, int column[][3], int* temp, int sensors) {
             if (column[s][a] < 0) return 0;
         }
     for (s = 0; temp && s < sensors; ++s) {
-        char name[16];
+        char name[24]; /* "temp" + any int + "_C" + NUL: at most 17 */
         snprintf(name, sizeof name, "temp%d_C", s + 1);
         temp[s] = find_cell(cells, n, name);
         if (temp[s] < 0) temp[s] = find_cell(cells, n, "temp_C");

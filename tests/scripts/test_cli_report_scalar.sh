@@ -27,7 +27,8 @@ if [ ! -x "$BIN/tensorcal-report" ]; then
     echo "broad: F = $F1 nT (ellipsoid); tensorcal-report not in this build (sanitizer preset): report checks skipped"
     exit 0
 fi
-command -v pdftotext >/dev/null || { echo "pdftotext not installed: report checks skipped"; exit 0; }
+# The report's words are the test: without pdftotext nothing would be checked.
+command -v pdftotext >/dev/null || fail "pdftotext is not installed (poppler-utils): the report cannot be checked"
 
 "$CLI" report "$TMP/b.csv" "$TMP/b.json" -o "$TMP/b.pdf" >"$TMP/report.txt" 2>&1 ||
     { rc=$?; cat "$TMP/report.txt"; fail "report: exit $rc"; }

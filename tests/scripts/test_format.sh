@@ -8,8 +8,13 @@ command -v clang-format >/dev/null || { echo "FAIL: clang-format is not installe
 mapfile -t files < <(cd "$root" && find app core ui tests -name '*.cpp' -o -name '*.h' | sort)
 [ ${#files[@]} -gt 50 ] || { echo "FAIL: only ${#files[@]} sources found under $root"; exit 1; }
 out=$(cd "$root" && clang-format --dry-run --Werror "${files[@]}" 2>&1)
-if [ -n "$out" ]; then
+rc=$?
+# Either sign is a failure: a non-zero status with no diagnostics (a crash, an unreadable
+# .clang-format) as well as diagnostics with a zero status.
+if [ $rc -ne 0 ] || [ -n "$out" ]; then
   echo "$out" | grep 'error:' | cut -d: -f1 | sort | uniq -c | sed 's/^/FAIL: not formatted: /'
+  echo "$out" | grep -v 'error:\|^ \|^\s*^' | head -5 | sed 's/^/FAIL: clang-format: /'
+  echo "FAIL: clang-format exited $rc"
   exit 1
 fi
 echo "ok: ${#files[@]} sources formatted"

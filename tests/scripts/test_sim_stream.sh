@@ -88,6 +88,8 @@ grep -q '^\$TCS,1,0.5,1.5,2,3,4,5,6,7,8,9,10,11,12.25\*' "$work/replay.txt" ||
     fail "replay: row 2 not streamed verbatim: $(sed -n 2p "$work/replay.txt")"
 
 # A bad replay file is exit 2 with the file named.
-if "$sim" --replay "$work/missing.csv" >/dev/null 2>"$work/missing.err"; then fail "missing log accepted"; fi
+rc=0
+"$sim" --replay "$work/missing.csv" >/dev/null 2>"$work/missing.err" || rc=$?
+[ $rc -eq 2 ] || fail "missing log: exit $rc, want 2 ($(cat "$work/missing.err"))"
 grep -q "missing.csv" "$work/missing.err" || fail "missing log: message does not name the file"
 echo "test_sim_stream: OK"

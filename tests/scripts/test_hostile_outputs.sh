@@ -122,13 +122,42 @@ expect 0 "$bin" calibrate in.csv -o out.json
 [ -e out.json.tmp-AbC123 ] && fail "a stale temporary was not removed"
 [ -e out.json.tmp-Live42 ] || fail "a locked (live) temporary was removed"
 wait
-# SIGINT in the middle of a large write leaves no temporary.
+# SIGINT in the middle of a large write leaves no temporary and no output. The signal goes
+# once the write is under way, not after a guessed delay that a fast machine outruns: when
+# the process holds an output temporary in this folder with bytes in it (unnamed, O_TMPFILE:
+# "/folder/#N (deleted)" in /proc; or the named fallback big.csv.tmp-XXXXXX). The run then
+# ends by the signal (status 130).
+writing() {
+  local fd target
+  for fd in /proc/"$1"/fd/*; do
+    target=$(readlink "$fd" 2>/dev/null) || continue
+    case $target in
+      "$work"/*' (deleted)' | "$work"/big.csv.tmp-*)
+        [ "$(stat -L -c %s "$fd" 2>/dev/null || echo 0)" -gt 0 ] && return 0 ;;
+    esac
+  done
+  return 1
+}
 "$bin" simulate --samples 1000000 -o big.csv >/dev/null 2>&1 &
 pid=$!
-sleep 1.5
-kill -INT "$pid" 2>/dev/null
-wait "$pid"
-ls -a | grep -q 'big.csv.tmp-' && fail "SIGINT left a temporary file"
+started=
+for _ in $(seq 1200); do
+  writing "$pid" && { started=1; break; }
+  kill -0 "$pid" 2>/dev/null || break
+  sleep 0.05
+done
+if [ -z "$started" ]; then
+  fail "simulate ended (or 60 s passed) before its output temporary held data: no interrupted write was tested"
+  kill -KILL "$pid" 2>/dev/null
+  wait "$pid"
+else
+  kill -INT "$pid" || fail "simulate was gone before the SIGINT"
+  wait "$pid"
+  rc=$?
+  [ "$rc" -eq 130 ] || fail "SIGINT during the write: exit $rc, want 130 (ended by the signal)"
+  ls -a | grep -q 'big.csv.tmp-' && fail "SIGINT left a temporary file"
+  [ -e big.csv ] && fail "SIGINT during the write left a partial big.csv"
+fi
 
 # A FIFO log is read once: calibrate neither hangs nor hashes empty input.
 mkfifo log.fifo

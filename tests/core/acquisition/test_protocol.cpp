@@ -183,7 +183,26 @@ TEST(Protocol, RandomBytesNeverCrashAndResetClears) {
     std::vector<Sample> out;
     for (std::size_t i = 0; i < noise.size(); i += 1000)
         p.feed(std::string_view(noise).substr(i, 1000), out);
-    EXPECT_GT(p.counters().lines, 0u);
+    // The counts worked out from the bytes: lines end at '\n' or '\r'; an ended line of 1..256
+    // bytes is parsed, one longer than 256 bytes (ended or not) is dropped as over-long once.
+    std::uint64_t want_lines = 0, want_overlong = 0;
+    std::size_t run = 0;
+    for (char c : noise) {
+        if (c == '\n' || c == '\r') {
+            want_lines += run >= 1 && run <= 256;
+            want_overlong += run > 256;
+            run = 0;
+        } else {
+            ++run;
+        }
+    }
+    want_overlong += run > 256;
+    ASSERT_GT(want_lines, 100u);  // about 200000 / 128 line ends, most of them short
+    EXPECT_EQ(p.counters().lines, want_lines);
+    EXPECT_EQ(p.counters().overlong, want_overlong);
+    // No random line passes the checksum and every field check: no sample from noise.
+    EXPECT_EQ(p.counters().samples, 0u);
+    EXPECT_TRUE(out.empty());
     p.reset();
     EXPECT_EQ(p.counters().lines, 0u);
     p.feed(tcs("TCS,0,0,1,2,3,4,5,6,7,8,9,10,11,12"), out);

@@ -88,9 +88,22 @@ TEST(CalibrationDaLm, NonUniformDefaultEstimatesTheConstant) {
         spread_after = std::max(spread_after, std::abs(inv.CT_nT_m - *r.invariant_constant));
     EXPECT_LT(spread_after, 0.01 * r.ct_before.max)
         << "c = " << *r.invariant_constant << ", true " << g.norm();
-    // Either it found the truth or it must not claim a confident answer.
-    if (std::abs(*r.invariant_constant - g.norm()) > 1.0) {
-        EXPECT_TRUE(!r.identifiable || r.parameters.back().sd > 0.3) << englishVerdict(r);
+    // Either its c comes with an sd (the 25 parameters' covariance at the optimum) that holds
+    // the truth, inside 3 sd (probability 0.997 for an honest sd; this seed is one fixed draw),
+    // or it says it cannot tell: c undetermined (sd NaN) and the outcome not identifiable, so
+    // a wrong c is never delivered as calibrated. (An sd above 0.3 alone accepted any c.)
+    const Parameter& c = r.parameters.back();
+    if (r.identifiable) {
+        ASSERT_TRUE(std::isfinite(c.sd) && c.sd > 0.0) << c.sd;
+        EXPECT_EQ(c.value, *r.invariant_constant);
+        EXPECT_LT(std::abs(c.value - g.norm()), 3.0 * c.sd)
+            << "c = " << c.value << " +- " << c.sd << ", true " << g.norm() << "; "
+            << englishVerdict(r);
+    } else {
+        EXPECT_FALSE(c.determined) << c.value << " +- " << c.sd;
+        EXPECT_FALSE(std::isfinite(c.sd)) << c.sd;
+        EXPECT_EQ(r.outcome, CalibrationOutcome::NotIdentifiable) << toString(r.outcome);
+        EXPECT_FALSE(r.status.ok());
     }
 }
 

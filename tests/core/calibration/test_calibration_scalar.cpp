@@ -2,6 +2,7 @@
 // Scalar and full models: simulated truth, and real single-sensor data (must-show 6).
 #include <gtest/gtest.h>
 
+#include <Eigen/QR>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -51,8 +52,26 @@ TEST(CalibrationScalar, SimulatedSensorMatchesTruthUpToRotation) {
     EXPECT_LT((b0_est - b0_tru).cwiseAbs().maxCoeff(), 1.0);
     EXPECT_LT(r.field_after.rms, 0.7);  // noise 0.5 nT per component -> ~0.5 nT on |B|
     EXPECT_GT(r.field_before.rms, 100.0);
-    // True inside 3 sd for the offsets.
-    for (int k = 0; k < 3; ++k) EXPECT_TRUE(std::isfinite(r.parameters[6 + k].sd));
+    // True inside 3 sd for the offsets, in the fit's frame. The fit's P is upper triangular:
+    // the truth seen in that frame is R^T (P, Q) with P_tru = R U (QR, U's diagonal made
+    // positive), so the fit's Q estimates R^T Q_tru. Each of the three is inside 3 sd with
+    // probability 0.997 (this seed is one fixed draw).
+    Eigen::HouseholderQR<Eigen::Matrix3d> qr(tru.P);
+    Eigen::Matrix3d R = qr.householderQ();
+    Eigen::Matrix3d U = R.transpose() * tru.P;
+    for (int k = 0; k < 3; ++k)
+        if (U(k, k) < 0.0) {
+            U.row(k) *= -1.0;
+            R.col(k) *= -1.0;
+        }
+    EXPECT_LT((U - est.P).cwiseAbs().maxCoeff(), 1e-4) << "the frames differ:\n" << U;
+    const Eigen::Vector3d q_frame = R.transpose() * tru.Q_nT;
+    for (int k = 0; k < 3; ++k) {
+        const Parameter& q = r.parameters[6 + k];
+        ASSERT_TRUE(std::isfinite(q.sd) && q.sd > 0.0) << q.name;
+        EXPECT_LT(std::abs(q.value - q_frame(k)), 3.0 * q.sd)
+            << q.name << " = " << q.value << " +- " << q.sd << ", true " << q_frame(k);
+    }
 }
 
 TEST(CalibrationScalar, FullModelAlignsAllSensorsToOneFrame) {

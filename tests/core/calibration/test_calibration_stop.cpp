@@ -76,10 +76,21 @@ TEST(CalibrationStop, TrustRegionLmSaysWhyItStopped) {
     const CalibrationResult r = calibrate(paperData(), lmOptions(CtResidual::PerSample, 400));
     const StageSummary* lm = lmStage(r);
     ASSERT_TRUE(lm && lm->stop);
-    EXPECT_TRUE(isToleranceStop(lm->stop->code) ||
-                lm->stop->code == MessageCode::CalStopNoBetterStep ||
-                lm->stop->code == MessageCode::CalStopConverged)
+    // From the closed-form start on 0.1 nT noise the minimum is reached well inside 400
+    // iterations, so the stage converges, and by one of the two tests MINPACK's LM makes at
+    // a minimum with a non-zero residual: the cost settled (ftol) or the steps shrank (xtol).
+    // "step bound vanished" needs the bound to reach 0 before it falls under xtol |x| (|x| is
+    // not 0 here), and "no better step" is not convergence.
+    EXPECT_TRUE(lm->converged) << lm->message;
+    const MessageCode c = lm->stop->code;
+    EXPECT_TRUE(c == MessageCode::CalStopCostSettled || c == MessageCode::CalStopStepsSmall)
         << renderEnglish(*lm->stop) << " / " << lm->message;
+    // The tolerance it names is the one it was given.
+    const CalibrationOptions o = lmOptions(CtResidual::PerSample, 400);
+    const double given =
+        c == MessageCode::CalStopCostSettled ? o.lm.function_tolerance : o.lm.parameter_tolerance;
+    ASSERT_NE(lm->stop->arg("tolerance"), nullptr);
+    EXPECT_EQ(lm->stop->arg("tolerance")->number, given);
 }
 
 TEST(CalibrationStop, CalibrationFileKeepsTheStop) {

@@ -168,14 +168,13 @@ class TestPrepare : public QObject {
 
         // And so does the report, in words.
         QVERIFY(f.panel.exportReport(dir.filePath("report.pdf")).ok());
+        // No text (pdftotext missing or the PDF unreadable) is a failure: the words are the check.
         const QString pdf = toolOutput("pdftotext", {dir.filePath("report.pdf"), "-"});
-        if (pdf.isEmpty()) qWarning("pdftotext is not installed: the report's words not checked");
-        if (!pdf.isEmpty())
-            QVERIFY2(
-                pdf.contains("Data preparation") &&
-                    pdf.contains(QString("calibrated on %1 of 2000 samples").arg(2000 - inside)) &&
-                    pdf.contains("excluded by the operator"),
-                qPrintable(pdf.left(3000)));
+        QVERIFY2(!pdf.isEmpty(), "pdftotext printed nothing (is poppler-utils installed?)");
+        QVERIFY2(pdf.contains("Data preparation") &&
+                     pdf.contains(QString("calibrated on %1 of 2000 samples").arg(2000 - inside)) &&
+                     pdf.contains("excluded by the operator"),
+                 qPrintable(pdf.left(3000)));
 
         // Removed from the list: every sample counts again.
         prep->table()->selectRow(0);

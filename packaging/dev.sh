@@ -4,7 +4,8 @@
 #   packaging/dev.sh demo      install what is missing, build, start the GUI on its demo
 #   packaging/dev.sh test      install what is missing, build, run the whole test suite
 #   packaging/dev.sh sanitize  the test suite under AddressSanitizer + UBSan (preset asan)
-#   packaging/dev.sh fuzz [S]  build the libFuzzer targets with clang and run each S seconds
+#   packaging/dev.sh fuzz [S]  libFuzzer targets (clang): replay the corpora and a fixed-seed
+#                              run (gating), then explore S seconds each (reported)
 #   packaging/dev.sh setup     only install dependencies (Debian packages, Qwt for Qt6)
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -67,27 +68,66 @@ case "${1:-}" in
     ctest --preset asan
     ;;
   fuzz)
+    # Gating: every input of tests/fuzz/corpus/<name>/ (seeds and regression-* findings)
+    # replayed once, then a fixed run (-seed=1 -runs=N, TENSORCAL_FUZZ_RUNS, default 20000):
+    # the same inputs every time, so a failure is a reproducible regression (exit 1).
+    # Reported, not gating: S seconds of random exploration per target (exit 2 on a finding,
+    # left as crash-*/leak-*/timeout-* in the checkout). S = 0 skips the exploration.
     setup
     install_packages clang libclang-rt-14-dev
     cmake --preset fuzz >/dev/null
-    cmake --build --preset fuzz -j "$jobs" --target fuzz_log fuzz_calfile fuzz_protocol fuzz_header fuzz_calvalidate
+    targets=(fuzz_log fuzz_calfile fuzz_protocol fuzz_header fuzz_calvalidate)
+    [ -n "${TENSORCAL_FUZZ_TARGETS:-}" ] && read -ra targets <<<"$TENSORCAL_FUZZ_TARGETS"
+    cmake --build --preset fuzz -j "$jobs" --target "${targets[@]}"
     secs=${2:-60}
-    for f in build-fuzz/bin/fuzz_*; do
-      name=$(basename "$f")
-      corpus=$(mktemp -d)
-      cp -r "tests/fuzz/corpus/${name#fuzz_}/." "$corpus/" 2>/dev/null || true
-      echo "dev.sh: $name for $secs s"
-      if ! "$f" -max_total_time="$secs" -print_final_stats=1 "$corpus" >"$corpus.log" 2>&1; then
-        grep -v '^#[0-9]' "$corpus.log" | tail -n 40  # the finding, without progress lines
-        rm -rf "$corpus" "$corpus.log"
+    runs=${TENSORCAL_FUZZ_RUNS:-20000}
+    log=$(mktemp)
+    trap 'rm -f "$log"' EXIT
+    # finding LOG: what libFuzzer said, without its progress lines.
+    finding() { grep -v '^#[0-9]' "$1" | tail -n 40 || true; }
+    for name in "${targets[@]}"; do
+      f=build-fuzz/bin/$name
+      corpus=tests/fuzz/corpus/${name#fuzz_}
+      inputs=("$corpus"/*)
+      [ -f "${inputs[0]}" ] || { echo "dev.sh: FAILED: $name has no inputs in $corpus"; exit 1; }
+      echo "dev.sh: $name: replaying ${#inputs[@]} corpus and regression inputs"
+      if ! "$f" "${inputs[@]}" >"$log" 2>&1; then
+        finding "$log"
+        echo "dev.sh: FAILED: $name on a corpus or regression input (gating)"
         exit 1
       fi
-      tail -n 3 "$corpus.log"
-      rm -rf "$corpus" "$corpus.log"
+      work=$(mktemp -d)
+      cp -r "$corpus/." "$work/"
+      echo "dev.sh: $name: -seed=1 -runs=$runs"
+      if ! "$f" -seed=1 -runs="$runs" -print_final_stats=1 "$work" >"$log" 2>&1; then
+        finding "$log"
+        rm -rf "$work"
+        echo "dev.sh: FAILED: $name in the fixed run (-seed=1 -runs=$runs; gating)"
+        exit 1
+      fi
+      grep -E '^stat::number_of_executed_units' "$log" || true
+      rm -rf "$work"
     done
+    explore=0
+    if [ "$secs" -gt 0 ]; then
+      for name in "${targets[@]}"; do
+        work=$(mktemp -d)
+        cp -r "tests/fuzz/corpus/${name#fuzz_}/." "$work/"
+        echo "dev.sh: $name: exploring for $secs s (reported, not gating)"
+        if ! "build-fuzz/bin/$name" -max_total_time="$secs" -print_final_stats=1 "$work" >"$log" 2>&1; then
+          finding "$log"
+          echo "dev.sh: NOT GATING: $name found an input while exploring"
+          explore=2
+        else
+          tail -n 3 "$log"
+        fi
+        rm -rf "$work"
+      done
+    fi
+    exit "$explore"
     ;;
   *)
-    sed -n '2,8p' "$0"
+    sed -n '2,9p' "$0"
     exit 1
     ;;
 esac

@@ -15,3 +15,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(NETTLE REQUIRED IMPORTED_TARGET nettle)
 target_link_libraries(tensorcal_core PRIVATE PkgConfig::NETTLE)  # SHA-256 for provenance
 tensorcal_target_defaults(tensorcal_core)
+# The instrument register (core/src/register): the SQLite C library.
+find_package(SQLite3 REQUIRED)
+target_link_libraries(tensorcal_core PRIVATE SQLite::SQLite3)

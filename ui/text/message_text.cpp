@@ -438,6 +438,28 @@ const Entry kTable[] = {
      QT_TRANSLATE_NOOP("Messages",
                        "no row of {file} has every sensor measured: the tensor and C_T columns are "
                        "all dummies (*)")},
+    {MessageCode::RegDatabaseError, QT_TRANSLATE_NOOP("Messages", "register {path}: {reason}")},
+    {MessageCode::RegNotARegister,
+     QT_TRANSLATE_NOOP("Messages", "{path} is not a TensorCal register: {reason}")},
+    {MessageCode::RegNewerSchema,
+     QT_TRANSLATE_NOOP("Messages",
+                       "the register {path} has schema version {found}, newer than this "
+                       "program's {known}: use a newer TensorCal")},
+    {MessageCode::RegNoInstrument,
+     QT_TRANSLATE_NOOP("Messages",
+                       "{file} names no instrument (no session.instrument): give --instrument")},
+    {MessageCode::RegDuplicate,
+     QT_TRANSLATE_NOOP("Messages",
+                       "{file} is already in the register as calibration {id} of {instrument}")},
+    {MessageCode::RegNoCalibration,
+     QT_TRANSLATE_NOOP("Messages", "no calibration {id} in the register")},
+    {MessageCode::RegTooFewCalibrations,
+     QT_TRANSLATE_NOOP("Messages",
+                       "{instrument} has {n} {n|calibration|calibrations} in the register: a "
+                       "diff needs two")},
+    {MessageCode::RegUnknownParameter,
+     QT_TRANSLATE_NOOP("Messages", "no parameter {name} in the calibrations of {instrument}")},
+    {MessageCode::RegBadLimits, QT_TRANSLATE_NOOP("Messages", "{file}: {reason}")},
 };
 
 // Text arguments that are ids of core's enums ("ct", "da-lm"): English keeps the id, a

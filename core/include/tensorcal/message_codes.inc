@@ -359,3 +359,24 @@ TENSORCAL_MESSAGE(ExportNotCalibrated, "export_not_calibrated", Severity::Warnin
 TENSORCAL_MESSAGE(XyzNoTensorRows, "xyz_no_tensor_rows", Severity::Warning,
                   "no row of {file} has every sensor measured: the tensor and C_T columns are "
                   "all dummies (*)")
+
+// --- instrument register -------------------------------------------------------------------
+TENSORCAL_MESSAGE(RegDatabaseError, "reg_database_error", Severity::Error,
+                  "register {path}: {reason}")
+TENSORCAL_MESSAGE(RegNotARegister, "reg_not_a_register", Severity::Error,
+                  "{path} is not a TensorCal register: {reason}")
+TENSORCAL_MESSAGE(RegNewerSchema, "reg_newer_schema", Severity::Error,
+                  "the register {path} has schema version {found}, newer than this program's "
+                  "{known}: use a newer TensorCal")
+TENSORCAL_MESSAGE(RegNoInstrument, "reg_no_instrument", Severity::Error,
+                  "{file} names no instrument (no session.instrument): give --instrument")
+TENSORCAL_MESSAGE(RegDuplicate, "reg_duplicate", Severity::Error,
+                  "{file} is already in the register as calibration {id} of {instrument}")
+TENSORCAL_MESSAGE(RegNoCalibration, "reg_no_calibration", Severity::Error,
+                  "no calibration {id} in the register")
+TENSORCAL_MESSAGE(RegTooFewCalibrations, "reg_too_few_calibrations", Severity::Error,
+                  "{instrument} has {n} {n|calibration|calibrations} in the register: a diff "
+                  "needs two")
+TENSORCAL_MESSAGE(RegUnknownParameter, "reg_unknown_parameter", Severity::Error,
+                  "no parameter {name} in the calibrations of {instrument}")
+TENSORCAL_MESSAGE(RegBadLimits, "reg_bad_limits", Severity::Error, "{file}: {reason}")

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "history.h"
 #include "tensorcal/calibration.h"
 #include "tensorcal/calibration_file.h"
 #include "tensorcal/data_preparation.h"
@@ -34,7 +35,7 @@ struct CalibrateArgs {
     double min_temp_span_C = SiteFitOptions{}.min_temp_span_C;
     std::string window, igrf;
     std::vector<std::string> exclude;
-    bool exclude_moving = false, skip_bad_rows = false;
+    bool exclude_moving = false, skip_bad_rows = false, register_it = false;
 };
 
 // The window and exclusions: the log's own (a saved session's `window`, `exclusions`
@@ -371,6 +372,7 @@ int run(const CalibrateArgs& a) {
         return kBadInput;
     }
     std::cout << "wrote " << a.out << "\n";
+    if (a.register_it && registerCalibration(a.out, lr.log, "") != kOk) return kBadInput;
     if (r.outcome == CalibrationOutcome::Calibrated) return kOk;
     std::cerr << "calibrate: " << toString(r.outcome) << ": " << r.status.message << "\n";
     return kNotIdentifiable;
@@ -457,6 +459,8 @@ const CommandRegistration kCalibrate(20, [](CLI::App& root, int& exit_code) {
                   "skip unreadable rows, count them and name their first lines (default: "
                   "refuse the log)");
     cmd->add_flag("-q,--quiet", args->quiet, "no progress on stderr");
+    cmd->add_flag("--register", args->register_it,
+                  "also add the calibration to the instrument register (tensorcal-cli history)");
     cmd->callback([args, cmd, &exit_code] {
         args->field_given = cmd->count("--field") > 0;
         exit_code = run(*args);

@@ -81,7 +81,8 @@ std::string xmlText(const std::string& text) {
     return out;
 }
 
-// Log-scale SVG of C_T per sample (the base correction: temperature terms are not applied), before (raw) and after the correction.
+// Log-scale SVG of C_T per sample (the base correction: temperature terms are not applied), before
+// (raw) and after the correction.
 std::string ctPlotSvg(const std::vector<double>& before, const std::vector<double>& after,
                       const std::string& title) {
     constexpr double W = 800, H = 400, L = 70, R = 20, T = 40, B = 50;

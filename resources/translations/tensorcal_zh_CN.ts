@@ -475,6 +475,42 @@
         <translation>{file} 中没有任何一行测到全部传感器：张量和 C_T 列全部为空值（*）</translation>
     </message>
     <message>
+        <source>register {path}: {reason}</source>
+        <translation>仪器登记库 {path}：{reason}</translation>
+    </message>
+    <message>
+        <source>{path} is not a TensorCal register: {reason}</source>
+        <translation>{path} 不是 TensorCal 仪器登记库：{reason}</translation>
+    </message>
+    <message>
+        <source>the register {path} has schema version {found}, newer than this program&apos;s {known}: use a newer TensorCal</source>
+        <translation>仪器登记库 {path} 的结构版本为 {found}，比本程序的 {known} 新：请使用更新的 TensorCal</translation>
+    </message>
+    <message>
+        <source>{file} names no instrument (no session.instrument): give --instrument</source>
+        <translation>{file} 未注明仪器（没有 session.instrument）：请给出 --instrument</translation>
+    </message>
+    <message>
+        <source>{file} is already in the register as calibration {id} of {instrument}</source>
+        <translation>{file} 已作为 {instrument} 的第 {id} 次标定登记</translation>
+    </message>
+    <message>
+        <source>no calibration {id} in the register</source>
+        <translation>登记库中没有标定 {id}</translation>
+    </message>
+    <message>
+        <source>{instrument} has {n} {n|calibration|calibrations} in the register: a diff needs two</source>
+        <translation>{instrument} 在登记库中有 {n} 次标定{n||}：比较需要两次</translation>
+    </message>
+    <message>
+        <source>no parameter {name} in the calibrations of {instrument}</source>
+        <translation>{instrument} 的标定中没有参数 {name}</translation>
+    </message>
+    <message>
+        <source>{file}: {reason}</source>
+        <translation>限值文件 {file}：{reason}</translation>
+    </message>
+    <message>
         <source>calibrated on {kept} of {n} {n|sample|samples}</source>
         <translation>在 {n} 个样本{n||}中用 {kept} 个标定</translation>
     </message>

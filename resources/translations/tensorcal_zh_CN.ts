@@ -503,6 +503,10 @@
         <translation>{instrument} 在登记库中有 {n} 次标定{n||}：比较需要两次</translation>
     </message>
     <message>
+        <source>no earlier calibration of {instrument} in the register</source>
+        <translation>登记库中没有 {instrument} 更早的标定</translation>
+    </message>
+    <message>
         <source>no parameter {name} in the calibrations of {instrument}</source>
         <translation>{instrument} 的标定中没有参数 {name}</translation>
     </message>

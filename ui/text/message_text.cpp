@@ -457,6 +457,8 @@ const Entry kTable[] = {
      QT_TRANSLATE_NOOP("Messages",
                        "{instrument} has {n} {n|calibration|calibrations} in the register: a "
                        "diff needs two")},
+    {MessageCode::RegNoPrevious,
+     QT_TRANSLATE_NOOP("Messages", "no earlier calibration of {instrument} in the register")},
     {MessageCode::RegUnknownParameter,
      QT_TRANSLATE_NOOP("Messages", "no parameter {name} in the calibrations of {instrument}")},
     {MessageCode::RegBadLimits, QT_TRANSLATE_NOOP("Messages", "{file}: {reason}")},

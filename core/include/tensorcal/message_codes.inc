@@ -377,6 +377,8 @@ TENSORCAL_MESSAGE(RegNoCalibration, "reg_no_calibration", Severity::Error,
 TENSORCAL_MESSAGE(RegTooFewCalibrations, "reg_too_few_calibrations", Severity::Error,
                   "{instrument} has {n} {n|calibration|calibrations} in the register: a diff "
                   "needs two")
+TENSORCAL_MESSAGE(RegNoPrevious, "reg_no_previous", Severity::Info,
+                  "no earlier calibration of {instrument} in the register")
 TENSORCAL_MESSAGE(RegUnknownParameter, "reg_unknown_parameter", Severity::Error,
                   "no parameter {name} in the calibrations of {instrument}")
 TENSORCAL_MESSAGE(RegBadLimits, "reg_bad_limits", Severity::Error, "{file}: {reason}")

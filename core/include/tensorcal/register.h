@@ -143,6 +143,11 @@ struct RegisterEntryResult {
     RegisterEntry entry;
 };
 
+// The entry a calibration file would get (metadata, parameters), without adding it: for a
+// report comparing a file with the register.
+RegisterEntryResult registerEntryOf(std::string_view bytes, const std::string& name,
+                                    const RegisterAddOptions& options);
+
 class Register {
   public:
     ~Register();
@@ -170,6 +175,9 @@ class Register {
     RegisterDiff diff(const std::string& instrument, std::optional<std::int64_t> a = {},
                       std::optional<std::int64_t> b = {}) const;
     RegisterTrend trend(const std::string& instrument, const std::string& name) const;
+    // From the last calibrated calibration of current's instrument acquired before it (other
+    // bytes than current's) to current; BadInput when there is none.
+    RegisterDiff changeSincePrevious(const RegisterEntry& current) const;
 
     Status setLimits(const std::string& instrument, std::string_view json_text,
                      const std::string& name);

@@ -146,34 +146,45 @@ std::string insertCalibration(sqlite3* db, const RegisterEntry& e, std::string_v
     return {};
 }
 
+// The entry of a calibration file, and its validation and site terms as stored (JSON).
+Status makeEntry(std::string_view bytes, const std::string& name, const RegisterAddOptions& options,
+                 RegisterEntry* entry, std::string* validation, std::string* site_terms) {
+    CalibrationFileResult cal = parseCalibrationFile(bytes, name);
+    if (!cal.status.ok()) return cal.status;
+    const RegisterMetadata meta =
+        mergedMetadata(sessionOf(bytes), options.fallback, cal.file.created_utc);
+    if (meta.instrument.empty())
+        return Status::error(StatusCode::BadInput, makeMessage(MessageCode::RegNoInstrument,
+                                                               {MessageArg::str("file", name)}));
+    const std::string shown = options.file_name.empty() ? baseName(name) : options.file_name;
+    *entry = entryOf(cal.file, meta, shown, sha256(bytes));
+    *validation = validationJson(cal.file).dump();
+    *site_terms = siteTermsJson(cal.file).dump();
+    return Status::success();
+}
+
 }  // namespace
+
+RegisterEntryResult registerEntryOf(std::string_view bytes, const std::string& name,
+                                    const RegisterAddOptions& options) {
+    RegisterEntryResult r;
+    std::string validation, site_terms;
+    r.status = makeEntry(bytes, name, options, &r.entry, &validation, &site_terms);
+    return r;
+}
 
 RegisterAddResult Register::addBytes(std::string_view bytes, const std::string& name,
                                      const RegisterAddOptions& options) {
     RegisterAddResult r;
-    CalibrationFileResult cal = parseCalibrationFile(bytes, name);
-    if (!cal.status.ok()) {
-        r.status = cal.status;
-        return r;
-    }
-    const RegisterMetadata meta =
-        mergedMetadata(sessionOf(bytes), options.fallback, cal.file.created_utc);
-    if (meta.instrument.empty()) {
-        r.status = Status::error(
-            StatusCode::BadInput,
-            makeMessage(MessageCode::RegNoInstrument, {MessageArg::str("file", name)}));
-        return r;
-    }
-    const std::string shown = options.file_name.empty() ? baseName(name) : options.file_name;
-    r.entry = entryOf(cal.file, meta, shown, sha256(bytes));
+    std::string validation, site_terms;
+    r.status = makeEntry(bytes, name, options, &r.entry, &validation, &site_terms);
+    if (!r.status.ok()) return r;
     reg::Transaction t(db_);
     if (!t.begun()) {
         r.status = reg::dbError(path_, t.error());
         return r;
     }
     if (r.status = duplicateStatus(db_, r.entry, name); !r.status.ok()) return r;
-    const std::string validation = validationJson(cal.file).dump();
-    const std::string site_terms = siteTermsJson(cal.file).dump();
     if (std::string e = insertCalibration(db_, r.entry, bytes, validation, site_terms, &r.id);
         !e.empty()) {
         r.status = reg::dbError(path_, e);

@@ -174,6 +174,37 @@ RegisterDiff Register::diff(const std::string& instrument, std::optional<std::in
     return diff(instrument, all.entries[n - 2].id, all.entries[n - 1].id);
 }
 
+RegisterDiff Register::changeSincePrevious(const RegisterEntry& current) const {
+    RegisterEntriesResult all = entries(current.meta.instrument, false);
+    if (!all.status.ok()) {
+        RegisterDiff d;
+        d.status = all.status;
+        return d;
+    }
+    const RegisterEntry* previous = nullptr;
+    for (const RegisterEntry& e : all.entries)  // by acquisition time: the last one before
+        if (e.outcome == "calibrated" && e.file_sha256 != current.file_sha256 &&
+            e.meta.acquired_utc < current.meta.acquired_utc)
+            previous = &e;
+    if (!previous) {
+        RegisterDiff d;
+        d.status =
+            Status::error(StatusCode::BadInput,
+                          makeMessage(MessageCode::RegNoPrevious,
+                                      {MessageArg::str("instrument", current.meta.instrument)}));
+        return d;
+    }
+    RegisterEntryResult before = entry(previous->id);
+    if (!before.status.ok()) {
+        RegisterDiff d;
+        d.status = before.status;
+        return d;
+    }
+    const RegisterLimitsResult lim = limits(current.meta.instrument);
+    return diffEntries(before.entry, current,
+                       lim.limits.change.empty() ? nullptr : &lim.limits.change);
+}
+
 RegisterTrend Register::trend(const std::string& instrument, const std::string& name) const {
     RegisterTrend t;
     t.instrument = instrument;

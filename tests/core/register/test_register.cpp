@@ -197,6 +197,39 @@ TEST(Register, DiffNeedsTwoCalibrations) {
     EXPECT_EQ(reg.diff("I", 1, 99).status.code, StatusCode::BadInput);
 }
 
+// A file not in the register compared with the last calibration acquired before it: A (Q3[0]
+// = 10, sd 0.1) then this file (Q3[0] = 10.5, sd 0.1): z = 0.5 / sqrt(0.02) = 3.5355. A later
+// calibration (C) and the file's own bytes are not "previous".
+TEST(Register, ChangeSincePreviousForAFileNotAdded) {
+    ScratchDir dir("reg-prev");
+    Register reg = openAt(dir.file("r.sqlite"));
+    CalSpec a, now, later;
+    a.Q3 = {10, 0, 0};
+    a.session = {{"acquisition_start_utc", "2026-01-01T00:00:00Z"}};
+    now.Q3 = {10.5, 0, 0};
+    now.session = {{"acquisition_start_utc", "2026-02-01T00:00:00Z"}};
+    later.Q3 = {20, 0, 0};
+    later.session = {{"acquisition_start_utc", "2026-03-01T00:00:00Z"}};
+    ASSERT_TRUE(reg.addBytes(calibrationBytes(a), "a.json", instrument("P")).status.ok());
+    ASSERT_TRUE(reg.addBytes(calibrationBytes(later), "c.json", instrument("P")).status.ok());
+    const std::string bytes = calibrationBytes(now);
+    const RegisterEntryResult e = registerEntryOf(bytes, "now.json", instrument("P"));
+    ASSERT_TRUE(e.status.ok()) << e.status.message;
+    RegisterDiff d = reg.changeSincePrevious(e.entry);
+    ASSERT_TRUE(d.status.ok()) << d.status.message;
+    EXPECT_EQ(d.before.file_name, "a.json");
+    EXPECT_EQ(d.changes[0].name, "Q3[0]");
+    EXPECT_NEAR(d.changes[0].z, 3.535534, 1e-6);
+    // Added itself, it is still compared with A, not with itself.
+    ASSERT_TRUE(reg.addBytes(bytes, "now.json", instrument("P")).status.ok());
+    EXPECT_EQ(reg.changeSincePrevious(e.entry).before.file_name, "a.json");
+    const RegisterEntryResult first =
+        registerEntryOf(calibrationBytes(a), "a.json", instrument("P"));
+    d = reg.changeSincePrevious(first.entry);
+    EXPECT_EQ(d.status.code, StatusCode::BadInput);
+    EXPECT_NE(d.status.message.find("no earlier calibration of P"), std::string::npos);
+}
+
 // Q3[0] = 10, 11.2, 12 at days 0, 10, 20. By hand: slope = sxy / sxx = 20 / 200 = 0.1 / day;
 // residuals -1/15, 2/15, -1/15, ss = 6/225, sd = sqrt(ss / (n - 2) / sxx) = 0.0115470.
 TEST(Register, TrendFitsALineAgainstTime) {

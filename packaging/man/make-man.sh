@@ -44,7 +44,8 @@ include="$work/include.h2m"
         echo "overwrite an input, a FIFO, a device or a link to a file descriptor. 2: bad input"
         echo "(the message names the file and line) or a cancelled calibration. 3: calibrate did"
         echo "not calibrate (not_identifiable, not_converged, made_worse; the calibration file is"
-        echo "still written, with its outcome), or export of a file that is not calibrated."
+        echo "still written, with its outcome), export of a file that is not calibrated, or"
+        echo "history diff with a limit that failed."
     fi
     echo "[SEE ALSO]"
     for other in tensorcal tensorcal-cli tensorcal-sim tensorcal-report; do

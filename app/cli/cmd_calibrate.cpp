@@ -402,7 +402,9 @@ int run(const CalibrateArgs& a) {
     } else {
         site_data.base = calibrationData(prepared.log);
     }
-    prepared.log = Dataset{};  // its samples live on in site_data: free the rows
+    // The samples live on in site_data: free the rows, keep the metadata and column flags.
+    std::vector<Sample>().swap(prepared.log.samples);
+    for (auto& column : prepared.log.extra_values) std::vector<std::string>().swap(column);
     const CalibrationData& data = site_data.base;
     if (data.measured_nT.empty()) {
         std::cerr << "calibrate: " << a.log << ": no sample with every sensor measured\n";
@@ -427,22 +429,22 @@ int run(const CalibrateArgs& a) {
     printSummary(r);
     printSiteTerms(r);
     // Above the noise floor: the likely cause and the fix the log allows (the GUI's words).
-    if (const auto advice =
-            floorAdvice(r, lr.log.has_attitude, lr.log.has_temp || lr.log.has_sensor_temp))
+    if (const auto advice = floorAdvice(r, prepared.log.has_attitude,
+                                        prepared.log.has_temp || prepared.log.has_sensor_temp))
         std::cout << "advice: " << renderEnglish(*advice) << "\n";
     CalibrationProvenance info;
     info.log_path = a.log;
     info.log_sha256 = lr.sha256;
     info.geometry = data.geometry;
     info.preparation = prepared.summary;
-    info.session = sessionInfoOf(lr.log);
+    info.session = sessionInfoOf(prepared.log);
     const Status ws = writeCalibrationFile(a.out, r, info);
     if (!ws.ok()) {
         std::cerr << "calibrate: cannot write " << a.out << ": " << ws.message << "\n";
         return kBadInput;
     }
     std::cout << "wrote " << a.out << "\n";
-    if (a.register_it && registerCalibration(a.out, lr.log, "") != kOk) return kBadInput;
+    if (a.register_it && registerCalibration(a.out, prepared.log, "") != kOk) return kBadInput;
     if (r.outcome == CalibrationOutcome::Calibrated) return kOk;
     std::cerr << "calibrate: " << toString(r.outcome) << ": " << r.status.message << "\n";
     return kNotIdentifiable;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Must-show 3: 100 random error draws on all four sensors, noise 0.1 nT, random attitudes.
+// 100 random error draws on all four sensors, noise 0.1 nT, random attitudes.
 // The paper model can only recover sensors 3 and 4 relative to 1 and 2 (relativeTruth()).
 #include <gtest/gtest.h>
 

@@ -112,7 +112,7 @@ TEST(CalibrationCtResidual, PerSampleLmFromIdentityReachesTable1) {
     EXPECT_LE(tableError(r, true), 1e-6);
 }
 
-// Must-show 2 on the literal residual: DA-LM over 3 seeds within the paper's 0.15 nT/m.
+// On the literal residual: DA-LM over 3 seeds within the paper's 0.15 nT/m.
 TEST(CalibrationCtResidual, PerSampleDaLmReachesPaperResultOverThreeSeeds) {
     const CalibrationData d = paperData();
     for (std::uint64_t seed : {1u, 2u, 3u}) {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// DA-LM on the paper scenario (must-show 2), thread independence (must-show 5), non-uniform
+// DA-LM on the paper scenario, thread independence, non-uniform
 // field with the invariant constant estimated.
 #include <gtest/gtest.h>
 
@@ -23,7 +23,7 @@ CalibrationOptions daLm(std::uint64_t seed, int threads) {
     return o;
 }
 
-// Must-show 2: the paper's own result, max C_T <= 0.15 nT/m, over several seeds.
+// the paper's own result, max C_T <= 0.15 nT/m, over several seeds.
 TEST(CalibrationDaLm, PaperScenarioCtReachesPaperResult) {
     const CalibrationData d = testing::calibrationData(simulate(paperScenario()));
     const ArrayCorrection truth = paperTable1Correction();
@@ -44,7 +44,7 @@ TEST(CalibrationDaLm, PaperScenarioCtReachesPaperResult) {
     }
 }
 
-// Must-show 5: same seed, same result on 1 or 2 threads (bit for bit).
+// same seed, same result on 1 or 2 threads (bit for bit).
 TEST(CalibrationDaLm, SameSeedSameResultOnOneOrTwoThreads) {
     const CalibrationData d = testing::calibrationData(simulate(paperScenario()));
     const CalibrationResult one = calibrate(d, daLm(7, 1));

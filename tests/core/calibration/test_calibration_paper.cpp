@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Paper model on the paper's simulation (must-show 1 and 4) and the API's error handling.
+// Paper model on the paper's simulation and the API's error handling.
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -50,7 +50,7 @@ TEST(CalibrationPaper, NoiseSigmaIsTheSensorNoiseInTensorUnits) {
     EXPECT_STREQ(noiseSigmaUnit(i1), "(nT/m)^2");
 }
 
-// Must-show 1: noise-free paper scenario, default pipeline, machine precision.
+// noise-free paper scenario, default pipeline, machine precision.
 TEST(CalibrationPaper, DefaultPipelineReachesTable1) {
     const SimulationResult sim = simulate(paperScenario());
     CalibrationOptions o;
@@ -139,7 +139,7 @@ TEST(CalibrationPaper, I1ObjectiveRunsAndWarnsAboutItsSpuriousMinima) {
     EXPECT_GT(r.ct_after.max, 100.0);                       // ...but the tensor does not vanish
 }
 
-// Must-show 4a: rotation about z only leaves the z columns of P3 and P4 inseparable from Q.
+// rotation about z only leaves the z columns of P3 and P4 inseparable from Q.
 TEST(CalibrationPaper, RotationAboutOneAxisIsNotIdentifiable) {
     SimulationOptions so = paperScenario();
     so.schedule = AttitudeSchedule::ZOnly;

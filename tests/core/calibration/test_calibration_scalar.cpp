@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
-// Scalar and full models: simulated truth, and real single-sensor data (must-show 6).
+// Scalar and full models: simulated truth, and real single-sensor data.
 #include <gtest/gtest.h>
 
 #include <Eigen/QR>
@@ -116,7 +116,7 @@ std::vector<Eigen::Vector3d> readCkExplorer(const std::string& path) {
     return out;
 }
 
-// Must-show 6: real hand-rotated magnetometer (tests/data/ck-explorer, see SOURCE.txt).
+// real hand-rotated magnetometer (tests/data/ck-explorer, see SOURCE.txt).
 TEST(CalibrationScalar, RealSensorResidualIsTheSensorNoise) {
     const auto b =
         readCkExplorer(std::string(TENSORCAL_TEST_DATA) + "/ck-explorer/acc_mag_log_first4000.csv");

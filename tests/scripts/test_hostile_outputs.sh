@@ -188,7 +188,7 @@ expect 2 "$bin" invariants in.csv --cal inf.json
 
 # Locating nothing: no anomaly over the background gives no position (it gave sd 0 and a NaN
 # ellipsoid with exit 0), exit 3 as the help promises.
-expect 0 "$bin" simulate --scenario paper --target 1.25,1.285,-0.75,0,0,0 -o zero.csv
+expect 0 "$bin" simulate --scenario paper --samples 1 --dwell 40 --target 1.25,1.285,-0.75,0,0,0 -o zero.csv  # still
 expect 3 "$bin" locate zero.csv --background zero.csv
 contains "the target is not located: no measurable anomaly"
 

@@ -230,7 +230,16 @@ void PositioningPanel::onFinished() {
     const PositioningSummary s = watcher_->result();
     const LocateResult& best = s.has_correction ? s.corrected : s.uncorrected;
     double distance_m = 0.0, sd_m = 0.0;
-    if (best.status.ok() && !targetFound(best, &distance_m, &sd_m)) {
+    if (!best.status.ok()) {  // refused (the array moves, say): its reason, and no numbers
+        summary_.reset();
+        view_->clear();
+        numbers_->setRowCount(0);
+        warnings_->clear();
+        showMessage([st = best.status] { return statusText(st); }, true);
+        emit locateFinished();
+        return;
+    }
+    if (!targetFound(best, &distance_m, &sd_m)) {
         summary_.reset();
         view_->clear();
         numbers_->setRowCount(0);

@@ -11,6 +11,7 @@
 #include <QPageLayout>
 #include <QPageSize>
 #include <QPdfWriter>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -22,6 +23,7 @@
 #include "calibrate/verdict_text.h"
 #include "report/report_field.h"
 #include "report/report_pdf.h"
+#include "tensorcal/data_preparation.h"
 #include "tensorcal/log_io.h"
 #include "tensorcal/site_gradient.h"
 #include "tensorcal/version.h"
@@ -51,6 +53,21 @@ std::vector<std::pair<QString, QString>> sessionRows(const ReportInput& in) {
                                                         : tr("%1 to %2").arg(value(5), value(6))},
             {tr("Logged by"),
              value(7) == tr("not recorded") ? value(7) : QString("TensorCal %1").arg(value(7))}};
+}
+
+// The log's other metadata (a sensor's serial, the scenario), under its own key: what the
+// operator logged is never dropped. Format, geometry and preparation keys have their own rows.
+std::vector<std::pair<QString, QString>> otherMetadataRows(const Dataset& log) {
+    std::vector<std::pair<QString, QString>> rows;
+    for (const auto& [key, value] : log.metadata) {
+        const bool own = key == "tensorcal-log" || key == "layout" || key == "baseline_m" ||
+                         key == kWindowMetaKey || key == kExclusionsMetaKey ||
+                         std::any_of(std::begin(kSessionKeys), std::end(kSessionKeys),
+                                     [&](const char* k) { return key == k; });
+        if (!own && !value.empty())
+            rows.emplace_back(QString::fromStdString(key), QString::fromStdString(value));
+    }
+    return rows;
 }
 
 // Complete samples of the log: every sensor of its geometry measured.
@@ -140,6 +157,7 @@ Status writeReportPdf(const QString& path, const ReportInput& in) {
         std::vector<std::pair<QString, QString>> header = {
             {QCoreApplication::translate("Report", "Report date (UTC)"), created}};
         for (auto& row : sessionRows(in)) header.push_back(std::move(row));
+        for (auto& row : otherMetadataRows(in.log)) header.push_back(std::move(row));
         header.insert(header.end(), {{QCoreApplication::translate("Report", "Report written by"),
                                       QString("TensorCal %1").arg(versionString())},
                                      {QCoreApplication::translate("Report", "Log"), in.log_name},

@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "calibration/noise_floor.h"
+#include "calibration/validation.h"
 
 namespace tensorcal::detail {
 namespace {
@@ -25,21 +27,25 @@ double median(std::vector<double> v) {
 std::optional<ArrayMotion> arrayMotion(const std::vector<Readings>& raw_nT) {
     const std::size_t n = raw_nT.size();
     if (n < 3) return std::nullopt;
-    std::vector<double> diffs, comp[3];
-    diffs.reserve(3 * n);
-    for (std::size_t i = 0; i < n; ++i) {
+    std::vector<double> comp[3];
+    for (std::size_t i = 0; i < n; ++i)
         for (int a = 0; a < 3; ++a) comp[a].push_back(raw_nT[i][0](a));
-        if (i > 0)
-            for (int a = 0; a < 3; ++a)
-                diffs.push_back(std::abs(raw_nT[i][0](a) - raw_nT[i - 1][0](a)));
-    }
     const Eigen::Vector3d centre(median(comp[0]), median(comp[1]), median(comp[2]));
     const double field_nT = centre.norm();
     if (!(field_nT > 0.0)) return std::nullopt;
     std::vector<Eigen::Vector3d> one;
     for (const Readings& r : raw_nT) one.push_back(r[0]);
     const double floor_nT = readingFloorSigma_nT(readingQuantum_nT(one), field_nT);
-    const double sigma = std::max(1.4826 * median(diffs) / std::sqrt(2.0), floor_nT);
+    // The noise from k-th differences (validation.h), the smallest order's: a steady turn
+    // inflates the first differences (3 deg per sample is ~2900 nT a step) but cancels in the
+    // higher ones, which white noise passes whole.
+    CalibrationData rows;
+    rows.measured_nT = raw_nT;
+    double sigma = floor_nT;
+    double lowest = std::numeric_limits<double>::infinity();
+    for (double s : readingNoiseByOrder(rows, 0))
+        if (std::isfinite(s)) lowest = std::min(lowest, s);
+    if (std::isfinite(lowest)) sigma = std::max(sigma, lowest);
     const double limit_rad = std::max(kNoiseSds * sigma, kMinTurn_nT) / field_nT;
     const Eigen::Vector3d u0 = centre / field_nT;
     ArrayMotion m;

@@ -17,8 +17,8 @@ struct ArrayMotion {
     double limit_deg = 0.0;   // what the noise explains
 };
 
-// Sensor 1's noise from consecutive differences (MAD / sqrt(2), at least the readings'
-// rounding); the limit is 10 such sds, and at least 1 nT, over the median |B|.
+// Sensor 1's noise from the MAD of k-th differences (the lowest order's, at least the
+// readings' rounding); the limit is 10 such sds, and at least 1 nT, over the median |B|.
 std::optional<ArrayMotion> arrayMotion(const std::vector<Readings>& raw_nT);
 
 }  // namespace tensorcal::detail

@@ -172,12 +172,13 @@ SimulationResult simulate(const SimulationOptions& o) {
 
     Dataset& log = res.log;
     log.geometry = o.geometry;
-    log.metadata = {{"tensorcal-log", "v1"},
-                    {"layout", toString(o.geometry.layout)},
-                    {"baseline_m", std::to_string(o.geometry.baseline_m)},
-                    {"instrument", "tensorcal simulator"},
-                    {"site", "simulation"},
-                    {"seed", std::to_string(o.seed)}};
+    log.metadata = {{"tensorcal-log", "v1"}, {"layout", toString(o.geometry.layout)}};
+    // A single sensor has no baseline: its log names none (0 would read back as invalid).
+    if (o.geometry.layout == Layout::Cross)
+        log.metadata.emplace_back("baseline_m", std::to_string(o.geometry.baseline_m));
+    log.metadata.insert(log.metadata.end(), {{"instrument", "tensorcal simulator"},
+                                             {"site", "simulation"},
+                                             {"seed", std::to_string(o.seed)}});
     log.has_step = true;
     log.has_f_ref = o.log_f_ref;
     log.has_pass = o.two_pass;

@@ -246,7 +246,7 @@ TEST(SimPty, WaitsForAReaderAndGivesUpWhenAsked) {
 
 TEST(SimPty, BadOptionsAreUsageOrInputErrors) {
     Sim bad_scenario({"--scenario", "moon"});
-    EXPECT_EQ(bad_scenario.wait(), 2);
+    EXPECT_EQ(bad_scenario.wait(), 1);  // a bad option value is a usage error, as --rate
     EXPECT_NE(bad_scenario.stderrText().find("paper, random or turntable"), std::string::npos);
     Sim no_rate({"--fault", "drop"});
     EXPECT_EQ(no_rate.wait(), 1);

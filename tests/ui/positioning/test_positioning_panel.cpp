@@ -52,9 +52,9 @@ class TestPositioningPanel : public QObject {
     }
 
   private slots:
-    // A rotation run with no target near the array: the fit "locates" a zero moment with
-    // ellipses far larger than its distance. The panel refuses it, says what is missing and
-    // shows no numbers.
+    // A rotation run with no target near the array: the fit would "locate" the turning
+    // Earth field as a target. The panel refuses it, says the array moves and what to use
+    // instead, and shows no numbers.
     void rotationRunWithoutTargetIsRefused() {
         ui::SessionStore store;
         PositioningPanel panel(&store);
@@ -65,8 +65,8 @@ class TestPositioningPanel : public QObject {
         QVERIFY(panel.locateSession());
         QVERIFY(done.wait(60000));
         const QString message = panel.messageLabel()->text();
-        QVERIFY2(message.contains("No target found"), qPrintable(message));
-        QVERIFY(message.contains("no magnetic anomaly above the noise"));
+        QVERIFY2(message.contains("the array moves in the target data"), qPrintable(message));
+        QVERIFY(message.contains("use a static stretch"));
         QVERIFY(!panel.lastSummary().has_value());
         QCOMPARE(panel.numbers()->rowCount(), 0);
         QVERIFY(!panel.view()->hasSummary());

@@ -4,6 +4,7 @@
 // random sensor errors (the test ranges: scale +-2 %, angles +-1 deg, offsets +-500 nT) and
 // 0.1 nT noise, with the data the solvers take.
 #include <Eigen/QR>
+#include <algorithm>
 #include <cstdint>
 
 #include "tensorcal/calibration.h"
@@ -22,6 +23,15 @@ inline SimulationResult simulateRandomDraw(int orientations, std::uint64_t error
     so.noise_nT = 0.1;
     so.seed = noise_seed;
     return simulate(so);
+}
+
+// Largest offset error of the paper model's estimated sensors 3 and 4 against the truth (nT).
+inline double offsetError(const CalibrationResult& r, const ArrayCorrection& truth) {
+    double e = 0.0;
+    for (int s = 2; s < 4; ++s)
+        e = std::max(e,
+                     (r.correction.sensors[s].Q_nT - truth.sensors[s].Q_nT).cwiseAbs().maxCoeff());
+    return e;
 }
 
 // The data the solvers take from any simulation: its complete readings, no f_ref.

@@ -27,14 +27,6 @@ SimulationResult table1(int orientations, double noise_nT, AttitudeSchedule sche
     return simulate(so);
 }
 
-double offsetError(const CalibrationResult& r, const ArrayCorrection& truth) {
-    double e = 0.0;
-    for (int s = 2; s < 4; ++s)
-        e = std::max(e,
-                     (r.correction.sensors[s].Q_nT - truth.sensors[s].Q_nT).cwiseAbs().maxCoeff());
-    return e;
-}
-
 }  // namespace
 
 // Reference values: scipy.stats.chi2.isf(0.01 / n, p).
@@ -120,7 +112,7 @@ TEST(RobustStart, OneWildCellDoesNotCollapseTheFit) {
     const CalibrationResult r = calibrate(d, CalibrationOptions{});
     ASSERT_EQ(r.outcome, CalibrationOutcome::Calibrated)
         << r.status.message << englishVerdict(r) << " sigma " << r.robust_scale;
-    EXPECT_LT(offsetError(r, truth), 0.5);
+    EXPECT_LT(tensorcal::testing::offsetError(r, truth), 0.5);
     ASSERT_FALSE(r.outliers.empty());
     EXPECT_NE(std::find(r.outliers.begin(), r.outliers.end(), 123), r.outliers.end());
     EXPECT_LE(r.outliers.size(), 2u);
@@ -130,7 +122,7 @@ TEST(RobustStart, OneWildCellDoesNotCollapseTheFit) {
     ct.pipeline = Pipeline::LM;
     const CalibrationResult rc = calibrate(d, ct);
     ASSERT_EQ(rc.outcome, CalibrationOutcome::Calibrated) << rc.status.message;
-    EXPECT_LT(offsetError(rc, truth), 0.5);
+    EXPECT_LT(tensorcal::testing::offsetError(rc, truth), 0.5);
     EXPECT_NE(std::find(rc.outliers.begin(), rc.outliers.end(), 123), rc.outliers.end());
 }
 
@@ -147,7 +139,7 @@ TEST(RobustStart, CtHuberRefitMatchesTruthWithSpikes) {
     o.pipeline = Pipeline::LM;
     const CalibrationResult r = calibrate(d, o);
     ASSERT_EQ(r.outcome, CalibrationOutcome::Calibrated) << r.status.message;
-    EXPECT_LT(offsetError(r, truth), 0.1);
+    EXPECT_LT(tensorcal::testing::offsetError(r, truth), 0.1);
     EXPECT_EQ(r.outliers.size(), 20u);
     ASSERT_FALSE(r.stages.empty());
     EXPECT_EQ(r.stages.back().stage, "robust-refit");

@@ -32,15 +32,6 @@ SimulationResult table1Random(int orientations, double noise_nT, std::uint64_t s
     return simulate(so);
 }
 
-// Largest offset error of the estimated sensors 3 and 4 against the truth (nT).
-double offsetError(const CalibrationResult& r, const ArrayCorrection& truth) {
-    double e = 0.0;
-    for (int s = 2; s < 4; ++s)
-        e = std::max(e,
-                     (r.correction.sensors[s].Q_nT - truth.sensors[s].Q_nT).cwiseAbs().maxCoeff());
-    return e;
-}
-
 // 1 % of the samples get a 3000 nT spike on one component of one sensor (all four in turn).
 std::set<int> addSpikes(CalibrationData& d) {
     std::set<int> spiked;
@@ -63,18 +54,18 @@ TEST(CalibrationRobust, SpikesDoNotMoveTheOffsetsAndAreCounted) {
 
     const CalibrationResult rc = calibrate(clean, CalibrationOptions{});
     ASSERT_EQ(rc.outcome, CalibrationOutcome::Calibrated) << rc.status.message;
-    const double clean_error = offsetError(rc, truth);
+    const double clean_error = tensorcal::testing::offsetError(rc, truth);
 
     const CalibrationResult rs = calibrate(spiked, CalibrationOptions{});
     ASSERT_EQ(rs.outcome, CalibrationOutcome::Calibrated) << rs.status.message;
-    const double robust_error = offsetError(rs, truth);
+    const double robust_error = tensorcal::testing::offsetError(rs, truth);
     EXPECT_LT(robust_error, 3.0 * clean_error)
         << "clean " << clean_error << " nT, robust " << robust_error << " nT";
 
     // Least squares on the same data is what the issue measured: off by nT.
     CalibrationOptions ls;
     ls.loss = RobustLoss::None;
-    const double ls_error = offsetError(calibrate(spiked, ls), truth);
+    const double ls_error = tensorcal::testing::offsetError(calibrate(spiked, ls), truth);
     EXPECT_GT(ls_error, 10.0 * robust_error) << "least squares " << ls_error << " nT";
 
     // Outliers: the spiked samples, counted to within 20 %.
@@ -96,7 +87,8 @@ TEST(CalibrationRobust, CauchyLossToo) {
     o.loss = RobustLoss::Cauchy;
     const CalibrationResult r = calibrate(spiked, o);
     ASSERT_EQ(r.outcome, CalibrationOutcome::Calibrated) << r.status.message;
-    EXPECT_LT(offsetError(r, relativeTruth(sim.truth)), 0.1);  // clean error ~0.01 nT
+    EXPECT_LT(tensorcal::testing::offsetError(r, relativeTruth(sim.truth)),
+              0.1);  // clean error ~0.01 nT
 }
 
 // The scalar model's LM stage takes Ceres' loss: a spike in |B| is down-weighted too.

@@ -24,15 +24,6 @@ SimulationResult table1Random(int orientations) {
     return simulate(so);
 }
 
-// Largest offset error of sensors 3 and 4 (nT).
-double offsetError(const CalibrationResult& r, const ArrayCorrection& truth) {
-    double e = 0.0;
-    for (int s = 2; s < 4; ++s)
-        e = std::max(e,
-                     (r.correction.sensors[s].Q_nT - truth.sensors[s].Q_nT).cwiseAbs().maxCoeff());
-    return e;
-}
-
 std::set<int> addSpikes(CalibrationData& d) {
     std::set<int> spiked;
     for (int i = 11, k = 0; i < int(d.measured_nT.size()); i += 100, ++k) {
@@ -64,11 +55,11 @@ TEST(RobustInvariant, CtSpikesDoNotMoveTheOffsets) {
     for (RobustLoss loss : {RobustLoss::Huber, RobustLoss::Cauchy}) {
         const CalibrationResult rc = calibrate(clean, invariantOptions(Objective::CT, loss));
         ASSERT_EQ(rc.outcome, CalibrationOutcome::Calibrated) << rc.status.message;
-        const double clean_error = offsetError(rc, truth);
+        const double clean_error = tensorcal::testing::offsetError(rc, truth);
         EXPECT_LE(rc.outliers.size(), 3u);
         const CalibrationResult rs = calibrate(spiked, invariantOptions(Objective::CT, loss));
         ASSERT_EQ(rs.outcome, CalibrationOutcome::Calibrated) << rs.status.message;
-        const double robust_error = offsetError(rs, truth);
+        const double robust_error = tensorcal::testing::offsetError(rs, truth);
         std::printf("ct %s: clean %.4g nT, spiked %.4g nT (%zu outliers)\n", toString(loss),
                     clean_error, robust_error, rs.outliers.size());
         EXPECT_LT(robust_error, 3.0 * clean_error);
@@ -82,7 +73,7 @@ TEST(RobustInvariant, CtSpikesDoNotMoveTheOffsets) {
     }
     const CalibrationResult ls =
         calibrate(spiked, invariantOptions(Objective::CT, RobustLoss::None));
-    const double ls_error = offsetError(ls, truth);
+    const double ls_error = tensorcal::testing::offsetError(ls, truth);
     std::printf("ct least squares: %.4g nT\n", ls_error);
     EXPECT_GT(ls_error, 0.5);  // the clean error is ~0.005 nT
     EXPECT_TRUE(ls.outliers.empty());

@@ -9,10 +9,14 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fails=0 checks=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+# AddressSanitizer reserves terabytes of address space for its shadow memory: under the
+# sanitizer preset the memory limit goes (as in test_hostile_inputs.sh).
+vmem=1048576
+[ "${TENSORCAL_SANITIZED:-0}" = 1 ] && vmem=unlimited
 run() {
   local want=$1; shift
   checks=$((checks + 1))
-  (ulimit -v 1048576 2>/dev/null; exec timeout -k 1 20 "$@") >"$work/out" 2>&1
+  (ulimit -v "$vmem" 2>/dev/null; exec timeout -k 1 20 "$@") >"$work/out" 2>&1
   local got=$?
   [ "$got" -eq "$want" ] || { fail "exit $got (want $want; 124 = a hang): $*"; sed 's/^/  | /' "$work/out" | head -5; }
 }
